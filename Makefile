@@ -1,0 +1,115 @@
+# Build of slc, the VM, rendrib and their tests.
+#
+#   make          build bin/slc, bin/rendrib, the standard shaders and the OIIO bridge
+#   make demo     render examples/ao
+#   make test     build with -O2 and run every test; last line: "N passed, M failed"
+#   make asan     the same tests under AddressSanitizer + UBSan (build-asan/)
+#   make golden-update   re-render the golden references (deliberately, with a reason)
+#
+# Libraries come from Debian (OpenEXR, OpenImageIO); `make deps` installs them
+# when they are missing (as root) or prints the apt-get line.
+
+BUILD   ?= build
+CC      ?= gcc
+CXX     ?= g++
+OPT     ?= -O2
+WARN     = -Wall -Wextra -Wshadow -Wformat=2 -Wstrict-prototypes -Wmissing-prototypes \
+           -Wpointer-arith -Wundef -Wno-unused-parameter
+# Where rendrib finds the compiled standard shaders and the OIIO bridge.
+PATHS      = -DSL_SHADER_DIR='"$(abspath $(BUILD))/shaders"' -DSL_BRIDGE_PATH='"$(abspath $(BUILD))/lib/liboiiobridge.so"'
+CFLAGS_ALL = -std=c11 -D_GNU_SOURCE $(OPT) -g -ffp-contract=off $(WARN) $(SAN) $(PATHS) $(EXTRA_CFLAGS)
+EXR_CFLAGS = $(shell pkg-config --cflags OpenEXR 2>/dev/null)
+EXR_LIBS   = -lOpenEXRCore-3_1
+OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
+OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
+LDLIBS_ALL = -lm -lpthread -ldl $(SAN)
+
+DEPS_STAMP = $(BUILD)/.deps-ok
+
+STDLIB_SRC = $(wildcard stdlib/*.c)
+VM_SRC     = $(wildcard vm/*.c)
+SLC_SRC    = $(filter-out slc/main.c,$(wildcard slc/*.c))
+RENDER_SRC = $(filter-out render/main.c,$(wildcard render/*.c))
+UNIT_SRC   = $(wildcard tests/unit/test_*.c)
+TOOL_SRC   = $(wildcard tests/tools/*.c)
+
+obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
+
+LIB_STDLIB = $(BUILD)/libstdlib.a
+LIB_VM     = $(BUILD)/libvm.a
+LIB_SLC    = $(BUILD)/libslc.a
+LIB_RENDER = $(BUILD)/librender.a
+BRIDGE     = $(BUILD)/lib/liboiiobridge.so
+
+BIN_DIR    = $(if $(filter build,$(BUILD)),bin,$(BUILD)/bin)
+SLC        = $(BIN_DIR)/slc
+RENDRIB    = $(BIN_DIR)/rendrib
+UNIT_BINS  = $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
+TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/tools/%,$(TOOL_SRC))
+
+SHADER_SRC = $(wildcard shaders/*.sl)
+SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
+
+.PHONY: all deps demo test asan golden-update clean
+all: $(SLC) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS)
+
+deps: $(DEPS_STAMP)
+$(DEPS_STAMP):
+	@sh tools/install-deps.sh
+	@mkdir -p $(@D) && touch $@
+
+$(BUILD)/%.o: %.c | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) $(EXR_CFLAGS) -MMD -MP -c $< -o $@
+
+$(LIB_STDLIB): $(call obj,$(STDLIB_SRC))
+$(LIB_VM): $(call obj,$(VM_SRC))
+$(LIB_SLC): $(call obj,$(SLC_SRC))
+$(LIB_RENDER): $(call obj,$(RENDER_SRC))
+$(BUILD)/lib%.a:
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
+
+$(SLC): $(call obj,slc/main.c) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(LDLIBS_ALL)
+
+$(RENDRIB): $(call obj,render/main.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+
+# The only C++ in the tree: OpenImageIO's API as a few C functions, in a
+# shared library that rendrib dlopens only when a scene needs it.
+$(BRIDGE): render/oiio_bridge.cpp render/oiio_bridge.h | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CXX) -std=c++17 $(OPT) -g -fPIC -shared -Wall -Wextra $(OIIO_CFLAGS) -o $@ $< $(OIIO_LIBS)
+
+$(BUILD)/tests/%: $(call obj,tests/unit/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+
+$(BUILD)/tools/%: $(call obj,tests/tools/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+
+$(BUILD)/shaders/%.slo: shaders/%.sl $(SLC) $(wildcard stdlib/include/*.h)
+	@mkdir -p $(@D)
+	$(SLC) -I stdlib/include $< -o $@
+
+demo: all
+	cd examples/ao && ../../$(RENDRIB) ao.rib && ../../$(RENDRIB) ao_bent.rib
+	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr"
+
+test: all $(UNIT_BINS)
+	@BUILD=$(BUILD) BIN=$(BIN_DIR) sh tests/run.sh
+
+asan:
+	$(MAKE) BUILD=build-asan OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" test
+
+golden-update: all
+	@BUILD=$(BUILD) BIN=$(BIN_DIR) sh tests/golden/update.sh
+
+clean:
+	rm -rf build build-asan bin
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,58 @@
+/* builtins.h: the builtin function catalogue, read from builtins.def.
+ *
+ * A row is identified across the .slo boundary by its key, "name sig"
+ * (e.g. "normalize v(v)"), never by its index, so the table can grow without
+ * invalidating compiled shaders. */
+#ifndef STDLIB_BUILTINS_H
+#define STDLIB_BUILTINS_H
+
+#include <stddef.h>
+#include "types.h"
+
+/* Services a shader calls; the .slo needs_services mask. The renderer reads
+ * it to build only what a scene needs (no BVH when no shader traces). */
+#define SL_NEED_TRACE   (1u << 0)  /* rayhittest, trace, occlusion */
+#define SL_NEED_TEXTURE (1u << 1)  /* texture, environment, shadow */
+#define SL_NEED_DERIVS  (1u << 2)  /* Du, Dv, area, calculatenormal */
+#define SL_NEED_LIGHTS  (1u << 3)  /* illuminance, ambient, diffuse, specular */
+#define SL_NEED_PRINT   (1u << 4)  /* printf */
+
+enum {
+    BF_PURE    = 1u << 0,  /* no side effects, result depends only on args */
+    BF_VARYING = 1u << 1,  /* result is varying even when all args are uniform */
+    BF_DERIV   = 1u << 2,  /* takes derivatives on the grid */
+    BF_TRACE   = 1u << 3,  /* calls the ray-tracing service */
+    BF_TEXTURE = 1u << 4,  /* calls the texture service */
+    BF_LIGHTS  = 1u << 5,  /* runs the light loop */
+    BF_PRINT   = 1u << 6,  /* writes output */
+    BF_WARNS   = 1u << 7,  /* may report a runtime warning for its call site */
+};
+
+typedef struct {
+    const char *name;
+    const char *sig;      /* "r(args)" in type codes, see builtins.def */
+    unsigned flags;
+} SlBuiltin;
+
+extern const SlBuiltin sl_builtins[];
+extern const int sl_builtin_count;
+
+/* Row index of "name sig" or -1. */
+int sl_builtin_find_key(const char *key);
+/* Write "name sig" of row i into buf. */
+void sl_builtin_key(int row, char *buf, size_t len);
+
+/* Parsed signature of row i. */
+typedef struct {
+    SlType ret;
+    int nargs;
+    SlType args[16];
+    int is_output[16];
+    int variadic;
+} SlSignature;
+int sl_builtin_signature(int row, SlSignature *out);
+
+/* SL_NEED_* service bits implied by a row's flags. */
+unsigned sl_builtin_needs(int row);
+
+#endif

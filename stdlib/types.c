@@ -1,0 +1,56 @@
+/* types.c: queries over the type, shader-type and global lists. */
+#include <string.h>
+#include "types.h"
+#include "globals.h"
+
+static const struct { const char *name; SlKind kind; char code; } type_rows[] = {
+#define X(e, name, kind, code) {name, kind, code},
+    SL_TYPE_LIST(X)
+#undef X
+};
+
+const char *sl_type_name(SlType t) { return t < SLT_COUNT ? type_rows[t].name : "?"; }
+SlKind sl_type_kind(SlType t) { return t < SLT_COUNT ? type_rows[t].kind : SLK_NONE; }
+char sl_type_code(SlType t) { return t < SLT_COUNT ? type_rows[t].code : '?'; }
+
+SlType sl_type_from_code(char c)
+{
+    for (int t = 0; t < SLT_COUNT; t++)
+        if (type_rows[t].code == c)
+            return (SlType)t;
+    return SLT_COUNT;
+}
+
+int sl_kind_floats(SlKind k)
+{
+    switch (k) {
+    case SLK_FLOAT: return 1;
+    case SLK_TRIPLE: return 3;
+    case SLK_MATRIX: return 16;
+    default: return 0;
+    }
+}
+
+const char *sl_shadertype_name(SlShaderType t)
+{
+    static const char *names[] = {"surface", "light", "displacement", "volume", "imager"};
+    return t < SL_SHADERTYPE_COUNT ? names[t] : "?";
+}
+
+static const struct { const char *name; SlType type; int writable; } global_rows[] = {
+#define X(e, name, type, writable, doc) {name, type, writable},
+    SL_GLOBAL_LIST(X)
+#undef X
+};
+
+const char *sl_global_name(SlGlobal g) { return g < GL_COUNT ? global_rows[g].name : "?"; }
+SlType sl_global_type(SlGlobal g) { return g < GL_COUNT ? global_rows[g].type : SLT_VOID; }
+int sl_global_writable(SlGlobal g) { return g < GL_COUNT && global_rows[g].writable; }
+
+SlGlobal sl_global_lookup(const char *name)
+{
+    for (int g = 0; g < GL_COUNT; g++)
+        if (strcmp(global_rows[g].name, name) == 0)
+            return (SlGlobal)g;
+    return GL_COUNT;
+}

@@ -1,0 +1,17 @@
+#!/bin/sh
+# Installs the Debian packages the build needs when they are missing.
+# As root it runs apt-get; as a plain user it prints the line to run.
+PKGS="libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev pkg-config g++"
+if pkg-config --exists OpenEXR OpenImageIO 2>/dev/null && command -v g++ >/dev/null 2>&1; then
+    exit 0
+fi
+if [ "$(id -u)" = 0 ]; then
+    echo "installing build dependencies: $PKGS"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq && apt-get install -y -qq $PKGS >/dev/null || {
+        echo "error: apt-get install failed" >&2; exit 1; }
+else
+    echo "error: missing build dependencies; run:" >&2
+    echo "  sudo apt-get install -y $PKGS" >&2
+    exit 1
+fi

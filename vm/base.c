@@ -1,0 +1,104 @@
+/* base.c: the allocation choke point and the arena. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "base.h"
+
+static long live_allocs;  /* approximate, for tests; not thread-exact */
+
+static void *check(void *p, size_t n)
+{
+    if (!p && n) {
+        fprintf(stderr, "fatal: out of memory allocating %zu bytes\n", n);
+        abort();
+    }
+    return p;
+}
+
+void *sl_malloc(size_t n) { live_allocs++; return check(malloc(n ? n : 1), n); }
+void *sl_calloc(size_t c, size_t s) { live_allocs++; return check(calloc(c ? c : 1, s ? s : 1), c * s); }
+void *sl_realloc(void *p, size_t n)
+{
+    if (!p)
+        live_allocs++;
+    return check(realloc(p, n ? n : 1), n);
+}
+void sl_free(void *p)
+{
+    if (p) {
+        live_allocs--;
+        free(p);
+    }
+}
+char *sl_strdup(const char *s) { return sl_strndup(s, strlen(s)); }
+char *sl_strndup(const char *s, size_t n)
+{
+    char *d = sl_malloc(n + 1);
+    memcpy(d, s, n);
+    d[n] = 0;
+    return d;
+}
+long sl_alloc_count(void) { return live_allocs; }
+
+struct SlArenaChunk {
+    SlArenaChunk *next;
+    size_t cap;
+    _Alignas(64) unsigned char mem[];
+};
+
+void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align)
+{
+    size_t off = (a->used + align - 1) & ~(align - 1);
+    if (!a->head || off + n > a->cap) {
+        size_t cap = a->head ? a->cap * 2 : 64 * 1024;
+        if (cap < n + align)
+            cap = n + align;
+        SlArenaChunk *c = sl_malloc(sizeof *c + cap);
+        c->next = a->head;
+        c->cap = cap;
+        a->head = c;
+        a->cap = cap;
+        off = 0;
+    }
+    void *p = a->head->mem + off;
+    a->used = off + n;
+    memset(p, 0, n);
+    return p;
+}
+
+void *sl_arena_alloc(SlArena *a, size_t n) { return sl_arena_alloc_aligned(a, n, 16); }
+
+char *sl_arena_strdup(SlArena *a, const char *s, size_t n)
+{
+    char *d = sl_arena_alloc_aligned(a, n + 1, 1);
+    memcpy(d, s, n);
+    return d;
+}
+
+void sl_arena_reset(SlArena *a)
+{
+    /* keep the newest (largest) chunk, free the rest */
+    if (!a->head)
+        return;
+    SlArenaChunk *c = a->head->next;
+    while (c) {
+        SlArenaChunk *next = c->next;
+        sl_free(c);
+        c = next;
+    }
+    a->head->next = NULL;
+    a->cap = a->head->cap;
+    a->used = 0;
+}
+
+void sl_arena_free(SlArena *a)
+{
+    SlArenaChunk *c = a->head;
+    while (c) {
+        SlArenaChunk *next = c->next;
+        sl_free(c);
+        c = next;
+    }
+    a->head = NULL;
+    a->used = a->cap = 0;
+}

@@ -1,0 +1,47 @@
+/* base.h: memory for every part: the one allocation choke point, arenas
+ * freed whole, and a typed growable array.
+ *
+ * All heap memory goes through sl_malloc/sl_realloc/sl_free so tests can
+ * count allocations or inject failure (sl_alloc_fail_after). Out of memory
+ * is reported and aborts: there is no partial recovery worth having. */
+#ifndef VM_BASE_H
+#define VM_BASE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+void *sl_malloc(size_t n);
+void *sl_calloc(size_t count, size_t size);
+void *sl_realloc(void *p, size_t n);
+void sl_free(void *p);
+char *sl_strdup(const char *s);
+char *sl_strndup(const char *s, size_t n);
+/* Test hooks: count of live allocations since start. */
+long sl_alloc_count(void);
+
+/* Arena: bump allocation in chunks; freed or reset as a whole. */
+typedef struct SlArenaChunk SlArenaChunk;
+typedef struct {
+    SlArenaChunk *head;
+    size_t used, cap;
+} SlArena;
+
+void *sl_arena_alloc(SlArena *a, size_t n);          /* 16-byte aligned, zeroed */
+void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align); /* zeroed */
+char *sl_arena_strdup(SlArena *a, const char *s, size_t n);
+void sl_arena_reset(SlArena *a);                    /* keep the first chunk */
+void sl_arena_free(SlArena *a);
+
+/* Growable array: SL_BUF(int) xs = {0}; SL_PUSH(xs, 3); xs.len; xs.data[i] */
+#define SL_BUF(T) struct { T *data; int len, cap; }
+#define SL_PUSH(b, v)                                                        \
+    do {                                                                     \
+        if ((b).len == (b).cap) {                                            \
+            (b).cap = (b).cap ? (b).cap * 2 : 8;                             \
+            (b).data = sl_realloc((b).data, (size_t)(b).cap * sizeof *(b).data); \
+        }                                                                    \
+        (b).data[(b).len++] = (v);                                           \
+    } while (0)
+#define SL_BUF_FREE(b) (sl_free((b).data), (b).data = NULL, (b).len = (b).cap = 0)
+
+#endif

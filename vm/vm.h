@@ -1,0 +1,76 @@
+/* vm.h: the SIMD-batched interpreter's public interface.
+ *
+ * Lifetimes:
+ *   VmShader    a loaded, validated .slo with its kernels bound; immutable,
+ *               shared by all threads.
+ *   VmInstance  a shader plus parameter values (one RIB Surface call);
+ *               immutable once built, shared by all threads.
+ *   VmExec      one per thread: register storage and scratch arena, reset
+ *               for every grid; holds the services and their host pointer.
+ *   VmGrid      the points to shade, owned by the host.
+ *
+ * Grid layout (SoA): every global is a slab of `stride` floats (stride =
+ * vm_pad(n), a multiple of VM_LANES), 64-byte aligned; a triple global is
+ * three such slabs back to back (x at g, y at g + stride, z at g + 2*stride).
+ * The host fills the globals the shader reads (vm_shader_needs) and reads
+ * back what it writes (Ci, Oi, ...). Globals left NULL read as zero. */
+#ifndef VM_VM_H
+#define VM_VM_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "slo.h"
+#include "services.h"
+
+#define VM_LANES 16
+#define VM_ALIGN 64
+
+typedef struct VmShader VmShader;
+typedef struct VmInstance VmInstance;
+typedef struct VmExec VmExec;
+
+typedef struct {
+    int n;                 /* number of points */
+    int stride;            /* vm_pad(n) */
+    int nu, nv;            /* topology when diced (n == nu*nv), 0 otherwise */
+    uint32_t seed;         /* identity of the grid's points for random() */
+    int raylevel;          /* 0 for camera-visible grids */
+    float *g[GL_COUNT];    /* global slabs, see above; NULL = not provided */
+} VmGrid;
+
+static inline int vm_pad(int n) { return (n + VM_LANES - 1) / VM_LANES * VM_LANES; }
+/* 64-byte aligned, zeroed allocation of nfloats floats; free with vm_free. */
+float *vm_alloc_floats(size_t nfloats);
+void vm_free(void *p);
+
+/* Load and validate a .slo. NULL with "file: reason" in err. */
+VmShader *vm_shader_load(const char *path, char *err, size_t errlen);
+/* Take ownership of an already-read shader (slc tests, in-memory compiles). */
+VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen);
+void vm_shader_free(VmShader *s);
+const SloShader *vm_shader_slo(const VmShader *s);
+
+VmInstance *vm_instance_new(const VmShader *s);
+/* Override a parameter. The value's type must match the parameter's, with
+ * float -> triple promotion allowed. nvals floats (or one string).
+ * Returns 0, or -1 with a reason in err (unknown name, type mismatch). */
+int vm_instance_set(VmInstance *inst, const char *name, SlType type,
+                    const float *vals, int nvals, const char *str,
+                    char *err, size_t errlen);
+void vm_instance_free(VmInstance *inst);
+const VmShader *vm_instance_shader(const VmInstance *inst);
+
+VmExec *vm_exec_new(const VmServices *svc, void *host);
+void vm_exec_free(VmExec *e);
+
+/* Shade a grid. Returns 0, or -1 after reporting a runtime error through
+ * services->diag (e.g. a runaway loop); outputs are then left finite. */
+int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid);
+
+/* Statistics of an exec since creation (for --stats). */
+typedef struct {
+    uint64_t grids, points, insns;
+} VmStats;
+VmStats vm_exec_stats(const VmExec *e);
+
+#endif
