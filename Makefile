@@ -97,7 +97,7 @@ $(BUILD)/shaders/%.slo: shaders/%.sl $(SLC) $(wildcard stdlib/include/*.h)
 	$(SLC) -I stdlib/include $< -o $@
 
 demo: all
-	cd examples/ao && ../../$(RENDRIB) ao.rib && ../../$(RENDRIB) ao_bent.rib
+	cd examples/ao && ../../$(RENDRIB) --stats ao.rib
 	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr"
 
 test: all $(UNIT_BINS)

@@ -60,6 +60,10 @@ struct Token {
 
 /* Does token t spell exactly s? (identifiers and punctuators) */
 int tok_is(const Token *t, const char *s);
+/* How many columns of the source t's location covers, for a diagnostic's
+ * caret: the token's length, or for a token made by a macro expansion the
+ * length of the macro's name at its use. At least 1. */
+int tok_span(const Token *t);
 
 /* Diagnostics: gcc style, collected; library code never exits. */
 typedef struct {
@@ -99,6 +103,8 @@ void slc_free(Slc *c);
 /* Read a file into the compilation; NULL (no diagnostic) when unreadable. */
 SrcFile *slc_load_file(Slc *c, const char *path);
 SrcFile *slc_add_source(Slc *c, const char *name, const char *text);
+/* The same for text of a given length, which may hold NUL bytes. */
+SrcFile *slc_add_source_n(Slc *c, const char *name, const char *text, size_t len);
 
 /* The stages. Each reports through c->diag and returns NULL on a fatal error. */
 Token *lex_file(Slc *c, SrcFile *f);

@@ -12,12 +12,13 @@
  *   needs_globals (bit per SlGlobal read or written) | globals_written
  *   needs_services (SL_NEED_* bits, stdlib/builtins.h)
  *   nstrings  { string }                       string pool
- *   nregs     { type, storage, global+1 (0 = none), name string index,
- *               has_const, const floats[kind floats] or string index }
+ *   nregs     { type, storage, global+1 (0 = none), name string index
+ *               (UINT32_MAX = none), has_const, and when has_const is 1:
+ *               const floats[kind floats] (f32) or a string index }
  *   nparams   { name string index, reg, type, storage, arraylen, is_output,
  *               init_begin, init_end }            (pc range of default code)
  *   nimports  { builtin signature key, e.g. "normalize v(v)" }
- *   ncode     { word }
+ *   ncode     { word }  body_pc
  *   nlines    { pc, file string index, line }     sorted by pc
  *   nfiles    (count of distinct source files in the pool, informational)
  *

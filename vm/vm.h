@@ -45,7 +45,9 @@ void vm_free(void *p);
 
 /* Load and validate a .slo. NULL with "file: reason" in err. */
 VmShader *vm_shader_load(const char *path, char *err, size_t errlen);
-/* Take ownership of an already-read shader (slc tests, in-memory compiles). */
+/* Take ownership of an already-read shader (slc tests, in-memory compiles):
+ * it is validated as slo_read would and freed with slo_free, also on
+ * failure, so every field must come from sl_malloc. */
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen);
 void vm_shader_free(VmShader *s);
 const SloShader *vm_shader_slo(const VmShader *s);
@@ -62,6 +64,9 @@ const VmShader *vm_instance_shader(const VmInstance *inst);
 
 VmExec *vm_exec_new(const VmServices *svc, void *host);
 void vm_exec_free(VmExec *e);
+/* Instructions one vm_run may execute before it stops with a "runaway
+ * loop" error (0 restores the default, 2 million). */
+void vm_exec_set_insn_limit(VmExec *e, uint64_t limit);
 
 /* Shade a grid. Returns 0, or -1 after reporting a runtime error through
  * services->diag (e.g. a runaway loop); outputs are then left finite. */

@@ -1,0 +1,65 @@
+/* display.h: writing a Film to the scene's Displays, and reading EXR back.
+ *
+ * The format follows the image name's extension (then the Display type):
+ * .exr goes through OpenEXR's C library (scanlines, R,G,B[,A], half or
+ * float, zip or no compression); .png and .tif/.tiff through the OIIO
+ * bridge, clamped to [0,1] and quantised with round-to-nearest (8-bit PNG,
+ * 8- or 16-bit TIFF). The bridge is a shared library loaded on the first
+ * PNG/TIFF write only. No NaN or Inf is ever written: such values become 0
+ * and are counted as a warning. Interactive displays ("framebuffer", "it")
+ * are skipped with a warning. */
+#ifndef RENDER_DISPLAY_H
+#define RENDER_DISPLAY_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include "film.h"
+#include "scene.h"
+
+typedef struct {
+    FILE *diag;               /* messages; NULL: stderr */
+    const char *bridge_path;  /* the OIIO bridge library (SL_BRIDGE_PATH by default) */
+    void *bridge;             /* dlopen handle: NULL until a PNG/TIFF is written */
+    int bridge_failed;        /* tried and failed: do not retry */
+    void *write_image;        /* OiioWriteImageFn, looked up in the bridge */
+    void *read_image;         /* OiioReadImageFn */
+    void *free_image;         /* OiioFreeFn */
+    int nwarnings, nerrors;
+} DisplayCtx;
+
+void display_init(DisplayCtx *d, FILE *diag);
+void display_close(DisplayCtx *d);      /* unloads the bridge */
+int display_bridge_loaded(const DisplayCtx *d);
+
+/* Write one display / every display of the options. 0, or -1 after a
+ * message "name: error: ..." (each failing display is reported). */
+int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film);
+int display_write_all(DisplayCtx *d, const Options *opt, const Film *film);
+
+/* An EXR of w x h pixels, nchannels (3: R,G,B, 4: R,G,B,A) interleaved
+ * floats. Non-finite values must already be gone (display_write sees to
+ * it). 0, or -1 with "path: reason" in err. */
+int display_write_exr(const char *path, int w, int h, int nchannels, const float *pixels,
+                      int half, int compress, char *err, size_t errlen);
+
+/* Read a scanline EXR: channels R, G, B, A (those present,
+ * in that order) followed by any others in name order, as interleaved
+ * floats in *pixels (free with sl_free). 0, or -1 with "path: reason". */
+int display_read_exr(const char *path, int *w, int *h, int *nchannels, float **pixels,
+                     char *err, size_t errlen);
+
+/* Read a PNG/TIFF (any OIIO format) through the bridge, loading it. The
+ * pixels are sl_malloc'd interleaved floats. */
+int display_read_image(DisplayCtx *d, const char *path, int *w, int *h, int *nchannels,
+                       float **pixels, char *err, size_t errlen);
+
+/* Helpers exposed for tests: float <-> half (round to nearest even,
+ * finite inputs beyond the half range clamp to +-65504), and the [0,1]
+ * quantisers with round-to-nearest. */
+uint16_t display_float_to_half(float f);
+float display_half_to_float(uint16_t h);
+uint8_t display_quantize8(float v);
+uint16_t display_quantize16(float v);
+
+#endif

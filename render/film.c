@@ -1,0 +1,22 @@
+/* film.c: allocation of the rendered image (4 floats per pixel, zeroed). */
+#include <stdint.h>
+#include <string.h>
+#include "film.h"
+#include "../vm/base.h"
+
+int film_init(Film *f, int width, int height)
+{
+    memset(f, 0, sizeof *f);
+    if (width <= 0 || height <= 0 || (size_t)width > SIZE_MAX / 16 / (size_t)height)
+        return -1;
+    f->rgba = sl_calloc((size_t)width * (size_t)height * 4, sizeof(float));
+    f->width = width;
+    f->height = height;
+    return 0;
+}
+
+void film_free(Film *f)
+{
+    sl_free(f->rgba);
+    memset(f, 0, sizeof *f);
+}

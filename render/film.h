@@ -1,0 +1,32 @@
+/* film.h: the rendered image and the statistics of a render.
+ *
+ * A Film holds the filtered pixels, 4 floats (r, g, b, a) per pixel, row 0 at
+ * the top of the image. reyes.c fills it; display.c writes it. */
+#ifndef RENDER_FILM_H
+#define RENDER_FILM_H
+
+#include <stdint.h>
+
+typedef struct {
+    int width, height;
+    float *rgba;             /* width * height * 4 */
+} Film;
+
+int film_init(Film *f, int width, int height);
+void film_free(Film *f);
+
+/* What --stats prints. Times are wall-clock seconds summed over threads
+ * (so with 2 threads they can add up to twice the elapsed time). */
+typedef struct {
+    uint64_t grids, micropolygons, shaded_points, samples_hit;
+    uint64_t rays;                 /* rays cast by shaders */
+    uint64_t prims_split, prims_culled;
+    uint64_t shader_errors;        /* runtime errors shaders reported (VM_DIAG_ERROR): the
+                                    * image is still written, but rendrib exits 1 */
+    uint64_t nonfinite_shaded;     /* non-finite Ci/Oi values replaced by 0 */
+    uint64_t nonfinite_pixels;     /* non-finite film values written as 0 */
+    double t_parse, t_bvh, t_dice, t_shade, t_trace, t_hide, t_filter, t_output, t_total;
+    int threads;
+} RenderStats;
+
+#endif

@@ -1,0 +1,467 @@
+/* grid.c: the camera, the dicing-rate estimate and dicing.
+ *
+ * The camera maps camera space to screen space (perspective divide by
+ * z tan(fov/2), or none for orthographic) and the screen window to raster
+ * pixels. The dicing rate comes from a 5 x 5 lattice of surface points of
+ * the piece: the longest raster polyline along u and along v, divided by the
+ * micropolygon side sqrt(ShadingRate). Dicing evaluates the primitive at
+ * every grid point, takes the results to camera space (points and
+ * derivatives by the object-to-camera matrix, normals by its inverse
+ * transpose) and lays them out as the VM's slabs.
+ *
+ * Grid points are placed at u = u0 (1 - i/nu) + u1 (i/nu), which is exactly
+ * u0 and u1 at the ends, so two sibling grids evaluate their shared edge at
+ * the same parameter values wherever their rates agree. */
+#include <math.h>
+#include <string.h>
+#include "grid.h"
+
+#define LATTICE 5
+#define GRID_EDGE_MAX_LEAVES 256
+#define GRID_EDGE_MAX_LEVEL 30
+
+void grid_camera_init(Camera *c, const Options *o)
+{
+    memset(c, 0, sizeof *c);
+    c->proj = o->projection;
+    c->xres = o->xres > 0 ? o->xres : 1;
+    c->yres = o->yres > 0 ? o->yres : 1;
+    float pa = o->pixel_aspect > 0.0f ? o->pixel_aspect : 1.0f;
+    float a = (float)c->xres * pa / (float)c->yres;
+    if (o->have_screenwindow) {
+        c->l = o->screenwindow[0];
+        c->r = o->screenwindow[1];
+        c->b = o->screenwindow[2];
+        c->t = o->screenwindow[3];
+    } else if (a >= 1.0f) {
+        c->l = -a, c->r = a, c->b = -1.0f, c->t = 1.0f;
+    } else {
+        c->l = -1.0f, c->r = 1.0f, c->b = -1.0f / a, c->t = 1.0f / a;
+    }
+    if (c->r == c->l)
+        c->r = c->l + 1.0f;
+    if (c->t == c->b)
+        c->t = c->b + 1.0f;
+    float fov = o->fov;
+    if (!(fov > 1e-3f))
+        fov = 1e-3f;
+    if (fov > 179.9f)
+        fov = 179.9f;
+    c->tanhalf = tanf(fov * (float)(M_PI / 360.0));
+    c->near_clip = o->near_clip;
+    c->far_clip = o->far_clip;
+}
+
+int grid_camera_box_visible(const Camera *c, const float bmin[3], const float bmax[3],
+                            float x0, float y0, float x1, float y1)
+{
+    if (bmax[2] < c->near_clip || bmin[2] > c->far_clip)
+        return 0;
+    float sx[2], sy[2];
+    sx[0] = c->l + x0 / (float)c->xres * (c->r - c->l);
+    sx[1] = c->l + x1 / (float)c->xres * (c->r - c->l);
+    sy[0] = c->t - y1 / (float)c->yres * (c->t - c->b);
+    sy[1] = c->t - y0 / (float)c->yres * (c->t - c->b);
+    if (sx[0] > sx[1]) { float x = sx[0]; sx[0] = sx[1]; sx[1] = x; }
+    if (sy[0] > sy[1]) { float y = sy[0]; sy[0] = sy[1]; sy[1] = y; }
+    int persp = c->proj == PROJ_PERSPECTIVE;
+    float T = c->tanhalf;
+    /* out[k]: every corner outside plane k (left, right, bottom, top). */
+    int out[4] = { 1, 1, 1, 1 };
+    for (int i = 0; i < 8; i++) {
+        float x = (i & 1) ? bmax[0] : bmin[0];
+        float y = (i & 2) ? bmax[1] : bmin[1];
+        float z = (i & 4) ? bmax[2] : bmin[2];
+        float s = persp ? T * z : 1.0f;
+        if (x >= sx[0] * s) out[0] = 0;
+        if (x <= sx[1] * s) out[1] = 0;
+        if (y >= sy[0] * s) out[2] = 0;
+        if (y <= sy[1] * s) out[3] = 0;
+    }
+    return !(out[0] || out[1] || out[2] || out[3]);
+}
+
+static float lerp_exact(float a, float b, int i, int n)
+{
+    float f = (float)i / (float)n;
+    return a * (1.0f - f) + b * f;
+}
+
+int grid_piece_extent(const PrimPiece *pc, const Camera *cam, float *lu, float *lv)
+{
+    float pos[LATTICE][LATTICE][3], ras[LATTICE][LATTICE][2];
+    int front = 1;
+    for (int j = 0; j < LATTICE; j++) {
+        float v = lerp_exact(pc->v0, pc->v1, j, LATTICE - 1);
+        for (int i = 0; i < LATTICE; i++) {
+            float u = lerp_exact(pc->u0, pc->u1, i, LATTICE - 1);
+            PrimPoint pt;
+            prim_eval(pc->prim, u, v, &pt);
+            mat4_point(&pc->prim->obj_to_camera, pt.P, pos[j][i]);
+            float r[3];
+            grid_camera_raster(cam, pos[j][i], r);
+            if (!(pos[j][i][2] >= cam->near_clip) || !(pos[j][i][2] > 0.0f) ||
+                !isfinite(r[0]) || !isfinite(r[1]))
+                front = 0;
+            ras[j][i][0] = r[0];
+            ras[j][i][1] = r[1];
+        }
+    }
+    float mu = 0.0f, mv = 0.0f;
+    for (int j = 0; j < LATTICE; j++) {
+        float su = 0.0f, sv = 0.0f;
+        for (int i = 0; i + 1 < LATTICE; i++) {
+            float d[3], e[3];
+            int dims = front ? 2 : 3;
+            for (int k = 0; k < dims; k++) {
+                d[k] = front ? ras[j][i + 1][k] - ras[j][i][k] : pos[j][i + 1][k] - pos[j][i][k];
+                e[k] = front ? ras[i + 1][j][k] - ras[i][j][k] : pos[i + 1][j][k] - pos[i][j][k];
+            }
+            if (!front) {
+                su += sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                sv += sqrtf(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+            } else {
+                su += sqrtf(d[0] * d[0] + d[1] * d[1]);
+                sv += sqrtf(e[0] * e[0] + e[1] * e[1]);
+            }
+        }
+        if (su > mu) mu = su;
+        if (sv > mv) mv = sv;
+    }
+    *lu = mu;
+    *lv = mv;
+    return front;
+}
+
+static int rate_count(float len, float side)
+{
+    float n = ceilf(len / side - 1e-3f);
+    if (!(n >= 1.0f))
+        return 1;
+    return n > 1e6f ? 1000000 : (int)n;
+}
+
+int grid_dice_rate(const PrimPiece *pc, const Camera *cam, float shading_rate,
+                   int *nu, int *nv, float *lu, float *lv)
+{
+    int front = grid_piece_extent(pc, cam, lu, lv);
+    float rate = shading_rate > 0.01f ? shading_rate : 0.01f;
+    float side = sqrtf(rate);
+    *nu = rate_count(*lu, side);
+    *nv = rate_count(*lv, side);
+    return front;
+}
+
+float *grid_slab(SlArena *a, int stride, int k)
+{
+    /* Aligned by address, whatever the alignment of the arena's chunks. */
+    size_t n = (size_t)stride * (size_t)k * sizeof(float);
+    uintptr_t p = (uintptr_t)sl_arena_alloc_aligned(a, n + VM_ALIGN, 16);
+    return (float *)((p + VM_ALIGN - 1) & ~(uintptr_t)(VM_ALIGN - 1));
+}
+
+static float det3(const Mat4 *m)
+{
+    const float (*a)[4] = m->m;
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+           a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+}
+
+static void unit_or(float n[3], const float fallback[3])
+{
+    float l = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (l > 0.0f && isfinite(l)) {
+        n[0] /= l, n[1] /= l, n[2] /= l;
+    } else {
+        n[0] = fallback[0], n[1] = fallback[1], n[2] = fallback[2];
+    }
+}
+
+uint32_t grid_hash(uint32_t a, uint32_t b, uint32_t c)
+{
+    uint32_t h = 0x9e3779b9u;
+    uint32_t in[3] = { a, b, c };
+    for (int i = 0; i < 3; i++) {
+        h ^= in[i] * 0xcc9e2d51u;
+        h = (h << 15) | (h >> 17);
+        h *= 0x1b873593u;
+        h ^= h >> 16;
+        h *= 0x85ebca6bu;
+        h ^= h >> 13;
+        h *= 0xc2b2ae35u;
+        h ^= h >> 16;
+    }
+    return h;
+}
+
+static uint32_t float_bits(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    return b;
+}
+
+/* Line `dir` of a piece: dir 0 runs along u at v = c, dir 1 along v at u = c. */
+typedef struct {
+    float l, r;              /* parameter interval along the line */
+    float Pl[3], Pr[3];      /* camera-space points at its ends */
+} EdgeLeaf;
+
+typedef struct {
+    int dir;
+    float c, a, b;           /* the line, and the piece's range along it */
+    int n;                   /* leaves overlapping (a, b), in order */
+    EdgeLeaf leaf[GRID_EDGE_MAX_LEAVES];
+} EdgeLine;
+
+struct GridEdges {
+    EdgeLine line[4];        /* rows v = v0, v = v1; columns u = u0, u = u1 */
+};
+
+typedef struct {
+    const Prim *p;
+    const Camera *cam;
+    float thresh;
+    EdgeLine *e;
+} EdgeWalk;
+
+static void line_point(const EdgeWalk *w, float x, float P[3], float R[3])
+{
+    PrimPoint pt;
+    const EdgeLine *e = w->e;
+    prim_eval(w->p, e->dir == 0 ? x : e->c, e->dir == 0 ? e->c : x, &pt);
+    mat4_point(&w->p->obj_to_camera, pt.P, P);
+    grid_camera_raster(w->cam, P, R);
+}
+
+static int in_front(const Camera *cam, const float P[3], const float R[3])
+{
+    return P[2] >= cam->near_clip && P[2] > 0.0f && isfinite(R[0]) && isfinite(R[1]);
+}
+
+static float dist2d(const float a[3], const float b[3])
+{
+    float dx = a[0] - b[0], dy = a[1] - b[1];
+    return sqrtf(dx * dx + dy * dy);
+}
+
+/* Descend the dyadic subdivision of the line into the intervals that
+ * overlap the piece's range; a node is a leaf when its raster length
+ * (through its midpoint) is short enough. */
+static void edge_walk(EdgeWalk *w, float l, float r, const float Pl[3], const float Rl[3],
+                      const float Pr[3], const float Rr[3], int level)
+{
+    EdgeLine *e = w->e;
+    if (!(r > e->a && l < e->b))
+        return;
+    float m = 0.5f * (l + r), Pm[3], Rm[3];
+    line_point(w, m, Pm, Rm);
+    int leaf = level >= GRID_EDGE_MAX_LEVEL || e->n >= GRID_EDGE_MAX_LEAVES - 1 ||
+               (in_front(w->cam, Pl, Rl) && in_front(w->cam, Pm, Rm) &&
+                in_front(w->cam, Pr, Rr) && dist2d(Rl, Rm) + dist2d(Rm, Rr) <= w->thresh);
+    if (leaf) {
+        EdgeLeaf *f = &e->leaf[e->n++];
+        f->l = l, f->r = r;
+        memcpy(f->Pl, Pl, sizeof f->Pl);
+        memcpy(f->Pr, Pr, sizeof f->Pr);
+        return;
+    }
+    edge_walk(w, l, m, Pl, Rl, Pm, Rm, level + 1);
+    edge_walk(w, m, r, Pm, Rm, Pr, Rr, level + 1);
+}
+
+GridEdges *grid_edges(SlArena *a, const PrimPiece *pc, const Camera *cam, float shading_rate,
+                      int *nu, int *nv)
+{
+    GridEdges *ge = sl_arena_alloc(a, sizeof *ge);
+    float rate = shading_rate > 0.01f ? shading_rate : 0.01f;
+    float lines[4][4] = { { 0, pc->v0, pc->u0, pc->u1 }, { 0, pc->v1, pc->u0, pc->u1 },
+                          { 1, pc->u0, pc->v0, pc->v1 }, { 1, pc->u1, pc->v0, pc->v1 } };
+    for (int k = 0; k < 4; k++) {
+        EdgeLine *e = &ge->line[k];
+        e->dir = (int)lines[k][0];
+        e->c = lines[k][1], e->a = lines[k][2], e->b = lines[k][3];
+        e->n = 0;
+        EdgeWalk w = { pc->prim, cam, 2.0f * sqrtf(rate), e };
+        float P0[3], R0[3], P1[3], R1[3];
+        line_point(&w, 0.0f, P0, R0);
+        line_point(&w, 1.0f, P1, R1);
+        edge_walk(&w, 0.0f, 1.0f, P0, R0, P1, R1, 0);
+        int *count = e->dir == 0 ? nu : nv;
+        if (*count < e->n)
+            *count = e->n;
+    }
+    return ge;
+}
+
+/* Parameters and positions of the n + 1 points of one boundary row: the
+ * polyline's vertices take the nearest free indices, the points between
+ * two of them are spread evenly in parameter and put on the chord. */
+static void edge_place(const EdgeLine *e, int n, float *t, float (*P)[3])
+{
+    int m = e->n - 1;        /* vertices strictly inside (a, b) */
+    int prev = 0;
+    int anchor_i[GRID_EDGE_MAX_LEAVES + 1];
+    float anchor_t[GRID_EDGE_MAX_LEAVES + 1];
+    int na = 0;
+    anchor_i[na] = 0, anchor_t[na++] = e->a;
+    for (int k = 0; k < m; k++) {
+        float w = e->leaf[k].r;
+        int idx = (int)lrintf((w - e->a) / (e->b - e->a) * (float)n);
+        if (idx < prev + 1)
+            idx = prev + 1;
+        if (idx > n - (m - k))
+            idx = n - (m - k);
+        anchor_i[na] = idx, anchor_t[na++] = w;
+        prev = idx;
+    }
+    anchor_i[na] = n, anchor_t[na++] = e->b;
+    for (int s = 0; s + 1 < na; s++) {
+        int i0 = anchor_i[s], i1 = anchor_i[s + 1];
+        for (int i = i0; i <= i1; i++)
+            t[i] = lerp_exact(anchor_t[s], anchor_t[s + 1], i - i0, i1 - i0 > 0 ? i1 - i0 : 1);
+    }
+    int f = 0;
+    for (int i = 0; i <= n; i++) {
+        while (f + 1 < e->n && t[i] > e->leaf[f].r)
+            f++;
+        const EdgeLeaf *lf = &e->leaf[f];
+        if (t[i] == lf->r) {
+            memcpy(P[i], lf->Pr, sizeof P[i]);
+        } else if (t[i] == lf->l) {
+            memcpy(P[i], lf->Pl, sizeof P[i]);
+        } else {
+            float x = (t[i] - lf->l) / (lf->r - lf->l);
+            for (int c = 0; c < 3; c++)
+                P[i][c] = lf->Pl[c] + x * (lf->Pr[c] - lf->Pl[c]);
+        }
+    }
+}
+
+void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const Camera *cam,
+               const GridEdges *edges)
+{
+    const Prim *p = pc->prim;
+    memset(g, 0, sizeof *g);
+    g->nu = nu + 1;
+    g->nv = nv + 1;
+    g->n = g->nu * g->nv;
+    g->stride = vm_pad(g->n);
+    g->u0 = pc->u0, g->u1 = pc->u1, g->v0 = pc->v0, g->v1 = pc->v1;
+    g->seed = grid_hash(p->id, grid_hash(float_bits(pc->u0), float_bits(pc->u1), 0x75u),
+                        grid_hash(float_bits(pc->v0), float_bits(pc->v1), 0x76u));
+    int S = g->stride;
+    g->P = grid_slab(a, S, 3), g->N = grid_slab(a, S, 3), g->Ng = grid_slab(a, S, 3);
+    g->dPdu = grid_slab(a, S, 3), g->dPdv = grid_slab(a, S, 3);
+    g->I = grid_slab(a, S, 3), g->E = grid_slab(a, S, 3);
+    g->u = grid_slab(a, S, 1), g->v = grid_slab(a, S, 1);
+    g->s = grid_slab(a, S, 1), g->t = grid_slab(a, S, 1);
+    g->du = grid_slab(a, S, 1), g->dv = grid_slab(a, S, 1);
+
+    /* Parameters of every point, and the boundary points' fixed positions. */
+    float *pu = grid_slab(a, S, 1), *pv = grid_slab(a, S, 1), *fixed = grid_slab(a, S, 3);
+    unsigned char *has_fixed = sl_arena_alloc(a, (size_t)g->n);
+    for (int j = 0; j < g->nv; j++)
+        for (int i = 0; i < g->nu; i++) {
+            pu[j * g->nu + i] = lerp_exact(pc->u0, pc->u1, i, nu);
+            pv[j * g->nu + i] = lerp_exact(pc->v0, pc->v1, j, nv);
+        }
+    if (edges) {
+        int nmax = (nu > nv ? nu : nv) + 1;
+        float *t = sl_arena_alloc(a, (size_t)nmax * sizeof *t);
+        float (*P)[3] = sl_arena_alloc(a, (size_t)nmax * sizeof *P);
+        for (int k = 3; k >= 0; k--) {      /* rows last: they own the corners */
+            const EdgeLine *e = &edges->line[k];
+            int n = e->dir == 0 ? nu : nv;
+            if (e->n < 1 || e->n > n)
+                continue;
+            edge_place(e, n, t, P);
+            for (int q = 0; q <= n; q++) {
+                int idx = e->dir == 0 ? (k == 0 ? 0 : nv) * g->nu + q
+                                      : q * g->nu + (k == 2 ? 0 : nu);
+                if (e->dir == 0)
+                    pu[idx] = t[q];
+                else
+                    pv[idx] = t[q];
+                for (int c = 0; c < 3; c++)
+                    fixed[c * S + idx] = P[q][c];
+                has_fixed[idx] = 1;
+            }
+        }
+    }
+
+    float flip = p->attr && p->attr->orientation_inside ? -1.0f : 1.0f;
+    g->facing = (det3(&p->obj_to_camera) < 0.0f ? -1.0f : 1.0f) * flip;
+    int user_N = p->type == PRIM_PATCH && p->u.patch.has_N;
+    int persp = cam->proj == PROJ_PERSPECTIVE;
+    float du = (pc->u1 - pc->u0) / (float)nu, dv = (pc->v1 - pc->v0) / (float)nv;
+    static const float zdir[3] = { 0.0f, 0.0f, -1.0f };
+    for (int k = 0; k < g->n; k++) {
+        float u = pu[k], v = pv[k];
+        PrimPoint pt;
+        prim_eval(p, u, v, &pt);
+        float P[3], Pu[3], Pv[3], Ng[3], N[3];
+        if (has_fixed[k]) {
+            for (int c = 0; c < 3; c++)
+                P[c] = fixed[c * S + k];
+        } else {
+            mat4_point(&p->obj_to_camera, pt.P, P);
+        }
+        mat4_vector(&p->obj_to_camera, pt.dPdu, Pu);
+        mat4_vector(&p->obj_to_camera, pt.dPdv, Pv);
+        mat4_normal(&p->camera_to_obj, pt.Ng, Ng);
+        unit_or(Ng, zdir);
+        for (int c = 0; c < 3; c++)
+            Ng[c] *= flip;
+        if (user_N) {
+            mat4_normal(&p->camera_to_obj, pt.N, N);
+            unit_or(N, Ng);
+        } else {
+            memcpy(N, Ng, sizeof N);
+        }
+        for (int c = 0; c < 3; c++) {
+            g->P[c * S + k] = P[c];
+            g->dPdu[c * S + k] = Pu[c];
+            g->dPdv[c * S + k] = Pv[c];
+            g->Ng[c * S + k] = Ng[c];
+            g->N[c * S + k] = N[c];
+        }
+        g->I[0 * S + k] = persp ? P[0] : 0.0f;
+        g->I[1 * S + k] = persp ? P[1] : 0.0f;
+        g->I[2 * S + k] = P[2];
+        g->E[0 * S + k] = persp ? 0.0f : P[0];
+        g->E[1 * S + k] = persp ? 0.0f : P[1];
+        g->E[2 * S + k] = 0.0f;
+        g->u[k] = u;
+        g->v[k] = v;
+        g->s[k] = pt.s;
+        g->t[k] = pt.t;
+        g->du[k] = du;
+        g->dv[k] = dv;
+    }
+}
+
+void grid_project(Grid *g, SlArena *a, const Camera *cam)
+{
+    int S = g->stride;
+    g->raster = grid_slab(a, S, 3);
+    g->rmin[0] = g->rmin[1] = INFINITY;
+    g->rmax[0] = g->rmax[1] = -INFINITY;
+    g->all_front = 1;
+    for (int k = 0; k < g->n; k++) {
+        float P[3] = { g->P[k], g->P[S + k], g->P[2 * S + k] }, r[3];
+        grid_camera_raster(cam, P, r);
+        g->raster[k] = r[0];
+        g->raster[S + k] = r[1];
+        g->raster[2 * S + k] = r[2];
+        if (!(P[2] >= cam->near_clip) || !isfinite(r[0]) || !isfinite(r[1])) {
+            g->all_front = 0;
+            continue;
+        }
+        for (int c = 0; c < 2; c++) {
+            if (r[c] < g->rmin[c]) g->rmin[c] = r[c];
+            if (r[c] > g->rmax[c]) g->rmax[c] = r[c];
+        }
+    }
+}

@@ -1,0 +1,288 @@
+/* hider.c: sampling micropolygons, compositing samples, filtering pixels.
+ *
+ * Rasterisation is by edge functions over the samples of the pixels under
+ * a triangle's bound. Each edge function is evaluated with its endpoints in
+ * a canonical (lexicographic) order and negated when they were swapped, so
+ * the two triangles sharing an edge compute exactly opposite values there;
+ * a sample lying exactly on the edge belongs to the triangle for which the
+ * edge is a "top-left" one. A sample is therefore hit once by a watertight
+ * mesh of micropolygons: no holes, no double blending of transparent
+ * surfaces.
+ *
+ * Fragments: an opaque one (all opacity channels >= 1) replaces the
+ * sample's nearest opaque depth and colour if nearer and drops the
+ * transparent fragments behind it; a transparent one in front of the opaque
+ * depth goes into the sample's sorted list (a pool of HiderFrag linked by
+ * index, reused across buckets). */
+#include <math.h>
+#include <string.h>
+#include "hider.h"
+
+#define OPAQUE_MIN 0.999999f
+
+void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)
+{
+    int i = k % xs, j = k / xs;
+    uint32_t h1 = grid_hash((uint32_t)px, (uint32_t)py, 2u * (uint32_t)k);
+    uint32_t h2 = grid_hash((uint32_t)px, (uint32_t)py, 2u * (uint32_t)k + 1u);
+    float r1 = ((float)(h1 >> 8) + 0.5f) * (1.0f / 16777216.0f);
+    float r2 = ((float)(h2 >> 8) + 0.5f) * (1.0f / 16777216.0f);
+    *x = (float)px + ((float)i + r1) / (float)xs;
+    *y = (float)py + ((float)j + r2) / (float)ys;
+}
+
+void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs, int ys,
+                 float near_clip, float far_clip)
+{
+    hb->x0 = x0, hb->y0 = y0, hb->w = w, hb->h = h;
+    hb->xs = xs > 0 ? xs : 1;
+    hb->ys = ys > 0 ? ys : 1;
+    hb->spp = hb->xs * hb->ys;
+    hb->near_clip = near_clip;
+    hb->far_clip = far_clip;
+    size_t n = (size_t)w * (size_t)h * (size_t)hb->spp;
+    hb->samples = sl_arena_alloc(a, n * sizeof *hb->samples);
+    for (int py = 0; py < h; py++)
+        for (int px = 0; px < w; px++)
+            for (int k = 0; k < hb->spp; k++) {
+                HiderSample *s = &hb->samples[((size_t)py * w + px) * hb->spp + k];
+                hider_sample_pos(x0 + px, y0 + py, k, hb->xs, hb->ys, &s->x, &s->y);
+                s->z = INFINITY;
+                s->head = -1;
+                s->count = 0;
+            }
+    hb->frags.len = 0;
+}
+
+void hider_free(HiderBuf *hb)
+{
+    SL_BUF_FREE(hb->frags);
+}
+
+void hider_add(HiderBuf *hb, int si, float z, const float c[3], const float o[3])
+{
+    if (!(z >= hb->near_clip && z <= hb->far_clip))
+        return;
+    hb->samples_hit++;
+    HiderSample *s = &hb->samples[si];
+    if (!(z < s->z))
+        return;
+    if (o[0] >= OPAQUE_MIN && o[1] >= OPAQUE_MIN && o[2] >= OPAQUE_MIN) {
+        s->z = z;
+        memcpy(s->c, c, sizeof s->c);
+        int *link = &s->head, kept = 0;
+        while (*link >= 0 && hb->frags.data[*link].z < z) {
+            link = &hb->frags.data[*link].next;
+            kept++;
+        }
+        *link = -1;
+        s->count = kept;
+        return;
+    }
+    if (c[0] == 0.0f && c[1] == 0.0f && c[2] == 0.0f && o[0] == 0.0f && o[1] == 0.0f &&
+        o[2] == 0.0f)
+        return;
+    HiderFrag f = { z, { c[0], c[1], c[2] }, { o[0], o[1], o[2] }, -1 };
+    SL_PUSH(hb->frags, f);
+    int fi = hb->frags.len - 1;
+    HiderFrag *pool = hb->frags.data;
+    int *link = &s->head;
+    while (*link >= 0 && pool[*link].z <= z)
+        link = &pool[*link].next;
+    pool[fi].next = *link;
+    *link = fi;
+    if (++s->count <= HIDER_MAX_FRAGS)
+        return;
+    int a = s->head;
+    while (pool[pool[a].next].next >= 0)
+        a = pool[a].next;
+    HiderFrag *na = &pool[a], *nb = &pool[na->next];
+    for (int k = 0; k < 3; k++) {
+        na->c[k] += (1.0f - na->o[k]) * nb->c[k];
+        na->o[k] += (1.0f - na->o[k]) * nb->o[k];
+    }
+    na->next = -1;
+    s->count--;
+}
+
+void hider_resolve(const HiderBuf *hb, int si, float rgba[4])
+{
+    const HiderSample *s = &hb->samples[si];
+    float T[3] = { 1.0f, 1.0f, 1.0f }, C[3] = { 0.0f, 0.0f, 0.0f };
+    for (int fi = s->head; fi >= 0; fi = hb->frags.data[fi].next) {
+        const HiderFrag *f = &hb->frags.data[fi];
+        for (int k = 0; k < 3; k++) {
+            C[k] += T[k] * f->c[k];
+            T[k] *= 1.0f - f->o[k];
+        }
+    }
+    if (s->z < INFINITY)
+        for (int k = 0; k < 3; k++) {
+            C[k] += T[k] * s->c[k];
+            T[k] = 0.0f;
+        }
+    rgba[0] = C[0], rgba[1] = C[1], rgba[2] = C[2];
+    rgba[3] = 1.0f - (T[0] + T[1] + T[2]) * (1.0f / 3.0f);
+}
+
+/* The edge function of p -> q at s, exactly antisymmetric in (p, q). */
+static float edge(const float p[2], const float q[2], float sx, float sy)
+{
+    if (p[0] < q[0] || (p[0] == q[0] && p[1] < q[1]))
+        return (q[0] - p[0]) * (sy - p[1]) - (q[1] - p[1]) * (sx - p[0]);
+    return -((p[0] - q[0]) * (sy - q[1]) - (p[1] - q[1]) * (sx - q[0]));
+}
+
+static int owns_edge(const float p[2], const float q[2])
+{
+    float dx = q[0] - p[0], dy = q[1] - p[1];
+    return dy > 0.0f || (dy == 0.0f && dx < 0.0f);
+}
+
+static int inside(float w, const float p[2], const float q[2])
+{
+    return w > 0.0f || (w == 0.0f && owns_edge(p, q));
+}
+
+/* Plain comparisons: fminf/fmaxf are library calls here. */
+static float min3(float a, float b, float c)
+{
+    float m = a < b ? a : b;
+    return m < c ? m : c;
+}
+
+static float max3(float a, float b, float c)
+{
+    float m = a > b ? a : b;
+    return m > c ? m : c;
+}
+
+static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, int sides)
+{
+    int S = g->stride;
+    const float *R = g->raster;
+    float a[2] = { R[ia], R[S + ia] }, b[2] = { R[ib], R[S + ib] }, c[2] = { R[ic], R[S + ic] };
+    float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (!(area != 0.0f) || !isfinite(area))
+        return;
+    if (sides == 1 && !(g->facing * area > 0.0f))
+        return;
+    int idx[3] = { ia, ib, ic };
+    if (area < 0.0f) {
+        float t[2] = { b[0], b[1] };
+        b[0] = c[0], b[1] = c[1];
+        c[0] = t[0], c[1] = t[1];
+        idx[1] = ic, idx[2] = ib;
+    }
+    float xmin = min3(a[0], b[0], c[0]), xmax = max3(a[0], b[0], c[0]);
+    float ymin = min3(a[1], b[1], c[1]), ymax = max3(a[1], b[1], c[1]);
+    float fx0 = floorf(xmin) - (float)hb->x0, fx1 = floorf(xmax) - (float)hb->x0;
+    float fy0 = floorf(ymin) - (float)hb->y0, fy1 = floorf(ymax) - (float)hb->y0;
+    if (fx1 < 0.0f || fy1 < 0.0f || fx0 >= (float)hb->w || fy0 >= (float)hb->h)
+        return;
+    int px0 = fx0 < 0.0f ? 0 : (int)fx0, py0 = fy0 < 0.0f ? 0 : (int)fy0;
+    int px1 = fx1 >= (float)hb->w ? hb->w - 1 : (int)fx1;
+    int py1 = fy1 >= (float)hb->h ? hb->h - 1 : (int)fy1;
+
+    const float *Z = R + 2 * S;
+    float zv[3], cv[3][3], ov[3][3];
+    for (int v = 0; v < 3; v++) {
+        zv[v] = Z[idx[v]];
+        for (int k = 0; k < 3; k++) {
+            cv[v][k] = g->Ci[k * S + idx[v]];
+            ov[v][k] = g->Oi[k * S + idx[v]];
+        }
+    }
+    for (int py = py0; py <= py1; py++)
+        for (int px = px0; px <= px1; px++) {
+            int base = (py * hb->w + px) * hb->spp;
+            for (int k = 0; k < hb->spp; k++) {
+                const HiderSample *s = &hb->samples[base + k];
+                float x = s->x, y = s->y;
+                if (x < xmin || x > xmax || y < ymin || y > ymax)
+                    continue;
+                float w0 = edge(b, c, x, y), w1 = edge(c, a, x, y), w2 = edge(a, b, x, y);
+                if (!inside(w0, b, c) || !inside(w1, c, a) || !inside(w2, a, b))
+                    continue;
+                float sum = w0 + w1 + w2;
+                if (!(sum > 0.0f))
+                    continue;
+                /* a + l1 (b - a) + l2 (c - a): exact where the corners agree */
+                float l1 = w1 / sum, l2 = w2 / sum;
+                float z = zv[0] + l1 * (zv[1] - zv[0]) + l2 * (zv[2] - zv[0]);
+                float col[3], op[3];
+                for (int q = 0; q < 3; q++) {
+                    col[q] = cv[0][q] + l1 * (cv[1][q] - cv[0][q]) + l2 * (cv[2][q] - cv[0][q]);
+                    op[q] = ov[0][q] + l1 * (ov[1][q] - ov[0][q]) + l2 * (ov[2][q] - ov[0][q]);
+                }
+                hider_add(hb, base + k, z, col, op);
+            }
+        }
+}
+
+void hider_grid(HiderBuf *hb, const Grid *g, int sides)
+{
+    int S = g->stride;
+    const float *Z = g->raster + 2 * S;
+    float nearc = hb->near_clip, farc = hb->far_clip;
+    for (int j = 0; j + 1 < g->nv; j++)
+        for (int i = 0; i + 1 < g->nu; i++) {
+            int k00 = j * g->nu + i, k10 = k00 + 1, k01 = k00 + g->nu, k11 = k01 + 1;
+            float z00 = Z[k00], z10 = Z[k10], z01 = Z[k01], z11 = Z[k11];
+            if (!(z00 >= nearc && z10 >= nearc && z01 >= nearc && z11 >= nearc))
+                continue;
+            if (z00 > farc && z10 > farc && z01 > farc && z11 > farc)
+                continue;
+            hide_triangle(hb, g, k00, k10, k11, sides);
+            hide_triangle(hb, g, k00, k11, k01, sides);
+        }
+}
+
+uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float width[2],
+                      int px0, int py0, int px1, int py1, Film *film)
+{
+    size_t n = (size_t)hb->w * (size_t)hb->h * (size_t)hb->spp;
+    float *rgba = sl_arena_alloc(a, n * 4 * sizeof(float));
+    for (size_t i = 0; i < n; i++)
+        hider_resolve(hb, (int)i, rgba + 4 * i);
+    int m = filter_margin(width);
+    uint64_t bad = 0;
+    for (int py = py0; py < py1; py++)
+        for (int px = px0; px < px1; px++) {
+            float cx = (float)px + 0.5f, cy = (float)py + 0.5f;
+            float sum[4] = { 0, 0, 0, 0 }, wsum = 0.0f;
+            for (int qy = py - m; qy <= py + m; qy++) {
+                int ry = qy - hb->y0;
+                if (ry < 0 || ry >= hb->h)
+                    continue;
+                for (int qx = px - m; qx <= px + m; qx++) {
+                    int rx = qx - hb->x0;
+                    if (rx < 0 || rx >= hb->w)
+                        continue;
+                    int base = (ry * hb->w + rx) * hb->spp;
+                    for (int k = 0; k < hb->spp; k++) {
+                        const HiderSample *s = &hb->samples[base + k];
+                        float w = filter_weight(f, width[0], width[1], s->x - cx, s->y - cy);
+                        if (w == 0.0f)
+                            continue;
+                        const float *c = rgba + 4 * (size_t)(base + k);
+                        for (int q = 0; q < 4; q++)
+                            sum[q] += w * c[q];
+                        wsum += w;
+                    }
+                }
+            }
+            if (px < 0 || py < 0 || px >= film->width || py >= film->height)
+                continue;
+            float *out = film->rgba + ((size_t)py * film->width + px) * 4;
+            for (int q = 0; q < 4; q++) {
+                float v = wsum != 0.0f ? sum[q] / wsum : 0.0f;
+                if (!isfinite(v)) {
+                    v = 0.0f;
+                    bad++;
+                }
+                out[q] = v;
+            }
+        }
+    return bad;
+}

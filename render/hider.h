@@ -1,0 +1,77 @@
+/* hider.h: stochastic sampling of micropolygons into a bucket's sample
+ * buffer, and the pixel filter that turns samples into film pixels.
+ *
+ * The buffer covers a rectangle of raster pixels (the bucket plus the
+ * filter's reach) with xs x ys jittered stratified samples per pixel, whose
+ * positions are a hash of (pixel x, pixel y, sample index): the same pixel
+ * has the same samples in every bucket and on any number of threads.
+ *
+ * Each micropolygon is two triangles, (00, 10, 11) and (00, 11, 01), over
+ * which depth, colour and opacity are interpolated linearly in raster space
+ * (Gouraud: smoother than PRMan's default of one colour per micropolygon,
+ * at the cost of the small bias of interpolating z rather than 1/z). A
+ * sample keeps its nearest opaque fragment (a plain z-buffer) and a short
+ * list of the transparent fragments in front of it, sorted near to far;
+ * resolving composites them front to back over the opaque one. Colours are
+ * premultiplied by opacity, as a shader's Ci is. */
+#ifndef RENDER_HIDER_H
+#define RENDER_HIDER_H
+
+#include <stdint.h>
+#include "grid.h"
+#include "film.h"
+
+/* Longest transparent list per sample; beyond it the two farthest
+ * fragments are composited into one. */
+#define HIDER_MAX_FRAGS 16
+
+typedef struct {
+    float z;
+    float c[3], o[3];
+    int next;                /* index in the fragment pool, -1 at the end */
+} HiderFrag;
+
+typedef struct {
+    float x, y;              /* raster position */
+    float z;                 /* nearest opaque depth (INFINITY: none) */
+    float c[3];              /* its colour */
+    int head, count;         /* transparent fragments in front of z */
+} HiderSample;
+
+typedef struct {
+    int x0, y0, w, h;        /* raster pixels covered */
+    int xs, ys, spp;
+    float near_clip, far_clip;
+    HiderSample *samples;    /* (py * w + px) * spp + k, from the bucket arena */
+    SL_BUF(HiderFrag) frags; /* kept across buckets, emptied by hider_begin */
+    uint64_t samples_hit;
+} HiderBuf;
+
+/* Raster position of sample k of pixel (px, py) with xs x ys strata. */
+void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y);
+
+void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs, int ys,
+                 float near_clip, float far_clip);
+/* Sample every micropolygon of a projected, shaded grid. Sides 1 culls the
+ * micropolygons whose geometric normal faces away from the eye (seen in
+ * their raster winding and the grid's `facing`). */
+void hider_grid(HiderBuf *hb, const Grid *g, int sides);
+/* One fragment-level entry point for tests and for the grid loop. */
+void hider_add(HiderBuf *hb, int sample, float z, const float c[3], const float o[3]);
+/* Composite sample i front to back: premultiplied rgb and alpha. */
+void hider_resolve(const HiderBuf *hb, int sample, float rgba[4]);
+/* Filter pixels [px0,px1) x [py0,py1) (inside the buffer's rectangle, shrunk
+ * by the filter's reach) into the film. Returns the number of non-finite
+ * values written as 0. */
+uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float width[2],
+                      int px0, int py0, int px1, int py1, Film *film);
+void hider_free(HiderBuf *hb);
+
+/* Pixels of samples beyond a pixel's edge that its filter reaches. */
+int filter_margin(const float width[2]);
+/* Weight of a sample at offset (dx, dy) from the pixel centre, for a filter
+ * of total widths (xw, yw) in pixels (RISpec's RiBoxFilter,
+ * RiGaussianFilter, RiTriangleFilter, RiCatmullRomFilter); 0 outside. */
+float filter_weight(FilterType f, float xw, float yw, float dx, float dy);
+
+#endif

@@ -1,0 +1,102 @@
+/* prim.h: the primitives' interface to the REYES path: bound, split, and
+ * evaluate a piece of a primitive.
+ *
+ * A PrimPiece is a primitive restricted to a rectangle (u0,u1) x (v0,v1) of
+ * its parametric domain; splitting halves the rectangle, so the pieces of a
+ * primitive form a binary tree that depends only on the primitive and the
+ * camera, never on the bucket that asks (a grid diced in two buckets is the
+ * same grid). Each primitive type implements two functions in its own file
+ * (prim_sphere.c, prim_patch.c): a conservative camera-space bound of a
+ * piece, and the evaluation of one surface point at (u, v) in the
+ * primitive's full [0,1]^2 range, in object space. Dicing (grid.c) turns
+ * evaluated points into camera-space grids.
+ *
+ * Orientation: every primitive reports its natural normal in object space,
+ * pointing the way of dPdu x dPdv (for a sphere: outward; for a polygon: the
+ * side from which the vertices (0,0) -> (1,0) -> (1,1) -> (0,1) appear
+ * clockwise in a left-handed space, as RISpec defines front faces). grid.c
+ * carries it to camera space as a normal and flips it when the attributes
+ * say the orientation is "inside". */
+#ifndef RENDER_PRIM_H
+#define RENDER_PRIM_H
+
+#include "scene.h"
+
+/* Splits allowed below a primitive before it is diced whatever its size
+ * (or culled, for a piece still crossing the near clipping plane). */
+#define PRIM_MAX_SPLIT_DEPTH 24
+
+typedef struct {
+    const Prim *prim;
+    float u0, u1, v0, v1;    /* the piece's range of the prim's (u, v) */
+    int depth;               /* splits from the whole primitive */
+} PrimPiece;
+
+typedef struct {
+    float P[3];              /* object space */
+    float dPdu[3], dPdv[3];  /* with respect to the full-range u and v */
+    float Ng[3];             /* natural normal, object space, unit length */
+    float N[3];              /* shading normal, object space: Ng or the prim's N */
+    float s, t;
+} PrimPoint;
+
+void prim_sphere_bound(const PrimPiece *pc, float bmin[3], float bmax[3]);
+void prim_sphere_eval(const Prim *p, float u, float v, PrimPoint *out);
+void prim_patch_bound(const PrimPiece *pc, float bmin[3], float bmax[3]);
+void prim_patch_eval(const Prim *p, float u, float v, PrimPoint *out);
+
+static inline PrimPiece prim_piece_whole(const Prim *p)
+{
+    PrimPiece pc = { p, 0.0f, 1.0f, 0.0f, 1.0f, 0 };
+    return pc;
+}
+
+/* Camera-space axis-aligned bound of the piece (conservative). */
+static inline void prim_bound(const PrimPiece *pc, float bmin[3], float bmax[3])
+{
+    switch (pc->prim->type) {
+    case PRIM_SPHERE: prim_sphere_bound(pc, bmin, bmax); break;
+    case PRIM_PATCH:  prim_patch_bound(pc, bmin, bmax); break;
+    }
+}
+
+static inline void prim_eval(const Prim *p, float u, float v, PrimPoint *out)
+{
+    switch (p->type) {
+    case PRIM_SPHERE: prim_sphere_eval(p, u, v, out); break;
+    case PRIM_PATCH:  prim_patch_eval(p, u, v, out); break;
+    }
+}
+
+/* Halve the piece in u (dir 0) or v (dir 1); the children share the split
+ * value exactly, so together they cover the parent's range with no gap. */
+static inline void prim_split(const PrimPiece *pc, int dir, PrimPiece out[2])
+{
+    out[0] = out[1] = *pc;
+    out[0].depth = out[1].depth = pc->depth + 1;
+    if (dir == 0) {
+        float m = 0.5f * (pc->u0 + pc->u1);
+        out[0].u1 = m;
+        out[1].u0 = m;
+    } else {
+        float m = 0.5f * (pc->v0 + pc->v1);
+        out[0].v1 = m;
+        out[1].v0 = m;
+    }
+}
+
+/* Extend a bound by the camera-space image of an object-space point. */
+static inline void prim_bound_add(const Prim *p, const float obj[3], float bmin[3],
+                                  float bmax[3])
+{
+    float c[3];
+    mat4_point(&p->obj_to_camera, obj, c);
+    for (int k = 0; k < 3; k++) {
+        if (c[k] < bmin[k])
+            bmin[k] = c[k];
+        if (c[k] > bmax[k])
+            bmax[k] = c[k];
+    }
+}
+
+#endif

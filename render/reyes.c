@@ -1,0 +1,567 @@
+/* reyes.c: buckets, threads and the split/dice loop (render/reyes.h).
+ *
+ * A first pass on the calling thread bounds every camera-visible primitive,
+ * culls those outside the screen window (plus the filter's reach) or the
+ * clipping range, and files each survivor under every bucket its raster
+ * bound touches (a primitive crossing the near plane goes under every
+ * bucket). Worker threads then take buckets from an atomic counter. For a
+ * bucket, each of its primitives is split depth-first: a piece is culled
+ * when its bound misses the bucket's sample rectangle, split when it
+ * crosses the near plane or would dice into more than GRID_MAX_MICROPOLYS
+ * micropolygons at the shading rate, and diced, shaded and sampled
+ * otherwise; then the bucket's pixels are filtered into the film.
+ *
+ * A grid that overlaps several buckets is shaded once: the first bucket to
+ * reach it dices and shades it and, when other buckets' regions overlap its
+ * raster bound, keeps what the hider needs (raster positions, Ci, Oi) in a
+ * shared cache with a count of those buckets; each samples it in turn (a
+ * thread that arrives while it is being shaded waits) and the last frees
+ * it, so the cache holds only grids whose buckets are not done. Every
+ * bucket meets its grids in the same order however the threads run,
+ * splitting depends only on the piece and the camera, the VM seeds
+ * random() from the grid's prim id and (u,v) range, sample positions
+ * depend only on the pixel, and every float sum runs in a fixed order: 1
+ * or N threads give the same bits.
+ *
+ * Memory per thread: an arena reset after every grid, an arena reset per
+ * bucket (its samples), the fragment pool and the split stack. */
+#include <stdatomic.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include "reyes.h"
+#include "grid.h"
+#include "hider.h"
+
+#define MAX_THREADS 64
+
+/* A shaded grid kept for the other buckets it overlaps: what the hider
+ * needs (raster positions, Ci, Oi), shared read-only once ready. */
+typedef struct CachedGrid {
+    int prim;
+    float u0, u1, v0, v1;
+    int ready;               /* 0 while its first bucket shades it */
+    int refs;                /* buckets that will still sample it */
+    Grid g;                  /* nu, nv, n, stride, facing, rmin, rmax, raster, Ci, Oi */
+    float *data;
+    struct CachedGrid *next;
+} CachedGrid;
+
+#define CACHE_SLOTS 4096
+
+typedef struct {
+    pthread_mutex_t lock;
+    pthread_cond_t ready;
+    CachedGrid *slot[CACHE_SLOTS];
+} GridCache;
+
+typedef struct {
+    const Scene *scene;
+    Film *film;
+    Camera cam;
+    int bs, nbx, nby, nbuckets, margin;
+    int xs, ys;
+    float fw[2];
+    int *bstart, *bitems;     /* bucket b's prims: bitems[bstart[b] .. bstart[b+1]) */
+    atomic_int next;
+    ShadeShared shared;
+    const TraceScene *trace;
+    GridCache cache;
+} Reyes;
+
+typedef struct {
+    Reyes *R;
+    ShadeHost host;
+    HiderBuf hb;
+    SlArena grid_arena, bucket_arena;
+    SL_BUF(PrimPiece) stack;
+    RenderStats st;
+    pthread_t tid;
+} Worker;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static uint32_t float_bits_of(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    return b;
+}
+
+static int visible_to_camera(const Prim *p)
+{
+    return !p->attr || p->attr->visible_camera;
+}
+
+/* Raster bound of a camera-space box in front of the eye plane; the whole
+ * image (plus margin) when the box crosses it. */
+static void raster_bound(const Camera *c, const float bmin[3], const float bmax[3], int margin,
+                         float r0[2], float r1[2])
+{
+    if (c->proj == PROJ_PERSPECTIVE && !(bmin[2] >= c->near_clip && bmin[2] > 0.0f)) {
+        r0[0] = r0[1] = (float)-margin;
+        r1[0] = (float)(c->xres + margin);
+        r1[1] = (float)(c->yres + margin);
+        return;
+    }
+    r0[0] = r0[1] = INFINITY;
+    r1[0] = r1[1] = -INFINITY;
+    for (int i = 0; i < 8; i++) {
+        float q[3] = { (i & 1) ? bmax[0] : bmin[0], (i & 2) ? bmax[1] : bmin[1],
+                       (i & 4) ? bmax[2] : bmin[2] }, r[3];
+        grid_camera_raster(c, q, r);
+        for (int k = 0; k < 2; k++) {
+            if (r[k] < r0[k]) r0[k] = r[k];
+            if (r[k] > r1[k]) r1[k] = r[k];
+        }
+    }
+}
+
+static int bucket_of(float x, int bs, int n)
+{
+    float b = floorf(x / (float)bs);
+    if (!(b >= 0.0f))
+        return 0;
+    if (b >= (float)n)
+        return n - 1;
+    return (int)b;
+}
+
+/* File every visible primitive under the buckets its bound may touch. */
+static void bin_prims(Reyes *R, RenderStats *st)
+{
+    const Scene *sc = R->scene;
+    const Camera *c = &R->cam;
+    int np = sc->prims.len, m = R->margin;
+    int *lo = sl_calloc((size_t)np * 4 + 1, sizeof(int));
+    R->bstart = sl_calloc((size_t)R->nbuckets + 1, sizeof(int));
+    for (int i = 0; i < np; i++) {
+        const Prim *p = &sc->prims.data[i];
+        int *b = lo + 4 * i;
+        b[0] = 1, b[1] = 0;  /* empty bucket range */
+        if (!visible_to_camera(p))
+            continue;
+        PrimPiece whole = prim_piece_whole(p);
+        float bmin[3], bmax[3], r0[2], r1[2];
+        prim_bound(&whole, bmin, bmax);
+        if (!grid_camera_box_visible(c, bmin, bmax, (float)-m - 1.0f, (float)-m - 1.0f,
+                                     (float)(c->xres + m) + 1.0f, (float)(c->yres + m) + 1.0f)) {
+            st->prims_culled++;
+            continue;
+        }
+        raster_bound(c, bmin, bmax, m, r0, r1);
+        b[0] = bucket_of(r0[0] - (float)m - 2.0f, R->bs, R->nbx);
+        b[1] = bucket_of(r1[0] + (float)m + 2.0f, R->bs, R->nbx);
+        b[2] = bucket_of(r0[1] - (float)m - 2.0f, R->bs, R->nby);
+        b[3] = bucket_of(r1[1] + (float)m + 2.0f, R->bs, R->nby);
+        for (int by = b[2]; by <= b[3]; by++)
+            for (int bx = b[0]; bx <= b[1]; bx++)
+                R->bstart[by * R->nbx + bx + 1]++;
+    }
+    for (int k = 0; k < R->nbuckets; k++)
+        R->bstart[k + 1] += R->bstart[k];
+    R->bitems = sl_calloc((size_t)R->bstart[R->nbuckets] + 1, sizeof(int));
+    int *fill = sl_calloc((size_t)R->nbuckets + 1, sizeof(int));
+    for (int i = 0; i < np; i++) {
+        const int *b = lo + 4 * i;
+        for (int by = b[2]; by <= b[3] && b[0] <= b[1]; by++)
+            for (int bx = b[0]; bx <= b[1]; bx++) {
+                int k = by * R->nbx + bx;
+                R->bitems[R->bstart[k] + fill[k]++] = i;
+            }
+    }
+    sl_free(fill);
+    sl_free(lo);
+}
+
+static void clamp_rate(int *nu, int *nv)
+{
+    while (*nu * *nv > GRID_MAX_MICROPOLYS) {
+        if (*nu >= *nv)
+            *nu = GRID_MAX_MICROPOLYS / *nv > 0 ? GRID_MAX_MICROPOLYS / *nv : 1;
+        else
+            *nv = GRID_MAX_MICROPOLYS / *nu > 0 ? GRID_MAX_MICROPOLYS / *nu : 1;
+        if (*nu * *nv > GRID_MAX_MICROPOLYS) {
+            if (*nu > 1) *nu = *nu / 2;
+            if (*nv > 1) *nv = *nv / 2;
+        }
+    }
+}
+
+static void push_split(Worker *w, const PrimPiece *pc, int dir)
+{
+    PrimPiece kids[2];
+    prim_split(pc, dir, kids);
+    SL_PUSH(w->stack, kids[1]);
+    SL_PUSH(w->stack, kids[0]);
+    w->st.prims_split++;
+}
+
+/* The rectangle of raster positions whose micropolygons bucket b samples:
+ * its pixels, the filter's reach and one pixel of slack. */
+static void bucket_region(const Reyes *R, int b, float reg[4], int pix[4])
+{
+    int bx = b % R->nbx, by = b / R->nbx, m = R->margin;
+    int px0 = bx * R->bs, py0 = by * R->bs;
+    int px1 = px0 + R->bs < R->cam.xres ? px0 + R->bs : R->cam.xres;
+    int py1 = py0 + R->bs < R->cam.yres ? py0 + R->bs : R->cam.yres;
+    reg[0] = (float)(px0 - m) - 1.0f;
+    reg[1] = (float)(py0 - m) - 1.0f;
+    reg[2] = (float)(px1 + m) + 1.0f;
+    reg[3] = (float)(py1 + m) + 1.0f;
+    if (pix) {
+        pix[0] = px0, pix[1] = py0, pix[2] = px1, pix[3] = py1;
+    }
+}
+
+static int overlaps(const float rmin[2], const float rmax[2], const float reg[4])
+{
+    return rmin[0] <= rmax[0] && rmin[1] <= rmax[1] && !(rmax[0] < reg[0]) &&
+           !(rmin[0] > reg[2]) && !(rmax[1] < reg[1]) && !(rmin[1] > reg[3]);
+}
+
+/* Buckets whose regions the grid's raster bound overlaps: exactly those
+ * whose split loops will reach it and sample it. */
+static int bucket_refs(const Reyes *R, const Grid *g)
+{
+    int m = R->margin, n = 0;
+    int bx0 = bucket_of(g->rmin[0] - (float)m - 2.0f, R->bs, R->nbx);
+    int bx1 = bucket_of(g->rmax[0] + (float)m + 2.0f, R->bs, R->nbx);
+    int by0 = bucket_of(g->rmin[1] - (float)m - 2.0f, R->bs, R->nby);
+    int by1 = bucket_of(g->rmax[1] + (float)m + 2.0f, R->bs, R->nby);
+    for (int by = by0; by <= by1; by++)
+        for (int bx = bx0; bx <= bx1; bx++) {
+            float reg[4];
+            bucket_region(R, by * R->nbx + bx, reg, NULL);
+            n += overlaps(g->rmin, g->rmax, reg);
+        }
+    return n;
+}
+
+static unsigned cache_slot(int prim, const PrimPiece *pc)
+{
+    uint32_t a = float_bits_of(pc->u0) * 31u ^ float_bits_of(pc->u1);
+    uint32_t b = float_bits_of(pc->v0) * 31u ^ float_bits_of(pc->v1);
+    return grid_hash((uint32_t)prim, a, b) % CACHE_SLOTS;
+}
+
+/* Under the lock. */
+static CachedGrid *cache_find(GridCache *c, int prim, const PrimPiece *pc)
+{
+    for (CachedGrid *e = c->slot[cache_slot(prim, pc)]; e; e = e->next)
+        if (e->prim == prim && e->u0 == pc->u0 && e->u1 == pc->u1 && e->v0 == pc->v0 &&
+            e->v1 == pc->v1)
+            return e;
+    return NULL;
+}
+
+static void cache_unlink_free(GridCache *c, CachedGrid *e)
+{
+    CachedGrid **link = &c->slot[cache_slot(e->prim, &(PrimPiece){ NULL, e->u0, e->u1, e->v0, e->v1, 0 })];
+    while (*link != e)
+        link = &(*link)->next;
+    *link = e->next;
+    sl_free(e->data);
+    sl_free(e);
+}
+
+static void cache_release(GridCache *c, CachedGrid *e)
+{
+    pthread_mutex_lock(&c->lock);
+    if (--e->refs <= 0)
+        cache_unlink_free(c, e);
+    pthread_mutex_unlock(&c->lock);
+}
+
+/* Sample a cached grid if it covers the bucket (waiting while another
+ * thread shades it). Under the lock on entry; unlocked on return. */
+static void use_cached(Worker *w, CachedGrid *e, const float reg[4], int sides)
+{
+    GridCache *c = &w->R->cache;
+    if (!overlaps(e->g.rmin, e->g.rmax, reg)) {
+        pthread_mutex_unlock(&c->lock);
+        return;
+    }
+    while (!e->ready)
+        pthread_cond_wait(&c->ready, &c->lock);
+    pthread_mutex_unlock(&c->lock);
+    double t0 = now();
+    hider_grid(&w->hb, &e->g, sides);
+    w->st.t_hide += now() - t0;
+    cache_release(c, e);
+}
+
+/* Dice, shade and sample one piece, or sample the grid another bucket
+ * already shaded for it. */
+static void dice_piece(Worker *w, const PrimPiece *pc, int nu, int nv, int front,
+                       const float reg[4], double t0)
+{
+    Reyes *R = w->R;
+    GridCache *cache = &R->cache;
+    const Prim *p = pc->prim;
+    int pi = (int)(p - R->scene->prims.data);
+    int sides = p->attr ? p->attr->sides : 2;
+    float rate = p->attr ? p->attr->shading_rate : 1.0f;
+    pthread_mutex_lock(&cache->lock);
+    CachedGrid *e = cache_find(cache, pi, pc);
+    if (e) {
+        w->st.t_dice += now() - t0;
+        use_cached(w, e, reg, sides);
+        return;
+    }
+    pthread_mutex_unlock(&cache->lock);
+
+    const GridEdges *edges = front ? grid_edges(&w->grid_arena, pc, &R->cam, rate, &nu, &nv) : NULL;
+    Grid g;
+    grid_dice(&g, &w->grid_arena, pc, nu, nv, &R->cam, edges);
+    grid_project(&g, &w->grid_arena, &R->cam);
+    double t1 = now();
+    w->st.t_dice += t1 - t0;
+    if (!overlaps(g.rmin, g.rmax, reg)) {
+        sl_arena_reset(&w->grid_arena);
+        return;
+    }
+    pthread_mutex_lock(&cache->lock);
+    if ((e = cache_find(cache, pi, pc))) {
+        sl_arena_reset(&w->grid_arena);
+        use_cached(w, e, reg, sides);
+        return;
+    }
+    int refs = bucket_refs(R, &g);
+    if (refs > 1) {
+        e = sl_calloc(1, sizeof *e);
+        e->prim = pi;
+        e->u0 = pc->u0, e->u1 = pc->u1, e->v0 = pc->v0, e->v1 = pc->v1;
+        e->refs = refs - 1;
+        e->g.nu = g.nu, e->g.nv = g.nv, e->g.n = g.n, e->g.stride = g.stride;
+        e->g.facing = g.facing;
+        memcpy(e->g.rmin, g.rmin, sizeof g.rmin);
+        memcpy(e->g.rmax, g.rmax, sizeof g.rmax);
+        unsigned slot = cache_slot(pi, pc);
+        e->next = cache->slot[slot];
+        cache->slot[slot] = e;
+    }
+    pthread_mutex_unlock(&cache->lock);
+
+    grid_shade(&w->host, &g, p, &w->grid_arena);
+    double t2 = now();
+    w->st.t_shade += t2 - t1;
+    w->st.grids++;
+    w->st.micropolygons += (uint64_t)(g.nu - 1) * (uint64_t)(g.nv - 1);
+    w->st.shaded_points += (uint64_t)g.n;
+    if (e) {
+        size_t slab = (size_t)g.stride * 3;
+        float *d = sl_malloc(slab * 3 * sizeof(float));
+        memcpy(d, g.raster, slab * sizeof(float));
+        memcpy(d + slab, g.Ci, slab * sizeof(float));
+        memcpy(d + 2 * slab, g.Oi, slab * sizeof(float));
+        pthread_mutex_lock(&cache->lock);
+        e->data = d;
+        e->g.raster = d;
+        e->g.Ci = d + slab;
+        e->g.Oi = d + 2 * slab;
+        e->ready = 1;
+        pthread_cond_broadcast(&cache->ready);
+        pthread_mutex_unlock(&cache->lock);
+    }
+    double t3 = now();
+    hider_grid(&w->hb, &g, sides);
+    w->st.t_hide += now() - t3;
+    sl_arena_reset(&w->grid_arena);
+}
+
+/* Split, dice, shade and sample one primitive into the bucket. */
+static void render_prim(Worker *w, const Prim *p, const float reg[4])
+{
+    const Camera *cam = &w->R->cam;
+    float rate = p->attr ? p->attr->shading_rate : 1.0f;
+    w->stack.len = 0;
+    SL_PUSH(w->stack, prim_piece_whole(p));
+    while (w->stack.len) {
+        PrimPiece pc = w->stack.data[--w->stack.len];
+        double t0 = now();
+        float bmin[3], bmax[3];
+        prim_bound(&pc, bmin, bmax);
+        if (!grid_camera_box_visible(cam, bmin, bmax, reg[0], reg[1], reg[2], reg[3])) {
+            w->st.prims_culled++;
+            w->st.t_dice += now() - t0;
+            continue;
+        }
+        int nu, nv;
+        float lu, lv;
+        int front = grid_dice_rate(&pc, cam, rate, &nu, &nv, &lu, &lv);
+        if (pc.depth < PRIM_MAX_SPLIT_DEPTH && (!front || nu * nv > GRID_MAX_MICROPOLYS)) {
+            push_split(w, &pc, lu >= lv ? 0 : 1);
+            w->st.t_dice += now() - t0;
+            continue;
+        }
+        clamp_rate(&nu, &nv);
+        dice_piece(w, &pc, nu, nv, front, reg, t0);
+    }
+}
+
+static void render_bucket(Worker *w, int b)
+{
+    Reyes *R = w->R;
+    const Scene *sc = R->scene;
+    int m = R->margin, pix[4];
+    float reg[4];
+    bucket_region(R, b, reg, pix);
+    sl_arena_reset(&w->bucket_arena);
+    hider_begin(&w->hb, &w->bucket_arena, pix[0] - m, pix[1] - m, pix[2] - pix[0] + 2 * m,
+                pix[3] - pix[1] + 2 * m, R->xs, R->ys, R->cam.near_clip, R->cam.far_clip);
+    for (int k = R->bstart[b]; k < R->bstart[b + 1]; k++)
+        render_prim(w, &sc->prims.data[R->bitems[k]], reg);
+    double t0 = now();
+    w->st.nonfinite_pixels += hider_filter(&w->hb, &w->bucket_arena, sc->opt.filter, R->fw,
+                                           pix[0], pix[1], pix[2], pix[3], R->film);
+    w->st.t_filter += now() - t0;
+}
+
+static void *worker_main(void *arg)
+{
+    Worker *w = arg;
+    for (;;) {
+        int b = atomic_fetch_add(&w->R->next, 1);
+        if (b >= w->R->nbuckets)
+            break;
+        render_bucket(w, b);
+    }
+    return NULL;
+}
+
+static int thread_count(const Options *o, int nbuckets)
+{
+    long n = o->threads;
+    if (n <= 0)
+        n = sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1)
+        n = 1;
+    if (n > MAX_THREADS)
+        n = MAX_THREADS;
+    if (n > nbuckets)
+        n = nbuckets;
+    return (int)n;
+}
+
+static void add_stats(RenderStats *to, const Worker *w)
+{
+    const RenderStats *s = &w->st;
+    to->grids += s->grids;
+    to->micropolygons += s->micropolygons;
+    to->shaded_points += s->shaded_points;
+    to->samples_hit += w->hb.samples_hit;
+    to->rays += w->host.rays;
+    to->prims_split += s->prims_split;
+    to->prims_culled += s->prims_culled;
+    to->nonfinite_shaded += w->host.nonfinite;
+    to->shader_errors += w->host.shader_errors;
+    to->nonfinite_pixels += s->nonfinite_pixels;
+    to->t_dice += s->t_dice;
+    to->t_shade += s->t_shade;
+    to->t_trace += w->host.t_trace;
+    to->t_hide += s->t_hide;
+    to->t_filter += s->t_filter;
+}
+
+int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, RenderStats *stats)
+{
+    const Options *o = &scene->opt;
+    Reyes R;
+    memset(&R, 0, sizeof R);
+    R.scene = scene;
+    R.trace = trace;
+    R.film = film;
+    grid_camera_init(&R.cam, o);
+    if (!(film->rgba && film->width == R.cam.xres && film->height == R.cam.yres)) {
+        if (film_init(film, R.cam.xres, R.cam.yres) != 0)
+            return -1;
+    } else {
+        memset(film->rgba, 0, (size_t)film->width * (size_t)film->height * 4 * sizeof(float));
+    }
+    R.bs = o->bucket_size > 0 ? o->bucket_size : 32;
+    R.nbx = (R.cam.xres + R.bs - 1) / R.bs;
+    R.nby = (R.cam.yres + R.bs - 1) / R.bs;
+    R.nbuckets = R.nbx * R.nby;
+    R.xs = o->xsamples > 0 ? o->xsamples : 1;
+    R.ys = o->ysamples > 0 ? o->ysamples : 1;
+    for (int k = 0; k < 2; k++)
+        R.fw[k] = o->filter_width[k] > 0.0f ? o->filter_width[k] : 1.0f;
+    R.margin = filter_margin(R.fw);
+    atomic_init(&R.next, 0);
+    grid_shared_init(&R.shared);
+    pthread_mutex_init(&R.cache.lock, NULL);
+    pthread_cond_init(&R.cache.ready, NULL);
+
+    RenderStats st;
+    memset(&st, 0, sizeof st);
+    bin_prims(&R, &st);
+
+    int nt = thread_count(o, R.nbuckets);
+    Worker *ws = sl_calloc((size_t)nt, sizeof *ws);
+    for (int i = 0; i < nt; i++) {
+        ws[i].R = &R;
+        ws[i].host.shared = &R.shared;
+        ws[i].host.trace = trace;
+    }
+    int started = 1;
+    for (int i = 1; i < nt; i++) {
+        if (pthread_create(&ws[i].tid, NULL, worker_main, &ws[i]) != 0)
+            break;
+        started++;
+    }
+    worker_main(&ws[0]);
+    for (int i = 1; i < started; i++)
+        pthread_join(ws[i].tid, NULL);
+
+    for (int i = 0; i < nt; i++) {
+        add_stats(&st, &ws[i]);
+        grid_host_free(&ws[i].host);
+        hider_free(&ws[i].hb);
+        sl_arena_free(&ws[i].grid_arena);
+        sl_arena_free(&ws[i].bucket_arena);
+        SL_BUF_FREE(ws[i].stack);
+    }
+    if (st.nonfinite_pixels) {
+        char msg[128];
+        snprintf(msg, sizeof msg, "%llu non-finite pixel values written as 0",
+                 (unsigned long long)st.nonfinite_pixels);
+        grid_warn_once(&R.shared, VM_DIAG_WARNING, NULL, 0, msg);
+    }
+    for (int i = 0; i < CACHE_SLOTS; i++)
+        while (R.cache.slot[i])
+            cache_unlink_free(&R.cache, R.cache.slot[i]);
+    pthread_mutex_destroy(&R.cache.lock);
+    pthread_cond_destroy(&R.cache.ready);
+    sl_free(ws);
+    sl_free(R.bstart);
+    sl_free(R.bitems);
+    grid_shared_free(&R.shared);
+
+    if (!stats)
+        return 0;
+    stats->grids = st.grids;
+    stats->micropolygons = st.micropolygons;
+    stats->shaded_points = st.shaded_points;
+    stats->samples_hit = st.samples_hit;
+    stats->rays = st.rays;
+    stats->prims_split = st.prims_split;
+    stats->prims_culled = st.prims_culled;
+    stats->nonfinite_shaded = st.nonfinite_shaded;
+    stats->shader_errors = st.shader_errors;
+    stats->nonfinite_pixels = st.nonfinite_pixels;
+    stats->t_dice = st.t_dice;
+    stats->t_shade = st.t_shade;
+    stats->t_trace = st.t_trace;
+    stats->t_hide = st.t_hide;
+    stats->t_filter = st.t_filter;
+    stats->threads = started;
+    return 0;
+}

@@ -1,0 +1,1963 @@
+/* rib.c: the ASCII RIB reader: lexer, request grouping, graphics state.
+ *
+ * Arrangement, in reading order:
+ *   lexer      bytes -> tokens (numbers, strings, '[', ']', request names);
+ *              comments run from '#' to the end of the line
+ *   arguments  a request's values up to the next request name, each a number,
+ *              a string or a bracketed array of one kind; they live in a
+ *              per-request arena reset after every request
+ *   parameters "class type name" declarations (inline, Declare, the shader's
+ *              own parameter list, or the standard names) paired with values
+ *   state      the attribute/transform stack; attributes are copy-on-write
+ *              (primitives share one Attributes until something changes)
+ *   requests   one handler per request, dispatched by name from one table
+ *
+ * Grammar (informally):
+ *   file     := { request }
+ *   request  := NAME { value }
+ *   value    := NUMBER | STRING | '[' { NUMBER } ']' | '[' { STRING } ']' */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include "rib.h"
+
+#ifndef SL_SHADER_DIR
+#define SL_SHADER_DIR "shaders"
+#endif
+
+/* ---- lexer ---------------------------------------------------------- */
+
+typedef enum { TK_EOF, TK_NUM, TK_STR, TK_LBRACK, TK_RBRACK, TK_NAME, TK_BAD } TokKind;
+
+typedef struct {
+    TokKind kind;
+    int line;
+    double num;
+    char *str;          /* TK_STR: in the request arena */
+    char name[64];      /* TK_NAME: held here, it outlives the arena reset */
+} Token;
+
+/* ---- arguments and parameters --------------------------------------- */
+
+typedef struct {
+    int is_str;
+    int bracketed;
+    int n;
+    float *f;           /* n numbers (is_str == 0) */
+    char **s;           /* n strings (is_str == 1) */
+    int line;
+} RibVal;
+
+typedef enum {
+    RT_UNKNOWN, RT_FLOAT, RT_INT, RT_COLOR, RT_POINT, RT_VECTOR, RT_NORMAL,
+    RT_HPOINT, RT_MATRIX, RT_STRING
+} RibType;
+
+static const struct { const char *name; RibType type; int floats; } rib_types[] = {
+    {"float", RT_FLOAT, 1},   {"integer", RT_INT, 1},  {"int", RT_INT, 1},
+    {"color", RT_COLOR, 3},   {"point", RT_POINT, 3},  {"vector", RT_VECTOR, 3},
+    {"normal", RT_NORMAL, 3}, {"hpoint", RT_HPOINT, 4}, {"matrix", RT_MATRIX, 16},
+    {"string", RT_STRING, 1},
+};
+
+static const char *const rib_classes[] = {
+    "constant", "uniform", "varying", "vertex", "facevarying", "facevertex",
+};
+
+typedef struct {
+    RibType type;
+    int arraylen;       /* elements of the type, 1 unless declared "type[n]" */
+} RibDeclType;
+
+typedef struct {
+    const char *name;   /* scene arena */
+    RibDeclType t;
+} RibDecl;
+
+/* Names every renderer knows without a declaration. */
+static const struct { const char *name; RibType type; int arraylen; } rib_std_params[] = {
+    {"P", RT_POINT, 1},        {"N", RT_NORMAL, 1},         {"Cs", RT_COLOR, 1},
+    {"Os", RT_COLOR, 1},       {"st", RT_FLOAT, 2},         {"s", RT_FLOAT, 1},
+    {"t", RT_FLOAT, 1},        {"Pw", RT_HPOINT, 1},        {"fov", RT_FLOAT, 1},
+    {"bias", RT_FLOAT, 1},     {"camera", RT_INT, 1},       {"trace", RT_INT, 1},
+    {"transmission", RT_INT, 1}, {"diffuse", RT_INT, 1},    {"specular", RT_INT, 1},
+    {"photon", RT_INT, 1},     {"shader", RT_STRING, 1},    {"texture", RT_STRING, 1},
+    {"archive", RT_STRING, 1}, {"procedural", RT_STRING, 1}, {"display", RT_STRING, 1},
+    {"bucketsize", RT_INT, 2}, {"threads", RT_INT, 1},      {"exrpixeltype", RT_STRING, 1},
+    {"compression", RT_STRING, 1}, {"name", RT_STRING, 1},  {"bits", RT_INT, 1},  {"Ka", RT_FLOAT, 1},
+    {"Kd", RT_FLOAT, 1},       {"Ks", RT_FLOAT, 1},         {"roughness", RT_FLOAT, 1},
+    {"specularcolor", RT_COLOR, 1}, {"intensity", RT_FLOAT, 1}, {"lightcolor", RT_COLOR, 1},
+    {"from", RT_POINT, 1},     {"to", RT_POINT, 1},         {"maxdist", RT_FLOAT, 1},
+    {"samples", RT_FLOAT, 1},  {"texturename", RT_STRING, 1},
+};
+
+typedef struct {
+    const char *name;   /* the parameter name without its declaration */
+    RibDeclType t;
+    int bare;           /* no type was written in the request */
+    const RibVal *val;
+    int line;
+} RibParam;
+
+/* ---- graphics state -------------------------------------------------- */
+
+typedef enum { LV_ATTRIBUTE, LV_TRANSFORM, LV_WORLD, LV_FRAME } LevelKind;
+
+typedef struct {
+    LevelKind kind;
+    int line;
+    Mat4 xform;
+    Attributes *attr;
+} RibLevel;
+
+typedef struct {
+    const char *name;   /* as written in Surface */
+    VmShader *shader;   /* NULL: not found or failed to load */
+} RibShaderEntry;
+
+typedef struct {
+    Scene *scene;
+    FILE *diag;
+    int max_errors;
+    int threads_override;
+    RibWorldFn world_end;
+    void *user;
+    const char *file;          /* scene arena */
+    const char *default_path;  /* shader search path before any Option */
+
+    const char *src;
+    size_t len, pos;
+    int line;
+    Token look;
+    int have_look;
+
+    SlArena req;               /* this request's tokens and values */
+    int req_line;
+    const char *req_name;
+    char req_name_buf[64];
+
+    SL_BUF(RibLevel) stack;
+    Mat4 xform;
+    Attributes *attr;
+    int attr_shared;           /* attr is referenced elsewhere: copy before changing */
+    int in_world, in_frame;
+    Options frame_opt;         /* options saved at FrameBegin */
+    int stop;                  /* too many errors */
+
+    SL_BUF(RibDecl) decls;
+    SL_BUF(RibShaderEntry) shader_cache;
+} Rib;
+
+/* ---- diagnostics ----------------------------------------------------- */
+
+static void rib_vmsg(Rib *r, int line, const char *level, const char *fmt, va_list ap)
+{
+    fprintf(r->diag, "%s:%d: %s: ", r->file, line, level);
+    vfprintf(r->diag, fmt, ap);
+    fputc('\n', r->diag);
+}
+
+__attribute__((format(printf, 3, 4)))
+static void rib_error(Rib *r, int line, const char *fmt, ...)
+{
+    if (r->stop)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    rib_vmsg(r, line, "error", fmt, ap);
+    va_end(ap);
+    if (++r->scene->nerrors >= r->max_errors) {
+        fprintf(r->diag, "%s:%d: error: too many errors, giving up\n", r->file, line);
+        r->stop = 1;
+    }
+}
+
+__attribute__((format(printf, 3, 4)))
+static void rib_warning(Rib *r, int line, const char *fmt, ...)
+{
+    if (r->stop)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    rib_vmsg(r, line, "warning", fmt, ap);
+    va_end(ap);
+    r->scene->nwarnings++;
+}
+
+/* ---- lexer ----------------------------------------------------------- */
+
+static int lex_is_name_start(int c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
+static int lex_is_digit(int c) { return c >= '0' && c <= '9'; }
+
+static int lex_is_space(int c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+/* Length of a number at p: [+-] (digits [. digits] | . digits) [e [+-] digits];
+ * 0 when there is none. */
+static size_t lex_number_len(const char *p, size_t avail)
+{
+    size_t i = 0, digits = 0;
+    if (i < avail && (p[i] == '+' || p[i] == '-'))
+        i++;
+    while (i < avail && lex_is_digit(p[i]))
+        i++, digits++;
+    if (i < avail && p[i] == '.') {
+        i++;
+        while (i < avail && lex_is_digit(p[i]))
+            i++, digits++;
+    }
+    if (!digits)
+        return 0;
+    if (i < avail && (p[i] == 'e' || p[i] == 'E')) {
+        size_t j = i + 1;
+        if (j < avail && (p[j] == '+' || p[j] == '-'))
+            j++;
+        if (j < avail && lex_is_digit(p[j])) {
+            while (j < avail && lex_is_digit(p[j]))
+                j++;
+            i = j;
+        }
+    }
+    return i;
+}
+
+/* A string body after the opening quote; escapes as in C (\n \t \r \b \f
+ * \\ \" \ooo), a backslash-newline continues the line. */
+static void lex_string(Rib *r, Token *t)
+{
+    SL_BUF(char) out = {0};
+    int open_line = r->line;
+    for (;;) {
+        if (r->pos >= r->len) {
+            rib_error(r, open_line, "unterminated string");
+            t->kind = TK_EOF;
+            SL_BUF_FREE(out);
+            return;
+        }
+        char c = r->src[r->pos++];
+        if (c == '"')
+            break;
+        if (c == '\n')
+            r->line++;
+        if (c == '\\' && r->pos < r->len) {
+            char e = r->src[r->pos++];
+            switch (e) {
+            case 'n': c = '\n'; break;
+            case 't': c = '\t'; break;
+            case 'r': c = '\r'; break;
+            case 'b': c = '\b'; break;
+            case 'f': c = '\f'; break;
+            case '\n': r->line++; continue;
+            default:
+                if (e >= '0' && e <= '7') {
+                    int v = e - '0';
+                    for (int k = 0; k < 2 && r->pos < r->len && r->src[r->pos] >= '0' &&
+                                    r->src[r->pos] <= '7'; k++)
+                        v = v * 8 + (r->src[r->pos++] - '0');
+                    c = (char)v;
+                } else {
+                    c = e;
+                }
+            }
+        }
+        SL_PUSH(out, c);
+    }
+    t->kind = TK_STR;
+    t->str = sl_arena_strdup(&r->req, out.len ? out.data : "", (size_t)out.len);
+    SL_BUF_FREE(out);
+}
+
+static Token lex_next(Rib *r)
+{
+    Token t;
+    memset(&t, 0, sizeof t);
+    for (;;) {
+        while (r->pos < r->len && lex_is_space((unsigned char)r->src[r->pos])) {
+            if (r->src[r->pos] == '\n')
+                r->line++;
+            r->pos++;
+        }
+        if (r->pos < r->len && r->src[r->pos] == '#') {
+            while (r->pos < r->len && r->src[r->pos] != '\n')
+                r->pos++;
+            continue;
+        }
+        break;
+    }
+    t.line = r->line;
+    if (r->pos >= r->len) {
+        t.kind = TK_EOF;
+        return t;
+    }
+    const char *p = r->src + r->pos;
+    size_t avail = r->len - r->pos;
+    int c = (unsigned char)*p;
+    if (c == '[' || c == ']') {
+        r->pos++;
+        t.kind = c == '[' ? TK_LBRACK : TK_RBRACK;
+        return t;
+    }
+    if (c == '"') {
+        r->pos++;
+        lex_string(r, &t);
+        return t;
+    }
+    size_t n = lex_number_len(p, avail);
+    if (n) {
+        char buf[64];
+        if (n >= sizeof buf) {
+            rib_error(r, t.line, "number too long");
+            r->pos += n;
+            t.kind = TK_BAD;
+            return t;
+        }
+        memcpy(buf, p, n);
+        buf[n] = 0;
+        r->pos += n;
+        t.num = strtod(buf, NULL);
+        if (!isfinite(t.num) || fabs(t.num) > 3.0e38) {
+            rib_error(r, t.line, "number '%s' out of range", buf);
+            t.num = 0.0;
+        }
+        t.kind = TK_NUM;
+        return t;
+    }
+    if (lex_is_name_start(c)) {
+        size_t i = 0;
+        while (i < avail && (lex_is_name_start((unsigned char)p[i]) || lex_is_digit(p[i])))
+            i++;
+        r->pos += i;
+        t.kind = TK_NAME;
+        size_t keep = i < sizeof t.name ? i : sizeof t.name - 1;
+        memcpy(t.name, p, keep);
+        t.name[keep] = 0;
+        return t;
+    }
+    /* A run of bytes that start no token: one message for the whole run. */
+    size_t i = 0;
+    while (i < avail) {
+        int d = (unsigned char)p[i];
+        if (lex_is_space(d) || d == '#' || d == '"' || d == '[' || d == ']' ||
+            lex_is_name_start(d) || lex_number_len(p + i, avail - i))
+            break;
+        i++;
+    }
+    if (c >= 0x21 && c < 0x7f)
+        rib_error(r, t.line, "unexpected character '%c'", c);
+    else
+        rib_error(r, t.line, "unexpected byte 0x%02x", c);
+    r->pos += i ? i : 1;
+    t.kind = TK_BAD;
+    return t;
+}
+
+static Token lex_peek(Rib *r)
+{
+    if (!r->have_look) {
+        r->look = lex_next(r);
+        r->have_look = 1;
+    }
+    return r->look;
+}
+
+static Token lex_take(Rib *r)
+{
+    Token t = lex_peek(r);
+    r->have_look = 0;
+    return t;
+}
+
+/* ---- arguments ------------------------------------------------------- */
+
+typedef SL_BUF(RibVal) RibArgs;
+
+/* value := NUMBER | STRING | '[' { NUMBER } ']' | '[' { STRING } ']'
+ * Collects values up to the next request name or the end. */
+static void rib_read_args(Rib *r, RibArgs *args)
+{
+    for (;;) {
+        if (r->stop)
+            return;
+        Token t = lex_peek(r);
+        if (t.kind == TK_EOF || t.kind == TK_NAME)
+            return;
+        lex_take(r);
+        if (t.kind == TK_BAD)
+            continue;
+        if (t.kind == TK_RBRACK) {
+            rib_error(r, t.line, "unexpected ']'");
+            continue;
+        }
+        RibVal v;
+        memset(&v, 0, sizeof v);
+        v.line = t.line;
+        if (t.kind == TK_NUM || t.kind == TK_STR) {
+            v.n = 1;
+            v.is_str = t.kind == TK_STR;
+            if (v.is_str) {
+                v.s = sl_arena_alloc(&r->req, sizeof *v.s);
+                v.s[0] = t.str;
+            } else {
+                v.f = sl_arena_alloc(&r->req, sizeof *v.f);
+                v.f[0] = (float)t.num;
+            }
+            SL_PUSH(*args, v);
+            continue;
+        }
+        /* An array. */
+        SL_BUF(float) nums = {0};
+        SL_BUF(char *) strs = {0};
+        v.bracketed = 1;
+        int closed = 0, mixed = 0;
+        for (;;) {
+            Token e = lex_peek(r);
+            if (e.kind == TK_EOF || e.kind == TK_NAME || r->stop)
+                break;
+            lex_take(r);
+            if (e.kind == TK_RBRACK) {
+                closed = 1;
+                break;
+            }
+            if (e.kind == TK_BAD)
+                continue;
+            if (e.kind == TK_LBRACK) {
+                rib_error(r, e.line, "nested '[' in an array");
+                continue;
+            }
+            if (e.kind == TK_NUM) {
+                if (strs.len)
+                    mixed = 1;
+                SL_PUSH(nums, (float)e.num);
+            } else {
+                if (nums.len)
+                    mixed = 1;
+                SL_PUSH(strs, e.str);
+            }
+        }
+        if (!closed)
+            rib_error(r, t.line, "unterminated array ('[' at line %d has no ']')", t.line);
+        if (mixed)
+            rib_error(r, t.line, "array mixes numbers and strings");
+        if (closed && !mixed) {
+            v.is_str = strs.len > 0;
+            v.n = v.is_str ? strs.len : nums.len;
+            if (v.is_str) {
+                v.s = sl_arena_alloc(&r->req, sizeof(char *) * (size_t)v.n);
+                memcpy(v.s, strs.data, sizeof(char *) * (size_t)v.n);
+            } else if (v.n) {
+                v.f = sl_arena_alloc(&r->req, sizeof(float) * (size_t)v.n);
+                memcpy(v.f, nums.data, sizeof(float) * (size_t)v.n);
+            }
+            SL_PUSH(*args, v);
+        }
+        SL_BUF_FREE(nums);
+        SL_BUF_FREE(strs);
+    }
+}
+
+/* Leading positional numbers (bare or bracketed, flattened) from *pos into
+ * out; exactly `want` of them, else an error naming the request. */
+static int rib_take_nums(Rib *r, const RibArgs *a, int *pos, float *out, int want)
+{
+    int got = 0;
+    int i = *pos;
+    while (i < a->len && !a->data[i].is_str && got < want) {
+        const RibVal *v = &a->data[i];
+        if (got + v->n > want)
+            break;
+        memcpy(out + got, v->f, sizeof(float) * (size_t)v->n);
+        got += v->n;
+        i++;
+        if (v->bracketed)
+            break;
+    }
+    if (got != want) {
+        rib_error(r, r->req_line, "'%s' expects %d number%s", r->req_name, want,
+                  want == 1 ? "" : "s");
+        return -1;
+    }
+    *pos = i;
+    return 0;
+}
+
+static const char *rib_take_str(Rib *r, const RibArgs *a, int *pos, const char *what)
+{
+    if (*pos >= a->len || !a->data[*pos].is_str || a->data[*pos].n != 1) {
+        rib_error(r, r->req_line, "'%s' expects a string (%s)", r->req_name, what);
+        return NULL;
+    }
+    return a->data[(*pos)++].s[0];
+}
+
+static int rib_no_more(Rib *r, const RibArgs *a, int pos)
+{
+    if (pos < a->len) {
+        rib_error(r, a->data[pos].line, "too many arguments to '%s'", r->req_name);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- parameters ------------------------------------------------------ */
+
+static int rib_type_floats(RibType t)
+{
+    for (size_t i = 0; i < sizeof rib_types / sizeof rib_types[0]; i++)
+        if (rib_types[i].type == t)
+            return rib_types[i].floats;
+    return 0;
+}
+
+static const char *rib_type_name(RibType t)
+{
+    for (size_t i = 0; i < sizeof rib_types / sizeof rib_types[0]; i++)
+        if (rib_types[i].type == t)
+            return rib_types[i].name;
+    return "unknown";
+}
+
+/* decl := [class] type ['[' n ']'] name  |  name
+ * Fills *t (RT_UNKNOWN when only a name is given) and *name. Returns -1 with
+ * an error for an unknown class or type word. */
+static int rib_parse_decl(Rib *r, int line, const char *decl, RibDeclType *t, const char **name,
+                          int want_name)
+{
+    char *words[4];
+    int nw = 0;
+    char *copy = sl_arena_strdup(&r->req, decl, strlen(decl));
+    for (char *p = copy; *p && nw < 4;) {
+        while (*p && lex_is_space((unsigned char)*p))
+            p++;
+        if (!*p)
+            break;
+        words[nw++] = p;
+        while (*p && !lex_is_space((unsigned char)*p))
+            p++;
+        if (*p)
+            *p++ = 0;
+    }
+    t->type = RT_UNKNOWN;
+    t->arraylen = 1;
+    *name = NULL;
+    int need = want_name ? 1 : 0;
+    if (nw == 0 || nw > 3) {
+        rib_error(r, line, "malformed parameter declaration '%s'", decl);
+        return -1;
+    }
+    if (nw == need) {
+        *name = words[0];
+        return 0;
+    }
+    int w = 0;
+    if (nw - need == 2) {
+        int ok = 0;
+        for (size_t i = 0; i < sizeof rib_classes / sizeof rib_classes[0]; i++)
+            ok |= strcmp(words[0], rib_classes[i]) == 0;
+        if (!ok) {
+            rib_error(r, line, "unknown storage class '%s' in '%s'", words[0], decl);
+            return -1;
+        }
+        w = 1;
+    } else if (nw - need != 1) {
+        rib_error(r, line, "malformed parameter declaration '%s'", decl);
+        return -1;
+    }
+    char *ty = words[w];
+    char *br = strchr(ty, '[');
+    if (br) {
+        char *end = NULL;
+        long n = strtol(br + 1, &end, 10);
+        if (!end || *end != ']' || end[1] || n < 1 || n > 4096) {
+            rib_error(r, line, "malformed array size in '%s'", decl);
+            return -1;
+        }
+        t->arraylen = (int)n;
+        *br = 0;
+    }
+    for (size_t i = 0; i < sizeof rib_types / sizeof rib_types[0]; i++)
+        if (strcmp(ty, rib_types[i].name) == 0)
+            t->type = rib_types[i].type;
+    if (t->type == RT_UNKNOWN) {
+        rib_error(r, line, "unknown parameter type '%s' in '%s'", ty, decl);
+        return -1;
+    }
+    if (want_name)
+        *name = words[w + 1];
+    return 0;
+}
+
+/* The type of a bare parameter name: Declare first, then the standard names. */
+static void rib_lookup_name(Rib *r, const char *name, RibDeclType *t)
+{
+    for (int i = r->decls.len - 1; i >= 0; i--)
+        if (strcmp(r->decls.data[i].name, name) == 0) {
+            *t = r->decls.data[i].t;
+            return;
+        }
+    for (size_t i = 0; i < sizeof rib_std_params / sizeof rib_std_params[0]; i++)
+        if (strcmp(rib_std_params[i].name, name) == 0) {
+            t->type = rib_std_params[i].type;
+            t->arraylen = rib_std_params[i].arraylen;
+            return;
+        }
+    t->type = RT_UNKNOWN;
+    t->arraylen = 1;
+}
+
+typedef SL_BUF(RibParam) RibParams;
+
+/* params := { STRING value }
+ * Names without a known type keep RT_UNKNOWN for the caller to resolve
+ * (Surface asks the shader) or reject. With `bare_unchecked`, values of
+ * bare names are not checked against their type (the caller resolves). */
+static int rib_take_params_ex(Rib *r, const RibArgs *a, int pos, RibParams *out,
+                              int bare_unchecked)
+{
+    int bad = 0;
+    while (pos < a->len) {
+        const RibVal *k = &a->data[pos];
+        if (!k->is_str || k->n != 1 || k->bracketed) {
+            rib_error(r, k->line, "'%s': expected a parameter name, found %s", r->req_name,
+                      k->is_str ? "an array of strings" : k->bracketed ? "an array" : "a number");
+            return -1;
+        }
+        if (pos + 1 >= a->len) {
+            rib_error(r, k->line, "'%s': parameter '%s' has no value", r->req_name, k->s[0]);
+            return -1;
+        }
+        RibParam p;
+        memset(&p, 0, sizeof p);
+        p.line = k->line;
+        p.val = &a->data[pos + 1];
+        if (rib_parse_decl(r, k->line, k->s[0], &p.t, &p.name, 1) < 0) {
+            bad = 1;
+        } else {
+            p.bare = p.t.type == RT_UNKNOWN;
+            if (p.bare)
+                rib_lookup_name(r, p.name, &p.t);
+            if (p.t.type != RT_UNKNOWN && !(p.bare && bare_unchecked) &&
+                (p.t.type == RT_STRING) != (p.val->is_str != 0) && p.val->n > 0) {
+                rib_error(r, k->line, "'%s': parameter '%s' is a %s but its value is %s",
+                          r->req_name, p.name, rib_type_name(p.t.type),
+                          p.val->is_str ? "a string" : "a number");
+                bad = 1;
+            } else {
+                SL_PUSH(*out, p);
+            }
+        }
+        pos += 2;
+    }
+    return bad ? -1 : 0;
+}
+
+static int rib_take_params(Rib *r, const RibArgs *a, int pos, RibParams *out)
+{
+    return rib_take_params_ex(r, a, pos, out, 0);
+}
+
+/* Exactly `want` floats from a uniform parameter. */
+static int rib_param_floats(Rib *r, const RibParam *p, float *out, int want)
+{
+    if (p->val->is_str || p->val->n != want) {
+        rib_error(r, p->line, "'%s': parameter '%s' expects %d number%s", r->req_name, p->name,
+                  want, want == 1 ? "" : "s");
+        return -1;
+    }
+    memcpy(out, p->val->f, sizeof(float) * (size_t)want);
+    return 0;
+}
+
+static const char *rib_param_str(Rib *r, const RibParam *p)
+{
+    if (!p->val->is_str || p->val->n != 1) {
+        rib_error(r, p->line, "'%s': parameter '%s' expects one string", r->req_name, p->name);
+        return NULL;
+    }
+    return p->val->s[0];
+}
+
+/* ---- graphics state -------------------------------------------------- */
+
+static Attributes *rib_attr_mut(Rib *r)
+{
+    if (r->attr_shared) {
+        Attributes *a = sl_arena_alloc(&r->scene->arena, sizeof *a);
+        *a = *r->attr;
+        a->source_file = NULL;
+        a->source_line = 0;
+        SL_PUSH(r->scene->attrs, a);
+        r->attr = a;
+        r->attr_shared = 0;
+    }
+    return r->attr;
+}
+
+static void rib_push(Rib *r, LevelKind kind)
+{
+    RibLevel lv = {kind, r->req_line, r->xform, r->attr};
+    SL_PUSH(r->stack, lv);
+    r->attr_shared = 1;
+}
+
+static const char *rib_level_name(LevelKind k)
+{
+    switch (k) {
+    case LV_ATTRIBUTE: return "AttributeBegin";
+    case LV_TRANSFORM: return "TransformBegin";
+    case LV_WORLD: return "WorldBegin";
+    case LV_FRAME: return "FrameBegin";
+    }
+    return "?";
+}
+
+/* Pop one level of the given kind. Levels of other kinds that are still open
+ * above it are closed with a warning first. Returns -1 (after an error)
+ * when no such level is open. */
+static int rib_pop(Rib *r, LevelKind kind)
+{
+    int i = r->stack.len - 1;
+    while (i >= 0 && r->stack.data[i].kind != kind &&
+           !(r->stack.data[i].kind == LV_WORLD || r->stack.data[i].kind == LV_FRAME))
+        i--;
+    if (i < 0 || r->stack.data[i].kind != kind) {
+        rib_error(r, r->req_line, "'%s' without a matching '%s'", r->req_name,
+                  rib_level_name(kind));
+        return -1;
+    }
+    /* Implicitly closed attribute blocks restore their attributes too. */
+    Attributes *attr = NULL;
+    for (int j = r->stack.len - 1; j > i; j--) {
+        rib_warning(r, r->req_line, "'%s' at line %d is not closed before '%s'",
+                    rib_level_name(r->stack.data[j].kind), r->stack.data[j].line, r->req_name);
+        if (r->stack.data[j].kind == LV_ATTRIBUTE)
+            attr = r->stack.data[j].attr;
+    }
+    RibLevel lv = r->stack.data[i];
+    r->stack.len = i;
+    r->xform = lv.xform;
+    if (kind != LV_TRANSFORM)
+        attr = lv.attr;
+    if (attr) {
+        r->attr = attr;
+        r->attr_shared = 1;
+    }
+    return 0;
+}
+
+static void rib_concat(Rib *r, Mat4 m) { r->xform = mat4_mul(m, r->xform); }
+
+static const char *rib_scene_str(Rib *r, const char *s)
+{
+    return sl_arena_strdup(&r->scene->arena, s, strlen(s));
+}
+
+static int rib_need_world(Rib *r)
+{
+    if (!r->in_world) {
+        rib_error(r, r->req_line, "'%s' outside 'WorldBegin'/'WorldEnd'", r->req_name);
+        return -1;
+    }
+    return 0;
+}
+
+/* A new primitive under the current attributes and transform; NULL when the
+ * transform is singular (a warning: the primitive is dropped). */
+static Prim *rib_new_prim(Rib *r, PrimType type)
+{
+    Mat4 inv;
+    if (mat4_invert(r->xform, &inv) < 0) {
+        rib_warning(r, r->req_line, "'%s' under a singular transform (skipped)", r->req_name);
+        return NULL;
+    }
+    Scene *s = r->scene;
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = type;
+    p.id = (uint32_t)s->prims.len;
+    if (!r->attr->source_file) {
+        r->attr->source_file = r->file;
+        r->attr->source_line = r->req_line;
+    }
+    p.attr = r->attr;
+    r->attr_shared = 1;
+    p.obj_to_camera = r->xform;
+    p.camera_to_obj = inv;
+    if (r->attr->surface)
+        s->needs_services |= vm_shader_slo(vm_instance_shader(r->attr->surface))->needs_services;
+    SL_PUSH(s->prims, p);
+    return &s->prims.data[s->prims.len - 1];
+}
+
+/* ---- requests: options ----------------------------------------------- */
+
+typedef void (*RibHandler)(Rib *r, const RibArgs *a);
+
+/* Format xres yres pixelaspect */
+static void req_format(Rib *r, const RibArgs *a)
+{
+    float v[3];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 3) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (!(v[0] >= 1 && v[0] <= 65536 && v[1] >= 1 && v[1] <= 65536)) {
+        rib_error(r, r->req_line, "'Format' resolution %gx%g out of range", v[0], v[1]);
+        return;
+    }
+    r->scene->opt.xres = (int)lroundf(v[0]);
+    r->scene->opt.yres = (int)lroundf(v[1]);
+    r->scene->opt.pixel_aspect = v[2] > 0 ? v[2] : 1.0f;
+}
+
+/* Projection "perspective"|"orthographic" ["fov" f]; resets the current transform */
+static void req_projection(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *name = rib_take_str(r, a, &pos, "the projection type");
+    if (!name)
+        return;
+    RibParams ps = {0};
+    if (rib_take_params(r, a, pos, &ps) < 0)
+        goto done;
+    Options *o = &r->scene->opt;
+    if (strcmp(name, "perspective") == 0) {
+        o->projection = PROJ_PERSPECTIVE;
+        for (int i = 0; i < ps.len; i++) {
+            float fov;
+            if (strcmp(ps.data[i].name, "fov") == 0) {
+                if (rib_param_floats(r, &ps.data[i], &fov, 1) == 0) {
+                    if (fov > 0 && fov < 180)
+                        o->fov = fov;
+                    else
+                        rib_error(r, ps.data[i].line, "'Projection' fov %g out of range", fov);
+                }
+            } else {
+                rib_warning(r, ps.data[i].line, "unknown 'Projection' parameter '%s' (ignored)",
+                            ps.data[i].name);
+            }
+        }
+    } else if (strcmp(name, "orthographic") == 0) {
+        o->projection = PROJ_ORTHOGRAPHIC;
+    } else {
+        rib_error(r, r->req_line, "unknown projection '%s'", name);
+    }
+    r->xform = mat4_identity();
+done:
+    SL_BUF_FREE(ps);
+}
+
+/* ScreenWindow left right bottom top */
+static void req_screenwindow(Rib *r, const RibArgs *a)
+{
+    float v[4];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 4) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (!(v[0] < v[1] && v[2] < v[3])) {
+        rib_error(r, r->req_line, "'ScreenWindow' is empty");
+        return;
+    }
+    Options *o = &r->scene->opt;
+    o->have_screenwindow = 1;
+    memcpy(o->screenwindow, v, sizeof v);
+}
+
+/* Clipping near far */
+static void req_clipping(Rib *r, const RibArgs *a)
+{
+    float v[2];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 2) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (!(v[0] > 0 && v[1] > v[0])) {
+        rib_error(r, r->req_line, "'Clipping' needs 0 < near < far");
+        return;
+    }
+    r->scene->opt.near_clip = v[0];
+    r->scene->opt.far_clip = v[1];
+}
+
+/* PixelSamples xsamples ysamples */
+static void req_pixelsamples(Rib *r, const RibArgs *a)
+{
+    float v[2];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 2) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (!(v[0] >= 1 && v[0] <= 64 && v[1] >= 1 && v[1] <= 64)) {
+        rib_error(r, r->req_line, "'PixelSamples' %g %g out of range (1 to 64)", v[0], v[1]);
+        return;
+    }
+    r->scene->opt.xsamples = (int)lroundf(v[0]);
+    r->scene->opt.ysamples = (int)lroundf(v[1]);
+}
+
+/* PixelFilter "box"|"gaussian"|"triangle"|"catmull-rom" xwidth ywidth */
+static void req_pixelfilter(Rib *r, const RibArgs *a)
+{
+    static const struct { const char *name; FilterType f; } filters[] = {
+        {"box", FILTER_BOX}, {"gaussian", FILTER_GAUSSIAN}, {"triangle", FILTER_TRIANGLE},
+        {"catmull-rom", FILTER_CATMULLROM}, {"catmullrom", FILTER_CATMULLROM},
+    };
+    int pos = 0;
+    float w[2];
+    const char *name = rib_take_str(r, a, &pos, "the filter name");
+    if (!name || rib_take_nums(r, a, &pos, w, 2) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (!(w[0] > 0 && w[0] <= 16 && w[1] > 0 && w[1] <= 16)) {
+        rib_error(r, r->req_line, "'PixelFilter' width %g %g out of range", w[0], w[1]);
+        return;
+    }
+    for (size_t i = 0; i < sizeof filters / sizeof filters[0]; i++)
+        if (strcmp(name, filters[i].name) == 0) {
+            r->scene->opt.filter = filters[i].f;
+            r->scene->opt.filter_width[0] = w[0];
+            r->scene->opt.filter_width[1] = w[1];
+            return;
+        }
+    rib_error(r, r->req_line, "unknown pixel filter '%s'", name);
+}
+
+/* Display "[+]name" "type" "rgb"|"rgba" ["exrpixeltype" "half"|"float"]
+ *         ["compression" "zip"|"none"] ["bits" 8|16]; "+" adds a display */
+static void req_display(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *name = rib_take_str(r, a, &pos, "the image name");
+    const char *type = name ? rib_take_str(r, a, &pos, "the display type") : NULL;
+    const char *mode = type ? rib_take_str(r, a, &pos, "the display mode") : NULL;
+    if (!mode)
+        return;
+    RibParams ps = {0};
+    if (rib_take_params(r, a, pos, &ps) < 0)
+        goto done;
+    DisplaySpec d;
+    memset(&d, 0, sizeof d);
+    d.exr_half = 1;
+    for (int i = 0; i < ps.len; i++) {
+        const RibParam *p = &ps.data[i];
+        if (strcmp(p->name, "exrpixeltype") == 0) {
+            const char *v = rib_param_str(r, p);
+            if (!v)
+                goto done;
+            if (strcmp(v, "half") == 0) {
+                d.exr_half = 1;
+            } else if (strcmp(v, "float") == 0) {
+                d.exr_half = 0;
+            } else {
+                rib_error(r, p->line, "unknown exrpixeltype '%s' (use \"half\" or \"float\")", v);
+                goto done;
+            }
+        } else if (strcmp(p->name, "compression") == 0) {
+            const char *v = rib_param_str(r, p);
+            if (!v)
+                goto done;
+            if (strcmp(v, "none") == 0 || strcmp(v, "zip") == 0) {
+                d.exr_uncompressed = v[0] == 'n';
+            } else {
+                rib_error(r, p->line, "unknown compression '%s' (use \"zip\" or \"none\")", v);
+                goto done;
+            }
+        } else if (strcmp(p->name, "bits") == 0) {
+            float b;
+            if (rib_param_floats(r, p, &b, 1) < 0)
+                goto done;
+            if (b != 8 && b != 16) {
+                rib_error(r, p->line, "'Display' bits must be 8 or 16");
+                goto done;
+            }
+            d.bits = (int)b;
+        } else {
+            rib_warning(r, p->line, "unknown 'Display' parameter '%s' (ignored)", p->name);
+        }
+    }
+    if (strcmp(mode, "rgb") != 0 && strcmp(mode, "rgba") != 0) {
+        rib_error(r, r->req_line, "unsupported display mode '%s' (use \"rgb\" or \"rgba\")", mode);
+        goto done;
+    }
+    int add = name[0] == '+';
+    if (add)
+        name++;
+    if (!name[0]) {
+        rib_error(r, r->req_line, "'Display' has an empty image name");
+        goto done;
+    }
+    d.name = (char *)rib_scene_str(r, name);
+    d.type = (char *)rib_scene_str(r, type);
+    d.mode = (char *)rib_scene_str(r, mode);
+    if (!add)
+        r->scene->opt.displays.len = 0;
+    SL_PUSH(r->scene->opt.displays, d);
+done:
+    SL_BUF_FREE(ps);
+}
+
+/* Expand '&' (the previous value) and '@' (the default) in a ':' list,
+ * keeping the result bounded ('&' twice in a row doubles it). */
+#define RIB_MAX_PATH 16384
+
+static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
+{
+    SL_BUF(char) out = {0};
+    const char *p = spec;
+    for (;;) {
+        const char *end = strchr(p, ':');
+        size_t n = end ? (size_t)(end - p) : strlen(p);
+        const char *piece = p;
+        size_t pn = n;
+        if (n == 1 && p[0] == '&') {
+            piece = prev ? prev : "";
+            pn = strlen(piece);
+        } else if (n == 1 && p[0] == '@') {
+            piece = r->default_path;
+            pn = strlen(piece);
+        }
+        if (pn && out.len + pn < RIB_MAX_PATH) {
+            if (out.len)
+                SL_PUSH(out, ':');
+            for (size_t i = 0; i < pn; i++)
+                SL_PUSH(out, piece[i]);
+        } else if (pn) {
+            rib_warning(r, r->req_line, "search path longer than %d bytes (truncated)", RIB_MAX_PATH);
+            break;
+        }
+        if (!end)
+            break;
+        p = end + 1;
+    }
+    char *s = sl_arena_strdup(&r->scene->arena, out.len ? out.data : "", (size_t)out.len);
+    SL_BUF_FREE(out);
+    return s;
+}
+
+/* Option "searchpath" "shader" s | "limits" "bucketsize" [w h] | "render" "threads" n */
+static void req_option(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *group = rib_take_str(r, a, &pos, "the option name");
+    if (!group)
+        return;
+    RibParams ps = {0};
+    if (rib_take_params(r, a, pos, &ps) < 0)
+        goto done;
+    Options *o = &r->scene->opt;
+    for (int i = 0; i < ps.len; i++) {
+        const RibParam *p = &ps.data[i];
+        float v[2];
+        if (strcmp(group, "searchpath") == 0 && strcmp(p->name, "shader") == 0) {
+            const char *s = rib_param_str(r, p);
+            if (s)
+                o->shader_path = rib_expand_path(r, s, o->shader_path ? o->shader_path
+                                                                       : r->default_path);
+        } else if (strcmp(group, "limits") == 0 && strcmp(p->name, "bucketsize") == 0) {
+            if (rib_param_floats(r, p, v, 2) == 0) {
+                if (v[0] >= 1 && v[0] <= 1024 && v[1] >= 1 && v[1] <= 1024)
+                    o->bucket_size = (int)lroundf(v[0] > v[1] ? v[0] : v[1]);
+                else
+                    rib_error(r, p->line, "bucketsize %g %g out of range", v[0], v[1]);
+            }
+        } else if (strcmp(group, "render") == 0 && strcmp(p->name, "threads") == 0) {
+            if (rib_param_floats(r, p, v, 1) == 0) {
+                if (v[0] >= 0 && v[0] <= 1024) {
+                    if (r->threads_override <= 0)
+                        o->threads = (int)lroundf(v[0]);
+                } else {
+                    rib_error(r, p->line, "threads %g out of range", v[0]);
+                }
+            }
+        } else {
+            rib_warning(r, p->line, "unknown option '%s' '%s' (ignored)", group, p->name);
+        }
+    }
+done:
+    SL_BUF_FREE(ps);
+}
+
+/* Declare "name" "[class] type[[n]]" */
+static void req_declare(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *name = rib_take_str(r, a, &pos, "the name");
+    const char *decl = name ? rib_take_str(r, a, &pos, "the declaration") : NULL;
+    if (!decl || rib_no_more(r, a, pos) < 0)
+        return;
+    RibDecl d;
+    const char *unused;
+    if (rib_parse_decl(r, r->req_line, decl, &d.t, &unused, 0) < 0)
+        return;
+    if (d.t.type == RT_UNKNOWN) {
+        rib_error(r, r->req_line, "'Declare' of '%s' names no type", name);
+        return;
+    }
+    d.name = rib_scene_str(r, name);
+    SL_PUSH(r->decls, d);
+}
+
+/* ---- requests: structure --------------------------------------------- */
+
+/* FrameBegin [n]: saves the options, attributes and transform */
+static void req_framebegin(Rib *r, const RibArgs *a)
+{
+    float n;
+    int pos = 0;
+    if (a->len && rib_take_nums(r, a, &pos, &n, 1) < 0)
+        return;
+    if (rib_no_more(r, a, pos) < 0)
+        return;
+    if (r->in_frame || r->in_world) {
+        rib_error(r, r->req_line, "'FrameBegin' inside a %s", r->in_world ? "world" : "frame");
+        return;
+    }
+    r->in_frame = 1;
+    r->frame_opt = r->scene->opt;
+    r->frame_opt.displays.data = NULL;
+    r->frame_opt.displays.len = r->frame_opt.displays.cap = 0;
+    for (int i = 0; i < r->scene->opt.displays.len; i++)
+        SL_PUSH(r->frame_opt.displays, r->scene->opt.displays.data[i]);
+    rib_push(r, LV_FRAME);
+}
+
+static void rib_end_world(Rib *r)
+{
+    r->in_world = 0;
+    if (r->world_end)
+        r->world_end(r->scene, r->user);
+}
+
+/* FrameEnd */
+static void req_frameend(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) < 0)
+        return;
+    if (!r->in_frame) {
+        rib_error(r, r->req_line, "'FrameEnd' without a matching 'FrameBegin'");
+        return;
+    }
+    if (r->in_world) {
+        rib_warning(r, r->req_line, "'WorldBegin' is not closed before 'FrameEnd'");
+        rib_pop(r, LV_WORLD);
+        rib_end_world(r);
+    }
+    rib_pop(r, LV_FRAME);
+    SL_BUF_FREE(r->scene->opt.displays);
+    r->scene->opt = r->frame_opt;
+    memset(&r->frame_opt, 0, sizeof r->frame_opt);
+    r->in_frame = 0;
+}
+
+/* WorldBegin: the current transform becomes world-to-camera */
+static void req_worldbegin(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) < 0)
+        return;
+    if (r->in_world) {
+        rib_error(r, r->req_line, "'WorldBegin' inside a world");
+        return;
+    }
+    Scene *s = r->scene;
+    s->opt.world_to_camera = r->xform;
+    s->prims.len = 0;
+    s->needs_services = 0;
+    rib_push(r, LV_WORLD);
+    r->in_world = 1;
+}
+
+/* WorldEnd: the scene is complete */
+static void req_worldend(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) < 0)
+        return;
+    if (!r->in_world) {
+        rib_error(r, r->req_line, "'WorldEnd' without a matching 'WorldBegin'");
+        return;
+    }
+    rib_pop(r, LV_WORLD);
+    rib_end_world(r);
+}
+
+/* AttributeBegin */
+static void req_attributebegin(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) == 0)
+        rib_push(r, LV_ATTRIBUTE);
+}
+
+/* AttributeEnd */
+static void req_attributeend(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) == 0)
+        rib_pop(r, LV_ATTRIBUTE);
+}
+
+/* TransformBegin: saves the transform only */
+static void req_transformbegin(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) == 0)
+        rib_push(r, LV_TRANSFORM);
+}
+
+/* TransformEnd */
+static void req_transformend(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) == 0)
+        rib_pop(r, LV_TRANSFORM);
+}
+
+/* version n (accepted and ignored) */
+static void req_version(Rib *r, const RibArgs *a) {}
+
+/* ---- requests: transforms -------------------------------------------- */
+
+/* Identity: object = camera before WorldBegin, object = world inside it */
+static void req_identity(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) == 0)
+        r->xform = r->in_world ? r->scene->opt.world_to_camera : mat4_identity();
+}
+
+/* Translate dx dy dz */
+static void req_translate(Rib *r, const RibArgs *a)
+{
+    float v[3];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 3) == 0 && rib_no_more(r, a, pos) == 0)
+        rib_concat(r, mat4_translate(v[0], v[1], v[2]));
+}
+
+/* Scale sx sy sz */
+static void req_scale(Rib *r, const RibArgs *a)
+{
+    float v[3];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 3) == 0 && rib_no_more(r, a, pos) == 0)
+        rib_concat(r, mat4_scale(v[0], v[1], v[2]));
+}
+
+/* Rotate degrees ax ay az */
+static void req_rotate(Rib *r, const RibArgs *a)
+{
+    float v[4];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 4) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (v[1] == 0 && v[2] == 0 && v[3] == 0) {
+        rib_error(r, r->req_line, "'Rotate' about a zero axis");
+        return;
+    }
+    rib_concat(r, mat4_rotate(v[0], v[1], v[2], v[3]));
+}
+
+static int rib_take_matrix(Rib *r, const RibArgs *a, Mat4 *m)
+{
+    float v[16];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 16) < 0 || rib_no_more(r, a, pos) < 0)
+        return -1;
+    memcpy(m->m, v, sizeof v);
+    return 0;
+}
+
+/* ConcatTransform [16 numbers]: current = m * current */
+static void req_concattransform(Rib *r, const RibArgs *a)
+{
+    Mat4 m;
+    if (rib_take_matrix(r, a, &m) == 0)
+        rib_concat(r, m);
+}
+
+/* Transform [16 numbers]: replaces the object-to-world (or, before
+ *         WorldBegin, the camera) transform */
+static void req_transform(Rib *r, const RibArgs *a)
+{
+    Mat4 m;
+    if (rib_take_matrix(r, a, &m) == 0)
+        r->xform = r->in_world ? mat4_mul(m, r->scene->opt.world_to_camera) : m;
+}
+
+/* ---- requests: attributes -------------------------------------------- */
+
+static void rib_color_req(Rib *r, const RibArgs *a, int opacity)
+{
+    float v[3];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 3) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    memcpy(opacity ? rib_attr_mut(r)->opacity : rib_attr_mut(r)->color, v, sizeof v);
+}
+
+/* Color r g b */
+static void req_color(Rib *r, const RibArgs *a) { rib_color_req(r, a, 0); }
+/* Opacity r g b */
+static void req_opacity(Rib *r, const RibArgs *a) { rib_color_req(r, a, 1); }
+
+/* ShadingRate area */
+static void req_shadingrate(Rib *r, const RibArgs *a)
+{
+    float v;
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, &v, 1) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (!(v > 0)) {
+        rib_error(r, r->req_line, "'ShadingRate' must be positive");
+        return;
+    }
+    rib_attr_mut(r)->shading_rate = v;
+}
+
+/* Sides 1|2 */
+static void req_sides(Rib *r, const RibArgs *a)
+{
+    float v;
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, &v, 1) < 0 || rib_no_more(r, a, pos) < 0)
+        return;
+    if (v != 1 && v != 2) {
+        rib_error(r, r->req_line, "'Sides' must be 1 or 2");
+        return;
+    }
+    rib_attr_mut(r)->sides = (int)v;
+}
+
+/* ReverseOrientation */
+static void req_reverseorientation(Rib *r, const RibArgs *a)
+{
+    if (rib_no_more(r, a, 0) < 0)
+        return;
+    Attributes *at = rib_attr_mut(r);
+    at->orientation_inside = !at->orientation_inside;
+}
+
+/* Orientation "outside"|"inside"|"lh"|"rh": "outside" and "lh" (the
+ * camera's handedness) are the default; "inside" and "rh" flip it. */
+static void req_orientation(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *s = rib_take_str(r, a, &pos, "the orientation");
+    if (!s || rib_no_more(r, a, pos) < 0)
+        return;
+    if (strcmp(s, "outside") == 0 || strcmp(s, "lh") == 0)
+        rib_attr_mut(r)->orientation_inside = 0;
+    else if (strcmp(s, "inside") == 0 || strcmp(s, "rh") == 0)
+        rib_attr_mut(r)->orientation_inside = 1;
+    else
+        rib_error(r, r->req_line, "unknown orientation '%s'", s);
+}
+
+/* Attribute "trace" "bias" f | "visibility" "camera"|"trace"|"transmission"|
+ *         "diffuse"|"specular" i | "identifier" "name" s */
+static void req_attribute(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *group = rib_take_str(r, a, &pos, "the attribute name");
+    if (!group)
+        return;
+    RibParams ps = {0};
+    if (rib_take_params(r, a, pos, &ps) < 0)
+        goto done;
+    for (int i = 0; i < ps.len; i++) {
+        const RibParam *p = &ps.data[i];
+        float v;
+        if (strcmp(group, "trace") == 0 && strcmp(p->name, "bias") == 0) {
+            if (rib_param_floats(r, p, &v, 1) == 0)
+                rib_attr_mut(r)->trace_bias = v;
+        } else if (strcmp(group, "visibility") == 0 && strcmp(p->name, "camera") == 0) {
+            if (rib_param_floats(r, p, &v, 1) == 0)
+                rib_attr_mut(r)->visible_camera = v != 0;
+        } else if (strcmp(group, "visibility") == 0 &&
+                   (strcmp(p->name, "trace") == 0 || strcmp(p->name, "transmission") == 0 ||
+                    strcmp(p->name, "diffuse") == 0 || strcmp(p->name, "specular") == 0)) {
+            if (rib_param_floats(r, p, &v, 1) == 0)
+                rib_attr_mut(r)->visible_trace = v != 0;
+        } else if (strcmp(group, "identifier") == 0 && strcmp(p->name, "name") == 0) {
+            rib_param_str(r, p);
+        } else {
+            rib_warning(r, p->line, "unknown attribute '%s' '%s' (ignored)", group, p->name);
+        }
+    }
+done:
+    SL_BUF_FREE(ps);
+}
+
+/* ---- requests: shaders ----------------------------------------------- */
+
+static const char *rib_shader_path(Rib *r)
+{
+    return r->scene->opt.shader_path ? r->scene->opt.shader_path : r->default_path;
+}
+
+static int rib_file_exists(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 0;
+    fclose(f);
+    return 1;
+}
+
+/* The .slo for `name` along the search path, in a malloc'd string; NULL
+ * when none exists. */
+static char *rib_find_shader(Rib *r, const char *name)
+{
+    size_t nl = strlen(name);
+    int has_ext = nl > 4 && strcmp(name + nl - 4, ".slo") == 0;
+    if (name[0] == '/' && rib_file_exists(name))
+        return sl_strdup(name);
+    const char *path = rib_shader_path(r);
+    for (const char *p = path;;) {
+        const char *end = strchr(p, ':');
+        size_t dn = end ? (size_t)(end - p) : strlen(p);
+        if (dn) {
+            size_t n = dn + 1 + nl + 5;
+            char *full = sl_malloc(n);
+            snprintf(full, n, "%.*s/%s%s", (int)dn, p, name, has_ext ? "" : ".slo");
+            if (rib_file_exists(full))
+                return full;
+            sl_free(full);
+        }
+        if (!end)
+            break;
+        p = end + 1;
+    }
+    return NULL;
+}
+
+static VmShader *rib_load_shader(Rib *r, const char *name)
+{
+    for (int i = 0; i < r->shader_cache.len; i++)
+        if (strcmp(r->shader_cache.data[i].name, name) == 0) {
+            if (!r->shader_cache.data[i].shader)
+                rib_warning(r, r->req_line, "shader '%s' is unavailable (using the default surface)",
+                            name);
+            return r->shader_cache.data[i].shader;
+        }
+    RibShaderEntry e = {rib_scene_str(r, name), NULL};
+    char *path = rib_find_shader(r, name);
+    if (!path) {
+        rib_warning(r, r->req_line, "shader '%s' not found on the path '%s' (using the default surface)",
+                    name, rib_shader_path(r));
+    } else {
+        char err[512];
+        VmShader *sh = vm_shader_load(path, err, sizeof err);
+        if (!sh) {
+            rib_warning(r, r->req_line, "cannot load shader '%s': %s (using the default surface)",
+                        name, err);
+        } else if (vm_shader_slo(sh)->type != SL_SURFACE) {
+            rib_warning(r, r->req_line, "'%s' is a %s shader, not a surface (using the default surface)",
+                        name, sl_shadertype_name(vm_shader_slo(sh)->type));
+            vm_shader_free(sh);
+        } else {
+            e.shader = sh;
+            SL_PUSH(r->scene->shaders, sh);
+        }
+        sl_free(path);
+    }
+    SL_PUSH(r->shader_cache, e);
+    return e.shader;
+}
+
+/* The type of a parameter as the shader declares it, for RIB parameters
+ * given without a type. */
+static int rib_shader_param_type(const VmShader *sh, const char *name, RibDeclType *t)
+{
+    const SloShader *slo = vm_shader_slo(sh);
+    for (uint32_t i = 0; i < slo->nparams; i++) {
+        const SloParam *p = &slo->params[i];
+        if (p->name < slo->nstrings && strcmp(slo->strings[p->name], name) == 0) {
+            switch (p->type) {
+            case SLT_FLOAT: t->type = RT_FLOAT; break;
+            case SLT_POINT: t->type = RT_POINT; break;
+            case SLT_VECTOR: t->type = RT_VECTOR; break;
+            case SLT_NORMAL: t->type = RT_NORMAL; break;
+            case SLT_COLOR: t->type = RT_COLOR; break;
+            case SLT_STRING: t->type = RT_STRING; break;
+            case SLT_MATRIX: t->type = RT_MATRIX; break;
+            default: return -1;
+            }
+            t->arraylen = p->arraylen ? (int)p->arraylen : 1;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+static SlType rib_sl_type(RibType t)
+{
+    switch (t) {
+    case RT_FLOAT: case RT_INT: return SLT_FLOAT;
+    case RT_COLOR: return SLT_COLOR;
+    case RT_POINT: return SLT_POINT;
+    case RT_VECTOR: return SLT_VECTOR;
+    case RT_NORMAL: return SLT_NORMAL;
+    case RT_MATRIX: return SLT_MATRIX;
+    case RT_STRING: return SLT_STRING;
+    default: return SLT_COUNT;
+    }
+}
+
+/* Surface "name" params: the shader loaded once per name, an instance per call */
+static void req_surface(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *name = rib_take_str(r, a, &pos, "the shader name");
+    if (!name)
+        return;
+    RibParams ps = {0};
+    int bad = rib_take_params_ex(r, a, pos, &ps, 1) < 0;
+    VmShader *sh = bad ? NULL : rib_load_shader(r, name);
+    if (!sh) {
+        if (!bad)
+            rib_attr_mut(r)->surface = NULL;
+        SL_BUF_FREE(ps);
+        return;
+    }
+    VmInstance *inst = vm_instance_new(sh);
+    SL_PUSH(r->scene->instances, inst);
+    for (int i = 0; i < ps.len; i++) {
+        RibParam *p = &ps.data[i];
+        int own = 0;
+        /* A declaration written in the request wins; otherwise the shader's
+         * own declaration of the name beats Declare and the standard names. */
+        RibDeclType st;
+        if (p->bare && rib_shader_param_type(sh, p->name, &st) == 0) {
+            p->t = st;
+            own = 1;
+        }
+        if (p->t.type == RT_UNKNOWN) {
+            rib_warning(r, p->line, "shader '%s' has no parameter '%s' (ignored)", name, p->name);
+            continue;
+        }
+        SlType ty = rib_sl_type(p->t.type);
+        if (ty == SLT_COUNT) {
+            rib_error(r, p->line, "parameter '%s' of type '%s' cannot be given to a shader",
+                      p->name, rib_type_name(p->t.type));
+            continue;
+        }
+        if ((ty == SLT_STRING) != (p->val->is_str != 0)) {
+            rib_error(r, p->line, "parameter '%s' is a %s but its value is %s", p->name,
+                      rib_type_name(p->t.type), p->val->is_str ? "a string" : "a number");
+            continue;
+        }
+        int want = rib_type_floats(p->t.type) * p->t.arraylen;
+        if (ty == SLT_STRING ? p->val->n != 1
+                             : !(p->val->n == want || (own && ty != SLT_FLOAT && p->val->n == 1))) {
+            rib_error(r, p->line, "parameter '%s' expects %d value%s, found %d", p->name,
+                      ty == SLT_STRING ? 1 : want, want == 1 ? "" : "s", p->val->n);
+            continue;
+        }
+        char err[256];
+        if (ty != SLT_STRING && ty != SLT_FLOAT && p->val->n == 1)
+            ty = SLT_FLOAT;
+        if (vm_instance_set(inst, p->name, ty, ty == SLT_STRING ? NULL : p->val->f,
+                            ty == SLT_STRING ? 0 : p->val->n, ty == SLT_STRING ? p->val->s[0] : NULL,
+                            err, sizeof err) < 0)
+            rib_warning(r, p->line, "shader '%s': %s (ignored)", name, err);
+    }
+    rib_attr_mut(r)->surface = inst;
+    SL_BUF_FREE(ps);
+}
+
+/* ---- requests: geometry ---------------------------------------------- */
+
+/* Sphere radius zmin zmax thetamax */
+static void req_sphere(Rib *r, const RibArgs *a)
+{
+    float v[4];
+    int pos = 0;
+    if (rib_take_nums(r, a, &pos, v, 4) < 0)
+        return;
+    RibParams ps = {0};
+    if (rib_take_params(r, a, pos, &ps) < 0 || rib_need_world(r) < 0)
+        goto done;
+    if (!(v[0] != 0)) {
+        rib_warning(r, r->req_line, "'Sphere' of radius 0 (skipped)");
+        goto done;
+    }
+    for (int i = 0; i < ps.len; i++)
+        rib_warning(r, ps.data[i].line, "'Sphere' parameter '%s' is not supported (ignored)",
+                    ps.data[i].name);
+    float rad = fabsf(v[0]);
+    float zmin = fmaxf(fminf(v[1], v[2]), -rad), zmax = fminf(fmaxf(v[1], v[2]), rad);
+    float th = fmaxf(-360.0f, fminf(360.0f, v[3]));
+    if (!(zmin < zmax) || th == 0) {
+        rib_warning(r, r->req_line, "'Sphere' is empty (skipped)");
+        goto done;
+    }
+    Prim *p = rib_new_prim(r, PRIM_SPHERE);
+    if (p) {
+        p->u.sphere.radius = v[0];
+        p->u.sphere.zmin = zmin;
+        p->u.sphere.zmax = zmax;
+        p->u.sphere.thetamax = th;
+    }
+done:
+    SL_BUF_FREE(ps);
+}
+
+/* The vertex data a polygon request carries: P, optional N and st, indexed
+ * by vertex number. */
+typedef struct {
+    const float *P, *N, *st;
+    int npoints;             /* P values / 3 */
+} RibVerts;
+
+static int rib_take_verts(Rib *r, const RibParams *ps, RibVerts *vt)
+{
+    memset(vt, 0, sizeof *vt);
+    const RibParam *pP = NULL, *pN = NULL, *pst = NULL;
+    for (int i = 0; i < ps->len; i++) {
+        const RibParam *p = &ps->data[i];
+        if (strcmp(p->name, "P") == 0)
+            pP = p;
+        else if (strcmp(p->name, "N") == 0)
+            pN = p;
+        else if (strcmp(p->name, "st") == 0)
+            pst = p;
+        else
+            rib_warning(r, p->line, "'%s' parameter '%s' is not supported (ignored)", r->req_name,
+                        p->name);
+    }
+    if (!pP) {
+        rib_error(r, r->req_line, "'%s' without \"P\"", r->req_name);
+        return -1;
+    }
+    if (pP->t.type != RT_POINT || pP->t.arraylen != 1 || pP->val->is_str || pP->val->n % 3 ||
+        pP->val->n == 0) {
+        rib_error(r, pP->line, "'%s': \"P\" must be points (a multiple of 3 numbers), found %d values",
+                  r->req_name, pP->val->n);
+        return -1;
+    }
+    vt->P = pP->val->f;
+    vt->npoints = pP->val->n / 3;
+    if (pN) {
+        if (pN->t.type != RT_NORMAL || pN->val->is_str || pN->val->n != vt->npoints * 3) {
+            rib_error(r, pN->line, "'%s': \"N\" has %d values for %d points", r->req_name,
+                      pN->val->n, vt->npoints);
+            return -1;
+        }
+        vt->N = pN->val->f;
+    }
+    if (pst) {
+        if (pst->t.type != RT_FLOAT || pst->val->is_str || pst->val->n != vt->npoints * 2) {
+            rib_error(r, pst->line, "'%s': \"st\" has %d values for %d points", r->req_name,
+                      pst->val->n, vt->npoints);
+            return -1;
+        }
+        vt->st = pst->val->f;
+    }
+    return 0;
+}
+
+/* One patch through vertices (a, b, c, d) as corners (0,0) (1,0) (0,1) (1,1). */
+static void rib_emit_patch(Rib *r, const RibVerts *vt, const int idx[4])
+{
+    static const float uv[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    Prim *p = rib_new_prim(r, PRIM_PATCH);
+    if (!p)
+        return;
+    p->u.patch.has_N = vt->N != NULL;
+    for (int k = 0; k < 4; k++) {
+        memcpy(p->u.patch.P[k], vt->P + 3 * idx[k], sizeof(float) * 3);
+        if (vt->N)
+            memcpy(p->u.patch.N[k], vt->N + 3 * idx[k], sizeof(float) * 3);
+        if (vt->st)
+            memcpy(p->u.patch.st[k], vt->st + 2 * idx[k], sizeof(float) * 2);
+        else
+            memcpy(p->u.patch.st[k], uv[k], sizeof(float) * 2);
+    }
+}
+
+/* A polygon of n vertices (indices into vt) as patches: a quad is v0 v1 v3
+ * v2, a triangle v0 v1 v2 v2, larger polygons a fan of quads from v0 closed
+ * by a triangle when the count is odd. */
+static void rib_emit_polygon(Rib *r, const RibVerts *vt, const int *v, int n)
+{
+    for (int i = 1; i + 1 < n; i += 2) {
+        if (i + 2 < n) {
+            int q[4] = {v[0], v[i], v[i + 2], v[i + 1]};
+            rib_emit_patch(r, vt, q);
+        } else {
+            int t[4] = {v[0], v[i], v[i + 1], v[i + 1]};
+            rib_emit_patch(r, vt, t);
+        }
+    }
+}
+
+/* Polygon "P" [...] ["N" [...]] ["st" [...]] */
+static void req_polygon(Rib *r, const RibArgs *a)
+{
+    RibParams ps = {0};
+    RibVerts vt;
+    if (rib_take_params(r, a, 0, &ps) < 0 || rib_need_world(r) < 0 ||
+        rib_take_verts(r, &ps, &vt) < 0)
+        goto done;
+    if (vt.npoints < 3) {
+        rib_error(r, r->req_line, "'Polygon' needs at least 3 points, found %d", vt.npoints);
+        goto done;
+    }
+    int *idx = sl_malloc(sizeof(int) * (size_t)vt.npoints);
+    for (int i = 0; i < vt.npoints; i++)
+        idx[i] = i;
+    rib_emit_polygon(r, &vt, idx, vt.npoints);
+    sl_free(idx);
+done:
+    SL_BUF_FREE(ps);
+}
+
+static int rib_int_array(Rib *r, const RibVal *v, const char *what, int **out)
+{
+    if (v->is_str || !v->bracketed) {
+        rib_error(r, v->line, "'%s' expects an array of integers (%s)", r->req_name, what);
+        return -1;
+    }
+    int *xs = sl_malloc(sizeof(int) * (size_t)(v->n ? v->n : 1));
+    for (int i = 0; i < v->n; i++) {
+        float f = v->f[i];
+        if (f != floorf(f) || f < 0 || f > 1e8f) {
+            rib_error(r, v->line, "'%s': %s holds %g, not a non-negative integer", r->req_name,
+                      what, f);
+            sl_free(xs);
+            return -1;
+        }
+        xs[i] = (int)f;
+    }
+    *out = xs;
+    return 0;
+}
+
+/* PointsPolygons [nverts] [verts] "P" [...] ["N" [...]] ["st" [...]] */
+static void req_pointspolygons(Rib *r, const RibArgs *a)
+{
+    RibParams ps = {0};
+    int *nverts = NULL, *verts = NULL;
+    RibVerts vt;
+    if (a->len < 2) {
+        rib_error(r, r->req_line, "'PointsPolygons' expects [nverts] [verts]");
+        return;
+    }
+    if (rib_int_array(r, &a->data[0], "nverts", &nverts) < 0 ||
+        rib_int_array(r, &a->data[1], "verts", &verts) < 0 ||
+        rib_take_params(r, a, 2, &ps) < 0 || rib_need_world(r) < 0 ||
+        rib_take_verts(r, &ps, &vt) < 0)
+        goto done;
+    long total = 0;
+    for (int i = 0; i < a->data[0].n; i++) {
+        if (nverts[i] < 3) {
+            rib_error(r, a->data[0].line, "'PointsPolygons': polygon %d has %d vertices", i,
+                      nverts[i]);
+            goto done;
+        }
+        total += nverts[i];
+    }
+    if (total != a->data[1].n) {
+        rib_error(r, a->data[1].line, "'PointsPolygons': nverts adds up to %ld but verts has %d",
+                  total, a->data[1].n);
+        goto done;
+    }
+    for (int i = 0; i < a->data[1].n; i++)
+        if (verts[i] >= vt.npoints) {
+            rib_error(r, a->data[1].line, "'PointsPolygons': vertex %d out of range (%d points)",
+                      verts[i], vt.npoints);
+            goto done;
+        }
+    for (int i = 0, at = 0; i < a->data[0].n; at += nverts[i], i++)
+        rib_emit_polygon(r, &vt, verts + at, nverts[i]);
+done:
+    sl_free(nverts);
+    sl_free(verts);
+    SL_BUF_FREE(ps);
+}
+
+/* ---- dispatch -------------------------------------------------------- */
+
+static const struct { const char *name; RibHandler fn; } rib_requests[] = {
+    {"Format", req_format},
+    {"Projection", req_projection},
+    {"ScreenWindow", req_screenwindow},
+    {"Clipping", req_clipping},
+    {"PixelSamples", req_pixelsamples},
+    {"PixelFilter", req_pixelfilter},
+    {"Display", req_display},
+    {"Option", req_option},
+    {"Declare", req_declare},
+    {"FrameBegin", req_framebegin},
+    {"FrameEnd", req_frameend},
+    {"WorldBegin", req_worldbegin},
+    {"WorldEnd", req_worldend},
+    {"AttributeBegin", req_attributebegin},
+    {"AttributeEnd", req_attributeend},
+    {"TransformBegin", req_transformbegin},
+    {"TransformEnd", req_transformend},
+    {"Identity", req_identity},
+    {"Translate", req_translate},
+    {"Rotate", req_rotate},
+    {"Scale", req_scale},
+    {"ConcatTransform", req_concattransform},
+    {"Transform", req_transform},
+    {"Color", req_color},
+    {"Opacity", req_opacity},
+    {"ShadingRate", req_shadingrate},
+    {"Surface", req_surface},
+    {"Attribute", req_attribute},
+    {"Sides", req_sides},
+    {"ReverseOrientation", req_reverseorientation},
+    {"Orientation", req_orientation},
+    {"Sphere", req_sphere},
+    {"Polygon", req_polygon},
+    {"PointsPolygons", req_pointspolygons},
+    {"version", req_version},
+};
+
+static void rib_run(Rib *r)
+{
+    RibArgs args = {0};
+    while (!r->stop) {
+        Token t = lex_take(r);
+        if (t.kind == TK_EOF)
+            break;
+        if (t.kind != TK_NAME) {
+            if (t.kind != TK_BAD)
+                rib_error(r, t.line, "expected a request name, found %s",
+                          t.kind == TK_NUM ? "a number" : t.kind == TK_STR ? "a string" : "'['/']'");
+            /* Skip to the next request name without more messages. */
+            while (!r->stop) {
+                Token u = lex_peek(r);
+                if (u.kind == TK_EOF || u.kind == TK_NAME)
+                    break;
+                lex_take(r);
+            }
+            sl_arena_reset(&r->req);
+            continue;
+        }
+        r->req_line = t.line;
+        memcpy(r->req_name_buf, t.name, sizeof t.name);
+        r->req_name = r->req_name_buf;
+        args.len = 0;
+        int errors_before = r->scene->nerrors;
+        rib_read_args(r, &args);
+        if (r->scene->nerrors != errors_before) {
+            /* Its arguments were malformed (and reported): skip the request. */
+            sl_arena_reset(&r->req);
+            continue;
+        }
+        RibHandler fn = NULL;
+        for (size_t i = 0; i < sizeof rib_requests / sizeof rib_requests[0]; i++)
+            if (strcmp(rib_requests[i].name, r->req_name) == 0)
+                fn = rib_requests[i].fn;
+        if (fn)
+            fn(r, &args);
+        else
+            rib_warning(r, t.line, "unknown request '%s' (skipped)", r->req_name);
+        sl_arena_reset(&r->req);
+    }
+    SL_BUF_FREE(args);
+    if (!r->stop) {
+        r->req_line = r->line;
+        r->req_name = "end of file";
+        if (r->in_world) {
+            rib_warning(r, r->line, "'WorldBegin' at line %d has no 'WorldEnd'",
+                        r->stack.len ? r->stack.data[0].line : 0);
+            for (int i = r->stack.len - 1; i >= 0; i--)
+                if (r->stack.data[i].kind == LV_WORLD) {
+                    r->stack.len = i;
+                    break;
+                }
+            rib_end_world(r);
+        }
+        if (r->in_frame)
+            rib_warning(r, r->line, "'FrameBegin' has no 'FrameEnd'");
+    }
+}
+
+static int rib_parse(Scene *scene, const char *text, size_t len, const char *name,
+                     const char *dir, const RibConfig *cfg)
+{
+    Rib r;
+    memset(&r, 0, sizeof r);
+    r.scene = scene;
+    r.diag = cfg && cfg->diag ? cfg->diag : stderr;
+    r.max_errors = cfg && cfg->max_errors > 0 ? cfg->max_errors : 20;
+    r.threads_override = cfg ? cfg->threads : 0;
+    r.world_end = cfg ? cfg->world_end : NULL;
+    r.user = cfg ? cfg->user : NULL;
+    r.file = rib_scene_str(&r, name);
+    r.src = text;
+    r.len = len;
+    r.line = 1;
+    int errors_before = scene->nerrors;
+
+    const char *extra = cfg && cfg->searchpath ? cfg->searchpath : "";
+    size_t n = strlen(extra) + strlen(dir ? dir : "") + strlen(SL_SHADER_DIR) + 8;
+    char *def = sl_malloc(n);
+    snprintf(def, n, "%s%s.%s%s:%s", extra, extra[0] ? ":" : "", dir ? ":" : "", dir ? dir : "",
+             SL_SHADER_DIR);
+    r.default_path = rib_scene_str(&r, def);
+    sl_free(def);
+    if (r.threads_override > 0)
+        scene->opt.threads = r.threads_override;
+
+    r.xform = mat4_identity();
+    Attributes *at = sl_arena_alloc(&scene->arena, sizeof *at);
+    at->color[0] = at->color[1] = at->color[2] = 1.0f;
+    at->opacity[0] = at->opacity[1] = at->opacity[2] = 1.0f;
+    at->shading_rate = 1.0f;
+    at->trace_bias = -1.0f;
+    at->visible_camera = 1;
+    at->visible_trace = 1;
+    at->sides = 2;
+    SL_PUSH(scene->attrs, at);
+    r.attr = at;
+
+    rib_run(&r);
+
+    SL_BUF_FREE(r.frame_opt.displays);
+    SL_BUF_FREE(r.stack);
+    SL_BUF_FREE(r.decls);
+    SL_BUF_FREE(r.shader_cache);
+    sl_arena_free(&r.req);
+    return scene->nerrors > errors_before ? -1 : 0;
+}
+
+int rib_parse_mem(Scene *scene, const char *text, size_t len, const char *name,
+                  const RibConfig *cfg)
+{
+    return rib_parse(scene, text, len, name ? name : "<memory>", NULL, cfg);
+}
+
+int rib_parse_file(Scene *scene, const char *path, const RibConfig *cfg)
+{
+    FILE *diag = cfg && cfg->diag ? cfg->diag : stderr;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        fprintf(diag, "%s: error: cannot open RIB file: %s\n", path, strerror(errno));
+        scene->nerrors++;
+        return -1;
+    }
+    size_t cap = 1 << 16, len = 0, got;
+    char *text = sl_malloc(cap);
+    while ((got = fread(text + len, 1, cap - len, f)) > 0) {
+        len += got;
+        if (len == cap)
+            text = sl_realloc(text, cap *= 2);
+    }
+    int rerr = ferror(f);
+    fclose(f);
+    if (rerr) {
+        fprintf(diag, "%s: error: cannot read RIB file\n", path);
+        scene->nerrors++;
+        sl_free(text);
+        return -1;
+    }
+    const char *slash = strrchr(path, '/');
+    char *dir = slash ? sl_strndup(path, (size_t)(slash - path) + (slash == path)) : NULL;
+    int rc = rib_parse(scene, text, len, path, dir, cfg);
+    sl_free(dir);
+    sl_free(text);
+    return rc;
+}

@@ -1,0 +1,41 @@
+/* rib.h: reading a RenderMan Interface Bytestream (ASCII RIB) into a Scene.
+ *
+ * The reader tokenises the text, groups each request with its arguments
+ * (positional values, then "type name" value parameter pairs), and plays the
+ * requests against a graphics state (attribute and transform stacks) that
+ * emits primitives into the Scene. At every WorldEnd the scene is complete:
+ * the reader calls `world_end` so the caller can render it; the next
+ * WorldBegin starts a fresh primitive list while options persist.
+ *
+ * Diagnostics go to `diag` as "file:line: error: message" (or warning); an
+ * unknown request is a warning and is skipped, a malformed one an error, and
+ * parsing goes on after both. The Scene counts them (nwarnings, nerrors). */
+#ifndef RENDER_RIB_H
+#define RENDER_RIB_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "scene.h"
+
+typedef void (*RibWorldFn)(Scene *scene, void *user);
+
+typedef struct {
+    FILE *diag;              /* where messages go; NULL: stderr */
+    const char *searchpath;  /* searched for shaders before the defaults (--searchpath); may be NULL */
+    int threads;             /* > 0: overrides Option "render" "threads" (-t) */
+    RibWorldFn world_end;    /* called at each WorldEnd with the complete scene; may be NULL */
+    void *user;              /* handed to world_end */
+    int max_errors;          /* stop after this many errors; 0: 20 */
+} RibConfig;
+
+/* Parse the RIB file at `path` into `scene` (scene_init'ed by the caller).
+ * cfg may be NULL. Returns 0, or -1 when there were errors (including a file
+ * that cannot be read). */
+int rib_parse_file(Scene *scene, const char *path, const RibConfig *cfg);
+
+/* The same over text in memory; `name` stands for the file in messages and
+ * shaders are searched relative to the current directory. */
+int rib_parse_mem(Scene *scene, const char *text, size_t len, const char *name,
+                  const RibConfig *cfg);
+
+#endif

@@ -1,0 +1,115 @@
+/* scene.h: the renderer's scene description, what the RIB reader builds and
+ * the rest of the renderer consumes (data flows one way: rib.c fills a Scene,
+ * reyes.c renders it into a Film, display.c writes the Film).
+ *
+ * Spaces: every primitive keeps its object-to-camera matrix. Camera space is
+ * the shading language's "current" space (x right, y up, z into the screen,
+ * left-handed). World space is what the BVH traces in (world_to_camera maps
+ * between). Matrices are row-major 4x4 applied to row vectors as in the
+ * RenderMan Interface (p' = p * M), so a RIB ConcatTransform's 16 numbers load
+ * directly. */
+#ifndef RENDER_SCENE_H
+#define RENDER_SCENE_H
+
+#include <stdint.h>
+#include "../vm/base.h"
+#include "../vm/vm.h"
+
+typedef struct { float m[4][4]; } Mat4;
+
+Mat4 mat4_identity(void);
+Mat4 mat4_mul(Mat4 a, Mat4 b);                  /* a then b: p * a * b */
+Mat4 mat4_translate(float x, float y, float z);
+Mat4 mat4_scale(float x, float y, float z);
+Mat4 mat4_rotate(float degrees, float x, float y, float z); /* RiRotate */
+int mat4_invert(Mat4 m, Mat4 *out);             /* 0 on success, -1 singular */
+void mat4_point(const Mat4 *m, const float p[3], float out[3]);   /* w divide */
+void mat4_vector(const Mat4 *m, const float v[3], float out[3]);  /* no translation */
+/* Normals transform by the inverse transpose: pass the inverse of the point matrix. */
+void mat4_normal(const Mat4 *inverse, const float n[3], float out[3]);
+
+typedef enum { PROJ_PERSPECTIVE, PROJ_ORTHOGRAPHIC } Projection;
+typedef enum { FILTER_BOX, FILTER_GAUSSIAN, FILTER_TRIANGLE, FILTER_CATMULLROM } FilterType;
+
+typedef struct {
+    char *name;          /* file name, e.g. "ao.exr" */
+    char *type;          /* "file", "openexr", "png", "tiff", ... as given */
+    char *mode;          /* "rgb" or "rgba" */
+    int exr_half;        /* 1: half (default for .exr), 0: float ("exrpixeltype" "float") */
+    int exr_uncompressed; /* "compression" "none"; default zip */
+    int bits;            /* PNG/TIFF bits per channel ("int bits" 8|16); 0: 8 PNG, 16 TIFF */
+} DisplaySpec;
+
+typedef struct {
+    int xres, yres;
+    float pixel_aspect;
+    Projection projection;
+    float fov;               /* degrees, perspective */
+    int have_screenwindow;
+    float screenwindow[4];   /* left right bottom top */
+    float near_clip, far_clip;
+    int xsamples, ysamples;  /* PixelSamples */
+    FilterType filter;
+    float filter_width[2];   /* PixelFilter widths in pixels */
+    int bucket_size;         /* pixels, default 32 */
+    int threads;             /* 0 = all cores */
+    char *shader_path;       /* Option "searchpath" "shader", ':' separated; may be NULL */
+    SL_BUF(DisplaySpec) displays;
+    Mat4 world_to_camera;    /* the transform current at WorldBegin */
+} Options;
+
+typedef struct {
+    float color[3];          /* Color (Cs) */
+    float opacity[3];        /* Opacity (Os) */
+    float shading_rate;      /* ShadingRate, in pixels of area per micropolygon */
+    const VmInstance *surface; /* Surface instance, NULL: the default (matte-like) */
+    float trace_bias;        /* Attribute "trace" "bias"; < 0: automatic */
+    int visible_camera;      /* Attribute "visibility" "camera" */
+    int visible_trace;       /* Attribute "visibility" "trace" (ray services see it) */
+    int sides;               /* Sides 1 or 2 */
+    int orientation_inside;  /* ReverseOrientation / Orientation "inside"|"lh"... */
+    const char *source_file; /* RIB file and line that created the primitive, for messages */
+    int source_line;
+} Attributes;
+
+typedef enum { PRIM_SPHERE, PRIM_PATCH } PrimType;
+
+/* Every primitive is a parametric surface over (u, v) in [0,1]^2 that the
+ * REYES path splits and dices:
+ *   PRIM_SPHERE  radius, zmin, zmax, thetamax (RiSphere, degrees)
+ *   PRIM_PATCH   a bilinear patch through 4 points (a Polygon is cut into
+ *                patches: a quad is one patch, a triangle a degenerate one,
+ *                an n-gon a fan of them), with optional per-corner normals,
+ *                s,t and u,v ranges as RiPolygon defines them */
+typedef struct {
+    PrimType type;
+    uint32_t id;             /* unique, stable across runs: used to seed random() */
+    const Attributes *attr;  /* shared, owned by the scene */
+    Mat4 obj_to_camera;
+    Mat4 camera_to_obj;
+    union {
+        struct { float radius, zmin, zmax, thetamax; } sphere;
+        struct {
+            float P[4][3];   /* object space, order (0,0) (1,0) (0,1) (1,1) */
+            int has_N;
+            float N[4][3];
+            float st[4][2];  /* texture coordinates at the corners */
+        } patch;
+    } u;
+} Prim;
+
+typedef struct {
+    SlArena arena;           /* everything the scene owns */
+    Options opt;
+    SL_BUF(Prim) prims;
+    SL_BUF(Attributes *) attrs;
+    SL_BUF(VmShader *) shaders;       /* loaded once per name */
+    SL_BUF(VmInstance *) instances;
+    unsigned needs_services;          /* OR over every surface in the scene */
+    int nwarnings, nerrors;
+} Scene;
+
+void scene_init(Scene *s);
+void scene_free(Scene *s);
+
+#endif

@@ -1,0 +1,211 @@
+/* shade.c: shading a diced grid, and the services rendrib offers shaders.
+ *
+ * grid_shade fills the grid's remaining shading globals (Cs and Os from the
+ * attributes, Ci = 0 and Oi = Os before the shader runs), hands every slab
+ * to the VM in place and runs the surface instance, or the built-in default
+ * surface Ci = Os Cs (0.2 + 0.8 |N . normalize(I)|), Oi = Os when the
+ * primitive has none (Ci premultiplied by Oi, as RenderMan shaders leave
+ * it, so the hider composites colours directly). Afterwards every
+ * non-finite Ci/Oi value is replaced by 0 and counted.
+ *
+ * The services: rayhittest goes to trace_closest with the grid's ray bias
+ * (Attribute "trace" "bias", or the scene's automatic bias); diag prints
+ * each (file, line, message) once per render however many grids and
+ * threads report it; print writes to stdout under the shared lock. The host
+ * pointer is the thread's ShadeHost, so ray counts and trace times are
+ * per-thread counters summed by reyes.c. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include "grid.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void grid_shared_init(ShadeShared *sh)
+{
+    memset(sh, 0, sizeof *sh);
+    pthread_mutex_init(&sh->lock, NULL);
+    sh->err = stderr;
+    sh->out = stdout;
+}
+
+void grid_shared_free(ShadeShared *sh)
+{
+    for (int i = 0; i < sh->seen.len; i++)
+        sl_free(sh->seen.data[i]);
+    SL_BUF_FREE(sh->seen);
+    pthread_mutex_destroy(&sh->lock);
+}
+
+void grid_warn_once(ShadeShared *sh, VmDiagLevel level, const char *file, int line,
+                    const char *msg)
+{
+    char key[1024];
+    snprintf(key, sizeof key, "%s\n%d\n%s", file ? file : "", line, msg);
+    pthread_mutex_lock(&sh->lock);
+    int seen = 0;
+    for (int i = 0; i < sh->seen.len && !seen; i++)
+        seen = strcmp(sh->seen.data[i], key) == 0;
+    if (!seen) {
+        SL_PUSH(sh->seen, sl_strdup(key));
+        sh->nwarnings++;
+        const char *kind = level == VM_DIAG_ERROR ? "error" : "warning";
+        if (file)
+            fprintf(sh->err, "%s:%d: %s: %s\n", file, line, kind, msg);
+        else
+            fprintf(sh->err, "rendrib: %s: %s\n", kind, msg);
+        fflush(sh->err);
+    }
+    pthread_mutex_unlock(&sh->lock);
+}
+
+static void svc_rayhittest(void *host, const VmRayBatch *rays, VmRayHits *out)
+{
+    ShadeHost *h = host;
+    if (!h->trace) {
+        for (int i = 0; i < rays->n; i++) {
+            if (!rays->mask[i])
+                continue;
+            out->dist[i] = VM_RAY_MISS;
+            for (int c = 0; c < 3; c++) {
+                out->ph[c][i] = rays->org[c][i];
+                out->nh[c][i] = 0.0f;
+            }
+        }
+        return;
+    }
+    double t0 = now();
+    uint64_t n = 0;
+    trace_closest(h->trace, rays, h->bias, out, &n);
+    h->rays += n;
+    h->t_trace += now() - t0;
+}
+
+static void svc_diag(void *host, VmDiagLevel level, const char *file, int line, const char *msg)
+{
+    ShadeHost *h = host;
+    if (level == VM_DIAG_ERROR)
+        h->shader_errors++;
+    grid_warn_once(h->shared, level, file ? file : "<shader>", line, msg);
+}
+
+static void svc_print(void *host, const char *text)
+{
+    ShadeHost *h = host;
+    pthread_mutex_lock(&h->shared->lock);
+    fputs(text, h->shared->out);
+    pthread_mutex_unlock(&h->shared->lock);
+}
+
+static const VmServices services = { svc_rayhittest, svc_diag, svc_print };
+
+const VmServices *grid_services(void) { return &services; }
+
+void grid_host_free(ShadeHost *h)
+{
+    if (h->exec)
+        vm_exec_free(h->exec);
+    h->exec = NULL;
+}
+
+static void default_surface(Grid *g)
+{
+    int S = g->stride;
+    for (int k = 0; k < g->n; k++) {
+        float ix = g->I[k], iy = g->I[S + k], iz = g->I[2 * S + k];
+        float l = sqrtf(ix * ix + iy * iy + iz * iz);
+        float d = 0.0f;
+        if (l > 0.0f)
+            d = (g->N[k] * ix + g->N[S + k] * iy + g->N[2 * S + k] * iz) / l;
+        float f = 0.2f + 0.8f * fabsf(d);
+        for (int c = 0; c < 3; c++) {
+            g->Oi[c * S + k] = g->Os[c * S + k];
+            g->Ci[c * S + k] = g->Os[c * S + k] * g->Cs[c * S + k] * f;
+        }
+    }
+}
+
+static uint64_t scrub(float *x, int n, int S)
+{
+    uint64_t bad = 0;
+    for (int c = 0; c < 3; c++)
+        for (int k = 0; k < n; k++)
+            if (!isfinite(x[c * S + k])) {
+                x[c * S + k] = 0.0f;
+                bad++;
+            }
+    return bad;
+}
+
+int grid_shade(ShadeHost *h, Grid *g, const Prim *p, SlArena *a)
+{
+    int S = g->stride;
+    static const float one[3] = { 1.0f, 1.0f, 1.0f };
+    const Attributes *at = p->attr;
+    const float *cs = at ? at->color : one, *os = at ? at->opacity : one;
+    g->Cs = grid_slab(a, S, 3);
+    g->Os = grid_slab(a, S, 3);
+    g->Ci = grid_slab(a, S, 3);
+    g->Oi = grid_slab(a, S, 3);
+    for (int c = 0; c < 3; c++)
+        for (int k = 0; k < g->n; k++) {
+            g->Cs[c * S + k] = cs[c];
+            g->Os[c * S + k] = os[c];
+            g->Oi[c * S + k] = os[c];
+        }
+    int rc = 0;
+    const char *name = "default";
+    if (at && at->surface) {
+        name = vm_shader_slo(vm_instance_shader(at->surface))->name;
+        if (!h->exec)
+            h->exec = vm_exec_new(grid_services(), h);
+        VmGrid vg;
+        memset(&vg, 0, sizeof vg);
+        vg.n = g->n;
+        vg.stride = S;
+        vg.nu = g->nu;
+        vg.nv = g->nv;
+        vg.seed = g->seed;
+        vg.raylevel = h->raylevel;
+        vg.g[GL_P] = g->P;
+        vg.g[GL_N] = g->N;
+        vg.g[GL_Ng] = g->Ng;
+        vg.g[GL_I] = g->I;
+        vg.g[GL_E] = g->E;
+        vg.g[GL_s] = g->s;
+        vg.g[GL_t] = g->t;
+        vg.g[GL_u] = g->u;
+        vg.g[GL_v] = g->v;
+        vg.g[GL_du] = g->du;
+        vg.g[GL_dv] = g->dv;
+        vg.g[GL_dPdu] = g->dPdu;
+        vg.g[GL_dPdv] = g->dPdv;
+        vg.g[GL_Cs] = g->Cs;
+        vg.g[GL_Os] = g->Os;
+        vg.g[GL_Ci] = g->Ci;
+        vg.g[GL_Oi] = g->Oi;
+        h->bias = at->trace_bias >= 0.0f ? at->trace_bias
+                  : h->trace ? trace_default_bias(h->trace) : 0.0f;
+        uint64_t errors = h->shader_errors;
+        rc = vm_run(h->exec, at->surface, &vg);
+        if (rc < 0 && h->shader_errors == errors)
+            h->shader_errors++;
+    } else {
+        default_surface(g);
+    }
+    uint64_t bad = scrub(g->Ci, g->n, S) + scrub(g->Oi, g->n, S);
+    if (bad) {
+        h->nonfinite += bad;
+        char msg[256];
+        snprintf(msg, sizeof msg, "shader '%s' produced non-finite Ci or Oi (replaced by 0)",
+                 name ? name : "?");
+        grid_warn_once(h->shared, VM_DIAG_WARNING, NULL, 0, msg);
+    }
+    return rc;
+}

@@ -1,0 +1,264 @@
+/* trace.c: the ray services of trace.h over a BVH of world-space triangles.
+ *
+ * trace_build tessellates the trace-visible primitives (tess.c), builds the
+ * BVH over the triangles' boxes and centres (bvh.c), and stores the
+ * triangles again in the BVH's leaf order so that a leaf is one contiguous
+ * run of them. The automatic bias is 1e-4 times the diagonal of the world
+ * bound of all triangles (0 for a scene with none).
+ *
+ * trace_closest converts each active camera-space ray at this boundary: it
+ * normalises the direction, offsets the origin by the bias, and carries both
+ * to world space with the same affine map. Since the map is linear along
+ * the ray, the world-space ray parameter is the camera-space distance from
+ * the offset origin, so no distance needs converting back; the hit point is
+ * computed in camera space from it and only the normal is transformed (by
+ * the inverse transpose). The triangle test is the watertight one of Woop,
+ * Benthin and Wald (JCGT 2013): per ray, the axis where the direction is
+ * largest becomes z and the other two are sheared so the ray runs along z;
+ * per triangle, 2D edge functions decide the hit with no epsilon, falling
+ * back to double precision when one of them is exactly zero, so rays cannot
+ * slip between triangles that share an edge. */
+#include "trace.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "../vm/base.h"
+#include "../vm/services.h"
+#include "bvh.h"
+#include "tess.h"
+
+typedef struct {
+    float v[3][3];
+} TraceTri;
+
+struct TraceScene {
+    Bvh bvh;
+    TraceTri *tris;          /* in BVH leaf order */
+    int ntris;
+    Mat4 camera_to_world;
+    float bias;
+};
+
+/* Per-ray state of the watertight test. */
+typedef struct {
+    const TraceTri *tris;
+    int kx, ky, kz;          /* the ray runs along kz; kx, ky keep the winding */
+    float sx, sy, sz;        /* shear */
+    float o[3];              /* origin */
+    uint32_t hit;            /* triangle of the last reported hit */
+} TraceRayCtx;
+
+static void setup_ray(TraceRayCtx *c, const BvhRay *ray)
+{
+    const float *d = ray->dir;
+    float ax = fabsf(d[0]), ay = fabsf(d[1]), az = fabsf(d[2]);
+    c->kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    c->kx = c->kz == 2 ? 0 : c->kz + 1;
+    c->ky = c->kx == 2 ? 0 : c->kx + 1;
+    if (d[c->kz] < 0) {
+        int t = c->kx;
+        c->kx = c->ky;
+        c->ky = t;
+    }
+    c->sz = 1.0f / d[c->kz];
+    c->sx = d[c->kx] * c->sz;
+    c->sy = d[c->ky] * c->sz;
+    memcpy(c->o, ray->org, sizeof c->o);
+}
+
+/* Hit distance of the ray with tri in (tmin, tmax], or a negative value. */
+static inline float tri_hit(const TraceTri *tri, const TraceRayCtx *c, float tmin, float tmax)
+{
+    const int kx = c->kx, ky = c->ky, kz = c->kz;
+    float az = tri->v[0][kz] - c->o[kz], bz = tri->v[1][kz] - c->o[kz], cz = tri->v[2][kz] - c->o[kz];
+    float ax = tri->v[0][kx] - c->o[kx] - c->sx * az, ay = tri->v[0][ky] - c->o[ky] - c->sy * az;
+    float bx = tri->v[1][kx] - c->o[kx] - c->sx * bz, by = tri->v[1][ky] - c->o[ky] - c->sy * bz;
+    float cx = tri->v[2][kx] - c->o[kx] - c->sx * cz, cy = tri->v[2][ky] - c->o[ky] - c->sy * cz;
+    float u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+    if (u == 0 || v == 0 || w == 0) {
+        u = (float)((double)cx * by - (double)cy * bx);
+        v = (float)((double)ax * cy - (double)ay * cx);
+        w = (float)((double)bx * ay - (double)by * ax);
+    }
+    if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0))
+        return -1.0f;
+    float det = u + v + w;
+    if (det == 0)
+        return -1.0f;
+    float t = (u * az + v * bz + w * cz) * c->sz / det;
+    return t > tmin && t <= tmax ? t : -1.0f;
+}
+
+static int leaf_closest(void *vctx, BvhRay *ray, uint32_t first, uint32_t count)
+{
+    TraceRayCtx *c = vctx;
+    int hit = 0;
+    for (uint32_t i = first; i < first + count; i++) {
+        float t = tri_hit(&c->tris[i], c, ray->tmin, ray->tmax);
+        if (t >= 0) {
+            ray->tmax = t;
+            c->hit = i;
+            hit = 1;
+        }
+    }
+    return hit;
+}
+
+static void set_err(char *err, size_t errlen, const char *msg)
+{
+    if (err && errlen)
+        snprintf(err, errlen, "%s", msg);
+}
+
+/* On failure: NULL, and in err a bare message for the caller to prefix. */
+TraceScene *trace_build(const Scene *scene, char *err, size_t errlen)
+{
+    Mat4 c2w;
+    if (mat4_invert(scene->opt.world_to_camera, &c2w) != 0) {
+        set_err(err, errlen, "the world-to-camera transform is singular");
+        return NULL;
+    }
+    TessTriBuf tb = { 0 };
+    tess_scene(scene, &c2w, &tb);
+    int n = tb.len;
+    BvhBox *box = sl_malloc((size_t)(n ? n : 1) * sizeof *box);
+    float (*centre)[3] = sl_malloc((size_t)(n ? n : 1) * sizeof *centre);
+    float lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3] = { -INFINITY, -INFINITY, -INFINITY };
+    for (int i = 0; i < n; i++) {
+        const TessTri *t = &tb.data[i];
+        for (int a = 0; a < 3; a++) {
+            float mn = t->p[0][a], mx = t->p[0][a];
+            mn = t->p[1][a] < mn ? t->p[1][a] : mn;
+            mx = t->p[1][a] > mx ? t->p[1][a] : mx;
+            mn = t->p[2][a] < mn ? t->p[2][a] : mn;
+            mx = t->p[2][a] > mx ? t->p[2][a] : mx;
+            box[i].lo[a] = mn;
+            box[i].hi[a] = mx;
+            centre[i][a] = 0.5f * (mn + mx);
+            lo[a] = mn < lo[a] ? mn : lo[a];
+            hi[a] = mx > hi[a] ? mx : hi[a];
+        }
+    }
+    TraceScene *ts = sl_calloc(1, sizeof *ts);
+    ts->camera_to_world = c2w;
+    if (bvh_build(&ts->bvh, box, (const float (*)[3])centre, n, NULL) != 0) {
+        set_err(err, errlen, "too many triangles to trace");
+        sl_free(box);
+        sl_free(centre);
+        SL_BUF_FREE(tb);
+        sl_free(ts);
+        return NULL;
+    }
+    ts->ntris = n;
+    ts->tris = sl_malloc((size_t)(n ? n : 1) * sizeof *ts->tris);
+    for (int i = 0; i < n; i++)
+        memcpy(ts->tris[i].v, tb.data[ts->bvh.prims[i]].p, sizeof ts->tris[i].v);
+    if (n > 0) {
+        double d2 = 0;
+        for (int a = 0; a < 3; a++)
+            d2 += ((double)hi[a] - lo[a]) * ((double)hi[a] - lo[a]);
+        ts->bias = (float)(1e-4 * sqrt(d2));
+    }
+    sl_free(box);
+    sl_free(centre);
+    SL_BUF_FREE(tb);
+    return ts;
+}
+
+void trace_free(TraceScene *ts)
+{
+    if (!ts)
+        return;
+    bvh_free(&ts->bvh);
+    sl_free(ts->tris);
+    sl_free(ts);
+}
+
+size_t trace_triangle_count(const TraceScene *ts)
+{
+    return ts ? (size_t)ts->ntris : 0;
+}
+
+float trace_default_bias(const TraceScene *ts)
+{
+    return ts ? ts->bias : 0;
+}
+
+/* The unit direction of d in out, or 0 when it has none (zero, NaN, inf). */
+static int unit_dir(const float d[3], float out[3])
+{
+    float m = fabsf(d[0]);
+    m = fabsf(d[1]) > m ? fabsf(d[1]) : m;
+    m = fabsf(d[2]) > m ? fabsf(d[2]) : m;
+    if (!(m > 0) || !isfinite(m) || isnan(d[0]) || isnan(d[1]) || isnan(d[2]))
+        return 0;
+    float im = 1.0f / m;
+    float s[3] = { d[0] * im, d[1] * im, d[2] * im };
+    float il = 1.0f / sqrtf(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    for (int k = 0; k < 3; k++)
+        out[k] = s[k] * il;
+    return 1;
+}
+
+void trace_closest(const TraceScene *ts, const VmRayBatch *rays, float bias,
+                   VmRayHits *out, uint64_t *nrays)
+{
+    if (!(bias > 0) || !isfinite(bias))
+        bias = 0;
+    uint64_t traced = 0;
+    TraceRayCtx c;
+    c.tris = ts ? ts->tris : NULL;
+    for (int i = 0; i < rays->n; i++) {
+        if (!rays->mask[i])
+            continue;
+        float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
+        float d[3];
+        int hit = 0;
+        float t = 0, oc[3];
+        if (ts && unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) &&
+            isfinite(o[0]) && isfinite(o[1]) && isfinite(o[2])) {
+            traced++;
+            for (int k = 0; k < 3; k++)
+                oc[k] = o[k] + bias * d[k];
+            BvhRay r;
+            mat4_point(&ts->camera_to_world, oc, r.org);
+            mat4_vector(&ts->camera_to_world, d, r.dir);
+            r.tmin = 0;
+            r.tmax = INFINITY;
+            setup_ray(&c, &r);
+            if (bvh_closest(&ts->bvh, &r, leaf_closest, &c)) {
+                hit = 1;
+                t = r.tmax;
+            }
+        }
+        if (!hit) {
+            out->dist[i] = VM_RAY_MISS;
+            for (int k = 0; k < 3; k++) {
+                out->ph[k][i] = o[k];
+                out->nh[k][i] = 0;
+            }
+            continue;
+        }
+        const TraceTri *tri = &ts->tris[c.hit];
+        float e1[3], e2[3], nw[3], nc[3];
+        for (int k = 0; k < 3; k++) {
+            e1[k] = tri->v[1][k] - tri->v[0][k];
+            e2[k] = tri->v[2][k] - tri->v[0][k];
+        }
+        nw[0] = e1[1] * e2[2] - e1[2] * e2[1];
+        nw[1] = e1[2] * e2[0] - e1[0] * e2[2];
+        nw[2] = e1[0] * e2[1] - e1[1] * e2[0];
+        mat4_normal(&ts->camera_to_world, nw, nc);
+        float un[3];
+        if (!unit_dir(nc, un))
+            un[0] = un[1] = un[2] = 0;
+        out->dist[i] = t + bias;
+        for (int k = 0; k < 3; k++) {
+            out->ph[k][i] = oc[k] + t * d[k];
+            out->nh[k][i] = un[k];
+        }
+    }
+    if (nrays)
+        *nrays += traced;
+}

@@ -1,0 +1,161 @@
+/* ast.h: the syntax tree the back half of the compiler works on, and the
+ * entry points of the stages after the preprocessor.
+ *
+ * One Node type serves every expression and statement; its kind (the
+ * AST_NODE_LIST table) says which fields are used. Operators are one table
+ * (AST_OP_LIST) with their spelling and binary precedence, read by the
+ * parser, the checker and the dumper alike. The parser fills the syntax
+ * fields; check.c fills type, var, row and func and inserts conversions as
+ * ND_CAST nodes; uv.c replaces calls of user functions by ND_INLINE copies
+ * of their bodies and sets the varying marks; emit.c lowers the result.
+ *
+ *   parse_program  tokens          -> Program        (parse.c)
+ *   check_program  Program         -> typed Program  (check.c)
+ *   uv_program     typed Program   -> inlined, uniform/varying marks (uv.c)
+ *   emit_shader    one shader Func -> SloShader      (emit.c) */
+#ifndef SLC_AST_H
+#define SLC_AST_H
+
+#include "slc.h"
+
+/* X(enum, name in dumps) */
+#define AST_NODE_LIST(X)                                                    \
+    X(ND_NUM,      "num")      /* num */                                     \
+    X(ND_STR,      "str")      /* str */                                     \
+    X(ND_IDENT,    "ident")    /* str = name; var after check */            \
+    X(ND_UNARY,    "unary")    /* op a */                                    \
+    X(ND_BINARY,   "binary")   /* a op b */                                  \
+    X(ND_ASSIGN,   "assign")   /* a op= b; a is an ND_IDENT */              \
+    X(ND_COND,     "cond")     /* a ? b : c */                               \
+    X(ND_CALL,     "call")     /* str(list); row or func after check */      \
+    X(ND_CAST,     "cast")     /* (ctype) a; implicit when `implicit` */     \
+    X(ND_CTOR,     "ctor")     /* ctype [str space] (list of 1 or 3) */      \
+    X(ND_INLINE,   "inline")   /* func's body a, bindings list, var = result */ \
+    X(ND_BLOCK,    "block")    /* { list } */                                \
+    X(ND_DECL,     "decl")     /* list of ND_VARDECL */                      \
+    X(ND_VARDECL,  "vardecl")  /* str = name, a = initialiser; var */        \
+    X(ND_IF,       "if")       /* if (a) b else c */                         \
+    X(ND_FOR,      "for")      /* for (a; b; c) d */                         \
+    X(ND_WHILE,    "while")    /* while (a) b */                             \
+    X(ND_RETURN,   "return")   /* return [a] */                              \
+    X(ND_BREAK,    "break")                                                  \
+    X(ND_CONTINUE, "continue")                                               \
+    X(ND_EXPR,     "expr")     /* a; */                                      \
+    X(ND_EMPTY,    "empty")
+
+typedef enum {
+#define X(e, name) e,
+    AST_NODE_LIST(X)
+#undef X
+    ND_COUNT
+} NodeKind;
+
+/* X(enum, spelling, binary precedence (0: not binary), right-assoc)
+ * Precedence follows RISpec 3.2 (lowest to highest): assignment, ?:, ||,
+ * &&, == !=, < > <= >=, + -, ^ (cross), * /, . (dot), then unary - and !. */
+#define AST_OP_LIST(X)              \
+    X(AOP_NONE,   "",   0, 0)       \
+    X(AOP_SET,    "=",  1, 1)       \
+    X(AOP_ADDSET, "+=", 1, 1)       \
+    X(AOP_SUBSET, "-=", 1, 1)       \
+    X(AOP_MULSET, "*=", 1, 1)       \
+    X(AOP_DIVSET, "/=", 1, 1)       \
+    X(AOP_COND,   "?",  2, 1)       \
+    X(AOP_OR,     "||", 3, 0)       \
+    X(AOP_AND,    "&&", 4, 0)       \
+    X(AOP_EQ,     "==", 5, 0)       \
+    X(AOP_NE,     "!=", 5, 0)       \
+    X(AOP_LT,     "<",  6, 0)       \
+    X(AOP_GT,     ">",  6, 0)       \
+    X(AOP_LE,     "<=", 6, 0)       \
+    X(AOP_GE,     ">=", 6, 0)       \
+    X(AOP_ADD,    "+",  7, 0)       \
+    X(AOP_SUB,    "-",  7, 0)       \
+    X(AOP_CROSS,  "^",  8, 0)       \
+    X(AOP_MUL,    "*",  9, 0)       \
+    X(AOP_DIV,    "/",  9, 0)       \
+    X(AOP_DOT,    ".",  10, 0)      \
+    X(AOP_NEG,    "-",  0, 0)       \
+    X(AOP_NOT,    "!",  0, 0)
+
+typedef enum {
+#define X(e, sp, prec, rassoc) e,
+    AST_OP_LIST(X)
+#undef X
+    AOP_COUNT
+} AstOp;
+
+const char *ast_op_spelling(AstOp op);
+const char *ast_node_name(NodeKind k);
+
+/* Declared storage class. */
+typedef enum { DS_NONE, DS_UNIFORM, DS_VARYING } DeclStorage;
+
+typedef struct Var Var;
+typedef struct Func Func;
+typedef struct Node Node;
+
+struct Var {
+    const char *name;
+    SlType type;
+    DeclStorage decl;      /* as written (parameters without one: DS_UNIFORM) */
+    int global;            /* SlGlobal, or -1 */
+    int is_param, is_output;
+    SrcLoc loc;            /* declaration */
+    int varying;           /* uv result */
+    int uv_reported;       /* an error about this variable was given */
+    int reg;               /* emit: register, -1 before */
+};
+
+struct Node {
+    NodeKind kind;
+    SrcLoc loc;
+    AstOp op;
+    Node *a, *b, *c, *d;   /* operands / condition, branches, loop parts */
+    Node *list;            /* block statements, call arguments, declarators */
+    Node *next;            /* sibling in a list */
+    double num;
+    const char *str;       /* identifier, string literal, call name, space */
+    SlType ctype;          /* cast, constructor and declaration type */
+    DeclStorage decl;      /* ND_DECL */
+    int is_output;         /* ND_DECL in a parameter list */
+    int implicit;          /* ND_CAST made by the checker */
+    int height;            /* expression depth, bounded by the parser */
+    /* check */
+    SlType type;
+    Var *var;
+    int row;               /* ND_CALL: builtin row, -1 */
+    Func *func;            /* ND_CALL: user function; ND_INLINE: inlined */
+    /* uv */
+    int varying;           /* expression varying / construct runs under masks */
+};
+
+struct Func {
+    const char *name;
+    SrcLoc loc;
+    int is_shader;
+    SlShaderType stype;
+    SlType ret;
+    Node *params;          /* ND_DECL list (is_output, decl, ctype, list) */
+    Node *body;            /* ND_BLOCK */
+    Var **pvars;           /* check: one Var per parameter name, in order */
+    int npvars;
+    Func *next;
+    int visiting;          /* uv: inlining stack */
+};
+
+typedef struct {
+    Func *funcs;           /* functions and shaders in source order */
+    Var *globals[GL_COUNT];
+} Program;
+
+#define SLC_MAX_DEPTH 1000
+
+Program *parse_program(Slc *c, Token *toks);
+/* The tree as S-expressions, for tests: "(+ a (* b c))". sl_malloc'd. */
+char *parse_dump(const Node *n);
+int check_program(Slc *c, Program *prog);   /* number of new errors */
+int uv_program(Slc *c, Program *prog);      /* number of new errors */
+SloShader *emit_shader(Slc *c, Program *prog, Func *shader);
+
+#endif

@@ -1,0 +1,1033 @@
+/* emit.c: one checked, inlined shader -> SloShader (vm/slo.h, vm/opcodes.h).
+ *
+ * Lowering writes a list of instructions whose jump operands are label
+ * numbers; layout() then drops deleted instructions, turns labels into
+ * code addresses and builds the line table, so the -O2 passes can delete
+ * and rewrite instructions freely. Every value lives in a register:
+ * variables and parameters get one each (named, for -S), a global one
+ * register bound to its SlGlobal, constants one uniform preloaded register
+ * per distinct value, and every intermediate result a fresh temporary whose
+ * storage follows the VM's rule (varying iff a source is).
+ *
+ * Control flow. A uniform condition is a plain conditional jump. A varying
+ * one runs under the run mask exec (mask registers are varying 0/1 floats):
+ *
+ *   if (c) A else B          c = cond; mask.get s
+ *                            mask.and c; jmp.none Lelse; A
+ *                    Lelse:  mask.get t; mask.setandnot s c; jmp.none Lend; B
+ *                    Lend:   mask.or t
+ *
+ * Lanes that left A (break, continue, return) are off at Lelse, so t lacks
+ * them; s & !c are exactly the lanes that take B; the final or brings back
+ * the lanes that finished A. Without an else the tail is
+ * `Lelse: mask.get t; mask.setandnot s c; mask.or t`.
+ *
+ *   loop                     init; mask.get sloop; mask.zero cont
+ *                    Ltop:   c = cond; mask.and c; jmp.none Lexit; body
+ *                    Lcont:  mask.or cont; mask.zero cont; step; jmp Ltop
+ *                    Lexit:  mask.setandnot sloop gone   (mask.set sloop if
+ *                                                         nothing returns)
+ *
+ * continue is `mask.addto cont; mask.clear`, break is `mask.clear` (those
+ * lanes stay off until Lexit restores the loop's entry lanes), return is
+ * `mask.addto gone; mask.clear` after storing the result. An inlined
+ * function saves exec at its entry and restores it at its end; lanes that
+ * return from the shader body itself just stay off. Returns, breaks and
+ * continues under uniform control are plain jumps (a top-level one `end`).
+ *
+ * -O2 adds constant folding of float arithmetic (and of constant triples),
+ * retargeting `op T ...; mov X T` into `op X ...`, removal of dead
+ * temporaries, and compaction of the register table. */
+#include <string.h>
+#include "ast.h"
+#include "../vm/opcodes.h"
+
+static const char *const op_formats[] = {
+#define X(e, mn, fmt, doc) fmt,
+    VM_OPCODE_LIST(X)
+#undef X
+};
+
+typedef struct {
+    int op, nops, ops;     /* operands at ops[ops .. ops+nops) */
+    uint32_t file, line;
+    int dead;
+} Insn;
+
+typedef struct ELoop ELoop;
+struct ELoop {
+    ELoop *up;
+    int varying;
+    int cont;              /* mask register of lanes that continued */
+    int l_exit, l_cont;
+};
+
+typedef struct EFn EFn;
+struct EFn {
+    int top;               /* the shader body itself */
+    int vdepth;            /* enclosing varying constructs in this function */
+    int gone;              /* mask register of returned lanes, -1 */
+    int ret;               /* result register, -1 */
+    int l_end;
+};
+
+typedef struct {
+    Slc *c;
+    Program *prog;
+    int opt;
+    SL_BUF(SloReg) regs;
+    SL_BUF(unsigned char) is_temp;
+    SL_BUF(char *) strings;
+    SL_BUF(int) imports;   /* builtin rows */
+    SL_BUF(Insn) code;
+    SL_BUF(uint32_t) ops;
+    SL_BUF(int) labels;    /* label -> instruction index */
+    int greg[GL_COUNT];
+    uint32_t needs, written, services;
+    uint32_t file, line;
+    EFn *fn;
+    ELoop *loop;
+} Emit;
+
+static int ex(Emit *e, Node *n);
+static void st(Emit *e, Node *n);
+
+/* ---- strings, registers, constants ---- */
+
+static uint32_t intern(Emit *e, const char *s)
+{
+    for (int i = 0; i < e->strings.len; i++)
+        if (!strcmp(e->strings.data[i], s))
+            return (uint32_t)i;
+    SL_PUSH(e->strings, sl_strdup(s));
+    return (uint32_t)e->strings.len - 1;
+}
+
+static int new_reg(Emit *e, SlType type, int varying, uint32_t name, int global, int temp)
+{
+    SloReg r;
+    memset(&r, 0, sizeof r);
+    r.type = type;
+    r.storage = varying ? SLS_VARYING : SLS_UNIFORM;
+    r.global = global;
+    r.name = name;
+    r.cstr = UINT32_MAX;
+    SL_PUSH(e->regs, r);
+    SL_PUSH(e->is_temp, (unsigned char)temp);
+    return e->regs.len - 1;
+}
+
+static int temp(Emit *e, SlType type, int varying)
+{
+    return new_reg(e, type, varying, UINT32_MAX, -1, 1);
+}
+
+static int mask_reg(Emit *e) { return temp(e, SLT_FLOAT, 1); }
+
+static int varying(const Emit *e, int r) { return r >= 0 && e->regs.data[r].storage == SLS_VARYING; }
+
+static SlKind kind_of(const Emit *e, int r) { return sl_type_kind(e->regs.data[r].type); }
+
+static int global_reg(Emit *e, int g)
+{
+    if (e->greg[g] < 0)
+        e->greg[g] = new_reg(e, sl_global_type((SlGlobal)g), 1, intern(e, sl_global_name((SlGlobal)g)), g, 0);
+    e->needs |= GL_BIT(g);
+    return e->greg[g];
+}
+
+static int var_reg(Emit *e, Var *v)
+{
+    if (v->global >= 0)
+        return global_reg(e, v->global);
+    if (v->reg < 0)
+        v->reg = new_reg(e, v->type, v->varying, intern(e, v->name), -1, 0);
+    return v->reg;
+}
+
+static void mark_written(Emit *e, const Var *v)
+{
+    if (v && v->global >= 0)
+        e->written |= GL_BIT(v->global);
+}
+
+static int const_reg(Emit *e, SlType type, const float *vals)
+{
+    int nf = sl_kind_floats(sl_type_kind(type));
+    for (int i = 0; i < e->regs.len; i++) {
+        const SloReg *r = &e->regs.data[i];
+        if (r->has_const && r->type == type && !memcmp(r->cval, vals, sizeof(float) * (size_t)nf))
+            return i;
+    }
+    int r = new_reg(e, type, 0, UINT32_MAX, -1, 0);
+    e->regs.data[r].has_const = 1;
+    memcpy(e->regs.data[r].cval, vals, sizeof(float) * (size_t)nf);
+    return r;
+}
+
+static int const_float(Emit *e, float f)
+{
+    if (f == 0)
+        f = 0;   /* one register for 0 and -0 */
+    return const_reg(e, SLT_FLOAT, &f);
+}
+
+static int const_string(Emit *e, const char *s)
+{
+    uint32_t idx = intern(e, s);
+    for (int i = 0; i < e->regs.len; i++)
+        if (e->regs.data[i].has_const && e->regs.data[i].type == SLT_STRING &&
+            e->regs.data[i].cstr == idx)
+            return i;
+    int r = new_reg(e, SLT_STRING, 0, UINT32_MAX, -1, 0);
+    e->regs.data[r].has_const = 1;
+    e->regs.data[r].cstr = idx;
+    return r;
+}
+
+/* ---- instructions and labels ---- */
+
+static void set_loc(Emit *e, const SrcLoc *loc)
+{
+    e->file = intern(e, loc->file && loc->file->name ? loc->file->name : "<input>");
+    e->line = (uint32_t)loc->line;
+}
+
+static void insn(Emit *e, VmOpcode op, int n, const uint32_t *ops)
+{
+    Insn in = {op, n, e->ops.len, e->file, e->line, 0};
+    for (int i = 0; i < n; i++)
+        SL_PUSH(e->ops, ops[i]);
+    SL_PUSH(e->code, in);
+}
+
+static void op0(Emit *e, VmOpcode op) { insn(e, op, 0, NULL); }
+static void op1(Emit *e, VmOpcode op, int a) { uint32_t o[] = {(uint32_t)a}; insn(e, op, 1, o); }
+static void op2(Emit *e, VmOpcode op, int a, int b)
+{
+    uint32_t o[] = {(uint32_t)a, (uint32_t)b};
+    insn(e, op, 2, o);
+}
+static void op3(Emit *e, VmOpcode op, int a, int b, int c)
+{
+    uint32_t o[] = {(uint32_t)a, (uint32_t)b, (uint32_t)c};
+    insn(e, op, 3, o);
+}
+
+static int new_label(Emit *e)
+{
+    SL_PUSH(e->labels, -1);
+    return e->labels.len - 1;
+}
+
+static void place(Emit *e, int label) { e->labels.data[label] = e->code.len; }
+
+static void mov(Emit *e, int dst, int src)
+{
+    if (dst == src || src < 0)
+        return;
+    SlKind k = kind_of(e, dst);
+    op2(e, k == SLK_FLOAT ? OP_MOV_F : k == SLK_TRIPLE ? OP_MOV_T : k == SLK_STRING ? OP_MOV_S : OP_MOV_M,
+        dst, src);
+}
+
+/* r, or a fresh copy of it when it is a variable the code after may change. */
+static int stable(Emit *e, int r, int want_varying)
+{
+    if (e->is_temp.data[r] && (varying(e, r) || !want_varying))
+        return r;
+    int t = temp(e, e->regs.data[r].type, want_varying || varying(e, r));
+    mov(e, t, r);
+    return t;
+}
+
+/* ---- constant folding (-O2) ---- */
+
+static int fold_float(const Node *n, float *out)
+{
+    float a, b;
+    switch (n->kind) {
+    case ND_NUM:
+        *out = (float)n->num;
+        return 1;
+    case ND_CAST:
+        return n->type == SLT_FLOAT && n->a->type == SLT_FLOAT && fold_float(n->a, out);
+    case ND_UNARY:
+        if (n->type != SLT_FLOAT || !fold_float(n->a, &a))
+            return 0;
+        *out = n->op == AOP_NEG ? -a : (float)(a == 0);
+        return 1;
+    case ND_BINARY:
+        if (n->a->type != SLT_FLOAT || n->b->type != SLT_FLOAT)
+            return 0;
+        if (!fold_float(n->a, &a) || !fold_float(n->b, &b))
+            return 0;
+        switch (n->op) {
+        case AOP_ADD: *out = a + b; return 1;
+        case AOP_SUB: *out = a - b; return 1;
+        case AOP_MUL: *out = a * b; return 1;
+        case AOP_DIV: *out = b == 0 ? 0 : a / b; return 1;
+        case AOP_LT: *out = a < b; return 1;
+        case AOP_GT: *out = a > b; return 1;
+        case AOP_LE: *out = a <= b; return 1;
+        case AOP_GE: *out = a >= b; return 1;
+        case AOP_EQ: *out = a == b; return 1;
+        case AOP_NE: *out = a != b; return 1;
+        case AOP_AND: *out = a != 0 && b != 0; return 1;
+        case AOP_OR: *out = a != 0 || b != 0; return 1;
+        default: return 0;
+        }
+    default:
+        return 0;
+    }
+}
+
+static int fold_triple(const Node *n, float out[3])
+{
+    if (n->kind == ND_CAST && sl_type_kind(n->type) == SLK_TRIPLE) {
+        if (n->a->type == SLT_FLOAT && fold_float(n->a, &out[0])) {
+            out[1] = out[2] = out[0];
+            return 1;
+        }
+        return sl_type_kind(n->a->type) == SLK_TRIPLE && fold_triple(n->a, out);
+    }
+    if (n->kind == ND_CTOR) {
+        int i = 0;
+        for (const Node *a = n->list; a; a = a->next, i++)
+            if (i > 2 || !fold_float(a, &out[i]))
+                return 0;
+        return i == 3;
+    }
+    return 0;
+}
+
+/* ---- expressions ---- */
+
+static VmOpcode arith_op(AstOp op, int triple)
+{
+    switch (op) {
+    case AOP_ADD: return triple ? OP_ADD_T : OP_ADD_F;
+    case AOP_SUB: return triple ? OP_SUB_T : OP_SUB_F;
+    case AOP_MUL: return triple ? OP_MUL_T : OP_MUL_F;
+    default: return triple ? OP_DIV_T : OP_DIV_F;
+    }
+}
+
+static int promote(Emit *e, int r, SlType to)
+{
+    if (kind_of(e, r) != SLK_FLOAT)
+        return r;
+    int t = temp(e, to, varying(e, r));
+    op2(e, OP_PROMOTE, t, r);
+    return t;
+}
+
+static int binop(Emit *e, VmOpcode op, SlType type, int a, int b)
+{
+    int t = temp(e, type, varying(e, a) || varying(e, b));
+    op3(e, op, t, a, b);
+    return t;
+}
+
+static int ex_binary(Emit *e, Node *n)
+{
+    int a = ex(e, n->a), b = ex(e, n->b);
+    if (a < 0 || b < 0)
+        return const_float(e, 0);
+    SlKind ka = kind_of(e, a), kb = kind_of(e, b);
+    switch (n->op) {
+    case AOP_ADD:
+    case AOP_SUB:
+    case AOP_MUL:
+    case AOP_DIV:
+        if (ka == SLK_FLOAT && kb == SLK_FLOAT)
+            return binop(e, arith_op(n->op, 0), SLT_FLOAT, a, b);
+        if (ka == SLK_TRIPLE && kb == SLK_FLOAT && (n->op == AOP_MUL || n->op == AOP_DIV))
+            return binop(e, n->op == AOP_MUL ? OP_MUL_TF : OP_DIV_TF, n->type, a, b);
+        if (ka == SLK_FLOAT && kb == SLK_TRIPLE && n->op == AOP_MUL)
+            return binop(e, OP_MUL_TF, n->type, b, a);
+        return binop(e, arith_op(n->op, 1), n->type, promote(e, a, n->type), promote(e, b, n->type));
+    case AOP_DOT: return binop(e, OP_DOT, SLT_FLOAT, a, b);
+    case AOP_CROSS: return binop(e, OP_CROSS, SLT_VECTOR, a, b);
+    case AOP_LT: return binop(e, OP_LT_F, SLT_FLOAT, a, b);
+    case AOP_GT: return binop(e, OP_GT_F, SLT_FLOAT, a, b);
+    case AOP_LE: return binop(e, OP_LE_F, SLT_FLOAT, a, b);
+    case AOP_GE: return binop(e, OP_GE_F, SLT_FLOAT, a, b);
+    case AOP_EQ:
+    case AOP_NE: {
+        int ne = n->op == AOP_NE;
+        VmOpcode op = ka == SLK_STRING ? (ne ? OP_NE_S : OP_EQ_S)
+                    : ka == SLK_TRIPLE ? (ne ? OP_NE_T : OP_EQ_T) : (ne ? OP_NE_F : OP_EQ_F);
+        return binop(e, op, SLT_FLOAT, a, b);
+    }
+    case AOP_AND: return binop(e, OP_AND, SLT_FLOAT, a, b);
+    case AOP_OR: return binop(e, OP_OR, SLT_FLOAT, a, b);
+    default: return const_float(e, 0);
+    }
+}
+
+static int import_index(Emit *e, int row)
+{
+    for (int i = 0; i < e->imports.len; i++)
+        if (e->imports.data[i] == row)
+            return i;
+    SL_PUSH(e->imports, row);
+    e->services |= sl_builtin_needs(row);
+    return e->imports.len - 1;
+}
+
+/* comp(x, K), xcomp(x) ... with a constant index: the comp instruction. */
+static int component_read(Emit *e, Node *n)
+{
+    const char *name = sl_builtins[n->row].name;
+    int k = -1;
+    if (!strcmp(name, "xcomp"))
+        k = 0;
+    else if (!strcmp(name, "ycomp"))
+        k = 1;
+    else if (!strcmp(name, "zcomp"))
+        k = 2;
+    else if (!strcmp(name, "comp") && n->list && n->list->next) {
+        float f;
+        if (fold_float(n->list->next, &f) && (f == 0 || f == 1 || f == 2))
+            k = (int)f;
+    }
+    if (k < 0)
+        return -1;
+    int a = ex(e, n->list);
+    int t = temp(e, SLT_FLOAT, varying(e, a));
+    op3(e, OP_COMP, t, a, k);
+    return t;
+}
+
+static int ex_call(Emit *e, Node *n)
+{
+    set_loc(e, &n->loc);
+    if (n->row < 0)
+        return const_float(e, 0);
+    int r = component_read(e, n);
+    if (r >= 0)
+        return r;
+    SlSignature sig;
+    sl_builtin_signature(n->row, &sig);
+    SL_BUF(uint32_t) args = {0};
+    int vary = (sl_builtins[n->row].flags & BF_VARYING) != 0, i = 0;
+    for (Node *a = n->list; a; a = a->next, i++) {
+        int out = i < sig.nargs && sig.is_output[i];
+        int reg = out && a->var ? var_reg(e, a->var) : ex(e, a);
+        if (reg < 0)
+            reg = const_float(e, 0);
+        if (out)
+            mark_written(e, a->var);
+        else
+            vary |= varying(e, reg);
+        SL_PUSH(args, (uint32_t)reg);
+    }
+    set_loc(e, &n->loc);
+    int dst = sig.ret == SLT_VOID ? -1 : temp(e, sig.ret, vary);
+    SL_BUF(uint32_t) ops = {0};
+    SL_PUSH(ops, (uint32_t)import_index(e, n->row));
+    SL_PUSH(ops, dst < 0 ? VM_NO_REG : (uint32_t)dst);
+    for (int j = 0; j < args.len; j++)
+        SL_PUSH(ops, args.data[j]);
+    insn(e, OP_CALL, ops.len, ops.data);
+    SL_BUF_FREE(ops);
+    SL_BUF_FREE(args);
+    return dst;
+}
+
+static int ex_cond(Emit *e, Node *n)
+{
+    int c = ex(e, n->a);
+    int r = temp(e, n->type, n->varying);
+    if (!varying(e, c)) {
+        int l_else = new_label(e), l_end = new_label(e);
+        op2(e, OP_JMP_IFNOT, c, l_else);
+        mov(e, r, ex(e, n->b));
+        op1(e, OP_JMP, l_end);
+        place(e, l_else);
+        mov(e, r, ex(e, n->c));
+        place(e, l_end);
+        return r;
+    }
+    c = stable(e, c, 1);
+    int s = mask_reg(e), l1 = new_label(e), l2 = new_label(e);
+    op1(e, OP_MASK_GET, s);
+    op1(e, OP_MASK_AND, c);
+    op1(e, OP_JMP_NONE, l1);
+    mov(e, r, ex(e, n->b));
+    place(e, l1);
+    op2(e, OP_MASK_SETANDNOT, s, c);
+    op1(e, OP_JMP_NONE, l2);
+    mov(e, r, ex(e, n->c));
+    place(e, l2);
+    op1(e, OP_MASK_SET, s);
+    return r;
+}
+
+/* Does the body return under varying control (so it needs a gone mask)? */
+static int varying_return(const Node *n, int under)
+{
+    if (!n)
+        return 0;
+    switch (n->kind) {
+    case ND_BLOCK:
+        for (const Node *s = n->list; s; s = s->next)
+            if (varying_return(s, under))
+                return 1;
+        return 0;
+    case ND_IF: return varying_return(n->b, under || n->varying) || varying_return(n->c, under || n->varying);
+    case ND_FOR: return varying_return(n->d, under || n->varying);
+    case ND_WHILE: return varying_return(n->b, under || n->varying);
+    case ND_RETURN: return under;
+    default: return 0;
+    }
+}
+
+static int ex_inline(Emit *e, Node *n)
+{
+    for (Node *d = n->list; d; d = d->next) {
+        int r = ex(e, d->a);
+        mov(e, var_reg(e, d->var), r);
+    }
+    EFn fn = {0, 0, -1, n->var ? var_reg(e, n->var) : -1, new_label(e)};
+    int saved = -1;
+    if (varying_return(n->a, 0)) {
+        saved = mask_reg(e);
+        fn.gone = mask_reg(e);
+        op1(e, OP_MASK_GET, saved);
+        op1(e, OP_MASK_ZERO, fn.gone);
+    }
+    EFn *up = e->fn;
+    ELoop *loops = e->loop;
+    e->fn = &fn;
+    e->loop = NULL;
+    st(e, n->a);
+    place(e, fn.l_end);
+    if (saved >= 0)
+        op1(e, OP_MASK_SET, saved);
+    e->fn = up;
+    e->loop = loops;
+    return fn.ret;
+}
+
+static int ex(Emit *e, Node *n)
+{
+    float fv[3];
+    if (e->opt >= 2) {
+        if (n->type == SLT_FLOAT && n->kind != ND_NUM && fold_float(n, fv))
+            return const_float(e, fv[0]);
+        if (sl_type_kind(n->type) == SLK_TRIPLE && fold_triple(n, fv))
+            return const_reg(e, n->type, fv);
+    }
+    switch (n->kind) {
+    case ND_NUM:
+        return const_float(e, (float)n->num);
+    case ND_STR:
+        return const_string(e, n->str);
+    case ND_IDENT:
+        return n->var ? var_reg(e, n->var) : const_float(e, 0);
+    case ND_UNARY: {
+        int a = ex(e, n->a);
+        int t = temp(e, n->type, varying(e, a));
+        op2(e, n->op == AOP_NOT ? OP_NOT : kind_of(e, a) == SLK_TRIPLE ? OP_NEG_T : OP_NEG_F, t, a);
+        return t;
+    }
+    case ND_BINARY:
+        return ex_binary(e, n);
+    case ND_ASSIGN: {
+        set_loc(e, &n->loc);
+        int r = ex(e, n->b);
+        int dst = var_reg(e, n->a->var);
+        mark_written(e, n->a->var);
+        mov(e, dst, r);
+        return dst;
+    }
+    case ND_COND:
+        return ex_cond(e, n);
+    case ND_CALL:
+        return ex_call(e, n);
+    case ND_CAST: {
+        int a = ex(e, n->a);
+        if (a >= 0 && sl_type_kind(n->type) == SLK_TRIPLE && kind_of(e, a) == SLK_FLOAT)
+            return promote(e, a, n->type);
+        return a;
+    }
+    case ND_CTOR: {
+        int r[3] = {0, 0, 0}, i = 0, vary = 0;
+        for (Node *a = n->list; a && i < 3; a = a->next, i++) {
+            r[i] = ex(e, a);
+            vary |= varying(e, r[i]);
+        }
+        int t = temp(e, n->type, vary);
+        uint32_t o[] = {(uint32_t)t, (uint32_t)r[0], (uint32_t)r[1], (uint32_t)r[2]};
+        insn(e, OP_TRIPLE, 4, o);
+        return t;
+    }
+    case ND_INLINE:
+        return ex_inline(e, n);
+    default:
+        return const_float(e, 0);
+    }
+}
+
+/* ---- statements ---- */
+
+static void st_if(Emit *e, Node *n)
+{
+    int c = ex(e, n->a);
+    if (!varying(e, c)) {
+        int l_else = new_label(e), l_end = new_label(e);
+        op2(e, OP_JMP_IFNOT, c, l_else);
+        st(e, n->b);
+        if (n->c)
+            op1(e, OP_JMP, l_end);
+        place(e, l_else);
+        if (n->c)
+            st(e, n->c);
+        place(e, l_end);
+        return;
+    }
+    c = stable(e, c, 1);
+    int s = mask_reg(e), t = mask_reg(e);
+    int l_else = new_label(e), l_end = new_label(e);
+    op1(e, OP_MASK_GET, s);
+    op1(e, OP_MASK_AND, c);
+    op1(e, OP_JMP_NONE, l_else);
+    e->fn->vdepth++;
+    st(e, n->b);
+    place(e, l_else);
+    op1(e, OP_MASK_GET, t);
+    op2(e, OP_MASK_SETANDNOT, s, c);
+    if (n->c) {
+        op1(e, OP_JMP_NONE, l_end);
+        st(e, n->c);
+    }
+    e->fn->vdepth--;
+    place(e, l_end);
+    op1(e, OP_MASK_OR, t);
+}
+
+static void st_loop(Emit *e, Node *n)
+{
+    Node *init = n->kind == ND_FOR ? n->a : NULL;
+    Node *cond = n->kind == ND_FOR ? n->b : n->a;
+    Node *step = n->kind == ND_FOR ? n->c : NULL;
+    Node *body = n->kind == ND_FOR ? n->d : n->b;
+    ELoop lp = {e->loop, n->varying, -1, new_label(e), new_label(e)};
+    int l_top = new_label(e), sloop = -1;
+    if (init)
+        ex(e, init);
+    if (lp.varying) {
+        sloop = mask_reg(e);
+        lp.cont = mask_reg(e);
+        op1(e, OP_MASK_GET, sloop);
+        op1(e, OP_MASK_ZERO, lp.cont);
+    }
+    place(e, l_top);
+    if (cond) {
+        set_loc(e, &cond->loc);
+        int c = ex(e, cond);
+        if (lp.varying) {
+            if (!varying(e, c))
+                c = stable(e, c, 1);
+            op1(e, OP_MASK_AND, c);
+            op1(e, OP_JMP_NONE, lp.l_exit);
+        } else {
+            op2(e, OP_JMP_IFNOT, c, lp.l_exit);
+        }
+    } else if (lp.varying) {
+        op1(e, OP_JMP_NONE, lp.l_exit);
+    }
+    e->loop = &lp;
+    e->fn->vdepth += lp.varying;
+    st(e, body);
+    e->fn->vdepth -= lp.varying;
+    e->loop = lp.up;
+    place(e, lp.l_cont);
+    if (lp.varying) {
+        op1(e, OP_MASK_OR, lp.cont);
+        op1(e, OP_MASK_ZERO, lp.cont);
+    }
+    if (step) {
+        set_loc(e, &step->loc);
+        ex(e, step);
+    }
+    op1(e, OP_JMP, l_top);
+    place(e, lp.l_exit);
+    if (lp.varying) {
+        if (e->fn->gone >= 0)
+            op2(e, OP_MASK_SETANDNOT, sloop, e->fn->gone);
+        else
+            op1(e, OP_MASK_SET, sloop);
+    }
+}
+
+static void st(Emit *e, Node *n)
+{
+    if (!n)
+        return;
+    if (n->kind != ND_BLOCK)
+        set_loc(e, &n->loc);
+    switch (n->kind) {
+    case ND_BLOCK:
+        for (Node *s = n->list; s; s = s->next)
+            st(e, s);
+        break;
+    case ND_DECL:
+        for (Node *d = n->list; d; d = d->next) {
+            int reg = var_reg(e, d->var);
+            if (d->a) {
+                set_loc(e, &d->loc);
+                mov(e, reg, ex(e, d->a));
+            }
+        }
+        break;
+    case ND_IF:
+        st_if(e, n);
+        break;
+    case ND_FOR:
+    case ND_WHILE:
+        st_loop(e, n);
+        break;
+    case ND_RETURN:
+        if (n->a) {
+            int r = ex(e, n->a);
+            if (e->fn->ret >= 0)
+                mov(e, e->fn->ret, r);
+        }
+        if (e->fn->vdepth > 0) {
+            op1(e, OP_MASK_ADDTO, e->fn->gone);
+            op0(e, OP_MASK_CLEAR);
+        } else if (e->fn->top) {
+            op0(e, OP_END);
+        } else {
+            op1(e, OP_JMP, e->fn->l_end);
+        }
+        break;
+    case ND_BREAK:
+    case ND_CONTINUE:
+        if (!e->loop)
+            break;
+        if (!e->loop->varying) {
+            op1(e, OP_JMP, n->kind == ND_BREAK ? e->loop->l_exit : e->loop->l_cont);
+        } else {
+            if (n->kind == ND_CONTINUE)
+                op1(e, OP_MASK_ADDTO, e->loop->cont);
+            op0(e, OP_MASK_CLEAR);
+        }
+        break;
+    case ND_EXPR:
+        ex(e, n->a);
+        break;
+    default:
+        break;
+    }
+}
+
+/* ---- -O2 passes over the instruction list ---- */
+
+static char operand_format(int op, int i)
+{
+    const char *f = op_formats[op];
+    size_t len = strlen(f);
+    if ((size_t)i < len)
+        return f[i] == '*' ? 'R' : f[i];
+    return len && f[len - 1] == '*' ? 'R' : '?';
+}
+
+/* Index of the operand an instruction writes as its pure result, or -1. */
+static int dst_operand(int op)
+{
+    switch (op) {
+    case OP_MOV_F: case OP_MOV_T: case OP_MOV_S: case OP_MOV_M:
+    case OP_TRIPLE: case OP_PROMOTE: case OP_COMP:
+    case OP_ADD_F: case OP_SUB_F: case OP_MUL_F: case OP_DIV_F: case OP_NEG_F:
+    case OP_ADD_T: case OP_SUB_T: case OP_MUL_T: case OP_DIV_T:
+    case OP_MUL_TF: case OP_DIV_TF: case OP_NEG_T: case OP_DOT: case OP_CROSS:
+    case OP_LT_F: case OP_LE_F: case OP_GT_F: case OP_GE_F: case OP_EQ_F: case OP_NE_F:
+    case OP_EQ_T: case OP_NE_T: case OP_EQ_S: case OP_NE_S:
+    case OP_AND: case OP_OR: case OP_NOT:
+        return 0;
+    case OP_CALL:
+        return 1;
+    default:
+        return -1;
+    }
+}
+
+static uint32_t *operands(Emit *e, const Insn *in) { return e->ops.data + in->ops; }
+
+/* reads[r]: how many live instructions read register r. */
+static int *count_reads(Emit *e)
+{
+    int *reads = sl_calloc((size_t)e->regs.len + 1, sizeof *reads);
+    for (int i = 0; i < e->code.len; i++) {
+        const Insn *in = &e->code.data[i];
+        if (in->dead)
+            continue;
+        int d = dst_operand(in->op);
+        uint32_t *o = operands(e, in);
+        for (int j = 0; j < in->nops; j++)
+            if (operand_format(in->op, j) == 'R' && j != d && o[j] != VM_NO_REG)
+                reads[o[j]]++;
+        if (in->op == OP_MASK_ADDTO && in->nops)
+            reads[o[0]]++;
+    }
+    return reads;
+}
+
+static int pure_insn(const Emit *e, const Insn *in)
+{
+    if (in->op != OP_CALL)
+        return dst_operand(in->op) >= 0;
+    int row = e->imports.data[e->ops.data[in->ops]];
+    SlSignature sig;
+    if (!(sl_builtins[row].flags & BF_PURE) || sl_builtin_signature(row, &sig) != 0)
+        return 0;
+    for (int i = 0; i < sig.nargs; i++)
+        if (sig.is_output[i])
+            return 0;
+    return 1;
+}
+
+static void retarget_moves(Emit *e)
+{
+    int *reads = count_reads(e);
+    unsigned char *labelled = sl_calloc((size_t)e->code.len + 1, 1);
+    for (int l = 0; l < e->labels.len; l++)
+        if (e->labels.data[l] >= 0)
+            labelled[e->labels.data[l]] = 1;
+    for (int i = 1; i < e->code.len; i++) {
+        Insn *mv = &e->code.data[i], *p = &e->code.data[i - 1];
+        if (mv->dead || p->dead || labelled[i])
+            continue;
+        if (mv->op != OP_MOV_F && mv->op != OP_MOV_T && mv->op != OP_MOV_S)
+            continue;
+        uint32_t x = operands(e, mv)[0], t = operands(e, mv)[1];
+        int d = dst_operand(p->op);
+        if (d < 0 || !e->is_temp.data[t] || reads[t] != 1)
+            continue;
+        uint32_t *po = operands(e, p);
+        if (po[d] != t || e->regs.data[x].storage != e->regs.data[t].storage)
+            continue;
+        int aliased = 0;
+        for (int j = 0; j < p->nops; j++)
+            if (j != d && operand_format(p->op, j) == 'R' && po[j] == x)
+                aliased = 1;
+        if (aliased)
+            continue;
+        po[d] = x;
+        mv->dead = 1;
+        reads[t] = 0;
+    }
+    sl_free(labelled);
+    sl_free(reads);
+}
+
+static void remove_dead(Emit *e)
+{
+    for (int changed = 1; changed;) {
+        changed = 0;
+        int *reads = count_reads(e);
+        for (int i = e->code.len - 1; i >= 0; i--) {
+            Insn *in = &e->code.data[i];
+            int d = dst_operand(in->op);
+            if (in->dead || d < 0 || !pure_insn(e, in))
+                continue;
+            uint32_t r = operands(e, in)[d];
+            if (r == VM_NO_REG || !e->is_temp.data[r] || reads[r] > 0)
+                continue;
+            in->dead = 1;
+            changed = 1;
+        }
+        sl_free(reads);
+    }
+}
+
+/* Jumps to the instruction that follows anyway. */
+static void remove_null_jumps(Emit *e)
+{
+    for (int i = 0; i < e->code.len; i++) {
+        Insn *in = &e->code.data[i];
+        if (in->dead || in->op != OP_JMP)
+            continue;
+        int next = i + 1;
+        while (next < e->code.len && e->code.data[next].dead)
+            next++;
+        int target = e->labels.data[operands(e, in)[0]];
+        while (target < e->code.len && e->code.data[target].dead)
+            target++;
+        if (target == next)
+            in->dead = 1;
+    }
+}
+
+/* ---- layout into the SloShader ---- */
+
+typedef struct {
+    Var *var;
+    int begin, end;        /* instruction indices of the default's code */
+} ParamCode;
+
+static SloShader *layout(Emit *e, Func *f, const ParamCode *pc_params, int body_at)
+{
+    int nin = e->code.len;
+    /* register compaction: keep what live code or a parameter uses */
+    int *remap = sl_malloc(sizeof *remap * (size_t)(e->regs.len + 1));
+    for (int r = 0; r < e->regs.len; r++)
+        remap[r] = e->opt >= 2 ? -1 : r;
+    if (e->opt >= 2) {
+        for (int i = 0; i < f->npvars; i++)
+            remap[pc_params[i].var->reg] = 0;
+        for (int i = 0; i < nin; i++) {
+            const Insn *in = &e->code.data[i];
+            if (in->dead)
+                continue;
+            const uint32_t *o = operands(e, in);
+            for (int j = 0; j < in->nops; j++)
+                if (operand_format(in->op, j) == 'R' && o[j] != VM_NO_REG)
+                    remap[o[j]] = 0;
+        }
+        int n = 0;
+        for (int r = 0; r < e->regs.len; r++)
+            if (remap[r] == 0)
+                remap[r] = n++;
+            else
+                remap[r] = -1;
+    }
+    uint32_t *pc = sl_malloc(sizeof *pc * (size_t)(nin + 1));
+    uint32_t at = 0;
+    for (int i = 0; i < nin; i++) {
+        pc[i] = at;
+        if (!e->code.data[i].dead)
+            at += 1u + (uint32_t)e->code.data[i].nops;
+    }
+    pc[nin] = at;
+
+    SloShader *s = sl_calloc(1, sizeof *s);
+    s->type = f->stype;
+    s->name = sl_strdup(f->name);
+    s->ncode = at;
+    s->code = sl_malloc(sizeof *s->code * (size_t)(at ? at : 1));
+    SL_BUF(SloLine) lines = {0};
+    uint32_t w = 0;
+    for (int i = 0; i < nin; i++) {
+        const Insn *in = &e->code.data[i];
+        if (in->dead)
+            continue;
+        if (!lines.len || lines.data[lines.len - 1].file != in->file ||
+            lines.data[lines.len - 1].line != in->line) {
+            SloLine ln = {w, in->file, in->line};
+            SL_PUSH(lines, ln);
+        }
+        s->code[w++] = VM_INSN(in->op, in->nops);
+        const uint32_t *o = operands(e, in);
+        for (int j = 0; j < in->nops; j++) {
+            char fmt = operand_format(in->op, j);
+            uint32_t v = o[j];
+            if (fmt == 'L')
+                v = pc[e->labels.data[v]];
+            else if (fmt == 'R' && v != VM_NO_REG)
+                v = (uint32_t)remap[v];
+            s->code[w++] = v;
+        }
+    }
+    s->body_pc = pc[body_at];
+    s->nlines = (uint32_t)lines.len;
+    s->lines = lines.data ? lines.data : sl_calloc(1, sizeof *s->lines);
+
+    int nregs = 0;
+    for (int r = 0; r < e->regs.len; r++)
+        if (remap[r] >= 0)
+            nregs++;
+    s->nregs = (uint32_t)nregs;
+    s->regs = sl_calloc((size_t)(nregs ? nregs : 1), sizeof *s->regs);
+    for (int r = 0; r < e->regs.len; r++)
+        if (remap[r] >= 0)
+            s->regs[remap[r]] = e->regs.data[r];
+
+    s->nparams = (uint32_t)f->npvars;
+    s->params = sl_calloc((size_t)(f->npvars ? f->npvars : 1), sizeof *s->params);
+    for (int i = 0; i < f->npvars; i++) {
+        SloParam *p = &s->params[i];
+        const Var *v = pc_params[i].var;
+        p->name = intern(e, v->name);
+        p->reg = (uint32_t)remap[v->reg];
+        p->type = v->type;
+        p->storage = v->varying ? SLS_VARYING : SLS_UNIFORM;
+        p->is_output = v->is_output;
+        p->init_begin = pc[pc_params[i].begin];
+        p->init_end = pc[pc_params[i].end];
+    }
+    s->nimports = (uint32_t)e->imports.len;
+    s->imports = sl_calloc((size_t)(e->imports.len ? e->imports.len : 1), sizeof *s->imports);
+    for (int i = 0; i < e->imports.len; i++) {
+        char key[128];
+        sl_builtin_key(e->imports.data[i], key, sizeof key);
+        s->imports[i] = sl_strdup(key);
+    }
+    s->nstrings = (uint32_t)e->strings.len;
+    s->strings = e->strings.data ? e->strings.data : sl_calloc(1, sizeof *s->strings);
+    e->strings.data = NULL;
+    e->strings.len = e->strings.cap = 0;
+    s->needs_globals = e->needs;
+    s->globals_written = e->written;
+    s->needs_services = e->services;
+    sl_free(pc);
+    sl_free(remap);
+    return s;
+}
+
+SloShader *emit_shader(Slc *c, Program *prog, Func *f)
+{
+    Emit e;
+    memset(&e, 0, sizeof e);
+    e.c = c;
+    e.prog = prog;
+    e.opt = c->opt_level;
+    for (int g = 0; g < GL_COUNT; g++)
+        e.greg[g] = -1;
+    set_loc(&e, &f->loc);
+    EFn top = {1, 0, -1, -1, -1};
+    e.fn = &top;
+
+    ParamCode *params = sl_calloc((size_t)(f->npvars ? f->npvars : 1), sizeof *params);
+    int i = 0;
+    for (Node *d = f->params; d; d = d->next)
+        for (Node *v = d->list; v; v = v->next, i++) {
+            params[i].var = v->var;
+            int reg = var_reg(&e, v->var);
+            params[i].begin = e.code.len;
+            if (v->a) {
+                set_loc(&e, &v->loc);
+                mov(&e, reg, ex(&e, v->a));
+            }
+            params[i].end = e.code.len;
+        }
+    int body_at = e.code.len;
+    set_loc(&e, &f->body->loc);
+    if (varying_return(f->body, 0)) {
+        top.gone = mask_reg(&e);
+        op1(&e, OP_MASK_ZERO, top.gone);
+    }
+    st(&e, f->body);
+    op0(&e, OP_END);
+    if (e.opt >= 2) {
+        retarget_moves(&e);
+        remove_dead(&e);
+        remove_null_jumps(&e);
+    }
+    SloShader *s = layout(&e, f, params, body_at);
+    sl_free(params);
+    for (int k = 0; k < e.strings.len; k++)
+        sl_free(e.strings.data[k]);
+    SL_BUF_FREE(e.strings);
+    SL_BUF_FREE(e.regs);
+    SL_BUF_FREE(e.is_temp);
+    SL_BUF_FREE(e.imports);
+    SL_BUF_FREE(e.code);
+    SL_BUF_FREE(e.ops);
+    SL_BUF_FREE(e.labels);
+    return s;
+}

@@ -1,0 +1,405 @@
+/* uv.c: inlining of user functions and the uniform/varying analysis.
+ *
+ * First every call of a user function inside a shader becomes an ND_INLINE
+ * node holding a private copy of the function's body: its locals and
+ * by-value parameters are fresh Vars (so each call site gets its own
+ * uniform/varying answer), an output parameter is the caller's variable
+ * itself, and the result is one more Var. A function met again while its
+ * own copy is being made is recursion, which is an error.
+ *
+ * Then the analysis runs over the whole inlined shader until nothing
+ * changes: a variable declared without a storage class becomes varying
+ * when a varying value is stored into it or when it is assigned under
+ * varying control flow; one declared uniform (parameters are, unless
+ * declared varying) is an error instead, reported at the assignment with a
+ * note at the declaration. A condition decides its construct: an if or ?:
+ * on a varying condition runs under masks, as does a loop whose condition
+ * is varying or whose body leaves it (break, continue, return) under a
+ * varying condition. After a return under varying control the rest of its
+ * function runs under varying control too. */
+#include <string.h>
+#include "ast.h"
+
+#define INLINE_BUDGET 2000000   /* nodes copied into one shader */
+
+typedef struct {
+    Var *from, *to;
+} VarPair;
+
+typedef struct {
+    Slc *c;
+    long copied;
+    int over_budget;
+    SL_BUF(VarPair) map;
+    int changed;
+} Uv;
+
+/* ---- inlining ---- */
+
+static Var *map_var(Uv *u, Var *v, int base)
+{
+    for (int i = u->map.len - 1; i >= base; i--)
+        if (u->map.data[i].from == v)
+            return u->map.data[i].to;
+    return v;
+}
+
+static Var *fresh_var(Uv *u, const Var *v)
+{
+    Var *n = sl_arena_alloc(&u->c->arena, sizeof *n);
+    *n = *v;
+    n->varying = v->decl == DS_VARYING;
+    n->uv_reported = 0;
+    n->reg = -1;
+    return n;
+}
+
+static Node *clone(Uv *u, const Node *n, int base);
+
+static Node *clone_list(Uv *u, const Node *n, int base)
+{
+    Node head = {0}, *tail = &head;
+    for (; n; n = n->next)
+        tail = tail->next = clone(u, n, base);
+    return head.next;
+}
+
+static Node *clone(Uv *u, const Node *n, int base)
+{
+    if (!n)
+        return NULL;
+    Node *m = sl_arena_alloc(&u->c->arena, sizeof *m);
+    *m = *n;
+    m->next = NULL;
+    u->copied++;
+    if (n->kind == ND_VARDECL && n->var) {
+        VarPair pr = {n->var, fresh_var(u, n->var)};
+        SL_PUSH(u->map, pr);
+        m->var = pr.to;
+    } else if (n->var) {
+        m->var = map_var(u, n->var, base);
+    }
+    m->a = clone(u, n->a, base);
+    m->b = clone(u, n->b, base);
+    m->c = clone(u, n->c, base);
+    m->d = clone(u, n->d, base);
+    m->list = clone_list(u, n->list, base);
+    return m;
+}
+
+static void inline_walk(Uv *u, Node *n);
+
+static void inline_call(Uv *u, Node *n)
+{
+    Func *f = n->func;
+    for (Node *a = n->list; a; a = a->next)
+        inline_walk(u, a);
+    if (f->visiting) {
+        diag_error(&u->c->diag, &n->loc, "'%s' calls itself (recursion is not supported)", f->name);
+        diag_note(&u->c->diag, &f->loc, "'%s' is defined here", f->name);
+        n->func = NULL;
+        return;
+    }
+    if (u->copied > INLINE_BUDGET) {
+        if (!u->over_budget)
+            diag_error(&u->c->diag, &n->loc, "inlining '%s' makes the shader too large", f->name);
+        u->over_budget = 1;
+        n->func = NULL;
+        return;
+    }
+    int base = u->map.len;
+    Node head = {0}, *tail = &head;
+    Node *a = n->list;
+    for (int i = 0; i < f->npvars && a; i++, a = a->next) {
+        Var *pv = f->pvars[i];
+        if (pv->is_output) {
+            VarPair pr = {pv, a->var};
+            SL_PUSH(u->map, pr);
+            continue;
+        }
+        VarPair pr = {pv, fresh_var(u, pv)};
+        pr.to->is_param = 0;
+        SL_PUSH(u->map, pr);
+        Node *d = sl_arena_alloc(&u->c->arena, sizeof *d);
+        d->kind = ND_VARDECL;
+        d->loc = a->loc;
+        d->str = pv->name;
+        d->var = pr.to;
+        d->a = a;
+        d->row = -1;
+        tail = tail->next = d;
+    }
+    Var *ret = NULL;
+    if (f->ret != SLT_VOID) {
+        ret = sl_arena_alloc(&u->c->arena, sizeof *ret);
+        size_t len = strlen(f->name) + 8;
+        char *name = sl_arena_alloc_aligned(&u->c->arena, len, 1);
+        snprintf(name, len, "%s.return", f->name);
+        ret->name = name;
+        ret->type = f->ret;
+        ret->global = -1;
+        ret->loc = f->loc;
+        ret->reg = -1;
+    }
+    Node *body = clone(u, f->body, base);
+    u->map.len = base;
+    f->visiting = 1;
+    inline_walk(u, body);
+    f->visiting = 0;
+    n->kind = ND_INLINE;
+    n->list = head.next;
+    n->a = body;
+    n->var = ret;
+}
+
+static void inline_walk(Uv *u, Node *n)
+{
+    if (!n)
+        return;
+    if (n->kind == ND_CALL && n->func) {
+        inline_call(u, n);
+        return;
+    }
+    inline_walk(u, n->a);
+    inline_walk(u, n->b);
+    inline_walk(u, n->c);
+    inline_walk(u, n->d);
+    for (Node *k = n->list; k; k = k->next)
+        inline_walk(u, k);
+}
+
+/* ---- analysis ---- */
+
+typedef struct UvFn {
+    Var *ret;
+    int diverged;
+} UvFn;
+
+static void assign(Uv *u, Var *v, int value_varying, int ctx_varying, const Node *at)
+{
+    if (!(value_varying || ctx_varying) || v->varying)
+        return;
+    if (v->type == SLT_STRING) {
+        if (!v->uv_reported)
+            diag_error(&u->c->diag, &at->loc, "string variable '%s' would vary across points "
+                       "(strings must be uniform)", v->name);
+        if (!v->uv_reported)
+            diag_note(&u->c->diag, &v->loc, "'%s' is declared here", v->name);
+        v->uv_reported = 1;
+        return;
+    }
+    if (v->decl == DS_UNIFORM) {
+        if (!v->uv_reported) {
+            v->uv_reported = 1;
+            if (value_varying)
+                diag_error(&u->c->diag, &at->loc, "uniform variable '%s' is assigned a varying value",
+                           v->name);
+            else
+                diag_error(&u->c->diag, &at->loc,
+                           "uniform variable '%s' is assigned under a varying condition", v->name);
+            diag_note(&u->c->diag, &v->loc, "'%s' is declared uniform here", v->name);
+        }
+        return;
+    }
+    v->varying = 1;
+    u->changed = 1;
+}
+
+static int uv_expr(Uv *u, Node *n, int ctx);
+static void uv_stmt(Uv *u, Node *n, int ctx, UvFn *fn);
+
+/* Does the loop body leave its loop under varying control? `under`: a
+ * varying construct inside the loop encloses n; `returns_only`: n is
+ * inside an inner loop, whose break and continue stay inside it. */
+static int escapes(const Node *n, int under, int returns_only)
+{
+    if (!n)
+        return 0;
+    switch (n->kind) {
+    case ND_BLOCK:
+        for (const Node *s = n->list; s; s = s->next)
+            if (escapes(s, under, returns_only))
+                return 1;
+        return 0;
+    case ND_IF:
+        return escapes(n->b, under || n->varying, returns_only) ||
+               escapes(n->c, under || n->varying, returns_only);
+    case ND_FOR:
+        return escapes(n->d, under || n->varying, 1);
+    case ND_WHILE:
+        return escapes(n->b, under || n->varying, 1);
+    case ND_BREAK:
+    case ND_CONTINUE:
+        return under && !returns_only;
+    case ND_RETURN:
+        return under;
+    default:
+        return 0;
+    }
+}
+
+static int uv_call(Uv *u, Node *n, int ctx)
+{
+    SlSignature sig;
+    int v = n->row >= 0 && (sl_builtins[n->row].flags & BF_VARYING);
+    int have = n->row >= 0 && sl_builtin_signature(n->row, &sig) == 0;
+    int i = 0;
+    for (Node *a = n->list; a; a = a->next, i++) {
+        int out = have && i < sig.nargs && sig.is_output[i];
+        int av = uv_expr(u, a, ctx);
+        if (!out)
+            v |= av;
+    }
+    i = 0;
+    for (Node *a = n->list; a; a = a->next, i++)
+        if (have && i < sig.nargs && sig.is_output[i] && a->var)
+            assign(u, a->var, v, ctx, a);
+    return v;
+}
+
+static int uv_expr(Uv *u, Node *n, int ctx)
+{
+    int v = 0;
+    switch (n->kind) {
+    case ND_IDENT:
+        v = n->var ? n->var->varying : 0;
+        break;
+    case ND_UNARY:
+    case ND_CAST:
+        v = uv_expr(u, n->a, ctx);
+        break;
+    case ND_BINARY:
+        v = uv_expr(u, n->a, ctx);
+        v |= uv_expr(u, n->b, ctx);
+        break;
+    case ND_ASSIGN: {
+        int r = uv_expr(u, n->b, ctx);
+        if (n->a->var) {
+            assign(u, n->a->var, r, ctx, n);
+            v = n->a->var->varying;
+        }
+        break;
+    }
+    case ND_COND: {
+        int c = uv_expr(u, n->a, ctx);
+        v = uv_expr(u, n->b, ctx || c);
+        v |= uv_expr(u, n->c, ctx || c);
+        v |= c;
+        break;
+    }
+    case ND_CALL:
+        v = uv_call(u, n, ctx);
+        break;
+    case ND_CTOR:
+        for (Node *a = n->list; a; a = a->next)
+            v |= uv_expr(u, a, ctx);
+        break;
+    case ND_INLINE: {
+        for (Node *d = n->list; d; d = d->next)
+            assign(u, d->var, uv_expr(u, d->a, ctx), ctx, d);
+        UvFn fn = {n->var, 0};
+        uv_stmt(u, n->a, ctx, &fn);
+        v = n->var ? n->var->varying : 0;
+        break;
+    }
+    default:
+        break;
+    }
+    n->varying = v;
+    return v;
+}
+
+static void uv_stmt(Uv *u, Node *n, int ctx, UvFn *fn)
+{
+    ctx = ctx || fn->diverged;
+    switch (n->kind) {
+    case ND_BLOCK:
+        for (Node *s = n->list; s; s = s->next)
+            uv_stmt(u, s, ctx, fn);
+        break;
+    case ND_DECL:
+        for (Node *d = n->list; d; d = d->next) {
+            if (d->var && d->var->decl == DS_VARYING)
+                d->var->varying = 1;
+            if (d->a && d->var)
+                assign(u, d->var, uv_expr(u, d->a, ctx), ctx, d);
+        }
+        break;
+    case ND_IF: {
+        int c = uv_expr(u, n->a, ctx);
+        if (c && !n->varying)
+            u->changed = 1;   /* loops around it may now be left under varying control */
+        n->varying = c;
+        uv_stmt(u, n->b, ctx || c, fn);
+        if (n->c)
+            uv_stmt(u, n->c, ctx || fn->diverged || c, fn);
+        break;
+    }
+    case ND_FOR:
+    case ND_WHILE: {
+        Node *init = n->kind == ND_FOR ? n->a : NULL;
+        Node *cond = n->kind == ND_FOR ? n->b : n->a;
+        Node *step = n->kind == ND_FOR ? n->c : NULL;
+        Node *body = n->kind == ND_FOR ? n->d : n->b;
+        if (init)
+            uv_expr(u, init, ctx);
+        int c = cond ? uv_expr(u, cond, ctx || n->varying) : 0;
+        if (c || escapes(body, 0, 0)) {
+            if (!n->varying)
+                u->changed = 1;
+            n->varying = 1;
+        }
+        uv_stmt(u, body, ctx || n->varying, fn);
+        if (step)
+            uv_expr(u, step, ctx || n->varying || fn->diverged);
+        break;
+    }
+    case ND_RETURN:
+        if (n->a) {
+            int v = uv_expr(u, n->a, ctx);
+            if (fn->ret)
+                assign(u, fn->ret, v, ctx, n);
+        }
+        if (ctx)
+            fn->diverged = 1;
+        break;
+    case ND_EXPR:
+        uv_expr(u, n->a, ctx);
+        break;
+    default:
+        break;
+    }
+}
+
+static void uv_shader(Uv *u, Func *f)
+{
+    for (int i = 0; i < f->npvars; i++)
+        f->pvars[i]->varying = f->pvars[i]->decl == DS_VARYING;
+    for (Node *d = f->params; d; d = d->next)
+        for (Node *v = d->list; v; v = v->next)
+            if (v->a)
+                inline_walk(u, v->a);
+    inline_walk(u, f->body);
+    int passes = 0;
+    do {
+        u->changed = 0;
+        for (Node *d = f->params; d; d = d->next)
+            for (Node *v = d->list; v; v = v->next)
+                if (v->a)
+                    assign(u, v->var, uv_expr(u, v->a, 0), 0, v);
+        UvFn top = {NULL, 0};
+        uv_stmt(u, f->body, 0, &top);
+    } while (u->changed && ++passes < 100000);
+}
+
+int uv_program(Slc *c, Program *prog)
+{
+    int before = c->diag.nerrors;
+    Uv u = {0};
+    u.c = c;
+    for (Func *f = prog->funcs; f; f = f->next)
+        if (f->is_shader)
+            uv_shader(&u, f);
+    SL_BUF_FREE(u.map);
+    return c->diag.nerrors - before;
+}

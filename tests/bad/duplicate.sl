@@ -1,0 +1,2 @@
+surface a() { Ci = 1; }
+surface a() { Ci = 0; }

@@ -1,0 +1,32 @@
+# Bad input of every kind: a located message, a non-zero exit where the run
+# cannot go on, never a crash (exit status >= 128) or a hang (timeout).
+. tests/scripts/lib.inc
+BAD="$ROOT/tests/bad"
+# expect NAME WANT_STATUS(0|nonzero) PATTERN -- COMMAND...: run in $TMP with a
+# 20 s limit; stderr must match PATTERN (grep -E)
+expect() {
+    name=$1; want=$2; pat=$3; shift 4
+    (cd "$TMP" && timeout 20 "$@" >"$TMP/out" 2>"$TMP/err")
+    rc=$?
+    if [ $rc -ge 124 ]; then fail "$name" "crashed or hung (status $rc)" "$(tail -n 5 "$TMP/err")"; return; fi
+    case "$want" in
+        0) [ $rc -eq 0 ] || { fail "$name" "status $rc, want 0" "$(tail -n 5 "$TMP/err")"; return; } ;;
+        *) [ $rc -ne 0 ] || { fail "$name" "status 0, want non-zero"; return; } ;;
+    esac
+    if grep -Eq "$pat" "$TMP/err"; then pass "$name"
+    else fail "$name" "stderr does not match /$pat/:" "$(tail -n 5 "$TMP/err")"; fi
+}
+expect rib_missing_file nonzero 'nosuch\.rib' -- "$RENDRIB" nosuch.rib
+expect rib_malformed nonzero 'malformed\.rib:4: error' -- "$RENDRIB" "$BAD/malformed.rib"
+expect rib_unknown_request 0 'unknown_request\.rib:3: warning: .*FooBar' -- "$RENDRIB" "$BAD/unknown_request.rib"
+expect rib_unterminated_string nonzero 'unterminated\.rib:4: error' -- "$RENDRIB" "$BAD/unterminated.rib"
+expect slo_garbage 0 'garbage\.slo' -- "$RENDRIB" --searchpath "$BAD" "$BAD/badslo.rib"
+"$SLC" -o "$TMP/runaway.slo" "$BAD/runaway.sl" 2>/dev/null
+expect vm_runaway_loop nonzero 'runaway\.sl:[0-9]+: error: .*runaway loop' -- "$RENDRIB" --searchpath "$TMP" "$BAD/runaway.rib"
+if [ -f "$TMP/runaway.exr" ] && [ "$(stat runaway.exr nonfinite)" = 0 ]; then pass vm_runaway_output_finite
+else fail vm_runaway_output_finite "no image or non-finite pixels"; fi
+expect slc_missing_file nonzero 'nosuch\.sl' -- "$SLC" nosuch.sl
+expect slc_empty_file nonzero 'empty\.sl.*error' -- "$SLC" "$BAD/empty.sl"
+expect slc_binary_garbage nonzero 'binary\.sl:[0-9]+:[0-9]+: error' -- "$SLC" "$BAD/binary.sl"
+expect slc_unterminated_comment nonzero 'unterminated_comment\.sl:1:1: error: unterminated comment' -- "$SLC" "$BAD/unterminated_comment.sl"
+expect slc_duplicate_shader nonzero 'duplicate\.sl:2:[0-9]+: error' -- "$SLC" -o "$TMP/d.slo" "$BAD/duplicate.sl"

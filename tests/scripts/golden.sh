@@ -1,0 +1,21 @@
+# Golden images of examples/ao at test size (tests/scenes/golden_ao.rib).
+# Metric: RMS difference over RGBA <= 0.002 and largest per-channel
+# difference <= 0.07 (one of 16 rays changing at one shading point moves a
+# pixel by at most 1/16 = 0.0625). Renders are deterministic, so on one
+# machine the difference is 0; the tolerance allows for another compiler's
+# rounding. References change only through `make golden-update`.
+. tests/scripts/lib.inc
+if render golden_ao.rib; then
+    for f in golden_ao golden_ao_bent; do
+        "$IMGTOOL" diff "$TMP/$f.exr" "$ROOT/tests/golden/$f.exr" --rms 0.002 --max 0.07 --name "golden_$f"
+    done
+else
+    fail golden_ao "render failed: $(cat "$TMP/err")"
+fi
+# Same bits on 1 and 2 threads.
+if (cd "$TMP" && mkdir t1 t2 && cd t1 && "$RENDRIB" -t 1 "$SCENES/golden_ao.rib" 2>/dev/null &&
+    cd ../t2 && "$RENDRIB" -t 2 "$SCENES/golden_ao.rib" 2>/dev/null); then
+    "$IMGTOOL" diff "$TMP/t1/golden_ao.exr" "$TMP/t2/golden_ao.exr" --rms 0 --max 0 --name threads_identical
+else
+    fail threads_identical "render failed"
+fi

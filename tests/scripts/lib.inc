@@ -1,0 +1,21 @@
+# Shared by the test scripts: paths, a scratch folder, and the PASS/FAIL
+# protocol of tests/run.sh.
+ROOT=$(pwd)
+RENDRIB="$ROOT/$BIN/rendrib"
+SLC="$ROOT/$BIN/slc"
+IMGTOOL="$ROOT/$BUILD/tools/imgtool"
+SCENES="$ROOT/tests/scenes"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1"; shift; for l in "$@"; do echo "  $l"; done; }
+# render SCENE [ARGS...]: render a scene of tests/scenes in $TMP; stderr in $TMP/err
+render() {
+    scene=$1; shift
+    (cd "$TMP" && "$RENDRIB" "$@" "$SCENES/$scene" 2>"$TMP/err")
+}
+# stat FILE FIELD [rect]: one figure of "imgtool stats"
+stat() {
+    f=$1; field=$2; shift 2
+    "$IMGTOOL" stats "$TMP/$f" "$@" | awk -v k="$field" '{for (i = 1; i < NF; i++) if ($i == k) print $(i + 1)}'
+}

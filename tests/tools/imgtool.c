@@ -1,0 +1,186 @@
+/* imgtool.c: image checks for the tests, on EXR files (read through
+ * render/display.c, no OIIO).
+ *
+ *   imgtool stats FILE [x0 y0 x1 y1]
+ *       prints "min MIN max MAX mean MEAN nonfinite N mean_r R mean_g G
+ *       mean_b B" over RGB of the pixels in the half-open rectangle
+ *       [x0,x1) x [y0,y1) (default: the whole image)
+ *   imgtool diff TEST REF --rms T --max M
+ *       RMS and largest absolute difference over RGBA; fails (exit 1) when
+ *       RMS > T or the largest difference > M, or sizes differ
+ *   imgtool aosphere FILE r h sw samples
+ *       the ambient-occlusion accuracy check: FILE is an orthographic top
+ *       view of the ground plane y = 0 over the screen window [-sw, sw]^2 with
+ *       a sphere of radius r centred at height h above the origin (invisible
+ *       to the camera). The closed form accessibility of a ground point at
+ *       distance d from the centre is 1 - r^2 h / d^3. Each pixel must lie
+ *       within 5 sigma of it, sigma = sqrt(p (1 - p) / samples) the standard
+ *       deviation of one shading point's estimate; the mean error over the
+ *       image must lie within 4 sigma_mean, sigma_mean = rms(sigma) /
+ *       sqrt(pixels) (pixels ~ independent shading points at ShadingRate 1).
+ *
+ * Every command prints one "PASS name" or "FAIL name" line when given
+ * --name NAME (the test protocol of tests/run.sh), and its figures. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../../render/display.h"
+
+typedef struct {
+    int w, h, nchan;
+    float *px;
+} Image;
+
+static int load(const char *path, Image *im)
+{
+    char err[512];
+    if (display_read_exr(path, &im->w, &im->h, &im->nchan, &im->px, err, sizeof err) != 0) {
+        fprintf(stderr, "imgtool: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+static const char *test_name = NULL;
+
+static int verdict(int ok)
+{
+    if (test_name)
+        printf("%s %s\n", ok ? "PASS" : "FAIL", test_name);
+    return ok ? 0 : 1;
+}
+
+static int cmd_stats(int argc, char **argv)
+{
+    Image im;
+    if (argc < 1 || load(argv[0], &im) != 0)
+        return verdict(0);
+    int x0 = 0, y0 = 0, x1 = im.w, y1 = im.h;
+    if (argc >= 5) {
+        x0 = atoi(argv[1]), y0 = atoi(argv[2]), x1 = atoi(argv[3]), y1 = atoi(argv[4]);
+    }
+    double mn = INFINITY, mx = -INFINITY, sum = 0, csum[3] = {0, 0, 0};
+    long n = 0, bad = 0;
+    for (int y = y0; y < y1 && y < im.h; y++)
+        for (int x = x0; x < x1 && x < im.w; x++)
+            for (int c = 0; c < 3 && c < im.nchan; c++) {
+                float v = im.px[((size_t)y * im.w + x) * im.nchan + c];
+                if (!isfinite(v)) {
+                    bad++;
+                    continue;
+                }
+                mn = v < mn ? v : mn;
+                mx = v > mx ? v : mx;
+                sum += v;
+                csum[c] += v;
+                n++;
+            }
+    long per = n / (im.nchan < 3 ? im.nchan : 3);
+    printf("min %.9g max %.9g mean %.9g nonfinite %ld mean_r %.9g mean_g %.9g mean_b %.9g\n", mn,
+           mx, n ? sum / n : 0.0, bad, per ? csum[0] / per : 0.0, per ? csum[1] / per : 0.0,
+           per ? csum[2] / per : 0.0);
+    free(im.px);
+    return 0;
+}
+
+static int cmd_diff(int argc, char **argv)
+{
+    Image a, b;
+    double tol_rms = 0, tol_max = 0;
+    for (int i = 2; i + 1 < argc; i++) {
+        if (strcmp(argv[i], "--rms") == 0)
+            tol_rms = atof(argv[++i]);
+        else if (strcmp(argv[i], "--max") == 0)
+            tol_max = atof(argv[++i]);
+    }
+    if (argc < 2 || load(argv[0], &a) != 0 || load(argv[1], &b) != 0)
+        return verdict(0);
+    if (a.w != b.w || a.h != b.h || a.nchan != b.nchan) {
+        printf("size differs: %dx%dx%d vs %dx%dx%d\n", a.w, a.h, a.nchan, b.w, b.h, b.nchan);
+        return verdict(0);
+    }
+    double se = 0, worst = 0;
+    int wx = 0, wy = 0;
+    size_t n = (size_t)a.w * a.h * a.nchan;
+    for (size_t i = 0; i < n; i++) {
+        double d = fabs((double)a.px[i] - b.px[i]);
+        if (!isfinite(d))
+            d = INFINITY;
+        se += d * d;
+        if (d > worst) {
+            worst = d;
+            wx = (int)(i / a.nchan % a.w);
+            wy = (int)(i / a.nchan / a.w);
+        }
+    }
+    double rms = sqrt(se / n);
+    printf("rms %.6g (tolerance %g), max %.6g at pixel %d,%d (tolerance %g)\n", rms, tol_rms, worst,
+           wx, wy, tol_max);
+    free(a.px);
+    free(b.px);
+    return verdict(rms <= tol_rms && worst <= tol_max);
+}
+
+static int cmd_aosphere(int argc, char **argv)
+{
+    Image im;
+    if (argc < 5 || load(argv[0], &im) != 0)
+        return verdict(0);
+    double r = atof(argv[1]), h = atof(argv[2]), sw = atof(argv[3]), samples = atof(argv[4]);
+    double sum_err = 0, sum_var = 0, worst_z = 0, sum_sq = 0;
+    long n = 0, outliers = 0, bad = 0;
+    for (int y = 0; y < im.h; y++)
+        for (int x = 0; x < im.w; x++) {
+            double gx = -sw + 2 * sw * (x + 0.5) / im.w;
+            double gz = sw - 2 * sw * (y + 0.5) / im.h;
+            double d = sqrt(gx * gx + gz * gz + h * h);
+            double p = 1 - r * r * h / (d * d * d);
+            float v = im.px[((size_t)y * im.w + x) * im.nchan];
+            if (!isfinite(v)) {
+                bad++;
+                continue;
+            }
+            double sigma = sqrt(p * (1 - p) / samples);
+            double err = v - p;
+            double z = fabs(err) / (sigma > 1e-6 ? sigma : 1e-6);
+            if (z > 5)
+                outliers++;
+            worst_z = z > worst_z ? z : worst_z;
+            sum_err += err;
+            sum_sq += err * err;
+            sum_var += sigma * sigma;
+            n++;
+        }
+    double mean_err = sum_err / n;
+    double sigma_mean = sqrt(sum_var / n) / sqrt((double)n);
+    printf("aosphere: %ld pixels, mean error %.5f (bound 4 sigma_mean = %.5f), rms error %.5f "
+           "(rms sigma of one point %.5f), worst |error|/sigma %.2f, pixels beyond 5 sigma %ld, "
+           "non-finite %ld\n",
+           n, mean_err, 4 * sigma_mean, sqrt(sum_sq / n), sqrt(sum_var / n), worst_z, outliers, bad);
+    free(im.px);
+    return verdict(bad == 0 && outliers == 0 && fabs(mean_err) <= 4 * sigma_mean);
+}
+
+int main(int argc, char **argv)
+{
+    for (int i = 1; i + 1 < argc; i++)
+        if (strcmp(argv[i], "--name") == 0) {
+            test_name = argv[i + 1];
+            memmove(argv + i, argv + i + 2, (size_t)(argc - i - 1) * sizeof *argv);
+            argc -= 2;
+            break;
+        }
+    if (argc < 2) {
+        fprintf(stderr, "usage: imgtool stats|diff|aosphere ... [--name TEST]\n");
+        return 2;
+    }
+    if (strcmp(argv[1], "stats") == 0)
+        return cmd_stats(argc - 2, argv + 2);
+    if (strcmp(argv[1], "diff") == 0)
+        return cmd_diff(argc - 2, argv + 2);
+    if (strcmp(argv[1], "aosphere") == 0)
+        return cmd_aosphere(argc - 2, argv + 2);
+    fprintf(stderr, "imgtool: unknown command '%s'\n", argv[1]);
+    return 2;
+}

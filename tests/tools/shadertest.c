@@ -1,0 +1,314 @@
+/* shadertest.c: runs the shader tests, each a .sl file whose expectations
+ * are written inside it:
+ *
+ *   // expect: TEXT            the next line the shader prints (printf) must be TEXT
+ *   // expect error: L:C MSG   compiling must fail with "FILE:L:C: error: MSG..."
+ *   // expect warning: L MSG   running must report a warning at line L
+ *                              containing MSG (once per grid, not per point)
+ *   // grid: N                 shade N points (default 1)
+ *   // param: NAME VALUE       override a float parameter
+ *
+ * Each file is compiled in-process (slc), then shaded on an N-point grid by
+ * the VM with test services: P = (u, 0, 1) for u = i/(N-1) ... (u ramps over
+ * [0,1]), N = (0,0,-1) facing the eye at the origin, I = P, s = t = u,
+ * Cs = Os = 1; rayhittest answers from a plane z = 2 (rays with dz > 0 hit
+ * it, others miss). One "PASS file" or "FAIL file" line per test, with the
+ * first difference. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../../slc/slc.h"
+#include "../../vm/vm.h"
+
+typedef struct {
+    char out[1 << 16];
+    size_t len;
+    char warnings[4096];
+    size_t wlen;
+    int nwarnings;
+} Host;
+
+static void host_print(void *h, const char *text)
+{
+    Host *host = h;
+    size_t n = strlen(text);
+    if (host->len + n < sizeof host->out) {
+        memcpy(host->out + host->len, text, n);
+        host->len += n;
+        host->out[host->len] = 0;
+    }
+}
+
+static void host_diag(void *h, VmDiagLevel level, const char *file, int line, const char *msg)
+{
+    Host *host = h;
+    host->nwarnings++;
+    int n = snprintf(host->warnings + host->wlen, sizeof host->warnings - host->wlen,
+                     "%s:%d: %s: %s\n", file, line,
+                     level == VM_DIAG_ERROR ? "error" : "warning", msg);
+    if (n > 0 && host->wlen + (size_t)n < sizeof host->warnings)
+        host->wlen += (size_t)n;
+}
+
+/* Rays hit the plane z = 2 when they travel towards +z. */
+static void host_rayhittest(void *h, const VmRayBatch *r, VmRayHits *o)
+{
+    for (int i = 0; i < r->n; i++) {
+        if (!r->mask[i])
+            continue;
+        float dx = r->dir[0][i], dy = r->dir[1][i], dz = r->dir[2][i];
+        float len = sqrtf(dx * dx + dy * dy + dz * dz);
+        float oz = r->org[2][i];
+        if (len > 0 && dz > 0 && oz < 2) {
+            float t = (2 - oz) / (dz / len);
+            o->dist[i] = t;
+            for (int k = 0; k < 3; k++)
+                o->ph[k][i] = r->org[k][i] + t * r->dir[k][i] / len;
+            o->nh[0][i] = o->nh[1][i] = 0;
+            o->nh[2][i] = -1;
+        } else {
+            o->dist[i] = VM_RAY_MISS;
+        }
+    }
+}
+
+typedef struct {
+    SL_BUF(char *) expect;        /* expected output lines */
+    char *expect_error;           /* "L:C MSG" */
+    char *expect_warning;         /* "L MSG" */
+    int grid;
+    SL_BUF(char *) params;        /* "NAME VALUE" */
+} Expect;
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n && (s[n - 1] == '\n' || s[n - 1] == '\r' || s[n - 1] == ' '))
+        s[--n] = 0;
+    return s;
+}
+
+static int read_expectations(const char *path, Expect *e)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char line[1024];
+    e->grid = 1;
+    while (fgets(line, sizeof line, f)) {
+        char *p = strstr(line, "// ");
+        if (!p)
+            continue;
+        p += 3;
+        if (strncmp(p, "expect error:", 13) == 0)
+            e->expect_error = sl_strdup(trim(p + 13));
+        else if (strncmp(p, "expect warning:", 15) == 0)
+            e->expect_warning = sl_strdup(trim(p + 15));
+        else if (strncmp(p, "expect:", 7) == 0)
+            SL_PUSH(e->expect, sl_strdup(trim(p + 7)));
+        else if (strncmp(p, "grid:", 5) == 0)
+            e->grid = atoi(p + 5);
+        else if (strncmp(p, "param:", 6) == 0)
+            SL_PUSH(e->params, sl_strdup(trim(p + 6)));
+    }
+    fclose(f);
+    if (e->grid < 1 || e->grid > 4096)
+        e->grid = 1;
+    return 0;
+}
+
+static void free_expectations(Expect *e)
+{
+    for (int i = 0; i < e->expect.len; i++)
+        sl_free(e->expect.data[i]);
+    for (int i = 0; i < e->params.len; i++)
+        sl_free(e->params.data[i]);
+    SL_BUF_FREE(e->expect);
+    SL_BUF_FREE(e->params);
+    sl_free(e->expect_error);
+    sl_free(e->expect_warning);
+}
+
+/* Compile errors must contain "path:L:C: error: MSG". */
+static int check_compile_error(const char *path, const Expect *e, const char *diag, char *why, size_t n)
+{
+    int l = 0, c = 0, off = 0;
+    if (sscanf(e->expect_error, "%d:%d %n", &l, &c, &off) < 2) {
+        snprintf(why, n, "bad 'expect error' line: %s", e->expect_error);
+        return -1;
+    }
+    char want[1200];
+    snprintf(want, sizeof want, "%s:%d:%d: error: %s", path, l, c, e->expect_error + off);
+    if (!strstr(diag, want)) {
+        snprintf(why, n, "expected diagnostic\n    %s\n  got\n%s", want, diag);
+        return -1;
+    }
+    return 0;
+}
+
+static int run_shader(SloShader *slo, const Expect *e, Host *host, char *why, size_t n)
+{
+    char err[512];
+    VmShader *sh = vm_shader_from_slo(slo, err, sizeof err);
+    if (!sh) {
+        snprintf(why, n, "VM rejected the compiled shader: %s", err);
+        return -1;
+    }
+    VmInstance *inst = vm_instance_new(sh);
+    for (int i = 0; i < e->params.len; i++) {
+        char name[256];
+        float val;
+        if (sscanf(e->params.data[i], "%255s %f", name, &val) != 2 ||
+            vm_instance_set(inst, name, SLT_FLOAT, &val, 1, NULL, err, sizeof err) != 0) {
+            snprintf(why, n, "cannot set param '%s': %s", e->params.data[i], err);
+            vm_instance_free(inst);
+            vm_shader_free(sh);
+            return -1;
+        }
+    }
+    VmServices svc = {host_rayhittest, host_diag, host_print};
+    VmExec *ex = vm_exec_new(&svc, host);
+    VmGrid g;
+    memset(&g, 0, sizeof g);
+    g.n = e->grid;
+    g.stride = vm_pad(g.n);
+    g.nu = g.n;
+    g.nv = 1;
+    g.seed = 12345;
+    float *slabs[GL_COUNT] = {0};
+    for (int k = 0; k < GL_COUNT; k++) {
+        int comps = sl_kind_floats(sl_type_kind(sl_global_type((SlGlobal)k)));
+        slabs[k] = vm_alloc_floats((size_t)comps * (size_t)g.stride);
+        g.g[k] = slabs[k];
+    }
+    int s = g.stride;
+    for (int i = 0; i < g.n; i++) {
+        float u = g.n > 1 ? (float)i / (float)(g.n - 1) : 0.0f;
+        g.g[GL_P][i] = u, g.g[GL_P][s + i] = 0, g.g[GL_P][2 * s + i] = 1;
+        g.g[GL_I][i] = u, g.g[GL_I][s + i] = 0, g.g[GL_I][2 * s + i] = 1;
+        g.g[GL_N][2 * s + i] = -1;
+        g.g[GL_Ng][2 * s + i] = -1;
+        g.g[GL_u][i] = g.g[GL_s][i] = g.g[GL_t][i] = u;
+        for (int k = 0; k < 3; k++)
+            g.g[GL_Cs][k * s + i] = g.g[GL_Os][k * s + i] = 1;
+    }
+    int rc = vm_run(ex, inst, &g);
+    for (int k = 0; k < GL_COUNT; k++)
+        vm_free(slabs[k]);
+    vm_exec_free(ex);
+    vm_instance_free(inst);
+    vm_shader_free(sh);
+    if (rc != 0 && !e->expect_warning) {
+        snprintf(why, n, "vm_run failed:\n%s", host->warnings);
+        return -1;
+    }
+    return 0;
+}
+
+static int compare_output(const Expect *e, const Host *host, char *why, size_t n)
+{
+    const char *p = host->out;
+    for (int i = 0; i < e->expect.len; i++) {
+        const char *nl = strchr(p, '\n');
+        size_t len = nl ? (size_t)(nl - p) : strlen(p);
+        if (!*p) {
+            snprintf(why, n, "output line %d missing, expected '%s'", i + 1, e->expect.data[i]);
+            return -1;
+        }
+        if (len != strlen(e->expect.data[i]) || strncmp(p, e->expect.data[i], len) != 0) {
+            snprintf(why, n, "output line %d is '%.*s', expected '%s'", i + 1, (int)len, p,
+                     e->expect.data[i]);
+            return -1;
+        }
+        p = nl ? nl + 1 : p + len;
+    }
+    if (*p) {
+        snprintf(why, n, "unexpected output after line %d: '%s'", e->expect.len, p);
+        return -1;
+    }
+    if (e->expect_warning) {
+        int line = 0, off = 0;
+        sscanf(e->expect_warning, "%d %n", &line, &off);
+        char want[64];
+        snprintf(want, sizeof want, ":%d: warning: ", line);
+        const char *w = strstr(host->warnings, want);
+        if (!w || !strstr(w, e->expect_warning + off)) {
+            snprintf(why, n, "expected warning at line %d containing '%s', got:\n%s", line,
+                     e->expect_warning + off, host->warnings);
+            return -1;
+        }
+        if (host->nwarnings != 1) {
+            snprintf(why, n, "expected one warning, got %d:\n%s", host->nwarnings, host->warnings);
+            return -1;
+        }
+    } else if (host->nwarnings) {
+        snprintf(why, n, "unexpected runtime diagnostics:\n%s", host->warnings);
+        return -1;
+    }
+    return 0;
+}
+
+static int run_test(const char *path, const char *incdir)
+{
+    Expect e;
+    memset(&e, 0, sizeof e);
+    char why[4096] = "";
+    int ok = 0;
+    if (read_expectations(path, &e) != 0) {
+        printf("FAIL %s\n  cannot read the file\n", path);
+        return 0;
+    }
+    char *diagbuf = NULL;
+    size_t diaglen = 0;
+    FILE *diag = open_memstream(&diagbuf, &diaglen);
+    Slc c;
+    slc_init(&c);
+    c.diag.out = diag;
+    SL_PUSH(c.include_dirs, incdir);
+    int count = 0;
+    SloShader **shaders = slc_compile_file(&c, path, &count);
+    fflush(diag);
+    if (e.expect_error) {
+        if (shaders)
+            snprintf(why, sizeof why, "compiled, but an error was expected: %s", e.expect_error);
+        else
+            ok = check_compile_error(path, &e, diagbuf, why, sizeof why) == 0;
+    } else if (!shaders || count < 1) {
+        snprintf(why, sizeof why, "compile failed:\n%s", diagbuf);
+    } else {
+        Host *host = calloc(1, sizeof *host);
+        if (run_shader(shaders[0], &e, host, why, sizeof why) == 0)
+            ok = compare_output(&e, host, why, sizeof why) == 0;
+        shaders[0] = NULL; /* the VM took it */
+        free(host);
+    }
+    if (shaders) {
+        for (int i = 0; i < count; i++)
+            if (shaders[i])
+                slo_free(shaders[i]);
+        sl_free(shaders);
+    }
+    slc_free(&c);
+    fclose(diag);
+    free(diagbuf);
+    free_expectations(&e);
+    printf("%s %s\n", ok ? "PASS" : "FAIL", path);
+    if (!ok)
+        printf("  %s\n", why);
+    return ok;
+}
+
+int main(int argc, char **argv)
+{
+    const char *incdir = "stdlib/include";
+    int failed = 0, first = 1;
+    if (argc > 2 && strcmp(argv[1], "-I") == 0) {
+        incdir = argv[2];
+        first = 3;
+    }
+    for (int i = first; i < argc; i++)
+        failed += !run_test(argv[i], incdir);
+    return failed ? 1 : 0;
+}

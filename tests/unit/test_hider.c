@@ -1,0 +1,312 @@
+/* test_hider.c: sampling, z-test, transparency, sides, filters. Grids are
+ * built directly in raster space (one micropolygon each). */
+#include "check.h"
+#include "../../render/hider.h"
+
+/* A one-micropolygon grid over the raster rectangle [x0,x1] x [y0,y1] at
+ * depth z with colour c and opacity o (premultiplied colour). */
+static Grid quad(SlArena *a, float x0, float y0, float x1, float y1, float z, const float c[3],
+                 float o)
+{
+    Grid g;
+    memset(&g, 0, sizeof g);
+    g.nu = g.nv = 2;
+    g.n = 4;
+    g.stride = vm_pad(4);
+    g.facing = 1.0f;
+    int S = g.stride;
+    g.raster = sl_arena_alloc_aligned(a, (size_t)S * 3 * sizeof(float), VM_ALIGN);
+    g.Ci = sl_arena_alloc_aligned(a, (size_t)S * 3 * sizeof(float), VM_ALIGN);
+    g.Oi = sl_arena_alloc_aligned(a, (size_t)S * 3 * sizeof(float), VM_ALIGN);
+    float xs[4] = { x0, x1, x0, x1 }, ys[4] = { y0, y0, y1, y1 };
+    for (int k = 0; k < 4; k++) {
+        g.raster[k] = xs[k];
+        g.raster[S + k] = ys[k];
+        g.raster[2 * S + k] = z;
+        for (int q = 0; q < 3; q++) {
+            g.Ci[q * S + k] = c[q];
+            g.Oi[q * S + k] = o;
+        }
+    }
+    return g;
+}
+
+static const float white[3] = { 1, 1, 1 }, red[3] = { 1, 0, 0 }, blue[3] = { 0, 0, 1 };
+static const float green[3] = { 0, 1, 0 }, half_red[3] = { 0.5f, 0, 0 };
+static const float box1[2] = { 1, 1 };
+
+static float *px(Film *f, int x, int y) { return f->rgba + ((size_t)y * f->width + x) * 4; }
+
+TEST(opaque_quad_coverage)
+{
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 8, 8, 4, 4, 1e-4f, 1e30f);
+    Grid g = quad(&a, 2.0f, 3.0f, 6.0f, 5.0f, 1.0f, white, 1.0f);
+    hider_grid(&hb, &g, 2);
+    Film f;
+    film_init(&f, 8, 8);
+    CHECK(hider_filter(&hb, &a, FILTER_BOX, box1, 0, 0, 8, 8, &f) == 0);
+    for (int y = 0; y < 8; y++)
+        for (int x = 0; x < 8; x++) {
+            int in = x >= 2 && x < 6 && y >= 3 && y < 5;
+            CHECK(px(&f, x, y)[3] == (in ? 1.0f : 0.0f));
+            CHECK(px(&f, x, y)[0] == (in ? 1.0f : 0.0f));
+        }
+    CHECK(hb.samples_hit == 4 * 2 * 16);
+    film_free(&f);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(edge_alpha_is_area_fraction)
+{
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 8, 8, 4, 4, 1e-4f, 1e30f);
+    /* left edge at x = 2.5 (on a stratum boundary: exactly half), right
+     * edge at 5.3 (about 0.3 of pixel 5) */
+    Grid g = quad(&a, 2.5f, 1.0f, 5.3f, 7.0f, 1.0f, white, 1.0f);
+    hider_grid(&hb, &g, 2);
+    Film f;
+    film_init(&f, 8, 8);
+    hider_filter(&hb, &a, FILTER_BOX, box1, 0, 0, 8, 8, &f);
+    CHECK(px(&f, 2, 4)[3] == 0.5f);
+    CHECK_NEAR(px(&f, 5, 4)[3], 0.3, 0.13);
+    CHECK(px(&f, 3, 4)[3] == 1.0f && px(&f, 6, 4)[3] == 0.0f);
+    float sum = 0;
+    for (int y = 0; y < 8; y++)
+        sum += px(&f, 5, y)[3];
+    CHECK_NEAR(sum / 6.0, 0.3, 0.06);
+    film_free(&f);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(shared_edges_hit_once)
+{
+    /* Two transparent quads tiling [1,7] x [1,7] side by side: every
+     * sample under them sees exactly one layer, also on the shared edge
+     * and the triangles' diagonals. */
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 8, 8, 2, 2, 1e-4f, 1e30f);
+    float o = 0.5f, c[3] = { 0.5f, 0.5f, 0.5f };
+    Grid g0 = quad(&a, 1.0f, 1.0f, 4.25f, 7.0f, 1.0f, c, o);
+    Grid g1 = quad(&a, 4.25f, 1.0f, 7.0f, 7.0f, 1.0f, c, o);
+    hider_grid(&hb, &g0, 2);
+    hider_grid(&hb, &g1, 2);
+    for (int i = 0; i < 8 * 8 * 4; i++) {
+        const HiderSample *s = &hb.samples[i];
+        int in = s->x > 1 && s->x < 7 && s->y > 1 && s->y < 7;
+        CHECK(s->count == (in ? 1 : 0));
+    }
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(sample_on_shared_edge_hit_once)
+{
+    /* a vertical edge through a sample's exact position, and a horizontal
+     * one: the sample belongs to exactly one of the two quads */
+    for (int horizontal = 0; horizontal < 2; horizontal++) {
+        SlArena a = { 0 };
+        HiderBuf hb;
+        memset(&hb, 0, sizeof hb);
+        hider_begin(&hb, &a, 0, 0, 8, 8, 2, 2, 1e-4f, 1e30f);
+        int si = (3 * 8 + 3) * 4 + 1;
+        float ex = hb.samples[si].x, ey = hb.samples[si].y;
+        float c[3] = { 0.5f, 0.5f, 0.5f };
+        Grid g0 = horizontal ? quad(&a, 1, 1, 7, ey, 1, c, 0.5f) : quad(&a, 1, 1, ex, 7, 1, c, 0.5f);
+        Grid g1 = horizontal ? quad(&a, 1, ey, 7, 7, 1, c, 0.5f) : quad(&a, ex, 1, 7, 7, 1, c, 0.5f);
+        hider_grid(&hb, &g0, 2);
+        hider_grid(&hb, &g1, 2);
+        CHECK(hb.samples[si].count == 1);
+        hider_free(&hb);
+        sl_arena_free(&a);
+    }
+}
+
+TEST(z_test_independent_of_order)
+{
+    for (int order = 0; order < 2; order++) {
+        SlArena a = { 0 };
+        HiderBuf hb;
+        memset(&hb, 0, sizeof hb);
+        hider_begin(&hb, &a, 0, 0, 4, 4, 2, 2, 1e-4f, 1e30f);
+        Grid near = quad(&a, 0, 0, 4, 4, 1.0f, red, 1.0f);
+        Grid far = quad(&a, 0, 0, 4, 4, 2.0f, green, 1.0f);
+        hider_grid(&hb, order ? &far : &near, 2);
+        hider_grid(&hb, order ? &near : &far, 2);
+        Film f;
+        film_init(&f, 4, 4);
+        hider_filter(&hb, &a, FILTER_BOX, box1, 0, 0, 4, 4, &f);
+        CHECK(px(&f, 1, 2)[0] == 1.0f && px(&f, 1, 2)[1] == 0.0f && px(&f, 1, 2)[3] == 1.0f);
+        film_free(&f);
+        hider_free(&hb);
+        sl_arena_free(&a);
+    }
+}
+
+TEST(transparent_over_opaque_composites)
+{
+    for (int order = 0; order < 2; order++) {
+        SlArena a = { 0 };
+        HiderBuf hb;
+        memset(&hb, 0, sizeof hb);
+        hider_begin(&hb, &a, 0, 0, 4, 4, 2, 2, 1e-4f, 1e30f);
+        Grid front = quad(&a, 0, 0, 4, 4, 1.0f, half_red, 0.5f);
+        Grid back = quad(&a, 0, 0, 4, 4, 3.0f, blue, 1.0f);
+        Grid hidden = quad(&a, 0, 0, 4, 4, 5.0f, green, 0.5f);
+        hider_grid(&hb, order ? &back : &front, 2);
+        hider_grid(&hb, &hidden, 2);
+        hider_grid(&hb, order ? &front : &back, 2);
+        Film f;
+        film_init(&f, 4, 4);
+        hider_filter(&hb, &a, FILTER_BOX, box1, 0, 0, 4, 4, &f);
+        float *p = px(&f, 2, 1);
+        CHECK_NEAR(p[0], 0.5, 1e-6);
+        CHECK_NEAR(p[1], 0.0, 1e-6);
+        CHECK_NEAR(p[2], 0.5, 1e-6);
+        CHECK_NEAR(p[3], 1.0, 1e-6);
+        film_free(&f);
+        hider_free(&hb);
+        sl_arena_free(&a);
+    }
+}
+
+TEST(transparent_alone_gives_partial_alpha)
+{
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 2, 2, 1, 1, 1e-4f, 1e30f);
+    float c[3] = { 0.1f, 0.1f, 0.1f }, o[3] = { 0.1f, 0.1f, 0.1f };
+    /* more layers than a sample's list holds: the farthest get merged */
+    for (int i = 0; i < 40; i++)
+        hider_add(&hb, 0, 1.0f + (float)((i * 7) % 40), c, o);
+    CHECK(hb.samples[0].count <= HIDER_MAX_FRAGS);
+    float rgba[4];
+    hider_resolve(&hb, 0, rgba);
+    CHECK_NEAR(rgba[3], 1.0 - pow(0.9, 40), 1e-5);
+    CHECK_NEAR(rgba[0], 1.0 - pow(0.9, 40), 1e-5);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(sides_one_culls_back_faces)
+{
+    for (int sides = 1; sides <= 2; sides++)
+        for (int facing = -1; facing <= 1; facing += 2) {
+            SlArena a = { 0 };
+            HiderBuf hb;
+            memset(&hb, 0, sizeof hb);
+            hider_begin(&hb, &a, 0, 0, 4, 4, 2, 2, 1e-4f, 1e30f);
+            Grid g = quad(&a, 0, 0, 4, 4, 1.0f, red, 1.0f);
+            g.facing = (float)facing;
+            hider_grid(&hb, &g, sides);
+            int expect_hit = sides == 2 || facing > 0;
+            CHECK((hb.samples_hit > 0) == expect_hit);
+            hider_free(&hb);
+            sl_arena_free(&a);
+        }
+}
+
+TEST(near_and_far_clipping)
+{
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 4, 4, 2, 2, 1.0f, 10.0f);
+    Grid before = quad(&a, 0, 0, 4, 4, 0.5f, red, 1.0f);
+    Grid beyond = quad(&a, 0, 0, 4, 4, 11.0f, red, 1.0f);
+    hider_grid(&hb, &before, 2);
+    hider_grid(&hb, &beyond, 2);
+    CHECK(hb.samples_hit == 0);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(samples_deterministic_and_stratified)
+{
+    float x, y, x2, y2;
+    int distinct = 1;
+    for (int k = 0; k < 16; k++) {
+        hider_sample_pos(5, -3, k, 4, 4, &x, &y);
+        hider_sample_pos(5, -3, k, 4, 4, &x2, &y2);
+        CHECK(x == x2 && y == y2);
+        int i = k % 4, j = k / 4;
+        CHECK(x > 5 + i / 4.0f && x < 5 + (i + 1) / 4.0f);
+        CHECK(y > -3 + j / 4.0f && y < -3 + (j + 1) / 4.0f);
+        hider_sample_pos(6, -3, k, 4, 4, &x2, &y2);
+        if (x2 - 1.0f == x && y2 == y)
+            distinct = 0;
+    }
+    CHECK(distinct);
+    /* the buffer's samples are the positions of their pixels, wherever the
+     * buffer starts */
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, -2, 3, 4, 4, 2, 2, 1e-4f, 1e30f);
+    hider_sample_pos(-1, 5, 3, 2, 2, &x, &y);
+    const HiderSample *s = &hb.samples[((5 - 3) * 4 + (-1 + 2)) * 4 + 3];
+    CHECK(s->x == x && s->y == y);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(filter_weights)
+{
+    CHECK(filter_weight(FILTER_BOX, 1, 1, 0.49f, -0.49f) == 1.0f);
+    CHECK(filter_weight(FILTER_BOX, 1, 1, 0.5f, 0.0f) == 0.0f);
+    CHECK_NEAR(filter_weight(FILTER_GAUSSIAN, 2, 2, 0, 0), 1.0, 1e-7);
+    CHECK_NEAR(filter_weight(FILTER_GAUSSIAN, 2, 2, 0.5f, 0), exp(-0.5), 1e-6);
+    CHECK(filter_weight(FILTER_GAUSSIAN, 2, 2, 1.0f, 0) == 0.0f);
+    CHECK_NEAR(filter_weight(FILTER_TRIANGLE, 2, 2, 0.5f, 0.5f), 0.25, 1e-7);
+    CHECK_NEAR(filter_weight(FILTER_CATMULLROM, 4, 4, 0, 0), 1.0, 1e-7);
+    CHECK(filter_weight(FILTER_CATMULLROM, 4, 4, 1.5f, 0) < 0.0f);
+    CHECK_NEAR(filter_weight(FILTER_CATMULLROM, 4, 4, 1.0f, 0), 0.0, 1e-6);
+    float w2[2] = { 2, 2 }, w4[2] = { 4, 3 };
+    CHECK(filter_margin(box1) == 1 && filter_margin(w2) == 1 && filter_margin(w4) == 2);
+}
+
+TEST(gaussian_filter_normalises)
+{
+    /* a uniformly covered buffer filters to exactly its colour */
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, -1, -1, 6, 6, 3, 3, 1e-4f, 1e30f);
+    Grid g = quad(&a, -2, -2, 7, 7, 1.0f, white, 1.0f);
+    hider_grid(&hb, &g, 2);
+    Film f;
+    film_init(&f, 4, 4);
+    float w2[2] = { 2, 2 };
+    hider_filter(&hb, &a, FILTER_GAUSSIAN, w2, 0, 0, 4, 4, &f);
+    for (int i = 0; i < 16 * 4; i++)
+        CHECK_NEAR(f.rgba[i], 1.0, 1e-6);
+    film_free(&f);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+int main(void)
+{
+    RUN(opaque_quad_coverage);
+    RUN(edge_alpha_is_area_fraction);
+    RUN(shared_edges_hit_once);
+    RUN(sample_on_shared_edge_hit_once);
+    RUN(z_test_independent_of_order);
+    RUN(transparent_over_opaque_composites);
+    RUN(transparent_alone_gives_partial_alpha);
+    RUN(sides_one_culls_back_faces);
+    RUN(near_and_far_clipping);
+    RUN(samples_deterministic_and_stratified);
+    RUN(filter_weights);
+    RUN(gaussian_filter_normalises);
+    CHECK_EXIT();
+}

@@ -1,0 +1,516 @@
+/* test_trace.c: the ray services of trace.h on small scenes built by hand.
+ *
+ * Matrices are written out as numbers here (row vectors, p' = p * M) so the
+ * expected hit points do not depend on the matrix helpers under test. Each
+ * test traces a batch through trace_closest exactly as the VM's rayhittest
+ * would, in camera space. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include "../../vm/base.h"
+#include "../../render/scene.h"
+#include "../../render/tess.h"
+#include "../../render/trace.h"
+#include "check.h"
+
+enum { MAXN = 64 };
+
+typedef struct {
+    unsigned char mask[MAXN];
+    float org[3][MAXN], dir[3][MAXN];
+    float dist[MAXN], ph[3][MAXN], nh[3][MAXN];
+    int n;
+} Batch;
+
+static Mat4 identity(void)
+{
+    Mat4 m;
+    memset(&m, 0, sizeof m);
+    for (int i = 0; i < 4; i++)
+        m.m[i][i] = 1;
+    return m;
+}
+
+static Mat4 translation(float x, float y, float z)
+{
+    Mat4 m = identity();
+    m.m[3][0] = x;
+    m.m[3][1] = y;
+    m.m[3][2] = z;
+    return m;
+}
+
+static Attributes visible = { .visible_trace = 1, .visible_camera = 1, .trace_bias = -1 };
+static Attributes hidden = { .visible_trace = 0, .visible_camera = 1, .trace_bias = -1 };
+
+static void add_sphere(Scene *s, const Attributes *attr, Mat4 obj_to_camera, float r,
+                       float zmin, float zmax, float thetamax)
+{
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_SPHERE;
+    p.id = (uint32_t)s->prims.len;
+    p.attr = attr;
+    p.obj_to_camera = obj_to_camera;
+    p.u.sphere.radius = r;
+    p.u.sphere.zmin = zmin;
+    p.u.sphere.zmax = zmax;
+    p.u.sphere.thetamax = thetamax;
+    SL_PUSH(s->prims, p);
+}
+
+static void add_patch(Scene *s, const Attributes *attr, Mat4 obj_to_camera, const float P[4][3])
+{
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_PATCH;
+    p.id = (uint32_t)s->prims.len;
+    p.attr = attr;
+    p.obj_to_camera = obj_to_camera;
+    memcpy(p.u.patch.P, P, sizeof p.u.patch.P);
+    SL_PUSH(s->prims, p);
+}
+
+/* A y = 0 ground square of half-size 10, in camera space. */
+static void add_ground(Scene *s, const Attributes *attr)
+{
+    const float P[4][3] = { { -10, 0, -10 }, { 10, 0, -10 }, { -10, 0, 10 }, { 10, 0, 10 } };
+    add_patch(s, attr, identity(), P);
+}
+
+static void batch_init(Batch *b)
+{
+    memset(b, 0, sizeof *b);
+    for (int i = 0; i < MAXN; i++)
+        b->dist[i] = -7;
+}
+
+static int batch_add(Batch *b, float ox, float oy, float oz, float dx, float dy, float dz)
+{
+    int i = b->n++;
+    b->mask[i] = 1;
+    b->org[0][i] = ox;
+    b->org[1][i] = oy;
+    b->org[2][i] = oz;
+    b->dir[0][i] = dx;
+    b->dir[1][i] = dy;
+    b->dir[2][i] = dz;
+    return i;
+}
+
+static uint64_t batch_trace(const TraceScene *ts, Batch *b, float bias)
+{
+    VmRayBatch rays = { b->n, b->mask, { b->org[0], b->org[1], b->org[2] },
+                        { b->dir[0], b->dir[1], b->dir[2] }, 0 };
+    VmRayHits hits = { b->dist, { b->ph[0], b->ph[1], b->ph[2] }, { b->nh[0], b->nh[1], b->nh[2] } };
+    uint64_t n = 0;
+    trace_closest(ts, &rays, bias, &hits, &n);
+    return n;
+}
+
+static TraceScene *build(const Scene *s)
+{
+    char err[256] = "";
+    TraceScene *ts = trace_build(s, err, sizeof err);
+    if (!ts)
+        printf("  trace_build: %s\n", err);
+    return ts;
+}
+
+/* A unit sphere at distance D: rays aimed at its centre from several
+ * places hit at D - 1 (the tessellation lies at most 1e-3 inside), with the
+ * normal facing back along the ray and the hit point on the ray. */
+TEST(sphere_hit_at_distance)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
+    TraceScene *ts = build(&s);
+    CHECK(ts != NULL);
+    CHECK(trace_triangle_count(ts) > 5000 && trace_triangle_count(ts) < 20000);
+    Batch b;
+    batch_init(&b);
+    float from[][3] = { { 0, 0, 0 }, { 0, 0, 10 }, { 3, 0, 5 }, { 0, -4, 5 }, { 2, 1, 1 }, { -1, 3, 8 } };
+    int nf = (int)(sizeof from / sizeof from[0]);
+    for (int i = 0; i < nf; i++)
+        batch_add(&b, from[i][0], from[i][1], from[i][2], 0 - from[i][0], 0 - from[i][1],
+                  5 - from[i][2]);
+    batch_trace(ts, &b, 0);
+    for (int i = 0; i < nf; i++) {
+        float d[3] = { 0 - from[i][0], 0 - from[i][1], 5 - from[i][2] };
+        float len = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        CHECK(b.dist[i] >= len - 1 - 1e-5f && b.dist[i] <= len - 1 + 1.1e-3f);
+        float dot = 0, nlen = 0;
+        for (int k = 0; k < 3; k++) {
+            CHECK_NEAR(b.ph[k][i], from[i][k] + b.dist[i] * d[k] / len, 1e-4);
+            dot += b.nh[k][i] * d[k] / len;
+            nlen += b.nh[k][i] * b.nh[k][i];
+        }
+        CHECK_NEAR(nlen, 1, 1e-5);
+        CHECK(dot < -0.99f);
+    }
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* A miss reports VM_RAY_MISS with Ph = org and Nh = 0; masked-off lanes
+ * are not written; *nrays grows by the rays traced. */
+TEST(miss_and_mask)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
+    TraceScene *ts = build(&s);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 0, 0, 0, 0, 0, -1);
+    batch_add(&b, 0, 0, 0, 0, 0, 1);
+    b.mask[1] = 0;
+    batch_add(&b, 1, 2, 3, 0, 1, 0);
+    uint64_t n = batch_trace(ts, &b, 0);
+    CHECK(n == 2);
+    CHECK(b.dist[0] == VM_RAY_MISS && b.dist[2] == VM_RAY_MISS);
+    CHECK(b.dist[1] == -7);
+    CHECK(b.ph[0][2] == 1 && b.ph[1][2] == 2 && b.ph[2][2] == 3);
+    CHECK(b.nh[0][2] == 0 && b.nh[1][2] == 0 && b.nh[2][2] == 0);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* Zero-length, NaN and infinite inputs are misses, not crashes. */
+TEST(bad_rays_miss)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
+    TraceScene *ts = build(&s);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 0, 0, 0, 0, 0, 0);
+    batch_add(&b, NAN, 0, 0, 0, 0, 1);
+    batch_add(&b, 0, 0, 0, NAN, 0, 1);
+    batch_add(&b, 0, 0, 0, 0, INFINITY, 1);
+    batch_add(&b, 0, 0, -INFINITY, 0, 0, 1);
+    batch_add(&b, 0, 0, 0, 0, NAN, 1);
+    batch_add(&b, 0, 0, 0, 0, 0, 1e-30f);
+    batch_add(&b, 0, 0, 0, 0, 0, 3e38f);
+    batch_add(&b, 0, 0, -3e38f, 0, 0, 3e38f);
+    batch_trace(ts, &b, NAN);
+    for (int i = 0; i < 6; i++)
+        CHECK(b.dist[i] == VM_RAY_MISS);
+    CHECK_NEAR(b.dist[6], 4, 1.1e-3);
+    CHECK_NEAR(b.dist[7], 4, 1.1e-3);
+    CHECK(b.dist[8] == VM_RAY_MISS || isfinite(b.dist[8]));
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* On a flat ground patch: rays leaving the surface upward (from above it,
+ * or from a point on it with a bias) miss, and so does one leaving a point
+ * on it downward; a ray from above going down hits at its height. */
+TEST(ground_patch_no_self_hit)
+{
+    Scene s;
+    scene_init(&s);
+    add_ground(&s, &visible);
+    TraceScene *ts = build(&s);
+    CHECK(trace_triangle_count(ts) == 2);
+    float bias = trace_default_bias(ts);
+    CHECK_NEAR(bias, 1e-4 * sqrt(800.0), 1e-7);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 0.3f, 1, 0.2f, 0, 1, 0);
+    batch_add(&b, 0.3f, 0, 0.2f, 0, 1, 0);
+    batch_add(&b, 0.3f, 0, 0.2f, 0.5f, 1, -0.3f);
+    batch_add(&b, 0.3f, 0, 0.2f, 0, -1, 0);
+    batch_add(&b, 0, 0, 0, 0, 1, 0);
+    int down = batch_add(&b, 0.3f, 2, 0.2f, 0, -1, 0);
+    batch_trace(ts, &b, bias);
+    for (int i = 0; i < down; i++)
+        CHECK(b.dist[i] == VM_RAY_MISS);
+    CHECK_NEAR(b.dist[down], 2, 1e-5);
+    CHECK_NEAR(b.ph[1][down], 0, 1e-5);
+    CHECK_NEAR(fabs(b.nh[1][down]), 1, 1e-6);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* From points on a sphere's true surface, rays over the outward hemisphere
+ * with the default bias never hit the sphere itself: the tessellation lies
+ * inside it. */
+TEST(sphere_surface_no_self_hit)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
+    add_ground(&s, &hidden);
+    TraceScene *ts = build(&s);
+    float bias = trace_default_bias(ts);
+    uint64_t seed = 7;
+    int hits = 0;
+    for (int rep = 0; rep < 20; rep++) {
+        Batch b;
+        batch_init(&b);
+        for (int i = 0; i < MAXN; i++) {
+            float p[3], d[3];
+            for (int k = 0; k < 3; k++) {
+                seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+                p[k] = (float)((seed >> 40) & 0xffff) / 32768.0f - 1;
+                seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+                d[k] = (float)((seed >> 40) & 0xffff) / 32768.0f - 1;
+            }
+            float len = sqrtf(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+            for (int k = 0; k < 3; k++)
+                p[k] /= len;
+            float dn = d[0] * p[0] + d[1] * p[1] + d[2] * p[2];
+            if (dn < 0)
+                for (int k = 0; k < 3; k++)
+                    d[k] -= 2 * dn * p[k];
+            batch_add(&b, p[0], p[1], p[2] + 5, d[0], d[1], d[2]);
+        }
+        batch_trace(ts, &b, bias);
+        for (int i = 0; i < MAXN; i++)
+            hits += b.dist[i] != VM_RAY_MISS;
+    }
+    CHECK(hits == 0);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* world_to_camera rotates (world x -> camera -z, z -> x) and translates by
+ * (1, 2, 3): a unit sphere at world (5, 0, 0) is at camera (1, 2, -2). A ray
+ * from the world origin along world +x hits world (4, 0, 0) = camera
+ * (1, 2, -1), normal world -x = camera +z. */
+TEST(camera_world_round_trip)
+{
+    Scene s;
+    scene_init(&s);
+    Mat4 w2c = { { { 0, 0, -1, 0 }, { 0, 1, 0, 0 }, { 1, 0, 0, 0 }, { 1, 2, 3, 1 } } };
+    Mat4 o2c = w2c;
+    o2c.m[3][0] = 1;
+    o2c.m[3][1] = 2;
+    o2c.m[3][2] = -2;
+    s.opt.world_to_camera = w2c;
+    add_sphere(&s, &visible, o2c, 1, -1, 1, 360);
+    TraceScene *ts = build(&s);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 1, 2, 3, 0, 0, -2);
+    batch_trace(ts, &b, 0);
+    CHECK(b.dist[0] >= 4 - 1e-5f && b.dist[0] <= 4 + 1.1e-3f);
+    CHECK_NEAR(b.ph[0][0], 1, 1e-4);
+    CHECK_NEAR(b.ph[1][0], 2, 1e-4);
+    CHECK_NEAR(b.ph[2][0], -1, 1.1e-3);
+    CHECK_NEAR(b.nh[0][0], 0, 0.05);
+    CHECK_NEAR(b.nh[1][0], 0, 0.05);
+    CHECK_NEAR(b.nh[2][0], 1, 1e-3);
+    /* The bias moves the origin along the camera-space direction, and the
+     * distance is still measured from the un-offset origin. */
+    batch_trace(ts, &b, 0.5f);
+    CHECK(b.dist[0] >= 4 - 1e-5f && b.dist[0] <= 4 + 1.1e-3f);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* A non-uniform world_to_camera (camera x = 2 world x) makes the world's
+ * unit sphere at z = 5 an ellipsoid in camera space. Distances are camera
+ * distances, and the normal transforms by the inverse transpose: where the
+ * world normal is (-1, 0, -1) / sqrt 2 the camera one is (-1, 0, -2) / sqrt 5. */
+TEST(non_uniform_world_to_camera)
+{
+    Scene s;
+    scene_init(&s);
+    Mat4 w2c = identity();
+    w2c.m[0][0] = 2;
+    Mat4 o2c = w2c;
+    o2c.m[3][2] = 5;
+    s.opt.world_to_camera = w2c;
+    add_sphere(&s, &visible, o2c, 1, -1, 1, 360);
+    TraceScene *ts = build(&s);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, -10, 0, 5, 1, 0, 0);
+    float x = -sqrtf(2.0f);
+    batch_add(&b, x, 0, 0, 0, 0, 1);
+    batch_trace(ts, &b, 0);
+    CHECK(b.dist[0] >= 8 - 1e-5f && b.dist[0] <= 8 + 2.1e-3f);
+    float z = 5 - sqrtf(0.5f);
+    CHECK(b.dist[1] >= z - 1e-5f && b.dist[1] <= z + 2.1e-3f);
+    CHECK_NEAR(b.nh[0][1], -1 / sqrt(5.0), 0.05);
+    CHECK_NEAR(b.nh[1][1], 0, 0.05);
+    CHECK_NEAR(b.nh[2][1], -2 / sqrt(5.0), 0.05);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* Invisible-to-trace primitives (and one with no attributes) are left out:
+ * a ray passes through a hidden sphere to the visible one behind it. */
+TEST(invisible_prims_skipped)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &hidden, translation(0, 0, 3), 1, -1, 1, 360);
+    add_sphere(&s, &visible, translation(0, 0, 8), 1, -1, 1, 360);
+    add_sphere(&s, NULL, translation(0, 0, 5), 1, -1, 1, 360);
+    TraceScene *ts = build(&s);
+    TessTriBuf one = { 0 };
+    Mat4 id = identity();
+    int per_sphere = tess_prim(&s.prims.data[1], &id, 1, &one);
+    CHECK(per_sphere > 0 && trace_triangle_count(ts) == (size_t)per_sphere);
+    SL_BUF_FREE(one);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 0, 0, 0, 0, 0, 1);
+    batch_trace(ts, &b, 0);
+    CHECK(b.dist[0] >= 7 - 1e-5f && b.dist[0] <= 7 + 1.1e-3f);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* RiSphere with thetamax 180: theta sweeps [0, pi] around z, so every point
+ * has y = r cos(phi) sin(theta) >= 0, and z stays within [zmin, zmax]. A
+ * ray up the y axis from below passes the missing half and hits the far
+ * shell from inside. */
+TEST(partial_sphere)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, identity(), 2, -1, 1.5f, 180);
+    TessTriBuf tb = { 0 };
+    Mat4 id = identity();
+    int n = tess_prim(&s.prims.data[0], &id, 0, &tb);
+    CHECK(n > 100);
+    float ymin = 1, zlo = 9, zhi = -9, rerr = 0;
+    for (int i = 0; i < tb.len; i++)
+        for (int k = 0; k < 3; k++) {
+            const float *p = tb.data[i].p[k];
+            ymin = p[1] < ymin ? p[1] : ymin;
+            zlo = p[2] < zlo ? p[2] : zlo;
+            zhi = p[2] > zhi ? p[2] : zhi;
+            float r = sqrtf(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+            rerr = fabsf(r - 2) > rerr ? fabsf(r - 2) : rerr;
+        }
+    CHECK(ymin >= -1e-6f);
+    CHECK_NEAR(zlo, -1, 1e-5);
+    CHECK_NEAR(zhi, 1.5, 1e-5);
+    CHECK(rerr < 1e-5f);
+    SL_BUF_FREE(tb);
+    TraceScene *ts = build(&s);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 0, -5, 0, 0, 1, 0);
+    batch_add(&b, 0, 0, 5, 0, 0, -1);
+    batch_trace(ts, &b, 0);
+    CHECK(b.dist[0] >= 7 - 2.1e-3f && b.dist[0] <= 7 + 1e-5f);
+    CHECK(b.dist[1] == VM_RAY_MISS);
+    trace_free(ts);
+    scene_free(&s);
+}
+
+/* Every triangle of a full sphere lies within TESS_TOLERANCE * r inside
+ * the surface: its centroid is no nearer the centre than r (1 - 1e-3). */
+TEST(sphere_tessellation_error)
+{
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_SPHERE;
+    p.u.sphere.radius = 3;
+    p.u.sphere.zmin = -3;
+    p.u.sphere.zmax = 3;
+    p.u.sphere.thetamax = 360;
+    TessTriBuf tb = { 0 };
+    Mat4 id = identity();
+    CHECK(tess_prim(&p, &id, 0, &tb) == tb.len);
+    float worst = 3;
+    for (int i = 0; i < tb.len; i++) {
+        float c[3];
+        for (int k = 0; k < 3; k++)
+            c[k] = (tb.data[i].p[0][k] + tb.data[i].p[1][k] + tb.data[i].p[2][k]) / 3;
+        float r = sqrtf(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        worst = r < worst ? r : worst;
+    }
+    CHECK(worst >= 3 * (1 - TESS_TOLERANCE));
+    SL_BUF_FREE(tb);
+}
+
+/* A planar patch is two triangles, a patch that is a triangle (two equal
+ * corners) one, a point none; a twisted patch a fine grid whose corners
+ * lie on the bilinear surface and whose triangles stay near it. */
+TEST(patch_tessellation)
+{
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_PATCH;
+    Mat4 id = identity();
+    const float flat[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 } };
+    const float tri[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 0, 0 } };
+    const float point[4][3] = { { 1, 1, 1 }, { 1, 1, 1 }, { 1, 1, 1 }, { 1, 1, 1 } };
+    const float twisted[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 1 } };
+    TessTriBuf tb = { 0 };
+    memcpy(p.u.patch.P, flat, sizeof flat);
+    CHECK(tess_prim(&p, &id, 0, &tb) == 2);
+    memcpy(p.u.patch.P, tri, sizeof tri);
+    CHECK(tess_prim(&p, &id, 0, &tb) == 1);
+    memcpy(p.u.patch.P, point, sizeof point);
+    CHECK(tess_prim(&p, &id, 0, &tb) == 0);
+    tb.len = 0;
+    memcpy(p.u.patch.P, twisted, sizeof twisted);
+    int n = tess_prim(&p, &id, 0, &tb);
+    CHECK(n >= 128);
+    /* the surface is z = x y; corners on it, centroids near it */
+    float worst = 0, worst_mid = 0;
+    for (int i = 0; i < tb.len; i++) {
+        float c[3] = { 0, 0, 0 };
+        for (int k = 0; k < 3; k++) {
+            const float *q = tb.data[i].p[k];
+            worst = fabsf(q[2] - q[0] * q[1]) > worst ? fabsf(q[2] - q[0] * q[1]) : worst;
+            for (int a = 0; a < 3; a++)
+                c[a] += q[a] / 3;
+        }
+        float dev = fabsf(c[2] - c[0] * c[1]);
+        worst_mid = dev > worst_mid ? dev : worst_mid;
+    }
+    CHECK(worst < 1e-6f);
+    CHECK(worst_mid <= TESS_PATCH_TOLERANCE * sqrtf(3));
+    SL_BUF_FREE(tb);
+}
+
+/* An empty scene traces to misses with no bias; a singular world_to_camera
+ * is an error with a message (which the caller prefixes with its own
+ * location). */
+TEST(empty_and_singular)
+{
+    Scene s;
+    scene_init(&s);
+    TraceScene *ts = build(&s);
+    CHECK(ts != NULL && trace_triangle_count(ts) == 0 && trace_default_bias(ts) == 0);
+    Batch b;
+    batch_init(&b);
+    batch_add(&b, 0, 0, 0, 0, 0, 1);
+    batch_trace(ts, &b, 0.1f);
+    CHECK(b.dist[0] == VM_RAY_MISS);
+    trace_free(ts);
+    memset(&s.opt.world_to_camera, 0, sizeof s.opt.world_to_camera);
+    char err[128] = "";
+    CHECK(trace_build(&s, err, sizeof err) == NULL);
+    CHECK(strstr(err, "singular") != NULL);
+    scene_free(&s);
+}
+
+int main(void)
+{
+    RUN(sphere_hit_at_distance);
+    RUN(miss_and_mask);
+    RUN(bad_rays_miss);
+    RUN(ground_patch_no_self_hit);
+    RUN(sphere_surface_no_self_hit);
+    RUN(camera_world_round_trip);
+    RUN(non_uniform_world_to_camera);
+    RUN(invisible_prims_skipped);
+    RUN(partial_sphere);
+    RUN(sphere_tessellation_error);
+    RUN(patch_tessellation);
+    RUN(empty_and_singular);
+    CHECK_EXIT();
+}

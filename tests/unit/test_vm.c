@@ -1,0 +1,929 @@
+/* test_vm.c: the interpreter on hand-assembled shaders: every opcode over
+ * every uniform/varying operand combination, with all lanes on and under a
+ * partial mask (inactive lanes must keep their values), the compiler's
+ * if/else, loop (break, continue) and return mask patterns over mixed
+ * masks, parameter defaults and overrides, global binding, the runaway
+ * loop error and the statistics. Grids have 37 points so every loop runs
+ * its vector part and its tail. */
+#include <stdlib.h>
+#include "check.h"
+#include "vm_asm.h"
+
+#define N 37
+#define SENTINEL 777.0f
+
+typedef struct {
+    VmServices svc;
+    VmExec *e;
+    VmGrid g;
+    int ndiag;
+    VmDiagLevel level;
+    char diag[256];
+    char file[64];
+    int line;
+} Env;
+
+static void env_diag(void *host, VmDiagLevel level, const char *file, int line, const char *msg)
+{
+    Env *v = host;
+    v->ndiag++;
+    v->level = level;
+    snprintf(v->diag, sizeof v->diag, "%s", msg);
+    snprintf(v->file, sizeof v->file, "%s", file ? file : "");
+    v->line = line;
+}
+
+static uint32_t rng(uint32_t *s)
+{
+    *s ^= *s << 13;
+    *s ^= *s >> 17;
+    *s ^= *s << 5;
+    return *s;
+}
+static float frand(uint32_t *s, float lo, float hi)
+{
+    return lo + (hi - lo) * (float)(rng(s) >> 8) / 16777216.0f;
+}
+
+/* Globals: s, t random in [-2, 2] with some zeros and equal pairs; v a 0/1
+ * mask pattern; P, N random triples; u, Ci, Oi prefilled with SENTINEL,
+ * their padding too. */
+static void env_open(Env *v)
+{
+    memset(v, 0, sizeof *v);
+    v->svc.diag = env_diag;
+    v->e = vm_exec_new(&v->svc, v);
+    v->g.n = N;
+    v->g.stride = vm_pad(N);
+    v->g.seed = 99;
+    uint32_t seed = 7;
+    int st = v->g.stride;
+    for (int g = 0; g < GL_COUNT; g++) {
+        int nf = sl_kind_floats(sl_type_kind(sl_global_type((SlGlobal)g)));
+        v->g.g[g] = vm_alloc_floats((size_t)nf * st);
+        for (int i = 0; i < nf * st; i++)
+            v->g.g[g][i] = frand(&seed, -2, 2);
+    }
+    for (int i = 0; i < N; i++) {
+        if (i % 7 == 3)
+            v->g.g[GL_t][i] = 0.0f;
+        if (i % 5 == 1)
+            v->g.g[GL_t][i] = v->g.g[GL_s][i];
+        if (i % 6 == 2)
+            for (int k = 0; k < 3; k++)
+                v->g.g[GL_N][k * st + i] = v->g.g[GL_P][k * st + i];
+        v->g.g[GL_v][i] = (float)((i * 7 + 3) % 3 == 0);
+    }
+    int outs[] = {GL_u, GL_Ci, GL_Oi};
+    for (int o = 0; o < 3; o++)
+        for (int i = 0; i < 3 * st && (i < st || outs[o] != GL_u); i++)
+            v->g.g[outs[o]][i] = SENTINEL;
+}
+
+static void env_close(Env *v)
+{
+    for (int g = 0; g < GL_COUNT; g++)
+        vm_free(v->g.g[g]);
+    vm_exec_free(v->e);
+}
+
+static float *G(Env *v, SlGlobal g, int k) { return v->g.g[g] + (size_t)k * v->g.stride; }
+
+/* Loads, instantiates and runs; -2 when the shader did not load. */
+static int run(Env *v, Asm *a)
+{
+    char err[256];
+    VmShader *s = asm_load(a, err, sizeof err);
+    if (!s) {
+        printf("  load failed: %s\n", err);
+        return -2;
+    }
+    VmInstance *inst = vm_instance_new(s);
+    int rc = vm_run(v->e, inst, &v->g);
+    vm_instance_free(inst);
+    vm_shader_free(s);
+    return rc;
+}
+
+static int lane_on(const Env *v, int masked, int i) { return !masked || v->g.g[GL_v][i] != 0.0f; }
+
+/* ---- float ops ------------------------------------------------------- */
+
+typedef float (*Ref2)(float, float);
+static float r_add(float x, float y) { return x + y; }
+static float r_sub(float x, float y) { return x - y; }
+static float r_mul(float x, float y) { return x * y; }
+static float r_div(float x, float y) { return y == 0.0f ? 0.0f : x / y; }
+static float r_lt(float x, float y) { return x < y; }
+static float r_le(float x, float y) { return x <= y; }
+static float r_gt(float x, float y) { return x > y; }
+static float r_ge(float x, float y) { return x >= y; }
+static float r_eq(float x, float y) { return x == y; }
+static float r_ne(float x, float y) { return x != y; }
+static float r_and(float x, float y) { return x != 0 && y != 0; }
+static float r_or(float x, float y) { return x != 0 || y != 0; }
+
+/* combo: 0 vv, 1 vu, 2 uv, 3 uu into varying, 4 uu into uniform */
+static void check_binary(VmOpcode op, Ref2 ref)
+{
+    const float ub = 1.5f, uc = 0.0f;
+    for (int combo = 0; combo < 5; combo++)
+        for (int masked = 0; masked < 2; masked++) {
+            Env v;
+            env_open(&v);
+            Asm a;
+            asm_init(&a, "bin");
+            uint32_t S = asm_global(&a, GL_s), T = asm_global(&a, GL_t), U = asm_global(&a, GL_u);
+            uint32_t M = asm_global(&a, GL_v), B = asm_constf(&a, ub), C = asm_constf(&a, uc);
+            uint32_t D = ASM_UF(&a, "d");
+            if (masked)
+                asm_op(&a, OP_MASK_SET, 1, M);
+            uint32_t b = combo == 0 || combo == 1 ? S : B;
+            uint32_t c = combo == 0 || combo == 2 ? T : C;
+            if (combo == 4) {
+                asm_op(&a, op, 3, D, b, c);
+                asm_op(&a, OP_MOV_F, 2, U, D);
+            } else {
+                asm_op(&a, op, 3, U, b, c);
+            }
+            asm_op(&a, OP_END, 0);
+            float sv[N], tv[N];
+            memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+            memcpy(tv, G(&v, GL_t, 0), sizeof tv);
+            CHECK(run(&v, &a) == 0);
+            for (int i = 0; i < N; i++) {
+                float x = b == S ? sv[i] : ub, y = c == T ? tv[i] : uc;
+                float want = lane_on(&v, masked, i) ? ref(x, y) : SENTINEL;
+                if (G(&v, GL_u, 0)[i] != want && !check_failed_++)
+                    printf("  %s combo %d masked %d lane %d: %g, expected %g\n",
+                           vm_opcode_name(op), combo, masked, i, G(&v, GL_u, 0)[i], want);
+            }
+            env_close(&v);
+        }
+}
+
+TEST(float_binary_ops)
+{
+    check_binary(OP_ADD_F, r_add);
+    check_binary(OP_SUB_F, r_sub);
+    check_binary(OP_MUL_F, r_mul);
+    check_binary(OP_DIV_F, r_div);
+    check_binary(OP_LT_F, r_lt);
+    check_binary(OP_LE_F, r_le);
+    check_binary(OP_GT_F, r_gt);
+    check_binary(OP_GE_F, r_ge);
+    check_binary(OP_EQ_F, r_eq);
+    check_binary(OP_NE_F, r_ne);
+    check_binary(OP_AND, r_and);
+    check_binary(OP_OR, r_or);
+}
+
+/* Unary ops and moves: combo 0 v->v, 1 u->v, 2 u->u. */
+static void check_unary(VmOpcode op, float (*ref)(float))
+{
+    for (int combo = 0; combo < 3; combo++)
+        for (int masked = 0; masked < 2; masked++) {
+            Env v;
+            env_open(&v);
+            Asm a;
+            asm_init(&a, "un");
+            uint32_t S = asm_global(&a, GL_s), U = asm_global(&a, GL_u), M = asm_global(&a, GL_v);
+            uint32_t B = asm_constf(&a, -0.0f), D = ASM_UF(&a, "d");
+            if (masked)
+                asm_op(&a, OP_MASK_SET, 1, M);
+            if (combo == 2) {
+                asm_op(&a, op, 2, D, B);
+                asm_op(&a, OP_MOV_F, 2, U, D);
+            } else {
+                asm_op(&a, op, 2, U, combo == 0 ? S : B);
+            }
+            asm_op(&a, OP_END, 0);
+            float sv[N];
+            memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+            CHECK(run(&v, &a) == 0);
+            for (int i = 0; i < N; i++) {
+                float want = lane_on(&v, masked, i) ? ref(combo == 0 ? sv[i] : -0.0f) : SENTINEL;
+                if (memcmp(&G(&v, GL_u, 0)[i], &want, 4) != 0 && !check_failed_++)
+                    printf("  %s combo %d masked %d lane %d: %g, expected %g\n",
+                           vm_opcode_name(op), combo, masked, i, G(&v, GL_u, 0)[i], want);
+            }
+            env_close(&v);
+        }
+}
+
+static float r_neg(float x) { return -x; }
+static float r_not(float x) { return x == 0.0f; }
+static float r_id(float x) { return x; }
+
+TEST(float_unary_ops_and_mov)
+{
+    check_unary(OP_NEG_F, r_neg);
+    check_unary(OP_NOT, r_not);
+    check_unary(OP_MOV_F, r_id);
+}
+
+/* ---- triple ops ------------------------------------------------------ */
+
+typedef void (*RefT)(const float *b, const float *c, float *out);
+static void t_add(const float *b, const float *c, float *o) { for (int k = 0; k < 3; k++) o[k] = b[k] + c[k]; }
+static void t_sub(const float *b, const float *c, float *o) { for (int k = 0; k < 3; k++) o[k] = b[k] - c[k]; }
+static void t_mul(const float *b, const float *c, float *o) { for (int k = 0; k < 3; k++) o[k] = b[k] * c[k]; }
+static void t_div(const float *b, const float *c, float *o) { for (int k = 0; k < 3; k++) o[k] = r_div(b[k], c[k]); }
+static void t_mul_f(const float *b, const float *c, float *o) { for (int k = 0; k < 3; k++) o[k] = b[k] * c[0]; }
+static void t_div_f(const float *b, const float *c, float *o) { for (int k = 0; k < 3; k++) o[k] = r_div(b[k], c[0]); }
+static void t_cross(const float *b, const float *c, float *o)
+{
+    o[0] = b[1] * c[2] - b[2] * c[1];
+    o[1] = b[2] * c[0] - b[0] * c[2];
+    o[2] = b[0] * c[1] - b[1] * c[0];
+}
+static void t_dot(const float *b, const float *c, float *o) { o[0] = b[0] * c[0] + b[1] * c[1] + b[2] * c[2]; }
+static void t_eq(const float *b, const float *c, float *o) { o[0] = b[0] == c[0] && b[1] == c[1] && b[2] == c[2]; }
+static void t_ne(const float *b, const float *c, float *o) { o[0] = !(b[0] == c[0] && b[1] == c[1] && b[2] == c[2]); }
+
+/* Result kind: 3 (into Ci) or 1 (into u); second source: a triple (P/N)
+ * or a float (t). combo as in check_binary. */
+static void check_triple(VmOpcode op, RefT ref, int rcomps, int c_float)
+{
+    const float ub[3] = {0.5f, -1.0f, 2.0f}, uc[3] = {0.0f, 2.0f, -3.0f};
+    for (int combo = 0; combo < 5; combo++)
+        for (int masked = 0; masked < 2; masked++) {
+            Env v;
+            env_open(&v);
+            Asm a;
+            asm_init(&a, "tri");
+            uint32_t P = asm_global(&a, GL_P), Nn = asm_global(&a, GL_N), T = asm_global(&a, GL_t);
+            uint32_t out = rcomps == 3 ? asm_global(&a, GL_Ci) : asm_global(&a, GL_u);
+            uint32_t M = asm_global(&a, GL_v);
+            uint32_t B = asm_constt(&a, ub[0], ub[1], ub[2]);
+            uint32_t C = c_float ? asm_constf(&a, uc[0]) : asm_constt(&a, uc[0], uc[1], uc[2]);
+            uint32_t D = rcomps == 3 ? ASM_UT(&a, "d") : ASM_UF(&a, "d");
+            if (masked)
+                asm_op(&a, OP_MASK_SET, 1, M);
+            int bv = combo == 0 || combo == 1, cv = combo == 0 || combo == 2;
+            uint32_t b = bv ? P : B, c = cv ? (c_float ? T : Nn) : C;
+            if (combo == 4) {
+                asm_op(&a, op, 3, D, b, c);
+                asm_op(&a, rcomps == 3 ? OP_MOV_T : OP_MOV_F, 2, out, D);
+            } else {
+                asm_op(&a, op, 3, out, b, c);
+            }
+            asm_op(&a, OP_END, 0);
+            int st = v.g.stride;
+            float *pv = sl_malloc(sizeof(float) * 3 * st), *nv = sl_malloc(sizeof(float) * 3 * st);
+            float tv[N];
+            memcpy(pv, G(&v, GL_P, 0), sizeof(float) * 3 * st);
+            memcpy(nv, G(&v, GL_N, 0), sizeof(float) * 3 * st);
+            memcpy(tv, G(&v, GL_t, 0), sizeof tv);
+            CHECK(run(&v, &a) == 0);
+            for (int i = 0; i < N; i++) {
+                float bb[3], cc[3], want[3];
+                for (int k = 0; k < 3; k++) {
+                    bb[k] = bv ? pv[k * st + i] : ub[k];
+                    cc[k] = cv ? (c_float ? tv[i] : nv[k * st + i]) : uc[k];
+                }
+                ref(bb, cc, want);
+                for (int k = 0; k < rcomps; k++) {
+                    float got = v.g.g[rcomps == 3 ? GL_Ci : GL_u][k * st + i];
+                    float w = lane_on(&v, masked, i) ? want[k] : SENTINEL;
+                    if (got != w && !check_failed_++)
+                        printf("  %s combo %d masked %d lane %d comp %d: %g, expected %g\n",
+                               vm_opcode_name(op), combo, masked, i, k, got, w);
+                }
+            }
+            sl_free(pv);
+            sl_free(nv);
+            env_close(&v);
+        }
+}
+
+TEST(triple_ops)
+{
+    check_triple(OP_ADD_T, t_add, 3, 0);
+    check_triple(OP_SUB_T, t_sub, 3, 0);
+    check_triple(OP_MUL_T, t_mul, 3, 0);
+    check_triple(OP_DIV_T, t_div, 3, 0);
+    check_triple(OP_MUL_TF, t_mul_f, 3, 1);
+    check_triple(OP_DIV_TF, t_div_f, 3, 1);
+    check_triple(OP_CROSS, t_cross, 3, 0);
+    check_triple(OP_DOT, t_dot, 1, 0);
+    check_triple(OP_EQ_T, t_eq, 1, 0);
+    check_triple(OP_NE_T, t_ne, 1, 0);
+}
+
+/* neg.t: varying, uniform into varying, uniform into uniform; masked */
+TEST(neg_triple)
+{
+    for (int masked = 0; masked < 2; masked++) {
+        Env v;
+        env_open(&v);
+        Asm a;
+        asm_init(&a, "negt");
+        uint32_t P = asm_global(&a, GL_P), Ci = asm_global(&a, GL_Ci), Oi = asm_global(&a, GL_Oi);
+        uint32_t Nn = asm_global(&a, GL_N), M = asm_global(&a, GL_v);
+        uint32_t k = asm_constt(&a, 1, -2, 3), ut = ASM_UT(&a, "ut");
+        if (masked)
+            asm_op(&a, OP_MASK_SET, 1, M);
+        asm_op(&a, OP_NEG_T, 2, Ci, P);
+        asm_op(&a, OP_NEG_T, 2, Oi, k);
+        asm_op(&a, OP_NEG_T, 2, ut, k);
+        asm_op(&a, OP_MOV_T, 2, Nn, ut);
+        asm_op(&a, OP_END, 0);
+        float pv[3][N], nv[3][N];
+        for (int c = 0; c < 3; c++) {
+            memcpy(pv[c], G(&v, GL_P, c), sizeof pv[c]);
+            memcpy(nv[c], G(&v, GL_N, c), sizeof nv[c]);
+        }
+        CHECK(run(&v, &a) == 0);
+        const float kk[3] = {1, -2, 3};
+        for (int i = 0; i < N; i++)
+            for (int c = 0; c < 3; c++) {
+                int on = lane_on(&v, masked, i);
+                CHECK(G(&v, GL_Ci, c)[i] == (on ? -pv[c][i] : SENTINEL));
+                CHECK(G(&v, GL_Oi, c)[i] == (on ? -kk[c] : SENTINEL));
+                CHECK(G(&v, GL_N, c)[i] == (on ? -kk[c] : nv[c][i]));
+            }
+        env_close(&v);
+    }
+}
+
+/* A destination that is also a source (a = a ^ b) reads before writing. */
+TEST(in_place_cross_and_add)
+{
+    Env v;
+    env_open(&v);
+    int st = v.g.stride;
+    Asm a;
+    asm_init(&a, "inplace");
+    uint32_t P = asm_global(&a, GL_P), Nn = asm_global(&a, GL_N);
+    asm_op(&a, OP_CROSS, 3, P, P, Nn);
+    asm_op(&a, OP_ADD_T, 3, Nn, Nn, Nn);
+    asm_op(&a, OP_END, 0);
+    float *pv = sl_malloc(sizeof(float) * 3 * st), *nv = sl_malloc(sizeof(float) * 3 * st);
+    memcpy(pv, G(&v, GL_P, 0), sizeof(float) * 3 * st);
+    memcpy(nv, G(&v, GL_N, 0), sizeof(float) * 3 * st);
+    CHECK(run(&v, &a) == 0);
+    for (int i = 0; i < N; i++) {
+        float b[3] = {pv[i], pv[st + i], pv[2 * st + i]}, c[3] = {nv[i], nv[st + i], nv[2 * st + i]}, w[3];
+        t_cross(b, c, w);
+        for (int k = 0; k < 3; k++) {
+            CHECK(G(&v, GL_P, k)[i] == w[k]);
+            CHECK(G(&v, GL_N, k)[i] == c[k] + c[k]);
+        }
+    }
+    sl_free(pv);
+    sl_free(nv);
+    env_close(&v);
+}
+
+TEST(component_ops)
+{
+    for (int masked = 0; masked < 2; masked++) {
+        Env v;
+        env_open(&v);
+        int st = v.g.stride;
+        Asm a;
+        asm_init(&a, "comp");
+        uint32_t P = asm_global(&a, GL_P), S = asm_global(&a, GL_s), T = asm_global(&a, GL_t);
+        uint32_t U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci), Oi = asm_global(&a, GL_Oi);
+        uint32_t Nn = asm_global(&a, GL_N), M = asm_global(&a, GL_v);
+        uint32_t k5 = asm_constf(&a, 5.0f), ut = ASM_UT(&a, "ut"), uf = ASM_UF(&a, "uf");
+        if (masked)
+            asm_op(&a, OP_MASK_SET, 1, M);
+        asm_op(&a, OP_TRIPLE, 4, Ci, S, k5, T);   /* Ci = (s, 5, t) */
+        asm_op(&a, OP_PROMOTE, 2, Oi, S);         /* Oi = (s, s, s) */
+        asm_op(&a, OP_COMP, 3, U, P, 2);          /* u = P.z */
+        asm_op(&a, OP_SETCOMP, 3, Nn, 1, k5);     /* N.y = 5 */
+        asm_op(&a, OP_TRIPLE, 4, ut, k5, k5, k5); /* uniform triple */
+        asm_op(&a, OP_SETCOMP, 3, ut, 0, k5);
+        asm_op(&a, OP_COMP, 3, uf, ut, 1);
+        asm_op(&a, OP_SETCOMP, 3, Nn, 2, uf);     /* N.z = 5 (uniform into varying) */
+        asm_op(&a, OP_END, 0);
+        float sv[N], tv[N], pz[N], nx[N];
+        memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+        memcpy(tv, G(&v, GL_t, 0), sizeof tv);
+        memcpy(pz, G(&v, GL_P, 2), sizeof pz);
+        memcpy(nx, G(&v, GL_N, 0), sizeof nx);
+        float ny[N], nz[N];
+        memcpy(ny, G(&v, GL_N, 1), sizeof ny);
+        memcpy(nz, G(&v, GL_N, 2), sizeof nz);
+        CHECK(run(&v, &a) == 0);
+        for (int i = 0; i < N; i++) {
+            int on = lane_on(&v, masked, i);
+            CHECK(G(&v, GL_Ci, 0)[i] == (on ? sv[i] : SENTINEL));
+            CHECK(G(&v, GL_Ci, 1)[i] == (on ? 5.0f : SENTINEL));
+            CHECK(G(&v, GL_Ci, 2)[i] == (on ? tv[i] : SENTINEL));
+            for (int k = 0; k < 3; k++)
+                CHECK(G(&v, GL_Oi, k)[i] == (on ? sv[i] : SENTINEL));
+            CHECK(G(&v, GL_u, 0)[i] == (on ? pz[i] : SENTINEL));
+            CHECK(G(&v, GL_N, 0)[i] == nx[i]);
+            CHECK(G(&v, GL_N, 1)[i] == (on ? 5.0f : ny[i]));
+            CHECK(G(&v, GL_N, 2)[i] == (on ? 5.0f : nz[i]));
+        }
+        (void)st;
+        env_close(&v);
+    }
+}
+
+TEST(string_and_matrix_moves)
+{
+    Asm a;
+    asm_init(&a, "strs");
+    uint32_t t1 = ASM_VT(&a, "t1"), m1 = asm_reg(&a, SLT_MATRIX, SLS_VARYING, "m1");
+    asm_op(&a, OP_MOV_T, 2, t1, m1);
+    asm_op(&a, OP_END, 0);
+    char err[256];
+    CHECK(asm_load(&a, err, sizeof err) == NULL);
+    CHECK_STR(err, "strs.slo: code word 0: register r1 is matrix, 'mov.t' expects triple");
+
+    Env v;
+    env_open(&v);
+    asm_init(&a, "strs");
+    uint32_t U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci);
+    uint32_t x = asm_consts(&a, "world"), y = asm_consts(&a, "camera");
+    uint32_t s1 = asm_reg(&a, SLT_STRING, SLS_UNIFORM, "s1");
+    uint32_t e1 = ASM_UF(&a, "e1"), e2 = ASM_VF(&a, "e2"), e3 = ASM_VF(&a, "e3");
+    uint32_t m0 = asm_reg(&a, SLT_MATRIX, SLS_UNIFORM, NULL);
+    a.regs.data[m0].has_const = 1;
+    for (int k = 0; k < 16; k++)
+        a.regs.data[m0].cval[k] = (float)k;
+    m1 = asm_reg(&a, SLT_MATRIX, SLS_VARYING, "m1");
+    uint32_t m2 = asm_reg(&a, SLT_MATRIX, SLS_VARYING, "m2");
+    asm_op(&a, OP_MOV_S, 2, s1, x);
+    asm_op(&a, OP_EQ_S, 3, e1, s1, x);        /* 1 */
+    asm_op(&a, OP_NE_S, 3, e2, s1, y);        /* 1, broadcast */
+    asm_op(&a, OP_ADD_F, 3, U, e1, e2);       /* u = 2 */
+    asm_op(&a, OP_MOV_M, 2, m1, m0);          /* broadcast */
+    asm_op(&a, OP_MOV_M, 2, m2, m1);
+    asm_op(&a, OP_EQ_S, 3, e2, s1, y);        /* 0 */
+    asm_op(&a, OP_NE_S, 3, e3, x, x);         /* 0 */
+    asm_op(&a, OP_TRIPLE, 4, Ci, e2, e3, e1); /* (0, 0, 1) */
+    asm_op(&a, OP_END, 0);
+    CHECK(run(&v, &a) == 0);
+    for (int i = 0; i < N; i++) {
+        CHECK(G(&v, GL_u, 0)[i] == 2.0f);
+        CHECK(G(&v, GL_Ci, 0)[i] == 0.0f && G(&v, GL_Ci, 1)[i] == 0.0f && G(&v, GL_Ci, 2)[i] == 1.0f);
+    }
+    env_close(&v);
+}
+
+/* ---- control flow ---------------------------------------------------- */
+
+TEST(uniform_jumps)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "ujmp");
+    uint32_t U = asm_global(&a, GL_u), one = asm_constf(&a, 1), zero = asm_constf(&a, 0);
+    uint32_t two = asm_constf(&a, 2), i = ASM_UF(&a, "i"), c = ASM_UF(&a, "c"), lim = asm_constf(&a, 10);
+    asm_op(&a, OP_MOV_F, 2, i, zero);
+    uint32_t head = asm_pc(&a);
+    asm_op(&a, OP_LT_F, 3, c, i, lim);
+    uint32_t jx = asm_op(&a, OP_JMP_IFNOT, 2, c, 0);
+    asm_op(&a, OP_ADD_F, 3, i, i, one);
+    asm_op(&a, OP_JMP, 1, head);
+    asm_patch(&a, jx, 1, asm_pc(&a));
+    uint32_t jy = asm_op(&a, OP_JMP_IF, 2, one, 0);
+    asm_op(&a, OP_MOV_F, 2, i, two);           /* skipped */
+    asm_patch(&a, jy, 1, asm_pc(&a));
+    asm_op(&a, OP_MOV_F, 2, U, i);
+    asm_op(&a, OP_NOP, 0);
+    asm_op(&a, OP_END, 0);
+    CHECK(run(&v, &a) == 0);
+    for (int k = 0; k < N; k++)
+        CHECK(G(&v, GL_u, 0)[k] == 10.0f);
+    VmStats st = vm_exec_stats(v.e);
+    CHECK(st.grids == 1 && st.points == N);
+    /* 1 + 10 * 4 + 2 (last test) + jmp.if + mov + nop + end */
+    CHECK(st.insns == 1 + 10 * 4 + 2 + 1 + 1 + 1 + 1);
+    env_close(&v);
+}
+
+/* if (s > 0.5) u = 1; else u = 2;  as slc emits it over a mixed mask,
+ * itself nested under a partial mask (v). */
+TEST(if_else_mask_pattern)
+{
+    for (int masked = 0; masked < 2; masked++) {
+        Env v;
+        env_open(&v);
+        Asm a;
+        asm_init(&a, "ifelse");
+        uint32_t S = asm_global(&a, GL_s), U = asm_global(&a, GL_u), M = asm_global(&a, GL_v);
+        uint32_t half = asm_constf(&a, 0.5f), one = asm_constf(&a, 1), two = asm_constf(&a, 2);
+        uint32_t saved = ASM_VF(&a, "saved"), c = ASM_VF(&a, "c");
+        if (masked)
+            asm_op(&a, OP_MASK_SET, 1, M);
+        asm_op(&a, OP_MASK_GET, 1, saved);
+        asm_op(&a, OP_GT_F, 3, c, S, half);
+        asm_op(&a, OP_MASK_AND, 1, c);
+        uint32_t j1 = asm_op(&a, OP_JMP_NONE, 1, 0);
+        asm_op(&a, OP_MOV_F, 2, U, one);
+        asm_patch(&a, j1, 0, asm_pc(&a));
+        asm_op(&a, OP_MASK_SET, 1, saved);
+        asm_op(&a, OP_MASK_ANDNOT, 1, c);
+        uint32_t j2 = asm_op(&a, OP_JMP_NONE, 1, 0);
+        asm_op(&a, OP_MOV_F, 2, U, two);
+        asm_patch(&a, j2, 0, asm_pc(&a));
+        asm_op(&a, OP_MASK_SET, 1, saved);
+        asm_op(&a, OP_END, 0);
+        float sv[N];
+        memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+        CHECK(run(&v, &a) == 0);
+        for (int i = 0; i < N; i++) {
+            float want = !lane_on(&v, masked, i) ? SENTINEL : sv[i] > 0.5f ? 1.0f : 2.0f;
+            CHECK(G(&v, GL_u, 0)[i] == want);
+        }
+        env_close(&v);
+    }
+}
+
+/* sum = 0; for (i = 0; i < 8; i += 1) { if (i == 3) continue;
+ *     if (i > lim) break; sum += i; }   lim = floor(3 * (s + 2)) per point */
+TEST(loop_break_continue_pattern)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "loop");
+    uint32_t S = asm_global(&a, GL_s), U = asm_global(&a, GL_u);
+    uint32_t zero = asm_constf(&a, 0), one = asm_constf(&a, 1), two = asm_constf(&a, 2);
+    uint32_t three = asm_constf(&a, 3), eight = asm_constf(&a, 8);
+    uint32_t i = ASM_VF(&a, "i"), sum = ASM_VF(&a, "sum"), lim = ASM_VF(&a, "lim");
+    uint32_t c = ASM_VF(&a, "c"), saved = ASM_VF(&a, "saved"), brk = ASM_VF(&a, "brk");
+    uint32_t iter = ASM_VF(&a, "iter"), tmp = ASM_VF(&a, "tmp");
+    /* lim = 3 * (s + 2), compared as is (no floor needed for the test) */
+    asm_op(&a, OP_ADD_F, 3, lim, S, two);
+    asm_op(&a, OP_MUL_F, 3, lim, lim, three);
+    asm_op(&a, OP_MOV_F, 2, i, zero);
+    asm_op(&a, OP_MOV_F, 2, sum, zero);
+    asm_op(&a, OP_MASK_GET, 1, saved);
+    asm_op(&a, OP_MASK_ZERO, 1, brk);
+    uint32_t head = asm_pc(&a);
+    asm_op(&a, OP_LT_F, 3, c, i, eight);
+    asm_op(&a, OP_MASK_AND, 1, c);
+    uint32_t jdone = asm_op(&a, OP_JMP_NONE, 1, 0);
+    asm_op(&a, OP_MASK_GET, 1, iter);
+    /* continue when i == 3 */
+    asm_op(&a, OP_EQ_F, 3, c, i, three);
+    asm_op(&a, OP_MASK_ANDNOT, 1, c);
+    /* break when i > lim */
+    asm_op(&a, OP_GT_F, 3, c, i, lim);
+    asm_op(&a, OP_MASK_GET, 1, tmp);
+    asm_op(&a, OP_MASK_AND, 1, c);
+    asm_op(&a, OP_MASK_ADDTO, 1, brk);
+    asm_op(&a, OP_MASK_SET, 1, tmp);
+    asm_op(&a, OP_MASK_ANDNOT, 1, c);
+    asm_op(&a, OP_ADD_F, 3, sum, sum, i);
+    /* next iteration: the lanes of this one minus those that broke */
+    asm_op(&a, OP_MASK_SETANDNOT, 2, iter, brk);
+    asm_op(&a, OP_ADD_F, 3, i, i, one);
+    asm_op(&a, OP_JMP, 1, head);
+    asm_patch(&a, jdone, 0, asm_pc(&a));
+    asm_op(&a, OP_MASK_SET, 1, saved);
+    asm_op(&a, OP_MOV_F, 2, U, sum);
+    asm_op(&a, OP_END, 0);
+    float sv[N];
+    memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+    CHECK(run(&v, &a) == 0);
+    int mixed = 0;
+    for (int p = 0; p < N; p++) {
+        float l = (sv[p] + 2.0f) * 3.0f, s = 0;
+        for (float k = 0; k < 8; k += 1) {
+            if (k == 3)
+                continue;
+            if (k > l)
+                break;
+            s += k;
+        }
+        mixed += s != 25.0f;
+        CHECK(G(&v, GL_u, 0)[p] == s);
+    }
+    CHECK(mixed > 3 && mixed < N - 3);
+    env_close(&v);
+}
+
+/* if (s > 0) { u = 1; return; } u = 2;  with the return mask kept in ret */
+TEST(return_mask_pattern)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "ret");
+    uint32_t S = asm_global(&a, GL_s), U = asm_global(&a, GL_u);
+    uint32_t zero = asm_constf(&a, 0), one = asm_constf(&a, 1), two = asm_constf(&a, 2);
+    uint32_t c = ASM_VF(&a, "c"), saved = ASM_VF(&a, "saved"), ret = ASM_VF(&a, "ret");
+    asm_op(&a, OP_MASK_ZERO, 1, ret);
+    asm_op(&a, OP_MASK_GET, 1, saved);
+    asm_op(&a, OP_GT_F, 3, c, S, zero);
+    asm_op(&a, OP_MASK_AND, 1, c);
+    asm_op(&a, OP_MOV_F, 2, U, one);
+    asm_op(&a, OP_MASK_ADDTO, 1, ret);
+    asm_op(&a, OP_MASK_CLEAR, 0);
+    asm_op(&a, OP_MASK_SETANDNOT, 2, saved, ret);
+    uint32_t j = asm_op(&a, OP_JMP_NONE, 1, 0);
+    asm_op(&a, OP_MOV_F, 2, U, two);
+    asm_patch(&a, j, 0, asm_pc(&a));
+    asm_op(&a, OP_END, 0);
+    float sv[N];
+    memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+    CHECK(run(&v, &a) == 0);
+    for (int i = 0; i < N; i++)
+        CHECK(G(&v, GL_u, 0)[i] == (sv[i] > 0 ? 1.0f : 2.0f));
+    env_close(&v);
+}
+
+/* Each mask op exactly as opcodes.h says, including mask.or and jmp.none
+ * looking only at the n points (the host slab's padding holds 1s). */
+TEST(mask_ops_exact)
+{
+    Env v;
+    env_open(&v);
+    int st = v.g.stride;
+    for (int i = 0; i < st; i++) {
+        G(&v, GL_s, 0)[i] = i < N ? (float)(i % 2) : 1.0f;   /* 0 1 0 1 ... */
+        G(&v, GL_t, 0)[i] = i < N ? (float)(i % 3 == 0) : 1.0f;
+        G(&v, GL_du, 0)[i] = i < N ? 0.0f : 1.0f;
+    }
+    Asm a;
+    asm_init(&a, "masks");
+    uint32_t S = asm_global(&a, GL_s), T = asm_global(&a, GL_t), Z = asm_global(&a, GL_du);
+    uint32_t U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci);
+    uint32_t one = asm_constf(&a, 1), two = asm_constf(&a, 2), m = ASM_VF(&a, "m");
+    uint32_t r = ASM_VF(&a, "r");
+    asm_op(&a, OP_MASK_CLEAR, 0);
+    asm_op(&a, OP_MASK_OR, 1, Z);              /* zero lanes: still none */
+    uint32_t j = asm_op(&a, OP_JMP_NONE, 1, 0);
+    asm_op(&a, OP_MOV_F, 2, U, two);           /* must be skipped */
+    asm_patch(&a, j, 0, asm_pc(&a));
+    asm_op(&a, OP_MASK_OR, 1, S);              /* exec = s */
+    asm_op(&a, OP_MASK_OR, 1, T);              /* exec = s | t */
+    asm_op(&a, OP_MASK_GET, 1, m);
+    asm_op(&a, OP_MASK_SET, 1, T);
+    asm_op(&a, OP_MASK_ANDNOT, 1, S);          /* t & !s */
+    asm_op(&a, OP_MASK_ZERO, 1, r);
+    asm_op(&a, OP_MASK_ADDTO, 1, r);           /* r = t & !s */
+    asm_op(&a, OP_MASK_SETANDNOT, 2, m, r);    /* (s|t) & !(t&!s) = s */
+    asm_op(&a, OP_MASK_AND, 1, T);             /* s & t */
+    asm_op(&a, OP_MOV_F, 2, U, one);
+    asm_op(&a, OP_MASK_SET, 1, m);
+    asm_op(&a, OP_MASK_ADDTO, 1, r);           /* r |= s|t  -> s|t */
+    asm_op(&a, OP_TRIPLE, 4, Ci, m, r, r);
+    asm_op(&a, OP_END, 0);
+    CHECK(run(&v, &a) == 0);
+    for (int i = 0; i < N; i++) {
+        int s = i % 2, t = i % 3 == 0;
+        CHECK(G(&v, GL_u, 0)[i] == ((s && t) ? 1.0f : SENTINEL));
+        CHECK(G(&v, GL_Ci, 0)[i] == ((s || t) ? 1.0f : SENTINEL));
+        CHECK(G(&v, GL_Ci, 1)[i] == ((s || t) ? 1.0f : SENTINEL));
+    }
+    for (int i = N; i < st; i++)
+        CHECK(G(&v, GL_Ci, 0)[i] == SENTINEL && G(&v, GL_u, 0)[i] != 2.0f);
+    env_close(&v);
+}
+
+/* ---- parameters, globals --------------------------------------------- */
+
+static VmShader *param_shader(void)
+{
+    Asm a;
+    asm_init(&a, "params");
+    uint32_t U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci), S = asm_global(&a, GL_s);
+    uint32_t kd = ASM_UF(&a, "Kd"), col = asm_reg(&a, SLT_COLOR, SLS_UNIFORM, "col");
+    uint32_t vf = ASM_VF(&a, "vf"), name = asm_reg(&a, SLT_STRING, SLS_UNIFORM, "name");
+    uint32_t half = asm_constf(&a, 0.5f), world = asm_consts(&a, "world"), eq = ASM_UF(&a, "eq");
+    asm_line(&a, "params.sl", 1);
+    asm_op(&a, OP_MOV_F, 2, kd, half);
+    asm_param(&a, "Kd", kd, 0, asm_pc(&a));
+    uint32_t b = asm_pc(&a);
+    asm_op(&a, OP_PROMOTE, 2, col, kd);      /* default uses the earlier parameter */
+    asm_param(&a, "col", col, b, asm_pc(&a));
+    b = asm_pc(&a);
+    asm_op(&a, OP_MOV_F, 2, vf, S);
+    asm_param(&a, "vf", vf, b, asm_pc(&a));
+    b = asm_pc(&a);
+    asm_op(&a, OP_MOV_S, 2, name, world);
+    asm_param(&a, "name", name, b, asm_pc(&a));
+    a.body_pc = asm_pc(&a);
+    asm_line(&a, "params.sl", 5);
+    asm_op(&a, OP_EQ_S, 3, eq, name, world);
+    asm_op(&a, OP_ADD_F, 3, U, vf, eq);
+    asm_op(&a, OP_MUL_TF, 3, Ci, col, kd);
+    asm_op(&a, OP_END, 0);
+    char err[256];
+    VmShader *s = asm_load(&a, err, sizeof err);
+    if (!s)
+        printf("  %s\n", err);
+    return s;
+}
+
+TEST(parameter_defaults)
+{
+    Env v;
+    env_open(&v);
+    VmShader *s = param_shader();
+    VmInstance *inst = vm_instance_new(s);
+    CHECK(vm_instance_shader(inst) == s);
+    float sv[N];
+    memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+    CHECK(vm_run(v.e, inst, &v.g) == 0);
+    for (int i = 0; i < N; i++) {
+        CHECK(G(&v, GL_u, 0)[i] == sv[i] + 1.0f);
+        for (int k = 0; k < 3; k++)
+            CHECK(G(&v, GL_Ci, k)[i] == 0.25f);
+    }
+    vm_instance_free(inst);
+    vm_shader_free(s);
+    env_close(&v);
+}
+
+TEST(parameter_overrides)
+{
+    Env v;
+    env_open(&v);
+    VmShader *s = param_shader();
+    VmInstance *inst = vm_instance_new(s);
+    char err[256];
+    float kd = 2.0f, col[3] = {1, 2, 3}, vf = 10.0f;
+    CHECK(vm_instance_set(inst, "Kd", SLT_FLOAT, &kd, 1, NULL, err, sizeof err) == 0);
+    CHECK(vm_instance_set(inst, "col", SLT_COLOR, col, 3, NULL, err, sizeof err) == 0);
+    CHECK(vm_instance_set(inst, "vf", SLT_FLOAT, &vf, 1, NULL, err, sizeof err) == 0);
+    CHECK(vm_instance_set(inst, "name", SLT_STRING, NULL, 0, "camera", err, sizeof err) == 0);
+    CHECK(vm_run(v.e, inst, &v.g) == 0);
+    for (int i = 0; i < N; i++) {
+        CHECK(G(&v, GL_u, 0)[i] == 10.0f);
+        for (int k = 0; k < 3; k++)
+            CHECK(G(&v, GL_Ci, k)[i] == col[k] * 2.0f);
+    }
+    /* float -> triple promotion */
+    float g = 4.0f;
+    CHECK(vm_instance_set(inst, "col", SLT_FLOAT, &g, 1, NULL, err, sizeof err) == 0);
+    CHECK(vm_run(v.e, inst, &v.g) == 0);
+    for (int k = 0; k < 3; k++)
+        CHECK(G(&v, GL_Ci, k)[N - 1] == 8.0f);
+    CHECK(vm_instance_set(inst, "nope", SLT_FLOAT, &g, 1, NULL, err, sizeof err) == -1);
+    CHECK_STR(err, "shader 'params' has no parameter 'nope'");
+    CHECK(vm_instance_set(inst, "Kd", SLT_COLOR, col, 3, NULL, err, sizeof err) == -1);
+    CHECK_STR(err, "parameter 'Kd' is float, value is color");
+    CHECK(vm_instance_set(inst, "name", SLT_FLOAT, &g, 1, NULL, err, sizeof err) == -1);
+    CHECK(vm_instance_set(inst, "col", SLT_COLOR, col, 2, NULL, err, sizeof err) == -1);
+    CHECK_STR(err, "parameter 'col' needs 3 values, got 2");
+    vm_instance_free(inst);
+    vm_shader_free(s);
+    env_close(&v);
+}
+
+/* NULL globals read as zero; a uniform register bound to a global reads the
+ * first point; host slabs are never written past n. */
+TEST(globals_binding)
+{
+    Env v;
+    env_open(&v);
+    int st = v.g.stride;
+    vm_free(v.g.g[GL_t]);
+    v.g.g[GL_t] = NULL;
+    Asm a;
+    asm_init(&a, "glob");
+    uint32_t T = asm_global(&a, GL_t), U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci);
+    uint32_t S1 = asm_reg(&a, SLT_FLOAT, SLS_UNIFORM, NULL);
+    a.regs.data[S1].global = GL_s;
+    uint32_t one = asm_constf(&a, 1);
+    asm_op(&a, OP_ADD_F, 3, U, T, one);
+    asm_op(&a, OP_PROMOTE, 2, Ci, S1);
+    asm_op(&a, OP_END, 0);
+    float s0 = G(&v, GL_s, 0)[0];
+    CHECK(run(&v, &a) == 0);
+    for (int i = 0; i < N; i++) {
+        CHECK(G(&v, GL_u, 0)[i] == 1.0f);
+        CHECK(G(&v, GL_Ci, 2)[i] == s0);
+    }
+    for (int i = N; i < st; i++)
+        for (int k = 0; k < 3; k++)
+            CHECK(G(&v, GL_Ci, k)[i] == SENTINEL && G(&v, GL_u, 0)[i] == SENTINEL);
+    (void)Ci;
+    env_close(&v);
+}
+
+/* ---- errors, stats ------------------------------------------------------ */
+
+TEST(runaway_loop)
+{
+    Env v;
+    env_open(&v);
+    vm_exec_set_insn_limit(v.e, 1000);
+    Asm a;
+    asm_init(&a, "spin");
+    uint32_t U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci), two = asm_constf(&a, 2);
+    uint32_t one = asm_constf(&a, 1);
+    asm_op(&a, OP_MOV_F, 2, U, one);
+    asm_op(&a, OP_PROMOTE, 2, Ci, one);
+    asm_line(&a, "spin.sl", 7);
+    uint32_t head = asm_pc(&a);
+    asm_op(&a, OP_MUL_F, 3, U, U, two);       /* overflows to inf */
+    asm_op(&a, OP_MUL_T, 3, Ci, Ci, Ci);
+    asm_op(&a, OP_JMP, 1, head);
+    asm_op(&a, OP_END, 0);
+    CHECK(run(&v, &a) == -1);
+    CHECK(v.ndiag == 1 && v.level == VM_DIAG_ERROR);
+    CHECK_STR(v.diag, "runaway loop: more than 1000 instructions executed");
+    CHECK_STR(v.file, "spin.sl");
+    CHECK(v.line == 7);
+    for (int i = 0; i < N; i++) {
+        CHECK(isfinite(G(&v, GL_u, 0)[i]));
+        CHECK(isfinite(G(&v, GL_Ci, 0)[i]));
+    }
+    VmStats s = vm_exec_stats(v.e);
+    CHECK(s.insns == 1000);
+    env_close(&v);
+}
+
+TEST(stats_and_empty_grid)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "tiny");
+    asm_op(&a, OP_NOP, 0);
+    asm_op(&a, OP_END, 0);
+    char err[256];
+    VmShader *s = asm_load(&a, err, sizeof err);
+    VmInstance *inst = vm_instance_new(s);
+    CHECK(vm_run(v.e, inst, &v.g) == 0);
+    CHECK(vm_run(v.e, inst, &v.g) == 0);
+    VmGrid empty = v.g;
+    empty.n = 0;
+    CHECK(vm_run(v.e, inst, &empty) == 0);
+    VmStats st = vm_exec_stats(v.e);
+    CHECK(st.grids == 3 && st.points == 2 * N && st.insns == 4);
+    CHECK(vm_shader_slo(s)->ncode == 2);
+    vm_instance_free(inst);
+    vm_shader_free(s);
+    env_close(&v);
+}
+
+TEST(bad_grids)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "g");
+    uint32_t U = asm_global(&a, GL_u), one = asm_constf(&a, 1);
+    asm_op(&a, OP_MOV_F, 2, U, one);
+    asm_op(&a, OP_END, 0);
+    char err[256];
+    VmShader *s = asm_load(&a, err, sizeof err);
+    VmInstance *inst = vm_instance_new(s);
+    float *u = v.g.g[GL_u];
+    v.g.g[GL_u] = u + 1;
+    CHECK(vm_run(v.e, inst, &v.g) == -1);
+    CHECK_STR(v.diag, "grid slab of global 'u' is not 64-byte aligned");
+    v.g.g[GL_u] = u;
+    v.g.stride = 20;
+    CHECK(vm_run(v.e, inst, &v.g) == -1);
+    CHECK(v.ndiag == 2 && u[0] == SENTINEL);
+    vm_instance_free(inst);
+    vm_shader_free(s);
+    env_close(&v);
+}
+
+TEST(load_errors)
+{
+    char err[256];
+    CHECK(vm_shader_load("/nonexistent/x.slo", err, sizeof err) == NULL);
+    CHECK(strstr(err, "x.slo: cannot open") != NULL);
+    Asm a;
+    asm_init(&a, "bad");
+    asm_op(&a, OP_JMP, 1, 999u);
+    asm_op(&a, OP_END, 0);
+    CHECK(asm_load(&a, err, sizeof err) == NULL);
+    CHECK_STR(err, "bad.slo: code word 0: jump target 999 out of range");
+}
+
+int main(void)
+{
+    long before = sl_alloc_count();
+    RUN(float_binary_ops);
+    RUN(float_unary_ops_and_mov);
+    RUN(triple_ops);
+    RUN(neg_triple);
+    RUN(in_place_cross_and_add);
+    RUN(component_ops);
+    RUN(string_and_matrix_moves);
+    RUN(uniform_jumps);
+    RUN(if_else_mask_pattern);
+    RUN(loop_break_continue_pattern);
+    RUN(return_mask_pattern);
+    RUN(mask_ops_exact);
+    RUN(parameter_defaults);
+    RUN(parameter_overrides);
+    RUN(globals_binding);
+    RUN(runaway_loop);
+    RUN(stats_and_empty_grid);
+    RUN(bad_grids);
+    RUN(load_errors);
+    if (sl_alloc_count() != before) {
+        printf("FAIL no_leaks (%ld allocations left)\n", sl_alloc_count() - before);
+        return 1;
+    }
+    CHECK_EXIT();
+}

@@ -1,0 +1,96 @@
+/* kernels.h: what the interpreter (vm.c) and the builtin kernels
+ * (kernels.c) share: the lane loop and masked-store helpers every op is
+ * written with, and the call record a kernel receives.
+ *
+ * The exec mask is kept as int32 lanes, 0 (off) or -1 (on), so a masked
+ * store is a bitwise blend that gcc vectorises at -O2 without if-conversion.
+ * VM_FOR splits a loop into a part whose trip count is a multiple of
+ * VM_LANES (which the vectoriser's cheap cost model accepts) and a short
+ * scalar tail. */
+#ifndef VM_KERNELS_H
+#define VM_KERNELS_H
+
+#include <stdint.h>
+#include <string.h>
+#include "base.h"
+#include "vm.h"
+
+#define VM_FOR(i, n, ...)                                                     \
+    do {                                                                      \
+        int vm_n_ = (n), vm_n16_ = vm_n_ & ~(VM_LANES - 1);                   \
+        for (int i = 0; i < vm_n16_; i++) { __VA_ARGS__; }                    \
+        for (int i = vm_n16_; i < vm_n_; i++) { __VA_ARGS__; }                \
+    } while (0)
+
+/* Every varying slab is VM_ALIGN-aligned (vm_run checks the host's), which
+ * lets the vectoriser skip its alignment peeling. */
+#define VM_ALIGNED(p) __builtin_assume_aligned((p), VM_ALIGN)
+
+/* old where m is 0, new where m is -1, bit for bit. */
+static inline float vm_blend(float old, float new_, int32_t m)
+{
+    uint32_t a, b;
+    memcpy(&a, &old, 4);
+    memcpy(&b, &new_, 4);
+    uint32_t x = (b & (uint32_t)m) | (a & ~(uint32_t)m);
+    float f;
+    memcpy(&f, &x, 4);
+    return f;
+}
+
+/* -1 when c holds, 0 otherwise: a lane mask from a comparison. */
+static inline int32_t vm_lane(int c) { return -(int32_t)(c != 0); }
+
+/* One operand of a kernel: component k of lane i is p[k * cs + i] (varying;
+ * cs is the grid stride) or p[k] (uniform, cs = 1 and lanes = 1). */
+typedef struct {
+    float *p;
+    int cs;
+    int varying;
+    int ncomp;               /* floats per lane: 1, 3 or 16; 0 for a string */
+    const char *s;           /* string operands */
+} VmSlab;
+
+typedef SL_BUF(char) VmText;
+
+/* A builtin call as a kernel sees it. A wide call (varying result or
+ * arguments, a void call, or a BF_VARYING builtin) runs over the grid's n
+ * lanes under the exec mask, every non-string argument given as a varying
+ * slab (the VM broadcasts uniform ones); a uniform call runs once, n = 1,
+ * all_on = 1. A kernel writes its result and output arguments only in
+ * lanes whose mask is on. */
+typedef struct VmCall {
+    int n;
+    int stride;
+    const int32_t *mask;     /* n lanes, 0 or -1 */
+    int all_on;
+    VmSlab res;              /* res.p is NULL for a void call */
+    VmSlab *args;
+    int nargs;
+    int row;                 /* the builtin's row in sl_builtins */
+    uint32_t pc;             /* call site, for diagnostics and random() */
+    uint32_t count;          /* earlier runs of this site in this vm_run */
+    int *warned;             /* the site's once-per-grid warning flag */
+    const VmGrid *grid;
+    const VmServices *svc;
+    void *host;
+    const SloShader *slo;
+    float *scratch;          /* VM_KERNEL_SCRATCH * stride floats, per call */
+    unsigned char *bytes;    /* stride bytes of scratch (service masks) */
+    VmText *text;            /* reusable text buffer (printf) */
+} VmCall;
+
+#define VM_KERNEL_SCRATCH 8
+
+typedef void (*VmKernel)(VmCall *c);
+
+/* One kernel per row of stdlib/builtins.def, indexed by row. */
+extern const VmKernel vm_kernels[];
+extern const int vm_kernel_count;
+
+/* Report a diagnostic at the call's source position. */
+void vm_call_diag(VmCall *c, VmDiagLevel level, const char *msg);
+/* The same, at most once per call site and grid. */
+void vm_call_warn_once(VmCall *c, const char *msg);
+
+#endif

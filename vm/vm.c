@@ -1,0 +1,965 @@
+/* vm.c: the interpreter: loading a validated .slo and binding its kernels,
+ * shader instances with parameter overrides, per-thread exec contexts, and
+ * vm_run, which executes the bytecode once per instruction over a whole grid.
+ *
+ * Arrangement: memory helpers; the shader (register layout computed once at
+ * load); instances; exec contexts; then the op implementations and the
+ * dispatch loop. Register storage for a grid comes from the exec's arena,
+ * reset per grid: a uniform register holds its floats once (triple 3,
+ * matrix 16), a varying register `stride` floats per component, every
+ * varying slab 64-byte aligned; registers bound to globals point straight
+ * into the host's slabs. String registers hold `const char *` in a separate
+ * array.
+ *
+ * Performance facts: dispatch is a switch paid once per instruction per
+ * grid. Each arithmetic op is a counted loop over restrict slabs generated
+ * by macro families for the operand storages (k_add_f_vvu: varying
+ * destination, varying first source, uniform second) with a masked twin
+ * (k_add_f_vvu_masked) that blends under the exec mask; the unmasked one
+ * runs while all n lanes are on (r->all_on, recomputed by every mask op).
+ * Ops on triples run the float loop once per component. Less common ops
+ * with uniform sources and a varying destination first broadcast the
+ * uniform source into scratch. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "kernels.h"
+#include "opcodes.h"
+#include "vm.h"
+
+#define VM_MAX_CALL_ARGS 32
+/* Instructions one vm_run may execute before it is stopped as a runaway
+ * loop: about a second of a small varying loop body on a 4096-point grid,
+ * some 70 times what a 1024-sample occlusion loop needs (27k). */
+#define VM_DEFAULT_INSN_LIMIT 2000000u
+
+/* ---- memory ----------------------------------------------------------- */
+
+float *vm_alloc_floats(size_t nfloats)
+{
+    size_t bytes = (nfloats * sizeof(float) + VM_ALIGN - 1) / VM_ALIGN * VM_ALIGN;
+    unsigned char *raw = sl_calloc(1, bytes + VM_ALIGN + sizeof(void *));
+    uintptr_t a = ((uintptr_t)(raw + sizeof(void *)) + VM_ALIGN - 1) & ~(uintptr_t)(VM_ALIGN - 1);
+    ((void **)a)[-1] = raw;
+    return (float *)a;
+}
+
+void vm_free(void *p)
+{
+    if (p)
+        sl_free(((void **)p)[-1]);
+}
+
+/* ---- shaders ---------------------------------------------------------- */
+
+struct VmShader {
+    SloShader *slo;
+    VmKernel *kernels;        /* per import */
+    unsigned char *varying;   /* per register: 1 when varying */
+    unsigned char *floats;    /* per register: floats per lane (0 for strings) */
+    uint32_t *offset;         /* per register: varying component index or uniform float index */
+    uint32_t vcomps, ufloats; /* per-grid storage: varying components, uniform floats */
+    uint32_t *site;           /* per pc of a call: its call-site index */
+    uint32_t nsites;
+    uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
+};
+
+VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
+{
+    /* Re-validate through the serialised form so hand-built and compiled
+     * shaders get exactly the loader's checks. */
+    unsigned char *buf;
+    size_t len;
+    slo_write_mem(slo, &buf, &len);
+    char name[160];
+    snprintf(name, sizeof name, "%s.slo", slo->name ? slo->name : "shader");
+    SloShader *v = slo_read_mem(buf, len, name, err, errlen);
+    sl_free(buf);
+    slo_free(slo);
+    if (!v)
+        return NULL;
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc]))
+        if (VM_INSN_OP(v->code[pc]) == OP_CALL && VM_INSN_N(v->code[pc]) - 2 > VM_MAX_CALL_ARGS) {
+            snprintf(err, errlen, "%s: code word %u: call passes more than %d arguments", name,
+                     (unsigned)pc, VM_MAX_CALL_ARGS);
+            slo_free(v);
+            return NULL;
+        }
+
+    VmShader *s = sl_calloc(1, sizeof *s);
+    s->slo = v;
+    s->kernels = sl_calloc(v->nimports, sizeof *s->kernels);
+    for (uint32_t i = 0; i < v->nimports; i++)
+        s->kernels[i] = vm_kernels[v->import_rows[i]];
+    s->varying = sl_calloc(v->nregs, 1);
+    s->floats = sl_calloc(v->nregs, 1);
+    s->offset = sl_calloc(v->nregs, sizeof *s->offset);
+    for (uint32_t r = 0; r < v->nregs; r++) {
+        const SloReg *g = &v->regs[r];
+        s->varying[r] = g->storage == SLS_VARYING;
+        s->floats[r] = (unsigned char)sl_kind_floats(sl_type_kind(g->type));
+        if (g->global >= 0 && s->varying[r])
+            continue;                 /* lives in the host's slab */
+        if (s->varying[r]) {
+            s->offset[r] = s->vcomps;
+            s->vcomps += s->floats[r];
+        } else {
+            s->offset[r] = s->ufloats;
+            s->ufloats += s->floats[r];
+        }
+    }
+    s->site = sl_calloc(v->ncode, sizeof *s->site);
+    s->bcast_comps = 6;
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
+        if (VM_INSN_OP(v->code[pc]) != OP_CALL)
+            continue;
+        s->site[pc] = s->nsites++;
+        uint32_t comps = 0;
+        for (uint32_t i = 2; i < VM_INSN_N(v->code[pc]); i++)
+            comps += s->floats[v->code[pc + 1 + i]];
+        if (comps > s->bcast_comps)
+            s->bcast_comps = comps;
+    }
+    return s;
+}
+
+VmShader *vm_shader_load(const char *path, char *err, size_t errlen)
+{
+    SloShader *slo = slo_read(path, err, errlen);
+    if (!slo)
+        return NULL;
+    VmShader *s = vm_shader_from_slo(slo, err, errlen);
+    if (!s)
+        return NULL;
+    return s;
+}
+
+void vm_shader_free(VmShader *s)
+{
+    if (!s)
+        return;
+    slo_free(s->slo);
+    sl_free(s->kernels);
+    sl_free(s->varying);
+    sl_free(s->floats);
+    sl_free(s->offset);
+    sl_free(s->site);
+    sl_free(s);
+}
+
+const SloShader *vm_shader_slo(const VmShader *s) { return s->slo; }
+
+/* ---- instances -------------------------------------------------------- */
+
+typedef struct {
+    int set;
+    float v[16];
+    char *s;
+} VmOverride;
+
+struct VmInstance {
+    const VmShader *shader;
+    VmOverride *ov;           /* per parameter */
+};
+
+VmInstance *vm_instance_new(const VmShader *s)
+{
+    VmInstance *inst = sl_calloc(1, sizeof *inst);
+    inst->shader = s;
+    inst->ov = sl_calloc(s->slo->nparams, sizeof *inst->ov);
+    return inst;
+}
+
+int vm_instance_set(VmInstance *inst, const char *name, SlType type, const float *vals,
+                    int nvals, const char *str, char *err, size_t errlen)
+{
+    const SloShader *slo = inst->shader->slo;
+    uint32_t i = 0;
+    while (i < slo->nparams && strcmp(slo->strings[slo->params[i].name], name) != 0)
+        i++;
+    if (i == slo->nparams) {
+        snprintf(err, errlen, "shader '%s' has no parameter '%s'", slo->name, name);
+        return -1;
+    }
+    const SloParam *p = &slo->params[i];
+    VmOverride *o = &inst->ov[i];
+    SlKind want = sl_type_kind(p->type), have = sl_type_kind(type);
+    int promote = want == SLK_TRIPLE && have == SLK_FLOAT;
+    if (type >= SLT_COUNT || (want != have && !promote)) {
+        snprintf(err, errlen, "parameter '%s' is %s, value is %s", name, sl_type_name(p->type),
+                 sl_type_name(type));
+        return -1;
+    }
+    int need = promote ? 1 : sl_kind_floats(want);
+    if (want == SLK_STRING ? !str : (!vals || nvals < need)) {
+        snprintf(err, errlen, "parameter '%s' needs %d value%s, got %d", name,
+                 want == SLK_STRING ? 1 : need, need == 1 ? "" : "s", want == SLK_STRING ? 0 : nvals);
+        return -1;
+    }
+    sl_free(o->s);
+    o->s = NULL;
+    if (want == SLK_STRING)
+        o->s = sl_strdup(str);
+    else
+        for (int k = 0; k < sl_kind_floats(want); k++)
+            o->v[k] = vals[promote ? 0 : k];
+    o->set = 1;
+    return 0;
+}
+
+void vm_instance_free(VmInstance *inst)
+{
+    if (!inst)
+        return;
+    for (uint32_t i = 0; i < inst->shader->slo->nparams; i++)
+        sl_free(inst->ov[i].s);
+    sl_free(inst->ov);
+    sl_free(inst);
+}
+
+const VmShader *vm_instance_shader(const VmInstance *inst) { return inst->shader; }
+
+/* ---- exec contexts ---------------------------------------------------- */
+
+struct VmExec {
+    VmServices svc;
+    void *host;
+    SlArena arena;            /* per grid, reset by vm_run */
+    VmStats stats;
+    uint64_t limit;
+    VmText text;
+};
+
+VmExec *vm_exec_new(const VmServices *svc, void *host)
+{
+    VmExec *e = sl_calloc(1, sizeof *e);
+    if (svc)
+        e->svc = *svc;
+    e->host = host;
+    e->limit = VM_DEFAULT_INSN_LIMIT;
+    return e;
+}
+
+void vm_exec_free(VmExec *e)
+{
+    if (!e)
+        return;
+    sl_arena_free(&e->arena);
+    SL_BUF_FREE(e->text);
+    sl_free(e);
+}
+
+void vm_exec_set_insn_limit(VmExec *e, uint64_t limit) { e->limit = limit ? limit : VM_DEFAULT_INSN_LIMIT; }
+
+VmStats vm_exec_stats(const VmExec *e) { return e->stats; }
+
+/* ---- the run state ---------------------------------------------------- */
+
+typedef struct {
+    VmExec *e;
+    const VmShader *sh;
+    const SloShader *slo;
+    VmGrid *grid;
+    int n, stride;
+    float **rp;               /* per register: its storage */
+    const char **rs;          /* per register: string value */
+    int32_t *exec;            /* run mask, stride lanes of 0 / -1 */
+    int active, all_on;
+    float *bcast;             /* bcast_comps * stride floats */
+    float *kscratch;          /* VM_KERNEL_SCRATCH * stride floats */
+    unsigned char *bytes;     /* stride bytes */
+    uint32_t *site_count;
+    int *site_warned;
+    uint64_t insns;
+} Run;
+
+static const int32_t one_lane_on = -1;
+
+static void count_active(Run *r)
+{
+    int c = 0;
+    const int32_t *m = r->exec;
+    VM_FOR(i, r->n, c += m[i] & 1);
+    r->active = c;
+    r->all_on = c == r->n;
+}
+
+static void exec_all_on(Run *r)
+{
+    for (int i = 0; i < r->n; i++)
+        r->exec[i] = -1;
+    r->active = r->n;
+    r->all_on = 1;
+}
+
+/* Component stride of register g. */
+static inline int cstride(const Run *r, uint32_t g) { return r->sh->varying[g] ? r->stride : 1; }
+static inline float *comp(const Run *r, uint32_t g, int k) { return r->rp[g] + k * cstride(r, g); }
+
+/* ---- op families ------------------------------------------------------ */
+
+static void copy_v(float *restrict d_, const float *restrict s_, int n)
+{
+    float *d = VM_ALIGNED(d_);
+    const float *s = VM_ALIGNED(s_);
+    VM_FOR(i, n, d[i] = s[i]);
+}
+static void copy_v_masked(float *restrict d_, const float *restrict s_, const int32_t *restrict m_, int n)
+{
+    float *d = VM_ALIGNED(d_);
+    const float *s = VM_ALIGNED(s_);
+    const int32_t *m = VM_ALIGNED(m_);
+    VM_FOR(i, n, d[i] = vm_blend(d[i], s[i], m[i]));
+}
+static void fill_v(float *restrict d_, float u, int n)
+{
+    float *d = VM_ALIGNED(d_);
+    VM_FOR(i, n, d[i] = u);
+}
+static void fill_v_masked(float *restrict d_, float u, const int32_t *restrict m_, int n)
+{
+    float *d = VM_ALIGNED(d_);
+    const int32_t *m = VM_ALIGNED(m_);
+    VM_FOR(i, n, d[i] = vm_blend(d[i], u, m[i]));
+}
+
+/* d := s for one float component, honouring storage and the mask. */
+static void mov_f(const Run *r, float *d, int dv, const float *s, int sv)
+{
+    if (!dv)
+        d[0] = s[0];
+    else if (sv)
+        r->all_on ? copy_v(d, s, r->n) : copy_v_masked(d, s, r->exec, r->n);
+    else
+        r->all_on ? fill_v(d, s[0], r->n) : fill_v_masked(d, s[0], r->exec, r->n);
+}
+
+/* x, y: the source values; the expression computes the result. The
+ * pointer parameters are restrict and re-declared aligned (VM_ALIGNED). */
+#define AL(T, p) T p = VM_ALIGNED(p##_)
+#define BINARY_FAMILY(name, expr)                                                        \
+    static float k_##name##_f_uuu(float x, float y) { return (expr); }                   \
+    static void k_##name##_f_vvv(float *restrict d_, const float *restrict b_,           \
+                                 const float *restrict c_, int n)                        \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, b); AL(const float *, c);                     \
+        VM_FOR(i, n, float x = b[i]; float y = c[i]; d[i] = (expr));                     \
+    }                                                                                    \
+    static void k_##name##_f_vvv_masked(float *restrict d_, const float *restrict b_,    \
+                                        const float *restrict c_,                        \
+                                        const int32_t *restrict m_, int n)               \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, b); AL(const float *, c);                     \
+        AL(const int32_t *, m);                                                          \
+        VM_FOR(i, n, float x = b[i]; float y = c[i]; d[i] = vm_blend(d[i], (expr), m[i])); \
+    }                                                                                    \
+    static void k_##name##_f_vvu(float *restrict d_, const float *restrict b_, float y,  \
+                                 int n)                                                  \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, b);                                           \
+        VM_FOR(i, n, float x = b[i]; d[i] = (expr));                                     \
+    }                                                                                    \
+    static void k_##name##_f_vvu_masked(float *restrict d_, const float *restrict b_,    \
+                                        float y, const int32_t *restrict m_, int n)      \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, b); AL(const int32_t *, m);                   \
+        VM_FOR(i, n, float x = b[i]; d[i] = vm_blend(d[i], (expr), m[i]));              \
+    }                                                                                    \
+    static void k_##name##_f_vuv(float *restrict d_, float x, const float *restrict c_,  \
+                                 int n)                                                  \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, c);                                           \
+        VM_FOR(i, n, float y = c[i]; d[i] = (expr));                                     \
+    }                                                                                    \
+    static void k_##name##_f_vuv_masked(float *restrict d_, float x,                     \
+                                        const float *restrict c_,                        \
+                                        const int32_t *restrict m_, int n)               \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, c); AL(const int32_t *, m);                   \
+        VM_FOR(i, n, float y = c[i]; d[i] = vm_blend(d[i], (expr), m[i]));              \
+    }
+
+#define UNARY_FAMILY(name, expr)                                                         \
+    static float k_##name##_f_uu(float x) { return (expr); }                             \
+    static void k_##name##_f_vv(float *restrict d_, const float *restrict b_, int n)     \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, b);                                           \
+        VM_FOR(i, n, float x = b[i]; d[i] = (expr));                                     \
+    }                                                                                    \
+    static void k_##name##_f_vv_masked(float *restrict d_, const float *restrict b_,     \
+                                       const int32_t *restrict m_, int n)                \
+    {                                                                                    \
+        AL(float *, d); AL(const float *, b); AL(const int32_t *, m);                   \
+        VM_FOR(i, n, float x = b[i]; d[i] = vm_blend(d[i], (expr), m[i]));              \
+    }
+
+static inline float truth(int c) { return (float)(c != 0); }
+static inline float safe_div(float x, float y) { return vm_blend(0.0f, x / y, vm_lane(y != 0.0f)); }
+
+BINARY_FAMILY(add, x + y)
+BINARY_FAMILY(sub, x - y)
+BINARY_FAMILY(mul, x * y)
+BINARY_FAMILY(div, safe_div(x, y))
+BINARY_FAMILY(lt, truth(x < y))
+BINARY_FAMILY(le, truth(x <= y))
+BINARY_FAMILY(gt, truth(x > y))
+BINARY_FAMILY(ge, truth(x >= y))
+BINARY_FAMILY(eq, truth(x == y))
+BINARY_FAMILY(ne, truth(x != y))
+BINARY_FAMILY(and, truth((x != 0.0f) & (y != 0.0f)))
+BINARY_FAMILY(or, truth((x != 0.0f) | (y != 0.0f)))
+UNARY_FAMILY(neg, -x)
+UNARY_FAMILY(not, truth(x == 0.0f))
+
+typedef struct {
+    float (*uuu)(float, float);
+    void (*vvv)(float *, const float *, const float *, int);
+    void (*vvv_masked)(float *, const float *, const float *, const int32_t *, int);
+    void (*vvu)(float *, const float *, float, int);
+    void (*vvu_masked)(float *, const float *, float, const int32_t *, int);
+    void (*vuv)(float *, float, const float *, int);
+    void (*vuv_masked)(float *, float, const float *, const int32_t *, int);
+} BinaryOp;
+
+#define BINARY_ROW(name)                                                                 \
+    {k_##name##_f_uuu, k_##name##_f_vvv, k_##name##_f_vvv_masked, k_##name##_f_vvu,      \
+     k_##name##_f_vvu_masked, k_##name##_f_vuv, k_##name##_f_vuv_masked}
+
+enum { B_ADD, B_SUB, B_MUL, B_DIV, B_LT, B_LE, B_GT, B_GE, B_EQ, B_NE, B_AND, B_OR };
+static const BinaryOp binary_ops[] = {
+    BINARY_ROW(add), BINARY_ROW(sub), BINARY_ROW(mul), BINARY_ROW(div),
+    BINARY_ROW(lt),  BINARY_ROW(le),  BINARY_ROW(gt),  BINARY_ROW(ge),
+    BINARY_ROW(eq),  BINARY_ROW(ne),  BINARY_ROW(and), BINARY_ROW(or),
+};
+
+static void run_binary(const Run *r, const BinaryOp *f, float *d, int dv, const float *b, int bv,
+                       const float *c, int cv)
+{
+    int n = r->n;
+    const int32_t *m = r->exec;
+    if (!dv) {
+        d[0] = f->uuu(b[0], c[0]);
+    } else if (bv && cv) {
+        r->all_on ? f->vvv(d, b, c, n) : f->vvv_masked(d, b, c, m, n);
+    } else if (bv) {
+        r->all_on ? f->vvu(d, b, c[0], n) : f->vvu_masked(d, b, c[0], m, n);
+    } else if (cv) {
+        r->all_on ? f->vuv(d, b[0], c, n) : f->vuv_masked(d, b[0], c, m, n);
+    } else {
+        float u = f->uuu(b[0], c[0]);
+        r->all_on ? fill_v(d, u, n) : fill_v_masked(d, u, m, n);
+    }
+}
+
+typedef struct {
+    float (*uu)(float);
+    void (*vv)(float *, const float *, int);
+    void (*vv_masked)(float *, const float *, const int32_t *, int);
+} UnaryOp;
+
+static const UnaryOp neg_op = {k_neg_f_uu, k_neg_f_vv, k_neg_f_vv_masked};
+static const UnaryOp not_op = {k_not_f_uu, k_not_f_vv, k_not_f_vv_masked};
+
+static void run_unary(const Run *r, const UnaryOp *f, float *d, int dv, const float *b, int bv)
+{
+    if (!dv) {
+        d[0] = f->uu(b[0]);
+    } else if (bv) {
+        r->all_on ? f->vv(d, b, r->n) : f->vv_masked(d, b, r->exec, r->n);
+    } else {
+        float u = f->uu(b[0]);
+        r->all_on ? fill_v(d, u, r->n) : fill_v_masked(d, u, r->exec, r->n);
+    }
+}
+
+/* Varying view of register g (component stride r->stride): its own
+ * storage, or its uniform value broadcast into dst. */
+static float *vview(const Run *r, uint32_t g, float *dst)
+{
+    if (r->sh->varying[g])
+        return r->rp[g];
+    for (int k = 0; k < r->sh->floats[g]; k++)
+        fill_v(dst + (size_t)k * r->stride, r->rp[g][k], r->n);
+    return dst;
+}
+
+/* Ops on whole triples written once per lane: dot, cross, eq.t, ne.t. The
+ * sources are read into locals before the lane's destination is written,
+ * so a destination may be one of its sources. */
+#define TRIPLE_LANES(r, ...)                                                          \
+    do {                                                                                 \
+        const int32_t *m = (r)->exec;                                                    \
+        int st = (r)->stride;                                                            \
+        if (!(r)->sh->varying[o[0]]) {                                                   \
+            const int i = 0, on = -1, bst = 1, cst = 1;                                  \
+            (void)m; (void)st;                                                           \
+            __VA_ARGS__;                                                                 \
+        } else {                                                                         \
+            b = vview(r, o[1], (r)->bcast);                                              \
+            c = vview(r, o[2], (r)->bcast + 3 * st);                                     \
+            const int bst = st, cst = st;                                                \
+            if ((r)->all_on)                                                             \
+                VM_FOR(i, (r)->n, const int32_t on = -1; __VA_ARGS__);                   \
+            else                                                                         \
+                VM_FOR(i, (r)->n, const int32_t on = m[i]; __VA_ARGS__);                 \
+        }                                                                                \
+    } while (0)
+
+static void op_dot(Run *r, const uint32_t *o)
+{
+    float *d = r->rp[o[0]];
+    const float *b = r->rp[o[1]], *c = r->rp[o[2]];
+    TRIPLE_LANES(r, {
+        float v = b[i] * c[i] + b[bst + i] * c[cst + i] + b[2 * bst + i] * c[2 * cst + i];
+        d[i] = vm_blend(d[i], v, on);
+    });
+}
+
+static void op_cross(Run *r, const uint32_t *o)
+{
+    float *d = r->rp[o[0]];
+    int dst = cstride(r, o[0]);
+    const float *b = r->rp[o[1]], *c = r->rp[o[2]];
+    TRIPLE_LANES(r, {
+        float bx = b[i], by = b[bst + i], bz = b[2 * bst + i];
+        float cx = c[i], cy = c[cst + i], cz = c[2 * cst + i];
+        d[i] = vm_blend(d[i], by * cz - bz * cy, on);
+        d[dst + i] = vm_blend(d[dst + i], bz * cx - bx * cz, on);
+        d[2 * dst + i] = vm_blend(d[2 * dst + i], bx * cy - by * cx, on);
+    });
+}
+
+static void op_eq_t(Run *r, const uint32_t *o, int want_equal)
+{
+    float *d = r->rp[o[0]];
+    const float *b = r->rp[o[1]], *c = r->rp[o[2]];
+    TRIPLE_LANES(r, {
+        int eq = (b[i] == c[i]) & (b[bst + i] == c[cst + i]) & (b[2 * bst + i] == c[2 * cst + i]);
+        d[i] = vm_blend(d[i], truth(eq == want_equal), on);
+    });
+}
+
+/* ---- calls ------------------------------------------------------------ */
+
+static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
+{
+    const VmShader *sh = r->sh;
+    uint32_t res = o[1];
+    int nargs = nops - 2;
+    int row = r->slo->import_rows[o[0]];
+    int wide = res == VM_NO_REG || sh->varying[res] || (sl_builtins[row].flags & BF_VARYING);
+    for (int i = 0; i < nargs; i++)
+        wide |= sh->varying[o[2 + i]];
+    if (wide && r->active == 0)
+        return;
+    VmSlab args[VM_MAX_CALL_ARGS];
+    float *bc = r->bcast;
+    for (int i = 0; i < nargs; i++) {
+        uint32_t g = o[2 + i];
+        VmSlab *a = &args[i];
+        a->ncomp = sh->floats[g];
+        a->s = NULL;
+        if (a->ncomp == 0) {
+            a->p = NULL;
+            a->s = r->rs[g];
+            a->cs = 1;
+            a->varying = 0;
+        } else if (wide) {
+            a->p = vview(r, g, bc);
+            if (a->p == bc)
+                bc += (size_t)a->ncomp * r->stride;
+            a->cs = r->stride;
+            a->varying = 1;
+        } else {
+            a->p = r->rp[g];
+            a->cs = 1;
+            a->varying = 0;
+        }
+    }
+    uint32_t site = sh->site[pc];
+    VmCall c = {
+        .n = wide ? r->n : 1,
+        .stride = wide ? r->stride : 1,
+        .mask = wide ? r->exec : &one_lane_on,
+        .all_on = wide ? r->all_on : 1,
+        .args = args,
+        .nargs = nargs,
+        .row = row,
+        .pc = pc,
+        .count = r->site_count[site]++,
+        .warned = &r->site_warned[site],
+        .grid = r->grid,
+        .svc = &r->e->svc,
+        .host = r->e->host,
+        .slo = r->slo,
+        .scratch = r->kscratch,
+        .bytes = r->bytes,
+        .text = &r->e->text,
+    };
+    if (res != VM_NO_REG) {
+        c.res.p = r->rp[res];
+        c.res.cs = cstride(r, res);
+        c.res.varying = sh->varying[res];
+        c.res.ncomp = sh->floats[res];
+    }
+    sh->kernels[o[0]](&c);
+}
+
+/* ---- the dispatch loop ------------------------------------------------ */
+
+#define VM_DISPATCH(w) switch (VM_INSN_OP(w))
+#define VM_CASE(op) case op:
+#define VM_NEXT() break
+
+static int runaway(Run *r, uint32_t pc)
+{
+    char msg[128];
+    snprintf(msg, sizeof msg, "runaway loop: more than %llu instructions executed",
+             (unsigned long long)r->e->limit);
+    const char *file = NULL;
+    uint32_t line = 0;
+    slo_line_of(r->slo, pc, &file, &line);
+    if (r->e->svc.diag)
+        r->e->svc.diag(r->e->host, VM_DIAG_ERROR, file, (int)line, msg);
+    else
+        fprintf(stderr, "%s:%u: error: %s\n", file ? file : "?", (unsigned)line, msg);
+    return -1;
+}
+
+/* Runs from pc until `stop` is reached or an `end` executes. */
+static int run_code(Run *r, uint32_t pc, uint32_t stop)
+{
+    const uint32_t *code = r->slo->code;
+    const unsigned char *vary = r->sh->varying;
+    float **rp = r->rp;
+    const uint64_t limit = r->e->limit;
+#define RP(k) rp[o[k]]
+#define RV(k) vary[o[k]]
+#define RC(k, c) comp(r, o[k], c)
+    for (;;) {
+        if (pc == stop)
+            return 0;
+        if (r->insns >= limit)
+            return runaway(r, pc);
+        r->insns++;
+        uint32_t w = code[pc];
+        const uint32_t *o = code + pc + 1;
+        uint32_t next = pc + 1 + VM_INSN_N(w);
+        VM_DISPATCH(w) {
+        VM_CASE(OP_NOP)
+            VM_NEXT();
+        VM_CASE(OP_MOV_F)
+            mov_f(r, RP(0), RV(0), RP(1), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_MOV_T)
+            for (int c = 0; c < 3; c++)
+                mov_f(r, RC(0, c), RV(0), RC(1, c), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_MOV_S)
+            r->rs[o[0]] = r->rs[o[1]];
+            VM_NEXT();
+        VM_CASE(OP_MOV_M)
+            for (int c = 0; c < 16; c++)
+                mov_f(r, RC(0, c), RV(0), RC(1, c), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_TRIPLE)
+            for (int c = 0; c < 3; c++)
+                mov_f(r, RC(0, c), RV(0), RP(1 + c), RV(1 + c));
+            VM_NEXT();
+        VM_CASE(OP_PROMOTE)
+            for (int c = 0; c < 3; c++)
+                mov_f(r, RC(0, c), RV(0), RP(1), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_COMP)
+            mov_f(r, RP(0), RV(0), RC(1, (int)o[2]), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_SETCOMP)
+            mov_f(r, RC(0, (int)o[1]), RV(0), RP(2), RV(2));
+            VM_NEXT();
+        VM_CASE(OP_ADD_F)
+        VM_CASE(OP_SUB_F)
+        VM_CASE(OP_MUL_F)
+        VM_CASE(OP_DIV_F)
+            run_binary(r, &binary_ops[B_ADD + (VM_INSN_OP(w) - OP_ADD_F)], RP(0), RV(0), RP(1),
+                       RV(1), RP(2), RV(2));
+            VM_NEXT();
+        VM_CASE(OP_NEG_F)
+            run_unary(r, &neg_op, RP(0), RV(0), RP(1), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_ADD_T)
+        VM_CASE(OP_SUB_T)
+        VM_CASE(OP_MUL_T)
+        VM_CASE(OP_DIV_T) {
+            const BinaryOp *f = &binary_ops[B_ADD + (VM_INSN_OP(w) - OP_ADD_T)];
+            for (int c = 0; c < 3; c++)
+                run_binary(r, f, RC(0, c), RV(0), RC(1, c), RV(1), RC(2, c), RV(2));
+            VM_NEXT();
+        }
+        VM_CASE(OP_MUL_TF)
+        VM_CASE(OP_DIV_TF) {
+            const BinaryOp *f = &binary_ops[VM_INSN_OP(w) == OP_MUL_TF ? B_MUL : B_DIV];
+            for (int c = 0; c < 3; c++)
+                run_binary(r, f, RC(0, c), RV(0), RC(1, c), RV(1), RP(2), RV(2));
+            VM_NEXT();
+        }
+        VM_CASE(OP_NEG_T)
+            for (int c = 0; c < 3; c++)
+                run_unary(r, &neg_op, RC(0, c), RV(0), RC(1, c), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_DOT)
+            op_dot(r, o);
+            VM_NEXT();
+        VM_CASE(OP_CROSS)
+            op_cross(r, o);
+            VM_NEXT();
+        VM_CASE(OP_LT_F)
+        VM_CASE(OP_LE_F)
+        VM_CASE(OP_GT_F)
+        VM_CASE(OP_GE_F)
+        VM_CASE(OP_EQ_F)
+        VM_CASE(OP_NE_F)
+            run_binary(r, &binary_ops[B_LT + (VM_INSN_OP(w) - OP_LT_F)], RP(0), RV(0), RP(1),
+                       RV(1), RP(2), RV(2));
+            VM_NEXT();
+        VM_CASE(OP_EQ_T)
+            op_eq_t(r, o, 1);
+            VM_NEXT();
+        VM_CASE(OP_NE_T)
+            op_eq_t(r, o, 0);
+            VM_NEXT();
+        VM_CASE(OP_EQ_S)
+        VM_CASE(OP_NE_S) {
+            const char *a = r->rs[o[1]], *b = r->rs[o[2]];
+            int eq = strcmp(a ? a : "", b ? b : "") == 0;
+            float u = truth(eq == (VM_INSN_OP(w) == OP_EQ_S));
+            mov_f(r, RP(0), RV(0), &u, 0);
+            VM_NEXT();
+        }
+        VM_CASE(OP_AND)
+        VM_CASE(OP_OR)
+            run_binary(r, &binary_ops[VM_INSN_OP(w) == OP_AND ? B_AND : B_OR], RP(0), RV(0),
+                       RP(1), RV(1), RP(2), RV(2));
+            VM_NEXT();
+        VM_CASE(OP_NOT)
+            run_unary(r, &not_op, RP(0), RV(0), RP(1), RV(1));
+            VM_NEXT();
+        VM_CASE(OP_JMP)
+            next = o[0];
+            VM_NEXT();
+        VM_CASE(OP_JMP_IF)
+            if (RP(0)[0] != 0.0f)
+                next = o[1];
+            VM_NEXT();
+        VM_CASE(OP_JMP_IFNOT)
+            if (RP(0)[0] == 0.0f)
+                next = o[1];
+            VM_NEXT();
+        VM_CASE(OP_JMP_NONE)
+            if (r->active == 0)
+                next = o[0];
+            VM_NEXT();
+        VM_CASE(OP_MASK_GET) {
+            float *restrict d = RP(0);
+            const int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, d[i] = (float)(m[i] & 1));
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_SET) {
+            const float *restrict a = RP(0);
+            int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, m[i] = vm_lane(a[i] != 0.0f));
+            count_active(r);
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_AND) {
+            const float *restrict a = RP(0);
+            int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, m[i] &= vm_lane(a[i] != 0.0f));
+            count_active(r);
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_ANDNOT) {
+            const float *restrict a = RP(0);
+            int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, m[i] &= vm_lane(a[i] == 0.0f));
+            count_active(r);
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_OR) {
+            const float *restrict a = RP(0);
+            int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, m[i] |= vm_lane(a[i] != 0.0f));
+            count_active(r);
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_SETANDNOT) {
+            const float *a = RP(0), *b = RP(1);
+            int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, m[i] = vm_lane(a[i] != 0.0f) & vm_lane(b[i] == 0.0f));
+            count_active(r);
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_ADDTO) {
+            float *restrict d = RP(0);
+            const int32_t *restrict m = r->exec;
+            VM_FOR(i, r->n, d[i] = truth((d[i] != 0.0f) | (m[i] & 1)));
+            VM_NEXT();
+        }
+        VM_CASE(OP_MASK_CLEAR)
+            memset(r->exec, 0, (size_t)r->n * sizeof *r->exec);
+            r->active = 0;
+            r->all_on = r->n == 0;
+            VM_NEXT();
+        VM_CASE(OP_MASK_ZERO)
+            memset(RP(0), 0, (size_t)r->n * sizeof(float));
+            VM_NEXT();
+        VM_CASE(OP_CALL)
+            op_call(r, pc, o, (int)VM_INSN_N(w));
+            VM_NEXT();
+        VM_CASE(OP_END)
+            return 0;
+        default:
+            return 0;
+        }
+        pc = next;
+    }
+#undef RP
+#undef RV
+#undef RC
+}
+
+/* ---- vm_run ----------------------------------------------------------- */
+
+/* Binds registers to storage for this grid: globals to the host's slabs
+ * (a zeroed slab for one the host left NULL; a uniform register bound to a
+ * global reads the first point), the rest into one arena block. */
+static void bind_registers(Run *r)
+{
+    const VmShader *sh = r->sh;
+    const SloShader *slo = r->slo;
+    SlArena *a = &r->e->arena;
+    size_t st = (size_t)r->stride;
+    float *vblock = sl_arena_alloc_aligned(a, (sh->vcomps * st + sh->ufloats) * sizeof(float) + 4,
+                                           VM_ALIGN);
+    float *ublock = vblock + sh->vcomps * st;
+    float *zero_slab[GL_COUNT] = {0};
+    r->rp = sl_arena_alloc(a, (slo->nregs + 1) * sizeof *r->rp);
+    r->rs = sl_arena_alloc(a, (slo->nregs + 1) * sizeof *r->rs);
+    for (uint32_t g = 0; g < slo->nregs; g++) {
+        const SloReg *reg = &slo->regs[g];
+        int gl = reg->global;
+        if (gl >= 0 && sh->varying[g]) {
+            float *p = r->grid->g[gl];
+            if (!p) {
+                if (!zero_slab[gl])
+                    zero_slab[gl] = sl_arena_alloc_aligned(a, sh->floats[g] * st * sizeof(float) + 4,
+                                                           VM_ALIGN);
+                p = zero_slab[gl];
+            }
+            r->rp[g] = p;
+            continue;
+        }
+        r->rp[g] = sh->varying[g] ? vblock + sh->offset[g] * st : ublock + sh->offset[g];
+        if (gl >= 0 && r->grid->g[gl])
+            for (int k = 0; k < sh->floats[g]; k++)
+                r->rp[g][k] = r->grid->g[gl][k * st];
+        if (reg->has_const) {
+            if (sh->floats[g] == 0)
+                r->rs[g] = slo->strings[reg->cstr];
+            else
+                memcpy(r->rp[g], reg->cval, sh->floats[g] * sizeof(float));
+        }
+    }
+}
+
+static void set_param(Run *r, const SloParam *p, const VmOverride *ov)
+{
+    uint32_t g = p->reg;
+    int nf = r->sh->floats[g];
+    if (nf == 0) {
+        r->rs[g] = ov->s;
+        return;
+    }
+    for (int k = 0; k < nf; k++) {
+        if (r->sh->varying[g])
+            fill_v(comp(r, g, k), ov->v[k], r->n);
+        else
+            r->rp[g][k] = ov->v[k];
+    }
+}
+
+/* After an error: no NaN or infinity left in what the host reads back. */
+static void scrub_outputs(Run *r)
+{
+    for (uint32_t g = 0; g < r->slo->nregs; g++) {
+        int gl = r->slo->regs[g].global;
+        if (gl < 0 || !r->sh->varying[g] || !r->grid->g[gl])
+            continue;
+        for (int k = 0; k < r->sh->floats[g]; k++) {
+            float *p = comp(r, g, k);
+            for (int i = 0; i < r->n; i++)
+                if (!isfinite(p[i]))
+                    p[i] = 0.0f;
+        }
+    }
+}
+
+int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
+{
+    const VmShader *sh = inst->shader;
+    const SloShader *slo = sh->slo;
+    Run r = {0};
+    r.e = e;
+    r.sh = sh;
+    r.slo = slo;
+    r.grid = grid;
+    r.n = grid->n;
+    r.stride = grid->stride;
+    e->stats.grids++;
+    if (r.n <= 0)
+        return 0;
+    if (r.stride < r.n || r.stride % VM_LANES) {
+        if (e->svc.diag)
+            e->svc.diag(e->host, VM_DIAG_ERROR, NULL, 0, "grid stride is not vm_pad(n)");
+        return -1;
+    }
+    for (uint32_t g = 0; g < slo->nregs; g++) {
+        int gl = slo->regs[g].global;
+        if (gl >= 0 && grid->g[gl] && (uintptr_t)grid->g[gl] % VM_ALIGN) {
+            char msg[96];
+            snprintf(msg, sizeof msg, "grid slab of global '%s' is not %d-byte aligned",
+                     sl_global_name((SlGlobal)gl), VM_ALIGN);
+            if (e->svc.diag)
+                e->svc.diag(e->host, VM_DIAG_ERROR, NULL, 0, msg);
+            return -1;
+        }
+    }
+    e->stats.points += (uint64_t)r.n;
+    sl_arena_reset(&e->arena);
+    size_t st = (size_t)r.stride;
+    bind_registers(&r);
+    r.exec = sl_arena_alloc_aligned(&e->arena, st * sizeof(int32_t), VM_ALIGN);
+    r.bcast = sl_arena_alloc_aligned(&e->arena, sh->bcast_comps * st * sizeof(float), VM_ALIGN);
+    r.kscratch = sl_arena_alloc_aligned(&e->arena, VM_KERNEL_SCRATCH * st * sizeof(float), VM_ALIGN);
+    r.bytes = sl_arena_alloc_aligned(&e->arena, st, VM_ALIGN);
+    r.site_count = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_count);
+    r.site_warned = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_warned);
+    int rc = 0;
+    for (uint32_t i = 0; i < slo->nparams && rc == 0; i++) {
+        exec_all_on(&r);
+        const SloParam *p = &slo->params[i];
+        if (inst->ov[i].set)
+            set_param(&r, p, &inst->ov[i]);
+        else
+            rc = run_code(&r, p->init_begin, p->init_end);
+    }
+    if (rc == 0) {
+        exec_all_on(&r);
+        rc = run_code(&r, slo->body_pc, UINT32_MAX);
+    }
+    e->stats.insns += r.insns;
+    if (rc != 0)
+        scrub_outputs(&r);
+    return rc;
+}
