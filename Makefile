@@ -50,7 +50,7 @@ TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/tools/%,$(TOOL_SRC))
 SHADER_SRC = $(wildcard shaders/*.sl)
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan golden-update clean
+.PHONY: all deps demo test asan golden-update clean bench-bvh
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS)
 
 deps: $(DEPS_STAMP)
@@ -108,6 +108,15 @@ asan:
 
 golden-update: all
 	@BUILD=$(BUILD) BIN=$(BIN_DIR) sh tests/golden/update.sh
+
+# Benchmarks: programs that run contender and baseline in one process and
+# print the ratio (bench/README.md). Never part of `make test`.
+$(BUILD)/bench/%: $(call obj,bench/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+
+bench-bvh: $(BUILD)/bench/bvh_bench
+	$(BUILD)/bench/bvh_bench
 
 clean:
 	rm -rf build build-asan bin

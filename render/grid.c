@@ -9,9 +9,14 @@
  * derivatives by the object-to-camera matrix, normals by its inverse
  * transpose) and lays them out as the VM's slabs.
  *
- * Grid points are placed at u = u0 (1 - i/nu) + u1 (i/nu), which is exactly
- * u0 and u1 at the ends, so two sibling grids evaluate their shared edge at
- * the same parameter values wherever their rates agree. */
+ * Grid points are placed at u = u0 (1 - i/nu) + u1 (i/nu), exactly u0 and
+ * u1 at the ends. Neighbouring grids diced at different rates would still
+ * leave T-junction cracks between their boundary rows (a sliver where the
+ * coarser row's chords cut inside the finer row's points); with GridEdges
+ * (grid.h) both rows lie on the line's one canonical polyline instead: its
+ * vertices are evaluated exactly and shared bit for bit, and the other
+ * boundary points are put on its chords. Only boundary positions move;
+ * normals and parameters stay the surface's. */
 #include <math.h>
 #include <string.h>
 #include "grid.h"
@@ -55,6 +60,9 @@ void grid_camera_init(Camera *c, const Options *o)
 int grid_camera_box_visible(const Camera *c, const float bmin[3], const float bmax[3],
                             float x0, float y0, float x1, float y1)
 {
+    for (int k = 0; k < 3; k++)
+        if (!isfinite(bmin[k]) || !isfinite(bmax[k]))
+            return 0;       /* broken geometry (NaN, infinite size) is culled */
     if (bmax[2] < c->near_clip || bmin[2] > c->far_clip)
         return 0;
     float sx[2], sy[2];
@@ -138,7 +146,7 @@ static int rate_count(float len, float side)
     float n = ceilf(len / side - 1e-3f);
     if (!(n >= 1.0f))
         return 1;
-    return n > 1e6f ? 1000000 : (int)n;
+    return n > 65536.0f ? 65536 : (int)n;
 }
 
 int grid_dice_rate(const PrimPiece *pc, const Camera *cam, float shading_rate,
@@ -154,10 +162,7 @@ int grid_dice_rate(const PrimPiece *pc, const Camera *cam, float shading_rate,
 
 float *grid_slab(SlArena *a, int stride, int k)
 {
-    /* Aligned by address, whatever the alignment of the arena's chunks. */
-    size_t n = (size_t)stride * (size_t)k * sizeof(float);
-    uintptr_t p = (uintptr_t)sl_arena_alloc_aligned(a, n + VM_ALIGN, 16);
-    return (float *)((p + VM_ALIGN - 1) & ~(uintptr_t)(VM_ALIGN - 1));
+    return sl_arena_alloc_aligned(a, (size_t)stride * (size_t)k * sizeof(float), VM_ALIGN);
 }
 
 static float det3(const Mat4 *m)
@@ -392,7 +397,9 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
     }
 
     float flip = p->attr && p->attr->orientation_inside ? -1.0f : 1.0f;
-    g->facing = (det3(&p->obj_to_camera) < 0.0f ? -1.0f : 1.0f) * flip;
+    /* a mirrored screen window reverses every raster winding */
+    float mirror = (cam->r - cam->l) * (cam->t - cam->b) < 0.0f ? -1.0f : 1.0f;
+    g->facing = (det3(&p->obj_to_camera) < 0.0f ? -1.0f : 1.0f) * flip * mirror;
     int user_N = p->type == PRIM_PATCH && p->u.patch.has_N;
     int persp = cam->proj == PROJ_PERSPECTIVE;
     float du = (pc->u1 - pc->u0) / (float)nu, dv = (pc->v1 - pc->v0) / (float)nv;

@@ -59,7 +59,8 @@ static inline void grid_camera_raster(const Camera *c, const float p[3], float o
 /* Does the camera-space box possibly project into the raster rectangle
  * [x0,x1] x [y0,y1] between the clipping planes? Tests the box's corners
  * against the four planes through the eye and the rectangle's edges, so it
- * holds for boxes crossing the eye plane too. */
+ * holds for boxes crossing the eye plane too. A box with a non-finite
+ * coordinate is not visible. */
 int grid_camera_box_visible(const Camera *c, const float bmin[3], const float bmax[3],
                             float x0, float y0, float x1, float y1);
 
@@ -67,7 +68,8 @@ typedef struct {
     int nu, nv;              /* points along u and v */
     int n, stride;
     uint32_t seed;           /* identity of the points: prim id and (u,v) range */
-    float facing;            /* +1 when Ng = dPdu x dPdv in camera space, else -1 */
+    float facing;            /* the sign of (raster dPdu x raster dPdv, x right,
+                              * y down) on the faces that face the eye */
     float u0, u1, v0, v1;
     float *P, *N, *Ng, *dPdu, *dPdv, *I, *E;   /* triples */
     float *u, *v, *s, *t, *du, *dv;

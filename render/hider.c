@@ -13,7 +13,9 @@
  * sample's nearest opaque depth and colour if nearer and drops the
  * transparent fragments behind it; a transparent one in front of the opaque
  * depth goes into the sample's sorted list (a pool of HiderFrag linked by
- * index, reused across buckets). */
+ * index, reused across buckets; fragments dropped behind a new opaque one
+ * or merged away go to a free list, so the pool holds at most the live
+ * lists). */
 #include <math.h>
 #include <string.h>
 #include "hider.h"
@@ -52,6 +54,7 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
                 s->count = 0;
             }
     hb->frags.len = 0;
+    hb->free_frag = -1;
 }
 
 void hider_free(HiderBuf *hb)
@@ -75,6 +78,13 @@ void hider_add(HiderBuf *hb, int si, float z, const float c[3], const float o[3]
             link = &hb->frags.data[*link].next;
             kept++;
         }
+        if (*link >= 0) {
+            int tail = *link;
+            while (hb->frags.data[tail].next >= 0)
+                tail = hb->frags.data[tail].next;
+            hb->frags.data[tail].next = hb->free_frag;
+            hb->free_frag = *link;
+        }
         *link = -1;
         s->count = kept;
         return;
@@ -83,8 +93,14 @@ void hider_add(HiderBuf *hb, int si, float z, const float c[3], const float o[3]
         o[2] == 0.0f)
         return;
     HiderFrag f = { z, { c[0], c[1], c[2] }, { o[0], o[1], o[2] }, -1 };
-    SL_PUSH(hb->frags, f);
-    int fi = hb->frags.len - 1;
+    int fi = hb->free_frag;
+    if (fi >= 0) {
+        hb->free_frag = hb->frags.data[fi].next;
+        hb->frags.data[fi] = f;
+    } else {
+        SL_PUSH(hb->frags, f);
+        fi = hb->frags.len - 1;
+    }
     HiderFrag *pool = hb->frags.data;
     int *link = &s->head;
     while (*link >= 0 && pool[*link].z <= z)
@@ -96,12 +112,15 @@ void hider_add(HiderBuf *hb, int si, float z, const float c[3], const float o[3]
     int a = s->head;
     while (pool[pool[a].next].next >= 0)
         a = pool[a].next;
-    HiderFrag *na = &pool[a], *nb = &pool[na->next];
+    int b = pool[a].next;
+    HiderFrag *na = &pool[a], *nb = &pool[b];
     for (int k = 0; k < 3; k++) {
         na->c[k] += (1.0f - na->o[k]) * nb->c[k];
         na->o[k] += (1.0f - na->o[k]) * nb->o[k];
     }
     na->next = -1;
+    nb->next = hb->free_frag;
+    hb->free_frag = b;
     s->count--;
 }
 

@@ -44,6 +44,7 @@ typedef struct {
     float near_clip, far_clip;
     HiderSample *samples;    /* (py * w + px) * spp + k, from the bucket arena */
     SL_BUF(HiderFrag) frags; /* kept across buckets, emptied by hider_begin */
+    int free_frag;           /* fragments dropped or merged, for reuse; -1: none */
     uint64_t samples_hit;
 } HiderBuf;
 

@@ -183,12 +183,12 @@ static void bin_prims(Reyes *R, RenderStats *st)
 
 static void clamp_rate(int *nu, int *nv)
 {
-    while (*nu * *nv > GRID_MAX_MICROPOLYS) {
+    while ((int64_t)*nu * *nv > GRID_MAX_MICROPOLYS) {
         if (*nu >= *nv)
             *nu = GRID_MAX_MICROPOLYS / *nv > 0 ? GRID_MAX_MICROPOLYS / *nv : 1;
         else
             *nv = GRID_MAX_MICROPOLYS / *nu > 0 ? GRID_MAX_MICROPOLYS / *nu : 1;
-        if (*nu * *nv > GRID_MAX_MICROPOLYS) {
+        if ((int64_t)*nu * *nv > GRID_MAX_MICROPOLYS) {
             if (*nu > 1) *nu = *nu / 2;
             if (*nv > 1) *nv = *nv / 2;
         }
@@ -318,7 +318,17 @@ static void dice_piece(Worker *w, const PrimPiece *pc, int nu, int nv, int front
     }
     pthread_mutex_unlock(&cache->lock);
 
-    const GridEdges *edges = front ? grid_edges(&w->grid_arena, pc, &R->cam, rate, &nu, &nv) : NULL;
+    const GridEdges *edges = NULL;
+    if (front) {
+        int su = nu, sv = nv;
+        edges = grid_edges(&w->grid_arena, pc, &R->cam, rate, &su, &sv);
+        /* a piece forced to dice at the split limit may have far more
+         * boundary vertices than its rate: leave it unstitched */
+        if (su * sv <= 4 * GRID_MAX_MICROPOLYS)
+            nu = su, nv = sv;
+        else
+            edges = NULL;
+    }
     Grid g;
     grid_dice(&g, &w->grid_arena, pc, nu, nv, &R->cam, edges);
     grid_project(&g, &w->grid_arena, &R->cam);
@@ -397,7 +407,7 @@ static void render_prim(Worker *w, const Prim *p, const float reg[4])
         int nu, nv;
         float lu, lv;
         int front = grid_dice_rate(&pc, cam, rate, &nu, &nv, &lu, &lv);
-        if (pc.depth < PRIM_MAX_SPLIT_DEPTH && (!front || nu * nv > GRID_MAX_MICROPOLYS)) {
+        if (pc.depth < PRIM_MAX_SPLIT_DEPTH && (!front || (int64_t)nu * nv > GRID_MAX_MICROPOLYS)) {
             push_split(w, &pc, lu >= lv ? 0 : 1);
             w->st.t_dice += now() - t0;
             continue;

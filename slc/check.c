@@ -519,7 +519,11 @@ static Node *check_assign(Checker *k, Node *n)
     } else {
         n->b = check_expr(k, n->b, lt);
     }
+    int before = k->c->diag.nerrors;
     n->b = convert(k, n->b, lt, "assignment");
+    if (k->c->diag.nerrors != before && n->a->var && n->a->var->global < 0)
+        diag_note(&k->c->diag, &n->a->var->loc, "'%s' is declared as '%s' here", n->a->var->name,
+                  tn(lt));
     n->type = ok ? lt : T_ERR;
     return n;
 }

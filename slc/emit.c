@@ -67,6 +67,8 @@ struct EFn {
     int top;               /* the shader body itself */
     int vdepth;            /* enclosing varying constructs in this function */
     int gone;              /* mask register of returned lanes, -1 */
+    int saved;             /* exec at entry (inlined functions), -1 */
+    int entry;             /* two nops at entry, see gone_mask */
     int ret;               /* result register, -1 */
     int l_end;
 };
@@ -465,23 +467,31 @@ static int ex_cond(Emit *e, Node *n)
     return r;
 }
 
-/* Does the body return under varying control (so it needs a gone mask)? */
-static int varying_return(const Node *n, int under)
+/* Rewrite the placeholder nop at instruction i into `op r`. */
+static void patch(Emit *e, int i, VmOpcode op, int r)
 {
-    if (!n)
-        return 0;
-    switch (n->kind) {
-    case ND_BLOCK:
-        for (const Node *s = n->list; s; s = s->next)
-            if (varying_return(s, under))
-                return 1;
-        return 0;
-    case ND_IF: return varying_return(n->b, under || n->varying) || varying_return(n->c, under || n->varying);
-    case ND_FOR: return varying_return(n->d, under || n->varying);
-    case ND_WHILE: return varying_return(n->b, under || n->varying);
-    case ND_RETURN: return under;
-    default: return 0;
+    Insn *in = &e->code.data[i];
+    in->op = op;
+    in->nops = 1;
+    in->ops = e->ops.len;
+    SL_PUSH(e->ops, (uint32_t)r);
+}
+
+/* The function's mask of returned lanes, made on its first varying return:
+ * the nops left at the function's entry become `mask.get saved` (inlined
+ * functions only) and `mask.zero gone`. */
+static int gone_mask(Emit *e)
+{
+    EFn *fn = e->fn;
+    if (fn->gone < 0) {
+        fn->gone = mask_reg(e);
+        if (!fn->top) {
+            fn->saved = mask_reg(e);
+            patch(e, fn->entry, OP_MASK_GET, fn->saved);
+        }
+        patch(e, fn->entry + 1, OP_MASK_ZERO, fn->gone);
     }
+    return fn->gone;
 }
 
 static int ex_inline(Emit *e, Node *n)
@@ -490,22 +500,17 @@ static int ex_inline(Emit *e, Node *n)
         int r = ex(e, d->a);
         mov(e, var_reg(e, d->var), r);
     }
-    EFn fn = {0, 0, -1, n->var ? var_reg(e, n->var) : -1, new_label(e)};
-    int saved = -1;
-    if (varying_return(n->a, 0)) {
-        saved = mask_reg(e);
-        fn.gone = mask_reg(e);
-        op1(e, OP_MASK_GET, saved);
-        op1(e, OP_MASK_ZERO, fn.gone);
-    }
+    EFn fn = {0, 0, -1, -1, e->code.len, n->var ? var_reg(e, n->var) : -1, new_label(e)};
+    op0(e, OP_NOP);
+    op0(e, OP_NOP);
     EFn *up = e->fn;
     ELoop *loops = e->loop;
     e->fn = &fn;
     e->loop = NULL;
     st(e, n->a);
     place(e, fn.l_end);
-    if (saved >= 0)
-        op1(e, OP_MASK_SET, saved);
+    if (fn.saved >= 0)
+        op1(e, OP_MASK_SET, fn.saved);
     e->fn = up;
     e->loop = loops;
     return fn.ret;
@@ -576,7 +581,7 @@ static int ex(Emit *e, Node *n)
 static void st_if(Emit *e, Node *n)
 {
     int c = ex(e, n->a);
-    if (!varying(e, c)) {
+    if (!varying(e, c) && !n->varying) {
         int l_else = new_label(e), l_end = new_label(e);
         op2(e, OP_JMP_IFNOT, c, l_else);
         st(e, n->b);
@@ -697,7 +702,7 @@ static void st(Emit *e, Node *n)
                 mov(e, e->fn->ret, r);
         }
         if (e->fn->vdepth > 0) {
-            op1(e, OP_MASK_ADDTO, e->fn->gone);
+            op1(e, OP_MASK_ADDTO, gone_mask(e));
             op0(e, OP_MASK_CLEAR);
         } else if (e->fn->top) {
             op0(e, OP_END);
@@ -989,7 +994,7 @@ SloShader *emit_shader(Slc *c, Program *prog, Func *f)
     for (int g = 0; g < GL_COUNT; g++)
         e.greg[g] = -1;
     set_loc(&e, &f->loc);
-    EFn top = {1, 0, -1, -1, -1};
+    EFn top = {1, 0, -1, -1, 0, -1, -1};
     e.fn = &top;
 
     ParamCode *params = sl_calloc((size_t)(f->npvars ? f->npvars : 1), sizeof *params);
@@ -1007,12 +1012,14 @@ SloShader *emit_shader(Slc *c, Program *prog, Func *f)
         }
     int body_at = e.code.len;
     set_loc(&e, &f->body->loc);
-    if (varying_return(f->body, 0)) {
-        top.gone = mask_reg(&e);
-        op1(&e, OP_MASK_ZERO, top.gone);
-    }
+    top.entry = e.code.len;
+    op0(&e, OP_NOP);
+    op0(&e, OP_NOP);
     st(&e, f->body);
     op0(&e, OP_END);
+    for (int k = 0; k < e.code.len; k++)
+        if (e.code.data[k].op == OP_NOP)
+            e.code.data[k].dead = 1;   /* unused placeholders */
     if (e.opt >= 2) {
         retarget_moves(&e);
         remove_dead(&e);

@@ -20,7 +20,7 @@
 #include <string.h>
 #include "ast.h"
 
-#define INLINE_BUDGET 2000000   /* nodes copied into one shader */
+#define INLINE_BUDGET 250000   /* nodes copied into one shader */
 
 typedef struct {
     Var *from, *to;

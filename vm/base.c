@@ -4,7 +4,7 @@
 #include <string.h>
 #include "base.h"
 
-static long live_allocs;  /* approximate, for tests; not thread-exact */
+static _Atomic long live_allocs;  /* for tests: allocations not yet freed */
 
 static void *check(void *p, size_t n)
 {
@@ -43,12 +43,20 @@ long sl_alloc_count(void) { return live_allocs; }
 struct SlArenaChunk {
     SlArenaChunk *next;
     size_t cap;
-    _Alignas(64) unsigned char mem[];
+    unsigned char mem[];
 };
+
+/* Offset of the first address at or past mem + used that is align-aligned
+ * (the chunk itself is only as aligned as malloc makes it). */
+static size_t aligned_offset(const SlArenaChunk *c, size_t used, size_t align)
+{
+    uintptr_t p = (uintptr_t)(c->mem + used);
+    return used + (size_t)((align - (p & (align - 1))) & (align - 1));
+}
 
 void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align)
 {
-    size_t off = (a->used + align - 1) & ~(align - 1);
+    size_t off = a->head ? aligned_offset(a->head, a->used, align) : 0;
     if (!a->head || off + n > a->cap) {
         size_t cap = a->head ? a->cap * 2 : 64 * 1024;
         if (cap < n + align)
@@ -58,7 +66,7 @@ void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align)
         c->cap = cap;
         a->head = c;
         a->cap = cap;
-        off = 0;
+        off = aligned_offset(c, 0, align);
     }
     void *p = a->head->mem + off;
     a->used = off + n;

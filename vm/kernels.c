@@ -2,35 +2,29 @@
  * row of stdlib/builtins.def, bound by expanding that table (vm_kernels is
  * indexed by row, so there is no second list of builtins).
  *
- * Every kernel is one counted loop over the call's lanes written once with
- * KLOOP: the body stores with PUT, which blends the new value into the
- * destination under the lane mask; when all lanes are on KLOOP runs the same
- * body with a constant all-ones mask, and the blend folds away (the
- * unmasked twin). The math is made robust where it is fragile: sqrt of a
+ * A kernel's lane loop is written once, with KERNEL, as a body over flat
+ * component slabs: o0..o2 are the components of the result and then of the
+ * output arguments, i0..i9 those of the input arguments in order (x y z
+ * for a triple). KERNEL generates three lane functions from the body: an
+ * unmasked one for a call with all lanes on, a masked twin whose stores
+ * (PUT) blend under the lane mask, and a plain one for a uniform call (one
+ * lane, unaligned). The lane functions take every slab as a restrict,
+ * 64-byte aligned parameter, which is what lets gcc's vectoriser take the
+ * loops at -O2. The math is made robust where it is fragile: sqrt of a
  * negative is 0, acos clamps, normalize of zero is zero, pow of a negative
  * base to a fractional power is 0, a rotation about a zero-length axis
- * returns its input with one warning. The file is arranged math, geometry,
- * random, ray tracing, printf, then the table. */
+ * returns its input with one warning. The file is arranged: the lane
+ * machinery, math, geometry, random, ray tracing, printf, then the table. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "kernels.h"
 
-#define KLOOP(c, i, ...)                                                      \
-    do {                                                                      \
-        const int32_t *restrict m_ = (c)->mask;                               \
-        if ((c)->all_on) {                                                    \
-            VM_FOR(i, (c)->n, { const int32_t on_ = -1; __VA_ARGS__; });      \
-        } else {                                                              \
-            VM_FOR(i, (c)->n, { const int32_t on_ = m_[i]; __VA_ARGS__; });   \
-        }                                                                     \
-    } while (0)
-
-#define PUT(d, i, v) ((d)[i] = vm_blend((d)[i], (v), on_))
-
 /* Component k of slab a. */
 #define CMP(a, k) ((a).p + (size_t)(k) * (size_t)(a).cs)
+
+#define PUT(d, i, v) ((d)[i] = vm_blend((d)[i], (v), on_))
 
 static inline float fmin_(float a, float b) { return a < b ? a : b; }
 static inline float fmax_(float a, float b) { return a > b ? a : b; }
@@ -55,23 +49,86 @@ void vm_call_warn_once(VmCall *c, const char *msg)
     vm_call_diag(c, VM_DIAG_WARNING, msg);
 }
 
+/* ---- the lane machinery --------------------------------------------- */
+
+#define LANE_PARAMS                                                           \
+    float *restrict o0_, float *restrict o1_, float *restrict o2_,            \
+        const float *restrict i0_, const float *restrict i1_,                 \
+        const float *restrict i2_, const float *restrict i3_,                 \
+        const float *restrict i4_, const float *restrict i5_,                 \
+        const float *restrict i6_, const float *restrict i7_,                 \
+        const float *restrict i8_, const float *restrict i9_,                 \
+        const int32_t *restrict m_, int n, float k0, uint32_t u0
+
+#define LANE_SLABS(AL)                                                        \
+    float *o0 = AL(o0_), *o1 = AL(o1_), *o2 = AL(o2_);                        \
+    const float *i0 = AL(i0_), *i1 = AL(i1_), *i2 = AL(i2_), *i3 = AL(i3_);   \
+    const float *i4 = AL(i4_), *i5 = AL(i5_), *i6 = AL(i6_), *i7 = AL(i7_);   \
+    const float *i8 = AL(i8_), *i9 = AL(i9_);                                 \
+    (void)o0; (void)o1; (void)o2; (void)i0; (void)i1; (void)i2; (void)i3;     \
+    (void)i4; (void)i5; (void)i6; (void)i7; (void)i8; (void)i9;               \
+    (void)k0; (void)u0
+
+#define AS_IS(p) (p)
+
+typedef int32_t (*LaneFn)(LANE_PARAMS);
+
+/* The body may OR lane flags into acc_ (returned to the kernel). */
+#define KERNEL_LANES(name, ...)                                               \
+    static int32_t name##_lanes(LANE_PARAMS)                                  \
+    {                                                                         \
+        LANE_SLABS(VM_ALIGNED);                                               \
+        const int32_t *m = VM_ALIGNED(m_);                                    \
+        int32_t acc_ = 0;                                                     \
+        VM_FOR(i, n, const int32_t on_ = m[i]; __VA_ARGS__);                  \
+        return acc_;                                                          \
+    }                                                                         \
+    static int32_t name##_lanes_on(LANE_PARAMS)                               \
+    {                                                                         \
+        LANE_SLABS(VM_ALIGNED);                                               \
+        int32_t acc_ = 0;                                                     \
+        VM_FOR(i, n, const int32_t on_ = -1; __VA_ARGS__);                    \
+        return acc_;                                                          \
+    }                                                                         \
+    static int32_t name##_lanes_one(LANE_PARAMS)                              \
+    {                                                                         \
+        LANE_SLABS(AS_IS);                                                    \
+        int32_t acc_ = 0;                                                     \
+        for (int i = 0; i < n; i++) {                                         \
+            const int32_t on_ = -1;                                           \
+            __VA_ARGS__;                                                      \
+        }                                                                     \
+        return acc_;                                                          \
+    }
+
+#define KERNEL(name, ...)                                                     \
+    KERNEL_LANES(name, __VA_ARGS__)                                           \
+    static void name(VmCall *c) { run_lanes(c, name##_lanes_on, name##_lanes, name##_lanes_one, 0.0f, 0); }
+
+/* Splits the call's slabs into output and input components and runs the
+ * right lane function; returns the body's OR of flags. */
+static int32_t run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, uint32_t u0)
+{
+    float *o[3] = {0};
+    const float *in[10] = {0};
+    int no = 0, ni = 0;
+    SlSignature sig;
+    sl_builtin_signature(c->row, &sig);
+    for (int k = 0; k < c->res.ncomp && no < 3; k++)
+        o[no++] = CMP(c->res, k);
+    for (int a = 0; a < c->nargs && a < sig.nargs; a++)
+        for (int k = 0; k < c->args[a].ncomp; k++) {
+            if (sig.is_output[a] && no < 3)
+                o[no++] = CMP(c->args[a], k);
+            else if (!sig.is_output[a] && ni < 10)
+                in[ni++] = CMP(c->args[a], k);
+        }
+    LaneFn f = c->stride == 1 ? one : c->all_on ? on : masked;
+    return f(o[0], o[1], o[2], in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8],
+             in[9], c->mask, c->n, k0, u0);
+}
+
 /* ---- math ------------------------------------------------------------ */
-
-#define K_UNARY(name, expr)                                                   \
-    static void name(VmCall *c)                                               \
-    {                                                                         \
-        float *restrict d = c->res.p;                                         \
-        const float *restrict a = c->args[0].p;                               \
-        KLOOP(c, i, { float x = a[i]; PUT(d, i, (expr)); });                  \
-    }
-
-#define K_BINARY(name, expr)                                                  \
-    static void name(VmCall *c)                                               \
-    {                                                                         \
-        float *restrict d = c->res.p;                                         \
-        const float *restrict a = c->args[0].p, *restrict b = c->args[1].p;   \
-        KLOOP(c, i, { float x = a[i], y = b[i]; PUT(d, i, (expr)); });        \
-    }
 
 static inline float safe_sqrt(float x) { return sqrtf(vm_blend(0.0f, x, vm_lane(x > 0.0f))); }
 
@@ -88,203 +145,97 @@ static inline float safe_acos(float x) { return acosf(x < -1.0f ? -1.0f : x > 1.
 static inline float safe_cos(float x) { return isfinite(x) ? cosf(x) : 0.0f; }
 static inline float safe_sin(float x) { return isfinite(x) ? sinf(x) : 0.0f; }
 
-K_UNARY(k_sqrt, safe_sqrt(x))
-K_UNARY(k_cos, safe_cos(x))
-K_UNARY(k_sin, safe_sin(x))
-K_UNARY(k_acos, safe_acos(x))
-K_BINARY(k_pow, safe_pow(x, y))
-K_BINARY(k_min_f, fmin_(x, y))
-K_BINARY(k_max_f, fmax_(x, y))
+KERNEL(k_sqrt, PUT(o0, i, safe_sqrt(i0[i])))
+KERNEL(k_cos, PUT(o0, i, safe_cos(i0[i])))
+KERNEL(k_sin, PUT(o0, i, safe_sin(i0[i])))
+KERNEL(k_acos, PUT(o0, i, safe_acos(i0[i])))
+KERNEL(k_pow, PUT(o0, i, safe_pow(i0[i], i1[i])))
+KERNEL(k_min_f, PUT(o0, i, fmin_(i0[i], i1[i])))
+KERNEL(k_max_f, PUT(o0, i, fmax_(i0[i], i1[i])))
+KERNEL(k_clamp_f, PUT(o0, i, fmin_(fmax_(i0[i], i1[i]), i2[i])))
+KERNEL(k_mix_f, PUT(o0, i, i0[i] * (1.0f - i2[i]) + i1[i] * i2[i]))
 
-static void k_clamp_f(VmCall *c)
-{
-    float *restrict d = c->res.p;
-    const float *restrict a = c->args[0].p, *restrict lo = c->args[1].p, *restrict hi = c->args[2].p;
-    KLOOP(c, i, { PUT(d, i, fmin_(fmax_(a[i], lo[i]), hi[i])); });
-}
-
-static void k_mix_f(VmCall *c)
-{
-    float *restrict d = c->res.p;
-    const float *restrict a = c->args[0].p, *restrict b = c->args[1].p, *restrict t = c->args[2].p;
-    KLOOP(c, i, { PUT(d, i, a[i] * (1.0f - t[i]) + b[i] * t[i]); });
-}
-
-/* Triple kernels applied per component with a float kernel body. */
-#define K_TRIPLE2(name, expr)                                                 \
-    static void name(VmCall *c)                                               \
-    {                                                                         \
-        for (int k = 0; k < 3; k++) {                                         \
-            float *restrict d = CMP(c->res, k);                               \
-            const float *restrict a = CMP(c->args[0], k);                     \
-            const float *restrict b = CMP(c->args[1], k);                     \
-            KLOOP(c, i, { float x = a[i], y = b[i]; PUT(d, i, (expr)); });    \
-        }                                                                     \
-    }
-
-K_TRIPLE2(k_min_t, fmin_(x, y))
-K_TRIPLE2(k_max_t, fmax_(x, y))
-
-static void k_clamp_t(VmCall *c)
-{
-    for (int k = 0; k < 3; k++) {
-        float *restrict d = CMP(c->res, k);
-        const float *restrict a = CMP(c->args[0], k), *restrict lo = CMP(c->args[1], k),
-                              *restrict hi = CMP(c->args[2], k);
-        KLOOP(c, i, { PUT(d, i, fmin_(fmax_(a[i], lo[i]), hi[i])); });
-    }
-}
-
-static void k_mix_tf(VmCall *c)
-{
-    const float *restrict t = c->args[2].p;
-    for (int k = 0; k < 3; k++) {
-        float *restrict d = CMP(c->res, k);
-        const float *restrict a = CMP(c->args[0], k), *restrict b = CMP(c->args[1], k);
-        KLOOP(c, i, { PUT(d, i, a[i] * (1.0f - t[i]) + b[i] * t[i]); });
-    }
-}
-
-static void k_mix_tt(VmCall *c)
-{
-    for (int k = 0; k < 3; k++) {
-        float *restrict d = CMP(c->res, k);
-        const float *restrict a = CMP(c->args[0], k), *restrict b = CMP(c->args[1], k),
-                              *restrict t = CMP(c->args[2], k);
-        KLOOP(c, i, { PUT(d, i, a[i] * (1.0f - t[i]) + b[i] * t[i]); });
-    }
-}
+/* triples: a = i0..i2, b = i3..i5, c = i6..i8 */
+KERNEL(k_min_t, PUT(o0, i, fmin_(i0[i], i3[i])); PUT(o1, i, fmin_(i1[i], i4[i]));
+       PUT(o2, i, fmin_(i2[i], i5[i])))
+KERNEL(k_max_t, PUT(o0, i, fmax_(i0[i], i3[i])); PUT(o1, i, fmax_(i1[i], i4[i]));
+       PUT(o2, i, fmax_(i2[i], i5[i])))
+KERNEL(k_clamp_t, PUT(o0, i, fmin_(fmax_(i0[i], i3[i]), i6[i]));
+       PUT(o1, i, fmin_(fmax_(i1[i], i4[i]), i7[i]));
+       PUT(o2, i, fmin_(fmax_(i2[i], i5[i]), i8[i])))
+/* mix(a, b, float t): t = i6 */
+KERNEL(k_mix_tf, float t = i6[i]; PUT(o0, i, i0[i] * (1.0f - t) + i3[i] * t);
+       PUT(o1, i, i1[i] * (1.0f - t) + i4[i] * t); PUT(o2, i, i2[i] * (1.0f - t) + i5[i] * t))
+KERNEL(k_mix_tt, PUT(o0, i, i0[i] * (1.0f - i6[i]) + i3[i] * i6[i]);
+       PUT(o1, i, i1[i] * (1.0f - i7[i]) + i4[i] * i7[i]);
+       PUT(o2, i, i2[i] * (1.0f - i8[i]) + i5[i] * i8[i]))
 
 /* ---- geometry -------------------------------------------------------- */
 
-static void k_length(VmCall *c)
-{
-    float *restrict d = c->res.p;
-    const float *restrict x = CMP(c->args[0], 0), *restrict y = CMP(c->args[0], 1),
-                          *restrict z = CMP(c->args[0], 2);
-    KLOOP(c, i, { PUT(d, i, sqrtf(x[i] * x[i] + y[i] * y[i] + z[i] * z[i])); });
-}
+KERNEL(k_length, PUT(o0, i, sqrtf(i0[i] * i0[i] + i1[i] * i1[i] + i2[i] * i2[i])))
 
-static void k_normalize(VmCall *c)
-{
-    float *restrict dx = CMP(c->res, 0), *restrict dy = CMP(c->res, 1), *restrict dz = CMP(c->res, 2);
-    const float *restrict x = CMP(c->args[0], 0), *restrict y = CMP(c->args[0], 1),
-                          *restrict z = CMP(c->args[0], 2);
-    KLOOP(c, i, {
-        float l = sqrtf(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
-        int32_t ok = vm_lane(l > 0.0f);
-        float inv = vm_blend(0.0f, 1.0f / vm_blend(1.0f, l, ok), ok);
-        PUT(dx, i, x[i] * inv);
-        PUT(dy, i, y[i] * inv);
-        PUT(dz, i, z[i] * inv);
-    });
-}
+KERNEL(k_normalize,
+       float x = i0[i]; float y = i1[i]; float z = i2[i];
+       float l = sqrtf(x * x + y * y + z * z);
+       int32_t ok = vm_lane(l > 0.0f);
+       float inv = vm_blend(0.0f, 1.0f / vm_blend(1.0f, l, ok), ok);
+       PUT(o0, i, x * inv); PUT(o1, i, y * inv); PUT(o2, i, z * inv))
 
 /* faceforward(N, I): N turned to face against I, using N itself as the
- * reference: N when I . N < 0, else -N. */
-static void k_faceforward(VmCall *c)
-{
-    float *restrict dx = CMP(c->res, 0), *restrict dy = CMP(c->res, 1), *restrict dz = CMP(c->res, 2);
-    const float *restrict nx = CMP(c->args[0], 0), *restrict ny = CMP(c->args[0], 1),
-                          *restrict nz = CMP(c->args[0], 2);
-    const float *restrict ix = CMP(c->args[1], 0), *restrict iy = CMP(c->args[1], 1),
-                          *restrict iz = CMP(c->args[1], 2);
-    KLOOP(c, i, {
-        float d = ix[i] * nx[i] + iy[i] * ny[i] + iz[i] * nz[i];
-        float s = vm_blend(-1.0f, 1.0f, vm_lane(d < 0.0f));
-        PUT(dx, i, s * nx[i]);
-        PUT(dy, i, s * ny[i]);
-        PUT(dz, i, s * nz[i]);
-    });
-}
+ * reference: N when I . N < 0, else -N.  N = i0..i2, I = i3..i5 */
+KERNEL(k_faceforward,
+       float d = i3[i] * i0[i] + i4[i] * i1[i] + i5[i] * i2[i];
+       float s = vm_blend(-1.0f, 1.0f, vm_lane(d < 0.0f));
+       PUT(o0, i, s * i0[i]); PUT(o1, i, s * i1[i]); PUT(o2, i, s * i2[i]))
 
-/* reflect(I, N) = I - 2 (I . N) N */
-static void k_reflect(VmCall *c)
-{
-    float *restrict dx = CMP(c->res, 0), *restrict dy = CMP(c->res, 1), *restrict dz = CMP(c->res, 2);
-    const float *restrict ix = CMP(c->args[0], 0), *restrict iy = CMP(c->args[0], 1),
-                          *restrict iz = CMP(c->args[0], 2);
-    const float *restrict nx = CMP(c->args[1], 0), *restrict ny = CMP(c->args[1], 1),
-                          *restrict nz = CMP(c->args[1], 2);
-    KLOOP(c, i, {
-        float d2 = 2.0f * (ix[i] * nx[i] + iy[i] * ny[i] + iz[i] * nz[i]);
-        PUT(dx, i, ix[i] - d2 * nx[i]);
-        PUT(dy, i, iy[i] - d2 * ny[i]);
-        PUT(dz, i, iz[i] - d2 * nz[i]);
-    });
-}
+/* reflect(I, N) = I - 2 (I . N) N.  I = i0..i2, N = i3..i5 */
+KERNEL(k_reflect,
+       float d2 = 2.0f * (i0[i] * i3[i] + i1[i] * i4[i] + i2[i] * i5[i]);
+       PUT(o0, i, i0[i] - d2 * i3[i]); PUT(o1, i, i1[i] - d2 * i4[i]);
+       PUT(o2, i, i2[i] - d2 * i5[i]))
 
 /* rotate(Q, angle, P0, P1): Q turned by angle radians about the axis
  * through P0 towards P1, right-handed (looking from P1 back to P0 a positive
  * angle turns counter-clockwise), by Rodrigues' formula. A point is turned
  * about the axis line; a vector or normal (rows v(vfpp), n(nfpp)) is a
- * direction and is turned about the axis direction only. An axis shorter
- * than 1e-12 of the points' size leaves Q unchanged and warns once. */
+ * direction and is turned about the axis direction only (k0 = 0). An axis
+ * shorter than 1e-12 of the points' size leaves Q unchanged and warns once.
+ * Q = i0..i2, angle = i3, P0 = i4..i6, P1 = i7..i9. */
+KERNEL_LANES(k_rotate,
+    float ax = i7[i] - i4[i]; float ay = i8[i] - i5[i]; float az = i9[i] - i6[i];
+    float len2 = ax * ax + ay * ay + az * az;
+    float size2 = i4[i] * i4[i] + i5[i] * i5[i] + i6[i] * i6[i] +
+                  i7[i] * i7[i] + i8[i] * i8[i] + i9[i] * i9[i];
+    int32_t ok = vm_lane(len2 > 1e-24f * size2) & vm_lane(len2 > 0.0f);
+    acc_ |= ~ok & on_;
+    float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, len2, ok)), ok);
+    ax *= inv; ay *= inv; az *= inv;
+    float ox = k0 * i4[i]; float oy = k0 * i5[i]; float oz = k0 * i6[i];
+    float px = i0[i] - ox; float py = i1[i] - oy; float pz = i2[i] - oz;
+    float co = safe_cos(i3[i]); float si = safe_sin(i3[i]);
+    float dt = (ax * px + ay * py + az * pz) * (1.0f - co);
+    float rx = px * co + (ay * pz - az * py) * si + ax * dt + ox;
+    float ry = py * co + (az * px - ax * pz) * si + ay * dt + oy;
+    float rz = pz * co + (ax * py - ay * px) * si + az * dt + oz;
+    PUT(o0, i, vm_blend(i0[i], rx, ok));
+    PUT(o1, i, vm_blend(i1[i], ry, ok));
+    PUT(o2, i, vm_blend(i2[i], rz, ok)))
+
 static void k_rotate(VmCall *c)
 {
-    int is_point = sl_builtins[c->row].sig[0] == 'p';
-    float *restrict dx = CMP(c->res, 0), *restrict dy = CMP(c->res, 1), *restrict dz = CMP(c->res, 2);
-    const float *restrict qx = CMP(c->args[0], 0), *restrict qy = CMP(c->args[0], 1),
-                          *restrict qz = CMP(c->args[0], 2);
-    const float *restrict ang = c->args[1].p;
-    const float *restrict ax0 = CMP(c->args[2], 0), *restrict ay0 = CMP(c->args[2], 1),
-                          *restrict az0 = CMP(c->args[2], 2);
-    const float *restrict ax1 = CMP(c->args[3], 0), *restrict ay1 = CMP(c->args[3], 1),
-                          *restrict az1 = CMP(c->args[3], 2);
-    const float pt = is_point ? 1.0f : 0.0f;
-    int32_t degenerate = 0;
-    KLOOP(c, i, {
-        float ax = ax1[i] - ax0[i], ay = ay1[i] - ay0[i], az = az1[i] - az0[i];
-        float len2 = ax * ax + ay * ay + az * az;
-        float size2 = ax0[i] * ax0[i] + ay0[i] * ay0[i] + az0[i] * az0[i] +
-                      ax1[i] * ax1[i] + ay1[i] * ay1[i] + az1[i] * az1[i];
-        int32_t ok = vm_lane(len2 > 1e-24f * size2 && len2 > 0.0f);
-        degenerate |= ~ok & on_;
-        float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, len2, ok)), ok);
-        ax *= inv;
-        ay *= inv;
-        az *= inv;
-        float ox = pt * ax0[i], oy = pt * ay0[i], oz = pt * az0[i];
-        float px = qx[i] - ox, py = qy[i] - oy, pz = qz[i] - oz;
-        float a = ang[i];
-        float co = safe_cos(a), si = safe_sin(a);
-        float dt = (ax * px + ay * py + az * pz) * (1.0f - co);
-        float rx = px * co + (ay * pz - az * py) * si + ax * dt + ox;
-        float ry = py * co + (az * px - ax * pz) * si + ay * dt + oy;
-        float rz = pz * co + (ax * py - ay * px) * si + az * dt + oz;
-        PUT(dx, i, vm_blend(qx[i], rx, ok));
-        PUT(dy, i, vm_blend(qy[i], ry, ok));
-        PUT(dz, i, vm_blend(qz[i], rz, ok));
-    });
-    if (degenerate)
+    float is_point = sl_builtins[c->row].sig[0] == 'p' ? 1.0f : 0.0f;
+    if (run_lanes(c, k_rotate_lanes_on, k_rotate_lanes, k_rotate_lanes_one, is_point, 0))
         vm_call_warn_once(c, "rotate: axis from P0 to P1 has zero length; Q returned unchanged");
 }
 
 /* comp(v, i): component i of v, i clamped to 0..2 (NaN reads 0). */
-static void k_comp(VmCall *c)
-{
-    float *restrict d = c->res.p;
-    const float *restrict x = CMP(c->args[0], 0), *restrict y = CMP(c->args[0], 1),
-                          *restrict z = CMP(c->args[0], 2);
-    const float *restrict ix = c->args[1].p;
-    KLOOP(c, i, {
-        float k = ix[i];
-        float v = vm_blend(x[i], vm_blend(y[i], z[i], vm_lane(k >= 2.0f)), vm_lane(k >= 1.0f));
-        PUT(d, i, v);
-    });
-}
+KERNEL(k_comp,
+       float k = i3[i];
+       PUT(o0, i, vm_blend(i0[i], vm_blend(i1[i], i2[i], vm_lane(k >= 2.0f)), vm_lane(k >= 1.0f))))
 
-#define K_COMPONENT(name, k)                                                  \
-    static void name(VmCall *c)                                               \
-    {                                                                         \
-        float *restrict d = c->res.p;                                         \
-        const float *restrict a = CMP(c->args[0], k);                         \
-        KLOOP(c, i, { PUT(d, i, a[i]); });                                    \
-    }
-
-K_COMPONENT(k_xcomp, 0)
-K_COMPONENT(k_ycomp, 1)
-K_COMPONENT(k_zcomp, 2)
+KERNEL(k_xcomp, PUT(o0, i, i0[i]))
+KERNEL(k_ycomp, PUT(o0, i, i1[i]))
+KERNEL(k_zcomp, PUT(o0, i, i2[i]))
 
 /* ---- random ---------------------------------------------------------- */
 
@@ -310,13 +261,18 @@ static uint32_t random_stream(const VmCall *c, uint32_t comp)
     return mix32(h ^ (comp * 0x27d4eb2fu + 0x165667b1u));
 }
 
-static void random_fill(VmCall *c, float *restrict d, uint32_t comp)
+/* u0: the stream; o0: the values in [0, 1) */
+KERNEL_LANES(k_random_lanes_f,
+    uint32_t h = mix32(u0 ^ mix32((uint32_t)i * 0x9e3779b9u + 0x7f4a7c15u));
+    PUT(o0, i, (float)(h >> 8) * (1.0f / 16777216.0f)))
+
+static void random_fill(VmCall *c, float *d, uint32_t comp)
 {
-    uint32_t base = random_stream(c, comp);
-    KLOOP(c, i, {
-        uint32_t h = mix32(base ^ mix32((uint32_t)i * 0x9e3779b9u + 0x7f4a7c15u));
-        PUT(d, i, (float)(h >> 8) * (1.0f / 16777216.0f));
-    });
+    VmCall one = *c;
+    one.res.p = d;
+    one.res.ncomp = 1;
+    run_lanes(&one, k_random_lanes_f_lanes_on, k_random_lanes_f_lanes, k_random_lanes_f_lanes_one,
+              0.0f, random_stream(c, comp));
 }
 
 static void k_random_f(VmCall *c) { random_fill(c, c->res.p, 0); }
@@ -328,6 +284,17 @@ static void k_random_t(VmCall *c)
 }
 
 /* ---- ray tracing ----------------------------------------------------- */
+
+/* The lane loop of the two special kernels below, masked and unmasked. */
+#define KLOOP(c, i, ...)                                                      \
+    do {                                                                      \
+        const int32_t *m_ = (c)->mask;                                        \
+        if ((c)->all_on) {                                                    \
+            VM_FOR(i, (c)->n, const int32_t on_ = -1; __VA_ARGS__);           \
+        } else {                                                              \
+            VM_FOR(i, (c)->n, const int32_t on_ = m_[i]; __VA_ARGS__);        \
+        }                                                                     \
+    } while (0)
 
 /* rayhittest(P, dir, out Ph, out Nh): one batched service call for the
  * grid's active lanes. The hits land in scratch prefilled with the miss

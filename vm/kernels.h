@@ -58,7 +58,8 @@ typedef SL_BUF(char) VmText;
  * lanes under the exec mask, every non-string argument given as a varying
  * slab (the VM broadcasts uniform ones); a uniform call runs once, n = 1,
  * all_on = 1. A kernel writes its result and output arguments only in
- * lanes whose mask is on. */
+ * lanes whose mask is on. In a wide call the mask and every slab are
+ * VM_ALIGN-aligned (the kernels' vector loops rely on it). */
 typedef struct VmCall {
     int n;
     int stride;

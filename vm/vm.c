@@ -831,6 +831,14 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
 
 /* ---- vm_run ----------------------------------------------------------- */
 
+/* Zeroed arena memory at a VM_ALIGN boundary of the address itself (the
+ * arena aligns offsets within its chunk, which malloc aligns to 16 only). */
+static void *arena_slab(SlArena *a, size_t bytes)
+{
+    unsigned char *p = sl_arena_alloc(a, bytes + VM_ALIGN);
+    return p + ((VM_ALIGN - (uintptr_t)p % VM_ALIGN) % VM_ALIGN);
+}
+
 /* Binds registers to storage for this grid: globals to the host's slabs
  * (a zeroed slab for one the host left NULL; a uniform register bound to a
  * global reads the first point), the rest into one arena block. */
@@ -840,8 +848,7 @@ static void bind_registers(Run *r)
     const SloShader *slo = r->slo;
     SlArena *a = &r->e->arena;
     size_t st = (size_t)r->stride;
-    float *vblock = sl_arena_alloc_aligned(a, (sh->vcomps * st + sh->ufloats) * sizeof(float) + 4,
-                                           VM_ALIGN);
+    float *vblock = arena_slab(a, (sh->vcomps * st + sh->ufloats) * sizeof(float) + 4);
     float *ublock = vblock + sh->vcomps * st;
     float *zero_slab[GL_COUNT] = {0};
     r->rp = sl_arena_alloc(a, (slo->nregs + 1) * sizeof *r->rp);
@@ -853,8 +860,7 @@ static void bind_registers(Run *r)
             float *p = r->grid->g[gl];
             if (!p) {
                 if (!zero_slab[gl])
-                    zero_slab[gl] = sl_arena_alloc_aligned(a, sh->floats[g] * st * sizeof(float) + 4,
-                                                           VM_ALIGN);
+                    zero_slab[gl] = arena_slab(a, sh->floats[g] * st * sizeof(float) + 4);
                 p = zero_slab[gl];
             }
             r->rp[g] = p;
@@ -939,10 +945,10 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     sl_arena_reset(&e->arena);
     size_t st = (size_t)r.stride;
     bind_registers(&r);
-    r.exec = sl_arena_alloc_aligned(&e->arena, st * sizeof(int32_t), VM_ALIGN);
-    r.bcast = sl_arena_alloc_aligned(&e->arena, sh->bcast_comps * st * sizeof(float), VM_ALIGN);
-    r.kscratch = sl_arena_alloc_aligned(&e->arena, VM_KERNEL_SCRATCH * st * sizeof(float), VM_ALIGN);
-    r.bytes = sl_arena_alloc_aligned(&e->arena, st, VM_ALIGN);
+    r.exec = arena_slab(&e->arena, st * sizeof(int32_t));
+    r.bcast = arena_slab(&e->arena, sh->bcast_comps * st * sizeof(float));
+    r.kscratch = arena_slab(&e->arena, VM_KERNEL_SCRATCH * st * sizeof(float));
+    r.bytes = arena_slab(&e->arena, st);
     r.site_count = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_count);
     r.site_warned = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_warned);
     int rc = 0;

@@ -371,6 +371,20 @@ TEST(names_and_functions)
         done(&k);
     }
     C k;
+    front(&k, "surface s() {\n  color c;\n  c = P;\n}");
+    CHECK(strstr(k.errs, "t.sl:3:7: error: cannot convert 'point' to 'color' in assignment") != NULL);
+    CHECK(strstr(k.errs, "t.sl:2:9: note: 'c' is declared as 'color' here") != NULL);
+    done(&k);
+    /* inlining that doubles at every level is stopped, not run out of memory */
+    char src[4096] = "float f0(float x) { return x + 1; }\n";
+    for (int i = 1; i <= 30; i++)
+        snprintf(src + strlen(src), sizeof src - strlen(src),
+                 "float f%d(float x) { return f%d(x) + f%d(x); }\n", i, i - 1, i - 1);
+    strcat(src, "surface s() { Ci = f30(s); }\n");
+    front(&k, src);
+    CHECK(strstr(k.errs, "makes the shader too large") != NULL);
+    CHECK(k.c.diag.nerrors == 1);
+    done(&k);
     front(&k, "surface s() { float a; float a; }");
     CHECK(strstr(k.errs, "t.sl:1:21: note: 'a' was declared here") != NULL);
     done(&k);

@@ -189,10 +189,33 @@ TEST(transparent_alone_gives_partial_alpha)
     for (int i = 0; i < 40; i++)
         hider_add(&hb, 0, 1.0f + (float)((i * 7) % 40), c, o);
     CHECK(hb.samples[0].count <= HIDER_MAX_FRAGS);
+    CHECK(hb.frags.len <= HIDER_MAX_FRAGS + 1);   /* merged ones are reused */
     float rgba[4];
     hider_resolve(&hb, 0, rgba);
     CHECK_NEAR(rgba[3], 1.0 - pow(0.9, 40), 1e-5);
     CHECK_NEAR(rgba[0], 1.0 - pow(0.9, 40), 1e-5);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
+TEST(dropped_fragments_are_reused)
+{
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 1, 1, 1, 1, 1e-4f, 1e30f);
+    float c[3] = { 0.1f, 0.1f, 0.1f }, o[3] = { 0.5f, 0.5f, 0.5f }, one[3] = { 1, 1, 1 };
+    for (int i = 0; i < 10; i++)
+        hider_add(&hb, 0, 5.0f + (float)i, c, o);
+    hider_add(&hb, 0, 1.0f, blue, one);          /* hides all ten */
+    CHECK(hb.samples[0].count == 0);
+    hider_add(&hb, 0, 0.5f, half_red, o);
+    CHECK(hb.frags.len == 10);
+    float rgba[4];
+    hider_resolve(&hb, 0, rgba);
+    CHECK_NEAR(rgba[0], 0.5, 1e-6);
+    CHECK_NEAR(rgba[2], 0.5, 1e-6);
+    CHECK_NEAR(rgba[3], 1.0, 1e-6);
     hider_free(&hb);
     sl_arena_free(&a);
 }
@@ -276,19 +299,22 @@ TEST(filter_weights)
 
 TEST(gaussian_filter_normalises)
 {
-    /* a uniformly covered buffer filters to exactly its colour */
+    /* a uniformly covered buffer filters to exactly its colour, through
+     * interpolation across a big, skewed micropolygon */
     SlArena a = { 0 };
     HiderBuf hb;
     memset(&hb, 0, sizeof hb);
     hider_begin(&hb, &a, -1, -1, 6, 6, 3, 3, 1e-4f, 1e30f);
     Grid g = quad(&a, -2, -2, 7, 7, 1.0f, white, 1.0f);
+    g.raster[3] = 7.3f;
+    g.raster[g.stride + 2] = 7.7f;
     hider_grid(&hb, &g, 2);
     Film f;
     film_init(&f, 4, 4);
     float w2[2] = { 2, 2 };
     hider_filter(&hb, &a, FILTER_GAUSSIAN, w2, 0, 0, 4, 4, &f);
     for (int i = 0; i < 16 * 4; i++)
-        CHECK_NEAR(f.rgba[i], 1.0, 1e-6);
+        CHECK(f.rgba[i] == 1.0f);   /* exactly: a flat value stays flat */
     film_free(&f);
     hider_free(&hb);
     sl_arena_free(&a);
@@ -303,6 +329,7 @@ int main(void)
     RUN(z_test_independent_of_order);
     RUN(transparent_over_opaque_composites);
     RUN(transparent_alone_gives_partial_alpha);
+    RUN(dropped_fragments_are_reused);
     RUN(sides_one_culls_back_faces);
     RUN(near_and_far_clipping);
     RUN(samples_deterministic_and_stratified);

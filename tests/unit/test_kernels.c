@@ -5,6 +5,7 @@
  * on the VM, rotate's zero-axis warning and right-hand rule, random()'s
  * determinism and range, rayhittest through a fake service and without
  * one, printf, and calls with uniform and broadcast arguments. */
+#include <pthread.h>
 #include <stdlib.h>
 #include "check.h"
 #include "vm_asm.h"
@@ -111,11 +112,11 @@ typedef struct {
     float *arg[16];
     float *res;
     VmSlab slabs[16];
-    int32_t mask[64];
+    _Alignas(64) int32_t mask[64];
     VmCall c;
     int warned;
-    float scratch[VM_KERNEL_SCRATCH * 48];
-    unsigned char bytes[48];
+    _Alignas(64) float scratch[VM_KERNEL_SCRATCH * 48];
+    _Alignas(64) unsigned char bytes[48];
     VmGrid grid;
     int ndiag;
 } KCall;
@@ -555,6 +556,45 @@ TEST(random_determinism)
     env_close(&v2);
 }
 
+/* The same grid shaded on two threads at once (one exec each, one shared
+ * shader and instance) gives the same bits as on one. */
+typedef struct {
+    const VmInstance *inst;
+    float out[N];
+    int rc;
+} ThreadJob;
+
+static void *thread_shade(void *arg)
+{
+    ThreadJob *j = arg;
+    Env v;
+    env_open(&v, 0);
+    j->rc = 0;
+    for (int rep = 0; rep < 20; rep++)
+        j->rc |= vm_run(v.e, j->inst, &v.g);
+    memcpy(j->out, G(&v, GL_u, 0), sizeof j->out);
+    env_close(&v);
+    return NULL;
+}
+
+TEST(random_same_bits_on_threads)
+{
+    VmShader *s = random_shader();
+    VmInstance *inst = vm_instance_new(s);
+    ThreadJob one = {inst, {0}, 0}, t1 = {inst, {0}, 0}, t2 = {inst, {0}, 0};
+    thread_shade(&one);
+    pthread_t a, b;
+    pthread_create(&a, NULL, thread_shade, &t1);
+    pthread_create(&b, NULL, thread_shade, &t2);
+    pthread_join(a, NULL);
+    pthread_join(b, NULL);
+    CHECK(one.rc == 0 && t1.rc == 0 && t2.rc == 0);
+    CHECK(memcmp(one.out, t1.out, sizeof one.out) == 0);
+    CHECK(memcmp(one.out, t2.out, sizeof one.out) == 0);
+    vm_instance_free(inst);
+    vm_shader_free(s);
+}
+
 /* d = rayhittest(P, dir, Ph, Nh) under the mask v; dir = (0,-1,0) + s */
 static VmShader *ray_shader(void)
 {
@@ -714,6 +754,7 @@ int main(void)
     RUN(rotate_zero_axis_direct);
     RUN(rotate_in_shader);
     RUN(random_determinism);
+    RUN(random_same_bits_on_threads);
     RUN(rayhittest_plane);
     RUN(rayhittest_without_service);
     RUN(printf_per_active_point);

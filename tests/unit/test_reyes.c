@@ -249,6 +249,81 @@ TEST(camera_inside_sphere)
     scene_free(&s);
 }
 
+TEST(sides_one_keeps_front_faces)
+{
+    /* the half of a sphere nearer the eye faces it; the far half, seen
+     * from inside, does not: Sides 1 keeps only the first, also through a
+     * mirrored screen window */
+    for (int mirrored = 0; mirrored < 2; mirrored++)
+        for (int half = 0; half < 2; half++) {
+            Scene s;
+            scene_setup(&s, 16, 12);
+            attrs.sides = 1;
+            if (mirrored) {
+                s.opt.have_screenwindow = 1;
+                float sw[4] = { 4.0f / 3.0f, -4.0f / 3.0f, -1.0f, 1.0f };
+                memcpy(s.opt.screenwindow, sw, sizeof sw);
+            }
+            add_sphere(&s, 2.0f, 0.0f, 0.0f, 5.0f);
+            s.prims.data[0].u.sphere.zmin = half ? 0.0f : -2.0f;
+            s.prims.data[0].u.sphere.zmax = half ? 2.0f : 0.0f;
+            Film f = { 0 };
+            RenderStats st;
+            memset(&st, 0, sizeof st);
+            CHECK(reyes_render(&s, NULL, &f, &st) == 0);
+            CHECK(pix(&f, 8, 6)[3] == (half ? 0.0f : 1.0f));
+            film_free(&f);
+            scene_free(&s);
+        }
+}
+
+static void add_ground(Scene *s, float size, float height)
+{
+    /* y = -height in camera space, corners clockwise seen from above */
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_PATCH;
+    p.id = (uint32_t)s->prims.len + 1;
+    p.attr = &attrs;
+    float P[4][3] = { { -size, -height, -size }, { -size, -height, size },
+                      { size, -height, -size }, { size, -height, size } };
+    memcpy(p.u.patch.P, P, sizeof P);
+    p.obj_to_camera = p.camera_to_obj = mat4_identity();
+    SL_PUSH(s->prims, p);
+}
+
+TEST(ground_plane_to_the_horizon)
+{
+    /* a plane 1 below the eye reaching 1000 away in every direction,
+     * behind the eye too: the lower half of the frame is covered with no
+     * hole, the upper half empty; and a plane through the eye is seen
+     * edge-on (nothing), without endless splitting */
+    Scene s;
+    scene_setup(&s, 48, 36);
+    add_ground(&s, 1000.0f, 1.0f);
+    Film f = { 0 };
+    RenderStats st;
+    memset(&st, 0, sizeof st);
+    CHECK(reyes_render(&s, NULL, &f, &st) == 0);
+    int holes = 0, above = 0;
+    for (int y = 0; y < 36; y++)
+        for (int x = 0; x < 48; x++) {
+            if (y >= 19 && pix(&f, x, y)[3] != 1.0f)
+                holes++;
+            if (y <= 16 && pix(&f, x, y)[3] != 0.0f)
+                above++;
+        }
+    CHECK(holes == 0 && above == 0);
+    CHECK(all_finite(&f));
+    CHECK(st.grids < 2000);
+    s.prims.len = 0;
+    add_ground(&s, 1000.0f, 0.0f);
+    CHECK(reyes_render(&s, NULL, &f, &st) == 0);
+    CHECK(st.samples_hit == 0 && st.prims_split < 20000);
+    film_free(&f);
+    scene_free(&s);
+}
+
 TEST(culled_and_clipped)
 {
     Scene s;
@@ -256,12 +331,14 @@ TEST(culled_and_clipped)
     add_sphere(&s, 1.0f, 0.0f, 0.0f, -5.0f);    /* behind the eye */
     add_sphere(&s, 1.0f, 40.0f, 0.0f, 5.0f);    /* off screen */
     add_sphere(&s, 1.0f, 0.0f, 0.0f, 50.0f);    /* beyond far */
+    add_sphere(&s, INFINITY, 0.0f, 0.0f, 5.0f); /* broken */
+    add_sphere(&s, NAN, 0.0f, 0.0f, 5.0f);
     s.opt.far_clip = 20.0f;
     Film f = { 0 };
     RenderStats st;
     memset(&st, 0, sizeof st);
     CHECK(reyes_render(&s, NULL, &f, &st) == 0);
-    CHECK(st.grids == 0 && st.prims_culled == 3);
+    CHECK(st.grids == 0 && st.prims_culled == 5);
     float sum = 0;
     for (int i = 0; i < 16 * 12 * 4; i++)
         sum += fabsf(f.rgba[i]);
@@ -335,6 +412,8 @@ int main(void)
     RUN(nonfinite_shader_output_is_replaced);
     RUN(silhouette_where_projection_predicts);
     RUN(camera_inside_sphere);
+    RUN(sides_one_keeps_front_faces);
+    RUN(ground_plane_to_the_horizon);
     RUN(culled_and_clipped);
     RUN(orthographic_and_transparency);
     RUN(warnings_printed_once);

@@ -783,6 +783,32 @@ TEST(rib_surface_shaders)
     CHECK(e.s.needs_services & SL_NEED_TRACE);
     env_free(&e);
 
+    /* The RIB file's own directory is on the default path; cfg.searchpath
+     * (--searchpath) is searched too. */
+    char ribpath[512];
+    snprintf(ribpath, sizeof ribpath, "%s/s.rib", dir);
+    FILE *f = fopen(ribpath, "w");
+    if (f) {
+        fputs("WorldBegin\nSurface \"tint\"\nSphere 1 -1 1 360\nWorldEnd\n", f);
+        fclose(f);
+    }
+    Scene sc;
+    scene_init(&sc);
+    FILE *devnull = fopen("/dev/null", "w");
+    RibConfig cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.diag = devnull;
+    CHECK(rib_parse_file(&sc, ribpath, &cfg) == 0 && sc.nwarnings == 0);
+    CHECK(sc.prims.len == 1 && sc.prims.data[0].attr->surface != NULL);
+    scene_free(&sc);
+    cfg.searchpath = dir;
+    memset(&e, 0, sizeof e);
+    env_parse_cfg(&e, "WorldBegin\nSurface \"ao\"\nSphere 1 -1 1 360\nWorldEnd\n", &cfg);
+    CHECK(e.rc == 0 && e.s.nwarnings == 0 && (e.s.needs_services & SL_NEED_TRACE));
+    env_free(&e);
+    fclose(devnull);
+    unlink(ribpath);
+
     char p[512];
     snprintf(p, sizeof p, "%s/tint.slo", dir);
     unlink(p);

@@ -837,6 +837,23 @@ TEST(runaway_loop)
     env_close(&v);
 }
 
+/* The default limit stops `while (1) {}` (a jump to itself) quickly. */
+TEST(runaway_default_limit)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "spin");
+    asm_line(&a, "spin.sl", 3);
+    asm_op(&a, OP_JMP, 1, 0u);
+    asm_op(&a, OP_END, 0);
+    CHECK(run(&v, &a) == -1);
+    CHECK_STR(v.diag, "runaway loop: more than 2000000 instructions executed");
+    CHECK(v.line == 3);
+    vm_exec_set_insn_limit(v.e, 0);
+    env_close(&v);
+}
+
 TEST(stats_and_empty_grid)
 {
     Env v;
@@ -918,6 +935,7 @@ int main(void)
     RUN(parameter_overrides);
     RUN(globals_binding);
     RUN(runaway_loop);
+    RUN(runaway_default_limit);
     RUN(stats_and_empty_grid);
     RUN(bad_grids);
     RUN(load_errors);

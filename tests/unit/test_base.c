@@ -1,0 +1,63 @@
+/* test_base.c: the allocation choke point, arenas and growable arrays. */
+#include <stdint.h>
+#include "check.h"
+#include "../../vm/base.h"
+
+TEST(arena_alignment_is_by_address)
+{
+    SlArena a = {0};
+    for (int i = 0; i < 200; i++) {
+        sl_arena_alloc_aligned(&a, (size_t)(i * 7 + 1), 1);
+        void *p = sl_arena_alloc_aligned(&a, 100, 64);
+        CHECK(((uintptr_t)p & 63) == 0);
+        void *q = sl_arena_alloc(&a, 3);
+        CHECK(((uintptr_t)q & 15) == 0);
+    }
+    /* a request larger than a chunk still comes back aligned */
+    void *big = sl_arena_alloc_aligned(&a, 1 << 20, 64);
+    CHECK(((uintptr_t)big & 63) == 0);
+    sl_arena_free(&a);
+}
+
+TEST(arena_memory_is_zeroed_and_reset_reuses)
+{
+    SlArena a = {0};
+    unsigned char *p = sl_arena_alloc(&a, 256);
+    int zero = 1;
+    for (int i = 0; i < 256; i++)
+        zero &= p[i] == 0;
+    CHECK(zero);
+    memset(p, 0xab, 256);
+    sl_arena_reset(&a);
+    unsigned char *q = sl_arena_alloc(&a, 256);
+    CHECK(q[0] == 0 && q[255] == 0);
+    sl_arena_free(&a);
+}
+
+TEST(allocations_are_counted)
+{
+    long before = sl_alloc_count();
+    void *p = sl_malloc(10);
+    CHECK(sl_alloc_count() == before + 1);
+    sl_free(p);
+    CHECK(sl_alloc_count() == before);
+}
+
+TEST(growable_array)
+{
+    SL_BUF(int) xs = {0};
+    for (int i = 0; i < 1000; i++)
+        SL_PUSH(xs, i * 2);
+    CHECK(xs.len == 1000 && xs.data[999] == 1998);
+    SL_BUF_FREE(xs);
+    CHECK(xs.len == 0 && xs.data == NULL);
+}
+
+int main(void)
+{
+    RUN(arena_alignment_is_by_address);
+    RUN(arena_memory_is_zeroed_and_reset_reuses);
+    RUN(allocations_are_counted);
+    RUN(growable_array);
+    CHECK_EXIT();
+}
