@@ -33,20 +33,26 @@ static double now_seconds(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static void print_stats(const Rendrib *rr, const RenderStats *st, size_t bvh_triangles)
+static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
+                        size_t bvh_triangles)
 {
+    char bvh[64];
+    if (have_bvh)
+        snprintf(bvh, sizeof bvh, "%12zu", bvh_triangles);
+    else
+        snprintf(bvh, sizeof bvh, "        none (no shader traces rays)");
     fprintf(stderr,
             "rendrib: %s: stats:\n"
             "  grids           %12llu\n"
             "  micropolygons   %12llu\n"
             "  shaded points   %12llu\n"
             "  rays cast       %12llu\n"
-            "  BVH triangles   %12zu\n"
+            "  BVH triangles   %s\n"
             "  threads         %12d\n"
             "  time (s): parse %.3f  bvh %.3f  dice %.3f  shade %.3f  trace %.3f  hide %.3f"
             "  filter %.3f  output %.3f  total %.3f\n",
             rr->file, (unsigned long long)st->grids, (unsigned long long)st->micropolygons,
-            (unsigned long long)st->shaded_points, (unsigned long long)st->rays, bvh_triangles,
+            (unsigned long long)st->shaded_points, (unsigned long long)st->rays, bvh,
             st->threads, st->t_parse, st->t_bvh, st->t_dice, st->t_shade, st->t_trace, st->t_hide,
             st->t_filter, st->t_output, st->t_total);
 }
@@ -128,7 +134,7 @@ static void render_world(Scene *scene, void *user)
     else
         rr->failed = 1;
     if (rr->stats)
-        print_stats(rr, &st, ntri);
+        print_stats(rr, &st, ts != NULL, ntri);
     rr->parse_start = now_seconds();
 }
 

@@ -15,8 +15,10 @@
  * note at the declaration. A condition decides its construct: an if or ?:
  * on a varying condition runs under masks, as does a loop whose condition
  * is varying or whose body leaves it (break, continue, return) under a
- * varying condition. After a return under varying control the rest of its
- * function runs under varying control too. */
+ * varying condition. After a return under varying control the rest of an
+ * inlined function runs under varying control too (its writes to the
+ * caller's variables must not reach the lanes that returned); after one in
+ * the shader body nothing changes, as those lanes never run again. */
 #include <string.h>
 #include "ast.h"
 
@@ -172,6 +174,7 @@ static void inline_walk(Uv *u, Node *n)
 
 typedef struct UvFn {
     Var *ret;
+    int top;               /* the shader body: returned lanes never run again */
     int diverged;
 } UvFn;
 
@@ -297,7 +300,7 @@ static int uv_expr(Uv *u, Node *n, int ctx)
     case ND_INLINE: {
         for (Node *d = n->list; d; d = d->next)
             assign(u, d->var, uv_expr(u, d->a, ctx), ctx, d);
-        UvFn fn = {n->var, 0};
+        UvFn fn = {n->var, 0, 0};
         uv_stmt(u, n->a, ctx, &fn);
         v = n->var ? n->var->varying : 0;
         break;
@@ -360,7 +363,7 @@ static void uv_stmt(Uv *u, Node *n, int ctx, UvFn *fn)
             if (fn->ret)
                 assign(u, fn->ret, v, ctx, n);
         }
-        if (ctx)
+        if (ctx && !fn->top)
             fn->diverged = 1;
         break;
     case ND_EXPR:
@@ -387,7 +390,7 @@ static void uv_shader(Uv *u, Func *f)
             for (Node *v = d->list; v; v = v->next)
                 if (v->a)
                     assign(u, v->var, uv_expr(u, v->a, 0), 0, v);
-        UvFn top = {NULL, 0};
+        UvFn top = {NULL, 1, 0};
         uv_stmt(u, f->body, 0, &top);
     } while (u->changed && ++passes < 100000);
 }

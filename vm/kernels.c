@@ -346,7 +346,7 @@ static void text_add(VmText *t, const char *s, size_t n)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wformat-nonliteral"
 /* One value with a conversion spec whose flags were checked by the caller
- * ("%" [-+ #0] width [.prec] conv). */
+ * ("%" [-+ 0] width [.prec] conv). */
 static void text_num(VmText *t, const char *spec, char conv, float v)
 {
     char buf[512];
@@ -385,7 +385,7 @@ static void format_point(VmCall *c, int lane, const char *fmt)
             continue;
         }
         const char *q = p + 1;
-        while (*q && strchr("-+ #0", *q))
+        while (*q && strchr("-+ 0", *q))
             q++;
         while (*q >= '0' && *q <= '9')
             q++;

@@ -29,10 +29,13 @@
 #include "vm.h"
 
 #define VM_MAX_CALL_ARGS 32
-/* Instructions one vm_run may execute before it is stopped as a runaway
- * loop: about a second of a small varying loop body on a 4096-point grid,
- * some 70 times what a 1024-sample occlusion loop needs (27k). */
-#define VM_DEFAULT_INSN_LIMIT 2000000u
+/* Work one vm_run may do before it is stopped as a runaway loop. Each
+ * instruction costs 1 + (active lanes / 16), so the budget bounds time
+ * whatever the grid size: a uniform while(1) stops after 2e8 dispatches
+ * (well under a second), a varying loop on a 4096-point grid after ~8e5
+ * instructions (~3e9 lane operations, a few seconds). A 1024-sample
+ * occlusion loop on 4096 points costs 7e6. */
+#define VM_DEFAULT_INSN_LIMIT 200000000u
 
 /* ---- memory ----------------------------------------------------------- */
 
@@ -272,6 +275,7 @@ typedef struct {
     uint32_t *site_count;
     int *site_warned;
     uint64_t insns;
+    uint64_t work;            /* the runaway budget's measure, see above */
 } Run;
 
 static const int32_t one_lane_on = -1;
@@ -615,8 +619,9 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 static int runaway(Run *r, uint32_t pc)
 {
     char msg[128];
-    snprintf(msg, sizeof msg, "runaway loop: more than %llu instructions executed",
-             (unsigned long long)r->e->limit);
+    snprintf(msg, sizeof msg,
+             "runaway loop: stopped after %llu instructions on a grid of %d points",
+             (unsigned long long)r->insns, r->n);
     const char *file = NULL;
     uint32_t line = 0;
     slo_line_of(r->slo, pc, &file, &line);
@@ -640,9 +645,10 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
     for (;;) {
         if (pc == stop)
             return 0;
-        if (r->insns >= limit)
+        if (r->work >= limit)
             return runaway(r, pc);
         r->insns++;
+        r->work += 1u + ((unsigned)r->active >> 4);
         uint32_t w = code[pc];
         const uint32_t *o = code + pc + 1;
         uint32_t next = pc + 1 + VM_INSN_N(w);
@@ -831,13 +837,8 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
 
 /* ---- vm_run ----------------------------------------------------------- */
 
-/* Zeroed arena memory at a VM_ALIGN boundary of the address itself (the
- * arena aligns offsets within its chunk, which malloc aligns to 16 only). */
-static void *arena_slab(SlArena *a, size_t bytes)
-{
-    unsigned char *p = sl_arena_alloc(a, bytes + VM_ALIGN);
-    return p + ((VM_ALIGN - (uintptr_t)p % VM_ALIGN) % VM_ALIGN);
-}
+/* Zeroed, VM_ALIGN-aligned arena memory for slabs. */
+static void *arena_slab(SlArena *a, size_t bytes) { return sl_arena_alloc_aligned(a, bytes, VM_ALIGN); }
 
 /* Binds registers to storage for this grid: globals to the host's slabs
  * (a zeroed slab for one the host left NULL; a uniform register bound to a

@@ -64,8 +64,9 @@ const VmShader *vm_instance_shader(const VmInstance *inst);
 
 VmExec *vm_exec_new(const VmServices *svc, void *host);
 void vm_exec_free(VmExec *e);
-/* Instructions one vm_run may execute before it stops with a "runaway
- * loop" error (0 restores the default, 2 million). */
+/* The work one vm_run may do before it stops with a "runaway loop" error:
+ * each instruction costs 1 + (active lanes / 16), so the limit bounds time
+ * for any grid size (0 restores the default, 2e8). */
 void vm_exec_set_insn_limit(VmExec *e, uint64_t limit);
 
 /* Shade a grid. Returns 0, or -1 after reporting a runtime error through

@@ -34,3 +34,21 @@ if render bent.rib; then
     if [ "$ok" = 1 ]; then pass bent_normal_points_away
     else fail bent_normal_points_away "mean red left $left right $right"; fi
 else fail bent_normal_points_away "render failed: $(cat "$TMP/err")"; fi
+
+# Only what a scene needs: no BVH is built when no shader traces rays.
+cat > "$TMP/matte.rib" <<'RIB'
+Format 16 12 1
+Display "matte.exr" "openexr" "rgb"
+Translate 0 0 5
+WorldBegin
+Surface "matte"
+Sphere 1 -1 1 360
+WorldEnd
+RIB
+if (cd "$TMP" && "$RENDRIB" --stats matte.rib 2>"$TMP/err") &&
+   grep -q 'BVH triangles *none' "$TMP/err" && grep -q 'rays cast *0$' "$TMP/err"; then
+    pass no_bvh_without_tracing
+else fail no_bvh_without_tracing "$(cat "$TMP/err")"; fi
+if render flat_plane.rib --stats && grep -Eq 'BVH triangles +[1-9]' "$TMP/err"; then
+    pass bvh_built_for_tracing
+else fail bvh_built_for_tracing "$(cat "$TMP/err")"; fi

@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "../../render/display.h"
+#include "../../vm/base.h"
 
 typedef struct {
     int w, h, nchan;
@@ -80,7 +81,7 @@ static int cmd_stats(int argc, char **argv)
     printf("min %.9g max %.9g mean %.9g nonfinite %ld mean_r %.9g mean_g %.9g mean_b %.9g\n", mn,
            mx, n ? sum / n : 0.0, bad, per ? csum[0] / per : 0.0, per ? csum[1] / per : 0.0,
            per ? csum[2] / per : 0.0);
-    free(im.px);
+    sl_free(im.px);
     return 0;
 }
 
@@ -94,10 +95,16 @@ static int cmd_diff(int argc, char **argv)
         else if (strcmp(argv[i], "--max") == 0)
             tol_max = atof(argv[++i]);
     }
-    if (argc < 2 || load(argv[0], &a) != 0 || load(argv[1], &b) != 0)
+    if (argc < 2 || load(argv[0], &a) != 0)
         return verdict(0);
+    if (load(argv[1], &b) != 0) {
+        sl_free(a.px);
+        return verdict(0);
+    }
     if (a.w != b.w || a.h != b.h || a.nchan != b.nchan) {
         printf("size differs: %dx%dx%d vs %dx%dx%d\n", a.w, a.h, a.nchan, b.w, b.h, b.nchan);
+        sl_free(a.px);
+        sl_free(b.px);
         return verdict(0);
     }
     double se = 0, worst = 0;
@@ -117,8 +124,8 @@ static int cmd_diff(int argc, char **argv)
     double rms = sqrt(se / n);
     printf("rms %.6g (tolerance %g), max %.6g at pixel %d,%d (tolerance %g)\n", rms, tol_rms, worst,
            wx, wy, tol_max);
-    free(a.px);
-    free(b.px);
+    sl_free(a.px);
+    sl_free(b.px);
     return verdict(rms <= tol_rms && worst <= tol_max);
 }
 
@@ -158,7 +165,7 @@ static int cmd_aosphere(int argc, char **argv)
            "(rms sigma of one point %.5f), worst |error|/sigma %.2f, pixels beyond 5 sigma %ld, "
            "non-finite %ld\n",
            n, mean_err, 4 * sigma_mean, sqrt(sum_sq / n), sqrt(sum_var / n), worst_z, outliers, bad);
-    free(im.px);
+    sl_free(im.px);
     return verdict(bad == 0 && outliers == 0 && fabs(mean_err) <= 4 * sigma_mean);
 }
 

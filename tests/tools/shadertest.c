@@ -14,6 +14,7 @@
  * Cs = Os = 1; rayhittest answers from a plane z = 2 (rays with dz > 0 hit
  * it, others miss). One "PASS file" or "FAIL file" line per test, with the
  * first difference. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -142,7 +143,7 @@ static int check_compile_error(const char *path, const Expect *e, const char *di
     char want[1200];
     snprintf(want, sizeof want, "%s:%d:%d: error: %s", path, l, c, e->expect_error + off);
     if (!strstr(diag, want)) {
-        snprintf(why, n, "expected diagnostic\n    %s\n  got\n%s", want, diag);
+        snprintf(why, n, "expected diagnostic\n    %.500s\n  got\n%.3000s", want, diag);
         return -1;
     }
     return 0;
@@ -201,7 +202,7 @@ static int run_shader(SloShader *slo, const Expect *e, Host *host, char *why, si
     vm_instance_free(inst);
     vm_shader_free(sh);
     if (rc != 0 && !e->expect_warning) {
-        snprintf(why, n, "vm_run failed:\n%s", host->warnings);
+        snprintf(why, n, "vm_run failed:\n%.2000s", host->warnings);
         return -1;
     }
     return 0;
@@ -225,7 +226,7 @@ static int compare_output(const Expect *e, const Host *host, char *why, size_t n
         p = nl ? nl + 1 : p + len;
     }
     if (*p) {
-        snprintf(why, n, "unexpected output after line %d: '%s'", e->expect.len, p);
+        snprintf(why, n, "unexpected output after line %d: '%.2000s'", e->expect.len, p);
         return -1;
     }
     if (e->expect_warning) {
@@ -235,16 +236,16 @@ static int compare_output(const Expect *e, const Host *host, char *why, size_t n
         snprintf(want, sizeof want, ":%d: warning: ", line);
         const char *w = strstr(host->warnings, want);
         if (!w || !strstr(w, e->expect_warning + off)) {
-            snprintf(why, n, "expected warning at line %d containing '%s', got:\n%s", line,
+            snprintf(why, n, "expected warning at line %d containing '%.200s', got:\n%.2000s", line,
                      e->expect_warning + off, host->warnings);
             return -1;
         }
         if (host->nwarnings != 1) {
-            snprintf(why, n, "expected one warning, got %d:\n%s", host->nwarnings, host->warnings);
+            snprintf(why, n, "expected one warning, got %d:\n%.2000s", host->nwarnings, host->warnings);
             return -1;
         }
     } else if (host->nwarnings) {
-        snprintf(why, n, "unexpected runtime diagnostics:\n%s", host->warnings);
+        snprintf(why, n, "unexpected runtime diagnostics:\n%.2000s", host->warnings);
         return -1;
     }
     return 0;
@@ -276,7 +277,7 @@ static int run_test(const char *path, const char *incdir)
         else
             ok = check_compile_error(path, &e, diagbuf, why, sizeof why) == 0;
     } else if (!shaders || count < 1) {
-        snprintf(why, sizeof why, "compile failed:\n%s", diagbuf);
+        snprintf(why, sizeof why, "compile failed:\n%.3000s", diagbuf);
     } else {
         Host *host = calloc(1, sizeof *host);
         if (run_shader(shaders[0], &e, host, why, sizeof why) == 0)

@@ -336,6 +336,14 @@ TEST(loops_made_varying_by_varying_escape)
               "surface s() { Ci = f(s); float q = f(0); }");
     CHECK(k.ok);
     done(&k);
+    front(&k, "void g(float x; output float o) { if (x > 0.5) return; o = 2; }\n"
+              "surface s() { uniform float q = 0; g(s, q); }");
+    CHECK(strstr(k.errs, "uniform variable 'q' is assigned under a varying condition") != NULL);
+    done(&k);
+    /* lanes that return from the shader body never come back */
+    front(&k, "surface s() { if (s > 0.5) return; uniform float w = 1; Ci = w; }");
+    CHECK(k.ok);
+    done(&k);
 }
 
 TEST(names_and_functions)

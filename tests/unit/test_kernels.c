@@ -560,20 +560,15 @@ TEST(random_determinism)
  * shader and instance) gives the same bits as on one. */
 typedef struct {
     const VmInstance *inst;
-    float out[N];
+    Env v;
     int rc;
 } ThreadJob;
 
 static void *thread_shade(void *arg)
 {
     ThreadJob *j = arg;
-    Env v;
-    env_open(&v, 0);
-    j->rc = 0;
     for (int rep = 0; rep < 20; rep++)
-        j->rc |= vm_run(v.e, j->inst, &v.g);
-    memcpy(j->out, G(&v, GL_u, 0), sizeof j->out);
-    env_close(&v);
+        j->rc |= vm_run(j->v.e, j->inst, &j->v.g);
     return NULL;
 }
 
@@ -581,16 +576,27 @@ TEST(random_same_bits_on_threads)
 {
     VmShader *s = random_shader();
     VmInstance *inst = vm_instance_new(s);
-    ThreadJob one = {inst, {0}, 0}, t1 = {inst, {0}, 0}, t2 = {inst, {0}, 0};
-    thread_shade(&one);
+    static ThreadJob job[3];
+    for (int k = 0; k < 3; k++) {
+        job[k].inst = inst;
+        job[k].rc = 0;
+        env_open(&job[k].v, 0);
+        job[k].rc |= vm_run(job[k].v.e, inst, &job[k].v.g);
+    }
+    thread_shade(&job[0]);
     pthread_t a, b;
-    pthread_create(&a, NULL, thread_shade, &t1);
-    pthread_create(&b, NULL, thread_shade, &t2);
+    pthread_create(&a, NULL, thread_shade, &job[1]);
+    pthread_create(&b, NULL, thread_shade, &job[2]);
     pthread_join(a, NULL);
     pthread_join(b, NULL);
-    CHECK(one.rc == 0 && t1.rc == 0 && t2.rc == 0);
-    CHECK(memcmp(one.out, t1.out, sizeof one.out) == 0);
-    CHECK(memcmp(one.out, t2.out, sizeof one.out) == 0);
+    for (int k = 0; k < 3; k++)
+        CHECK(job[k].rc == 0);
+    for (int k = 1; k < 3; k++)
+        for (int c = 0; c < 3; c++)
+            CHECK(memcmp(G(&job[0].v, GL_Ci, c), G(&job[k].v, GL_Ci, c), sizeof(float) * N) == 0 &&
+                  memcmp(G(&job[0].v, GL_u, 0), G(&job[k].v, GL_u, 0), sizeof(float) * N) == 0);
+    for (int k = 0; k < 3; k++)
+        env_close(&job[k].v);
     vm_instance_free(inst);
     vm_shader_free(s);
 }

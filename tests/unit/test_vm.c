@@ -825,7 +825,12 @@ TEST(runaway_loop)
     asm_op(&a, OP_END, 0);
     CHECK(run(&v, &a) == -1);
     CHECK(v.ndiag == 1 && v.level == VM_DIAG_ERROR);
-    CHECK_STR(v.diag, "runaway loop: more than 1000 instructions executed");
+    /* each instruction costs 1 + active/16 of the budget */
+    uint64_t per = 1u + (unsigned)N / 16u, expect = (1000 + per - 1) / per;
+    char want[128];
+    snprintf(want, sizeof want, "runaway loop: stopped after %llu instructions on a grid of %d points",
+             (unsigned long long)expect, N);
+    CHECK_STR(v.diag, want);
     CHECK_STR(v.file, "spin.sl");
     CHECK(v.line == 7);
     for (int i = 0; i < N; i++) {
@@ -833,11 +838,12 @@ TEST(runaway_loop)
         CHECK(isfinite(G(&v, GL_Ci, 0)[i]));
     }
     VmStats s = vm_exec_stats(v.e);
-    CHECK(s.insns == 1000);
+    CHECK(s.insns == expect);
     env_close(&v);
 }
 
-/* The default limit stops `while (1) {}` (a jump to itself) quickly. */
+/* The default limit stops `while (1) {}` (a jump to itself, uniform: each
+ * dispatch costs 1) within a second. */
 TEST(runaway_default_limit)
 {
     Env v;
@@ -848,7 +854,7 @@ TEST(runaway_default_limit)
     asm_op(&a, OP_JMP, 1, 0u);
     asm_op(&a, OP_END, 0);
     CHECK(run(&v, &a) == -1);
-    CHECK_STR(v.diag, "runaway loop: more than 2000000 instructions executed");
+    CHECK(strncmp(v.diag, "runaway loop: stopped after ", 28) == 0);
     CHECK(v.line == 3);
     vm_exec_set_insn_limit(v.e, 0);
     env_close(&v);
@@ -903,6 +909,135 @@ TEST(bad_grids)
     env_close(&v);
 }
 
+static void quiet_print(void *host, const char *text) {}
+
+/* Does the one instruction w[0..len) pass the loader with a's tables? */
+static int insn_valid(const Asm *a, const uint32_t *w, int len)
+{
+    uint32_t code[64];
+    memcpy(code, w, sizeof(uint32_t) * (size_t)len);
+    const char *fmt = vm_opcode_format((VmOpcode)VM_INSN_OP(w[0]));
+    for (int q = 0; fmt[q] && fmt[q] != '*'; q++)
+        if (fmt[q] == 'L')
+            code[1 + q] = 0;
+    code[len] = VM_INSN(OP_END, 0);
+    SloShader s;
+    memset(&s, 0, sizeof s);
+    s.name = a->name;
+    s.nstrings = (uint32_t)a->strings.len;
+    s.strings = a->strings.data;
+    s.nregs = (uint32_t)a->regs.len;
+    s.regs = a->regs.data;
+    s.nimports = (uint32_t)a->imports.len;
+    s.imports = a->imports.data;
+    s.ncode = (uint32_t)len + 1;
+    s.code = code;
+    unsigned char *buf;
+    size_t n;
+    slo_write_mem(&s, &buf, &n);
+    char err[256];
+    SloShader *r = slo_read_mem(buf, n, "t.slo", err, sizeof err);
+    sl_free(buf);
+    slo_free(r);
+    return r != NULL;
+}
+
+/* Random programs over a pool of registers of every kind and storage, each
+ * instruction drawn until the loader accepts it, with random jumps: they
+ * must run without a crash (under ASan in `make asan`), stop within the
+ * instruction limit, and leave the host's padding alone. */
+TEST(random_programs)
+{
+    Env v;
+    env_open(&v);
+    vm_exec_free(v.e);
+    v.svc.print = quiet_print;
+    v.e = vm_exec_new(&v.svc, &v);
+    vm_exec_set_insn_limit(v.e, 400);
+    int st = v.g.stride;
+    uint32_t seed = 4242;
+    int ran = 0, runaway = 0;
+    static const char *keys[] = {"sqrt f(f)", "normalize v(v)", "rotate p(pfpp)", "random f()",
+                                 "rayhittest f(pvopon)", "printf x(s*)", "mix c(ccf)"};
+    for (int prog = 0; prog < 150; prog++) {
+        Asm a;
+        asm_init(&a, "rnd");
+        uint32_t pool[24];
+        int np = 0;
+        pool[np++] = asm_global(&a, GL_P);
+        pool[np++] = asm_global(&a, GL_s);
+        pool[np++] = asm_global(&a, GL_u);
+        pool[np++] = asm_global(&a, GL_Ci);
+        pool[np++] = asm_constf(&a, 0.5f);
+        pool[np++] = asm_constt(&a, 1, 2, 3);
+        pool[np++] = asm_consts(&a, "%f %c\n");
+        for (int k = 0; k < 4; k++) {
+            pool[np++] = ASM_VF(&a, NULL);
+            pool[np++] = ASM_UF(&a, NULL);
+            pool[np++] = ASM_VT(&a, NULL);
+            pool[np++] = ASM_UT(&a, NULL);
+        }
+        pool[np++] = asm_reg(&a, SLT_STRING, SLS_UNIFORM, NULL);
+        for (int k = 0; k < 7; k++)
+            asm_import(&a, keys[k]);
+        uint32_t starts[40];
+        int ninsn = 4 + (int)(rng(&seed) % 30);
+        for (int k = 0; k < ninsn; k++) {
+            uint32_t w[16];
+            int len;
+            do {
+                VmOpcode op = (VmOpcode)(rng(&seed) % (OP_COUNT - 1));
+                const char *fmt = vm_opcode_format(op);
+                len = 0;
+                if (op == OP_CALL) {
+                    uint32_t imp = rng(&seed) % 7;
+                    SlSignature sig;
+                    sl_builtin_signature(sl_builtin_find_key(keys[imp]), &sig);
+                    uint32_t nargs = (uint32_t)sig.nargs + (sig.variadic ? rng(&seed) % 3 : 0);
+                    w[len++] = VM_INSN(op, 2 + nargs);
+                    w[len++] = imp;
+                    w[len++] = sig.ret == SLT_VOID ? VM_NO_REG : pool[rng(&seed) % np];
+                    for (uint32_t q = 0; q < nargs; q++)
+                        w[len++] = pool[rng(&seed) % np];
+                } else {
+                    w[len++] = VM_INSN(op, strlen(fmt));
+                    for (const char *f = fmt; *f; f++)
+                        w[len++] = *f == 'R' ? pool[rng(&seed) % np] : *f == 'K' ? rng(&seed) % 3 : 0u;
+                }
+            } while (!insn_valid(&a, w, len));
+            starts[k] = asm_pc(&a);
+            for (int q = 0; q < len; q++)
+                SL_PUSH(a.code, w[q]);
+        }
+        starts[ninsn] = asm_pc(&a);
+        asm_op(&a, OP_END, 0);
+        for (int k = 0; k < ninsn; k++) {
+            uint32_t pc = starts[k];
+            const char *fmt = vm_opcode_format((VmOpcode)VM_INSN_OP(a.code.data[pc]));
+            for (int q = 0; fmt[q] && fmt[q] != '*'; q++)
+                if (fmt[q] == 'L')
+                    a.code.data[pc + 1 + q] = starts[rng(&seed) % (uint32_t)(ninsn + 1)];
+        }
+        char err[256];
+        VmShader *sh = asm_load(&a, err, sizeof err);
+        CHECK(sh != NULL);
+        if (!sh) {
+            printf("  %s\n", err);
+            continue;
+        }
+        VmInstance *inst = vm_instance_new(sh);
+        int rc = vm_run(v.e, inst, &v.g);
+        ran += rc == 0;
+        runaway += rc == -1;
+        vm_instance_free(inst);
+        vm_shader_free(sh);
+        for (int i = N; i < st; i++)
+            CHECK(G(&v, GL_u, 0)[i] == SENTINEL && G(&v, GL_Ci, 2)[i] == SENTINEL);
+    }
+    CHECK(ran > 30 && runaway > 10);
+    env_close(&v);
+}
+
 TEST(load_errors)
 {
     char err[256];
@@ -938,6 +1073,7 @@ int main(void)
     RUN(runaway_default_limit);
     RUN(stats_and_empty_grid);
     RUN(bad_grids);
+    RUN(random_programs);
     RUN(load_errors);
     if (sl_alloc_count() != before) {
         printf("FAIL no_leaks (%ld allocations left)\n", sl_alloc_count() - before);
