@@ -32,12 +32,18 @@
  * lanes stay off until Lexit restores the loop's entry lanes), return is
  * `mask.addto gone; mask.clear` after storing the result. An inlined
  * function saves exec at its entry and restores it at its end; lanes that
- * return from the shader body itself just stay off. Returns, breaks and
- * continues under uniform control are plain jumps (a top-level one `end`).
+ * return from the shader body itself just stay off. The gone mask (and
+ * the saved exec) are made at a function's first varying return, in two
+ * placeholder nops left at its entry; unused placeholders are dropped.
+ * Returns, breaks and continues under uniform control are plain jumps (a
+ * top-level return is `end`).
  *
  * -O2 adds constant folding of float arithmetic (and of constant triples),
- * retargeting `op T ...; mov X T` into `op X ...`, removal of dead
- * temporaries, and compaction of the register table. */
+ * retargeting `op T ...; mov X T` into `op X ...` (never when X is also a
+ * source: kernels take restrict pointers), removal of pure instructions
+ * whose result nobody reads (temporaries and unread locals), removal of
+ * jumps to the next instruction, and compaction of the register table and
+ * of the needs mask to what live code uses. */
 #include <string.h>
 #include "ast.h"
 #include "../vm/opcodes.h"
@@ -78,7 +84,7 @@ typedef struct {
     Program *prog;
     int opt;
     SL_BUF(SloReg) regs;
-    SL_BUF(unsigned char) is_temp;
+    SL_BUF(unsigned char) is_temp;   /* 1 temporary, 2 local variable, 0 other */
     SL_BUF(char *) strings;
     SL_BUF(int) imports;   /* builtin rows */
     SL_BUF(Insn) code;
@@ -143,7 +149,7 @@ static int var_reg(Emit *e, Var *v)
     if (v->global >= 0)
         return global_reg(e, v->global);
     if (v->reg < 0)
-        v->reg = new_reg(e, v->type, v->varying, intern(e, v->name), -1, 0);
+        v->reg = new_reg(e, v->type, v->varying, intern(e, v->name), -1, v->is_param ? 0 : 2);
     return v->reg;
 }
 
@@ -236,7 +242,7 @@ static void mov(Emit *e, int dst, int src)
 /* r, or a fresh copy of it when it is a variable the code after may change. */
 static int stable(Emit *e, int r, int want_varying)
 {
-    if (e->is_temp.data[r] && (varying(e, r) || !want_varying))
+    if (e->is_temp.data[r] == 1 && (varying(e, r) || !want_varying))
         return r;
     int t = temp(e, e->regs.data[r].type, want_varying || varying(e, r));
     mov(e, t, r);
@@ -811,7 +817,7 @@ static void retarget_moves(Emit *e)
             continue;
         uint32_t x = operands(e, mv)[0], t = operands(e, mv)[1];
         int d = dst_operand(p->op);
-        if (d < 0 || !e->is_temp.data[t] || reads[t] != 1)
+        if (d < 0 || e->is_temp.data[t] != 1 || reads[t] != 1)
             continue;
         uint32_t *po = operands(e, p);
         if (po[d] != t || e->regs.data[x].storage != e->regs.data[t].storage)
@@ -900,6 +906,10 @@ static SloShader *layout(Emit *e, Func *f, const ParamCode *pc_params, int body_
                 remap[r] = n++;
             else
                 remap[r] = -1;
+        for (int g = 0; g < GL_COUNT; g++)
+            if (e->greg[g] >= 0 && remap[e->greg[g]] < 0)
+                e->needs &= ~GL_BIT(g);   /* only dead code used it */
+        e->written &= e->needs;
     }
     uint32_t *pc = sl_malloc(sizeof *pc * (size_t)(nin + 1));
     uint32_t at = 0;

@@ -6,7 +6,7 @@
  *   parse_program expanded tokens             -> AST (parse.c, ast.h)
  *   check_program AST                         -> typed AST (check.c)
  *   uv_program    typed AST                   -> uniform/varying marks (uv.c)
- *   emit_program  checked AST                 -> SloShader (emit.c)
+ *   emit_shader   checked AST                 -> SloShader (emit.c, ast.h)
  *
  * Every token keeps the file, line and column it was read from, so a
  * diagnostic anywhere names the right place through #include and macros

@@ -229,6 +229,27 @@ TEST(varying_if_mask_pattern)
     slo_free(s);
 }
 
+TEST(varying_loop_mask_pattern)
+{
+    SloShader *s = compile_opt("surface s() { float n = 0; while (n < s * 4) { n += 1; if (n > 2) continue; } Ci = n; }", 0);
+    if (!s) {
+        CHECK(s != NULL);
+        return;
+    }
+    int want[] = {OP_MASK_GET, OP_MASK_ZERO, OP_LT_F, OP_MASK_AND, OP_JMP_NONE, OP_MASK_ADDTO,
+                  OP_MASK_CLEAR, OP_MASK_OR, OP_MASK_ZERO, OP_JMP, OP_MASK_SET, OP_END};
+    CHECK(has_sequence(s, want, 12));
+    CHECK(roundtrips(s));
+    slo_free(s);
+    /* a return inside the loop: the exit restores the entry lanes minus the returned */
+    s = compile_opt("surface s() { float n = 0; while (n < 4) { n += 1; if (n > s * 4) return; } Ci = n; }", 0);
+    int want2[] = {OP_MASK_ZERO, OP_MASK_GET, OP_MASK_ZERO, OP_MASK_AND, OP_JMP_NONE,
+                   OP_MASK_ADDTO, OP_MASK_CLEAR, OP_MASK_SETANDNOT, OP_END};
+    CHECK(s && has_sequence(s, want2, 9) && count_op(s, OP_NOP) == 0);
+    CHECK(s && roundtrips(s));
+    slo_free(s);
+}
+
 TEST(uniform_if_is_a_jump)
 {
     SloShader *s = compile("surface s(float k = 1) { if (k > 0.5) Ci = 1; else Ci = 0; }");
@@ -282,6 +303,45 @@ TEST(void_call_and_strings)
     slo_free(s);
 }
 
+TEST(outputs_mark_globals_written)
+{
+    SloShader *s = compile("surface s() { point Ph; float d = rayhittest(P, I, Ph, N); Ci = d; }");
+    if (!s) {
+        CHECK(s != NULL);
+        return;
+    }
+    CHECK(s->globals_written == (GL_BIT(GL_N) | GL_BIT(GL_Ci)));
+    CHECK(s->needs_globals == (GL_BIT(GL_P) | GL_BIT(GL_I) | GL_BIT(GL_N) | GL_BIT(GL_Ci)));
+    CHECK(roundtrips(s));
+    slo_free(s);
+}
+
+TEST(files_and_several_shaders)
+{
+    Slc c;
+    slc_init(&c);
+    char *errs = NULL;
+    size_t len = 0;
+    c.diag.out = open_memstream(&errs, &len);
+    int n = -1;
+    CHECK(slc_compile_file(&c, "no/such/file.sl", &n) == NULL && n == 0);
+    fflush(c.diag.out);
+    CHECK(strstr(errs, "cannot read 'no/such/file.sl'") != NULL);
+    SloShader **v = slc_compile_source(&c, "two.sl", "surface a() { Ci = 1; }\nlight b() { Cl = 1; }\n", &n);
+    CHECK(v && n == 2);
+    if (v && n == 2) {
+        CHECK_STR(v[0]->name, "a");
+        CHECK_STR(v[1]->name, "b");
+        CHECK(v[1]->type == SL_LIGHT && v[1]->globals_written == GL_BIT(GL_Cl));
+    }
+    for (int i = 0; i < n; i++)
+        slo_free(v[i]);
+    sl_free(v);
+    fclose(c.diag.out);
+    free(errs);
+    slc_free(&c);
+}
+
 TEST(o2_folds_and_removes)
 {
     SloShader *s0 = compile_opt("surface s() { float x = 2 * 3 + 1; float dead = s * 4; Ci = x * PI; }", 0);
@@ -297,6 +357,8 @@ TEST(o2_folds_and_removes)
         seven += s2->regs[i].has_const && s2->regs[i].type == SLT_FLOAT && s2->regs[i].cval[0] == 7;
     CHECK(seven == 1);
     CHECK(s2->ncode < s0->ncode && s2->nregs < s0->nregs);
+    CHECK(s0->needs_globals == (GL_BIT(GL_s) | GL_BIT(GL_Ci)));
+    CHECK(s2->needs_globals == GL_BIT(GL_Ci));   /* s was read by dead code only */
     CHECK(roundtrips(s0) && roundtrips(s2));
     slo_free(s0);
     slo_free(s2);
@@ -625,7 +687,10 @@ int main(void)
     RUN(line_table_names_call_sites);
     RUN(constants_are_deduplicated);
     RUN(varying_if_mask_pattern);
+    RUN(varying_loop_mask_pattern);
     RUN(uniform_if_is_a_jump);
+    RUN(outputs_mark_globals_written);
+    RUN(files_and_several_shaders);
     RUN(ops_by_kind);
     RUN(void_call_and_strings);
     RUN(o2_folds_and_removes);
