@@ -51,6 +51,7 @@ SHADER_SRC = $(wildcard shaders/*.sl)
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
 
 .PHONY: all deps demo test asan golden-update clean bench-bvh
+.SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS)
 
 deps: $(DEPS_STAMP)

@@ -4,10 +4,12 @@
  *       [-O0|-O2] [--help] file.sl...
  *
  * Each input is compiled on its own; every shader it defines is written to
- * <shadername>.slo in the current directory, or to the -o file when there
- * is one shader in all. -S writes the disassembly instead (to stdout, or
- * to the -o file). Exit status: 0, 1 after any compile error, 2 on a usage
- * error. */
+ * <shadername>.slo in the current directory (the name the shader is
+ * declared with, not the file's), or to the -o file, which needs a single
+ * input defining a single shader. -S writes the disassembly instead (to
+ * stdout, or to the -o file). Output is deterministic: the same input and
+ * flags give the same bytes. Exit status: 0, 1 after any compile error, 2
+ * on a usage error. */
 #include <stdlib.h>
 #include <string.h>
 #include "ast.h"
@@ -20,7 +22,9 @@ static void usage(FILE *out)
           "  -D name[=value], -U name   define or undefine a macro\n"
           "  -o file    output file (one shader only)\n"
           "  -S         write the disassembly (to stdout without -o)\n"
-          "  -O0, -O2   optimisation level (default -O2)\n",
+          "  -O0, -O2   optimisation level (default -O2)\n"
+          "  --help     this text\n"
+          "Each shader is written to <name>.slo, named as declared in the source.\n",
           out);
 }
 
@@ -82,6 +86,11 @@ static int parse_args(int argc, char **argv, Options *o)
     }
     if (!o->files.len) {
         fprintf(stderr, "slc: error: no input files\n");
+        return -1;
+    }
+    if (o->out && o->files.len > 1) {
+        fprintf(stderr, "slc: error: '-o %s' names one output but %d input files are given\n",
+                o->out, o->files.len);
         return -1;
     }
     return 0;

@@ -256,7 +256,7 @@ static inline uint32_t mix32(uint32_t h)
 static uint32_t random_stream(const VmCall *c, uint32_t comp)
 {
     uint32_t h = mix32(c->grid->seed ^ 0x9e3779b9u);
-    h = mix32(h ^ (c->pc * 0x85ebca6bu));
+    h = mix32(h ^ (c->stream * 0x85ebca6bu));
     h = mix32(h ^ (c->count * 0xc2b2ae35u));
     return mix32(h ^ (comp * 0x27d4eb2fu + 0x165667b1u));
 }

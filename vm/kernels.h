@@ -69,7 +69,8 @@ typedef struct VmCall {
     VmSlab *args;
     int nargs;
     int row;                 /* the builtin's row in sl_builtins */
-    uint32_t pc;             /* call site, for diagnostics and random() */
+    uint32_t pc;             /* call site, for diagnostics */
+    uint32_t stream;         /* call-site identity of random(), see vm.c */
     uint32_t count;          /* earlier runs of this site in this vm_run */
     int *warned;             /* the site's once-per-grid warning flag */
     const VmGrid *grid;

@@ -65,6 +65,11 @@ struct VmShader {
     uint32_t vcomps, ufloats; /* per-grid storage: varying components, uniform floats */
     uint32_t *site;           /* per pc of a call: its call-site index */
     uint32_t nsites;
+    uint32_t *stream;         /* per pc of a call: its ordinal among the calls of
+                               * always-varying builtins (random), the call-site
+                               * identity random() seeds from: it survives any
+                               * change of code layout that keeps those calls
+                               * in order, so images stay put across compilers */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
 };
 
@@ -113,11 +118,16 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         }
     }
     s->site = sl_calloc(v->ncode, sizeof *s->site);
+    s->stream = sl_calloc(v->ncode, sizeof *s->stream);
+    uint32_t nstreams = 0;
     s->bcast_comps = 6;
     for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
         if (VM_INSN_OP(v->code[pc]) != OP_CALL)
             continue;
         s->site[pc] = s->nsites++;
+        int row = v->import_rows[v->code[pc + 1]];
+        if (sl_builtins[row].flags & BF_VARYING)
+            s->stream[pc] = nstreams++;
         uint32_t comps = 0;
         for (uint32_t i = 2; i < VM_INSN_N(v->code[pc]); i++)
             comps += s->floats[v->code[pc + 1 + i]];
@@ -148,6 +158,7 @@ void vm_shader_free(VmShader *s)
     sl_free(s->floats);
     sl_free(s->offset);
     sl_free(s->site);
+    sl_free(s->stream);
     sl_free(s);
 }
 
@@ -591,6 +602,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         .nargs = nargs,
         .row = row,
         .pc = pc,
+        .stream = sh->stream[pc],
         .count = r->site_count[site]++,
         .warned = &r->site_warned[site],
         .grid = r->grid,

@@ -1051,6 +1051,42 @@ TEST(load_errors)
     CHECK_STR(err, "bad.slo: code word 0: jump target 999 out of range");
 }
 
+/* random() seeds from its call's ordinal among the random calls, not from
+ * its code address: code added before it (as another compiler version or
+ * optimisation level would) leaves the values alone, so golden images stay
+ * put. A second random call gets other values. */
+TEST(random_seed_survives_code_layout)
+{
+    float first[N], second[N];
+    for (int variant = 0; variant < 2; variant++) {
+        Env v;
+        env_open(&v);
+        Asm a;
+        asm_init(&a, "seed");
+        uint32_t U = asm_global(&a, GL_u), Ci = asm_global(&a, GL_Ci);
+        uint32_t rnd = asm_import(&a, "random f()"), nz = asm_import(&a, "sqrt f(f)");
+        uint32_t x = ASM_VF(&a, "x"), two = asm_constf(&a, 2);
+        if (variant == 1) {
+            asm_op(&a, OP_NOP, 0);
+            asm_op(&a, OP_CALL, 3, nz, x, two);     /* a pure call before it */
+        }
+        asm_op(&a, OP_CALL, 2, rnd, U);
+        asm_op(&a, OP_CALL, 2, rnd, x);
+        asm_op(&a, OP_PROMOTE, 2, Ci, x);
+        asm_op(&a, OP_END, 0);
+        CHECK(run(&v, &a) == 0);
+        for (int i = 0; i < N; i++) {
+            float u = G(&v, GL_u, 0)[i];
+            if (variant == 0)
+                first[i] = u, second[i] = G(&v, GL_Ci, 0)[i];
+            else
+                CHECK(u == first[i] && G(&v, GL_Ci, 0)[i] == second[i]);
+            CHECK(first[i] != second[i]);
+        }
+        env_close(&v);
+    }
+}
+
 int main(void)
 {
     long before = sl_alloc_count();
@@ -1074,6 +1110,7 @@ int main(void)
     RUN(stats_and_empty_grid);
     RUN(bad_grids);
     RUN(random_programs);
+    RUN(random_seed_survives_code_layout);
     RUN(load_errors);
     if (sl_alloc_count() != before) {
         printf("FAIL no_leaks (%ld allocations left)\n", sl_alloc_count() - before);
