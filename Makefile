@@ -44,6 +44,7 @@ BRIDGE     = $(BUILD)/lib/liboiiobridge.so
 BIN_DIR    = $(if $(filter build,$(BUILD)),bin,$(BUILD)/bin)
 SLC        = $(BIN_DIR)/slc
 RENDRIB    = $(BIN_DIR)/rendrib
+SLTELL     = $(BIN_DIR)/sltell
 UNIT_BINS  = $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
 TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/tools/%,$(TOOL_SRC))
 
@@ -52,7 +53,7 @@ SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
 
 .PHONY: all deps demo test asan golden-update clean bench-bvh
 .SECONDARY:
-all: $(SLC) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS)
+all: $(SLC) $(SLTELL) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS)
 
 deps: $(DEPS_STAMP)
 $(DEPS_STAMP):
@@ -72,6 +73,11 @@ $(BUILD)/lib%.a:
 	rm -f $@ && ar rcs $@ $^
 
 $(SLC): $(call obj,slc/main.c) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(LDLIBS_ALL)
+
+# sltell reads .slo files only: no compiler, no renderer.
+$(SLTELL): $(call obj,tools/sltell.c) $(LIB_VM) $(LIB_STDLIB)
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(LDLIBS_ALL)
 

@@ -37,8 +37,27 @@ struct TraceScene {
     TraceTri *tris;          /* in BVH leaf order */
     int ntris;
     Mat4 camera_to_world;
+    int affine;              /* camera_to_world has no projective part */
     float bias;
 };
+
+/* Camera to world for one ray: with an affine camera (every RIB camera built
+ * from Translate/Rotate/Scale is) three multiply-adds per component in float;
+ * a projective ConcatTransform falls back to the general transform. */
+static inline void to_world(const TraceScene *ts, const float oc[3], const float d[3],
+                            float org[3], float dir[3])
+{
+    const float (*m)[4] = ts->camera_to_world.m;
+    if (!ts->affine) {
+        mat4_point(&ts->camera_to_world, oc, org);
+        mat4_vector(&ts->camera_to_world, d, dir);
+        return;
+    }
+    for (int j = 0; j < 3; j++) {
+        org[j] = oc[0] * m[0][j] + oc[1] * m[1][j] + oc[2] * m[2][j] + m[3][j];
+        dir[j] = d[0] * m[0][j] + d[1] * m[1][j] + d[2] * m[2][j];
+    }
+}
 
 /* Per-ray state of the watertight test. */
 typedef struct {
@@ -142,6 +161,7 @@ TraceScene *trace_build(const Scene *scene, char *err, size_t errlen)
     }
     TraceScene *ts = sl_calloc(1, sizeof *ts);
     ts->camera_to_world = c2w;
+    ts->affine = c2w.m[0][3] == 0 && c2w.m[1][3] == 0 && c2w.m[2][3] == 0 && c2w.m[3][3] == 1;
     if (bvh_build(&ts->bvh, box, (const float (*)[3])centre, n, NULL) != 0) {
         set_err(err, errlen, "too many triangles to trace");
         sl_free(box);
@@ -188,6 +208,13 @@ float trace_default_bias(const TraceScene *ts)
 /* The unit direction of d in out, or 0 when it has none (zero, NaN, inf). */
 static int unit_dir(const float d[3], float out[3])
 {
+    float l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (l2 > 1e-30f && l2 < 1e30f) {         /* the common case: no rescaling */
+        float il = 1.0f / sqrtf(l2);
+        for (int k = 0; k < 3; k++)
+            out[k] = d[k] * il;
+        return 1;
+    }
     float m = fabsf(d[0]);
     m = fabsf(d[1]) > m ? fabsf(d[1]) : m;
     m = fabsf(d[2]) > m ? fabsf(d[2]) : m;
@@ -222,8 +249,7 @@ void trace_closest(const TraceScene *ts, const VmRayBatch *rays, float bias,
             for (int k = 0; k < 3; k++)
                 oc[k] = o[k] + bias * d[k];
             BvhRay r;
-            mat4_point(&ts->camera_to_world, oc, r.org);
-            mat4_vector(&ts->camera_to_world, d, r.dir);
+            to_world(ts, oc, d, r.org, r.dir);
             r.tmin = 0;
             r.tmax = INFINITY;
             setup_ray(&c, &r);
