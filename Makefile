@@ -46,14 +46,16 @@ SLC        = $(BIN_DIR)/slc
 RENDRIB    = $(BIN_DIR)/rendrib
 SLTELL     = $(BIN_DIR)/sltell
 UNIT_BINS  = $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
-TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/tools/%,$(TOOL_SRC))
+# Command-line tools, one C file each in tools/ (sltell, slshade): bin/NAME
+CLI_TOOLS  = $(patsubst tools/%.c,$(BIN_DIR)/%,$(wildcard tools/*.c))
+TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/testtools/%,$(TOOL_SRC))
 
 SHADER_SRC = $(wildcard shaders/*.sl)
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
 
 .PHONY: all deps demo test asan golden-update clean bench-bvh
 .SECONDARY:
-all: $(SLC) $(SLTELL) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS)
+all: $(SLC) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
 
 deps: $(DEPS_STAMP)
 $(DEPS_STAMP):
@@ -85,6 +87,10 @@ $(RENDRIB): $(call obj,render/main.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB)
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 
+$(BIN_DIR)/%: $(call obj,tools/%.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+
 # The only C++ in the tree: OpenImageIO's API as a few C functions, in a
 # shared library that rendrib dlopens only when a scene needs it.
 $(BRIDGE): render/oiio_bridge.cpp render/oiio_bridge.h | $(DEPS_STAMP)
@@ -95,7 +101,7 @@ $(BUILD)/tests/%: $(call obj,tests/unit/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) 
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 
-$(BUILD)/tools/%: $(call obj,tests/tools/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
+$(BUILD)/testtools/%: $(call obj,tests/tools/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB)
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 

@@ -20,26 +20,29 @@
 
 /* X(enum, name in dumps) */
 #define AST_NODE_LIST(X)                                                    \
-    X(ND_NUM,      "num")      /* num */                                     \
+    X(ND_NUM,      "num")      /* num; var: arraylength of that parameter */ \
     X(ND_STR,      "str")      /* str */                                     \
     X(ND_IDENT,    "ident")    /* str = name; var after check */            \
+    X(ND_INDEX,    "index")    /* a[b]; a is an ND_IDENT; var = a's */       \
+    X(ND_ARRAY,    "array")    /* { list }: an array's values (initialisers) */ \
     X(ND_UNARY,    "unary")    /* op a */                                    \
     X(ND_BINARY,   "binary")   /* a op b */                                  \
-    X(ND_ASSIGN,   "assign")   /* a op= b; a is an ND_IDENT */              \
+    X(ND_ASSIGN,   "assign")   /* a op= b; a is an ND_IDENT or ND_INDEX */  \
     X(ND_COND,     "cond")     /* a ? b : c */                               \
     X(ND_CALL,     "call")     /* str(list); row or func after check */      \
     X(ND_CAST,     "cast")     /* (ctype) a; implicit when `implicit` */     \
     X(ND_CTOR,     "ctor")     /* ctype [str space] (list of 1 or 3) */      \
     X(ND_INLINE,   "inline")   /* func's body a, bindings list, var = result */ \
     X(ND_BLOCK,    "block")    /* { list } */                                \
-    X(ND_DECL,     "decl")     /* list of ND_VARDECL */                      \
+    X(ND_DECL,     "decl")     /* list of ND_VARDECL; is_extern: no new Vars */ \
+    X(ND_FUNC,     "func")     /* a nested function definition: func */      \
     X(ND_VARDECL,  "vardecl")  /* str = name, a = initialiser; var */        \
     X(ND_IF,       "if")       /* if (a) b else c */                         \
     X(ND_FOR,      "for")      /* for (a; b; c) d */                         \
     X(ND_WHILE,    "while")    /* while (a) b */                             \
     X(ND_RETURN,   "return")   /* return [a] */                              \
-    X(ND_BREAK,    "break")                                                  \
-    X(ND_CONTINUE, "continue")                                               \
+    X(ND_BREAK,    "break")    /* num = how many loops it leaves (1..) */    \
+    X(ND_CONTINUE, "continue") /* num = which enclosing loop continues */    \
     X(ND_EXPR,     "expr")     /* a; */                                      \
     X(ND_EMPTY,    "empty")
 
@@ -98,10 +101,14 @@ typedef struct Node Node;
 struct Var {
     const char *name;
     SlType type;
+    int arraylen;          /* elements of a fixed-length array, 0 for a scalar,
+                              -1 for a function parameter `a[]` (any length) */
     DeclStorage decl;      /* as written (parameters without one: DS_UNIFORM) */
     int global;            /* SlGlobal, or -1 */
     int is_param, is_output;
+    int is_local;          /* declared in a function body */
     SrcLoc loc;            /* declaration */
+    int reads, set, warned; /* check: the warnings' use analysis */
     int varying;           /* uv result */
     int uv_reported;       /* an error about this variable was given */
     int reg;               /* emit: register, -1 before */
@@ -119,8 +126,11 @@ struct Node {
     SlType ctype;          /* cast, constructor and declaration type */
     DeclStorage decl;      /* ND_DECL */
     int is_output;         /* ND_DECL in a parameter list */
+    int is_extern;         /* ND_DECL: extern names of enclosing functions */
     int implicit;          /* ND_CAST made by the checker */
     int height;            /* expression depth, bounded by the parser */
+    int arraylen;          /* ND_VARDECL: declared array length (0 scalar);
+                              expressions: the length of an array value */
     /* check */
     SlType type;
     Var *var;

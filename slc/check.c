@@ -27,12 +27,16 @@ typedef struct Sym Sym;
 struct Sym {
     Sym *next;
     Var *var;
+    Func *func;            /* in Scope.funcs: a nested function */
 };
 
 typedef struct Scope Scope;
 struct Scope {
     Scope *up;
     Sym *syms;
+    Sym *funcs;            /* nested functions defined in this scope */
+    int barrier;           /* a nested function's outermost scope: the
+                              variables beyond it are reached through extern */
 };
 
 typedef struct {
@@ -41,10 +45,14 @@ typedef struct {
     Scope *scope;
     Func *fn;
     int loops;
+    int array_ok;          /* the next expression checked may be a whole array */
+    int scope_barrier;     /* checking a nested function */
 } Checker;
 
 static Node *check_expr(Checker *k, Node *n, SlType want);
 static void check_stmt(Checker *k, Node *n);
+static void check_extern(Checker *k, Node *n);
+static void check_nested(Checker *k, Node *n);
 
 static int is_triple(SlType t) { return t < SLT_COUNT && sl_type_kind(t) == SLK_TRIPLE; }
 static int is_spatial(SlType t) { return t == SLT_POINT || t == SLT_VECTOR || t == SLT_NORMAL; }
@@ -84,6 +92,8 @@ static Var *lookup(Checker *k, const char *name)
         Var *v = lookup_in(s, name);
         if (v)
             return v;
+        if (s->barrier)
+            break;
     }
     SlGlobal g = sl_global_lookup(name);
     return g < GL_COUNT ? k->prog->globals[g] : NULL;
@@ -108,6 +118,41 @@ static Var *declare(Checker *k, const char *name, SlType type, DeclStorage ds, c
     y->next = k->scope->syms;
     k->scope->syms = y;
     return v;
+}
+
+/* ---- "did you mean" ---- */
+
+/* A variable near `name`: those in scope (innermost first), the globals. */
+static const char *suggest_name(Checker *k, const char *name)
+{
+    DiagSuggest s;
+    diag_suggest_init(&s, name);
+    for (const Scope *sc = k->scope; sc; sc = sc->up)
+        for (const Sym *y = sc->syms; y; y = y->next)
+            diag_suggest_offer(&s, y->var->name);
+    for (int g = 0; g < GL_COUNT; g++)
+        diag_suggest_offer(&s, sl_global_name((SlGlobal)g));
+    diag_suggest_offer(&s, "PI");
+    diag_suggest_offer(&s, "return");
+    diag_suggest_offer(&s, "break");
+    diag_suggest_offer(&s, "continue");
+    return s.best;
+}
+
+/* A function near `name`: the user's functions, then the builtins. */
+static const char *suggest_func(Checker *k, const char *name)
+{
+    DiagSuggest s;
+    diag_suggest_init(&s, name);
+    for (const Scope *sc = k->scope; sc; sc = sc->up)
+        for (const Sym *y = sc->funcs; y; y = y->next)
+            diag_suggest_offer(&s, y->func->name);
+    for (const Func *f = k->prog->funcs; f; f = f->next)
+        if (!f->is_shader)
+            diag_suggest_offer(&s, f->name);
+    for (int row = 0; row < sl_builtin_count; row++)
+        diag_suggest_offer(&s, sl_builtins[row].name);
+    return s.best;
 }
 
 /* ---- conversions ---- */
@@ -183,6 +228,8 @@ static int check_lvalue(Checker *k, const Node *e, const char *what)
 {
     if (e->type == T_ERR)
         return 0;
+    if (e->kind == ND_INDEX && e->var)
+        return 1;
     if (e->kind != ND_IDENT || !e->var) {
         err(k, &e->loc, "%s is not assignable (it must be a variable)", what);
         return 0;
@@ -192,6 +239,124 @@ static int check_lvalue(Checker *k, const Node *e, const char *what)
         return 0;
     }
     return 1;
+}
+
+/* An output argument: a whole variable, not an element. */
+static int check_output_arg(Checker *k, const Node *e, const char *what)
+{
+    if (e->kind == ND_INDEX && e->type != T_ERR) {
+        err(k, &e->loc, "%s is an output; pass a variable, not an array element", what);
+        return 0;
+    }
+    return check_lvalue(k, e, what);
+}
+
+/* ---- arrays ---- */
+
+/* The value of a constant index expression, for range checks. */
+static int const_index(const Node *n, double *out)
+{
+    if (n->kind == ND_NUM) {
+        *out = n->num;
+        return 1;
+    }
+    if (n->kind == ND_UNARY && n->op == AOP_NEG && const_index(n->a, out)) {
+        *out = -*out;
+        return 1;
+    }
+    if (n->kind == ND_CAST && n->type == SLT_FLOAT)
+        return const_index(n->a, out);
+    return 0;
+}
+
+/* An expression that may be a whole array (the next check allows it). */
+static Node *check_array_expr(Checker *k, Node *n, SlType want)
+{
+    k->array_ok = 1;
+    return check_expr(k, n, want);
+}
+
+static Node *check_index(Checker *k, Node *n)
+{
+    n->a = check_array_expr(k, n->a, SLT_VOID);
+    n->b = check_expr(k, n->b, SLT_FLOAT);
+    n->b = convert(k, n->b, SLT_FLOAT, "an array index");
+    n->type = T_ERR;
+    if (n->a->type == T_ERR)
+        return n;
+    Var *v = n->a->var;
+    if (!v || !v->arraylen) {
+        err(k, &n->loc, "'%s' is not an array", n->a->str);
+        return n;
+    }
+    double ix;
+    if (v->arraylen > 0 && n->b->type != T_ERR && const_index(n->b, &ix) &&
+        (ix < 0 || ix >= v->arraylen || ix != (double)(int)ix)) {
+        err(k, &n->b->loc, "index %g is out of range for '%s' (0 to %d)", ix, v->name,
+            v->arraylen - 1);
+        diag_note(&k->c->diag, &v->loc, "'%s' is declared here", v->name);
+        return n;
+    }
+    n->var = v;
+    n->type = v->type;
+    return n;
+}
+
+/* The values of an array of `len` elements of type `ty`: an array of
+ * values `{...}` or a whole array of the same type and length. */
+static Node *check_array_value(Checker *k, Node *n, SlType ty, int len, const char *what)
+{
+    if (n->kind == ND_ARRAY) {
+        int count = 0;
+        Node **link = &n->list;
+        while (*link) {
+            Node *next = (*link)->next;
+            Node *a = check_expr(k, *link, ty);
+            a = convert(k, a, ty, what);
+            a->next = next;
+            *link = a;
+            link = &a->next;
+            count++;
+        }
+        if (count != len)
+            err(k, &n->loc, "%s needs %d value%s, not %d", what, len, len == 1 ? "" : "s", count);
+        n->type = ty;
+        n->arraylen = len;
+        return n;
+    }
+    n = check_array_expr(k, n, ty);
+    if (n->type == T_ERR)
+        return n;
+    if (n->arraylen < 0 || len < 0) {
+        err(k, &n->loc, "an array parameter declared with '[]' has no fixed length; copy its "
+            "elements one by one");
+        n->type = T_ERR;
+        return n;
+    }
+    if (n->arraylen != len || n->type != ty) {
+        char have[64];
+        if (n->arraylen)
+            snprintf(have, sizeof have, "'%s[%d]'", tn(n->type), n->arraylen);
+        else
+            snprintf(have, sizeof have, "'%s'", tn(n->type));
+        err(k, &n->loc, "%s needs a '%s[%d]', not %s", what, tn(ty), len, have);
+        n->type = T_ERR;
+    }
+    return n;
+}
+
+/* The initialiser of a variable or parameter of type ty[len]. */
+static Node *check_init(Checker *k, Node *init, SlType ty, int len, int ok, const char *what)
+{
+    if (len)
+        return check_array_value(k, init, ok ? ty : T_ERR, len, what);
+    if (init->kind == ND_ARRAY) {
+        err(k, &init->loc, "%s is not an array; '{...}' cannot initialise it", what);
+        init->type = T_ERR;
+        return init;
+    }
+    init = check_expr(k, init, ty);
+    return convert(k, init, ok ? ty : T_ERR, what);
 }
 
 /* Operand classes for the operator rules. */
@@ -297,6 +462,10 @@ static Node *check_cond(Checker *k, Node *n)
 
 static Func *find_func(Checker *k, const char *name)
 {
+    for (const Scope *s = k->scope; s; s = s->up)
+        for (const Sym *y = s->funcs; y; y = y->next)
+            if (!strcmp(y->func->name, name))
+                return y->func;
     for (Func *f = k->prog->funcs; f; f = f->next)
         if (!strcmp(f->name, name))
             return f;
@@ -336,8 +505,18 @@ static Node *check_user_call(Checker *k, Node *n, Func *f)
         Var *pv = f->pvars[i];
         char what[160];
         snprintf(what, sizeof what, "argument %d of '%s'", i + 1, f->name);
-        if (pv->is_output) {
-            if (check_lvalue(k, a, what) && conv_cost(a->type, pv->type, 1) < 0)
+        if (pv->arraylen < 0) {
+            if (a->type != T_ERR && (a->arraylen <= 0 || a->type != pv->type))
+                err(k, &a->loc, "%s must be an array of '%s'", what, tn(pv->type));
+            else if (pv->is_output)
+                check_lvalue(k, a, what);
+        } else if (pv->arraylen) {
+            if (a->type != T_ERR && (a->arraylen != pv->arraylen || a->type != pv->type))
+                err(k, &a->loc, "%s must be a '%s[%d]' array", what, tn(pv->type), pv->arraylen);
+            else if (pv->is_output)
+                check_lvalue(k, a, what);
+        } else if (pv->is_output) {
+            if (check_output_arg(k, a, what) && conv_cost(a->type, pv->type, 1) < 0)
                 err(k, &a->loc, "%s is an output '%s' and cannot take a '%s' variable", what,
                     tn(pv->type), tn(a->type));
         } else {
@@ -394,7 +573,10 @@ static Node *check_builtin_call(Checker *k, Node *n, SlType want)
             }
         char buf[256];
         describe_args(n->list, buf, sizeof buf);
-        if (!known)
+        const char *near = known ? NULL : suggest_func(k, n->str);
+        if (near)
+            err(k, &n->loc, "unknown function '%s'; did you mean '%s'?", n->str, near);
+        else if (!known)
             err(k, &n->loc, "unknown function '%s'", n->str);
         else
             err(k, &n->loc, "no version of '%s' takes (%s)", n->str, buf);
@@ -410,7 +592,7 @@ static Node *check_builtin_call(Checker *k, Node *n, SlType want)
         char what[160];
         snprintf(what, sizeof what, "argument %d of '%s'", i + 1, n->str);
         if (i < sig.nargs && sig.is_output[i]) {
-            check_lvalue(k, a, what);
+            check_output_arg(k, a, what);
         } else if (i < sig.nargs) {
             Node *next = a->next;
             a = convert(k, a, sig.args[i], what);
@@ -422,18 +604,52 @@ static Node *check_builtin_call(Checker *k, Node *n, SlType want)
     return n;
 }
 
+/* arraylength(a): the length of a fixed-length array, a constant. */
+static Node *check_arraylength(Checker *k, Node *n)
+{
+    if (!n->list || n->list->next) {
+        err(k, &n->loc, "'arraylength' takes one array");
+        n->type = T_ERR;
+        return n;
+    }
+    Node *a = check_array_expr(k, n->list, SLT_VOID);
+    if (a->type == T_ERR) {
+        n->type = T_ERR;
+        return n;
+    }
+    if (!a->arraylen) {
+        err(k, &a->loc, "'arraylength' needs an array, not a '%s'", tn(a->type));
+        n->type = T_ERR;
+        return n;
+    }
+    if (a->arraylen < 0)
+        n->var = a->var;   /* known at each call: uv.c puts it in */
+    if (a->var)
+        a->var->reads++;   /* for the unused-parameter warning */
+    n->kind = ND_NUM;
+    n->num = a->arraylen;
+    n->list = NULL;
+    n->type = SLT_FLOAT;
+    return n;
+}
+
 static Node *check_call(Checker *k, Node *n, SlType want)
 {
-    int bad = 0;
+    int bad = 0, i = 0;
+    Func *f = find_func(k, n->str);
+    if (!f && !strcmp(n->str, "arraylength"))
+        return check_arraylength(k, n);
     Node **link = &n->list;
     while (*link) {
         Node *next = (*link)->next;
+        if (f && i < f->npvars && f->pvars[i]->arraylen)
+            k->array_ok = 1;
         *link = check_expr(k, *link, SLT_VOID);
         (*link)->next = next;
         bad |= (*link)->type == T_ERR;
         link = &(*link)->next;
+        i++;
     }
-    Func *f = find_func(k, n->str);
     if (f)
         return check_user_call(k, n, f);
     Node *r = check_builtin_call(k, n, want);
@@ -496,9 +712,21 @@ static Node *check_ctor(Checker *k, Node *n)
 
 static Node *check_assign(Checker *k, Node *n)
 {
-    n->a = check_expr(k, n->a, SLT_VOID);
+    n->a = check_array_expr(k, n->a, SLT_VOID);
     SlType lt = n->a->type;
     int ok = check_lvalue(k, n->a, "the left side of the assignment");
+    if (n->a->arraylen && lt != T_ERR) {
+        if (n->op != AOP_SET) {
+            err(k, &n->loc, "'%s' cannot apply to a whole array; assign its elements",
+                ast_op_spelling(n->op));
+            n->type = T_ERR;
+            return n;
+        }
+        n->b = check_array_value(k, n->b, lt, n->a->arraylen, "the assignment");
+        n->arraylen = n->a->arraylen;
+        n->type = ok && n->b->type != T_ERR ? lt : T_ERR;
+        return n;
+    }
     if (n->op != AOP_SET) {
         static const AstOp base[] = {[AOP_ADDSET] = AOP_ADD, [AOP_SUBSET] = AOP_SUB,
                                      [AOP_MULSET] = AOP_MUL, [AOP_DIVSET] = AOP_DIV};
@@ -531,6 +759,8 @@ static Node *check_assign(Checker *k, Node *n)
 /* Check n; returns the node that replaces it (conversions may wrap it). */
 static Node *check_expr(Checker *k, Node *n, SlType want)
 {
+    int array_ok = k->array_ok;
+    k->array_ok = 0;
     switch (n->kind) {
     case ND_NUM:
         n->type = SLT_FLOAT;
@@ -540,14 +770,23 @@ static Node *check_expr(Checker *k, Node *n, SlType want)
         break;
     case ND_IDENT:
         n->var = lookup(k, n->str);
-        if (n->var) {
+        if (n->var && n->var->arraylen && !array_ok) {
+            err(k, &n->loc, "'%s' is an array of %d; use one element, '%s[i]'", n->str,
+                n->var->arraylen, n->str);
+            n->type = T_ERR;
+        } else if (n->var) {
             n->type = n->var->type;
+            n->arraylen = n->var->arraylen;
         } else if (!strcmp(n->str, "PI")) {
             n->kind = ND_NUM;
             n->num = 3.14159265358979323846;
             n->type = SLT_FLOAT;
         } else {
-            err(k, &n->loc, "unknown identifier '%s'", n->str);
+            const char *near = suggest_name(k, n->str);
+            if (near)
+                err(k, &n->loc, "unknown identifier '%s'; did you mean '%s'?", n->str, near);
+            else
+                err(k, &n->loc, "unknown identifier '%s'", n->str);
             n->type = T_ERR;
         }
         break;
@@ -569,6 +808,12 @@ static Node *check_expr(Checker *k, Node *n, SlType want)
         break;
     case ND_ASSIGN:
         return check_assign(k, n);
+    case ND_INDEX:
+        return check_index(k, n);
+    case ND_ARRAY:
+        err(k, &n->loc, "'{...}' can only initialise an array");
+        n->type = T_ERR;
+        break;
     case ND_COND: {
         n->a = check_cond(k, n->a);
         n->b = check_expr(k, n->b, want);
@@ -632,10 +877,15 @@ static void check_decl(Checker *k, Node *n)
         if (d->a) {
             char what[160];
             snprintf(what, sizeof what, "the initialisation of '%s'", d->str);
-            d->a = check_expr(k, d->a, n->ctype);
-            d->a = convert(k, d->a, ok ? n->ctype : T_ERR, what);
+            d->a = check_init(k, d->a, n->ctype, d->arraylen, ok, what);
+        }
+        if (d->arraylen < 0) {
+            err(k, &d->loc, "array '%s' needs a length ('[]' is for function parameters)", d->str);
+            d->arraylen = 1;
         }
         d->var = declare(k, d->str, n->ctype, n->decl, &d->loc);
+        d->var->is_local = 1;
+        d->var->arraylen = d->arraylen;
     }
 }
 
@@ -649,7 +899,13 @@ static void check_stmt(Checker *k, Node *n)
         pop_scope(k);
         break;
     case ND_DECL:
-        check_decl(k, n);
+        if (n->is_extern)
+            check_extern(k, n);
+        else
+            check_decl(k, n);
+        break;
+    case ND_FUNC:
+        check_nested(k, n);
         break;
     case ND_IF:
         n->a = check_cond(k, n->a);
@@ -690,6 +946,10 @@ static void check_stmt(Checker *k, Node *n)
     case ND_CONTINUE:
         if (!k->loops)
             err(k, &n->loc, "'%s' outside a loop", n->kind == ND_BREAK ? "break" : "continue");
+        else if (n->num > k->loops)
+            err(k, &n->loc, "'%s %g' is inside only %d loop%s",
+                n->kind == ND_BREAK ? "break" : "continue", n->num, k->loops,
+                k->loops == 1 ? "" : "s");
         break;
     case ND_EXPR:
         n->a = check_expr(k, n->a, SLT_VOID);
@@ -721,6 +981,7 @@ static void declare_params(Checker *k, Func *f)
             pv->global = -1;
             pv->is_param = 1;
             pv->is_output = d->is_output;
+            pv->arraylen = v->arraylen;
             pv->loc = v->loc;
             pv->reg = -1;
             v->var = pv;
@@ -728,23 +989,85 @@ static void declare_params(Checker *k, Func *f)
         }
 }
 
+static void declare_params(Checker *k, Func *f);
+
+/* extern names: variables of the enclosing functions (inside a nested
+ * function) or globals, made visible in this scope. */
+static void check_extern(Checker *k, Node *n)
+{
+    for (Node *d = n->list; d; d = d->next) {
+        Var *v = NULL;
+        for (const Scope *s = k->scope; s && !v && k->scope_barrier; s = s->up)
+            v = lookup_in(s, d->str);
+        if (!v) {
+            SlGlobal g = sl_global_lookup(d->str);
+            v = g < GL_COUNT ? k->prog->globals[g] : NULL;
+        }
+        if (!v) {
+            err(k, &d->loc, "extern '%s' names no variable of an enclosing function", d->str);
+            continue;
+        }
+        if (v->type != n->ctype || v->arraylen) {
+            err(k, &d->loc, "extern '%s' is declared '%s' but the variable is '%s%s'", d->str,
+                tn(n->ctype), tn(v->type), v->arraylen ? "[]" : "");
+            if (v->global < 0)
+                diag_note(&k->c->diag, &v->loc, "'%s' is declared here", d->str);
+            continue;
+        }
+        d->var = v;
+        Sym *y = sl_arena_alloc(&k->c->arena, sizeof *y);
+        y->var = v;
+        y->next = k->scope->syms;
+        k->scope->syms = y;
+    }
+}
+
+static void check_func(Checker *k, Func *f);
+
+/* A function defined inside another: its name is visible from here to
+ * the end of the enclosing block; its body sees the enclosing variables
+ * only through extern. */
+static void check_nested(Checker *k, Node *n)
+{
+    Func *f = n->func;
+    declare_params(k, f);
+    Sym *y = sl_arena_alloc(&k->c->arena, sizeof *y);
+    y->func = f;
+    y->next = k->scope->funcs;
+    k->scope->funcs = y;
+    Func *fn = k->fn;
+    Scope *scope = k->scope;
+    int loops = k->loops, barrier = k->scope_barrier;
+    k->scope_barrier = 1;
+    check_func(k, f);
+    k->fn = fn;
+    k->scope = scope;
+    k->loops = loops;
+    k->scope_barrier = barrier;
+}
+
 static void check_func(Checker *k, Func *f)
 {
     k->fn = f;
     k->loops = 0;
-    k->scope = NULL;
+    if (!k->scope_barrier)
+        k->scope = NULL;
     push_scope(k);
+    k->scope->barrier = k->scope_barrier;
     for (Node *d = f->params; d; d = d->next) {
         int ok = type_ok(k, d->ctype, &d->loc);
         for (Node *v = d->list; v; v = v->next) {
+            if (v->arraylen < 0 && f->is_shader) {
+                err(k, &v->loc, "shader parameter '%s' needs an array length", v->str);
+                v->var->arraylen = v->arraylen = 1;
+            }
             if (v->a) {
                 if (!f->is_shader) {
                     err(k, &v->a->loc, "a function parameter cannot have a default value");
                 } else {
                     char what[160];
                     snprintf(what, sizeof what, "the default of '%s'", v->str);
-                    v->a = check_expr(k, v->a, d->ctype);
-                    v->a = convert(k, v->a, ok ? d->ctype : T_ERR, what);
+                    v->a = check_init(k, v->a, d->ctype, v->arraylen, ok, what);
                 }
             }
             Var *old = lookup_in(k->scope, v->str);
@@ -762,10 +1085,150 @@ static void check_func(Checker *k, Func *f)
     pop_scope(k);
 }
 
+/* ---- warnings: unused parameters, variables read before they are set ----
+ *
+ * One walk per function in source order. A variable counts as set from the
+ * first assignment that precedes a read in the text (on any path: this
+ * only warns when no path can have set it), and a loop counts every
+ * variable it assigns as set from its start, since a later iteration reads
+ * what an earlier one wrote. Output arguments are assignments. */
+
+static void set_var(Node *e)
+{
+    if (e && (e->kind == ND_IDENT || e->kind == ND_INDEX) && e->var)
+        e->var->set = 1;
+}
+
+/* Is argument i of call n an output? */
+static int output_arg(const Node *n, int i)
+{
+    if (n->func)
+        return i < n->func->npvars && n->func->pvars[i]->is_output;
+    SlSignature sig;
+    return n->row >= 0 && sl_builtin_signature(n->row, &sig) == 0 && i < sig.nargs &&
+           sig.is_output[i];
+}
+
+/* Mark every variable n assigns as set. */
+static void set_in(Node *n)
+{
+    if (!n)
+        return;
+    if (n->kind == ND_ASSIGN)
+        set_var(n->a);
+    if (n->kind == ND_VARDECL && n->a && n->var)
+        n->var->set = 1;
+    int i = 0;
+    for (Node *a = n->list; a; a = a->next, i++) {
+        if (n->kind == ND_CALL && output_arg(n, i))
+            set_var(a);
+        set_in(a);
+    }
+    set_in(n->a);
+    set_in(n->b);
+    set_in(n->c);
+    set_in(n->d);
+}
+
+static void use_walk(Checker *k, Node *n);
+static void warn_func(Checker *k, Func *f);
+
+static void use_list(Checker *k, Node *n)
+{
+    for (; n; n = n->next)
+        use_walk(k, n);
+}
+
+static void use_walk(Checker *k, Node *n)
+{
+    if (!n)
+        return;
+    switch (n->kind) {
+    case ND_IDENT: {
+        Var *v = n->var;
+        if (!v)
+            break;
+        v->reads++;
+        if (v->is_local && !v->set && !v->warned) {
+            v->warned = 1;
+            diag_warning(&k->c->diag, &n->loc, "variable '%s' is read before it is set", v->name);
+            diag_note(&k->c->diag, &v->loc, "'%s' is declared here", v->name);
+        }
+        break;
+    }
+    case ND_ASSIGN:
+        use_walk(k, n->b);
+        if (n->a->kind == ND_INDEX)
+            use_walk(k, n->a->b);
+        set_var(n->a);
+        break;
+    case ND_CALL: {
+        int i = 0;
+        for (Node *a = n->list; a; a = a->next, i++) {
+            if (output_arg(n, i) && a->kind == ND_IDENT) {
+                if (a->var && n->func)
+                    a->var->reads++;   /* the function may read it too */
+                set_var(a);
+            } else {
+                use_walk(k, a);
+            }
+        }
+        break;
+    }
+    case ND_DECL:
+        for (Node *d = n->list; d; d = d->next) {
+            use_walk(k, d->a);
+            if ((d->a || n->is_extern) && d->var)
+                d->var->set = 1;   /* an extern's value comes from the caller */
+        }
+        break;
+    case ND_FUNC:
+        warn_func(k, n->func);
+        break;
+    case ND_FOR:
+        use_walk(k, n->a);
+        set_in(n->b);
+        set_in(n->c);
+        set_in(n->d);
+        use_walk(k, n->b);
+        use_walk(k, n->d);
+        use_walk(k, n->c);
+        break;
+    case ND_WHILE:
+        set_in(n->a);
+        set_in(n->b);
+        use_walk(k, n->a);
+        use_walk(k, n->b);
+        break;
+    default:
+        use_walk(k, n->a);
+        use_walk(k, n->b);
+        use_walk(k, n->c);
+        use_walk(k, n->d);
+        use_list(k, n->list);
+        break;
+    }
+}
+
+static void warn_func(Checker *k, Func *f)
+{
+    for (Node *d = f->params; d; d = d->next)
+        for (Node *v = d->list; v; v = v->next)
+            use_walk(k, v->a);
+    use_walk(k, f->body);
+    if (!f->is_shader)
+        return;
+    for (int i = 0; i < f->npvars; i++) {
+        Var *pv = f->pvars[i];
+        if (!pv->is_output && pv->reads == 0)
+            diag_warning(&k->c->diag, &pv->loc, "unused parameter '%s'", pv->name);
+    }
+}
+
 int check_program(Slc *c, Program *prog)
 {
     int before = c->diag.nerrors;
-    Checker k = {c, prog, NULL, NULL, 0};
+    Checker k = {c, prog, NULL, NULL, 0, 0, 0};
     for (int g = 0; g < GL_COUNT; g++) {
         Var *v = sl_arena_alloc(&c->arena, sizeof *v);
         v->name = sl_global_name((SlGlobal)g);
@@ -787,5 +1250,8 @@ int check_program(Slc *c, Program *prog)
     }
     for (Func *f = prog->funcs; f; f = f->next)
         check_func(&k, f);
+    if (c->diag.nerrors == before)
+        for (Func *f = prog->funcs; f; f = f->next)
+            warn_func(&k, f);
     return c->diag.nerrors - before;
 }

@@ -1,17 +1,20 @@
 /* compile.c: the whole pipeline on one source: lex -> pp -> parse -> check
  * -> uv -> emit. Stages report through c->diag; a stage that adds errors
- * ends the pipeline, so later stages only ever see well-formed input. */
+ * ends the pipeline, so later stages only ever see well-formed input. The
+ * one exception: lexer errors whose token the lexer repaired (c->repaired)
+ * let the parser run too, so a slip such as `0i = 0s:` also gets the
+ * parser's message about the `:`, and then the pipeline ends. */
 #include "ast.h"
 
 static SloShader **compile(Slc *c, SrcFile *f, int *count)
 {
-    int before = c->diag.nerrors;
+    int before = c->diag.nerrors, repaired = c->repaired;
     *count = 0;
     Token *toks = lex_file(c, f);
-    if (!toks || c->diag.nerrors != before)
+    if (!toks || c->diag.nerrors - before != c->repaired - repaired)
         return NULL;
     toks = pp_run(c, toks);
-    if (!toks || c->diag.nerrors != before)
+    if (!toks || c->diag.nerrors - before != c->repaired - repaired)
         return NULL;
     Program *prog = parse_program(c, toks);
     if (!prog || c->diag.nerrors != before)

@@ -9,7 +9,8 @@
  * lines). The caret line copies the tabs of the source line so the caret
  * stands under the column on any tab width. Errors and warnings are
  * counted; past max_errors, errors (and the notes that would follow them)
- * are counted in `suppressed` instead of printed. */
+ * are counted in `suppressed` instead of printed. The "did you mean"
+ * helper at the end ranks candidates by edit distance. */
 #include <string.h>
 #include "slc.h"
 
@@ -152,4 +153,54 @@ void diag_plain(Diag *d, const char *fmt, ...)
     va_start(ap, fmt);
     diag_verror(d, "error", NULL, 1, fmt, ap);
     va_end(ap);
+}
+
+void diag_suggest_init(DiagSuggest *s, const char *word)
+{
+    s->word = word;
+    s->best = NULL;
+    s->dist = 0;
+}
+
+/* Edit distance with swaps of neighbours (optimal string alignment), or
+ * limit + 1 when it exceeds limit. */
+static int edit_distance(const char *a, const char *b, int limit)
+{
+    enum { MAXLEN = 64 };
+    int la = (int)strlen(a), lb = (int)strlen(b);
+    if (la > MAXLEN || lb > MAXLEN || la - lb > limit || lb - la > limit)
+        return limit + 1;
+    int d[MAXLEN + 1][MAXLEN + 1];
+    for (int i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (int j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (int i = 1; i <= la; i++)
+        for (int j = 1; j <= lb; j++) {
+            int best = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            if (d[i - 1][j] + 1 < best)
+                best = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < best)
+                best = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < best)
+                best = d[i - 2][j - 2] + 1;
+            d[i][j] = best;
+        }
+    return d[la][lb];
+}
+
+void diag_suggest_offer(DiagSuggest *s, const char *cand)
+{
+    if (!cand || !*cand || !strcmp(cand, s->word))
+        return;
+    int len = (int)strlen(s->word), clen = (int)strlen(cand);
+    int limit = len <= 3 ? 1 : len <= 6 ? 2 : 3;
+    int d = edit_distance(s->word, cand, limit);
+    if (d > limit || d >= (len > clen ? len : clen))
+        return;
+    if (!s->best || d < s->dist) {
+        s->best = cand;
+        s->dist = d;
+    }
 }

@@ -65,6 +65,8 @@ struct ELoop {
     ELoop *up;
     int varying;
     int cont;              /* mask register of lanes that continued */
+    int out;               /* lanes that left through it to an outer loop, -1 */
+    int out_at;            /* the nop at entry that becomes `mask.zero out` */
     int l_exit, l_cont;
 };
 
@@ -144,12 +146,20 @@ static int global_reg(Emit *e, int g)
     return e->greg[g];
 }
 
+/* A variable's register; an array's elements are consecutive registers
+ * from it, named "a[1]" ... for -S. */
 static int var_reg(Emit *e, Var *v)
 {
     if (v->global >= 0)
         return global_reg(e, v->global);
-    if (v->reg < 0)
+    if (v->reg < 0) {
         v->reg = new_reg(e, v->type, v->varying, intern(e, v->name), -1, v->is_param ? 0 : 2);
+        for (int i = 1; i < v->arraylen; i++) {
+            char name[300];
+            snprintf(name, sizeof name, "%.280s[%d]", v->name, i);
+            new_reg(e, v->type, v->varying, intern(e, name), -1, v->is_param ? 0 : 2);
+        }
+    }
     return v->reg;
 }
 
@@ -444,6 +454,104 @@ static int ex_call(Emit *e, Node *n)
     return dst;
 }
 
+/* ---- arrays ----
+ *
+ * An array is a run of registers. A constant index names its register; a
+ * variable index is truncated and clamped to the array (below 1 reads
+ * element 0, at or past the last reads the last) and lowered to a chain
+ * over the elements: with a uniform index, compares and jumps; with a
+ * varying one, a narrowing run mask (ascending for a read: lanes with
+ * index >= i take element i; descending for a write, each lane written
+ * once, at its own element). */
+
+static int const_element(const Node *ix, int len, int *k)
+{
+    float f;
+    if (!fold_float(ix, &f))
+        return 0;
+    *k = f < 1 ? 0 : f >= (float)(len - 1) ? len - 1 : (int)f;
+    return 1;
+}
+
+static int ex_index(Emit *e, Node *n)
+{
+    Var *v = n->var;
+    int base = var_reg(e, v), len = v->arraylen, k;
+    if (const_element(n->b, len, &k))
+        return base + k;
+    int ix = ex(e, n->b);
+    int t = temp(e, v->type, varying(e, ix) || varying(e, base));
+    mov(e, t, base);
+    if (!varying(e, ix)) {
+        int l_end = new_label(e);
+        for (int i = 1; i < len; i++) {
+            op2(e, OP_JMP_IFNOT, binop(e, OP_GE_F, SLT_FLOAT, ix, const_float(e, (float)i)), l_end);
+            mov(e, t, base + i);
+        }
+        place(e, l_end);
+        return t;
+    }
+    int s = mask_reg(e);
+    op1(e, OP_MASK_GET, s);
+    for (int i = 1; i < len; i++) {
+        op1(e, OP_MASK_AND, binop(e, OP_GE_F, SLT_FLOAT, ix, const_float(e, (float)i)));
+        mov(e, t, base + i);
+    }
+    op1(e, OP_MASK_SET, s);
+    return t;
+}
+
+/* a[ix] = r */
+static void index_write(Emit *e, Node *target, int r)
+{
+    Var *v = target->var;
+    int base = var_reg(e, v), len = v->arraylen, k;
+    if (const_element(target->b, len, &k)) {
+        mov(e, base + k, r);
+        return;
+    }
+    int ix = ex(e, target->b);
+    if (!varying(e, ix)) {
+        int l_end = new_label(e);
+        for (int i = len - 1; i >= 1; i--) {
+            int l_next = new_label(e);
+            op2(e, OP_JMP_IFNOT, binop(e, OP_GE_F, SLT_FLOAT, ix, const_float(e, (float)i)), l_next);
+            mov(e, base + i, r);
+            op1(e, OP_JMP, l_end);
+            place(e, l_next);
+        }
+        mov(e, base, r);
+        place(e, l_end);
+        return;
+    }
+    int s = mask_reg(e), rem = mask_reg(e);
+    op1(e, OP_MASK_GET, s);
+    for (int i = len - 1; i >= 1; i--) {
+        op1(e, OP_MASK_GET, rem);
+        int c = binop(e, OP_GE_F, SLT_FLOAT, ix, const_float(e, (float)i));
+        op1(e, OP_MASK_AND, c);
+        mov(e, base + i, r);
+        op2(e, OP_MASK_SETANDNOT, rem, c);
+    }
+    mov(e, base, r);
+    op1(e, OP_MASK_SET, s);
+}
+
+/* Every element of array variable dst from src: a '{...}' or an array. */
+static void array_copy(Emit *e, Var *dst, Node *src)
+{
+    int base = var_reg(e, dst);
+    if (src->kind == ND_ARRAY) {
+        int i = 0;
+        for (Node *a = src->list; a && i < dst->arraylen; a = a->next, i++)
+            mov(e, base + i, ex(e, a));
+        return;
+    }
+    int from = ex(e, src);
+    for (int i = 0; i < dst->arraylen; i++)
+        mov(e, base + i, from + i);
+}
+
 static int ex_cond(Emit *e, Node *n)
 {
     int c = ex(e, n->a);
@@ -503,6 +611,10 @@ static int gone_mask(Emit *e)
 static int ex_inline(Emit *e, Node *n)
 {
     for (Node *d = n->list; d; d = d->next) {
+        if (d->var->arraylen) {
+            array_copy(e, d->var, d->a);
+            continue;
+        }
         int r = ex(e, d->a);
         mov(e, var_reg(e, d->var), r);
     }
@@ -546,9 +658,21 @@ static int ex(Emit *e, Node *n)
     }
     case ND_BINARY:
         return ex_binary(e, n);
+    case ND_INDEX:
+        return ex_index(e, n);
     case ND_ASSIGN: {
         set_loc(e, &n->loc);
+        if (n->arraylen) {
+            array_copy(e, n->a->var, n->b);
+            return var_reg(e, n->a->var);
+        }
         int r = ex(e, n->b);
+        if (n->a->kind == ND_INDEX) {
+            if (!e->regs.data[r].has_const)
+                r = stable(e, r, varying(e, r));
+            index_write(e, n->a, r);
+            return r;
+        }
         int dst = var_reg(e, n->a->var);
         mark_written(e, n->a->var);
         mov(e, dst, r);
@@ -625,7 +749,7 @@ static void st_loop(Emit *e, Node *n)
     Node *cond = n->kind == ND_FOR ? n->b : n->a;
     Node *step = n->kind == ND_FOR ? n->c : NULL;
     Node *body = n->kind == ND_FOR ? n->d : n->b;
-    ELoop lp = {e->loop, n->varying, -1, new_label(e), new_label(e)};
+    ELoop lp = {e->loop, n->varying, -1, -1, -1, new_label(e), new_label(e)};
     int l_top = new_label(e), sloop = -1;
     if (init)
         ex(e, init);
@@ -634,6 +758,8 @@ static void st_loop(Emit *e, Node *n)
         lp.cont = mask_reg(e);
         op1(e, OP_MASK_GET, sloop);
         op1(e, OP_MASK_ZERO, lp.cont);
+        lp.out_at = e->code.len;
+        op0(e, OP_NOP);
     }
     place(e, l_top);
     if (cond) {
@@ -671,7 +797,46 @@ static void st_loop(Emit *e, Node *n)
             op2(e, OP_MASK_SETANDNOT, sloop, e->fn->gone);
         else
             op1(e, OP_MASK_SET, sloop);
+        if (lp.out >= 0)
+            op1(e, OP_MASK_ANDNOT, lp.out);
     }
+}
+
+/* The mask of lanes that left loop l for an outer one, made on first use. */
+static int out_mask(Emit *e, ELoop *l)
+{
+    if (l->out < 0) {
+        l->out = mask_reg(e);
+        patch(e, l->out_at, OP_MASK_ZERO, l->out);
+    }
+    return l->out;
+}
+
+/* break k / continue k: the k-th enclosing loop is the target. Through
+ * uniform loops only, a jump; else the lanes go off, are kept off at the
+ * exits of the loops they cross (their `out` masks) and, for continue,
+ * join the target's continue mask. */
+static void st_break(Emit *e, Node *n)
+{
+    ELoop *target = e->loop;
+    for (int k = 1; k < (int)n->num && target->up; k++)
+        target = target->up;
+    int uniform = 1;
+    for (ELoop *l = e->loop; l; l = l->up) {
+        uniform &= !l->varying;
+        if (l == target)
+            break;
+    }
+    if (uniform) {
+        op1(e, OP_JMP, n->kind == ND_BREAK ? target->l_exit : target->l_cont);
+        return;
+    }
+    for (ELoop *l = e->loop; l && l != target; l = l->up)
+        if (l->varying)
+            op1(e, OP_MASK_ADDTO, out_mask(e, l));
+    if (n->kind == ND_CONTINUE && target->varying)
+        op1(e, OP_MASK_ADDTO, target->cont);
+    op0(e, OP_MASK_CLEAR);
 }
 
 static void st(Emit *e, Node *n)
@@ -686,11 +851,14 @@ static void st(Emit *e, Node *n)
             st(e, s);
         break;
     case ND_DECL:
-        for (Node *d = n->list; d; d = d->next) {
+        for (Node *d = n->is_extern ? NULL : n->list; d; d = d->next) {
             int reg = var_reg(e, d->var);
             if (d->a) {
                 set_loc(e, &d->loc);
-                mov(e, reg, ex(e, d->a));
+                if (d->var->arraylen)
+                    array_copy(e, d->var, d->a);
+                else
+                    mov(e, reg, ex(e, d->a));
             }
         }
         break;
@@ -718,15 +886,8 @@ static void st(Emit *e, Node *n)
         break;
     case ND_BREAK:
     case ND_CONTINUE:
-        if (!e->loop)
-            break;
-        if (!e->loop->varying) {
-            op1(e, OP_JMP, n->kind == ND_BREAK ? e->loop->l_exit : e->loop->l_cont);
-        } else {
-            if (n->kind == ND_CONTINUE)
-                op1(e, OP_MASK_ADDTO, e->loop->cont);
-            op0(e, OP_MASK_CLEAR);
-        }
+        if (e->loop)
+            st_break(e, n);
         break;
     case ND_EXPR:
         ex(e, n->a);
@@ -889,8 +1050,11 @@ static SloShader *layout(Emit *e, Func *f, const ParamCode *pc_params, int body_
     for (int r = 0; r < e->regs.len; r++)
         remap[r] = e->opt >= 2 ? -1 : r;
     if (e->opt >= 2) {
-        for (int i = 0; i < f->npvars; i++)
-            remap[pc_params[i].var->reg] = 0;
+        for (int i = 0; i < f->npvars; i++) {
+            const Var *pv = pc_params[i].var;
+            for (int k = 0; k < (pv->arraylen ? pv->arraylen : 1); k++)
+                remap[pv->reg + k] = 0;   /* an array parameter stays one run */
+        }
         for (int i = 0; i < nin; i++) {
             const Insn *in = &e->code.data[i];
             if (in->dead)
@@ -972,6 +1136,7 @@ static SloShader *layout(Emit *e, Func *f, const ParamCode *pc_params, int body_
         p->type = v->type;
         p->storage = v->varying ? SLS_VARYING : SLS_UNIFORM;
         p->is_output = v->is_output;
+        p->arraylen = (uint32_t)v->arraylen;
         p->init_begin = pc[pc_params[i].begin];
         p->init_end = pc[pc_params[i].end];
     }
@@ -1016,7 +1181,10 @@ SloShader *emit_shader(Slc *c, Program *prog, Func *f)
             params[i].begin = e.code.len;
             if (v->a) {
                 set_loc(&e, &v->loc);
-                mov(&e, reg, ex(&e, v->a));
+                if (v->var->arraylen)
+                    array_copy(&e, v->var, v->a);
+                else
+                    mov(&e, reg, ex(&e, v->a));
             }
             params[i].end = e.code.len;
         }

@@ -9,11 +9,14 @@
  * preprocessing number and then checked against RSL's float syntax, so
  * `1.2.3` and `1e` are one bad token with one message. Strings are decoded
  * into `str`. Errors are reported and lexing goes on, so one pass reports
- * everything; no input, binary or empty, stops it early. */
+ * everything; no input, binary or empty, stops it early. A number that is
+ * a global's name with O typed as 0 (`0i`) becomes that name after its
+ * error, counted in Slc.repaired, so the parser can report what follows. */
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 #include "slc.h"
+#include "../stdlib/globals.h"
 
 typedef struct {
     Slc *c;
@@ -158,6 +161,24 @@ static int valid_number(const char *s, int n)
     return i == n;
 }
 
+/* A "number" that is a global's name with the letter O typed as the digit
+ * 0 (as `0i` in a printed listing): the name, else NULL. */
+static const char *misread_name(Lexer *L, const Token *t)
+{
+    if (t->len < 2 || t->len > 32 || t->text[0] != '0')
+        return NULL;
+    char name[40];
+    for (int i = 0; i < t->len; i++) {
+        char ch = t->text[i] == '0' ? 'O' : t->text[i];
+        if (!is_ident(ch, i == 0))
+            return NULL;
+        name[i] = ch;
+    }
+    name[t->len] = 0;
+    SlGlobal g = sl_global_lookup(name);
+    return g < GL_COUNT ? sl_global_name(g) : NULL;
+}
+
 static void lex_number(Lexer *L, Token *t)
 {
     size_t start = L->pos;
@@ -176,9 +197,19 @@ static void lex_number(Lexer *L, Token *t)
     t->text = spelling(L, start, L->pos, &t->len);
     char *copy = sl_arena_strdup(&L->c->arena, t->text, (size_t)t->len);
     t->num = strtod(copy, NULL);
-    if (!valid_number(t->text, t->len))
-        lex_err(L, &t->loc, t->len, "invalid number '%.*s'",
-                t->len > 40 ? 40 : t->len, t->text);
+    if (valid_number(t->text, t->len))
+        return;
+    const char *fix = misread_name(L, t);
+    if (fix) {
+        lex_err(L, &t->loc, t->len, "invalid number '%.*s'; did you mean '%s'?", t->len,
+                t->text, fix);
+        t->kind = TK_IDENT;
+        t->text = fix;
+        L->c->repaired++;
+        return;
+    }
+    lex_err(L, &t->loc, t->len, "invalid number '%.*s'",
+            t->len > 40 ? 40 : t->len, t->text);
 }
 
 static void lex_string(Lexer *L, Token *t)

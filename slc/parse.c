@@ -148,6 +148,34 @@ static int is_keyword(const Token *t)
 
 static int is_name(const Token *t) { return t->kind == TK_IDENT && !is_keyword(t); }
 
+/* Which keywords a misspelling may stand for, by where it stands. */
+enum { KW_TYPES = 1, KW_STORAGE = 2, KW_SHADERS = 4, KW_STMT = 8 };
+
+/* The keyword of the given groups nearest to identifier t, or NULL. */
+static const char *near_keyword(Parser *p, const Token *t, int groups)
+{
+    static const char *const storage[] = {"uniform", "varying", "output", "extern"};
+    static const char *const stmt[] = {"return", "if", "while", "for", "break", "continue", "else"};
+    if (t->kind != TK_IDENT)
+        return NULL;
+    const char *word = ident_name(p, t);
+    DiagSuggest s;
+    diag_suggest_init(&s, word);
+    if (groups & KW_TYPES)
+        for (int ty = SLT_FLOAT; ty < SLT_COUNT; ty++)
+            diag_suggest_offer(&s, sl_type_name((SlType)ty));
+    if (groups & KW_STORAGE)
+        for (size_t i = 0; i < sizeof storage / sizeof *storage; i++)
+            diag_suggest_offer(&s, storage[i]);
+    if (groups & KW_SHADERS)
+        for (int st = 0; st < SL_SHADERTYPE_COUNT; st++)
+            diag_suggest_offer(&s, sl_shadertype_name((SlShaderType)st));
+    if (groups & KW_STMT)
+        for (size_t i = 0; i < sizeof stmt / sizeof *stmt; i++)
+            diag_suggest_offer(&s, stmt[i]);
+    return s.best;
+}
+
 static Node *new_node(Parser *p, NodeKind k, const Token *t)
 {
     Node *n = sl_arena_alloc(&p->c->arena, sizeof *n);
@@ -271,7 +299,8 @@ static Node *parse_typed(Parser *p, SlType ty)
     return grown(p, c, t);
 }
 
-/* primary := number | string | ident | ident '(' args ')' | '(' expr ')' */
+/* primary := number | string | ident | ident '[' expr ']' | ident '(' args ')'
+ *          | '(' expr ')' */
 static Node *parse_primary(Parser *p)
 {
     Token *t = p->tok;
@@ -299,6 +328,17 @@ static Node *parse_primary(Parser *p)
         }
         Node *n = new_node(p, ND_IDENT, t);
         n->str = ident_name(p, t);
+        if (is(p, "[")) {
+            Token *open = p->tok;
+            advance(p);
+            Node *ix = new_node(p, ND_INDEX, open);
+            ix->a = n;
+            ix->b = parse_expr(p);
+            if (!ix->b)
+                return NULL;
+            expect_match(p, "]", open);
+            return grown(p, ix, open);
+        }
         return n;
     }
     if (tok_is(t, "(")) {
@@ -442,6 +482,7 @@ static Node *parse_expr(Parser *p) { return parse_assign(p); }
 /* ---- statements ---- */
 
 static Node *parse_stmt(Parser *p);
+static Func *parse_definition(Parser *p);
 
 /* Skip to the end of the broken statement: past a ';' at this level or a
  * block opened inside it, or up to the '}' closing the enclosing block. */
@@ -467,7 +508,31 @@ static void recover(Parser *p)
     p->panic = 0;
 }
 
-/* declarator := ident ['=' assign] */
+/* Arrays hold at most this many elements (each is a register). */
+#define SLC_MAX_ARRAY 4096
+
+/* array-init := '{' [assign {',' assign}] '}' */
+static Node *parse_array_init(Parser *p)
+{
+    Token *open = p->tok;
+    advance(p);
+    Node *n = new_node(p, ND_ARRAY, open);
+    Node head = {0}, *tail = &head;
+    if (!is(p, "}")) {
+        do {
+            Node *e = parse_assign(p);
+            if (!e)
+                return NULL;
+            tail = tail->next = e;
+        } while (accept(p, ","));
+    }
+    n->list = head.next;
+    expect_match(p, "}", open);
+    return p->panic ? NULL : grown(p, n, open);
+}
+
+/* declarator := ident ['[' [number] ']'] ['=' (assign | array-init)]
+ * (an empty length: a function parameter that takes arrays of any length) */
 static Node *parse_declarator(Parser *p)
 {
     Token *t = p->tok;
@@ -479,8 +544,29 @@ static Node *parse_declarator(Parser *p)
     advance(p);
     Node *d = new_node(p, ND_VARDECL, t);
     d->str = ident_name(p, t);
+    if (is(p, "[") && p->tok->next && tok_is(p->tok->next, "]")) {
+        d->arraylen = -1;   /* a function parameter taking any length */
+        advance(p);
+        advance(p);
+    } else if (is(p, "[")) {
+        Token *open = p->tok;
+        advance(p);
+        Token *len = p->tok;
+        if (len->kind != TK_NUMBER || len->num != (double)(int)len->num || len->num < 1 ||
+            len->num > SLC_MAX_ARRAY) {
+            char buf[64];
+            error_at(p, len, "expected an array length (a whole number from 1 to %d) before %s",
+                     SLC_MAX_ARRAY, tok_desc(len, buf, sizeof buf));
+            return NULL;
+        }
+        d->arraylen = (int)len->num;
+        advance(p);
+        expect_match(p, "]", open);
+        if (p->panic)
+            return NULL;
+    }
     if (accept(p, "=")) {
-        d->a = parse_assign(p);
+        d->a = is(p, "{") ? parse_array_init(p) : parse_assign(p);
         if (!d->a)
             return NULL;
     }
@@ -502,7 +588,12 @@ static SlType parse_type(Parser *p)
     SlType ty = type_keyword(p->tok);
     if (ty == SLT_COUNT) {
         char buf[64];
-        error_at(p, p->tok, "expected a type before %s", tok_desc(p->tok, buf, sizeof buf));
+        const char *near = near_keyword(p, p->tok, KW_TYPES | KW_STORAGE);
+        if (near)
+            error_at(p, p->tok, "expected a type before %s; did you mean '%s'?",
+                     tok_desc(p->tok, buf, sizeof buf), near);
+        else
+            error_at(p, p->tok, "expected a type before %s", tok_desc(p->tok, buf, sizeof buf));
         return SLT_COUNT;
     }
     advance(p);
@@ -536,6 +627,15 @@ static int starts_decl(const Parser *p)
         return 1;
     SlType ty = type_keyword(p->tok);
     return ty != SLT_COUNT && p->tok->next && p->tok->next->kind == TK_IDENT;
+}
+
+/* A nested function definition: type name '(' (a declaration never has a
+ * '(' after its first name). */
+static int starts_nested_func(const Parser *p)
+{
+    const Token *t = p->tok;
+    return type_keyword(t) != SLT_COUNT && t->next && is_name(t->next) && t->next->next &&
+           tok_is(t->next->next, "(");
 }
 
 /* block := '{' {stmt} '}' */
@@ -582,11 +682,46 @@ static Node *parse_paren_cond(Parser *p)
     return p->panic ? NULL : e;
 }
 
+/* A statement that starts with a misspelt keyword: `flaot x`, `retrun x`
+ * (a name followed by a name, never an expression) or `whiel (c) {` (a
+ * call followed by a block). Reports and returns 1, else 0. */
+static int misspelt_keyword(Parser *p)
+{
+    const Token *t = p->tok, *nx = t->next;
+    if (!is_name(t) || !nx)
+        return 0;
+    const char *near = NULL;
+    if (nx->kind == TK_IDENT || nx->kind == TK_NUMBER || nx->kind == TK_STRING) {
+        near = near_keyword(p, t, KW_TYPES | KW_STORAGE | KW_STMT);
+    } else if (tok_is(nx, "(")) {
+        int depth = 0;
+        const Token *q = nx;
+        for (; q->kind != TK_EOF; q = q->next) {
+            depth += tok_is(q, "(") - tok_is(q, ")");
+            if (depth == 0 || tok_is(q, ";") || tok_is(q, "{"))
+                break;
+        }
+        if (depth == 0 && q->next && tok_is(q->next, "{")) {
+            DiagSuggest s;
+            diag_suggest_init(&s, ident_name(p, t));
+            diag_suggest_offer(&s, "if");
+            diag_suggest_offer(&s, "while");
+            diag_suggest_offer(&s, "for");
+            near = s.best;
+        }
+    }
+    if (!near)
+        return 0;
+    error_at(p, t, "unknown keyword '%.*s'; did you mean '%s'?", t->len, t->text, near);
+    return 1;
+}
+
 /* stmt := block | decl | ';' | expr ';'
  *       | 'if' '(' expr ')' stmt ['else' stmt]
  *       | 'for' '(' [expr] ';' [expr] ';' [expr] ')' stmt
  *       | 'while' '(' expr ')' stmt
- *       | 'return' [expr] ';' | 'break' ';' | 'continue' ';' */
+ *       | 'return' [expr] ';' | 'break' [number] ';' | 'continue' [number] ';'
+ *       | 'extern' decl | definition   (a nested function) */
 static Node *parse_stmt(Parser *p)
 {
     Token *t = p->tok;
@@ -640,20 +775,39 @@ static Node *parse_stmt(Parser *p)
         expect(p, ";");
     } else if (accept(p, "break") || accept(p, "continue")) {
         n = new_node(p, tok_is(t, "break") ? ND_BREAK : ND_CONTINUE, t);
+        n->num = 1;
         if (p->tok->kind == TK_NUMBER) {
-            error_at(p, p->tok, "'%.*s' with a loop count is not supported", t->len, t->text);
+            double k = p->tok->num;
+            if (k != (double)(int)k || k < 1 || k > SLC_MAX_DEPTH)
+                error_at(p, p->tok, "'%.*s' takes a whole number of loops, 1 or more", t->len,
+                         t->text);
+            n->num = k;
             advance(p);
         }
         expect(p, ";");
     } else if (is(p, "else")) {
         error_at(p, t, "'else' without a previous 'if'");
+    } else if (starts_nested_func(p)) {
+        Func *f = parse_definition(p);
+        if (f) {
+            n = new_node(p, ND_FUNC, t);
+            n->func = f;
+            n->loc = f->loc;
+        }
+    } else if (accept(p, "extern")) {
+        n = parse_decl(p);
+        if (n)
+            n->is_extern = 1;
+        for (Node *d = n ? n->list : NULL; d && !p->panic; d = d->next)
+            if (d->a || d->arraylen)
+                error_at(p, t, "an 'extern' declaration names a variable; it cannot give it a "
+                         "value or a length");
     } else if (starts_decl(p)) {
-        if (accept(p, "extern"))
-            error_at(p, t, "'extern' is not supported yet");
-        else
-            n = parse_decl(p);
+        n = parse_decl(p);
     } else if (shader_keyword(t) >= 0 && p->tok->next && p->tok->next->kind == TK_IDENT) {
         error_at(p, t, "a shader cannot be defined inside a function (missing '}'?)");
+    } else if (misspelt_keyword(p)) {
+        /* reported */
     } else {
         Node *e = parse_expr(p);
         if (e) {
@@ -729,8 +883,13 @@ static Func *parse_definition(Parser *p)
         f->ret = SLT_VOID;
     } else {
         char buf[64];
-        error_at(p, t, "expected a function or shader definition before %s",
-                 tok_desc(t, buf, sizeof buf));
+        const char *near = near_keyword(p, t, KW_TYPES | KW_SHADERS);
+        if (near)
+            error_at(p, t, "expected a function or shader definition before %s; did you mean '%s'?",
+                     tok_desc(t, buf, sizeof buf), near);
+        else
+            error_at(p, t, "expected a function or shader definition before %s",
+                     tok_desc(t, buf, sizeof buf));
         return NULL;
     }
     Token *nt = p->tok;
@@ -846,6 +1005,8 @@ static void dump(Str *s, const Node *n)
     case ND_NUM: put(s, "%g", n->num); break;
     case ND_STR: put(s, "\"%s\"", n->str); break;
     case ND_IDENT: put(s, "%s", n->str); break;
+    case ND_INDEX: put(s, "(index "); dump(s, n->a); put(s, " "); dump(s, n->b); put(s, ")"); break;
+    case ND_ARRAY: put(s, "{"); dump_list(s, n->list); put(s, " }"); break;
     case ND_UNARY:
         put(s, "(%s", n->op == AOP_NEG ? "neg" : "!");
         dump_list(s, n->a);
@@ -881,11 +1042,14 @@ static void dump(Str *s, const Node *n)
         break;
     case ND_INLINE: put(s, "(inline %s)", n->func ? n->func->name : "?"); break;
     case ND_BLOCK: put(s, "{"); dump_list(s, n->list); put(s, " }"); break;
+    case ND_FUNC: put(s, "(func %s)", n->func->name); break;
     case ND_DECL:
-        put(s, "(decl%s%s %s", n->decl == DS_UNIFORM ? " uniform" : n->decl == DS_VARYING ? " varying" : "",
+        put(s, "(decl%s%s%s %s", n->is_extern ? " extern" : "", n->decl == DS_UNIFORM ? " uniform" : n->decl == DS_VARYING ? " varying" : "",
             n->is_output ? " output" : "", sl_type_name(n->ctype));
         for (const Node *d = n->list; d; d = d->next) {
             put(s, " %s", d->str);
+            if (d->arraylen)
+                put(s, "[%d]", d->arraylen);
             if (d->a) {
                 put(s, "=");
                 dump(s, d->a);
@@ -905,8 +1069,8 @@ static void dump(Str *s, const Node *n)
         break;
     case ND_WHILE: put(s, "(while"); dump_opt(s, n->a); dump_opt(s, n->b); put(s, ")"); break;
     case ND_RETURN: put(s, "(return"); if (n->a) dump_opt(s, n->a); put(s, ")"); break;
-    case ND_BREAK: put(s, "(break)"); break;
-    case ND_CONTINUE: put(s, "(continue)"); break;
+    case ND_BREAK: put(s, n->num > 1 ? "(break %g)" : "(break)", n->num); break;
+    case ND_CONTINUE: put(s, n->num > 1 ? "(continue %g)" : "(continue)", n->num); break;
     case ND_EXPR: dump(s, n->a); put(s, ";"); break;
     case ND_EMPTY: put(s, ";"); break;
     default: put(s, "?"); break;

@@ -86,6 +86,20 @@ void diag_verror(Diag *d, const char *level, const SrcLoc *loc, int span,
 /* An error with no source position ("slc: error: ..."). */
 void diag_plain(Diag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
+/* "Did you mean": the candidate nearest to `word` by edit distance
+ * (insertions, deletions, substitutions and swaps of neighbours), offered
+ * one by one; the first of equally near candidates wins, so the order of
+ * offering decides ties. Candidates too far to be a slip of the finger
+ * are never chosen: within 1 edit for words of up to 3 letters, 2 up to 6,
+ * else 3, and never a complete rewrite. `best` is NULL when none fits. */
+typedef struct {
+    const char *word;
+    const char *best;
+    int dist;
+} DiagSuggest;
+void diag_suggest_init(DiagSuggest *s, const char *word);
+void diag_suggest_offer(DiagSuggest *s, const char *cand);
+
 /* The compilation: owns the arena every stage allocates from, the loaded
  * files, the include path and the predefined macros. */
 typedef struct {
@@ -96,6 +110,8 @@ typedef struct {
     SL_BUF(const char *) defines;   /* "NAME" or "NAME=VALUE" from -D */
     SL_BUF(const char *) undefs;    /* from -U */
     int opt_level;                  /* 0 or 2 */
+    int repaired;                   /* lexer errors after which the token list was
+                                       repaired, so parsing may go on (compile.c) */
 } Slc;
 
 void slc_init(Slc *c);

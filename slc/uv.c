@@ -4,8 +4,11 @@
  * node holding a private copy of the function's body: its locals and
  * by-value parameters are fresh Vars (so each call site gets its own
  * uniform/varying answer), an output parameter is the caller's variable
- * itself, and the result is one more Var. A function met again while its
- * own copy is being made is recursion, which is an error.
+ * itself, and the result is one more Var. The map from a function's Vars
+ * to its copy's stays in place while calls inside the copy are inlined, so
+ * a nested function's extern names reach the copy of the enclosing
+ * function's variables. A function met again while its own copy is being
+ * made is recursion, which is an error.
  *
  * Then the analysis runs over the whole inlined shader until nothing
  * changes: a variable declared without a storage class becomes varying
@@ -18,7 +21,11 @@
  * varying condition. After a return under varying control the rest of an
  * inlined function runs under varying control too (its writes to the
  * caller's variables must not reach the lanes that returned); after one in
- * the shader body nothing changes, as those lanes never run again. */
+ * the shader body nothing changes, as those lanes never run again.
+ *
+ * A last pass over the settled result warns about derivatives taken under
+ * varying control flow (Du, Dv, area, calculatenormal, texture and
+ * environment without filter widths). */
 #include <string.h>
 #include "ast.h"
 
@@ -34,13 +41,15 @@ typedef struct {
     int over_budget;
     SL_BUF(VarPair) map;
     int changed;
+    int warn;              /* the last pass: report derivatives under masks */
+    SL_BUF(SrcLoc) warned; /* call sites already reported (inlined copies) */
 } Uv;
 
 /* ---- inlining ---- */
 
-static Var *map_var(Uv *u, Var *v, int base)
+static Var *map_var(Uv *u, Var *v)
 {
-    for (int i = u->map.len - 1; i >= base; i--)
+    for (int i = u->map.len - 1; i >= 0; i--)
         if (u->map.data[i].from == v)
             return u->map.data[i].to;
     return v;
@@ -56,17 +65,17 @@ static Var *fresh_var(Uv *u, const Var *v)
     return n;
 }
 
-static Node *clone(Uv *u, const Node *n, int base);
+static Node *clone(Uv *u, const Node *n);
 
-static Node *clone_list(Uv *u, const Node *n, int base)
+static Node *clone_list(Uv *u, const Node *n)
 {
     Node head = {0}, *tail = &head;
     for (; n; n = n->next)
-        tail = tail->next = clone(u, n, base);
+        tail = tail->next = clone(u, n);
     return head.next;
 }
 
-static Node *clone(Uv *u, const Node *n, int base)
+static Node *clone(Uv *u, const Node *n)
 {
     if (!n)
         return NULL;
@@ -79,13 +88,15 @@ static Node *clone(Uv *u, const Node *n, int base)
         SL_PUSH(u->map, pr);
         m->var = pr.to;
     } else if (n->var) {
-        m->var = map_var(u, n->var, base);
+        m->var = map_var(u, n->var);
+        if (m->kind == ND_NUM)
+            m->num = m->var->arraylen;   /* arraylength of an a[] parameter */
     }
-    m->a = clone(u, n->a, base);
-    m->b = clone(u, n->b, base);
-    m->c = clone(u, n->c, base);
-    m->d = clone(u, n->d, base);
-    m->list = clone_list(u, n->list, base);
+    m->a = clone(u, n->a);
+    m->b = clone(u, n->b);
+    m->c = clone(u, n->c);
+    m->d = clone(u, n->d);
+    m->list = n->kind == ND_DECL && n->is_extern ? NULL : clone_list(u, n->list);
     return m;
 }
 
@@ -121,6 +132,8 @@ static void inline_call(Uv *u, Node *n)
         }
         VarPair pr = {pv, fresh_var(u, pv)};
         pr.to->is_param = 0;
+        if (pv->arraylen < 0 && a->var)
+            pr.to->arraylen = a->var->arraylen;   /* a[]: this call's length */
         SL_PUSH(u->map, pr);
         Node *d = sl_arena_alloc(&u->c->arena, sizeof *d);
         d->kind = ND_VARDECL;
@@ -143,11 +156,11 @@ static void inline_call(Uv *u, Node *n)
         ret->loc = f->loc;
         ret->reg = -1;
     }
-    Node *body = clone(u, f->body, base);
-    u->map.len = base;
+    Node *body = clone(u, f->body);
     f->visiting = 1;
-    inline_walk(u, body);
+    inline_walk(u, body);   /* nested functions' externs map through our copies */
     f->visiting = 0;
+    u->map.len = base;
     n->kind = ND_INLINE;
     n->list = head.next;
     n->a = body;
@@ -212,28 +225,29 @@ static int uv_expr(Uv *u, Node *n, int ctx);
 static void uv_stmt(Uv *u, Node *n, int ctx, UvFn *fn);
 
 /* Does the loop body leave its loop under varying control? `under`: a
- * varying construct inside the loop encloses n; `returns_only`: n is
- * inside an inner loop, whose break and continue stay inside it. */
-static int escapes(const Node *n, int under, int returns_only)
+ * varying construct inside the loop encloses n; `inner`: how many loops
+ * inside this one enclose n (a `break k` or `continue k` leaves this loop
+ * when k > inner). */
+static int escapes(const Node *n, int under, int inner)
 {
     if (!n)
         return 0;
     switch (n->kind) {
     case ND_BLOCK:
         for (const Node *s = n->list; s; s = s->next)
-            if (escapes(s, under, returns_only))
+            if (escapes(s, under, inner))
                 return 1;
         return 0;
     case ND_IF:
-        return escapes(n->b, under || n->varying, returns_only) ||
-               escapes(n->c, under || n->varying, returns_only);
+        return escapes(n->b, under || n->varying, inner) ||
+               escapes(n->c, under || n->varying, inner);
     case ND_FOR:
-        return escapes(n->d, under || n->varying, 1);
+        return escapes(n->d, under || n->varying, inner + 1);
     case ND_WHILE:
-        return escapes(n->b, under || n->varying, 1);
+        return escapes(n->b, under || n->varying, inner + 1);
     case ND_BREAK:
     case ND_CONTINUE:
-        return under && !returns_only;
+        return under && n->num > inner;
     case ND_RETURN:
         return under;
     default:
@@ -241,9 +255,42 @@ static int escapes(const Node *n, int under, int returns_only)
     }
 }
 
+/* Does call n take derivatives on the grid? Du, Dv, area, calculatenormal
+ * (BF_DERIV rows) always; texture and environment unless the call gives
+ * its filter width ("width", "swidth" or "twidth"). */
+static int takes_derivatives(const Node *n)
+{
+    if (n->row < 0)
+        return 0;
+    const SlBuiltin *b = &sl_builtins[n->row];
+    if (b->flags & BF_DERIV)
+        return 1;
+    if (strcmp(b->name, "texture") != 0 && strcmp(b->name, "environment") != 0)
+        return 0;
+    for (const Node *a = n->list; a; a = a->next)
+        if (a->kind == ND_STR && (!strcmp(a->str, "width") || !strcmp(a->str, "swidth") ||
+                                  !strcmp(a->str, "twidth")))
+            return 0;
+    return 1;
+}
+
+/* A derivative taken where some points of the grid are off sees their
+ * stale values as neighbours: warn, once per call site. */
+static void warn_derivative(Uv *u, const Node *n)
+{
+    for (int i = 0; i < u->warned.len; i++)
+        if (u->warned.data[i].file == n->loc.file && u->warned.data[i].offset == n->loc.offset)
+            return;
+    SL_PUSH(u->warned, n->loc);
+    diag_warning(&u->c->diag, &n->loc, "'%s' takes derivatives inside varying control flow; "
+                 "points that are off there give it stale neighbours", n->str);
+}
+
 static int uv_call(Uv *u, Node *n, int ctx)
 {
     SlSignature sig;
+    if (u->warn && ctx && takes_derivatives(n))
+        warn_derivative(u, n);
     int v = n->row >= 0 && (sl_builtins[n->row].flags & BF_VARYING);
     int have = n->row >= 0 && sl_builtin_signature(n->row, &sig) == 0;
     int i = 0;
@@ -275,8 +322,24 @@ static int uv_expr(Uv *u, Node *n, int ctx)
         v = uv_expr(u, n->a, ctx);
         v |= uv_expr(u, n->b, ctx);
         break;
+    case ND_INDEX: {
+        int iv = uv_expr(u, n->b, ctx);
+        v = uv_expr(u, n->a, ctx) | iv;
+        if (iv && n->type == SLT_STRING && n->var && !n->var->uv_reported) {
+            n->var->uv_reported = 1;
+            diag_error(&u->c->diag, &n->loc, "the index of string array '%s' varies across "
+                       "points (strings must be uniform)", n->var->name);
+        }
+        break;
+    }
+    case ND_ARRAY:
+        for (Node *a = n->list; a; a = a->next)
+            v |= uv_expr(u, a, ctx);
+        break;
     case ND_ASSIGN: {
         int r = uv_expr(u, n->b, ctx);
+        if (n->a->kind == ND_INDEX)
+            r |= uv_expr(u, n->a->b, ctx);   /* a varying index writes lanes apart */
         if (n->a->var) {
             assign(u, n->a->var, r, ctx, n);
             v = n->a->var->varying;
@@ -321,7 +384,7 @@ static void uv_stmt(Uv *u, Node *n, int ctx, UvFn *fn)
             uv_stmt(u, s, ctx, fn);
         break;
     case ND_DECL:
-        for (Node *d = n->list; d; d = d->next) {
+        for (Node *d = n->is_extern ? NULL : n->list; d; d = d->next) {
             if (d->var && d->var->decl == DS_VARYING)
                 d->var->varying = 1;
             if (d->a && d->var)
@@ -393,6 +456,12 @@ static void uv_shader(Uv *u, Func *f)
         UvFn top = {NULL, 1, 0};
         uv_stmt(u, f->body, 0, &top);
     } while (u->changed && ++passes < 100000);
+    if (u->c->diag.nerrors)
+        return;
+    u->warn = 1;
+    UvFn top = {NULL, 1, 0};
+    uv_stmt(u, f->body, 0, &top);
+    u->warn = 0;
 }
 
 int uv_program(Slc *c, Program *prog)
@@ -404,5 +473,6 @@ int uv_program(Slc *c, Program *prog)
         if (f->is_shader)
             uv_shader(&u, f);
     SL_BUF_FREE(u.map);
+    SL_BUF_FREE(u.warned);
     return c->diag.nerrors - before;
 }

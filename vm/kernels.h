@@ -54,8 +54,8 @@ typedef struct {
 typedef SL_BUF(char) VmText;
 
 /* A builtin call as a kernel sees it. A wide call (varying result or
- * arguments, a void call, or a BF_VARYING builtin) runs over the grid's n
- * lanes under the exec mask, every non-string argument given as a varying
+ * arguments, a void call that is not BF_PURE, or a BF_VARYING builtin)
+ * runs over the grid's n lanes under the exec mask, every non-string argument given as a varying
  * slab (the VM broadcasts uniform ones); a uniform call runs once, n = 1,
  * all_on = 1. A kernel writes its result and output arguments only in
  * lanes whose mask is on. In a wide call the mask and every slab are
@@ -80,6 +80,8 @@ typedef struct VmCall {
     float *scratch;          /* VM_KERNEL_SCRATCH * stride floats, per call */
     unsigned char *bytes;    /* stride bytes of scratch (service masks) */
     VmText *text;            /* reusable text buffer (printf) */
+    SlArena *arena;          /* a string result lives here until the next grid;
+                                the kernel points res.s at it */
 } VmCall;
 
 #define VM_KERNEL_SCRATCH 8

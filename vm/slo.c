@@ -408,8 +408,8 @@ static void check_call(Rd *r, const SloShader *s, uint32_t pc, const uint32_t *o
                         pc, key, kind_word(kind_letter(want)), res,
                         kind_word(kind_letter(reg_kind(s, res))));
     }
-    int wide = res == VM_NO_REG || reg_varying(s, res) ||
-               (sl_builtins[s->import_rows[o[0]]].flags & BF_VARYING);
+    unsigned flags = sl_builtins[s->import_rows[o[0]]].flags;
+    int wide = (res == VM_NO_REG ? !(flags & BF_PURE) : reg_varying(s, res)) || (flags & BF_VARYING);
     for (uint32_t i = 0; i < nargs; i++) {
         uint32_t a = o[2 + i];
         if (i < (uint32_t)sig.nargs) {

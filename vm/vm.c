@@ -563,7 +563,8 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
     uint32_t res = o[1];
     int nargs = nops - 2;
     int row = r->slo->import_rows[o[0]];
-    int wide = res == VM_NO_REG || sh->varying[res] || (sl_builtins[row].flags & BF_VARYING);
+    int wide = (res == VM_NO_REG ? !(sl_builtins[row].flags & BF_PURE) : sh->varying[res]) ||
+               (sl_builtins[row].flags & BF_VARYING);
     for (int i = 0; i < nargs; i++)
         wide |= sh->varying[o[2 + i]];
     if (wide && r->active == 0)
@@ -612,6 +613,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         .scratch = r->kscratch,
         .bytes = r->bytes,
         .text = &r->e->text,
+        .arena = &r->e->arena,
     };
     if (res != VM_NO_REG) {
         c.res.p = r->rp[res];
@@ -620,6 +622,8 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         c.res.ncomp = sh->floats[res];
     }
     sh->kernels[o[0]](&c);
+    if (res != VM_NO_REG && sh->floats[res] == 0)
+        r->rs[res] = c.res.s;
 }
 
 /* ---- the dispatch loop ------------------------------------------------ */

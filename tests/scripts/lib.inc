@@ -3,7 +3,7 @@
 ROOT=$(pwd)
 RENDRIB="$ROOT/$BIN/rendrib"
 SLC="$ROOT/$BIN/slc"
-IMGTOOL="$ROOT/$BUILD/tools/imgtool"
+IMGTOOL="$ROOT/$BUILD/testtools/imgtool"
 SCENES="$ROOT/tests/scenes"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT

@@ -1,3 +1,6 @@
 # Shader tests: every tests/shaders/*.sl carries its expectations inside
 # (see tests/tools/shadertest.c for the format).
-"$BUILD"/tools/shadertest -I stdlib/include tests/shaders/*.sl
+"$BUILD"/testtools/shadertest -I stdlib/include tests/shaders/*.sl
+"$BUILD"/testtools/shadertest -I stdlib/include tests/shaders/lang/*.sl
+"$BUILD"/testtools/shadertest -I stdlib/include tests/shaders/builtins/*.sl
+"$BUILD"/testtools/shadertest -I stdlib/include -O2 tests/shaders/*.sl tests/shaders/lang/*.sl

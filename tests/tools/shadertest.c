@@ -3,10 +3,17 @@
  *
  *   // expect: TEXT            the next line the shader prints (printf) must be TEXT
  *   // expect error: L:C MSG   compiling must fail with "FILE:L:C: error: MSG..."
+ *                              (several such lines: every one must be reported)
+ *   // expect compile warning: L:C MSG
+ *                              compiling must warn "FILE:L:C: warning: MSG...";
+ *                              a compile warning no line expects fails the test
  *   // expect warning: L MSG   running must report a warning at line L
  *                              containing MSG (once per grid, not per point)
  *   // grid: N                 shade N points (default 1)
  *   // param: NAME VALUE       override a float parameter
+ *
+ * Options: -I DIR (the include path), -O0 or -O2 (the optimisation level;
+ * default that of slc_init, 0; results are then named "-O2 FILE").
  *
  * Each file is compiled in-process (slc), then shaded on an N-point grid by
  * the VM with test services: P = (u, 0, 1) for u = i/(N-1) ... (u ramps over
@@ -76,6 +83,8 @@ static void host_rayhittest(void *h, const VmRayBatch *r, VmRayHits *o)
 typedef struct {
     SL_BUF(char *) expect;        /* expected output lines */
     char *expect_error;           /* "L:C MSG" */
+    SL_BUF(char *) more_errors;   /* further "L:C MSG" */
+    SL_BUF(char *) cwarnings;     /* expected compile warnings, "L:C MSG" */
     char *expect_warning;         /* "L MSG" */
     int grid;
     SL_BUF(char *) params;        /* "NAME VALUE" */
@@ -103,8 +112,12 @@ static int read_expectations(const char *path, Expect *e)
         if (!p)
             continue;
         p += 3;
-        if (strncmp(p, "expect error:", 13) == 0)
+        if (strncmp(p, "expect error:", 13) == 0 && e->expect_error)
+            SL_PUSH(e->more_errors, sl_strdup(trim(p + 13)));
+        else if (strncmp(p, "expect error:", 13) == 0)
             e->expect_error = sl_strdup(trim(p + 13));
+        else if (strncmp(p, "expect compile warning:", 23) == 0)
+            SL_PUSH(e->cwarnings, sl_strdup(trim(p + 23)));
         else if (strncmp(p, "expect warning:", 15) == 0)
             e->expect_warning = sl_strdup(trim(p + 15));
         else if (strncmp(p, "expect:", 7) == 0)
@@ -126,24 +139,60 @@ static void free_expectations(Expect *e)
         sl_free(e->expect.data[i]);
     for (int i = 0; i < e->params.len; i++)
         sl_free(e->params.data[i]);
+    for (int i = 0; i < e->more_errors.len; i++)
+        sl_free(e->more_errors.data[i]);
+    for (int i = 0; i < e->cwarnings.len; i++)
+        sl_free(e->cwarnings.data[i]);
     SL_BUF_FREE(e->expect);
     SL_BUF_FREE(e->params);
+    SL_BUF_FREE(e->more_errors);
+    SL_BUF_FREE(e->cwarnings);
     sl_free(e->expect_error);
     sl_free(e->expect_warning);
 }
 
-/* Compile errors must contain "path:L:C: error: MSG". */
-static int check_compile_error(const char *path, const Expect *e, const char *diag, char *why, size_t n)
+/* The diagnostics must contain "path:L:C: LEVEL: MSG" for spec "L:C MSG". */
+static int check_diag(const char *path, const char *level, const char *spec, const char *diag,
+                      char *why, size_t n)
 {
     int l = 0, c = 0, off = 0;
-    if (sscanf(e->expect_error, "%d:%d %n", &l, &c, &off) < 2) {
-        snprintf(why, n, "bad 'expect error' line: %s", e->expect_error);
+    if (sscanf(spec, "%d:%d %n", &l, &c, &off) < 2) {
+        snprintf(why, n, "bad 'expect %s' line: %s", level, spec);
         return -1;
     }
     char want[1200];
-    snprintf(want, sizeof want, "%s:%d:%d: error: %s", path, l, c, e->expect_error + off);
+    snprintf(want, sizeof want, "%s:%d:%d: %s: %s", path, l, c, level, spec + off);
     if (!strstr(diag, want)) {
         snprintf(why, n, "expected diagnostic\n    %.500s\n  got\n%.3000s", want, diag);
+        return -1;
+    }
+    return 0;
+}
+
+/* Compile errors must contain every expected "path:L:C: error: MSG". */
+static int check_compile_error(const char *path, const Expect *e, const char *diag, char *why, size_t n)
+{
+    if (check_diag(path, "error", e->expect_error, diag, why, n) != 0)
+        return -1;
+    for (int i = 0; i < e->more_errors.len; i++)
+        if (check_diag(path, "error", e->more_errors.data[i], diag, why, n) != 0)
+            return -1;
+    return 0;
+}
+
+/* Every expected compile warning is there, and no other. */
+static int check_compile_warnings(const char *path, const Expect *e, const char *diag, char *why,
+                                  size_t n)
+{
+    int count = 0;
+    for (const char *p = diag; (p = strstr(p, ": warning: ")) != NULL; p++)
+        count++;
+    for (int i = 0; i < e->cwarnings.len; i++)
+        if (check_diag(path, "warning", e->cwarnings.data[i], diag, why, n) != 0)
+            return -1;
+    if (count != e->cwarnings.len) {
+        snprintf(why, n, "expected %d compile warning%s, got %d:\n%.3000s", e->cwarnings.len,
+                 e->cwarnings.len == 1 ? "" : "s", count, diag);
         return -1;
     }
     return 0;
@@ -251,7 +300,7 @@ static int compare_output(const Expect *e, const Host *host, char *why, size_t n
     return 0;
 }
 
-static int run_test(const char *path, const char *incdir)
+static int run_test(const char *path, const char *incdir, int opt)
 {
     Expect e;
     memset(&e, 0, sizeof e);
@@ -267,6 +316,8 @@ static int run_test(const char *path, const char *incdir)
     Slc c;
     slc_init(&c);
     c.diag.out = diag;
+    if (opt >= 0)
+        c.opt_level = opt;
     SL_PUSH(c.include_dirs, incdir);
     int count = 0;
     SloShader **shaders = slc_compile_file(&c, path, &count);
@@ -278,6 +329,8 @@ static int run_test(const char *path, const char *incdir)
             ok = check_compile_error(path, &e, diagbuf, why, sizeof why) == 0;
     } else if (!shaders || count < 1) {
         snprintf(why, sizeof why, "compile failed:\n%.3000s", diagbuf);
+    } else if (check_compile_warnings(path, &e, diagbuf, why, sizeof why) != 0) {
+        ok = 0;
     } else {
         Host *host = calloc(1, sizeof *host);
         if (run_shader(shaders[0], &e, host, why, sizeof why) == 0)
@@ -295,7 +348,7 @@ static int run_test(const char *path, const char *incdir)
     fclose(diag);
     free(diagbuf);
     free_expectations(&e);
-    printf("%s %s\n", ok ? "PASS" : "FAIL", path);
+    printf("%s %s%s\n", ok ? "PASS" : "FAIL", opt == 2 ? "-O2 " : opt == 0 ? "-O0 " : "", path);
     if (!ok)
         printf("  %s\n", why);
     return ok;
@@ -304,12 +357,19 @@ static int run_test(const char *path, const char *incdir)
 int main(int argc, char **argv)
 {
     const char *incdir = "stdlib/include";
-    int failed = 0, first = 1;
-    if (argc > 2 && strcmp(argv[1], "-I") == 0) {
-        incdir = argv[2];
-        first = 3;
+    int failed = 0, first = 1, opt = -1;
+    for (;;) {
+        if (argc > first + 1 && strcmp(argv[first], "-I") == 0) {
+            incdir = argv[first + 1];
+            first += 2;
+        } else if (argc > first && (!strcmp(argv[first], "-O0") || !strcmp(argv[first], "-O2"))) {
+            opt = argv[first][2] - '0';
+            first++;
+        } else {
+            break;
+        }
     }
     for (int i = first; i < argc; i++)
-        failed += !run_test(argv[i], incdir);
+        failed += !run_test(argv[i], incdir, opt);
     return failed ? 1 : 0;
 }

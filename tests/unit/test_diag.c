@@ -1,6 +1,7 @@
 /* test_diag.c: the diagnostic format (location, source line, caret and
  * span, tabs), levels and counts, and the error limit. */
 #include <stdlib.h>
+#include <string.h>
 #include "check.h"
 #include "../../slc/slc.h"
 
@@ -193,6 +194,34 @@ TEST(diag_init_defaults)
     CHECK(d.max_errors == 20);
 }
 
+static const char *suggest(const char *word, const char *const *cands)
+{
+    DiagSuggest s;
+    diag_suggest_init(&s, word);
+    for (; *cands; cands++)
+        diag_suggest_offer(&s, *cands);
+    return s.best;
+}
+
+TEST(diag_suggest_nearest)
+{
+    static const char *const names[] = {"Os", "Oi", "N", "Ng", "normalize", "float", NULL};
+    CHECK(strcmp(suggest("0i", names), "Oi") == 0);
+    CHECK(strcmp(suggest("Nn", names), "N") == 0);
+    CHECK(strcmp(suggest("nromalize", names), "normalize") == 0);   /* a swap is one edit */
+    CHECK(strcmp(suggest("flaot", names), "float") == 0);
+    CHECK(strcmp(suggest("Ox", names), "Os") == 0);                  /* ties: the first offered */
+}
+
+TEST(diag_suggest_refuses_far_words)
+{
+    static const char *const names[] = {"u", "v", "Ci", "normalize", NULL};
+    CHECK(suggest("x", names) == NULL);          /* a complete rewrite */
+    CHECK(suggest("Ci", names) == NULL);         /* the word itself is no suggestion */
+    CHECK(suggest("xyzzy", names) == NULL);
+    CHECK(suggest("nrmlz", names) == NULL);      /* 4 edits away */
+}
+
 int main(void)
 {
     RUN(diag_error_format);
@@ -206,5 +235,7 @@ int main(void)
     RUN(diag_no_location);
     RUN(diag_error_limit);
     RUN(diag_init_defaults);
+    RUN(diag_suggest_nearest);
+    RUN(diag_suggest_refuses_far_words);
     CHECK_EXIT();
 }

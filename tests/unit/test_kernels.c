@@ -1,7 +1,6 @@
-/* test_kernels.c: every builtin kernel against a scalar reference written
- * in plain C (double precision), over seeded random inputs, under all-on,
- * all-off, single-lane and random masks (inactive lanes must keep their
- * values bit for bit); the numeric edge cases; and, through whole shaders
+/* test_kernels.c: the kernel table binds every row (the differential test
+ * of every kernel against its reference is test_kernels_diff.c); the
+ * numeric edge cases of the first kernels; and, through whole shaders
  * on the VM, rotate's zero-axis warning and right-hand rule, random()'s
  * determinism and range, rayhittest through a fake service and without
  * one, printf, and calls with uniform and broadcast arguments. */
@@ -24,86 +23,6 @@ static uint32_t rng(uint32_t *s)
 static float frand(uint32_t *s, float lo, float hi)
 {
     return lo + (hi - lo) * (float)(rng(s) >> 8) / 16777216.0f;
-}
-
-/* ---- scalar references ----------------------------------------------- */
-
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-/* in[k] holds argument k (floats in [0]); out gets the result. */
-static void reference(const char *name, int row, double in[][3], double *out)
-{
-    double x = in[0][0], y = in[1][0];
-    char ret = sl_builtins[row].sig[0];
-    if (!strcmp(name, "sqrt"))
-        out[0] = x > 0 ? sqrt(x) : 0;
-    else if (!strcmp(name, "pow"))
-        out[0] = (x < 0 && y != floor(y)) || (x == 0 && y < 0) ? 0 : pow(x, y);
-    else if (!strcmp(name, "cos"))
-        out[0] = cos(x);
-    else if (!strcmp(name, "sin"))
-        out[0] = sin(x);
-    else if (!strcmp(name, "acos"))
-        out[0] = acos(x < -1 ? -1 : x > 1 ? 1 : x);
-    else if (!strcmp(name, "min") || !strcmp(name, "max") || !strcmp(name, "clamp") ||
-             !strcmp(name, "mix")) {
-        int nc = ret == 'f' ? 1 : 3;
-        for (int k = 0; k < nc; k++) {
-            double a = in[0][k], b = in[1][k];
-            if (!strcmp(name, "min"))
-                out[k] = a < b ? a : b;
-            else if (!strcmp(name, "max"))
-                out[k] = a > b ? a : b;
-            else if (!strcmp(name, "clamp")) {
-                double lo = in[1][k], hi = in[2][k], v = a < lo ? lo : a;
-                out[k] = v > hi ? hi : v;
-            } else {
-                double t = sl_builtins[row].sig[4] == 'f' ? in[2][0] : in[2][k];
-                out[k] = a * (1 - t) + b * t;
-            }
-        }
-    } else if (!strcmp(name, "length"))
-        out[0] = sqrt(dot3(in[0], in[0]));
-    else if (!strcmp(name, "normalize")) {
-        double l = sqrt(dot3(in[0], in[0]));
-        for (int k = 0; k < 3; k++)
-            out[k] = l > 0 ? in[0][k] / l : 0;
-    } else if (!strcmp(name, "faceforward")) {
-        double s = dot3(in[1], in[0]) < 0 ? 1 : -1;
-        for (int k = 0; k < 3; k++)
-            out[k] = s * in[0][k];
-    } else if (!strcmp(name, "reflect")) {
-        double d = dot3(in[0], in[1]);
-        for (int k = 0; k < 3; k++)
-            out[k] = in[0][k] - 2 * d * in[1][k];
-    } else if (!strcmp(name, "rotate")) {
-        /* rotation matrix about the unit axis, applied to Q - P0 (points) */
-        double ax[3], q[3], o[3];
-        for (int k = 0; k < 3; k++)
-            ax[k] = in[3][k] - in[2][k];
-        double l = sqrt(dot3(ax, ax));
-        int pt = ret == 'p';
-        for (int k = 0; k < 3; k++) {
-            ax[k] /= l;
-            o[k] = pt ? in[2][k] : 0;
-            q[k] = in[0][k] - o[k];
-        }
-        double c = cos(in[1][0]), s = sin(in[1][0]), t = 1 - c;
-        double X = ax[0], Y = ax[1], Z = ax[2];
-        double m[3][3] = {{t * X * X + c, t * X * Y - s * Z, t * X * Z + s * Y},
-                          {t * X * Y + s * Z, t * Y * Y + c, t * Y * Z - s * X},
-                          {t * X * Z - s * Y, t * Y * Z + s * X, t * Z * Z + c}};
-        for (int k = 0; k < 3; k++)
-            out[k] = m[k][0] * q[0] + m[k][1] * q[1] + m[k][2] * q[2] + o[k];
-    } else if (!strcmp(name, "comp")) {
-        int i = y >= 2 ? 2 : y >= 1 ? 1 : 0;
-        out[0] = in[0][i];
-    } else if (!strcmp(name, "xcomp"))
-        out[0] = in[0][0];
-    else if (!strcmp(name, "ycomp"))
-        out[0] = in[0][1];
-    else if (!strcmp(name, "zcomp"))
-        out[0] = in[0][2];
 }
 
 /* ---- direct kernel calls ----------------------------------------------- */
@@ -181,61 +100,11 @@ static void kcall_free(KCall *k)
     vm_free(k->res);
 }
 
-static int special(const char *name)
-{
-    return !strcmp(name, "random") || !strcmp(name, "rayhittest") || !strcmp(name, "printf");
-}
-
 TEST(table_binds_every_row)
 {
     CHECK(vm_kernel_count == sl_builtin_count);
     for (int r = 0; r < vm_kernel_count; r++)
         CHECK(vm_kernels[r] != NULL);
-}
-
-TEST(kernels_match_reference)
-{
-    uint32_t seed = 2024;
-    int st = vm_pad(N);
-    for (int row = 0; row < sl_builtin_count; row++) {
-        const char *name = sl_builtins[row].name;
-        if (special(name))
-            continue;
-        SlSignature sig;
-        sl_builtin_signature(row, &sig);
-        int rc = sl_kind_floats(sl_type_kind(sig.ret));
-        for (int maskkind = 0; maskkind < 4; maskkind++) {
-            KCall k;
-            kcall_init(&k, row, maskkind, &seed);
-            if (!strcmp(name, "pow"))
-                for (int i = 0; i < N; i++)
-                    if (i % 3 == 0)
-                        k.arg[1][i] = floorf(k.arg[1][i]);   /* integer exponents too */
-            if (!strcmp(name, "acos"))
-                for (int i = 0; i < N; i++)
-                    k.arg[0][i] *= 0.4f;
-            vm_kernels[row](&k.c);
-            for (int i = 0; i < N; i++) {
-                double in[16][3] = {{0}}, want[3] = {0};
-                for (int a = 0; a < sig.nargs; a++)
-                    for (int c = 0; c < k.slabs[a].ncomp && c < 3; c++)
-                        in[a][c] = k.arg[a][c * st + i];
-                reference(name, row, in, want);
-                for (int c = 0; c < rc; c++) {
-                    float got = k.res[c * st + i];
-                    int on = k.mask[i] != 0;
-                    int ok = on ? fabs(got - want[c]) <= 2e-5 * (1 + fabs(want[c]))
-                                : memcmp(&got, &(float){SENTINEL}, 4) == 0;
-                    if (!ok && !check_failed_++)
-                        printf("  %s %s mask %d lane %d comp %d: %.9g, expected %.9g\n", name,
-                               sl_builtins[row].sig, maskkind, i, c, got, on ? want[c] : SENTINEL);
-                }
-            }
-            for (int i = N; i < st; i++)
-                CHECK(k.res[i] == SENTINEL);
-            kcall_free(&k);
-        }
-    }
 }
 
 static float one_float(const char *key, float a, float b)
@@ -755,7 +624,6 @@ int main(void)
 {
     long before = sl_alloc_count();
     RUN(table_binds_every_row);
-    RUN(kernels_match_reference);
     RUN(edge_cases);
     RUN(rotate_zero_axis_direct);
     RUN(rotate_in_shader);

@@ -296,7 +296,7 @@ TEST(garbage_gives_errors)
         "surface", "surface s", "surface s(", "surface s(float", "surface s(float a =",
         "surface s() {", "surface s() { if", "surface s() { if (", "surface s() { for (;",
         "}}}}", ")))", "surface s() { x = 1 ? ; }", "surface s() { float ; }",
-        "surface s() { else x = 1; }", "surface s() { break 2; }", "@", "float",
+        "surface s() { else x = 1; }", "surface s() { break 2.5; }", "@", "float",
         "surface s() { x = (1, 2); }", "surface s() { x = color(1,2); }",
     };
     for (size_t i = 0; i < sizeof inputs / sizeof *inputs; i++) {

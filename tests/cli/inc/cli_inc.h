@@ -1,0 +1,1 @@
+#define CLI_GREY 0.25

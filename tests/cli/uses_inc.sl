@@ -1,0 +1,2 @@
+#include "cli_inc.h"
+surface uses_inc() { Ci = CLI_GREY; }

@@ -1,0 +1,30 @@
+# bin/slshade: a shader on a grid without the renderer.
+. tests/scripts/lib.inc
+SLSHADE="$ROOT/$BIN/slshade"
+"$SLC" -o "$TMP/ramp.slo" tests/slshade/ramp.sl && "$SLC" -o "$TMP/warn.slo" tests/slshade/warn.sl
+out=$("$SLSHADE" -g 2 2 -param gain 2 -param tint "1 0.5 1" "$TMP/ramp.slo")
+want="0 0: Ci = 0.5 0.25 0
+1 0: Ci = 1.5 0.25 0
+0 1: Ci = 0.5 0.75 0
+1 1: Ci = 1.5 0.75 0"
+[ "$out" = "$want" ] && pass slshade_params_and_grid || fail slshade_params_and_grid "got:" "$out"
+out=$("$SLSHADE" -g 4 2 -param tint 1,0,1 -p u "$TMP/ramp.slo" | tr '\n' '|')
+[ "$out" = "0 0: u = 0.125|1 0: u = 0.375|2 0: u = 0.625|3 0: u = 0.875|0 1: u = 0.125|1 1: u = 0.375|2 1: u = 0.625|3 1: u = 0.875|" ] &&
+    pass slshade_print_global || fail slshade_print_global "got: $out"
+if "$SLSHADE" -g 4 3 -o Ci "$TMP/ramp.exr" "$TMP/ramp.slo" >/dev/null; then
+    r=$(stat ramp.exr mean_r); g=$(stat ramp.exr mean_g); b=$(stat ramp.exr mean_b)
+    [ "$r" = 0.5 ] && [ "$b" = 0 ] && awk -v g="$g" 'BEGIN { exit !(g > 0.4999 && g < 0.5001) }' &&
+        pass slshade_writes_exr || fail slshade_writes_exr "means $r $g $b, want 0.5 0.5 0"
+else fail slshade_writes_exr "slshade failed"; fi
+"$SLSHADE" -g 8 8 "$TMP/warn.slo" >/dev/null 2>"$TMP/err"
+[ "$(grep -c 'warn.sl:4: warning: rotate' "$TMP/err")" = 1 ] && pass slshade_warns_once ||
+    fail slshade_warns_once "$(cat "$TMP/err")"
+"$SLSHADE" -g 2 2 -param nosuch 1 "$TMP/ramp.slo" 2>"$TMP/err"
+[ $? -eq 1 ] && grep -q "has no parameter 'nosuch'" "$TMP/err" && pass slshade_unknown_param ||
+    fail slshade_unknown_param "$(cat "$TMP/err")"
+"$SLSHADE" -g 2 2 -param gain abc "$TMP/ramp.slo" 2>"$TMP/err"
+[ $? -eq 1 ] && grep -q "not a number" "$TMP/err" && pass slshade_bad_value || fail slshade_bad_value "$(cat "$TMP/err")"
+"$SLSHADE" "$TMP/nosuch.slo" 2>"$TMP/err"
+[ $? -eq 1 ] && grep -q "nosuch.slo" "$TMP/err" && pass slshade_missing_file || fail slshade_missing_file "$(cat "$TMP/err")"
+"$SLSHADE" -g 0 3 "$TMP/ramp.slo" 2>"$TMP/err"
+[ $? -eq 2 ] && pass slshade_bad_grid || fail slshade_bad_grid "$(cat "$TMP/err")"

@@ -1,0 +1,18 @@
+// step, smoothstep and filterstep (the two-argument filterstep needs
+// derivatives and is not offered).
+// expect: 0 1 1
+// expect: 0 0.5 1 0 1
+// expect: 0.25 0.5 0 1 1
+// expect: 0.5 0.5 0.5 0.5 0.375
+surface math_steps()
+{
+    printf("%g %g %g\n", step(1, 0.5), step(1, 1), step(1, 2));
+    printf("%g %g %g %g %g\n", smoothstep(0, 1, -1), smoothstep(0, 1, 0.5), smoothstep(0, 1, 1),
+           smoothstep(2, 2, 1.9), smoothstep(2, 2, 2));
+    printf("%g %g %g %g %g\n", filterstep(0.75, 0, 1, "filter", "box"),
+           filterstep(0.5, 0, 1, "filter", "box"), filterstep(2, 0, 1), filterstep(-1, 0, 1),
+           filterstep(0.5, 0.5, 0.5));
+    printf("%g %g %g %g %g\n", filterstep(0.5, 0, 1), filterstep(0.5, 0, 1, "filter", "triangle"),
+           filterstep(0.5, 0, 1, "filter", "gaussian", "width", 2),
+           filterstep(0.5, 0, 1, "width", 0.5), filterstep(0.75, 0, 1, "filter", "box", "width", 2));
+}

@@ -1,0 +1,6 @@
+// A misspelt global.
+// expect error: 5:10 unknown identifier 'Nn'; did you mean 'N'?
+surface err_dym_global()
+{
+    Ci = Nn;
+}

@@ -1,0 +1,261 @@
+/* slshade.c: run a compiled shader over a grid of points without the
+ * renderer, as OSL's testshade does.
+ *
+ *   slshade -g NU NV [-param NAME VALUE]... [-o VAR FILE.exr]... [-p VAR]... SHADER.slo
+ *
+ * The grid is NU x NV points on a simple surface, the plane z = 1 seen
+ * from the eye at the origin: point (i, j) has u = (i + 0.5)/NU and
+ * v = (j + 0.5)/NV, s = u, t = v, P = (u, v, 1), N = Ng = (0, 0, -1)
+ * (facing the eye), I = P, E = 0, dPdu = (1,0,0), dPdv = (0,1,0),
+ * du = 1/NU, dv = 1/NV, Cs = Os = 1. The grid has its topology, so
+ * derivatives are taken across it.
+ *
+ * -param sets a shader parameter: a float takes one number, a triple one
+ * number (promoted) or three ("1 0 0" as one argument, or 1,0,0), a string
+ * its text. -o writes a global (Ci, Oi, N, P, s, ...) as an NU x NV EXR
+ * (float; triples as R,G,B, floats as grey, A = 1). -p prints a global per
+ * point ("i j: v..."); with neither -o nor -p, Ci is printed. printf output
+ * goes to stdout, runtime diagnostics to stderr, once per call site. Rays
+ * find nothing: the grid is alone in the world. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../render/display.h"
+#include "../vm/vm.h"
+
+#define MAX_OUT 32
+
+typedef struct {
+    int nerrors, nwarnings;
+} Host;
+
+static void host_diag(void *h, VmDiagLevel level, const char *file, int line, const char *msg)
+{
+    Host *host = h;
+    if (level == VM_DIAG_ERROR)
+        host->nerrors++;
+    else
+        host->nwarnings++;
+    fprintf(stderr, "%s:%d: %s: %s\n", file ? file : "?", line,
+            level == VM_DIAG_ERROR ? "error" : "warning", msg);
+}
+
+static void host_print(void *h, const char *text) { fputs(text, stdout); }
+
+static void host_miss(void *h, const VmRayBatch *r, VmRayHits *o)
+{
+    for (int i = 0; i < r->n; i++) {
+        if (!r->mask[i])
+            continue;
+        o->dist[i] = VM_RAY_MISS;
+        for (int k = 0; k < 3; k++) {
+            o->ph[k][i] = r->org[k][i];
+            o->nh[k][i] = 0;
+        }
+    }
+}
+
+static int usage(FILE *f)
+{
+    fprintf(f, "usage: slshade -g NU NV [-param NAME VALUE]... [-o VAR FILE.exr]... [-p VAR]... "
+               "SHADER.slo\n");
+    return f == stderr ? 2 : 0;
+}
+
+/* Numbers of a -param value: "1", "1 2 3" or "1,2,3". Returns the count. */
+static int parse_numbers(const char *s, float *out, int max)
+{
+    int n = 0;
+    char *end;
+    while (*s && n < max) {
+        while (*s == ' ' || *s == ',')
+            s++;
+        if (!*s)
+            break;
+        float f = strtof(s, &end);
+        if (end == s)
+            return -1;
+        out[n++] = f;
+        s = end;
+    }
+    while (*s == ' ' || *s == ',')
+        s++;
+    return *s ? -1 : n;
+}
+
+static const SloParam *find_param(const SloShader *slo, const char *name)
+{
+    for (uint32_t i = 0; i < slo->nparams; i++)
+        if (strcmp(slo->strings[slo->params[i].name], name) == 0)
+            return &slo->params[i];
+    return NULL;
+}
+
+static int set_param(VmInstance *inst, const SloShader *slo, const char *name, const char *value)
+{
+    const SloParam *p = find_param(slo, name);
+    char err[256];
+    if (!p) {
+        fprintf(stderr, "slshade: error: shader '%s' has no parameter '%s'\n", slo->name, name);
+        return -1;
+    }
+    float vals[16];
+    int n = 0;
+    if (p->type == SLT_STRING) {
+        if (vm_instance_set(inst, name, SLT_STRING, NULL, 0, value, err, sizeof err) == 0)
+            return 0;
+    } else if ((n = parse_numbers(value, vals, 16)) < 1) {
+        fprintf(stderr, "slshade: error: -param %s: '%s' is not a number\n", name, value);
+        return -1;
+    } else {
+        SlType t = n == 1 ? SLT_FLOAT : p->type;
+        if (vm_instance_set(inst, name, t, vals, n, NULL, err, sizeof err) == 0)
+            return 0;
+    }
+    fprintf(stderr, "slshade: error: -param %s: %s\n", name, err);
+    return -1;
+}
+
+static int comps_of(SlGlobal g) { return sl_kind_floats(sl_type_kind(sl_global_type(g))); }
+
+/* The plane z = 1 as the header describes. */
+static void fill_grid(VmGrid *g, int nu, int nv)
+{
+    int s = g->stride;
+    for (int j = 0; j < nv; j++)
+        for (int i = 0; i < nu; i++) {
+            int k = j * nu + i;
+            float u = ((float)i + 0.5f) / (float)nu, v = ((float)j + 0.5f) / (float)nv;
+            g->g[GL_u][k] = g->g[GL_s][k] = u;
+            g->g[GL_v][k] = g->g[GL_t][k] = v;
+            g->g[GL_du][k] = 1.0f / (float)nu;
+            g->g[GL_dv][k] = 1.0f / (float)nv;
+            float P[3] = {u, v, 1};
+            for (int c = 0; c < 3; c++) {
+                g->g[GL_P][c * s + k] = g->g[GL_I][c * s + k] = P[c];
+                g->g[GL_N][c * s + k] = g->g[GL_Ng][c * s + k] = c == 2 ? -1.0f : 0.0f;
+                g->g[GL_dPdu][c * s + k] = c == 0 ? 1.0f : 0.0f;
+                g->g[GL_dPdv][c * s + k] = c == 1 ? 1.0f : 0.0f;
+                g->g[GL_Cs][c * s + k] = g->g[GL_Os][c * s + k] = 1.0f;
+            }
+        }
+}
+
+static int write_global(const VmGrid *g, SlGlobal gl, int nu, int nv, const char *path)
+{
+    int comps = comps_of(gl), n = nu * nv;
+    float *px = malloc((size_t)n * 4 * sizeof *px);
+    if (!px)
+        return -1;
+    for (int k = 0; k < n; k++)
+        for (int c = 0; c < 4; c++)
+            px[k * 4 + c] = c == 3 ? 1.0f : g->g[gl][(comps == 3 ? c : 0) * g->stride + k];
+    char err[512];
+    int rc = display_write_exr(path, nu, nv, 4, px, 0, 1, err, sizeof err);
+    if (rc != 0)
+        fprintf(stderr, "slshade: error: %s\n", err);
+    free(px);
+    return rc;
+}
+
+static void print_global(const VmGrid *g, SlGlobal gl, int nu, int nv)
+{
+    int comps = comps_of(gl);
+    for (int k = 0; k < nu * nv; k++) {
+        printf("%d %d: %s =", k % nu, k / nu, sl_global_name(gl));
+        for (int c = 0; c < comps; c++)
+            printf(" %g", g->g[gl][c * g->stride + k]);
+        printf("\n");
+    }
+}
+
+int main(int argc, char **argv)
+{
+    int nu = 1, nv = 1;
+    const char *shader = NULL;
+    const char *pnames[64], *pvalues[64];
+    int nparams = 0;
+    SlGlobal outs[MAX_OUT], prints[MAX_OUT];
+    const char *outfiles[MAX_OUT];
+    int nouts = 0, nprints = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0)
+            return usage(stdout);
+        if (strcmp(a, "-g") == 0 && i + 2 < argc) {
+            nu = atoi(argv[++i]);
+            nv = atoi(argv[++i]);
+        } else if (strcmp(a, "-param") == 0 && i + 2 < argc && nparams < 64) {
+            pnames[nparams] = argv[++i];
+            pvalues[nparams++] = argv[++i];
+        } else if ((strcmp(a, "-o") == 0 && i + 2 < argc && nouts < MAX_OUT) ||
+                   (strcmp(a, "-p") == 0 && i + 1 < argc && nprints < MAX_OUT)) {
+            SlGlobal g = sl_global_lookup(argv[++i]);
+            if (g == GL_COUNT) {
+                fprintf(stderr, "slshade: error: '%s' is not a shader global (output parameters "
+                                "cannot be written yet)\n", argv[i]);
+                return 2;
+            }
+            if (a[1] == 'o') {
+                outs[nouts] = g;
+                outfiles[nouts++] = argv[++i];
+            } else {
+                prints[nprints++] = g;
+            }
+        } else if (a[0] == '-' || shader) {
+            fprintf(stderr, "slshade: error: unexpected argument '%s'\n", a);
+            return usage(stderr);
+        } else {
+            shader = a;
+        }
+    }
+    if (!shader)
+        return usage(stderr);
+    if (nu < 1 || nv < 1 || (long)nu * nv > 1 << 22) {
+        fprintf(stderr, "slshade: error: grid %d x %d: each side must be at least 1 and the "
+                        "grid at most 4M points\n", nu, nv);
+        return 2;
+    }
+    char err[512];
+    VmShader *sh = vm_shader_load(shader, err, sizeof err);
+    if (!sh) {
+        fprintf(stderr, "slshade: error: %s\n", err);
+        return 1;
+    }
+    const SloShader *slo = vm_shader_slo(sh);
+    VmInstance *inst = vm_instance_new(sh);
+    int rc = 0;
+    for (int i = 0; i < nparams && rc == 0; i++)
+        rc = set_param(inst, slo, pnames[i], pvalues[i]) == 0 ? 0 : 1;
+
+    Host host = {0, 0};
+    VmServices svc = {host_miss, host_diag, host_print};
+    VmExec *ex = vm_exec_new(&svc, &host);
+    VmGrid g;
+    memset(&g, 0, sizeof g);
+    g.n = nu * nv;
+    g.stride = vm_pad(g.n);
+    g.nu = nu;
+    g.nv = nv;
+    g.seed = 1;
+    for (int k = 0; k < GL_COUNT; k++)
+        g.g[k] = vm_alloc_floats((size_t)comps_of((SlGlobal)k) * (size_t)g.stride);
+    fill_grid(&g, nu, nv);
+    if (rc == 0 && (vm_run(ex, inst, &g) != 0 || host.nerrors))
+        rc = 1;
+    if (rc == 0) {
+        for (int i = 0; i < nouts; i++)
+            if (write_global(&g, outs[i], nu, nv, outfiles[i]) != 0)
+                rc = 1;
+        for (int i = 0; i < nprints; i++)
+            print_global(&g, prints[i], nu, nv);
+        if (!nouts && !nprints)
+            print_global(&g, GL_Ci, nu, nv);
+    }
+    for (int k = 0; k < GL_COUNT; k++)
+        vm_free(g.g[k]);
+    vm_exec_free(ex);
+    vm_instance_free(inst);
+    vm_shader_free(sh);
+    return rc;
+}

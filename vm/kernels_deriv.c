@@ -1,0 +1,157 @@
+/* kernels_deriv.c: derivatives on the grid: Du, Dv, Deriv, area,
+ * calculatenormal.
+ *
+ * A diced grid is nu x nv points, point (i, j) at lane j*nu + i, and du,
+ * dv are the parametric spacings (the globals the host fills). Du(x) at a
+ * point is the centred difference (x[i+1] - x[i-1]) / (2 du) inside the
+ * grid and the one-sided difference at its edges. Only neighbours whose
+ * lane is on in the run mask take part: where one neighbour is off the
+ * difference is one-sided towards the other, where both are off it is 0,
+ * so a value computed under a different branch never leaks into an active
+ * point. Dv likewise along j.
+ *
+ * A grid without topology (nu or nv of 0, as for a batch of ray hits) has
+ * no neighbours: every derivative is 0 there, area is 0 and calculatenormal
+ * returns the zero vector. A uniform argument has derivative 0.
+ *
+ *   Deriv(num, den)    = Du(num)/Du(den) + Dv(num)/Dv(den), a term being 0
+ *                        where its denominator's derivative is 0
+ *   area(P)            = |Du(P) du ^ Dv(P) dv|, the micropolygon's area
+ *   calculatenormal(P) = Du(P) ^ Dv(P), the orientation of dPdu ^ dPdv
+ *                        (not flipped for ReverseOrientation) */
+#include "kernels_lanes.h"
+
+/* d(x)/d(axis) into out at every active lane; axis 0 = u, 1 = v.
+ * spacing: the du or dv slab (NULL: derivative 0). */
+static void diff(const VmCall *c, int axis, const float *x, int varying, float *out)
+{
+    const VmGrid *g = c->grid;
+    int n = c->n, nu = g->nu, nv = g->nv;
+    const int32_t *m = c->mask;
+    const float *sp = g->g[axis == 0 ? GL_du : GL_dv];
+    int topo = varying && nu > 0 && nv > 0 && (long)nu * nv == n && sp;
+    for (int k = 0; k < n; k++) {
+        if (!m[k])
+            continue;
+        float d = 0.0f;
+        if (topo) {
+            int i = k % nu, j = k / nu;
+            int pos = axis == 0 ? i : j, len = axis == 0 ? nu : nv;
+            int step = axis == 0 ? 1 : nu;
+            int lo = pos > 0 && m[k - step], hi = pos + 1 < len && m[k + step];
+            float h = sp[k];
+            if (h != 0.0f && isfinite(h)) {
+                if (lo && hi)
+                    d = (x[k + step] - x[k - step]) / (2.0f * h);
+                else if (hi)
+                    d = (x[k + step] - x[k]) / h;
+                else if (lo)
+                    d = (x[k] - x[k - step]) / h;
+            }
+        }
+        out[k] = d;
+    }
+}
+
+/* Du / Dv of a float or a triple (componentwise). */
+static void deriv_axis(VmCall *c, int axis)
+{
+    const VmSlab *a = &c->args[0];
+    for (int k = 0; k < c->res.ncomp; k++) {
+        float *out = CMP(c->res, k);
+        if (c->n == 1 && !a->varying) {
+            out[0] = 0.0f;
+            continue;
+        }
+        diff(c, axis, CMP(*a, k), a->varying, out);
+    }
+}
+
+void k_Du(VmCall *c) { deriv_axis(c, 0); }
+void k_Dv(VmCall *c) { deriv_axis(c, 1); }
+
+/* Deriv(num, den): num is float or triple, den float. Scratch holds the
+ * derivatives of den. */
+void k_Deriv(VmCall *c)
+{
+    const VmSlab *num = &c->args[0], *den = &c->args[1];
+    int n = c->n;
+    if (n == 1 && !num->varying) {
+        for (int k = 0; k < c->res.ncomp; k++)
+            CMP(c->res, k)[0] = 0.0f;
+        return;
+    }
+    float *ddu = c->scratch, *ddv = c->scratch + c->stride;
+    float *nu_ = c->scratch + 2 * c->stride, *nv_ = c->scratch + 3 * c->stride;
+    diff(c, 0, den->p, den->varying, ddu);
+    diff(c, 1, den->p, den->varying, ddv);
+    for (int k = 0; k < c->res.ncomp; k++) {
+        diff(c, 0, CMP(*num, k), num->varying, nu_);
+        diff(c, 1, CMP(*num, k), num->varying, nv_);
+        float *out = CMP(c->res, k);
+        for (int i = 0; i < n; i++) {
+            if (!c->mask[i])
+                continue;
+            float r = 0.0f;
+            if (ddu[i] != 0.0f)
+                r += nu_[i] / ddu[i];
+            if (ddv[i] != 0.0f)
+                r += nv_[i] / ddv[i];
+            out[i] = isfinite(r) ? r : 0.0f;
+        }
+    }
+}
+
+/* Du(P) and Dv(P) into six scratch slabs: pu x y z, pv x y z. */
+static void dP(VmCall *c, float *s)
+{
+    const VmSlab *P = &c->args[0];
+    for (int k = 0; k < 3; k++) {
+        diff(c, 0, CMP(*P, k), P->varying, s + k * c->stride);
+        diff(c, 1, CMP(*P, k), P->varying, s + (3 + k) * c->stride);
+    }
+}
+
+void k_area(VmCall *c)
+{
+    float *s = c->scratch, *out = c->res.p;
+    int st = c->stride;
+    if (c->n == 1 && !c->args[0].varying) {
+        out[0] = 0.0f;
+        return;
+    }
+    dP(c, s);
+    const float *du = c->grid->g[GL_du], *dv = c->grid->g[GL_dv];
+    for (int i = 0; i < c->n; i++) {
+        if (!c->mask[i])
+            continue;
+        float hu = du ? du[i] : 0.0f, hv = dv ? dv[i] : 0.0f;
+        float ax = s[i] * hu, ay = s[st + i] * hu, az = s[2 * st + i] * hu;
+        float bx = s[3 * st + i] * hv, by = s[4 * st + i] * hv, bz = s[5 * st + i] * hv;
+        float x = ay * bz - az * by, y = az * bx - ax * bz, z = ax * by - ay * bx;
+        float a = sqrtf(x * x + y * y + z * z);
+        out[i] = isfinite(a) ? a : 0.0f;
+    }
+}
+
+void k_calculatenormal(VmCall *c)
+{
+    float *s = c->scratch;
+    int st = c->stride;
+    if (c->n == 1 && !c->args[0].varying) {
+        for (int k = 0; k < 3; k++)
+            CMP(c->res, k)[0] = 0.0f;
+        return;
+    }
+    dP(c, s);
+    float *ox = CMP(c->res, 0), *oy = CMP(c->res, 1), *oz = CMP(c->res, 2);
+    for (int i = 0; i < c->n; i++) {
+        if (!c->mask[i])
+            continue;
+        float ax = s[i], ay = s[st + i], az = s[2 * st + i];
+        float bx = s[3 * st + i], by = s[4 * st + i], bz = s[5 * st + i];
+        ox[i] = ay * bz - az * by;
+        oy[i] = az * bx - ax * bz;
+        oz[i] = ax * by - ay * bx;
+    }
+}

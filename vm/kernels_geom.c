@@ -1,0 +1,170 @@
+/* kernels_geom.c: the geometry family of builtins: length, distance,
+ * normalize, faceforward, reflect, refract, fresnel, ptlined, rotate and
+ * the component access of triples. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+#include "kernels_lanes.h"
+
+/* ---- geometry -------------------------------------------------------- */
+
+KERNEL(k_length, PUT(o0, i, sqrtf(i0[i] * i0[i] + i1[i] * i1[i] + i2[i] * i2[i])))
+
+KERNEL(k_normalize,
+       float x = i0[i]; float y = i1[i]; float z = i2[i];
+       float l = sqrtf(x * x + y * y + z * z);
+       int32_t ok = vm_lane(l > 0.0f);
+       float inv = vm_blend(0.0f, 1.0f / vm_blend(1.0f, l, ok), ok);
+       PUT(o0, i, x * inv); PUT(o1, i, y * inv); PUT(o2, i, z * inv))
+
+/* faceforward(N, I): N turned to face against I, using N itself as the
+ * reference: N when I . N < 0, else -N.  N = i0..i2, I = i3..i5 */
+KERNEL(k_faceforward,
+       float d = i3[i] * i0[i] + i4[i] * i1[i] + i5[i] * i2[i];
+       float s = vm_blend(-1.0f, 1.0f, vm_lane(d < 0.0f));
+       PUT(o0, i, s * i0[i]); PUT(o1, i, s * i1[i]); PUT(o2, i, s * i2[i]))
+
+/* reflect(I, N) = I - 2 (I . N) N.  I = i0..i2, N = i3..i5 */
+KERNEL(k_reflect,
+       float d2 = 2.0f * (i0[i] * i3[i] + i1[i] * i4[i] + i2[i] * i5[i]);
+       PUT(o0, i, i0[i] - d2 * i3[i]); PUT(o1, i, i1[i] - d2 * i4[i]);
+       PUT(o2, i, i2[i] - d2 * i5[i]))
+
+/* rotate(Q, angle, P0, P1): Q turned by angle radians about the axis
+ * through P0 towards P1, right-handed (looking from P1 back to P0 a positive
+ * angle turns counter-clockwise), by Rodrigues' formula. A point is turned
+ * about the axis line; a vector or normal (rows v(vfpp), n(nfpp)) is a
+ * direction and is turned about the axis direction only (k0 = 0). An axis
+ * shorter than 1e-12 of the points' size leaves Q unchanged and warns once.
+ * Q = i0..i2, angle = i3, P0 = i4..i6, P1 = i7..i9. */
+KERNEL_LANES(k_rotate,
+    float ax = i7[i] - i4[i]; float ay = i8[i] - i5[i]; float az = i9[i] - i6[i];
+    float len2 = ax * ax + ay * ay + az * az;
+    float size2 = i4[i] * i4[i] + i5[i] * i5[i] + i6[i] * i6[i] +
+                  i7[i] * i7[i] + i8[i] * i8[i] + i9[i] * i9[i];
+    int32_t ok = vm_lane(len2 > 1e-24f * size2) & vm_lane(len2 > 0.0f);
+    acc_ |= ~ok & on_;
+    float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, len2, ok)), ok);
+    ax *= inv; ay *= inv; az *= inv;
+    float ox = k0 * i4[i]; float oy = k0 * i5[i]; float oz = k0 * i6[i];
+    float px = i0[i] - ox; float py = i1[i] - oy; float pz = i2[i] - oz;
+    float co = safe_cos(i3[i]); float si = safe_sin(i3[i]);
+    float dt = (ax * px + ay * py + az * pz) * (1.0f - co);
+    float rx = px * co + (ay * pz - az * py) * si + ax * dt + ox;
+    float ry = py * co + (az * px - ax * pz) * si + ay * dt + oy;
+    float rz = pz * co + (ax * py - ay * px) * si + az * dt + oz;
+    PUT(o0, i, vm_blend(i0[i], rx, ok));
+    PUT(o1, i, vm_blend(i1[i], ry, ok));
+    PUT(o2, i, vm_blend(i2[i], rz, ok)))
+
+void k_rotate(VmCall *c)
+{
+    float is_point = sl_builtins[c->row].sig[0] == 'p' ? 1.0f : 0.0f;
+    if (RUN_LANES(c, k_rotate, is_point, 0))
+        vm_call_warn_once(c, "rotate: axis from P0 to P1 has zero length; Q returned unchanged");
+}
+
+/* comp(v, i): component i of v, i clamped to 0..2 (NaN reads 0). */
+KERNEL(k_comp,
+       float k = i3[i];
+       PUT(o0, i, vm_blend(i0[i], vm_blend(i1[i], i2[i], vm_lane(k >= 2.0f)), vm_lane(k >= 1.0f))))
+
+KERNEL(k_xcomp, PUT(o0, i, i0[i]))
+KERNEL(k_ycomp, PUT(o0, i, i1[i]))
+KERNEL(k_zcomp, PUT(o0, i, i2[i]))
+
+
+/* distance(P, Q).  P = i0..i2, Q = i3..i5 */
+KERNEL(k_distance,
+       float dx = i0[i] - i3[i]; float dy = i1[i] - i4[i]; float dz = i2[i] - i5[i];
+       PUT(o0, i, sqrtf(dx * dx + dy * dy + dz * dz)))
+
+/* ptlined(P0, P1, Q): the distance from Q to the segment P0 P1 (to P0
+ * when the segment has zero length).  P0 = i0..i2, P1 = i3..i5, Q = i6..i8 */
+KERNEL(k_ptlined,
+       float ex = i3[i] - i0[i]; float ey = i4[i] - i1[i]; float ez = i5[i] - i2[i];
+       float qx = i6[i] - i0[i]; float qy = i7[i] - i1[i]; float qz = i8[i] - i2[i];
+       float len2 = ex * ex + ey * ey + ez * ez;
+       float t = (qx * ex + qy * ey + qz * ez) / vm_blend(1.0f, len2, vm_lane(len2 > 0.0f));
+       t = vm_blend(0.0f, clamp01(t), vm_lane(len2 > 0.0f));
+       float dx = qx - t * ex; float dy = qy - t * ey; float dz = qz - t * ez;
+       PUT(o0, i, sqrtf(dx * dx + dy * dy + dz * dz)))
+
+/* faceforward(N, I, Nref): N when I . Nref < 0, else -N.
+ * N = i0..i2, I = i3..i5, Nref = i6..i8 */
+KERNEL(k_faceforward3,
+       float d = i3[i] * i6[i] + i4[i] * i7[i] + i5[i] * i8[i];
+       float s = vm_blend(-1.0f, 1.0f, vm_lane(d < 0.0f));
+       PUT(o0, i, s * i0[i]); PUT(o1, i, s * i1[i]); PUT(o2, i, s * i2[i]))
+
+/* refract(I, N, eta) = eta I - (eta (I.N) + sqrt(k)) N with
+ * k = 1 - eta^2 (1 - (I.N)^2), as RISpec; 0 on total internal reflection
+ * (k < 0, or k overflowing). I and N are used as given (unit length for a
+ * unit result). */
+static inline float refract_k(float idn, float eta) { return 1.0f - eta * eta * (1.0f - idn * idn); }
+
+#define REFRACT_INTO(ox, oy, oz, ix, iy, iz, nx, ny, nz, eta)                 \
+    float idn_ = ix * nx + iy * ny + iz * nz;                                 \
+    float k_ = refract_k(idn_, eta);                                          \
+    int32_t ok_ = vm_lane(k_ >= 0.0f) & vm_lane(k_ <= FLT_MAX);               \
+    float b_ = eta * idn_ + sqrtf(vm_blend(0.0f, k_, ok_));                   \
+    float ox = vm_blend(0.0f, eta * ix - b_ * nx, ok_);                       \
+    float oy = vm_blend(0.0f, eta * iy - b_ * ny, ok_);                       \
+    float oz = vm_blend(0.0f, eta * iz - b_ * nz, ok_)
+
+/* I = i0..i2, N = i3..i5, eta = i6 */
+KERNEL(k_refract,
+       REFRACT_INTO(tx, ty, tz, i0[i], i1[i], i2[i], i3[i], i4[i], i5[i], i6[i]);
+       PUT(o0, i, tx); PUT(o1, i, ty); PUT(o2, i, tz))
+
+/* fresnel(I, N, eta, Kr, Kt [, R, T]): the reflected and transmitted
+ * fractions of unpolarised light by the Fresnel equations for a
+ * dielectric, eta the ratio of the index on I's side to the index
+ * entered. The angle comes from the normalised I and N, with
+ * cos(i) = |I.N| (a back-facing N is taken as facing I); under total
+ * internal reflection, or at exactly grazing incidence with eta = 1,
+ * Kr = 1; a negative eta reads as |eta|. Kt = 1 - Kr. R and T are reflect(I, N) and refract(I, N, eta)
+ * of the arguments as given. Zero-length I or N read as grazing. */
+static inline float fresnel_kr(float ix, float iy, float iz, float nx, float ny, float nz, float eta)
+{
+    eta = fabsf(eta);
+    float li = ix * ix + iy * iy + iz * iz, ln = nx * nx + ny * ny + nz * nz;
+    float den = sqrtf(li * ln);
+    float ci = den > 0.0f ? fabsf(ix * nx + iy * ny + iz * nz) / den : 0.0f;
+    ci = fmin_(ci, 1.0f);
+    float st2 = eta * eta * (1.0f - ci * ci);
+    if (!(st2 < 1.0f))
+        return isnan(st2) ? st2 : 1.0f;
+    float ct = sqrtf(1.0f - st2);
+    float ds = eta * ci + ct, dp = ci + eta * ct;
+    float rs = ds != 0.0f ? (eta * ci - ct) / ds : 1.0f;
+    float rp = dp != 0.0f ? (ci - eta * ct) / dp : 1.0f;
+    return fmin_(0.5f * (rs * rs + rp * rp), 1.0f);
+}
+
+/* outputs Kr = o0, Kt = o1 */
+KERNEL(k_fresnel,
+       float kr = fresnel_kr(i0[i], i1[i], i2[i], i3[i], i4[i], i5[i], i6[i]);
+       PUT(o0, i, kr); PUT(o1, i, 1.0f - kr))
+
+/* outputs Kr = o0, Kt = o1, R = o2..o4, T = o5..o7 */
+KERNEL(k_fresnel_rt,
+       float kr = fresnel_kr(i0[i], i1[i], i2[i], i3[i], i4[i], i5[i], i6[i]);
+       PUT(o0, i, kr); PUT(o1, i, 1.0f - kr);
+       float d2 = 2.0f * (i0[i] * i3[i] + i1[i] * i4[i] + i2[i] * i5[i]);
+       PUT(o2, i, i0[i] - d2 * i3[i]); PUT(o3, i, i1[i] - d2 * i4[i]);
+       PUT(o4, i, i2[i] - d2 * i5[i]);
+       REFRACT_INTO(tx, ty, tz, i0[i], i1[i], i2[i], i3[i], i4[i], i5[i], i6[i]);
+       PUT(o5, i, tx); PUT(o6, i, ty); PUT(o7, i, tz))
+
+/* setxcomp(P, x) ...: the output argument is read and written: P = o0..o2,
+ * the value i0. setcomp(P, k, x): component k (clamped to 0..2, NaN
+ * reads 0, as comp) set to x = i1, k = i0. */
+KERNEL(k_setxcomp, PUT(o0, i, i0[i]))
+KERNEL(k_setycomp, PUT(o1, i, i0[i]))
+KERNEL(k_setzcomp, PUT(o2, i, i0[i]))
+KERNEL(k_setcomp,
+       float k = i0[i]; float x = i1[i];
+       int32_t c2 = vm_lane(k >= 2.0f), c1 = vm_lane(k >= 1.0f) & ~c2, c0 = ~(c1 | c2);
+       PUT(o0, i, vm_blend(o0[i], x, c0)); PUT(o1, i, vm_blend(o1[i], x, c1));
+       PUT(o2, i, vm_blend(o2[i], x, c2)))

@@ -1,0 +1,125 @@
+/* kernels_lanes.h: the lane machinery the kernel files (kernels.c and
+ * kernels_*.c) share, and the declaration of every kernel, expanded from
+ * stdlib/builtins.def. Nothing outside the kernel files includes it.
+ *
+ * A kernel's lane loop is written once, with KERNEL, as a body over flat
+ * component slabs: o0..o7 are the components of the result and then of the
+ * output arguments, i0..i15 those of the input arguments in order (x y z
+ * for a triple; strings take no slot, a kernel reads them from c->args).
+ * KERNEL generates three lane functions from the body: an unmasked one for
+ * a call with all lanes on, a masked twin whose stores (PUT) blend under
+ * the lane mask, and a plain one for a uniform call (one lane, unaligned).
+ * The lane functions take every slab as a restrict, 64-byte aligned
+ * parameter, which is what lets gcc's vectoriser take the loops at -O2.
+ * Two per-call constants reach the body: k0 (float) and u0 (uint32), which
+ * a kernel written with KERNEL_LANES sets from its string arguments or its
+ * signature before it calls vm_run_lanes. */
+#ifndef VM_KERNELS_LANES_H
+#define VM_KERNELS_LANES_H
+
+#include <math.h>
+#include "../stdlib/builtins.h"
+#include "kernels.h"
+
+#define B(name, sig, kernel, flags) void kernel(VmCall *c);
+#include "../stdlib/builtins.def"
+#undef B
+
+/* Component k of slab a. */
+#define CMP(a, k) ((a).p + (size_t)(k) * (size_t)(a).cs)
+
+#define PUT(d, i, v) ((d)[i] = vm_blend((d)[i], (v), on_))
+
+static inline float fmin_(float a, float b) { return a < b ? a : b; }
+static inline float fmax_(float a, float b) { return a > b ? a : b; }
+
+#define LANE_PARAMS                                                           \
+    float *restrict o0_, float *restrict o1_, float *restrict o2_,            \
+        float *restrict o3_, float *restrict o4_, float *restrict o5_,        \
+        float *restrict o6_, float *restrict o7_,                             \
+        const float *restrict i0_, const float *restrict i1_,                 \
+        const float *restrict i2_, const float *restrict i3_,                 \
+        const float *restrict i4_, const float *restrict i5_,                 \
+        const float *restrict i6_, const float *restrict i7_,                 \
+        const float *restrict i8_, const float *restrict i9_,                 \
+        const float *restrict i10_, const float *restrict i11_,               \
+        const float *restrict i12_, const float *restrict i13_,               \
+        const float *restrict i14_, const float *restrict i15_,               \
+        const int32_t *restrict m_, int n, float k0, uint32_t u0
+
+#define LANE_SLABS(AL)                                                        \
+    float *o0 = AL(o0_), *o1 = AL(o1_), *o2 = AL(o2_), *o3 = AL(o3_);         \
+    float *o4 = AL(o4_), *o5 = AL(o5_), *o6 = AL(o6_), *o7 = AL(o7_);         \
+    const float *i0 = AL(i0_), *i1 = AL(i1_), *i2 = AL(i2_), *i3 = AL(i3_);   \
+    const float *i4 = AL(i4_), *i5 = AL(i5_), *i6 = AL(i6_), *i7 = AL(i7_);   \
+    const float *i8 = AL(i8_), *i9 = AL(i9_), *i10 = AL(i10_);                \
+    const float *i11 = AL(i11_), *i12 = AL(i12_), *i13 = AL(i13_);            \
+    const float *i14 = AL(i14_), *i15 = AL(i15_);                             \
+    (void)o0; (void)o1; (void)o2; (void)o3; (void)o4; (void)o5; (void)o6;     \
+    (void)o7; (void)i0; (void)i1; (void)i2; (void)i3; (void)i4; (void)i5;     \
+    (void)i6; (void)i7; (void)i8; (void)i9; (void)i10; (void)i11; (void)i12;  \
+    (void)i13; (void)i14; (void)i15; (void)k0; (void)u0
+
+#define AS_IS(p) (p)
+
+typedef int32_t (*LaneFn)(LANE_PARAMS);
+
+/* The body may OR lane flags into acc_ (returned to the kernel). */
+#define KERNEL_LANES(name, ...)                                               \
+    static int32_t name##_lanes(LANE_PARAMS)                                  \
+    {                                                                         \
+        LANE_SLABS(VM_ALIGNED);                                               \
+        const int32_t *m = VM_ALIGNED(m_);                                    \
+        int32_t acc_ = 0;                                                     \
+        VM_FOR(i, n, const int32_t on_ = m[i]; __VA_ARGS__);                  \
+        return acc_;                                                          \
+    }                                                                         \
+    static int32_t name##_lanes_on(LANE_PARAMS)                               \
+    {                                                                         \
+        LANE_SLABS(VM_ALIGNED);                                               \
+        int32_t acc_ = 0;                                                     \
+        VM_FOR(i, n, const int32_t on_ = -1; __VA_ARGS__);                    \
+        return acc_;                                                          \
+    }                                                                         \
+    static int32_t name##_lanes_one(LANE_PARAMS)                              \
+    {                                                                         \
+        LANE_SLABS(AS_IS);                                                    \
+        int32_t acc_ = 0;                                                     \
+        for (int i = 0; i < n; i++) {                                         \
+            const int32_t on_ = -1;                                           \
+            __VA_ARGS__;                                                      \
+        }                                                                     \
+        return acc_;                                                          \
+    }
+
+/* Runs the lane functions of name with the constants k0, u0. */
+#define RUN_LANES(c, name, k0, u0)                                            \
+    vm_run_lanes((c), name##_lanes_on, name##_lanes, name##_lanes_one, (k0), (u0))
+
+#define KERNEL(name, ...)                                                     \
+    KERNEL_LANES(name, __VA_ARGS__)                                           \
+    void name(VmCall *c) { RUN_LANES(c, name, 0.0f, 0); }
+
+/* Splits the call's slabs into output and input components and runs the
+ * right lane function; returns the body's OR of flags. Slots beyond the
+ * call's components are NULL. */
+int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, uint32_t u0);
+
+/* The lane loop of kernels written by hand, masked and unmasked. */
+#define KLOOP(c, i, ...)                                                      \
+    do {                                                                      \
+        const int32_t *m_ = (c)->mask;                                        \
+        if ((c)->all_on) {                                                    \
+            VM_FOR(i, (c)->n, const int32_t on_ = -1; __VA_ARGS__);           \
+        } else {                                                              \
+            VM_FOR(i, (c)->n, const int32_t on_ = m_[i]; __VA_ARGS__);        \
+        }                                                                     \
+    } while (0)
+
+/* Robust scalar math every family uses. */
+static inline float safe_sqrt(float x) { return sqrtf(vm_blend(0.0f, x, vm_lane(x > 0.0f))); }
+static inline float safe_cos(float x) { return isfinite(x) ? cosf(x) : 0.0f; }
+static inline float safe_sin(float x) { return isfinite(x) ? sinf(x) : 0.0f; }
+static inline float clamp01(float x) { return fmin_(fmax_(x, 0.0f), 1.0f); }
+
+#endif
