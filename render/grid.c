@@ -260,6 +260,13 @@ static void edge_walk(EdgeWalk *w, float l, float r, const float Pl[3], const fl
     EdgeLine *e = w->e;
     if (!(r > e->a && l < e->b))
         return;
+    if (e->n >= GRID_EDGE_MAX_LEAVES) {
+        /* full (extreme geometry): the last leaf absorbs the rest of the line */
+        EdgeLeaf *f = &e->leaf[e->n - 1];
+        f->r = r;
+        memcpy(f->Pr, Pr, sizeof f->Pr);
+        return;
+    }
     float m = 0.5f * (l + r), Pm[3], Rm[3];
     line_point(w, m, Pm, Rm);
     int leaf = level >= GRID_EDGE_MAX_LEVEL || e->n >= GRID_EDGE_MAX_LEAVES - 1 ||

@@ -16,6 +16,7 @@
 #define RENDER_GRID_H
 
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include "prim.h"
@@ -123,6 +124,8 @@ typedef struct {
     SL_BUF(char *) seen;     /* "file\nline\nmessage" keys already reported */
     FILE *err, *out;         /* stderr and stdout unless a test redirects them */
     int nwarnings;
+    atomic_int failed;       /* a shader stopped with an error: the render cannot
+                                be right, so the workers take no more buckets */
 } ShadeShared;
 
 void grid_shared_init(ShadeShared *sh);

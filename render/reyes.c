@@ -204,6 +204,34 @@ static void push_split(Worker *w, const PrimPiece *pc, int dir)
     w->st.prims_split++;
 }
 
+/* The parametric direction along which a piece that crosses the eye plane
+ * changes depth most (summed over a 3 x 3 lattice). Splitting across it
+ * separates what lies in front of the camera from what lies behind in a few
+ * steps, each leaving one piece still crossing: an "infinite" ground plane
+ * under the camera needs about log2(its size / the view's near reach). */
+#define PRIM_MAX_PIECES 20000   /* per primitive per bucket; a normal one needs tens */
+
+static int depth_split_dir(const PrimPiece *pc)
+{
+    float z[3][3];
+    for (int j = 0; j < 3; j++)
+        for (int i = 0; i < 3; i++) {
+            PrimPoint pt;
+            float c[3];
+            prim_eval(pc->prim, pc->u0 + 0.5f * (float)i * (pc->u1 - pc->u0),
+                      pc->v0 + 0.5f * (float)j * (pc->v1 - pc->v0), &pt);
+            mat4_point(&pc->prim->obj_to_camera, pt.P, c);
+            z[j][i] = c[2];
+        }
+    float du = 0.0f, dv = 0.0f;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 2; b++) {
+            du += fabsf(z[a][b + 1] - z[a][b]);
+            dv += fabsf(z[b + 1][a] - z[b][a]);
+        }
+    return du >= dv ? 0 : 1;
+}
+
 /* The rectangle of raster positions whose micropolygons bucket b samples:
  * its pixels, the filter's reach and one pixel of slack. */
 static void bucket_region(const Reyes *R, int b, float reg[4], int pix[4])
@@ -394,9 +422,21 @@ static void render_prim(Worker *w, const Prim *p, const float reg[4])
     float rate = p->attr ? p->attr->shading_rate : 1.0f;
     w->stack.len = 0;
     SL_PUSH(w->stack, prim_piece_whole(p));
+    long pieces = 0;
     while (w->stack.len) {
         PrimPiece pc = w->stack.data[--w->stack.len];
         double t0 = now();
+        if (++pieces > PRIM_MAX_PIECES) {
+            /* geometry beyond float range or a degenerate view: give up on
+             * this primitive in this bucket rather than hang */
+            char msg[160];
+            snprintf(msg, sizeof msg, "a primitive needs more than %d pieces to dice in one "
+                     "bucket (extreme size or view); the rest is dropped", PRIM_MAX_PIECES);
+            grid_warn_once(&w->R->shared, VM_DIAG_WARNING, p->attr ? p->attr->source_file : NULL,
+                           p->attr ? p->attr->source_line : 0, msg);
+            w->stack.len = 0;
+            break;
+        }
         float bmin[3], bmax[3];
         prim_bound(&pc, bmin, bmax);
         if (!grid_camera_box_visible(cam, bmin, bmax, reg[0], reg[1], reg[2], reg[3])) {
@@ -408,7 +448,7 @@ static void render_prim(Worker *w, const Prim *p, const float reg[4])
         float lu, lv;
         int front = grid_dice_rate(&pc, cam, rate, &nu, &nv, &lu, &lv);
         if (pc.depth < PRIM_MAX_SPLIT_DEPTH && (!front || (int64_t)nu * nv > GRID_MAX_MICROPOLYS)) {
-            push_split(w, &pc, lu >= lv ? 0 : 1);
+            push_split(w, &pc, front ? (lu >= lv ? 0 : 1) : depth_split_dir(&pc));
             w->st.t_dice += now() - t0;
             continue;
         }
@@ -440,7 +480,7 @@ static void *worker_main(void *arg)
     Worker *w = arg;
     for (;;) {
         int b = atomic_fetch_add(&w->R->next, 1);
-        if (b >= w->R->nbuckets)
+        if (b >= w->R->nbuckets || atomic_load(&w->R->shared.failed))
             break;
         render_bucket(w, b);
     }

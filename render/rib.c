@@ -811,6 +811,11 @@ static void req_format(Rib *r, const RibArgs *a)
         rib_error(r, r->req_line, "'Format' resolution %gx%g out of range", v[0], v[1]);
         return;
     }
+    /* the film holds 4 floats a pixel: keep it to 4 GiB */
+    if ((double)lroundf(v[0]) * (double)lroundf(v[1]) > (double)(1 << 28)) {
+        rib_error(r, r->req_line, "'Format' %gx%g has more than %d pixels", v[0], v[1], 1 << 28);
+        return;
+    }
     r->scene->opt.xres = (int)lroundf(v[0]);
     r->scene->opt.yres = (int)lroundf(v[1]);
     r->scene->opt.pixel_aspect = v[2] > 0 ? v[2] : 1.0f;
@@ -862,6 +867,13 @@ static void req_screenwindow(Rib *r, const RibArgs *a)
         return;
     if (!(v[0] < v[1] && v[2] < v[3])) {
         rib_error(r, r->req_line, "'ScreenWindow' is empty");
+        return;
+    }
+    /* float raster maths needs the window to be resolvable */
+    if (!(v[1] - v[0] >= 1e-6f && v[3] - v[2] >= 1e-6f) || !(v[1] - v[0] <= 1e15f) ||
+        !(v[3] - v[2] <= 1e15f)) {
+        rib_error(r, r->req_line, "'ScreenWindow' %g %g %g %g is too small or too large", v[0],
+                  v[1], v[2], v[3]);
         return;
     }
     Options *o = &r->scene->opt;

@@ -90,8 +90,10 @@ static void svc_rayhittest(void *host, const VmRayBatch *rays, VmRayHits *out)
 static void svc_diag(void *host, VmDiagLevel level, const char *file, int line, const char *msg)
 {
     ShadeHost *h = host;
-    if (level == VM_DIAG_ERROR)
+    if (level == VM_DIAG_ERROR) {
         h->shader_errors++;
+        atomic_store(&h->shared->failed, 1);
+    }
     grid_warn_once(h->shared, level, file ? file : "<shader>", line, msg);
 }
 
@@ -194,8 +196,10 @@ int grid_shade(ShadeHost *h, Grid *g, const Prim *p, SlArena *a)
                   : h->trace ? trace_default_bias(h->trace) : 0.0f;
         uint64_t errors = h->shader_errors;
         rc = vm_run(h->exec, at->surface, &vg);
-        if (rc < 0 && h->shader_errors == errors)
+        if (rc < 0 && h->shader_errors == errors) {
             h->shader_errors++;
+            atomic_store(&h->shared->failed, 1);
+        }
     } else {
         default_surface(g);
     }

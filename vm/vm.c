@@ -34,7 +34,9 @@
  * whatever the grid size: a uniform while(1) stops after 2e8 dispatches
  * (well under a second), a varying loop on a 4096-point grid after ~8e5
  * instructions (~3e9 lane operations, a few seconds). A 1024-sample
- * occlusion loop on 4096 points costs 7e6. */
+ * occlusion loop on 4096 points costs 7e6 for its instructions; each ray
+ * a shader traces adds 16 (op_call), so 1024 samples on 256 points add
+ * 4e6 and a loop that traces forever stops after ~1e7 rays. */
 #define VM_DEFAULT_INSN_LIMIT 200000000u
 
 /* ---- memory ----------------------------------------------------------- */
@@ -569,6 +571,9 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         wide |= sh->varying[o[2 + i]];
     if (wide && r->active == 0)
         return;
+    /* a traced ray costs the runaway budget about what 16 lane-instructions do */
+    if (sl_builtins[row].flags & BF_TRACE)
+        r->work += 16u * (unsigned)r->active;
     VmSlab args[VM_MAX_CALL_ARGS];
     float *bc = r->bcast;
     for (int i = 0; i < nargs; i++) {

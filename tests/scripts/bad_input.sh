@@ -30,3 +30,10 @@ expect slc_empty_file nonzero 'empty\.sl.*error' -- "$SLC" "$BAD/empty.sl"
 expect slc_binary_garbage nonzero 'binary\.sl:[0-9]+:[0-9]+: error' -- "$SLC" "$BAD/binary.sl"
 expect slc_unterminated_comment nonzero 'unterminated_comment\.sl:1:1: error: unterminated comment' -- "$SLC" "$BAD/unterminated_comment.sl"
 expect slc_duplicate_shader nonzero 'duplicate\.sl:2:[0-9]+: error' -- "$SLC" -o "$TMP/d.slo" "$BAD/duplicate.sl"
+printf 'Format 65536 65536 1\nDisplay "o.exr" "openexr" "rgb"\nWorldBegin\nWorldEnd\n' > "$TMP/big.rib"
+expect rib_format_too_large nonzero 'big\.rib:1: error: .Format' -- "$RENDRIB" big.rib
+printf 'ScreenWindow -1e-30 1e-30 -1e-30 1e-30\nDisplay "o.exr" "openexr" "rgb"\nWorldBegin\nWorldEnd\n' > "$TMP/sw.rib"
+expect rib_screenwindow_degenerate nonzero 'sw\.rib:1: error: .ScreenWindow' -- "$RENDRIB" sw.rib
+# A loop that traces rays forever is stopped too, and the render stops with it.
+printf 'Format 8 6 1\nDisplay "inf.exr" "openexr" "rgb"\nTranslate 0 0 5\nWorldBegin\nSurface "occlusion" "float samples" [1e38]\nSphere 1 -1 1 360\nWorldEnd\n' > "$TMP/inf.rib"
+expect vm_runaway_tracing_loop nonzero 'occlusion\.sl:[0-9]+: error: runaway loop' -- "$RENDRIB" inf.rib

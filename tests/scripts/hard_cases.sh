@@ -19,11 +19,16 @@ if render null_axis.rib; then
     else fail null_axis_one_warning "warnings $nw, naming occlusion.sl:$line $named, nonfinite $nf" "$(cat "$TMP/err")"; fi
 else fail null_axis_one_warning "render failed: $(cat "$TMP/err")"; fi
 
-# Every ray blocked: normalize(0) = 0, the bent pass stays finite.
+# Every ray blocked: normalize(0) = 0, so the bent pass is (0 - N + 1) / 2
+# with N facing the camera at the centre of the sphere: blue near 1, red
+# and green near 0.5. The renderer would replace a NaN by 0 with a
+# "non-finite" warning: there must be none.
 if render all_blocked.rib; then
-    nf=$(stat all_blocked.exr nonfinite); mx=$(stat all_blocked.exr max)
-    if [ "$nf" = 0 ] && [ -n "$mx" ]; then pass all_blocked_finite
-    else fail all_blocked_finite "nonfinite $nf max $mx"; fi
+    nf=$(stat all_blocked.exr nonfinite); r=$(stat all_blocked.exr mean_r)
+    g=$(stat all_blocked.exr mean_g); b=$(stat all_blocked.exr mean_b)
+    ok=$(awk -v r="$r" -v g="$g" -v b="$b" 'BEGIN { print (r > 0.45 && r < 0.55 && g > 0.45 && g < 0.55 && b > 0.85) ? 1 : 0 }')
+    if [ "$nf" = 0 ] && [ "$ok" = 1 ] && ! grep -q 'non-finite' "$TMP/err"; then pass all_blocked_finite
+    else fail all_blocked_finite "nonfinite $nf, means $r $g $b (want ~0.5 0.5 >0.85)" "$(cat "$TMP/err")"; fi
 else fail all_blocked_finite "render failed: $(cat "$TMP/err")"; fi
 
 # Bent normals point away from the occluder (sphere at x = 0): red < 0.5 on
@@ -52,3 +57,37 @@ else fail no_bvh_without_tracing "$(cat "$TMP/err")"; fi
 if render flat_plane.rib --stats && grep -Eq 'BVH triangles +[1-9]' "$TMP/err"; then
     pass bvh_built_for_tracing
 else fail bvh_built_for_tracing "$(cat "$TMP/err")"; fi
+
+# Scenes that once broke the dicer: a ground plane far larger than the view
+# keeps its near half, a polygon at 1e30 and a sphere of radius 1e30 around
+# the camera finish with a warning instead of crashing or hanging.
+cat > "$TMP/huge_ground.rib" <<'RIB'
+Format 64 48 1
+Projection "perspective" "fov" [40]
+Display "huge_ground.exr" "openexr" "rgb"
+Rotate -10 1 0 0
+Translate 0 -1 5
+WorldBegin
+Surface "matte"
+Polygon "P" [-1e6 0 -1e6 -1e6 0 1e6 1e6 0 1e6 1e6 0 -1e6]
+WorldEnd
+RIB
+if (cd "$TMP" && timeout 20 "$RENDRIB" huge_ground.rib 2>"$TMP/err"); then
+    mn=$(stat huge_ground.exr min 0 36 64 48)
+    awk -v m="$mn" 'BEGIN { exit !(m > 0.3) }' && pass huge_ground_plane_near_half ||
+        fail huge_ground_plane_near_half "bottom rows min $mn (want the lit plane, > 0.3)"
+else fail huge_ground_plane_near_half "render failed or hung: $(cat "$TMP/err")"; fi
+cat > "$TMP/extreme.rib" <<'RIB'
+Format 16 12 1
+Display "extreme.exr" "openexr" "rgb"
+Translate 0 0 5
+WorldBegin
+Surface "matte"
+Polygon "P" [-1e30 -1e30 0 1e30 -1e30 0 1e30 1e30 0 -1e30 1e30 0]
+Sphere 1e30 -1e30 1e30 360
+WorldEnd
+RIB
+(cd "$TMP" && timeout 20 "$RENDRIB" extreme.rib 2>"$TMP/err")
+rc=$?
+if [ $rc -eq 0 ] && [ "$(stat extreme.exr nonfinite)" = 0 ]; then pass extreme_geometry_terminates
+else fail extreme_geometry_terminates "status $rc" "$(tail -n 3 "$TMP/err")"; fi

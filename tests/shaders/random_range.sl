@@ -1,4 +1,6 @@
-// random() is varying, in [0,1), and differs between calls and points.
+// random() is in [0,1) and two calls at one point differ. (That points
+// differ, and that values repeat on any thread, is test_kernels'
+// random_determinism.)
 // grid: 64
 // expect: ok
 surface random_range()
