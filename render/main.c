@@ -50,7 +50,9 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             "  BVH triangles   %s\n"
             "  threads         %12d\n"
             "  time (s): parse %.3f  bvh %.3f  dice %.3f  shade %.3f  trace %.3f  hide %.3f"
-            "  filter %.3f  output %.3f  total %.3f\n",
+            "  filter %.3f  output %.3f  total %.3f\n"
+            "  (dice, shade, trace, hide and filter are summed over threads; trace is the part\n"
+            "   of shade spent in ray queries; total is elapsed time)\n",
             rr->file, (unsigned long long)st->grids, (unsigned long long)st->micropolygons,
             (unsigned long long)st->shaded_points, (unsigned long long)st->rays, bvh,
             st->threads, st->t_parse, st->t_bvh, st->t_dice, st->t_shade, st->t_trace, st->t_hide,
