@@ -36,6 +36,8 @@
     X(ND_BLOCK,    "block")    /* { list } */                                \
     X(ND_DECL,     "decl")     /* list of ND_VARDECL; is_extern: no new Vars */ \
     X(ND_FUNC,     "func")     /* a nested function definition: func */      \
+    X(ND_LIGHTLOOP,"lightloop") /* str(list) a [else b]: illuminance, illuminate, \
+                                   solar, gather */                          \
     X(ND_VARDECL,  "vardecl")  /* str = name, a = initialiser; var */        \
     X(ND_IF,       "if")       /* if (a) b else c */                         \
     X(ND_FOR,      "for")      /* for (a; b; c) d */                         \

@@ -17,7 +17,20 @@
  * rather than case by case.
  *
  * The type SLT_COUNT marks an expression that already produced an error;
- * it converts silently to anything so one mistake gives one message. */
+ * it converts silently to anything so one mistake gives one message.
+ *
+ * Arrays: a Var has an arraylen; an array name may stand alone only where
+ * a whole array is meant (an index's base, whole-array assignment and
+ * initialisation, an array argument, arraylength, which becomes a
+ * constant); anywhere else it is an error. A nested function is checked
+ * where it is defined, in a scope whose variables beyond its own are
+ * reached only through extern. `color "hsv" (...)` and its kin become
+ * calls of ctransform (transform, vtransform, ntransform).
+ *
+ * After a clean check, one walk per function gives the warnings: unused
+ * shader parameters and locals read before any assignment could have set
+ * them. Misspelt names get a "did you mean" from the names in scope, the
+ * globals, the functions and the builtin table. */
 #include <string.h>
 #include "ast.h"
 
@@ -53,6 +66,7 @@ static Node *check_expr(Checker *k, Node *n, SlType want);
 static void check_stmt(Checker *k, Node *n);
 static void check_extern(Checker *k, Node *n);
 static void check_nested(Checker *k, Node *n);
+static Node *check_call(Checker *k, Node *n, SlType want);
 
 static int is_triple(SlType t) { return t < SLT_COUNT && sl_type_kind(t) == SLK_TRIPLE; }
 static int is_spatial(SlType t) { return t == SLT_POINT || t == SLT_VECTOR || t == SLT_NORMAL; }
@@ -681,6 +695,53 @@ static Node *check_cast(Checker *k, Node *n)
     return n;
 }
 
+static int builtin_named(const char *name)
+{
+    for (int row = 0; row < sl_builtin_count; row++)
+        if (!strcmp(sl_builtins[row].name, name))
+            return 1;
+    return 0;
+}
+
+static Node *str_node(Checker *k, const Node *at, const char *text)
+{
+    Node *s = sl_arena_alloc(&k->c->arena, sizeof *s);
+    s->kind = ND_STR;
+    s->loc = at->loc;
+    s->str = text;
+    s->row = -1;
+    s->height = 1;
+    return s;
+}
+
+/* `point "world" (x, y, z)`, `color "hsv" (h, s, v)`: the components are
+ * in the named space; the value is them brought to "current" (or "rgb"):
+ * transform("world", "current", point(x, y, z)), and ctransform,
+ * vtransform, ntransform likewise. */
+static Node *check_space_ctor(Checker *k, Node *n)
+{
+    const char *fname = n->ctype == SLT_POINT ? "transform" : n->ctype == SLT_VECTOR ? "vtransform"
+                      : n->ctype == SLT_NORMAL ? "ntransform" : "ctransform";
+    if (!builtin_named(fname)) {
+        err(k, &n->loc, "'%s \"%s\" (...)' needs the builtin '%s', which this build lacks",
+            tn(n->ctype), n->str, fname);
+        n->type = T_ERR;
+        return n;
+    }
+    Node *value = sl_arena_alloc(&k->c->arena, sizeof *value);
+    *value = *n;
+    value->str = NULL;
+    value->next = NULL;
+    Node *from = str_node(k, n, n->str);
+    from->next = str_node(k, n, n->ctype == SLT_COLOR ? "rgb" : "current");
+    from->next->next = value;
+    n->kind = ND_CALL;
+    n->str = fname;
+    n->list = from;
+    n->height++;
+    return check_call(k, n, n->ctype);
+}
+
 static Node *check_ctor(Checker *k, Node *n)
 {
     n->type = n->ctype;
@@ -689,12 +750,8 @@ static Node *check_ctor(Checker *k, Node *n)
         n->type = T_ERR;
         return n;
     }
-    if (n->str) {
-        err(k, &n->loc, "coordinate-system transforms ('%s \"%s\" (...)') are not supported yet",
-            tn(n->ctype), n->str);
-        n->type = T_ERR;
-        return n;
-    }
+    if (n->str)
+        return check_space_ctor(k, n);
     Node **link = &n->list;
     int i = 0;
     while (*link) {
@@ -906,6 +963,21 @@ static void check_stmt(Checker *k, Node *n)
         break;
     case ND_FUNC:
         check_nested(k, n);
+        break;
+    case ND_LIGHTLOOP:
+        err(k, &n->loc, "'%s' is not supported yet (the VM has no light loop)", n->str);
+        for (Node *a = n->list; a; a = a->next)
+            check_expr(k, a, SLT_VOID);
+        k->loops++;
+        push_scope(k);
+        check_stmt(k, n->a);
+        pop_scope(k);
+        if (n->b) {
+            push_scope(k);
+            check_stmt(k, n->b);
+            pop_scope(k);
+        }
+        k->loops--;
         break;
     case ND_IF:
         n->a = check_cond(k, n->a);

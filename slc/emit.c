@@ -42,7 +42,8 @@
  * retargeting `op T ...; mov X T` into `op X ...` (never when X is also a
  * source: kernels take restrict pointers), removal of pure instructions
  * whose result nobody reads (temporaries and unread locals), removal of
- * jumps to the next instruction, and compaction of the register table and
+ * jumps to the next instruction, register reuse by liveness among
+ * temporaries (reuse_registers), and compaction of the register table and
  * of the needs mask to what live code uses. */
 #include <string.h>
 #include "ast.h"
@@ -1035,6 +1036,153 @@ static void remove_null_jumps(Emit *e)
     }
 }
 
+/* Register reuse by liveness. A temporary written by exactly one
+ * instruction and read only after it lives from that write to its last
+ * read, widened to the whole of any loop its range crosses into or out of
+ * (a back edge carries values around). Temporaries of one type and
+ * storage whose ranges do not meet share a register, handed out by a
+ * linear scan in code order. Temporaries with several writes (the result
+ * of ?:, mask registers that accumulate) keep their own: a write under a
+ * partial run mask leaves the other lanes as they were, so such a
+ * register is never free between its writes. Ranges are closed, so an
+ * instruction never gets a destination equal to one of its sources. */
+typedef struct {
+    int def, first_use, last_use, ndefs, bad;
+} Range;
+
+/* Which operands instruction in writes (1) and reads (2), by position. */
+static int operand_role(const Emit *e, const Insn *in, int j)
+{
+    switch (in->op) {
+    case OP_MASK_GET: case OP_MASK_ZERO:
+        return 1;
+    case OP_MASK_ADDTO: case OP_SETCOMP:
+        return j == 0 ? 3 : 2;
+    case OP_CALL: {
+        if (j == 1)
+            return 1;
+        int row = e->imports.data[e->ops.data[in->ops]];
+        SlSignature sig;
+        if (j >= 2 && sl_builtin_signature(row, &sig) == 0 && j - 2 < sig.nargs &&
+            sig.is_output[j - 2])
+            return 3;
+        return 2;
+    }
+    default:
+        return j == dst_operand(in->op) ? 1 : 2;
+    }
+}
+
+static void reuse_registers(Emit *e)
+{
+    int nregs = e->regs.len, n = e->code.len;
+    Range *rg = sl_malloc(sizeof *rg * (size_t)(nregs + 1));
+    for (int r = 0; r < nregs; r++)
+        rg[r] = (Range){-1, -1, -1, 0, e->is_temp.data[r] != 1};
+    for (int i = 0; i < n; i++) {
+        const Insn *in = &e->code.data[i];
+        if (in->dead)
+            continue;
+        const uint32_t *o = operands(e, in);
+        for (int j = 0; j < in->nops; j++) {
+            if (operand_format(in->op, j) != 'R' || o[j] == VM_NO_REG)
+                continue;
+            Range *x = &rg[o[j]];
+            int role = operand_role(e, in, j);
+            if (role & 1) {
+                if (x->ndefs++ == 0)
+                    x->def = i;
+                if (x->first_use >= 0 && x->first_use <= i)
+                    x->bad = 1;   /* read before (or as) written */
+            }
+            if (role & 2) {
+                if (x->first_use < 0)
+                    x->first_use = i;
+                x->last_use = i;
+                if (x->def < 0)
+                    x->bad = 1;
+            }
+        }
+    }
+    for (int r = 0; r < nregs; r++)
+        if (rg[r].ndefs != 1 || rg[r].last_use < 0 || rg[r].last_use < rg[r].def)
+            rg[r].bad = 1;
+    /* widen over loops: a range partly inside [target, jump] covers it all */
+    for (int changed = 1; changed;) {
+        changed = 0;
+        for (int i = 0; i < n; i++) {
+            const Insn *in = &e->code.data[i];
+            if (in->dead)
+                continue;
+            for (int j = 0; j < in->nops; j++) {
+                if (operand_format(in->op, j) != 'L')
+                    continue;
+                int t = e->labels.data[operands(e, in)[j]];
+                if (t > i)
+                    continue;
+                for (int r = 0; r < nregs; r++) {
+                    Range *x = &rg[r];
+                    if (x->bad || x->last_use < t || x->def > i ||
+                        (x->def >= t && x->last_use <= i) || (x->def <= t && x->last_use >= i))
+                        continue;   /* apart from, inside or covering the loop */
+                    if (x->def > t)
+                        x->def = t;
+                    if (x->last_use < i)
+                        x->last_use = i;
+                    changed = 1;
+                }
+            }
+        }
+    }
+    int *map = sl_malloc(sizeof *map * (size_t)(nregs + 1));
+    int *busy = sl_malloc(sizeof *busy * (size_t)(nregs + 1));   /* per kept register */
+    SL_BUF(int) pool = {0};
+    for (int r = 0; r < nregs; r++)
+        map[r] = r;
+    /* temporaries in the order of their writes */
+    for (int i = 0; i < n; i++) {
+        const Insn *in = &e->code.data[i];
+        if (in->dead)
+            continue;
+        const uint32_t *o = operands(e, in);
+        for (int j = 0; j < in->nops; j++) {
+            if (operand_format(in->op, j) != 'R' || o[j] == VM_NO_REG)
+                continue;
+            int r = (int)o[j];
+            Range *x = &rg[r];
+            if (x->bad || map[r] != r || !(operand_role(e, in, j) & 1))
+                continue;
+            int got = -1;
+            for (int k = 0; k < pool.len && got < 0; k++) {
+                int p = pool.data[k];
+                if (busy[p] < x->def && e->regs.data[p].type == e->regs.data[r].type &&
+                    e->regs.data[p].storage == e->regs.data[r].storage)
+                    got = p;
+            }
+            if (got < 0) {
+                SL_PUSH(pool, r);
+                got = r;
+            }
+            map[r] = got;
+            busy[got] = x->last_use;
+            x->bad = 1;   /* placed */
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        Insn *in = &e->code.data[i];
+        if (in->dead)
+            continue;
+        uint32_t *o = operands(e, in);
+        for (int j = 0; j < in->nops; j++)
+            if (operand_format(in->op, j) == 'R' && o[j] != VM_NO_REG)
+                o[j] = (uint32_t)map[o[j]];
+    }
+    SL_BUF_FREE(pool);
+    sl_free(busy);
+    sl_free(map);
+    sl_free(rg);
+}
+
 /* ---- layout into the SloShader ---- */
 
 typedef struct {
@@ -1202,6 +1350,7 @@ SloShader *emit_shader(Slc *c, Program *prog, Func *f)
         retarget_moves(&e);
         remove_dead(&e);
         remove_null_jumps(&e);
+        reuse_registers(&e);
     }
     SloShader *s = layout(&e, f, params, body_at);
     sl_free(params);

@@ -34,6 +34,14 @@ typedef struct {
     int asm_text, opt;
 } Options;
 
+static void options_free(Options *o)
+{
+    SL_BUF_FREE(o->inc);
+    SL_BUF_FREE(o->def);
+    SL_BUF_FREE(o->undef);
+    SL_BUF_FREE(o->files);
+}
+
 /* The value of an option written as "-Xvalue" or "-X value". */
 static const char *option_value(int argc, char **argv, int *i, const char *flag)
 {
@@ -47,14 +55,14 @@ static const char *option_value(int argc, char **argv, int *i, const char *flag)
     return argv[++*i];
 }
 
+/* 0, 1 for --help, -1 after a message. */
 static int parse_args(int argc, char **argv, Options *o)
 {
     o->opt = 2;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v;
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            exit(0);
+            return 1;
         } else if (!strncmp(a, "-I", 2)) {
             if (!(v = option_value(argc, argv, &i, "-I")))
                 return -1;
@@ -128,9 +136,11 @@ int main(int argc, char **argv)
 {
     Options o;
     memset(&o, 0, sizeof o);
-    if (parse_args(argc, argv, &o) != 0) {
-        usage(stderr);
-        return 2;
+    int rc = parse_args(argc, argv, &o);
+    if (rc != 0) {
+        usage(rc > 0 ? stdout : stderr);
+        options_free(&o);
+        return rc > 0 ? 0 : 2;
     }
     int nerrors = 0, nwritten = 0;
     for (int i = 0; i < o.files.len; i++) {
@@ -162,9 +172,6 @@ int main(int argc, char **argv)
     }
     if (nerrors)
         fprintf(stderr, "%d error%s generated.\n", nerrors, nerrors == 1 ? "" : "s");
-    SL_BUF_FREE(o.inc);
-    SL_BUF_FREE(o.def);
-    SL_BUF_FREE(o.undef);
-    SL_BUF_FREE(o.files);
+    options_free(&o);
     return nerrors ? 1 : 0;
 }

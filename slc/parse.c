@@ -16,6 +16,11 @@
  *   .               left   (dot product binds tightest of the binaries)
  *   - !  typecasts  prefix
  *
+ * A statement that starts like a misspelt keyword (`flaot x`, `whiel (c) {`)
+ * gets a "did you mean". Nested function definitions are statements
+ * (ND_FUNC); arrays appear in declarators (`a[3]`, `a[]` for a function
+ * parameter of any length, `= {...}`) and as `name[index]`.
+ *
  * Errors: the first error of a statement sets panic mode, which silences
  * further messages until recovery skips to the end of the statement (a `;`
  * or the `}` of a block opened inside it) or to the closing `}` of the
@@ -484,12 +489,32 @@ static Node *parse_expr(Parser *p) { return parse_assign(p); }
 static Node *parse_stmt(Parser *p);
 static Func *parse_definition(Parser *p);
 
+/* Does t begin a statement for certain (a keyword that only can)? */
+static int starts_statement(const Token *t)
+{
+    static const char *const words[] = {"if", "for", "while", "return", "break", "continue",
+                                        "uniform", "varying", "extern"};
+    if (t->kind != TK_IDENT)
+        return 0;
+    if (type_keyword(t) != SLT_COUNT && t->next && t->next->kind == TK_IDENT)
+        return 1;
+    for (size_t i = 0; i < sizeof words / sizeof *words; i++)
+        if (tok_is(t, words[i]))
+            return 1;
+    return 0;
+}
+
 /* Skip to the end of the broken statement: past a ';' at this level or a
- * block opened inside it, or up to the '}' closing the enclosing block. */
+ * block opened inside it, up to the '}' closing the enclosing block, or up
+ * to a keyword that starts a line and a statement (the ';' was lost or
+ * mistyped, as in `x = y:` before an `if` on the next line). */
 static void recover(Parser *p)
 {
     int depth = 0;
+    const Token *start = p->tok;
     while (!is_kind(p, TK_EOF)) {
+        if (depth == 0 && p->tok != start && p->tok->at_bol && starts_statement(p->tok))
+            break;
         if (is(p, "{")) {
             depth++;
         } else if (is(p, "}")) {
@@ -682,6 +707,17 @@ static Node *parse_paren_cond(Parser *p)
     return p->panic ? NULL : e;
 }
 
+/* illuminance (...) stmt, illuminate (...) stmt, solar (...) stmt,
+ * gather (...) stmt [else stmt] */
+static int is_light_loop(const Parser *p)
+{
+    static const char *const words[] = {"illuminance", "illuminate", "solar", "gather"};
+    for (size_t i = 0; i < sizeof words / sizeof *words; i++)
+        if (tok_is(p->tok, words[i]) && p->tok->next && tok_is(p->tok->next, "("))
+            return 1;
+    return 0;
+}
+
 /* A statement that starts with a misspelt keyword: `flaot x`, `retrun x`
  * (a name followed by a name, never an expression) or `whiel (c) {` (a
  * call followed by a block). Reports and returns 1, else 0. */
@@ -721,7 +757,9 @@ static int misspelt_keyword(Parser *p)
  *       | 'for' '(' [expr] ';' [expr] ';' [expr] ')' stmt
  *       | 'while' '(' expr ')' stmt
  *       | 'return' [expr] ';' | 'break' [number] ';' | 'continue' [number] ';'
- *       | 'extern' decl | definition   (a nested function) */
+ *       | 'extern' decl | definition   (a nested function)
+ *       | ('illuminance' | 'illuminate' | 'solar') '(' args ')' stmt
+ *       | 'gather' '(' args ')' stmt ['else' stmt] */
 static Node *parse_stmt(Parser *p)
 {
     Token *t = p->tok;
@@ -806,6 +844,19 @@ static Node *parse_stmt(Parser *p)
         n = parse_decl(p);
     } else if (shader_keyword(t) >= 0 && p->tok->next && p->tok->next->kind == TK_IDENT) {
         error_at(p, t, "a shader cannot be defined inside a function (missing '}'?)");
+    } else if (is_light_loop(p)) {
+        Token *open = p->tok->next;
+        n = new_node(p, ND_LIGHTLOOP, t);
+        n->str = ident_name(p, t);
+        advance(p);
+        advance(p);
+        n->list = parse_args(p, open, NULL);
+        if (!p->panic)
+            n->a = parse_stmt(p);
+        if (n->a && !strcmp(n->str, "gather") && accept(p, "else"))
+            n->b = parse_stmt(p);
+        if (!n->a)
+            n = NULL;
     } else if (misspelt_keyword(p)) {
         /* reported */
     } else {
@@ -1043,6 +1094,14 @@ static void dump(Str *s, const Node *n)
     case ND_INLINE: put(s, "(inline %s)", n->func ? n->func->name : "?"); break;
     case ND_BLOCK: put(s, "{"); dump_list(s, n->list); put(s, " }"); break;
     case ND_FUNC: put(s, "(func %s)", n->func->name); break;
+    case ND_LIGHTLOOP:
+        put(s, "(%s", n->str);
+        dump_list(s, n->list);
+        dump_opt(s, n->a);
+        if (n->b)
+            dump_opt(s, n->b);
+        put(s, ")");
+        break;
     case ND_DECL:
         put(s, "(decl%s%s%s %s", n->is_extern ? " extern" : "", n->decl == DS_UNIFORM ? " uniform" : n->decl == DS_VARYING ? " varying" : "",
             n->is_output ? " output" : "", sl_type_name(n->ctype));

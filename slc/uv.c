@@ -42,6 +42,7 @@ typedef struct {
     SL_BUF(VarPair) map;
     int changed;
     int warn;              /* the last pass: report derivatives under masks */
+    const Node *call;      /* the innermost inlined call being analysed */
     SL_BUF(SrcLoc) warned; /* call sites already reported (inlined copies) */
 } Uv;
 
@@ -191,6 +192,13 @@ typedef struct UvFn {
     int diverged;
 } UvFn;
 
+/* After a diagnostic inside an inlined function: which call it was. */
+static void note_call(Uv *u)
+{
+    if (u->call && u->call->func)
+        diag_note(&u->c->diag, &u->call->loc, "in this call of '%s'", u->call->func->name);
+}
+
 static void assign(Uv *u, Var *v, int value_varying, int ctx_varying, const Node *at)
 {
     if (!(value_varying || ctx_varying) || v->varying)
@@ -199,8 +207,10 @@ static void assign(Uv *u, Var *v, int value_varying, int ctx_varying, const Node
         if (!v->uv_reported)
             diag_error(&u->c->diag, &at->loc, "string variable '%s' would vary across points "
                        "(strings must be uniform)", v->name);
-        if (!v->uv_reported)
+        if (!v->uv_reported) {
             diag_note(&u->c->diag, &v->loc, "'%s' is declared here", v->name);
+            note_call(u);
+        }
         v->uv_reported = 1;
         return;
     }
@@ -214,6 +224,7 @@ static void assign(Uv *u, Var *v, int value_varying, int ctx_varying, const Node
                 diag_error(&u->c->diag, &at->loc,
                            "uniform variable '%s' is assigned under a varying condition", v->name);
             diag_note(&u->c->diag, &v->loc, "'%s' is declared uniform here", v->name);
+            note_call(u);
         }
         return;
     }
@@ -284,6 +295,7 @@ static void warn_derivative(Uv *u, const Node *n)
     SL_PUSH(u->warned, n->loc);
     diag_warning(&u->c->diag, &n->loc, "'%s' takes derivatives inside varying control flow; "
                  "points that are off there give it stale neighbours", n->str);
+    note_call(u);
 }
 
 static int uv_call(Uv *u, Node *n, int ctx)
@@ -364,7 +376,10 @@ static int uv_expr(Uv *u, Node *n, int ctx)
         for (Node *d = n->list; d; d = d->next)
             assign(u, d->var, uv_expr(u, d->a, ctx), ctx, d);
         UvFn fn = {n->var, 0, 0};
+        const Node *up = u->call;
+        u->call = n;
         uv_stmt(u, n->a, ctx, &fn);
+        u->call = up;
         v = n->var ? n->var->varying : 0;
         break;
     }

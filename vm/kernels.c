@@ -5,7 +5,8 @@
  * slabs to the lane functions KERNEL generates (kernels_lanes.h); and the
  * kernels that talk to the host or the grid's identity: random and
  * rayhittest. The other families live in kernels_math.c, kernels_noise.c,
- * kernels_geom.c, kernels_color.c and kernels_string.c. */
+ * kernels_geom.c, kernels_matrix.c, kernels_color.c, kernels_string.c and
+ * kernels_deriv.c. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -84,7 +84,7 @@ typedef struct VmCall {
                                 the kernel points res.s at it */
 } VmCall;
 
-#define VM_KERNEL_SCRATCH 8
+#define VM_KERNEL_SCRATCH 10
 
 typedef void (*VmKernel)(VmCall *c);
 

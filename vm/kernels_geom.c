@@ -1,12 +1,15 @@
 /* kernels_geom.c: the geometry family of builtins: length, distance,
- * normalize, faceforward, reflect, refract, fresnel, ptlined, rotate and
- * the component access of triples. */
+ * normalize, faceforward, reflect, rotate, the reading (comp, xcomp ...)
+ * of triple components, then ptlined, refract, fresnel and the writing
+ * (setcomp, setxcomp ...) of components. Each kernel's
+ * comment states its result where the geometry degenerates: normalize(0)
+ * is 0, a zero rotation axis returns Q and warns, refract is 0 under
+ * total internal reflection, fresnel and ptlined are defined for zero
+ * vectors and segments. */
 #include <float.h>
 #include <math.h>
 #include <string.h>
 #include "kernels_lanes.h"
-
-/* ---- geometry -------------------------------------------------------- */
 
 KERNEL(k_length, PUT(o0, i, sqrtf(i0[i] * i0[i] + i1[i] * i1[i] + i2[i] * i2[i])))
 

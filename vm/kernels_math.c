@@ -18,7 +18,9 @@
  *   mod(a, 0), mod of a non-finite a       0; otherwise a - b floor(a/b)
  *                                          (the sign of b), kept in [0, b)
  *   smoothstep(e0, e1, x) with e0 == e1    step(e0, x)
- *   filterstep over an empty interval      step(edge, s1)
+ *   filterstep over an empty interval      step(edge, s1); the form
+ *                                          without s2 filters over the
+ *                                          change of s1 on the grid
  * The file is arranged: the elementary functions, min/max/clamp/mix, the
  * steps and filterstep, then spline. */
 #include <float.h>
@@ -81,6 +83,25 @@ KERNEL(k_cos, PUT(o0, i, safe_cos(i0[i])))
 KERNEL(k_sin, PUT(o0, i, safe_sin(i0[i])))
 KERNEL(k_acos, PUT(o0, i, safe_acos(i0[i])))
 KERNEL(k_pow, PUT(o0, i, safe_pow(i0[i], i1[i])))
+KERNEL(k_tan, PUT(o0, i, safe_tan(i0[i])))
+KERNEL(k_asin, PUT(o0, i, safe_asin(i0[i])))
+KERNEL(k_atan, PUT(o0, i, atanf(i0[i])))
+KERNEL(k_atan2, PUT(o0, i, atan2f(i0[i], i1[i])))
+KERNEL(k_radians, PUT(o0, i, i0[i] * (float)(M_PI / 180.0)))
+KERNEL(k_degrees, PUT(o0, i, i0[i] * (float)(180.0 / M_PI)))
+KERNEL(k_exp, PUT(o0, i, safe_exp(i0[i])))
+KERNEL(k_log, PUT(o0, i, safe_log(i0[i])))
+KERNEL(k_logb, PUT(o0, i, safe_logb(i0[i], i1[i])))
+KERNEL(k_inversesqrt, PUT(o0, i, safe_invsqrt(i0[i])))
+KERNEL(k_abs, PUT(o0, i, fabsf(i0[i])))
+KERNEL(k_sign, PUT(o0, i, sign_(i0[i])))
+KERNEL(k_floor, PUT(o0, i, floorf(i0[i])))
+KERNEL(k_ceil, PUT(o0, i, ceilf(i0[i])))
+KERNEL(k_round, PUT(o0, i, roundf(i0[i])))
+KERNEL(k_mod, PUT(o0, i, safe_mod(i0[i], i1[i])))
+
+/* ---- min, max, clamp, mix ----------------------------------------------- */
+
 KERNEL(k_min_f, PUT(o0, i, fmin_(i0[i], i1[i])))
 KERNEL(k_max_f, PUT(o0, i, fmax_(i0[i], i1[i])))
 KERNEL(k_clamp_f, PUT(o0, i, fmin_(fmax_(i0[i], i1[i]), i2[i])))
@@ -101,23 +122,36 @@ KERNEL(k_mix_tt, PUT(o0, i, i0[i] * (1.0f - i6[i]) + i3[i] * i6[i]);
        PUT(o1, i, i1[i] * (1.0f - i7[i]) + i4[i] * i7[i]);
        PUT(o2, i, i2[i] * (1.0f - i8[i]) + i5[i] * i8[i]))
 
+/* min(a, b, c, ...) and max of three or more values, componentwise for
+ * triples: a running fold over the arguments, one plain lane loop per
+ * argument and component. A variadic argument of another kind (the table
+ * leaves it unchecked) contributes its first components; a string is
+ * skipped. */
+static void fold_minmax(VmCall *c, int is_max)
+{
+    int n = c->n, st = c->stride, nc = c->res.ncomp;
+    float *restrict acc = c->scratch;
+    for (int k = 0; k < nc; k++) {
+        const float *restrict a0 = CMP(c->args[0], k);
+        float *restrict a = acc + k * st;
+        VM_FOR(i, n, a[i] = a0[i]);
+        for (int j = 1; j < c->nargs; j++) {
+            int vc = c->args[j].ncomp;
+            if (!vc)
+                continue;
+            const float *restrict v = CMP(c->args[j], k < vc ? k : vc - 1);
+            if (is_max)
+                VM_FOR(i, n, a[i] = fmax_(a[i], v[i]));
+            else
+                VM_FOR(i, n, a[i] = fmin_(a[i], v[i]));
+        }
+        float *restrict r = CMP(c->res, k);
+        KLOOP(c, i, PUT(r, i, a[i]));
+    }
+}
 
-KERNEL(k_tan, PUT(o0, i, safe_tan(i0[i])))
-KERNEL(k_asin, PUT(o0, i, safe_asin(i0[i])))
-KERNEL(k_atan, PUT(o0, i, atanf(i0[i])))
-KERNEL(k_atan2, PUT(o0, i, atan2f(i0[i], i1[i])))
-KERNEL(k_radians, PUT(o0, i, i0[i] * (float)(M_PI / 180.0)))
-KERNEL(k_degrees, PUT(o0, i, i0[i] * (float)(180.0 / M_PI)))
-KERNEL(k_exp, PUT(o0, i, safe_exp(i0[i])))
-KERNEL(k_log, PUT(o0, i, safe_log(i0[i])))
-KERNEL(k_logb, PUT(o0, i, safe_logb(i0[i], i1[i])))
-KERNEL(k_inversesqrt, PUT(o0, i, safe_invsqrt(i0[i])))
-KERNEL(k_abs, PUT(o0, i, fabsf(i0[i])))
-KERNEL(k_sign, PUT(o0, i, sign_(i0[i])))
-KERNEL(k_floor, PUT(o0, i, floorf(i0[i])))
-KERNEL(k_ceil, PUT(o0, i, ceilf(i0[i])))
-KERNEL(k_round, PUT(o0, i, roundf(i0[i])))
-KERNEL(k_mod, PUT(o0, i, safe_mod(i0[i], i1[i])))
+void k_min_n(VmCall *c) { fold_minmax(c, 0); }
+void k_max_n(VmCall *c) { fold_minmax(c, 1); }
 
 /* ---- steps ------------------------------------------------------------ */
 
@@ -190,11 +224,13 @@ static inline float filterstep_(int filter, float edge, float s1, float s2, floa
     return 1.0f - filter_cdf(filter, (edge - c) / h);
 }
 
-void k_filterstep(VmCall *c)
+/* Runs filterstep over the lanes: edge from args[0], the interval's ends
+ * from lo and hi, the parameter list from args[first] on. */
+static void filterstep_run(VmCall *c, const float *restrict lo, const float *restrict hi, int first)
 {
     int filter = FS_CATMULLROM;
     const VmSlab *width = NULL;
-    for (int a = 3; a + 1 < c->nargs; a += 2) {
+    for (int a = first; a + 1 < c->nargs; a += 2) {
         const char *name = c->args[a].s;
         const VmSlab *v = &c->args[a + 1];
         if (name && (!strcmp(name, "width") || !strcmp(name, "swidth")) && v->ncomp == 1) {
@@ -208,12 +244,43 @@ void k_filterstep(VmCall *c)
             vm_call_warn_once(c, "filterstep: unknown or ill-typed parameter ignored");
         }
     }
-    if ((c->nargs - 3) % 2)
+    if ((c->nargs - first) % 2)
         vm_call_warn_once(c, "filterstep: parameter without a value ignored");
     float *restrict r = c->res.p;
-    const float *restrict e = c->args[0].p, *restrict s1 = c->args[1].p, *restrict s2 = c->args[2].p;
+    const float *restrict e = c->args[0].p;
     const float *restrict w = width ? width->p : NULL;
-    KLOOP(c, i, PUT(r, i, filterstep_(filter, e[i], s1[i], s2[i], w ? w[i] : 1.0f)));
+    KLOOP(c, i, PUT(r, i, filterstep_(filter, e[i], lo[i], hi[i], w ? w[i] : 1.0f)));
+}
+
+void k_filterstep(VmCall *c) { filterstep_run(c, c->args[1].p, c->args[2].p, 3); }
+
+/* filterstep(edge, s, ...): over [s - w/2, s + w/2], w the change of s
+ * across the micropolygon, |Du(s)| du + |Dv(s)| dv, from the grid's
+ * derivatives (k_Du, k_Dv: 0 for a uniform s or a grid without topology,
+ * where the result is step(edge, s)). Scratch: Du, Dv, then the ends. */
+void k_filterstep_d(VmCall *c)
+{
+    int st = c->stride, n = c->n;
+    float *restrict ds = c->scratch, *restrict dt = c->scratch + st;
+    float *restrict lo = c->scratch + 2 * st, *restrict hi = c->scratch + 3 * st;
+    VmCall part = *c;
+    part.args = &c->args[1];
+    part.nargs = 1;
+    part.res = (VmSlab){ds, st, 1, 1, NULL};
+    part.scratch = c->scratch + 4 * st;
+    k_Du(&part);
+    part.res.p = dt;
+    k_Dv(&part);
+    const float *restrict x = c->args[1].p;
+    const float *du = c->grid ? c->grid->g[GL_du] : NULL, *dv = c->grid ? c->grid->g[GL_dv] : NULL;
+    for (int i = 0; i < n; i++) {
+        float hu = du && c->n > 1 ? du[i] : 0.0f, hv = dv && c->n > 1 ? dv[i] : 0.0f;
+        float w = c->mask[i] ? fabsf(ds[i] * hu) + fabsf(dt[i] * hv) : 0.0f;
+        w = isfinite(w) ? w : 0.0f;
+        lo[i] = x[i] - 0.5f * w;
+        hi[i] = x[i] + 0.5f * w;
+    }
+    filterstep_run(c, lo, hi, 2);
 }
 
 /* ---- spline ------------------------------------------------------------ */
@@ -232,7 +299,8 @@ void k_filterstep(VmCall *c)
  * The kernel never gathers: it computes each lane's segment and its four
  * weights once, then walks the control values, adding value j times the
  * weight it has in that lane's segment (0 outside it). Each pass is a
- * plain loop over the lanes; a spline of k values costs k passes. A value
+ * plain loop over the lanes; a spline of k values costs k passes.
+ * Scratch: base, the 4 weights, 3 sums, u. A value
  * of another kind than the result (the table leaves the variadic part
  * unchecked) contributes its first components; a string contributes 0. */
 typedef struct {
@@ -277,16 +345,22 @@ void k_spline(VmCall *c)
     int n = c->n, st = c->stride;
     float *restrict base = c->scratch, *restrict w = c->scratch + st, *restrict acc = c->scratch + 5 * st;
     float fseg = (float)nseg;
+    float step = (float)b->step, *restrict u = c->scratch + 8 * st;
     VM_FOR(i, n, {
         float x = clamp01(t[i]) * fseg;
-        float s = fmin_(floorf(x), fseg - 1.0f);
-        float u = x - s;
-        base[i] = s * (float)b->step;
-        for (int k = 0; k < 4; k++)
-            w[k * st + i] = ((b->m[0][k] * u + b->m[1][k]) * u + b->m[2][k]) * u + b->m[3][k];
-        for (int k = 0; k < nc; k++)
-            acc[k * st + i] = 0.0f;
+        float s = fmin_((float)(int32_t)x, fseg - 1.0f);   /* x >= 0: truncation is floor */
+        u[i] = x - s;
+        base[i] = s * step;
     });
+    for (int k = 0; k < 4; k++) {
+        float m0 = b->m[0][k], m1 = b->m[1][k], m2 = b->m[2][k], m3 = b->m[3][k];
+        float *restrict wk = w + k * st;
+        VM_FOR(i, n, wk[i] = ((m0 * u[i] + m1) * u[i] + m2) * u[i] + m3);
+    }
+    for (int k = 0; k < nc; k++) {
+        float *restrict a = acc + k * st;
+        VM_FOR(i, n, a[i] = 0.0f);
+    }
     for (int j = 0; j < nv; j++) {
         int vc = vals[j].ncomp;
         if (vc == 0)
@@ -295,12 +369,14 @@ void k_spline(VmCall *c)
         for (int k = 0; k < nc; k++) {
             const float *restrict v = CMP(vals[j], k < vc ? k : vc - 1);
             float *restrict a = acc + k * st;
+            const float *restrict w0 = w, *restrict w1 = w + st, *restrict w2 = w + 2 * st;
+            const float *restrict w3 = w + 3 * st;
             VM_FOR(i, n, {
                 float d = fj - base[i];
-                float wt = vm_blend(0.0f, w[i], vm_lane(d == 0.0f));
-                wt = vm_blend(wt, w[st + i], vm_lane(d == 1.0f));
-                wt = vm_blend(wt, w[2 * st + i], vm_lane(d == 2.0f));
-                wt = vm_blend(wt, w[3 * st + i], vm_lane(d == 3.0f));
+                float wt = vm_blend(0.0f, w0[i], vm_lane(d == 0.0f));
+                wt = vm_blend(wt, w1[i], vm_lane(d == 1.0f));
+                wt = vm_blend(wt, w2[i], vm_lane(d == 2.0f));
+                wt = vm_blend(wt, w3[i], vm_lane(d == 3.0f));
                 a[i] += wt * v[i];
             });
         }

@@ -95,10 +95,20 @@ static const float grad2[8][2] = {
     {-1.0f, 0.0f}, {-0.70710678f, -0.70710678f}, {0.0f, -1.0f}, {0.70710678f, -0.70710678f},
 };
 
-static const float grad3[16][3] = {
-    {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
-    {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}, {1, 1, 0}, {-1, 1, 0}, {0, -1, 1}, {0, -1, -1},
-};
+/* The 3-d gradient of hash h dotted with (x, y, z), without a table (so
+ * the lane loop vectorises): the top 4 bits pick one of the 12 edge
+ * directions, 12..15 repeating 0, 1, 9, 11. Directions 0..3 are
+ * (+-1, +-1, 0), 4..7 (+-1, 0, +-1), 8..11 (0, +-1, +-1); bit 0 is the
+ * sign of the first non-zero component, bit 1 of the second. */
+static inline float grad3_dot(uint32_t h, float x, float y, float z)
+{
+    uint32_t g = h >> 28;
+    g = g < 12u ? g : g == 12u ? 0u : g == 13u ? 1u : g == 14u ? 9u : 11u;
+    uint32_t group = g >> 2;
+    float first = group == 2u ? y : x, second = group == 0u ? y : z;
+    float a = g & 1u ? -first : first, b = g & 2u ? -second : second;
+    return a + b;
+}
 
 static inline float gnoise1(float x, int32_t px, uint32_t seed)
 {
@@ -131,12 +141,30 @@ static inline float gnoise3(float x, float y, float z, const int32_t *p, uint32_
     for (int c = 0; c < 8; c++) {
         int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
         uint32_t h = hash4(seed, wrap(ix + dx, p[0]), wrap(iy + dy, p[1]), wrap(iz + dz, p[2]), 0);
-        const float *g = grad3[h >> 28];
-        v[c] = g[0] * (fx - (float)dx) + g[1] * (fy - (float)dy) + g[2] * (fz - (float)dz);
+        v[c] = grad3_dot(h, fx - (float)dx, fy - (float)dy, fz - (float)dz);
     }
     float u = fade(fx), w = fade(fy);
     float a = lerp_(lerp_(v[0], v[1], u), lerp_(v[2], v[3], u), w);
     float b = lerp_(lerp_(v[4], v[5], u), lerp_(v[6], v[7], u), w);
+    return NOISE_SCALE3 * lerp_(a, b, fade(fz));
+}
+
+/* The same without periods, with the 8 corners written out and no
+ * branch, so that gcc vectorises the lane loop at -O2 (which does not
+ * unroll the corner loop before vectorising). Same values, bit for bit. */
+#define CORNER3(dx, dy, dz)                                                   \
+    grad3_dot(hash4(seed, ix + dx, iy + dy, iz + dz, 0), fx - (float)dx, fy - (float)dy, \
+              fz - (float)dz)
+
+static inline float gnoise3_free(float x, float y, float z, uint32_t seed)
+{
+    float fx, fy, fz;
+    int32_t ix = cell_of(x, &fx), iy = cell_of(y, &fy), iz = cell_of(z, &fz);
+    float u = fade(fx), w = fade(fy);
+    float a = lerp_(lerp_(CORNER3(0, 0, 0), CORNER3(1, 0, 0), u),
+                    lerp_(CORNER3(0, 1, 0), CORNER3(1, 1, 0), u), w);
+    float b = lerp_(lerp_(CORNER3(0, 0, 1), CORNER3(1, 0, 1), u),
+                    lerp_(CORNER3(0, 1, 1), CORNER3(1, 1, 1), u), w);
     return NOISE_SCALE3 * lerp_(a, b, fade(fz));
 }
 
@@ -201,7 +229,7 @@ static const int32_t no_period[4] = {0, 0, 0, 0};
 
 KERNEL_LANES(noise1, PUT(o0, i, to_unit(gnoise1(i0[i], 0, u0))))
 KERNEL_LANES(noise2, PUT(o0, i, to_unit(gnoise2(i0[i], i1[i], 0, 0, u0))))
-KERNEL_LANES(noise3, PUT(o0, i, to_unit(gnoise3(i0[i], i1[i], i2[i], no_period, u0))))
+KERNEL_LANES(noise3, PUT(o0, i, to_unit(gnoise3_free(i0[i], i1[i], i2[i], u0))))
 KERNEL_LANES(noise4, float x[4] = {i0[i], i1[i], i2[i], i3[i]};
              PUT(o0, i, to_unit(gnoise4(x, no_period, u0))))
 KERNEL_LANES(pnoise1, PUT(o0, i, to_unit(gnoise1(i0[i], period_of(i1[i]), u0))))

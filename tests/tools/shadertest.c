@@ -4,6 +4,7 @@
  *   // expect: TEXT            the next line the shader prints (printf) must be TEXT
  *   // expect error: L:C MSG   compiling must fail with "FILE:L:C: error: MSG..."
  *                              (several such lines: every one must be reported)
+ *   // expect error count: N   exactly N errors (no cascades)
  *   // expect compile warning: L:C MSG
  *                              compiling must warn "FILE:L:C: warning: MSG...";
  *                              a compile warning no line expects fails the test
@@ -85,6 +86,7 @@ typedef struct {
     char *expect_error;           /* "L:C MSG" */
     SL_BUF(char *) more_errors;   /* further "L:C MSG" */
     SL_BUF(char *) cwarnings;     /* expected compile warnings, "L:C MSG" */
+    int error_count;              /* -1: any */
     char *expect_warning;         /* "L MSG" */
     int grid;
     SL_BUF(char *) params;        /* "NAME VALUE" */
@@ -107,6 +109,7 @@ static int read_expectations(const char *path, Expect *e)
         return -1;
     char line[1024];
     e->grid = 1;
+    e->error_count = -1;
     while (fgets(line, sizeof line, f)) {
         char *p = strstr(line, "// ");
         if (!p)
@@ -116,6 +119,8 @@ static int read_expectations(const char *path, Expect *e)
             SL_PUSH(e->more_errors, sl_strdup(trim(p + 13)));
         else if (strncmp(p, "expect error:", 13) == 0)
             e->expect_error = sl_strdup(trim(p + 13));
+        else if (strncmp(p, "expect error count:", 19) == 0)
+            e->error_count = atoi(p + 19);
         else if (strncmp(p, "expect compile warning:", 23) == 0)
             SL_PUSH(e->cwarnings, sl_strdup(trim(p + 23)));
         else if (strncmp(p, "expect warning:", 15) == 0)
@@ -177,6 +182,13 @@ static int check_compile_error(const char *path, const Expect *e, const char *di
     for (int i = 0; i < e->more_errors.len; i++)
         if (check_diag(path, "error", e->more_errors.data[i], diag, why, n) != 0)
             return -1;
+    int count = 0;
+    for (const char *p = diag; (p = strstr(p, ": error: ")) != NULL; p++)
+        count++;
+    if (e->error_count >= 0 && count != e->error_count) {
+        snprintf(why, n, "expected %d errors, got %d:\n%.3000s", e->error_count, count, diag);
+        return -1;
+    }
     return 0;
 }
 

@@ -238,7 +238,8 @@ TEST(implicit_conversions)
         {"surface s() { if (P) Ci = 0; }", "a condition must be a float or a comparison, not 'point'"},
         {"surface s() { float x = float P; }", "cannot cast 'point' to 'float'"},
         {"surface s() { matrix m; }", "'matrix' is not supported yet"},
-        {"surface s() { point p = point \"world\" (0,0,0); }", "are not supported yet"},
+        {"surface s() { color c = color \"hsv\" (0,0,\"a\"); }",
+         "cannot convert 'string' to 'float' in component 3 of a color"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
         C k;

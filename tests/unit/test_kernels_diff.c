@@ -10,8 +10,9 @@
  *     alone (the one-point path), which is the reference for the rows
  *     whose values are pinned elsewhere (noise).
  * Inactive lanes and the padding must keep their sentinel bit for bit. A
- * row with no reference here, and not listed as tested elsewhere, fails
- * the test, so a new row cannot go unchecked. A second sweep feeds
+ * row with no reference here, and not listed as tested elsewhere (random,
+ * rayhittest, the string rows, the derivative rows of test_deriv.c),
+ * fails the test, so a new row cannot go unchecked. A second sweep feeds
  * extreme finite inputs and checks that no NaN comes out. The first
  * mismatch of a test is printed with row, variant, mask, lane and
  * component. */
@@ -70,6 +71,9 @@ static void make_plan(int row, int variant, Plan *p)
         if (sig.args[0] == SLT_STRING)
             p->str[0] = spline_bases[variant % 5];
         for (int k = 0; k < variant * 2 % 7; k++)
+            plan_add(p, sig.ret, 0, NULL);
+    } else if ((!strcmp(name, "min") || !strcmp(name, "max")) && sig.variadic) {
+        for (int k = 0; k < variant % 3; k++)
             plan_add(p, sig.ret, 0, NULL);
     } else if (!strcmp(name, "ctransform")) {
         p->str[0] = color_spaces[variant % 6];
@@ -130,7 +134,7 @@ static double filter_weight(const char *f, double z)
 }
 
 /* filterstep by midpoint integration of filter * step over the support. */
-static double ref_filterstep(const Plan *p, double in[][3])
+static double ref_filterstep(const Plan *p, double in[][16])
 {
     const char *f = "catmull-rom";
     double w = 1;
@@ -154,7 +158,7 @@ static double ref_filterstep(const Plan *p, double in[][3])
 }
 
 /* spline by looking up the segment and applying the basis matrix. */
-static void ref_spline(const char *sig, const Plan *p, double in[][3], double *out)
+static void ref_spline(const char *sig, const Plan *p, double in[][16], double *out)
 {
     static const double cr[4][4] = {{-1, 3, -3, 1}, {2, -5, 4, -1}, {-1, 0, 1, 0}, {0, 2, 0, 0}};
     static const double bs[4][4] = {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 0, 3, 0}, {1, 4, 1, 0}};
@@ -293,9 +297,121 @@ static void ref_from_rgb(const char *sp, double *c)
     }
 }
 
+/* Matrices in double: row-major, row vectors (p' = p M). */
+static void mmul(const double *a, const double *b, double *r)
+{
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            r[i * 4 + j] = 0;
+            for (int k = 0; k < 4; k++)
+                r[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
+        }
+}
+
+/* Determinant by Gaussian elimination with partial pivoting. */
+static double mdet(const double *m, int n)
+{
+    double a[16], d = 1;
+    memcpy(a, m, sizeof(double) * (size_t)(n * n));
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r * n + c]) > fabs(a[p * n + c]))
+                p = r;
+        if (a[p * n + c] == 0)
+            return 0;
+        if (p != c) {
+            for (int k = 0; k < n; k++) {
+                double t = a[c * n + k];
+                a[c * n + k] = a[p * n + k];
+                a[p * n + k] = t;
+            }
+            d = -d;
+        }
+        d *= a[c * n + c];
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r * n + c] / a[c * n + c];
+            for (int k = c; k < n; k++)
+                a[r * n + k] -= f * a[c * n + k];
+        }
+    }
+    return d;
+}
+
+static int index4(double x) { return x >= 3 ? 3 : x >= 2 ? 2 : x >= 1 ? 1 : 0; }
+
+static int ref_matrix(const char *name, double in[][16], double *out)
+{
+    double t[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    const double *m = in[0], *v = in[1];
+    if (!strcmp(name, "determinant")) {
+        out[0] = mdet(m, 4);
+        return 1;
+    }
+    if (!strcmp(name, "comp")) {
+        out[0] = m[index4(in[1][0]) * 4 + index4(in[2][0])];
+        return 1;
+    }
+    if (!strcmp(name, "setcomp")) {
+        for (int k = 0; k < 16; k++)
+            out[k] = k == index4(in[1][0]) * 4 + index4(in[2][0]) ? in[3][0] : SENTINEL;
+        return 1;
+    }
+    if (!strcmp(name, "transform") || !strcmp(name, "vtransform")) {
+        double p[4] = {v[0], v[1], v[2], name[0] == 't'}, r[4];
+        for (int k = 0; k < 4; k++)
+            r[k] = p[0] * m[k] + p[1] * m[4 + k] + p[2] * m[8 + k] + p[3] * m[12 + k];
+        double w = name[0] == 't' && r[3] != 0 ? r[3] : 1;
+        for (int k = 0; k < 3; k++)
+            out[k] = r[k] / w;
+        return 1;
+    }
+    if (!strcmp(name, "ntransform")) {
+        /* n' such that n' . (t A) = n . t for every t: n' = n (A^-1)^T,
+         * i.e. A n'^T = n^T, solved by Cramer's rule */
+        double a[9];
+        for (int r = 0; r < 3; r++)
+            for (int k = 0; k < 3; k++)
+                a[r * 3 + k] = m[r * 4 + k];
+        double det = mdet(a, 3);
+        for (int k = 0; k < 3; k++) {
+            /* n'_k = det(A with column k replaced by n) / det(A) */
+            double b[9];
+            memcpy(b, a, sizeof b);
+            for (int j = 0; j < 3; j++)
+                b[j * 3 + k] = v[j];
+            out[k] = det != 0 ? mdet(b, 3) / det : 0;
+        }
+        return 1;
+    }
+    if (!strcmp(name, "translate") || !strcmp(name, "scale")) {
+        for (int k = 0; k < 3; k++) {
+            if (name[0] == 't')
+                t[12 + k] = v[k];
+            else
+                t[5 * k] = v[k];
+        }
+    } else if (!strcmp(name, "rotate")) {
+        /* p R = p turned about the axis: build R from the images of the
+         * unit vectors by Rodrigues' formula */
+        double ax[3] = {in[2][0], in[2][1], in[2][2]}, l = sqrt(dot3(ax, ax)), ang = in[1][0];
+        for (int r = 0; r < 3 && l > 0; r++) {
+            double e[3] = {r == 0, r == 1, r == 2}, k[3] = {ax[0] / l, ax[1] / l, ax[2] / l};
+            double kxe[3] = {k[1] * e[2] - k[2] * e[1], k[2] * e[0] - k[0] * e[2], k[0] * e[1] - k[1] * e[0]};
+            double kd = dot3(k, e);
+            for (int c = 0; c < 3; c++)
+                t[r * 4 + c] = e[c] * cos(ang) + kxe[c] * sin(ang) + k[c] * kd * (1 - cos(ang));
+        }
+    } else {
+        return 0;
+    }
+    mmul(t, m, out);
+    return 1;
+}
+
 /* out: the result's components, then each output argument's. Returns 0
  * when the row has no reference here. */
-static int reference(int row, const Plan *p, double in[][3], double *out)
+static int reference(int row, const Plan *p, double in[][16], double *out)
 {
     const char *name = sl_builtins[row].name, *sig = sl_builtins[row].sig;
     double x = in[0][0], y = in[1][0], z = in[2][0];
@@ -359,10 +475,11 @@ static int reference(int row, const Plan *p, double in[][3], double *out)
         int nc = ret == 'f' ? 1 : 3;
         for (int k = 0; k < nc; k++) {
             double a = in[0][k], b = in[1][k];
-            if (IS("min"))
-                out[k] = a < b ? a : b;
-            else if (IS("max"))
-                out[k] = a > b ? a : b;
+            if (IS("min") || IS("max")) {
+                out[k] = a;
+                for (int j = 1; j < p->nargs; j++)
+                    out[k] = IS("min") ? fmin(out[k], in[j][k]) : fmax(out[k], in[j][k]);
+            }
             else if (IS("clamp"))
                 out[k] = fmin(fmax(a, in[1][k]), in[2][k]);   /* hi wins over lo */
             else {
@@ -384,6 +501,8 @@ static int reference(int row, const Plan *p, double in[][3], double *out)
         double d = dot3(in[0], in[1]);
         for (int k = 0; k < 3; k++)
             out[k] = in[0][k] - 2 * d * in[1][k];
+    } else if (strchr(sig, 'm')) {
+        return ref_matrix(name, in, out);
     } else if (IS("rotate")) {
         double ax[3], q[3], o[3];
         for (int k = 0; k < 3; k++)
@@ -681,7 +800,7 @@ static const char *mask_names[] = {"all on", "all off", "lane 5", "random"};
 
 TEST(every_row_has_a_reference)
 {
-    double in[MAXA][3] = {{0}}, out[16];
+    double in[MAXA][16] = {{0}}, out[16];
     for (int row = 0; row < sl_builtin_count; row++) {
         const char *name = sl_builtins[row].name;
         if (elsewhere_row(row) || listed(name, scalar_only, sizeof scalar_only / sizeof *scalar_only))
@@ -689,7 +808,8 @@ TEST(every_row_has_a_reference)
         Plan p;
         make_plan(row, 0, &p);
         for (int a = 0; a < MAXA; a++)
-            in[a][0] = in[a][1] = in[a][2] = 0.5;
+            for (int c = 0; c < 16; c++)
+                in[a][c] = 0.5;
         if (!reference(row, &p, in, out) && !check_failed_++)
             printf("  no reference for row '%s %s'\n", name, sl_builtins[row].sig);
     }
@@ -712,10 +832,10 @@ TEST(kernels_match_reference)
                 vm_kernels[row](&k.c);
                 for (int i = 0; i < N; i++) {
                     float got[16], one[16];
-                    double in[MAXA][3] = {{0}}, want[16] = {0};
+                    double in[MAXA][16] = {{0}}, want[16] = {0};
                     int no = lane_outputs(&k, i, got), on = k.mask[i] != 0;
                     for (int a = 0; a < k.plan.nargs; a++)
-                        for (int c = 0; c < k.ncomp[a] && c < 3; c++)
+                        for (int c = 0; c < k.ncomp[a]; c++)
                             in[a][c] = k.arg[a][c * st + i];
                     int have = !scalar && reference(row, &k.plan, in, want);
                     one_point(&k, i, one);

@@ -1,8 +1,10 @@
 /* test_kernels_math.c: the defined results of the math kernels at their
  * fragile points (exact values), NaN passed through where it is not
  * mapped to a defined value (sqrt and tan map it to 0), and the warnings
- * of spline and filterstep for unknown names. The kernels' agreement with
- * a reference over random inputs and masks is test_kernels_diff.c. */
+ * of spline and filterstep for unknown names; filterstep without an end
+ * filtering over the change of its argument across the grid. The
+ * kernels' agreement with a reference over random inputs and masks is
+ * test_kernels_diff.c. */
 #include <float.h>
 #include "check.h"
 #include "kcall.h"
@@ -133,6 +135,48 @@ TEST(nan_passes_through)
     CHECK(isnan(kc_f("filterstep f(fff*)", 3, NAN, 0.0f, 1.0f)));
 }
 
+/* filterstep(edge, s): the interval is the change of s across the grid
+ * (a row of 8 points, s = 0.1 i, du = 0.1: width 0.1) */
+TEST(filterstep_over_the_grid)
+{
+    enum { NP = 8, ST = 16 };
+    _Alignas(64) float s[ST], du[ST], dv[ST], e[ST], res[ST];
+    _Alignas(64) int32_t mask[ST];
+    _Alignas(64) float scratch[VM_KERNEL_SCRATCH * ST];
+    for (int i = 0; i < ST; i++) {
+        s[i] = 0.1f * (float)i;
+        du[i] = 0.1f;
+        dv[i] = 0.0f;
+        e[i] = 0.52f;
+        res[i] = -1.0f;
+        mask[i] = i != 2 ? -1 : 0;
+    }
+    VmGrid g = {0};
+    g.n = NP;
+    g.stride = ST;
+    g.nu = NP;
+    g.nv = 1;
+    g.g[GL_du] = du;
+    g.g[GL_dv] = dv;
+    VmSlab args[4] = {{e, ST, 1, 1, NULL}, {s, ST, 1, 1, NULL}, {NULL, 1, 0, 0, "filter"},
+                      {NULL, 1, 0, 0, "box"}};
+    int warned = 0;
+    VmServices svc = {0};
+    VmCall c = {.n = NP, .stride = ST, .mask = mask, .all_on = 0, .args = args, .nargs = 4,
+                .row = sl_builtin_find_key("filterstep f(ff*)"), .warned = &warned, .grid = &g,
+                .svc = &svc, .scratch = scratch};
+    c.res = (VmSlab){res, ST, 1, 1, NULL};
+    CHECK(c.row >= 0);
+    vm_kernels[c.row](&c);
+    CHECK(res[4] == 0.0f);                         /* [0.35, 0.45] below the edge */
+    CHECK_NEAR(res[5], 0.3, 1e-5);                 /* [0.45, 0.55]: 0.03 of 0.1 above */
+    CHECK(res[6] == 1.0f);
+    CHECK(res[2] == -1.0f);                        /* inactive lane untouched */
+    /* a uniform call has no derivative: step */
+    float r = kc_f("filterstep f(ff*)", 2, 0.5f, 0.5f, 0);
+    CHECK(r == 1.0f);
+}
+
 int main(void)
 {
     RUN(log_of_zero_is_finite);
@@ -143,5 +187,6 @@ int main(void)
     RUN(unknown_names_warn);
     RUN(spline_bases_interpolate_their_knots);
     RUN(nan_passes_through);
+    RUN(filterstep_over_the_grid);
     CHECK_EXIT();
 }

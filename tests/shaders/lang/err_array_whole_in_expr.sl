@@ -5,3 +5,4 @@ surface err_array_whole_in_expr()
     float a[3] = {1, 2, 3};
     Ci = a + 1;
 }
+// expect error count: 1

@@ -6,3 +6,4 @@ surface err_dym_param(float Kd = 1, Ks = 0.5)
     Ci = Kdd;
     Ci = Kss;
 }
+// expect error count: 2

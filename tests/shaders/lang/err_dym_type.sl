@@ -5,3 +5,4 @@ surface err_dym_type()
     flaot x = 1;
     Ci = x;
 }
+// expect error count: 1

@@ -6,3 +6,4 @@ surface err_dym_while()
     whiel (u < 2) { Ci = 1; }
     fi (u > 1) { Ci = 0; }
 }
+// expect error count: 2
