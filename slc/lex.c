@@ -310,8 +310,9 @@ static int utf8_at(const Lexer *L, size_t p)
     return n;
 }
 
-/* Skip a run of characters no token can start with; report it once. */
-static void lex_invalid(Lexer *L)
+/* A run of characters no token can start with becomes one TK_INVALID
+ * token carrying its message (pp reports it unless #if skips it). */
+static void lex_invalid(Lexer *L, Token *t)
 {
     SrcLoc loc = here(L);
     int utf8 = utf8_at(L, L->pos);
@@ -324,12 +325,18 @@ static void lex_invalid(Lexer *L)
         adv(L);
         n++;
     }
+    char msg[64];
     if (first >= 0x21 && first < 0x7f)
-        lex_err(L, &loc, n, "invalid character '%c'", first);
+        snprintf(msg, sizeof msg, "invalid character '%c'", first);
     else if (utf8)
-        lex_err(L, &loc, n, "invalid character '%.*s'", utf8, start);
+        snprintf(msg, sizeof msg, "invalid character '%.*s'", utf8, start);
     else
-        lex_err(L, &loc, n, "invalid byte 0x%02x", first);
+        snprintf(msg, sizeof msg, "invalid byte 0x%02x", first);
+    t->kind = TK_INVALID;
+    t->loc = loc;
+    t->text = start;
+    t->len = n;
+    t->str = sl_arena_strdup(&L->c->arena, msg, strlen(msg));
 }
 
 Token *lex_file(Slc *c, SrcFile *f)
@@ -379,19 +386,16 @@ Token *lex_file(Slc *c, SrcFile *f)
             has_space = 1;
             continue;
         }
-        if (!is_ident(ch, 1) && !is_digit(ch) && ch != '"' && !punct_len(&L) &&
-            !(ch == '.' && is_digit(peek(&L, 1)))) {
-            lex_invalid(&L);
-            has_space = 1;
-            continue;
-        }
         Token *t = sl_arena_alloc(&c->arena, sizeof *t);
         t->loc = here(&L);
         t->at_bol = at_bol;
         t->has_space = has_space;
         at_bol = has_space = 0;
         size_t start = L.pos;
-        if (is_ident(ch, 1)) {
+        if (!is_ident(ch, 1) && !is_digit(ch) && ch != '"' && !punct_len(&L) &&
+            !(ch == '.' && is_digit(peek(&L, 1)))) {
+            lex_invalid(&L, t);
+        } else if (is_ident(ch, 1)) {
             while (is_ident(cur(&L), 0))
                 adv(&L);
             t->kind = TK_IDENT;

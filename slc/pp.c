@@ -1137,6 +1137,10 @@ static Token *directive(Pp *pp, Token *hash, int depth, int base)
 
 static void emit(Pp *pp, Token *t)
 {
+    if (t->kind == TK_INVALID) {   /* the lexer's error, now known not to be skipped */
+        error_span(pp, &t->loc, t->len, "%s", t->str);
+        return;
+    }
     if (t->kind == TK_PP_HASH)
         t->kind = TK_PUNCT;
     pp->tail = pp->tail->next = t;

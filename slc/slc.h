@@ -40,7 +40,9 @@ typedef enum {
     TK_STRING,         /* str holds the decoded bytes (escapes resolved) */
     TK_PUNCT,          /* operators and delimiters; text/len spell them */
     TK_PP_HASH,        /* '#' at the start of a line (lexer only; pp consumes) */
-    TK_NEWLINE_UNUSED
+    TK_INVALID         /* bytes no token starts with; str holds the message,
+                          which pp reports only if the token is not skipped by
+                          #if (so text in "#if 0" groups is free) */
 } TokKind;
 
 typedef struct Token Token;

@@ -267,7 +267,12 @@ TEST(lex_invalid_characters)
 {
     Env e;
     env_init(&e);
+    /* the lexer keeps each run as a TK_INVALID token; pp reports it */
     Token *t = lex(&e, "a @ b$$ \\ c");
+    CHECK(count(t) == 6);
+    CHECK(nth(t, 1)->kind == TK_INVALID && nth(t, 3)->kind == TK_INVALID && nth(t, 3)->len == 2);
+    CHECK(e.c.diag.nerrors == 0);
+    t = pp_run(&e.c, t);
     CHECK(count(t) == 3);
     CHECK(e.c.diag.nerrors == 3);
     CHECK_STR(env_text(&e), "t.sl:1:3: error: invalid character '@'\na @ b$$ \\ c\n  ^\n"
@@ -281,14 +286,14 @@ TEST(lex_invalid_bytes)
     Env e;
     env_init(&e);
     static const char text[] = {'a', ' ', (char)0xff, ' ', 'b', 0, 'c', '\n'};
-    Token *t = lex_file(&e.c, slc_add_source_n(&e.c, "b.sl", text, sizeof text));
+    Token *t = pp_run(&e.c, lex_file(&e.c, slc_add_source_n(&e.c, "b.sl", text, sizeof text)));
     CHECK(count(t) == 3);
     CHECK(tok_is(nth(t, 2), "c"));
     CHECK(e.c.diag.nerrors == 2);
     const char *out = env_text(&e);
     CHECK(strstr(out, "b.sl:1:3: error: invalid byte 0xff\n") == out);
     CHECK(strstr(out, "b.sl:1:6: error: invalid byte 0x00\n") != NULL);
-    lex(&e, "x = \xc3\xa9;");
+    pp_run(&e.c, lex(&e, "x = \xc3\xa9;"));
     CHECK(strstr(env_text(&e), "t.sl:1:5: error: invalid character '\xc3\xa9'\nx = \xc3\xa9;\n    ^\n"));
     env_free(&e);
 }
@@ -337,11 +342,12 @@ TEST(lex_garbage_terminates)
     memset(ff, 0xff, sizeof ff);
     SrcFile *f = slc_add_source_n(&e.c, "ff.sl", ff, sizeof ff);
     Token *t = lex_file(&e.c, f);
-    CHECK(t->kind == TK_EOF && locs_sane(t, f));
+    CHECK(t->kind == TK_INVALID && t->next->kind == TK_EOF && locs_sane(t, f));
     char nul[64] = {0};
     f = slc_add_source_n(&e.c, "nul.sl", nul, sizeof nul);
     t = lex_file(&e.c, f);
-    CHECK(t->kind == TK_EOF && locs_sane(t, f));
+    CHECK(t->kind == TK_INVALID && t->next->kind == TK_EOF && locs_sane(t, f));
+    pp_run(&e.c, t);
     CHECK(e.c.diag.nerrors > 0);
     CHECK(lex_file(&e.c, NULL) == NULL);
     env_free(&e);

@@ -721,8 +721,24 @@ TEST(pp_garbage_terminates)
     env_free(&e);
 }
 
+/* Text in skipped groups may be anything: the lexer's complaints about it
+ * (stray quotes, @, backquotes) are reported only for tokens that survive. */
+TEST(pp_skipped_groups_may_hold_any_text)
+{
+    Env e;
+    env_init(&e);
+    Token *t = pp(&e, "#if 0\nThis doesn't work @ `x`\n#endif\n#ifdef PRMAN\n#pragma foo $bar\n"
+                      "#endif\na\n");
+    CHECK(e.c.diag.nerrors == 0);
+    CHECK(t->kind == TK_IDENT && tok_is(t, "a") && t->next->kind == TK_EOF);
+    pp(&e, "#if 1\nb @\n#endif\n");
+    CHECK(e.c.diag.nerrors == 1);
+    env_free(&e);
+}
+
 int main(void)
 {
+    RUN(pp_skipped_groups_may_hold_any_text);
     RUN(pp_object_macro);
     RUN(pp_function_macro);
     RUN(pp_argument_prescan);
