@@ -139,6 +139,9 @@ void grid_warn_once(ShadeShared *sh, VmDiagLevel level, const char *file, int li
 typedef struct {
     ShadeShared *shared;
     const TraceScene *trace;
+    const Scene *scene;      /* named spaces, world_to_camera */
+    const Camera *cam;       /* screen, NDC, raster */
+    const Prim *prim;        /* the primitive being shaded: "object", "shader" */
     VmExec *exec;            /* created at the first grid that has a shader */
     float bias;              /* ray bias of the grid being shaded */
     int raylevel;

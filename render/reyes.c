@@ -560,6 +560,8 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
         ws[i].R = &R;
         ws[i].host.shared = &R.shared;
         ws[i].host.trace = trace;
+        ws[i].host.scene = scene;
+        ws[i].host.cam = &R.cam;
     }
     int started = 1;
     for (int i = 1; i < nt; i++) {

@@ -1571,8 +1571,21 @@ static void req_surface(Rib *r, const RibArgs *a)
                             err, sizeof err) < 0)
             rib_warning(r, p->line, "shader '%s': %s (ignored)", name, err);
     }
-    rib_attr_mut(r)->surface = inst;
+    Attributes *at = rib_attr_mut(r);
+    at->surface = inst;
+    at->shader_to_camera = r->xform;
     SL_BUF_FREE(ps);
+}
+
+/* CoordinateSystem "name": names the current transform for shaders */
+static void req_coordinatesystem(Rib *r, const RibArgs *a)
+{
+    int pos = 0;
+    const char *name = rib_take_str(r, a, &pos, "the coordinate system name");
+    if (!name || rib_no_more(r, a, pos) < 0)
+        return;
+    NamedSpace ns = {sl_arena_strdup(&r->scene->arena, name, strlen(name)), r->xform};
+    SL_PUSH(r->scene->spaces, ns);
 }
 
 /* ---- requests: geometry ---------------------------------------------- */
@@ -1816,6 +1829,7 @@ static const struct { const char *name; RibHandler fn; } rib_requests[] = {
     {"Opacity", req_opacity},
     {"ShadingRate", req_shadingrate},
     {"Surface", req_surface},
+    {"CoordinateSystem", req_coordinatesystem},
     {"Attribute", req_attribute},
     {"Sides", req_sides},
     {"ReverseOrientation", req_reverseorientation},

@@ -63,6 +63,7 @@ typedef struct {
     float opacity[3];        /* Opacity (Os) */
     float shading_rate;      /* ShadingRate, in pixels of area per micropolygon */
     const VmInstance *surface; /* Surface instance, NULL: the default (matte-like) */
+    Mat4 shader_to_camera;   /* "shader" space: the transform current at Surface */
     float trace_bias;        /* Attribute "trace" "bias"; < 0: automatic */
     int visible_camera;      /* Attribute "visibility" "camera" */
     int visible_trace;       /* Attribute "visibility" "trace" (ray services see it) */
@@ -98,6 +99,12 @@ typedef struct {
     } u;
 } Prim;
 
+/* A CoordinateSystem: a name for the transform current when it was given. */
+typedef struct {
+    char *name;
+    Mat4 to_camera;
+} NamedSpace;
+
 typedef struct {
     SlArena arena;           /* everything the scene owns */
     Options opt;
@@ -105,6 +112,7 @@ typedef struct {
     SL_BUF(Attributes *) attrs;
     SL_BUF(VmShader *) shaders;       /* loaded once per name */
     SL_BUF(VmInstance *) instances;
+    SL_BUF(NamedSpace) spaces;        /* CoordinateSystem names, latest last */
     unsigned needs_services;          /* OR over every surface in the scene */
     int nwarnings, nerrors;
 } Scene;

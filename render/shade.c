@@ -105,7 +105,87 @@ static void svc_print(void *host, const char *text)
     pthread_mutex_unlock(&h->shared->lock);
 }
 
-static const VmServices services = { svc_rayhittest, svc_diag, svc_print };
+/* Camera to screen: perspective divides by z (w = z) with depth mapped to
+ * (1 - near/z) * far/(far - near); orthographic keeps x, y, z. */
+static Mat4 camera_to_screen(const Camera *c)
+{
+    Mat4 m = mat4_identity();
+    if (c->proj == PROJ_PERSPECTIVE) {
+        double n = c->near_clip > 0 ? c->near_clip : 1e-10;
+        double f = c->far_clip > n && isfinite(c->far_clip) ? c->far_clip : 1e30;
+        double A = f / (f - n);
+        m.m[0][0] = 1.0f / c->tanhalf;
+        m.m[1][1] = 1.0f / c->tanhalf;
+        m.m[2][2] = (float)A;
+        m.m[2][3] = 1.0f;
+        m.m[3][2] = (float)(-n * A);
+        m.m[3][3] = 0.0f;
+    }
+    return m;
+}
+
+/* Screen to NDC ((0,0) top left, (1,1) bottom right) and NDC to raster. */
+static Mat4 screen_to_ndc(const Camera *c)
+{
+    Mat4 m = mat4_identity();
+    m.m[0][0] = 1.0f / (c->r - c->l);
+    m.m[1][1] = -1.0f / (c->t - c->b);
+    m.m[3][0] = -c->l / (c->r - c->l);
+    m.m[3][1] = c->t / (c->t - c->b);
+    return m;
+}
+
+/* The matrix from space `name` to camera space; projective spaces give
+ * their inverse. 0, or -1 for an unknown name. */
+static int to_camera(const ShadeHost *h, const char *name, Mat4 *out)
+{
+    const Attributes *at = h->prim ? h->prim->attr : NULL;
+    if (!strcmp(name, "camera") || !strcmp(name, "current")) {
+        *out = mat4_identity();
+        return 0;
+    }
+    if (!strcmp(name, "world") && h->scene) {
+        *out = h->scene->opt.world_to_camera;
+        return 0;
+    }
+    if (!strcmp(name, "object") && h->prim) {
+        *out = h->prim->obj_to_camera;
+        return 0;
+    }
+    if (!strcmp(name, "shader") && at && at->surface) {
+        *out = at->shader_to_camera;
+        return 0;
+    }
+    if (h->cam && (!strcmp(name, "screen") || !strcmp(name, "NDC") || !strcmp(name, "raster"))) {
+        Mat4 m = camera_to_screen(h->cam);
+        if (strcmp(name, "screen") != 0)
+            m = mat4_mul(m, screen_to_ndc(h->cam));
+        if (!strcmp(name, "raster"))
+            m = mat4_mul(m, mat4_scale((float)h->cam->xres, (float)h->cam->yres, 1.0f));
+        return mat4_invert(m, out) == 0 ? 0 : -1;
+    }
+    if (h->scene)
+        for (int i = h->scene->spaces.len - 1; i >= 0; i--)
+            if (!strcmp(h->scene->spaces.data[i].name, name)) {
+                *out = h->scene->spaces.data[i].to_camera;
+                return 0;
+            }
+    return -1;
+}
+
+static int svc_space(void *host, const char *from, const char *to, float m[4][4])
+{
+    const ShadeHost *h = host;
+    Mat4 a, b, binv;
+    if (to_camera(h, from, &a) < 0 || to_camera(h, to, &b) < 0 || mat4_invert(b, &binv) < 0)
+        return -1;
+    Mat4 r = mat4_mul(a, binv);
+    memcpy(m, r.m, sizeof r.m);
+    return 0;
+}
+
+static const VmServices services = {
+    .rayhittest = svc_rayhittest, .diag = svc_diag, .print = svc_print, .space = svc_space};
 
 const VmServices *grid_services(void) { return &services; }
 
@@ -151,6 +231,7 @@ int grid_shade(ShadeHost *h, Grid *g, const Prim *p, SlArena *a)
     static const float one[3] = { 1.0f, 1.0f, 1.0f };
     const Attributes *at = p->attr;
     const float *cs = at ? at->color : one, *os = at ? at->opacity : one;
+    h->prim = p;
     g->Cs = grid_slab(a, S, 3);
     g->Os = grid_slab(a, S, 3);
     g->Ci = grid_slab(a, S, 3);

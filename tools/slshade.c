@@ -229,7 +229,7 @@ int main(int argc, char **argv)
         rc = set_param(inst, slo, pnames[i], pvalues[i]) == 0 ? 0 : 1;
 
     Host host = {0, 0};
-    VmServices svc = {host_miss, host_diag, host_print};
+    VmServices svc = {.rayhittest = host_miss, .diag = host_diag, .print = host_print};
     VmExec *ex = vm_exec_new(&svc, &host);
     VmGrid g;
     memset(&g, 0, sizeof g);

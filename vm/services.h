@@ -46,6 +46,14 @@ typedef struct VmServices {
                  const char *msg);
     /* printf output, one whole line (or several) at a time, in point order. */
     void (*print)(void *host, const char *text);
+    /* The 4x4 matrix m taking points from space `from` to space `to`, as row
+     * vectors (p' = p m, then divide by w: screen, NDC and raster are
+     * projective). Names: "current" (= "camera"), "camera", "world",
+     * "object" and "shader" of the grid being shaded, "screen", "NDC",
+     * "raster", and CoordinateSystem names. Returns 0, or -1 when a name is
+     * unknown (the VM then warns once and leaves the value unchanged).
+     * NULL: only "current"/"camera" are known. */
+    int (*space)(void *host, const char *from, const char *to, float m[4][4]);
 } VmServices;
 
 #endif

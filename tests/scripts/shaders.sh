@@ -5,3 +5,4 @@
 "$BUILD"/testtools/shadertest -I stdlib/include tests/shaders/builtins/*.sl
 "$BUILD"/testtools/shadertest -I stdlib/include -O2 tests/shaders/*.sl tests/shaders/lang/*.sl
 "$BUILD"/testtools/shadertest -I stdlib/include -O2 shaders/*.sl
+"$BUILD"/testtools/shadertest -I stdlib/include tests/shaders/space/*.sl

@@ -5,6 +5,8 @@
  *       prints "min MIN max MAX mean MEAN nonfinite N mean_r R mean_g G
  *       mean_b B" over RGB of the pixels in the half-open rectangle
  *       [x0,x1) x [y0,y1) (default: the whole image)
+ *   imgtool pixel FILE X Y
+ *       prints the channels of pixel (X, Y), row 0 at the top
  *   imgtool diff TEST REF --rms T --max M
  *       RMS and largest absolute difference over RGBA; fails (exit 1) when
  *       RMS > T or the largest difference > M, or sizes differ
@@ -81,6 +83,24 @@ static int cmd_stats(int argc, char **argv)
     printf("min %.9g max %.9g mean %.9g nonfinite %ld mean_r %.9g mean_g %.9g mean_b %.9g\n", mn,
            mx, n ? sum / n : 0.0, bad, per ? csum[0] / per : 0.0, per ? csum[1] / per : 0.0,
            per ? csum[2] / per : 0.0);
+    sl_free(im.px);
+    return 0;
+}
+
+static int cmd_pixel(int argc, char **argv)
+{
+    Image im;
+    if (argc < 3 || load(argv[0], &im) != 0)
+        return verdict(0);
+    int x = atoi(argv[1]), y = atoi(argv[2]);
+    if (x < 0 || y < 0 || x >= im.w || y >= im.h) {
+        fprintf(stderr, "imgtool: pixel %d,%d is outside the %dx%d image\n", x, y, im.w, im.h);
+        sl_free(im.px);
+        return 2;
+    }
+    for (int c = 0; c < im.nchan; c++)
+        printf("%s%.6g", c ? " " : "", im.px[((size_t)y * im.w + x) * im.nchan + c]);
+    printf("\n");
     sl_free(im.px);
     return 0;
 }
@@ -179,11 +199,13 @@ int main(int argc, char **argv)
             break;
         }
     if (argc < 2) {
-        fprintf(stderr, "usage: imgtool stats|diff|aosphere ... [--name TEST]\n");
+        fprintf(stderr, "usage: imgtool stats|pixel|diff|aosphere ... [--name TEST]\n");
         return 2;
     }
     if (strcmp(argv[1], "stats") == 0)
         return cmd_stats(argc - 2, argv + 2);
+    if (strcmp(argv[1], "pixel") == 0)
+        return cmd_pixel(argc - 2, argv + 2);
     if (strcmp(argv[1], "diff") == 0)
         return cmd_diff(argc - 2, argv + 2);
     if (strcmp(argv[1], "aosphere") == 0)

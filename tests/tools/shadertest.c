@@ -20,8 +20,8 @@
  * the VM with test services: P = (u, 0, 1) for u = i/(N-1) ... (u ramps over
  * [0,1]), N = (0,0,-1) facing the eye at the origin, I = P, s = t = u,
  * Cs = Os = 1; rayhittest answers from a plane z = 2 (rays with dz > 0 hit
- * it, others miss). One "PASS file" or "FAIL file" line per test, with the
- * first difference. */
+ * it, others miss), and named spaces come from host_space below. One
+ * "PASS file" or "FAIL file" line per test, with the first difference. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -79,6 +79,34 @@ static void host_rayhittest(void *h, const VmRayBatch *r, VmRayHits *o)
             o->dist[i] = VM_RAY_MISS;
         }
     }
+}
+
+/* Named spaces of the test host: p_camera = p * scale + offset.
+ *   "world"  offset (1, 2, 3)       "double"  scale 2
+ * (current/camera are handled by the VM). */
+static int host_space(void *h, const char *from, const char *to, float m[4][4])
+{
+    static const struct { const char *name; float scale, off[3]; } spaces[] = {
+        {"camera", 1, {0, 0, 0}}, {"current", 1, {0, 0, 0}},
+        {"world", 1, {1, 2, 3}}, {"double", 2, {0, 0, 0}},
+    };
+    int f = -1, t = -1;
+    for (int i = 0; i < 4; i++) {
+        if (!strcmp(spaces[i].name, from))
+            f = i;
+        if (!strcmp(spaces[i].name, to))
+            t = i;
+    }
+    if (f < 0 || t < 0)
+        return -1;
+    /* p_to = (p * sf + of - ot) / st */
+    memset(m, 0, 16 * sizeof(float));
+    float k = spaces[f].scale / spaces[t].scale;
+    m[0][0] = m[1][1] = m[2][2] = k;
+    m[3][3] = 1;
+    for (int c = 0; c < 3; c++)
+        m[3][c] = (spaces[f].off[c] - spaces[t].off[c]) / spaces[t].scale;
+    return 0;
 }
 
 typedef struct {
@@ -230,7 +258,8 @@ static int run_shader(SloShader *slo, const Expect *e, Host *host, char *why, si
             return -1;
         }
     }
-    VmServices svc = {host_rayhittest, host_diag, host_print};
+    VmServices svc = {.rayhittest = host_rayhittest, .diag = host_diag, .print = host_print,
+                      .space = host_space};
     VmExec *ex = vm_exec_new(&svc, host);
     VmGrid g;
     memset(&g, 0, sizeof g);

@@ -45,7 +45,7 @@ static void kdiag(void *host, VmDiagLevel l, const char *f, int line, const char
     (*(int *)host)++;
 }
 
-static const VmServices kservices = {NULL, kdiag, NULL};
+static const VmServices kservices = {.diag = kdiag};
 
 static SloShader *empty_slo(void)
 {

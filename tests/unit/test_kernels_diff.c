@@ -628,6 +628,12 @@ static int elsewhere_row(int row)
 {
     if (sl_builtins[row].flags & BF_DERIV)
         return 1;
+    /* transforms between named spaces ask the host: tests/shaders/space and
+     * tests/scripts/space.sh (the matrix forms are checked here) */
+    const char *n = sl_builtins[row].name;
+    if ((!strcmp(n, "transform") || !strcmp(n, "vtransform") || !strcmp(n, "ntransform")) &&
+        strchr(sl_builtins[row].sig, 's'))
+        return 1;
     for (size_t i = 0; i < sizeof elsewhere / sizeof *elsewhere; i++)
         if (!strcmp(sl_builtins[row].name, elsewhere[i]))
             return 1;
@@ -665,7 +671,7 @@ static void kdiag(void *host, VmDiagLevel l, const char *f, int line, const char
     (*(int *)host)++;
 }
 
-static const VmServices kservices = {NULL, kdiag, NULL};
+static const VmServices kservices = {.diag = kdiag};
 
 static SloShader *empty_slo(void)
 {

@@ -494,7 +494,7 @@ TEST(fuzz)
     unsigned char *buf = sl_malloc(len);
     uint32_t seed = 12345;
     int accepted = 0, diags = 0;
-    VmServices svc = {NULL, quiet_diag, quiet_print};
+    VmServices svc = {.diag = quiet_diag, .print = quiet_print};
     VmExec *e = vm_exec_new(&svc, &diags);
     vm_exec_set_insn_limit(e, 2000);
     VmGrid g;
