@@ -38,7 +38,8 @@
  * Returns, breaks and continues under uniform control are plain jumps (a
  * top-level return is `end`).
  *
- * -O2 adds constant folding of float arithmetic (and of constant triples),
+ * -O2 adds constant folding of float arithmetic and of triple arithmetic
+ * (+ - * / and negation, with the VM's x/0 = 0),
  * retargeting `op T ...; mov X T` into `op X ...` (never when X is also a
  * source: kernels take restrict pointers), removal of pure instructions
  * whose result nobody reads (temporaries and unread locals), removal of
@@ -301,6 +302,8 @@ static int fold_float(const Node *n, float *out)
     }
 }
 
+static int fold_operand(const Node *n, float out[3]);
+
 static int fold_triple(const Node *n, float out[3])
 {
     if (n->kind == ND_CAST && sl_type_kind(n->type) == SLK_TRIPLE) {
@@ -317,7 +320,35 @@ static int fold_triple(const Node *n, float out[3])
                 return 0;
         return i == 3;
     }
+    if (n->kind == ND_UNARY && n->op == AOP_NEG && sl_type_kind(n->type) == SLK_TRIPLE &&
+        fold_triple(n->a, out)) {
+        for (int c = 0; c < 3; c++)
+            out[c] = -out[c];
+        return 1;
+    }
+    if (n->kind == ND_BINARY && sl_type_kind(n->type) == SLK_TRIPLE &&
+        (n->op == AOP_ADD || n->op == AOP_SUB || n->op == AOP_MUL || n->op == AOP_DIV)) {
+        float a[3], b[3];
+        if (!fold_operand(n->a, a) || !fold_operand(n->b, b))
+            return 0;
+        for (int c = 0; c < 3; c++)
+            out[c] = n->op == AOP_ADD ? a[c] + b[c] : n->op == AOP_SUB ? a[c] - b[c]
+                   : n->op == AOP_MUL ? a[c] * b[c] : b[c] == 0 ? 0 : a[c] / b[c];
+        return 1;
+    }
     return 0;
+}
+
+/* A constant float (as three equal components) or triple. */
+static int fold_operand(const Node *n, float out[3])
+{
+    if (n->type == SLT_FLOAT) {
+        if (!fold_float(n, &out[0]))
+            return 0;
+        out[1] = out[2] = out[0];
+        return 1;
+    }
+    return sl_type_kind(n->type) == SLK_TRIPLE && fold_triple(n, out);
 }
 
 /* ---- expressions ---- */
