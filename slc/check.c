@@ -1118,6 +1118,22 @@ static void check_nested(Checker *k, Node *n)
     k->scope_barrier = barrier;
 }
 
+/* Does statement n contain a return (at any depth, not counting nested
+ * function definitions)? */
+static int has_return(const Node *n)
+{
+    if (!n || n->kind == ND_FUNC)
+        return 0;
+    if (n->kind == ND_RETURN)
+        return 1;
+    if (has_return(n->b) || has_return(n->c) || has_return(n->d))
+        return 1;
+    for (const Node *s = n->list; s; s = s->next)
+        if (has_return(s))
+            return 1;
+    return 0;
+}
+
 static void check_func(Checker *k, Func *f)
 {
     k->fn = f;
@@ -1154,6 +1170,8 @@ static void check_func(Checker *k, Func *f)
         }
     }
     check_stmt(k, f->body);
+    if (!f->is_shader && f->ret != SLT_VOID && !has_return(f->body))
+        err(k, &f->loc, "'%s' returns a '%s' but has no return statement", f->name, tn(f->ret));
     pop_scope(k);
 }
 

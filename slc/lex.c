@@ -13,6 +13,8 @@
  * a global's name with O typed as 0 (`0i`) becomes that name after its
  * error, counted in Slc.repaired, so the parser can report what follows. */
 #include <ctype.h>
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "slc.h"
@@ -197,8 +199,16 @@ static void lex_number(Lexer *L, Token *t)
     t->text = spelling(L, start, L->pos, &t->len);
     char *copy = sl_arena_strdup(&L->c->arena, t->text, (size_t)t->len);
     t->num = strtod(copy, NULL);
-    if (valid_number(t->text, t->len))
+    if (valid_number(t->text, t->len)) {
+        /* shading-language numbers are floats: beyond FLT_MAX is an error,
+         * not a silent infinity */
+        if (!(fabs(t->num) <= FLT_MAX)) {
+            lex_err(L, &t->loc, t->len, "number '%.*s' is too large for a float",
+                    t->len > 40 ? 40 : t->len, t->text);
+            t->num = 0;
+        }
         return;
+    }
     const char *fix = misread_name(L, t);
     if (fix) {
         lex_err(L, &t->loc, t->len, "invalid number '%.*s'; did you mean '%s'?", t->len,

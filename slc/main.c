@@ -112,8 +112,9 @@ static int write_shader(Diag *d, const SloShader *s, const Options *o)
         snprintf(path, sizeof path, "%s", o->out);
     else
         snprintf(path, sizeof path, "%s.slo", s->name);
+    int to_stdout = !o->out || !strcmp(o->out, "-");
     if (o->asm_text) {
-        FILE *f = o->out ? fopen(path, "w") : stdout;
+        FILE *f = to_stdout ? stdout : fopen(path, "w");
         if (!f) {
             diag_plain(d, "cannot write '%s'", path);
             return -1;
@@ -123,6 +124,16 @@ static int write_shader(Diag *d, const SloShader *s, const Options *o)
             diag_plain(d, "cannot write '%s'", path);
             return -1;
         }
+        return 0;
+    }
+    if (o->out && !strcmp(o->out, "-")) {        /* -o -: the .slo bytes to stdout */
+        unsigned char *buf;
+        size_t len;
+        if (slo_write_mem(s, &buf, &len) != 0 || fwrite(buf, 1, len, stdout) != len) {
+            diag_plain(d, "cannot write the shader to standard output");
+            return -1;
+        }
+        sl_free(buf);
         return 0;
     }
     if (slo_write(s, path, err, sizeof err) != 0) {
