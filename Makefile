@@ -53,7 +53,7 @@ TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/testtools/%,$(TOOL_SRC))
 SHADER_SRC = $(wildcard shaders/*.sl)
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan golden-update clean bench-bvh bench-ao
+.PHONY: all deps demo test asan golden-update clean bench-bvh bench-ao bench-vm
 .SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
 
@@ -130,6 +130,9 @@ $(BUILD)/bench/%: $(call obj,bench/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB
 
 bench-bvh: $(BUILD)/bench/bvh_bench
 	$(BUILD)/bench/bvh_bench
+
+bench-vm: $(BUILD)/bench/vm_bench
+	$(BUILD)/bench/vm_bench
 
 bench-ao: all
 	sh bench/ao_convergence.sh 1

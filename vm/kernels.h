@@ -97,4 +97,8 @@ void vm_call_diag(VmCall *c, VmDiagLevel level, const char *msg);
 /* The same, at most once per call site and grid. */
 void vm_call_warn_once(VmCall *c, const char *msg);
 
+/* float noise(point) at one point, the scalar function behind the kernel
+ * (for the benchmark's native baseline and for tests). */
+float vm_noise_p(float x, float y, float z);
+
 #endif

@@ -278,3 +278,8 @@ NOISE_KERNEL(k_cellnoise1, cell1, 2)
 NOISE_KERNEL(k_cellnoise2, cell2, 2)
 NOISE_KERNEL(k_cellnoise3, cell3, 2)
 NOISE_KERNEL(k_cellnoise4, cell4, 2)
+
+float vm_noise_p(float x, float y, float z)
+{
+    return to_unit(gnoise3_free(x, y, z, noise_seed(1, 0)));
+}

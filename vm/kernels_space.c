@@ -52,7 +52,7 @@ static int normal_matrix(const float m[4][4], float n[3][3])
 
 static void run_transform(VmCall *c, int as, const char *from, const char *to, const VmSlab *in)
 {
-    float m[4][4], nm[3][3];
+    float m[4][4], nm[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     int known = space_matrix(c, from, to, m) == 0;
     if (known && as == AS_NORMAL && !normal_matrix(m, nm))
         known = 0;
@@ -63,10 +63,10 @@ static void run_transform(VmCall *c, int as, const char *from, const char *to, c
             continue;
         float px = x[i], py = y[i], pz = z[i], rx = px, ry = py, rz = pz;
         if (known && as == AS_NORMAL) {
-            /* n' = n (M^-1)^T: component j is the dot of n with row j of nm */
-            rx = px * nm[0][0] + py * nm[0][1] + pz * nm[0][2];
-            ry = px * nm[1][0] + py * nm[1][1] + pz * nm[1][2];
-            rz = px * nm[2][0] + py * nm[2][1] + pz * nm[2][2];
+            /* n' = n (M^-1)^T, row vector times nm */
+            rx = px * nm[0][0] + py * nm[1][0] + pz * nm[2][0];
+            ry = px * nm[0][1] + py * nm[1][1] + pz * nm[2][1];
+            rz = px * nm[0][2] + py * nm[1][2] + pz * nm[2][2];
         } else if (known) {
             float t = as == AS_POINT ? 1.0f : 0.0f;
             rx = px * m[0][0] + py * m[1][0] + pz * m[2][0] + t * m[3][0];

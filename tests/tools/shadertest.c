@@ -81,31 +81,50 @@ static void host_rayhittest(void *h, const VmRayBatch *r, VmRayHits *o)
     }
 }
 
-/* Named spaces of the test host: p_camera = p * scale + offset.
- *   "world"  offset (1, 2, 3)       "double"  scale 2
+/* Named spaces of the test host, each as p_camera = p A + off with its
+ * inverse given too:
+ *   "world"   off (1, 2, 3)
+ *   "double"  A = 2 I
+ *   "shear"   x_camera = x + z (A is not symmetric, so normals and
+ *             vectors transform differently)
  * (current/camera are handled by the VM). */
+typedef struct {
+    const char *name;
+    float a[3][3], ainv[3][3], off[3];
+} TestSpace;
+
+static const TestSpace test_spaces[] = {
+    {"camera", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0, 0, 0}},
+    {"world", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {1, 2, 3}},
+    {"double", {{2, 0, 0}, {0, 2, 0}, {0, 0, 2}}, {{.5f, 0, 0}, {0, .5f, 0}, {0, 0, .5f}}, {0, 0, 0}},
+    {"shear", {{1, 0, 0}, {0, 1, 0}, {1, 0, 1}}, {{1, 0, 0}, {0, 1, 0}, {-1, 0, 1}}, {0, 0, 0}},
+};
+
+static const TestSpace *test_space(const char *name)
+{
+    if (!strcmp(name, "current"))
+        name = "camera";
+    for (size_t i = 0; i < sizeof test_spaces / sizeof *test_spaces; i++)
+        if (!strcmp(test_spaces[i].name, name))
+            return &test_spaces[i];
+    return NULL;
+}
+
+/* from -> camera -> to: m = [A_f | off_f] [A_t | off_t]^-1 */
 static int host_space(void *h, const char *from, const char *to, float m[4][4])
 {
-    static const struct { const char *name; float scale, off[3]; } spaces[] = {
-        {"camera", 1, {0, 0, 0}}, {"current", 1, {0, 0, 0}},
-        {"world", 1, {1, 2, 3}}, {"double", 2, {0, 0, 0}},
-    };
-    int f = -1, t = -1;
-    for (int i = 0; i < 4; i++) {
-        if (!strcmp(spaces[i].name, from))
-            f = i;
-        if (!strcmp(spaces[i].name, to))
-            t = i;
-    }
-    if (f < 0 || t < 0)
+    const TestSpace *f = test_space(from), *t = test_space(to);
+    if (!f || !t)
         return -1;
-    /* p_to = (p * sf + of - ot) / st */
     memset(m, 0, 16 * sizeof(float));
-    float k = spaces[f].scale / spaces[t].scale;
-    m[0][0] = m[1][1] = m[2][2] = k;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 3; k++)
+                m[i][j] += f->a[i][k] * t->ainv[k][j];
+    for (int j = 0; j < 3; j++)
+        for (int k = 0; k < 3; k++)
+            m[3][j] += (f->off[k] - t->off[k]) * t->ainv[k][j];
     m[3][3] = 1;
-    for (int c = 0; c < 3; c++)
-        m[3][c] = (spaces[f].off[c] - spaces[t].off[c]) / spaces[t].scale;
     return 0;
 }
 
