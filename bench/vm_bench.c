@@ -105,11 +105,18 @@ static const char *src_dynrange =
     "    Ci = Cenv;\n"
     "}\n";
 
+/* Shader parameters reach the native code at run time, as they reach the
+ * VM: read through volatile so the compiler cannot fold them into the
+ * code (pow(x, 2) would become x*x, which no shader compiler could do for a
+ * parameter). */
+static volatile float param_values[4] = {4, 0.5f, 2, 0.8f};
+static float param(int k) { return param_values[k]; }
+
 static void native_dynrange(Grid *g)
 {
     const int S = g->stride;
     const float *cs = g->g[GL_Cs];
-    const float expand = 4, start = 0.5f, expo = 2;
+    const float expand = param(0), start = param(1), expo = param(2);
     for (int i = 0; i < g->n; i++) {
         float r = cs[i], gg = cs[S + i], b = cs[2 * S + i];
         if (expand > 1) {
@@ -145,7 +152,7 @@ static void native_marble(Grid *g)
 {
     const int S = g->stride;
     const float *P = g->g[GL_P], *N = g->g[GL_N], *I = g->g[GL_I];
-    const float Kd = 0.8f, scale = 2;
+    const float Kd = param(3), scale = param(2);
     for (int k = 0; k < g->n; k++) {
         float px = P[k] * scale, py = P[S + k] * scale, pz = P[2 * S + k] * scale;
         float sum = 0, freq = 1;

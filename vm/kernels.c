@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <pthread.h>
 #include "kernels_lanes.h"
 
 void vm_call_diag(VmCall *c, VmDiagLevel level, const char *msg)
@@ -35,13 +36,30 @@ void vm_call_warn_once(VmCall *c, const char *msg)
 
 /* ---- the lane machinery --------------------------------------------- */
 
+/* Every row's parsed signature, parsed once for the process: a call pays
+ * no string parsing. */
+enum {
+    VM_ROWS = 0
+#define B(name, sig, kernel, flags) +1
+#include "../stdlib/builtins.def"
+#undef B
+};
+static SlSignature row_sigs[VM_ROWS];
+static pthread_once_t row_sigs_once = PTHREAD_ONCE_INIT;
+
+static void parse_row_sigs(void)
+{
+    for (int r = 0; r < VM_ROWS; r++)
+        sl_builtin_signature(r, &row_sigs[r]);
+}
+
 int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, uint32_t u0)
 {
     float *o[8] = {0};
     const float *in[16] = {0};
     int no = 0, ni = 0;
-    SlSignature sig;
-    sl_builtin_signature(c->row, &sig);
+    pthread_once(&row_sigs_once, parse_row_sigs);
+    const SlSignature sig = row_sigs[c->row];
     for (int k = 0; k < c->res.ncomp && no < 8; k++)
         o[no++] = CMP(c->res, k);
     for (int a = 0; a < c->nargs && a < sig.nargs; a++)
