@@ -572,6 +572,18 @@ static int rib_parse_decl(Rib *r, int line, const char *decl, RibDeclType *t, co
     }
     char *ty = words[w];
     char *br = strchr(ty, '[');
+    /* "float[3] w" (RISpec) or, as shader writers spell it, "float w[3]" */
+    char *nbr = want_name && !br ? strchr(words[w + 1], '[') : NULL;
+    if (nbr) {
+        char *end = NULL;
+        long n = strtol(nbr + 1, &end, 10);
+        if (!end || *end != ']' || end[1] || n < 1 || n > 4096) {
+            rib_error(r, line, "malformed array size in '%s'", decl);
+            return -1;
+        }
+        t->arraylen = (int)n;
+        *nbr = 0;
+    }
     if (br) {
         char *end = NULL;
         long n = strtol(br + 1, &end, 10);

@@ -285,6 +285,17 @@ static void read_params(Rd *r, SloShader *s)
         if (s->regs[p->reg].has_const || s->regs[p->reg].global >= 0)
             return fail(r, "parameter '%s': register is a constant or a global",
                         s->strings[p->name]);
+        /* an array parameter's elements are the registers that follow, alike */
+        if (p->arraylen > s->nregs - p->reg)
+            return fail(r, "parameter '%s': %" PRIu32 " elements run past the registers",
+                        s->strings[p->name], p->arraylen);
+        for (uint32_t e = 1; e < p->arraylen; e++) {
+            const SloReg *q = &s->regs[p->reg + e];
+            if (q->type != s->regs[p->reg].type || q->storage != s->regs[p->reg].storage ||
+                q->has_const || q->global >= 0)
+                return fail(r, "parameter '%s': element %" PRIu32 " differs from the first",
+                            s->strings[p->name], e);
+        }
         p->type = (SlType)type;
         p->storage = (SlStorage)storage;
         p->is_output = (int)out;

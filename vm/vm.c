@@ -170,7 +170,8 @@ const SloShader *vm_shader_slo(const VmShader *s) { return s->slo; }
 
 typedef struct {
     int set;
-    float v[16];
+    float *v;                 /* elements x floats per element (an array
+                                 parameter's elements are consecutive registers) */
     char *s;
 } VmOverride;
 
@@ -207,19 +208,29 @@ int vm_instance_set(VmInstance *inst, const char *name, SlType type, const float
                  sl_type_name(type));
         return -1;
     }
-    int need = promote ? 1 : sl_kind_floats(want);
-    if (want == SLK_STRING ? !str : (!vals || nvals < need)) {
+    int elems = p->arraylen ? (int)p->arraylen : 1, per = sl_kind_floats(want);
+    int need = (promote ? 1 : per) * elems;
+    if (want == SLK_STRING && p->arraylen) {
+        snprintf(err, errlen, "parameter '%s' is a string array, which cannot be set yet", name);
+        return -1;
+    }
+    if (want == SLK_STRING ? !str : (!vals || nvals != need)) {
         snprintf(err, errlen, "parameter '%s' needs %d value%s, got %d", name,
                  want == SLK_STRING ? 1 : need, need == 1 ? "" : "s", want == SLK_STRING ? 0 : nvals);
         return -1;
     }
     sl_free(o->s);
+    sl_free(o->v);
     o->s = NULL;
-    if (want == SLK_STRING)
+    o->v = NULL;
+    if (want == SLK_STRING) {
         o->s = sl_strdup(str);
-    else
-        for (int k = 0; k < sl_kind_floats(want); k++)
-            o->v[k] = vals[promote ? 0 : k];
+    } else {
+        o->v = sl_malloc((size_t)(per * elems) * sizeof *o->v);
+        for (int e = 0; e < elems; e++)
+            for (int k = 0; k < per; k++)
+                o->v[e * per + k] = promote ? vals[e] : vals[e * per + k];
+    }
     o->set = 1;
     return 0;
 }
@@ -228,8 +239,10 @@ void vm_instance_free(VmInstance *inst)
 {
     if (!inst)
         return;
-    for (uint32_t i = 0; i < inst->shader->slo->nparams; i++)
+    for (uint32_t i = 0; i < inst->shader->slo->nparams; i++) {
         sl_free(inst->ov[i].s);
+        sl_free(inst->ov[i].v);
+    }
     sl_free(inst->ov);
     sl_free(inst);
 }
@@ -903,17 +916,21 @@ static void bind_registers(Run *r)
 
 static void set_param(Run *r, const SloParam *p, const VmOverride *ov)
 {
-    uint32_t g = p->reg;
-    int nf = r->sh->floats[g];
+    uint32_t g0 = p->reg;
+    int nf = r->sh->floats[g0];
     if (nf == 0) {
-        r->rs[g] = ov->s;
+        r->rs[g0] = ov->s;
         return;
     }
-    for (int k = 0; k < nf; k++) {
-        if (r->sh->varying[g])
-            fill_v(comp(r, g, k), ov->v[k], r->n);
-        else
-            r->rp[g][k] = ov->v[k];
+    uint32_t elems = p->arraylen ? p->arraylen : 1;
+    for (uint32_t e = 0; e < elems; e++) {
+        uint32_t g = g0 + e;
+        for (int k = 0; k < nf; k++) {
+            if (r->sh->varying[g])
+                fill_v(comp(r, g, k), ov->v[e * (uint32_t)nf + (uint32_t)k], r->n);
+            else
+                r->rp[g][k] = ov->v[e * (uint32_t)nf + (uint32_t)k];
+        }
     }
 }
 

@@ -28,3 +28,26 @@ else fail slshade_writes_exr "slshade failed"; fi
 [ $? -eq 1 ] && grep -q "nosuch.slo" "$TMP/err" && pass slshade_missing_file || fail slshade_missing_file "$(cat "$TMP/err")"
 "$SLSHADE" -g 0 3 "$TMP/ramp.slo" 2>"$TMP/err"
 [ $? -eq 2 ] && pass slshade_bad_grid || fail slshade_bad_grid "$(cat "$TMP/err")"
+"$SLC" -o "$TMP/arr.slo" tests/slshade/arr.sl
+out=$("$SLSHADE" "$TMP/arr.slo"; "$SLSHADE" -param w "4 5 6" -param c "0 0 0 0 7 0" "$TMP/arr.slo")
+[ "$out" = "0 0: Ci = 321 1 1
+0 0: Ci = 654 7 0" ] && pass slshade_array_params || fail slshade_array_params "got: $out"
+cat > "$TMP/arr.rib" <<'RIB'
+Format 4 4 1
+Display "arr.exr" "openexr" "rgb"
+PixelFilter "box" 1 1
+Translate 0 0 5
+WorldBegin
+  Surface "arr" "float[3] w" [0.5 0.25 0.125] "color c[2]" [0.5 0 0  0 0.25 0]
+  Polygon "P" [-9 -9 0  9 -9 0  9 9 0  -9 9 0]
+WorldEnd
+RIB
+if (cd "$TMP" && "$RENDRIB" --searchpath "$TMP" arr.rib 2>"$TMP/err"); then
+    v=$("$IMGTOOL" pixel "$TMP/arr.exr" 1 1)
+    [ "$v" = "15.5 0.25 0.5" ] && pass rib_array_params || fail rib_array_params "got $v, want 15.5 0.25 0.5"
+else fail rib_array_params "render failed: $(cat "$TMP/err")"; fi
+# The shader-writer's spelling "float w[3]" is accepted too.
+sed 's/"float\[3\] w"/"float w[3]"/' "$TMP/arr.rib" > "$TMP/arr2.rib"
+if (cd "$TMP" && "$RENDRIB" --searchpath "$TMP" arr2.rib 2>"$TMP/err") &&
+   [ "$("$IMGTOOL" pixel "$TMP/arr.exr" 1 1)" = "15.5 0.25 0.5" ]; then pass rib_array_param_name_brackets
+else fail rib_array_param_name_brackets "$(cat "$TMP/err")"; fi
