@@ -47,6 +47,9 @@ typedef struct Scope Scope;
 struct Scope {
     Scope *up;
     Sym *syms;
+    int nsyms;
+    Var **index;           /* open-addressed by name once the scope is large */
+    int index_cap;
     Sym *funcs;            /* nested functions defined in this scope */
     int barrier;           /* a nested function's outermost scope: the
                               variables beyond it are reached through extern */
@@ -92,12 +95,71 @@ static void push_scope(Checker *k)
 
 static void pop_scope(Checker *k) { k->scope = k->scope->up; }
 
+static uint32_t name_hash(const char *s)
+{
+    uint32_t h = 2166136261u;
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 16777619u;
+    return h;
+}
+
 static Var *lookup_in(const Scope *s, const char *name)
 {
+    if (s->index) {
+        for (uint32_t i = name_hash(name) & (uint32_t)(s->index_cap - 1);; i = (i + 1) & (uint32_t)(s->index_cap - 1)) {
+            if (!s->index[i])
+                return NULL;
+            if (!strcmp(s->index[i]->name, name))
+                return s->index[i];
+        }
+    }
     for (const Sym *y = s->syms; y; y = y->next)
         if (!strcmp(y->var->name, name))
             return y->var;
     return NULL;
+}
+
+static Var *lookup_in_index_only(const Scope *s, const char *name)
+{
+    uint32_t m = (uint32_t)(s->index_cap - 1);
+    for (uint32_t i = name_hash(name) & m;; i = (i + 1) & m) {
+        if (!s->index[i])
+            return NULL;
+        if (!strcmp(s->index[i]->name, name))
+            return s->index[i];
+    }
+}
+
+/* Put v in the index (the latest declaration of a name wins). */
+static void index_put(Scope *s, Var *v)
+{
+    uint32_t m = (uint32_t)(s->index_cap - 1);
+    for (uint32_t i = name_hash(v->name) & m;; i = (i + 1) & m)
+        if (!s->index[i] || !strcmp(s->index[i]->name, v->name)) {
+            s->index[i] = v;
+            return;
+        }
+}
+
+/* Add a symbol to the current scope. A scope with many names (generated
+ * shaders declare thousands) gets a hash index, so lookups stay O(1). */
+static void scope_add(Checker *k, Var *v)
+{
+    Scope *s = k->scope;
+    Sym *y = sl_arena_alloc(&k->c->arena, sizeof *y);
+    y->var = v;
+    y->next = s->syms;
+    s->syms = y;
+    s->nsyms++;
+    if (s->nsyms > 32 && s->nsyms * 2 > s->index_cap) {
+        s->index_cap = s->index_cap ? s->index_cap * 4 : 256;
+        s->index = sl_arena_alloc(&k->c->arena, (size_t)s->index_cap * sizeof *s->index);
+        for (const Sym *q = s->syms; q; q = q->next)  /* newest first: keep the first seen */
+            if (!lookup_in_index_only(s, q->var->name))
+                index_put(s, q->var);
+    } else if (s->index) {
+        index_put(s, v);
+    }
 }
 
 static Var *lookup(Checker *k, const char *name)
@@ -127,10 +189,7 @@ static Var *declare(Checker *k, const char *name, SlType type, DeclStorage ds, c
     v->global = -1;
     v->loc = *loc;
     v->reg = -1;
-    Sym *y = sl_arena_alloc(&k->c->arena, sizeof *y);
-    y->var = v;
-    y->next = k->scope->syms;
-    k->scope->syms = y;
+    scope_add(k, v);
     return v;
 }
 
@@ -1087,10 +1146,7 @@ static void check_extern(Checker *k, Node *n)
             continue;
         }
         d->var = v;
-        Sym *y = sl_arena_alloc(&k->c->arena, sizeof *y);
-        y->var = v;
-        y->next = k->scope->syms;
-        k->scope->syms = y;
+        scope_add(k, v);
     }
 }
 
@@ -1163,10 +1219,7 @@ static void check_func(Checker *k, Func *f)
                 err(k, &v->loc, "redeclaration of parameter '%s'", v->str);
                 diag_note(&k->c->diag, &old->loc, "'%s' was declared here", v->str);
             }
-            Sym *y = sl_arena_alloc(&k->c->arena, sizeof *y);
-            y->var = v->var;
-            y->next = k->scope->syms;
-            k->scope->syms = y;
+            scope_add(k, v->var);
         }
     }
     check_stmt(k, f->body);

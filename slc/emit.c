@@ -99,6 +99,10 @@ typedef struct {
     uint32_t file, line;
     EFn *fn;
     ELoop *loop;
+    /* hash indexes over strings and constant registers, so interning stays
+     * O(1) in shaders with tens of thousands of constants */
+    int *str_ix, str_cap;      /* slot: string index + 1, 0 empty */
+    int *const_ix, const_cap;  /* slot: register + 1, 0 empty */
 } Emit;
 
 static int ex(Emit *e, Node *n);
@@ -106,12 +110,57 @@ static void st(Emit *e, Node *n);
 
 /* ---- strings, registers, constants ---- */
 
+static uint32_t hash_bytes(const void *p, size_t n, uint32_t h)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ b[i]) * 16777619u;
+    return h;
+}
+
+static uint32_t str_hash(const char *s) { return hash_bytes(s, strlen(s), 2166136261u); }
+
+static uint32_t const_hash(SlType type, const float *v, int nf)
+{
+    return hash_bytes(v, sizeof(float) * (size_t)nf, 2166136261u ^ (uint32_t)type);
+}
+
+/* Grow an index to twice its live count and re-insert with `rehash`. */
+static int *index_grow(int *old, int oldcap, int newcap, uint32_t (*key)(Emit *, int), Emit *e)
+{
+    int *ix = sl_calloc((size_t)newcap, sizeof *ix);
+    for (int i = 0; i < oldcap; i++)
+        if (old[i]) {
+            uint32_t j = key(e, old[i] - 1) & (uint32_t)(newcap - 1);
+            while (ix[j])
+                j = (j + 1) & (uint32_t)(newcap - 1);
+            ix[j] = old[i];
+        }
+    sl_free(old);
+    return ix;
+}
+
+static uint32_t str_key(Emit *e, int i) { return str_hash(e->strings.data[i]); }
+
+static uint32_t const_key(Emit *e, int r)
+{
+    const SloReg *g = &e->regs.data[r];
+    return const_hash(g->type, g->cval, sl_kind_floats(sl_type_kind(g->type)));
+}
+
 static uint32_t intern(Emit *e, const char *s)
 {
-    for (int i = 0; i < e->strings.len; i++)
-        if (!strcmp(e->strings.data[i], s))
-            return (uint32_t)i;
+    if ((e->strings.len + 1) * 2 > e->str_cap) {
+        int cap = e->str_cap ? e->str_cap * 2 : 64;
+        e->str_ix = index_grow(e->str_ix, e->str_cap, cap, str_key, e);
+        e->str_cap = cap;
+    }
+    uint32_t m = (uint32_t)(e->str_cap - 1), j = str_hash(s) & m;
+    for (; e->str_ix[j]; j = (j + 1) & m)
+        if (!strcmp(e->strings.data[e->str_ix[j] - 1], s))
+            return (uint32_t)(e->str_ix[j] - 1);
     SL_PUSH(e->strings, sl_strdup(s));
+    e->str_ix[j] = e->strings.len;
     return (uint32_t)e->strings.len - 1;
 }
 
@@ -174,14 +223,21 @@ static void mark_written(Emit *e, const Var *v)
 static int const_reg(Emit *e, SlType type, const float *vals)
 {
     int nf = sl_kind_floats(sl_type_kind(type));
-    for (int i = 0; i < e->regs.len; i++) {
-        const SloReg *r = &e->regs.data[i];
+    if ((e->regs.len + 1) * 2 > e->const_cap) {
+        int cap = e->const_cap ? e->const_cap * 2 : 256;
+        e->const_ix = index_grow(e->const_ix, e->const_cap, cap, const_key, e);
+        e->const_cap = cap;
+    }
+    uint32_t m = (uint32_t)(e->const_cap - 1), j = const_hash(type, vals, nf) & m;
+    for (; e->const_ix[j]; j = (j + 1) & m) {
+        const SloReg *r = &e->regs.data[e->const_ix[j] - 1];
         if (r->has_const && r->type == type && !memcmp(r->cval, vals, sizeof(float) * (size_t)nf))
-            return i;
+            return e->const_ix[j] - 1;
     }
     int r = new_reg(e, type, 0, UINT32_MAX, -1, 0);
     e->regs.data[r].has_const = 1;
     memcpy(e->regs.data[r].cval, vals, sizeof(float) * (size_t)nf);
+    e->const_ix[j] = r + 1;
     return r;
 }
 
@@ -1388,6 +1444,8 @@ SloShader *emit_shader(Slc *c, Program *prog, Func *f)
     for (int k = 0; k < e.strings.len; k++)
         sl_free(e.strings.data[k]);
     SL_BUF_FREE(e.strings);
+    sl_free(e.str_ix);
+    sl_free(e.const_ix);
     SL_BUF_FREE(e.regs);
     SL_BUF_FREE(e.is_temp);
     SL_BUF_FREE(e.imports);

@@ -37,3 +37,8 @@ expect rib_screenwindow_degenerate nonzero 'sw\.rib:1: error: .ScreenWindow' -- 
 # A loop that traces rays forever is stopped too, and the render stops with it.
 printf 'Format 8 6 1\nDisplay "inf.exr" "openexr" "rgb"\nTranslate 0 0 5\nWorldBegin\nSurface "occlusion" "float samples" [1e38]\nSphere 1 -1 1 360\nWorldEnd\n' > "$TMP/inf.rib"
 expect vm_runaway_tracing_loop nonzero 'occlusion\.sl:[0-9]+: error: runaway loop' -- "$RENDRIB" inf.rib
+# Scale: 100,000 declarations in one scope compile in well under the limit
+# (scope lookups and constant interning are hashed, not linear).
+awk 'BEGIN { printf "surface many() { "; for (i = 0; i < 100000; i++) printf "float v%d = %d; ", i, i; print "Ci = v99999; }" }' > "$TMP/many.sl"
+if (cd "$TMP" && timeout 10 "$SLC" -o many.slo many.sl 2>"$TMP/err"); then pass slc_many_declarations
+else fail slc_many_declarations "status $? $(tail -n 3 "$TMP/err")"; fi
