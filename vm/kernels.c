@@ -77,31 +77,21 @@ int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, 
 
 /* ---- random ---------------------------------------------------------- */
 
-/* A 32-bit avalanche mixer (two multiply-xorshift rounds). */
-static inline uint32_t mix32(uint32_t h)
-{
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return h;
-}
 
 /* The stream of one call site's one execution: depends on the grid's seed,
  * the site, how often the site ran before in this vm_run and the component;
  * each lane then mixes in its point index. Never thread or time. */
 static uint32_t random_stream(const VmCall *c, uint32_t comp)
 {
-    uint32_t h = mix32(c->grid->seed ^ 0x9e3779b9u);
-    h = mix32(h ^ (c->stream * 0x85ebca6bu));
-    h = mix32(h ^ (c->count * 0xc2b2ae35u));
-    return mix32(h ^ (comp * 0x27d4eb2fu + 0x165667b1u));
+    uint32_t h = vm_mix32(c->grid->seed ^ 0x9e3779b9u);
+    h = vm_mix32(h ^ (c->stream * 0x85ebca6bu));
+    h = vm_mix32(h ^ (c->count * 0xc2b2ae35u));
+    return vm_mix32(h ^ (comp * 0x27d4eb2fu + 0x165667b1u));
 }
 
 /* u0: the stream; o0: the values in [0, 1) */
 KERNEL_LANES(k_random_lanes_f,
-    uint32_t h = mix32(u0 ^ mix32((uint32_t)i * 0x9e3779b9u + 0x7f4a7c15u));
+    uint32_t h = vm_mix32(u0 ^ vm_mix32((uint32_t)i * 0x9e3779b9u + 0x7f4a7c15u));
     PUT(o0, i, (float)(h >> 8) * (1.0f / 16777216.0f)))
 
 static void random_fill(VmCall *c, float *d, uint32_t comp)

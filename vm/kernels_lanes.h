@@ -30,6 +30,18 @@
 
 #define PUT(d, i, v) ((d)[i] = vm_blend((d)[i], (v), on_))
 
+/* A 32-bit avalanche mixer (two multiply-xorshift rounds): random() and
+ * the noise family hash with it. */
+static inline uint32_t vm_mix32(uint32_t h)
+{
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return h;
+}
+
 static inline float fmin_(float a, float b) { return a < b ? a : b; }
 static inline float fmax_(float a, float b) { return a > b ? a : b; }
 

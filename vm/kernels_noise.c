@@ -35,19 +35,10 @@
 
 /* ---- hashing ------------------------------------------------------------ */
 
-static inline uint32_t avalanche(uint32_t h)
-{
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return h;
-}
 
 static inline uint32_t hash4(uint32_t seed, int32_t x, int32_t y, int32_t z, int32_t w)
 {
-    return avalanche(seed + (uint32_t)x * 0x8da6b343u + (uint32_t)y * 0xd8163841u +
+    return vm_mix32(seed + (uint32_t)x * 0x8da6b343u + (uint32_t)y * 0xd8163841u +
                      (uint32_t)z * 0xcb1ab31fu + (uint32_t)w * 0x165667b1u);
 }
 
@@ -249,7 +240,7 @@ KERNEL_LANES(cell4, float x[4] = {i0[i], i1[i], i2[i], i3[i]}; PUT(o0, i, cellno
  * comp(color noise(P), 0) agree. */
 static uint32_t noise_seed(uint32_t family, int k)
 {
-    return avalanche(family * 0x9e3779b9u + (uint32_t)k * 0x632be5abu);
+    return vm_mix32(family * 0x9e3779b9u + (uint32_t)k * 0x632be5abu);
 }
 
 /* Runs the lane functions once per result component. */
