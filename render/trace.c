@@ -253,7 +253,8 @@ void trace_closest(const TraceScene *ts, const VmRayBatch *rays, float bias,
             r.tmin = 0;
             r.tmax = INFINITY;
             setup_ray(&c, &r);
-            if (bvh_closest(&ts->bvh, &r, leaf_closest, &c)) {
+            if (rays->any_hit ? bvh_any(&ts->bvh, &r, leaf_closest, &c)
+                              : bvh_closest(&ts->bvh, &r, leaf_closest, &c)) {
                 hit = 1;
                 t = r.tmax;
             }

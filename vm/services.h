@@ -23,6 +23,10 @@ typedef struct {
     const float *org[3];        /* ray origins */
     const float *dir[3];        /* directions, not necessarily unit length */
     int raylevel;               /* level of the shading point issuing the rays */
+    int any_hit;                /* the shader only asks whether each ray hits (it
+                                   compares the distance against 1e20 or more and
+                                   never reads Ph or Nh): the host may return any
+                                   hit along the ray instead of the nearest */
 } VmRayBatch;
 
 /* Closest-hit results. A miss sets dist > 1e20 (VM_RAY_MISS) and leaves

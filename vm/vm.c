@@ -73,7 +73,107 @@ struct VmShader {
                                * change of code layout that keeps those calls
                                * in order, so images stay put across compilers */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
+    unsigned char *hit_only;  /* per pc of a call: a ray query whose answer is only
+                               * tested for a hit, see ray_hit_only */
 };
+
+/* Ops whose first operand is written and not read. */
+static int first_is_pure_dest(VmOpcode op)
+{
+    switch (op) {
+    case OP_SETCOMP: case OP_JMP_IF: case OP_JMP_IFNOT: case OP_MASK_SET: case OP_MASK_AND:
+    case OP_MASK_ANDNOT: case OP_MASK_OR: case OP_MASK_SETANDNOT: case OP_MASK_ADDTO:
+        return 0;
+    default:
+        return vm_opcode_format(op)[0] == 'R';
+    }
+}
+
+/* Does any instruction read register g, other than as an output argument of
+ * the call at skip_pc? (Conservative: every operand that is not a pure
+ * destination counts as a read, output arguments of other calls too.) */
+static int reg_read(const SloShader *v, uint32_t g, uint32_t skip_pc)
+{
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
+        VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
+        uint32_t n = VM_INSN_N(v->code[pc]);
+        const char *fmt = vm_opcode_format(op);
+        for (uint32_t k = 0; k < n; k++) {
+            char f = op == OP_CALL ? (k == 0 ? 'B' : 'R') : fmt[k];
+            if (f != 'R' || v->code[pc + 1 + k] != g)
+                continue;
+            if ((op == OP_CALL && k == 1) || (op != OP_CALL && k == 0 && first_is_pure_dest(op)))
+                continue;
+            if (op == OP_CALL && pc == skip_pc)
+                continue;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* A rayhittest whose outputs Ph and Nh are never read and whose distance is
+ * only compared against a constant of 1e20 or more (d > BIG, BIG < d) asks
+ * nothing but "does the ray hit?": the host may answer with any hit, which
+ * is cheaper than the nearest (Listing 5.3's loop is such a call). */
+static int ray_hit_only(const SloShader *v, uint32_t call_pc)
+{
+    const uint32_t *o = v->code + call_pc + 1;
+    int row = v->import_rows[o[0]];
+    if (strcmp(sl_builtins[row].name, "rayhittest") != 0 || VM_INSN_N(v->code[call_pc]) != 6)
+        return 0;
+    uint32_t res = o[1];
+    if (res == VM_NO_REG || reg_read(v, o[4], call_pc) || reg_read(v, o[5], call_pc))
+        return 0;
+    /* Follow the distance forward until its register is written again
+     * (registers are reused at -O2); any branch first means it may flow on,
+     * so the answer is no. Reads on the way must be gt.f x, res, K or
+     * lt.f x, K, res with K >= 1e20. */
+    for (uint32_t pc = call_pc + 1 + VM_INSN_N(v->code[call_pc]); pc < v->ncode;
+         pc += 1 + VM_INSN_N(v->code[pc])) {
+        VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
+        const uint32_t *a = v->code + pc + 1;
+        uint32_t n = VM_INSN_N(v->code[pc]);
+        int reads = 0, writes = 0;
+        for (uint32_t k = 0; k < n; k++) {
+            if (a[k] != res || (op == OP_CALL && k == 0))
+                continue;
+            if ((op == OP_CALL && k == 1) || (op != OP_CALL && k == 0 && first_is_pure_dest(op)))
+                writes = 1;
+            else
+                reads = 1;
+        }
+        if (reads) {
+            uint32_t kreg = op == OP_GT_F && a[1] == res ? a[2]
+                          : op == OP_LT_F && a[2] == res ? a[1] : VM_NO_REG;
+            if (kreg == VM_NO_REG || kreg == res || !v->regs[kreg].has_const ||
+                v->regs[kreg].type != SLT_FLOAT || !(v->regs[kreg].cval[0] >= 1e20f))
+                return 0;
+        }
+        if (writes)
+            return 1;
+        if (strchr(vm_opcode_format(op), 'L') || op == OP_END)
+            break;
+    }
+    /* It may flow on: then every read of the register anywhere must be such
+     * a comparison (true when the register holds nothing else). */
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
+        VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
+        const uint32_t *a = v->code + pc + 1;
+        uint32_t n = VM_INSN_N(v->code[pc]);
+        for (uint32_t k = 0; k < n; k++) {
+            if (a[k] != res || (op == OP_CALL && k <= 1) ||
+                (op != OP_CALL && k == 0 && first_is_pure_dest(op)))
+                continue;
+            uint32_t kreg = op == OP_GT_F && k == 1 ? a[2] : op == OP_LT_F && k == 2 ? a[1]
+                                                                                 : VM_NO_REG;
+            if (kreg == VM_NO_REG || kreg == res || !v->regs[kreg].has_const ||
+                v->regs[kreg].type != SLT_FLOAT || !(v->regs[kreg].cval[0] >= 1e20f))
+                return 0;
+        }
+    }
+    return 1;
+}
 
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
 {
@@ -121,6 +221,7 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
     }
     s->site = sl_calloc(v->ncode, sizeof *s->site);
     s->stream = sl_calloc(v->ncode, sizeof *s->stream);
+    s->hit_only = sl_calloc(v->ncode, sizeof *s->hit_only);
     uint32_t nstreams = 0;
     s->bcast_comps = 6;
     for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
@@ -130,6 +231,8 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         int row = v->import_rows[v->code[pc + 1]];
         if (sl_builtins[row].flags & BF_VARYING)
             s->stream[pc] = nstreams++;
+        if (sl_builtins[row].flags & BF_TRACE)
+            s->hit_only[pc] = (unsigned char)ray_hit_only(v, pc);
         uint32_t comps = 0;
         for (uint32_t i = 2; i < VM_INSN_N(v->code[pc]); i++)
             comps += s->floats[v->code[pc + 1 + i]];
@@ -161,6 +264,7 @@ void vm_shader_free(VmShader *s)
     sl_free(s->offset);
     sl_free(s->site);
     sl_free(s->stream);
+    sl_free(s->hit_only);
     sl_free(s);
 }
 
@@ -622,6 +726,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         .row = row,
         .pc = pc,
         .stream = sh->stream[pc],
+        .hit_only = sh->hit_only[pc],
         .count = r->site_count[site]++,
         .warned = &r->site_warned[site],
         .grid = r->grid,
