@@ -51,7 +51,10 @@ CLI_TOOLS  = $(patsubst tools/%.c,$(BIN_DIR)/%,$(wildcard tools/*.c))
 TOOL_BINS  = $(patsubst tests/tools/%.c,$(BUILD)/testtools/%,$(TOOL_SRC))
 
 SHADER_SRC = $(wildcard shaders/*.sl)
-SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/%.slo,$(SHADER_SRC))
+# Standard shaders compile into $(BUILD)/shaders/<declared name>.slo (as a
+# Surface call names them: refloctl.sl declares reflOccl_srf); a stamp per
+# source file tracks them.
+SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
 .PHONY: all deps demo test asan golden-update clean bench-bvh bench-ao bench-vm
 .SECONDARY:
@@ -105,13 +108,15 @@ $(BUILD)/testtools/%: $(call obj,tests/tools/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 
-$(BUILD)/shaders/%.slo: shaders/%.sl $(SLC) $(wildcard stdlib/include/*.h)
+$(BUILD)/shaders/.%.stamp: shaders/%.sl $(SLC) $(wildcard stdlib/include/*.h)
 	@mkdir -p $(@D)
-	$(SLC) -I stdlib/include $< -o $@
+	cd $(@D) && $(abspath $(SLC)) -I $(abspath stdlib/include) $(abspath $<)
+	@touch $@
 
 demo: all
 	cd examples/ao && ../../$(RENDRIB) --stats ao.rib
-	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr"
+	cd examples/reflocc && ../../$(RENDRIB) reflocc.rib
+	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr and examples/reflocc/reflocc.png, reflocc.exr"
 
 test: all $(UNIT_BINS)
 	@BUILD=$(BUILD) BIN=$(BIN_DIR) sh tests/run.sh

@@ -91,3 +91,19 @@ RIB
 rc=$?
 if [ $rc -eq 0 ] && [ "$(stat extreme.exr nonfinite)" = 0 ]; then pass extreme_geometry_terminates
 else fail extreme_geometry_terminates "status $rc" "$(tail -n 3 "$TMP/err")"; fi
+
+# Listing 5.2, reflection occlusion: exactly 1 on an open plane; behind a
+# sphere standing on it, the ground in front of the sphere (seen at the
+# image centre's lower part) reflects the sphere and goes dark.
+if render refl_open.rib; then
+    mn=$(stat refl_open.exr min); mx=$(stat refl_open.exr max)
+    [ "$mn" = 1 ] && [ "$mx" = 1 ] && pass reflection_occlusion_open_plane ||
+        fail reflection_occlusion_open_plane "min $mn max $mx (want exactly 1)"
+else fail reflection_occlusion_open_plane "render failed: $(cat "$TMP/err")"; fi
+sed 's|WorldEnd|AttributeBegin Translate 0 1 0 Sphere 1 -1 1 360 AttributeEnd WorldEnd|; s|refl_open.exr|refl_sphere.exr|' \
+    "$SCENES/refl_open.rib" > "$TMP/refl_sphere.rib"
+if (cd "$TMP" && "$RENDRIB" refl_sphere.rib 2>"$TMP/err"); then
+    far=$(stat refl_sphere.exr mean 0 0 4 4); near=$(stat refl_sphere.exr max 13 16 19 19)
+    awk -v f="$far" -v n="$near" 'BEGIN { exit !(f > 0.99 && n < 0.2) }' && pass reflection_occlusion_sees_sphere ||
+        fail reflection_occlusion_sees_sphere "open corner mean $far (want ~1), ground before the sphere max $near (want < 0.2)"
+else fail reflection_occlusion_sees_sphere "render failed: $(cat "$TMP/err")"; fi

@@ -614,6 +614,8 @@ static const char *elsewhere[] = {
     "format",       /* test_kernels_string: format_like_printf */
     "concat",       /* test_kernels_string: concat_strings */
     "match",        /* test_kernels_string: match_regex */
+    "environment",  /* traces rays: tests/shaders/environment_*.sl, hard_cases.sh */
+    "raylevel",     /* the grid's ray level: tests/shaders/environment_reflection.sl */
     "Du",           /* test_deriv: neighbours on the grid, not lanes */
     "Dv",           /* test_deriv */
     "Deriv",        /* test_deriv */
