@@ -1,0 +1,134 @@
+/* rib_private.h: what the RIB reader's two files share: the reader's state,
+ * tokens, request arguments and typed parameters (rib_args.c reads them;
+ * rib.c turns requests into the scene). Nothing outside render/rib*.c
+ * includes it. */
+#ifndef RENDER_RIB_PRIVATE_H
+#define RENDER_RIB_PRIVATE_H
+
+#include <stdarg.h>
+#include <stdio.h>
+#include "rib.h"
+#include "scene.h"
+
+/* ---- lexer ---------------------------------------------------------- */
+
+typedef enum { TK_EOF, TK_NUM, TK_STR, TK_LBRACK, TK_RBRACK, TK_NAME, TK_BAD } TokKind;
+
+typedef struct {
+    TokKind kind;
+    int line;
+    double num;
+    char *str;          /* TK_STR: in the request arena */
+    char name[64];      /* TK_NAME: held here, it outlives the arena reset */
+} Token;
+
+/* ---- arguments and parameters --------------------------------------- */
+
+typedef struct {
+    int is_str;
+    int bracketed;
+    int n;
+    float *f;           /* n numbers (is_str == 0) */
+    char **s;           /* n strings (is_str == 1) */
+    int line;
+} RibVal;
+
+typedef enum {
+    RT_UNKNOWN, RT_FLOAT, RT_INT, RT_COLOR, RT_POINT, RT_VECTOR, RT_NORMAL,
+    RT_HPOINT, RT_MATRIX, RT_STRING
+} RibType;
+
+
+
+typedef struct {
+    RibType type;
+    int arraylen;       /* elements of the type, 1 unless declared "type[n]" */
+} RibDeclType;
+
+typedef struct {
+    const char *name;   /* scene arena */
+    RibDeclType t;
+} RibDecl;
+
+
+typedef struct {
+    const char *name;   /* the parameter name without its declaration */
+    RibDeclType t;
+    int bare;           /* no type was written in the request */
+    const RibVal *val;
+    int line;
+} RibParam;
+
+/* ---- graphics state -------------------------------------------------- */
+
+typedef enum { LV_ATTRIBUTE, LV_TRANSFORM, LV_WORLD, LV_FRAME } LevelKind;
+
+typedef struct {
+    LevelKind kind;
+    int line;
+    Mat4 xform;
+    Attributes *attr;
+} RibLevel;
+
+typedef struct {
+    const char *name;   /* as written in Surface */
+    VmShader *shader;   /* NULL: not found or failed to load */
+} RibShaderEntry;
+
+typedef struct {
+    Scene *scene;
+    FILE *diag;
+    int max_errors;
+    int threads_override;
+    RibWorldFn world_end;
+    void *user;
+    const char *file;          /* scene arena */
+    const char *default_path;  /* shader search path before any Option */
+
+    const char *src;
+    size_t len, pos;
+    int line;
+    Token look;
+    int have_look;
+
+    SlArena req;               /* this request's tokens and values */
+    int req_line;
+    const char *req_name;
+    char req_name_buf[64];
+
+    SL_BUF(RibLevel) stack;
+    Mat4 xform;
+    Attributes *attr;
+    int attr_shared;           /* attr is referenced elsewhere: copy before changing */
+    int in_world, in_frame;
+    Options frame_opt;         /* options saved at FrameBegin */
+    int stop;                  /* too many errors */
+
+    SL_BUF(RibDecl) decls;
+    SL_BUF(RibShaderEntry) shader_cache;
+} Rib;
+
+typedef SL_BUF(RibVal) RibArgs;
+typedef SL_BUF(RibParam) RibParams;
+
+/* "file:line: error: message" / "...: warning: ..." on the diagnostic stream. */
+void rib_error(Rib *r, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void rib_warning(Rib *r, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* The next token without taking it, and taking it. */
+Token rib_lex_peek(Rib *r);
+Token rib_lex_take(Rib *r);
+void rib_read_args(Rib *r, RibArgs *args);
+int rib_take_nums(Rib *r, const RibArgs *a, int *pos, float *out, int want);
+const char *rib_take_str(Rib *r, const RibArgs *a, int *pos, const char *what);
+int rib_no_more(Rib *r, const RibArgs *a, int pos);
+int rib_type_floats(RibType t);
+const char *rib_type_name(RibType t);
+int rib_parse_decl(Rib *r, int line, const char *decl, RibDeclType *t, const char **name,
+                   int want_name);
+int rib_take_params_ex(Rib *r, const RibArgs *a, int pos, RibParams *out,
+                       int bare_unchecked);
+int rib_take_params(Rib *r, const RibArgs *a, int pos, RibParams *out);
+int rib_param_floats(Rib *r, const RibParam *p, float *out, int want);
+const char *rib_param_str(Rib *r, const RibParam *p);
+
+#endif
