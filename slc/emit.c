@@ -125,7 +125,7 @@ static uint32_t const_hash(SlType type, const float *v, int nf)
     return hash_bytes(v, sizeof(float) * (size_t)nf, 2166136261u ^ (uint32_t)type);
 }
 
-/* Grow an index to twice its live count and re-insert with `rehash`. */
+/* A new index of newcap slots holding old's entries, placed by key. */
 static int *index_grow(int *old, int oldcap, int newcap, uint32_t (*key)(Emit *, int), Emit *e)
 {
     int *ix = sl_calloc((size_t)newcap, sizeof *ix);

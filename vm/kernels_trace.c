@@ -15,7 +15,8 @@
 
 #define PI_F 3.14159265358979f
 
-static float value_at(const VmSlab *s, int i) { return s->varying ? s->p[i] : s->p[0]; }
+/* Component k of slab s at lane i (a uniform slab has one lane). */
+static float value_at(const VmSlab *s, int k, int i) { return s->p[k * s->cs + (s->varying ? i : 0)]; }
 
 /* A unit vector t orthogonal to unit n, and b = n x t. */
 static void basis(float nx, float ny, float nz, float t[3], float b[3])
@@ -60,7 +61,7 @@ void k_environment_f(VmCall *c)
     int nsamples = 1;
     for (int i = 0; i < n; i++)
         if (c->mask[i] && samples) {
-            float s = value_at(samples, i);
+            float s = value_at(samples, 0, i);
             int k = s >= 1 && s <= 4096 ? (int)s : s > 4096 ? 4096 : 1;
             nsamples = k > nsamples ? k : nsamples;
         }
@@ -87,15 +88,14 @@ void k_environment_f(VmCall *c)
         for (int i = 0; i < n; i++) {
             if (!c->bytes[i])
                 continue;
-            float rx = value_at(R, i), ry = R->varying ? R->p[R->cs + i] : R->p[1];
-            float rz = R->varying ? R->p[2 * R->cs + i] : R->p[2];
+            float rx = value_at(R, 0, i), ry = value_at(R, 1, i), rz = value_at(R, 2, i);
             float l = sqrtf(rx * rx + ry * ry + rz * rz);
             if (!(l > 0) || !isfinite(l)) {
                 dir[i] = dir[st + i] = dir[2 * st + i] = 0.0f;   /* no direction: a miss */
                 continue;
             }
             rx /= l, ry /= l, rz /= l;
-            float b = blur ? value_at(blur, i) : 0.0f;
+            float b = blur ? value_at(blur, 0, i) : 0.0f;
             b = b > 0 ? (b < 1 ? b : 1) : 0;
             uint32_t h = vm_mix32(site ^ vm_mix32((uint32_t)i * 0x9e3779b9u + (uint32_t)s * 0x632be5abu));
             uint32_t h2 = vm_mix32(h + 0x7f4a7c15u);

@@ -89,27 +89,42 @@ static int first_is_pure_dest(VmOpcode op)
     }
 }
 
+enum { OPND_NONE, OPND_READ, OPND_WRITE };
+
+/* What operand word k of an instruction does with its register: written
+ * (a pure destination or a call's result), read (every other register
+ * operand, a call's arguments included: conservatively, output arguments
+ * too), or nothing (import index, jump target, immediate). */
+static int operand_role(VmOpcode op, uint32_t k)
+{
+    if (op == OP_CALL)
+        return k == 0 ? OPND_NONE : k == 1 ? OPND_WRITE : OPND_READ;
+    if (vm_opcode_format(op)[k] != 'R')
+        return OPND_NONE;
+    return k == 0 && first_is_pure_dest(op) ? OPND_WRITE : OPND_READ;
+}
+
 /* Does any instruction read register g, other than as an output argument of
- * the call at skip_pc? (Conservative: every operand that is not a pure
- * destination counts as a read, output arguments of other calls too.) */
+ * the call at skip_pc? */
 static int reg_read(const SloShader *v, uint32_t g, uint32_t skip_pc)
 {
     for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
         VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
-        uint32_t n = VM_INSN_N(v->code[pc]);
-        const char *fmt = vm_opcode_format(op);
-        for (uint32_t k = 0; k < n; k++) {
-            char f = op == OP_CALL ? (k == 0 ? 'B' : 'R') : fmt[k];
-            if (f != 'R' || v->code[pc + 1 + k] != g)
-                continue;
-            if ((op == OP_CALL && k == 1) || (op != OP_CALL && k == 0 && first_is_pure_dest(op)))
-                continue;
-            if (op == OP_CALL && pc == skip_pc)
-                continue;
-            return 1;
-        }
+        for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]); k++)
+            if (v->code[pc + 1 + k] == g && operand_role(op, k) == OPND_READ && pc != skip_pc)
+                return 1;
     }
     return 0;
+}
+
+/* Is the instruction (op, operands a) reading res at operand k a hit test:
+ * gt.f x, res, K or lt.f x, K, res with a constant K >= 1e20? */
+static int is_hit_test(const SloShader *v, VmOpcode op, const uint32_t *a, uint32_t k,
+                       uint32_t res)
+{
+    uint32_t kreg = op == OP_GT_F && k == 1 ? a[2] : op == OP_LT_F && k == 2 ? a[1] : VM_NO_REG;
+    return kreg != VM_NO_REG && kreg != res && v->regs[kreg].has_const &&
+           v->regs[kreg].type == SLT_FLOAT && v->regs[kreg].cval[0] >= 1e20f;
 }
 
 /* A rayhittest whose outputs Ph and Nh are never read and whose distance is
@@ -126,51 +141,34 @@ static int ray_hit_only(const SloShader *v, uint32_t call_pc)
     if (res == VM_NO_REG || reg_read(v, o[4], call_pc) || reg_read(v, o[5], call_pc))
         return 0;
     /* Follow the distance forward until its register is written again
-     * (registers are reused at -O2); any branch first means it may flow on,
-     * so the answer is no. Reads on the way must be gt.f x, res, K or
-     * lt.f x, K, res with K >= 1e20. */
+     * (registers are reused at -O2); every read on the way must be a hit
+     * test. A branch first means the value may flow on: then every read of
+     * the register anywhere must be a hit test (true when it holds nothing
+     * else). */
     for (uint32_t pc = call_pc + 1 + VM_INSN_N(v->code[call_pc]); pc < v->ncode;
          pc += 1 + VM_INSN_N(v->code[pc])) {
         VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
         const uint32_t *a = v->code + pc + 1;
-        uint32_t n = VM_INSN_N(v->code[pc]);
-        int reads = 0, writes = 0;
-        for (uint32_t k = 0; k < n; k++) {
-            if (a[k] != res || (op == OP_CALL && k == 0))
+        int written = 0;
+        for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]); k++) {
+            if (a[k] != res)
                 continue;
-            if ((op == OP_CALL && k == 1) || (op != OP_CALL && k == 0 && first_is_pure_dest(op)))
-                writes = 1;
-            else
-                reads = 1;
-        }
-        if (reads) {
-            uint32_t kreg = op == OP_GT_F && a[1] == res ? a[2]
-                          : op == OP_LT_F && a[2] == res ? a[1] : VM_NO_REG;
-            if (kreg == VM_NO_REG || kreg == res || !v->regs[kreg].has_const ||
-                v->regs[kreg].type != SLT_FLOAT || !(v->regs[kreg].cval[0] >= 1e20f))
+            int role = operand_role(op, k);
+            if (role == OPND_READ && !is_hit_test(v, op, a, k, res))
                 return 0;
+            written |= role == OPND_WRITE;
         }
-        if (writes)
+        if (written)
             return 1;
         if (strchr(vm_opcode_format(op), 'L') || op == OP_END)
             break;
     }
-    /* It may flow on: then every read of the register anywhere must be such
-     * a comparison (true when the register holds nothing else). */
     for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
         VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
         const uint32_t *a = v->code + pc + 1;
-        uint32_t n = VM_INSN_N(v->code[pc]);
-        for (uint32_t k = 0; k < n; k++) {
-            if (a[k] != res || (op == OP_CALL && k <= 1) ||
-                (op != OP_CALL && k == 0 && first_is_pure_dest(op)))
-                continue;
-            uint32_t kreg = op == OP_GT_F && k == 1 ? a[2] : op == OP_LT_F && k == 2 ? a[1]
-                                                                                 : VM_NO_REG;
-            if (kreg == VM_NO_REG || kreg == res || !v->regs[kreg].has_const ||
-                v->regs[kreg].type != SLT_FLOAT || !(v->regs[kreg].cval[0] >= 1e20f))
+        for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]); k++)
+            if (a[k] == res && operand_role(op, k) == OPND_READ && !is_hit_test(v, op, a, k, res))
                 return 0;
-        }
     }
     return 1;
 }

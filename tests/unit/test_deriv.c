@@ -4,8 +4,7 @@
  * process and run on hand-made grids. */
 #include <stdlib.h>
 #include "check.h"
-#include "../../slc/slc.h"
-#include "../../vm/vm.h"
+#include "vm_compile.h"
 
 #define NU 5
 #define NV 3
@@ -50,24 +49,10 @@ static void grid_free(Grid *gr)
 
 static int shade(const char *src, Grid *gr)
 {
-    Slc c;
-    slc_init(&c);
-    c.diag.out = tmpfile();   /* the warning about Du under varying control flow */
-    int count = 0;
-    SloShader **sh = slc_compile_source(&c, "deriv.sl", src, &count);
-    fclose(c.diag.out);
-    slc_free(&c);
-    if (!sh || count != 1) {
-        printf("  compile failed\n");
+    /* (slc warns about Du under varying control flow; the warning is not the test) */
+    VmShader *s = compile_vm("deriv.sl", src, 0);
+    if (!s)
         return -1;
-    }
-    char err[256];
-    VmShader *s = vm_shader_from_slo(sh[0], err, sizeof err);
-    sl_free(sh);
-    if (!s) {
-        printf("  %s\n", err);
-        return -1;
-    }
     VmInstance *inst = vm_instance_new(s);
     VmServices svc = {0};
     VmExec *e = vm_exec_new(&svc, NULL);

@@ -3,8 +3,7 @@
  * host as an any-hit query; every other use asks for the nearest hit. */
 #include <stdlib.h>
 #include "check.h"
-#include "../../slc/slc.h"
-#include "../../vm/vm.h"
+#include "vm_compile.h"
 
 typedef struct {
     int calls, any;
@@ -26,19 +25,7 @@ static void fake_trace(void *host, const VmRayBatch *rays, VmRayHits *out)
 /* Runs src on 4 points; returns how many of its ray batches were any-hit. */
 static int any_hit_batches(const char *src, int opt, int *calls)
 {
-    Slc c;
-    slc_init(&c);
-    c.opt_level = opt;
-    c.diag.out = tmpfile();
-    int count = 0;
-    SloShader **sh = slc_compile_source(&c, "h.sl", src, &count);
-    fclose(c.diag.out);
-    slc_free(&c);
-    if (!sh || count != 1)
-        return -1;
-    char err[256];
-    VmShader *s = vm_shader_from_slo(sh[0], err, sizeof err);
-    sl_free(sh);
+    VmShader *s = compile_vm("h.sl", src, opt);
     if (!s)
         return -1;
     Seen seen = {0, 0};
