@@ -9,7 +9,7 @@
 #   make ci       the tests built with -Werror (build-ci/), then `make asan`
 #   make golden-update [NAME=golden_ao]   re-render the golden references, or
 #                 one of them, and print how much each changed (tests/golden)
-#   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess    benchmarks (bench/README.md)
+#   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace    benchmarks (bench/README.md)
 #   make compat CORPUS=dir   compile and render a corpus of shaders and scenes written elsewhere
 #
 # Libraries come from Debian (OpenEXR, OpenImageIO, OpenSubdiv); `make deps` installs them
@@ -75,7 +75,7 @@ SHADER_SRC = $(wildcard shaders/*.sl)
 # source file tracks them.
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess
+.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess bench-trace
 .SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
 
@@ -190,6 +190,23 @@ bench-mesh: all $(BUILD)/bench/mesh_bench
 
 bench-tess: $(BUILD)/bench/tess_bench
 	$(BUILD)/bench/tess_bench
+
+# The ray service against Embree 3, which only this benchmark uses: Debian's
+# libembree-dev, installed here (as root) when it is missing.
+EMBREE_PKG = libembree-dev
+$(BUILD)/.embree-ok:
+	@mkdir -p $(@D)
+	@test -f /usr/include/embree3/rtcore.h || { \
+	  if [ "$$(id -u)" = 0 ]; then DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $(EMBREE_PKG) >/dev/null; \
+	  else echo "error: bench-trace needs Embree 3; run: sudo apt-get install -y $(EMBREE_PKG)" >&2; exit 1; fi; }
+	@touch $@
+$(BUILD)/bench/trace_bench.o: | $(BUILD)/.embree-ok
+$(BUILD)/bench/trace_bench: $(call obj,bench/trace_bench.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ -lembree3 $(EXR_LIBS) $(LDLIBS_ALL)
+
+bench-trace: $(BUILD)/bench/trace_bench
+	nice -n 5 $(BUILD)/bench/trace_bench
 
 # make compat CORPUS=dir [COMPAT_OUT=dir]: compile every .sl and render every
 # .rib of a corpus written elsewhere; per-file failures in COMPAT_OUT/compat.log
