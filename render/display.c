@@ -577,6 +577,55 @@ int display_mode_parts(const char *m, int *rgb, int *a, int *z)
     return *m == 0 && (*rgb || *a || *z);
 }
 
+/* The film planes and channel names of a display of output variables:
+ * one float is "Y", one triple "R", "G", "B"; several side by side take
+ * "R", "G", "B", "A" in order while they fit in four (the chapter's
+ * occlusion map: its occlusion in R, the bent normal in G, B and A), and
+ * beyond that each its own name ("occl", "bent.R", ...). */
+static int display_var_channels(DisplayCtx *d, const DisplaySpec *spec, const Film *film,
+                                int aov[], int aov_nch[], const char *names[],
+                                char vnames[][72], int *nch)
+{
+    static const char *const rgba[4] = {"R", "G", "B", "A"}, *const rgb[3] = {"R", "G", "B"};
+    int total = 0;
+    for (int k = 0; k < spec->nvars; k++) {
+        aov[k] = -1;
+        for (int i = 0; i < film->naov && film->aov_names; i++)
+            if (!strcmp(film->aov_names[i], spec->vars[k]))
+                aov[k] = i;
+        if (aov[k] < 0 || !film->aov) {
+            display_msg(d, spec->name, "error", "no output variable '%s' was rendered",
+                        spec->vars[k]);
+            d->nerrors++;
+            return -1;
+        }
+        aov_nch[k] = spec->var_channels[k] == 1 ? 1 : 3;
+        total += aov_nch[k];
+    }
+    if (spec->nvars == 0 || total > DISPLAY_MAX_CHANNELS) {
+        display_msg(d, spec->name, "error", "%d channels of output variables (1 to %d can be "
+                    "written)", total, DISPLAY_MAX_CHANNELS);
+        d->nerrors++;
+        return -1;
+    }
+    int n = 0;
+    for (int k = 0; k < spec->nvars; k++)
+        for (int c = 0; c < aov_nch[k]; c++, n++) {
+            if (total == 1)
+                names[n] = "Y";
+            else if (total <= 4)
+                names[n] = rgba[n];
+            else if (aov_nch[k] == 1)
+                names[n] = spec->vars[k];
+            else {
+                snprintf(vnames[n], sizeof vnames[n], "%.63s.%s", spec->vars[k], rgb[c]);
+                names[n] = vnames[n];
+            }
+        }
+    *nch = n;
+    return 0;
+}
+
 int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
 {
     char err[512];
@@ -584,9 +633,10 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         return display_write_z(d, spec, film);
     int has_rgb, has_a, has_z;
     int standard = display_mode_parts(spec->mode, &has_rgb, &has_a, &has_z);
-    /* the channels: rgb, a, z of the film, or an output variable's plane */
-    const char *names[5];
-    int nch = 0, aov = -1, aov_nch = spec->aov_channels == 1 ? 1 : 3;
+    /* the channels: rgb, a, z of the film, or the planes of output variables */
+    const char *names[DISPLAY_MAX_CHANNELS];
+    char vnames[DISPLAY_MAX_CHANNELS][72];
+    int nch = 0, aov[DISPLAY_MAX_VARS], aov_nch[DISPLAY_MAX_VARS];
     if (standard) {
         if (has_rgb)
             names[nch++] = "R", names[nch++] = "G", names[nch++] = "B";
@@ -594,19 +644,8 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
             names[nch++] = "A";
         if (has_z)
             names[nch++] = "Z";
-    } else {
-        for (int i = 0; i < film->naov && film->aov_names; i++)
-            if (!strcmp(film->aov_names[i], spec->mode))
-                aov = i;
-        if (aov < 0 || !film->aov) {
-            display_msg(d, spec->name, "error", "no output variable '%s' was rendered", spec->mode);
-            d->nerrors++;
-            return -1;
-        }
-        if (aov_nch == 1)
-            names[nch++] = "Y";
-        else
-            names[nch++] = "R", names[nch++] = "G", names[nch++] = "B";
+    } else if (display_var_channels(d, spec, film, aov, aov_nch, names, vnames, &nch) < 0) {
+        return -1;
     }
     DisplayDriver driver = display_driver(spec->type);
     if (driver == DRIVER_VIEWER && display_name_format(spec->name) == FMT_UNKNOWN) {
@@ -635,6 +674,12 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         d->nerrors++;
         return -1;
     }
+    if (nch > 4 && fmt != FMT_EXR) {
+        display_msg(d, spec->name, "error", "%d channels need an EXR (PNG and TIFF hold at most "
+                    "4)", nch);
+        d->nerrors++;
+        return -1;
+    }
     if (has_z && fmt == FMT_PNG) {
         display_msg(d, spec->name, "error", "a depth channel cannot be written to PNG (use .exr "
                     "or .tif)");
@@ -651,12 +696,14 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         for (int x = 0; x < w; x++) {
             size_t fi = (size_t)(y + rc4[1]) * (size_t)film->width + (size_t)(x + rc4[0]);
             size_t o = ((size_t)y * (size_t)w + (size_t)x) * (size_t)nch;
-            float v[5];
+            float v[DISPLAY_MAX_CHANNELS];
             int n = 0;
-            if (aov >= 0) {
-                const float *src = film->aov + fi * (size_t)film->naov * 3 + (size_t)aov * 3;
-                for (int c = 0; c < aov_nch; c++)
-                    v[n++] = src[c];
+            if (!standard) {
+                for (int k = 0; k < spec->nvars; k++) {
+                    const float *src = film->aov + fi * (size_t)film->naov * 3 + (size_t)aov[k] * 3;
+                    for (int c = 0; c < aov_nch[k]; c++)
+                        v[n++] = src[c];
+                }
             } else {
                 const float *src = film->rgba + fi * 4;
                 if (has_rgb)

@@ -491,6 +491,56 @@ static const char *rib_aov_name(const char *mode)
     return n;
 }
 
+/* The output variables of a display mode that is not a standard one:
+ * "[varying] [type] name", or a comma list of them written side by side
+ * in one image ("float occl,color bent"); each joins the scene's list. */
+static int rib_display_vars(Rib *r, const char *mode, DisplaySpec *d)
+{
+    const char *p = mode;
+    for (;;) {
+        const char *end = strchr(p, ',');
+        size_t n = end ? (size_t)(end - p) : strlen(p);
+        while (n && p[0] == ' ')
+            p++, n--;
+        while (n && p[n - 1] == ' ')
+            n--;
+        char *piece = sl_arena_strdup(&r->scene->arena, p, n);
+        const char *var = rib_aov_name(piece);
+        if (!var) {
+            rib_error(r, r->req_line, "unsupported display mode '%s' (use \"rgb\", \"rgba\", "
+                      "\"a\", \"z\", \"az\", \"rgbz\", \"rgbaz\", the name of a global or of "
+                      "a surface shader's parameter, or a comma list of such names)", mode);
+            return -1;
+        }
+        if (d->nvars == DISPLAY_MAX_VARS) {
+            rib_error(r, r->req_line, "a 'Display' writes at most %d output variables",
+                      DISPLAY_MAX_VARS);
+            return -1;
+        }
+        /* a type word before the name says how many channels */
+        int ch = 0;
+        if (strstr(piece, "float ") == piece || strstr(piece, " float "))
+            ch = 1;
+        else if (var != piece)
+            ch = 3;
+        var = rib_scene_str(r, var);
+        int known = 0;
+        for (int i = 0; i < r->scene->opt.aovs.len; i++)
+            known |= !strcmp(r->scene->opt.aovs.data[i], var);
+        if (!known && r->scene->opt.aovs.len == 16) {
+            rib_error(r, r->req_line, "at most 16 output variables can be displayed");
+            return -1;
+        }
+        if (!known)
+            SL_PUSH(r->scene->opt.aovs, var);
+        d->vars[d->nvars] = var;
+        d->var_channels[d->nvars++] = ch;
+        if (!end)
+            return 0;
+        p = end + 1;
+    }
+}
+
 /* Display "[+]name" "type" mode ["exrpixeltype" "half"|"float"]
  *         ["compression" "zip"|"none"] ["bits" 8|16]; "+" adds a display */
 static void req_display(Rib *r, const RibArgs *a, int variant)
@@ -558,31 +608,8 @@ static void req_display(Rib *r, const RibArgs *a, int variant)
                         "\"z\"", type, mode);
         mode = "z";
     }
-    if (!rib_standard_mode(mode)) {
-        /* an arbitrary output variable: "[varying] [type] name" */
-        const char *aov = rib_aov_name(mode);
-        if (!aov) {
-            rib_error(r, r->req_line, "unsupported display mode '%s' (use \"rgb\", \"rgba\", "
-                      "\"a\", \"z\", \"az\", \"rgbz\", \"rgbaz\" or the name of a global or of "
-                      "a surface shader's parameter)", mode);
-            goto done;
-        }
-        /* a type word before the name says how many channels */
-        if (strstr(mode, "float ") == mode || strstr(mode, " float "))
-            d.aov_channels = 1;
-        else if (aov != mode)
-            d.aov_channels = 3;
-        mode = rib_scene_str(r, aov);
-        int known = 0;
-        for (int i = 0; i < r->scene->opt.aovs.len; i++)
-            known |= !strcmp(r->scene->opt.aovs.data[i], mode);
-        if (!known && r->scene->opt.aovs.len == 16) {
-            rib_error(r, r->req_line, "at most 16 output variables can be displayed");
-            goto done;
-        }
-        if (!known)
-            SL_PUSH(r->scene->opt.aovs, mode);
-    }
+    if (!rib_standard_mode(mode) && rib_display_vars(r, mode, &d) < 0)
+        goto done;
     int add = name[0] == '+';
     if (add)
         name++;
@@ -592,7 +619,7 @@ static void req_display(Rib *r, const RibArgs *a, int variant)
     }
     d.name = (char *)rib_scene_str(r, name);
     d.type = (char *)rib_scene_str(r, type);
-    d.mode = (char *)rib_scene_str(r, mode);
+    d.mode = (char *)rib_scene_str(r, d.nvars == 1 ? d.vars[0] : mode);
     d.src_file = r->file;
     d.src_line = r->req_line;
     if (!add)
@@ -905,25 +932,30 @@ static int rib_aov_floats(const Scene *s, const char *name)
 }
 
 /* Every output display's variable exists somewhere in the scene (else a
- * warning at its Display), and a float one is written as one channel. */
+ * warning at its Display), a float one is written as one channel, and a
+ * display's channels fit one image. */
 static void rib_check_aovs(Rib *r)
 {
     Options *o = &r->scene->opt;
     for (int i = 0; i < o->displays.len; i++) {
         DisplaySpec *d = &o->displays.data[i];
-        if (rib_standard_mode(d->mode))
-            continue;
-        int n = rib_aov_floats(r->scene, d->mode);
-        if (n <= 0 || n == 16) {
-            const char *file = r->file;
-            r->file = d->src_file ? d->src_file : file;
-            rib_warning(r, d->src_line, "output variable '%s' of 'Display' \"%s\" is neither a "
-                        "standard mode, a global nor a float or triple parameter of a surface "
-                        "shader in the scene (written as 0)", d->mode, d->name);
-            r->file = file;
+        const char *file = r->file;
+        r->file = d->src_file ? d->src_file : file;
+        int total = 0;
+        for (int k = 0; k < d->nvars; k++) {
+            int n = rib_aov_floats(r->scene, d->vars[k]);
+            if (n <= 0 || n == 16)
+                rib_warning(r, d->src_line, "output variable '%s' of 'Display' \"%s\" is neither "
+                            "a standard mode, a global nor a float or triple parameter of a "
+                            "surface shader in the scene (written as 0)", d->vars[k], d->name);
+            if (!d->var_channels[k])
+                d->var_channels[k] = n == 1 ? 1 : 3;
+            total += d->var_channels[k];
         }
-        if (!d->aov_channels)
-            d->aov_channels = n == 1 ? 1 : 3;
+        if (total > DISPLAY_MAX_CHANNELS)
+            rib_error(r, d->src_line, "'Display' \"%s\" has %d channels (at most %d in one "
+                      "image)", d->name, total, DISPLAY_MAX_CHANNELS);
+        r->file = file;
     }
 }
 

@@ -42,6 +42,11 @@ typedef struct NuTrim NuTrim;
 /* The deepest Option "trace" "maxdepth" allowed (ray levels shaded). */
 #define SHADE_DEPTH_LIMIT 8
 
+/* The output variables one Display may write side by side, and their
+ * channels in all (the EXR writer's limit). */
+#define DISPLAY_MAX_VARS 8
+#define DISPLAY_MAX_CHANNELS 8
+
 typedef struct {
     char *name;          /* file name, e.g. "ao.exr" */
     char *type;          /* "file", "openexr", "png", "tiff", ... as given */
@@ -52,7 +57,11 @@ typedef struct {
                                 OIIO's default */
     int depth_file;      /* type "zfile" or "shadow": a depth TIFF whatever the name */
     int bits;            /* PNG/TIFF bits per channel ("int bits" 8|16); 0: 8 PNG, 16 TIFF */
-    int aov_channels;    /* an output variable's channels: 1 (a float) or 3 */
+    int nvars;           /* output variables written: 0 (a standard mode), one, or a
+                            comma list of them ("occl,bent") in one image */
+    const char *vars[DISPLAY_MAX_VARS];
+    int var_channels[DISPLAY_MAX_VARS]; /* each one's channels: 1 (a float) or 3; 0 until
+                                           WorldEnd finds its type */
     const char *src_file; /* the Display request, for messages */
     int src_line;
     /* filled from the Options by display_write_all: */

@@ -12,7 +12,8 @@
  * that way, and `bake2tex occl.bake bent.bake map.tx` puts them in that
  * layout; with ambOcclST = 1 the map is read at (s, t), as a baked map is
  * (0 reads it at the point's NDC position, as printed, for a screen-space
- * pass of the same four channels). Listing 5.3 as printed
+ * pass of the same four channels: bakeocclusion's output variables,
+ * Display "m.exr" "openexr" "occl,bent", examples/ambenv). Listing 5.3 as printed
  * (shaders/occlusion.sl) writes its offset in current space instead, one
  * quantity per image; the pair agree through the bake shader, which runs
  * Listing 5.3's loop unchanged and writes what this listing reads.

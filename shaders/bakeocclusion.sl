@@ -16,6 +16,11 @@
  * to bake() (PRMan 11); bin/bake2tex makes each file a texture that
  * texture(map, s, t) reads back. An empty name bakes nothing. Ci is the
  * accessibility, as the listing's, so the pass can be looked at too.
+ * The same two values leave as output variables, occl and bent (encoded
+ * likewise), so with no bake file the shader is a screen-space pass of
+ * what Listing 5.4 reads through NDC: Display "m.exr" "openexr"
+ * "occl,bent" writes the four channels of its map in one image, the
+ * occlusion in R (channel 0) and the offset in G, B and A (channels 1-3).
  * When every ray is blocked the bent normal is the normal (offset 0).
  * Only what the bake pass dices is baked: its camera must frame the whole
  * model (an orthographic view of it does; the hider's depth order does
@@ -28,7 +33,9 @@ color vector2color(vector v) {
 }
 surface bakeocclusion (float samples = 16;
                        string occlFile = "";
-                       string bentFile = "";)
+                       string bentFile = "";
+                       output varying float occl = 1;
+                       output varying color bent = 0.5;)
 {
     normal NN = normalize(N);
     vector up = vector(0,1,0);
@@ -51,13 +58,14 @@ surface bakeocclusion (float samples = 16;
     sum /= samples;
     if (occlFile != "")
         bake(occlFile, s, t, sum);
-    if (bentFile != "") {
-        normal Nobj = normalize(ntransform("object", NN));
-        vector bend = 0;
-        if (length(dirsum) > 0)
-            bend = normalize(vtransform("object", dirsum)) - vector Nobj;
-        bake(bentFile, s, t, vector2color(bend));
-    }
+    normal Nobj = normalize(ntransform("object", NN));
+    vector bend = 0;
+    if (length(dirsum) > 0)
+        bend = normalize(vtransform("object", dirsum)) - vector Nobj;
+    occl = sum;
+    bent = vector2color(bend);
+    if (bentFile != "")
+        bake(bentFile, s, t, bent);
     Ci = sum;
     Oi = 1;
 }

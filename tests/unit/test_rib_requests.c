@@ -378,8 +378,8 @@ TEST(display_modes)
     CHECK(has(&e, "t.rib:8: warning: output variable 'za'"));
     CHECK(!has(&e, "variable 't'") && !has(&e, "variable 'N'"));
     if (e.s.opt.displays.len == 8) {
-        CHECK(e.s.opt.displays.data[5].aov_channels == 1);
-        CHECK(e.s.opt.displays.data[6].aov_channels == 3);
+        CHECK(e.s.opt.displays.data[5].var_channels[0] == 1);
+        CHECK(e.s.opt.displays.data[6].var_channels[0] == 3);
     }
     env_free(&e);
 }
