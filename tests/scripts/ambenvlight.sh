@@ -1,5 +1,5 @@
-# shaders/ambenvlight.sl, the Ambient Environment as a light: examples/ambenv
-# at half size, its occlusion and bent-normal passes (Listing 5.3) plus the
+# shaders/ambenvlight.sl, the Ambient Environment as a light: the scene of
+# tests/scenes/ambenv_passes.rib at half size, its occlusion and bent-normal passes (Listing 5.3) plus the
 # normal N of the occlusion pass as an output variable, then the fill from
 # the sky map two ways: the surface shader ambientenv with only its
 # ambient-environment term (Ka 1, Kd 0, Ks 0), and the standard matte
@@ -15,6 +15,7 @@ expect_checks 2
 EX="$ROOT/examples/ambenv"
 cd "$TMP" || exit 1
 cp "$EX/sky.sl" .
+cp "$SCENES/ambenv_passes.rib" ambenv.rib
 cat > readocc.sl <<'EOF'
 surface readocc() { float o = -1; illuminance(P) { lightsource("__ambOcclusion", o); } Ci = o; Oi = 1; }
 EOF
@@ -29,7 +30,7 @@ EOF
 for s in sky readocc readref; do "$SLC" $s.sl 2>>err || fail "compile_$s" "$(cat err)"; done
 "$ROOT/$BIN/slshade" -g 64 32 -o Ci sky.exr sky.slo
 sed 's/^  Format 240 180 1/  Format 120 90 1/; s/"float samples" \[32\]/"float samples" [16]/; /+ambenv.png/d' \
-    "$EX/ambenv.rib" > passes.rib
+    ambenv.rib > passes.rib
 # frames 1 and 2 (the passes) with the normal as an output variable of the first
 awk '/^FrameBegin 3/ { exit } { print }
      /Display "ao.exr"/ { print "  Display \"+aoN.exr\" \"openexr\" \"N\" \"string exrpixeltype\" \"float\"" }' passes.rib > scene.rib
