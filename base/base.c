@@ -110,3 +110,11 @@ void sl_arena_free(SlArena *a)
     a->head = NULL;
     a->used = a->cap = 0;
 }
+
+size_t sl_arena_bytes(const SlArena *a)
+{
+    size_t n = 0;
+    for (const SlArenaChunk *c = a->head; c; c = c->next)
+        n += c->cap;
+    return n;
+}

@@ -33,6 +33,8 @@ void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align); /* zeroed */
 char *sl_arena_strdup(SlArena *a, const char *s, size_t n);
 void sl_arena_reset(SlArena *a);                    /* keep the first chunk */
 void sl_arena_free(SlArena *a);
+/* Bytes the arena holds from the heap (every chunk, used or not). */
+size_t sl_arena_bytes(const SlArena *a);
 
 /* Growable array: SL_BUF(int) xs = {0}; SL_PUSH(xs, 3); xs.len; xs.data[i] */
 #define SL_BUF(T) struct { T *data; int len, cap; }

@@ -163,6 +163,9 @@ typedef struct {
     int solid_warned, dof_warned, interp_warned, texcoords_warned;
     int filter_line;           /* the PixelFilter, for the checks at WorldBegin */
     int display_line;
+    int *light_buf;            /* the light list made last (scene arena): a list
+                                  that is all of its light_used entries grows in place */
+    int light_used, light_cap;
 } Rib;
 
 typedef SL_BUF(RibVal) RibArgs;

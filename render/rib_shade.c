@@ -386,25 +386,39 @@ void req_imager(Rib *r, const RibArgs *a, int variant)
         r->scene->opt.imager = inst;
 }
 
-/* The light list of the current attributes with light li turned on or off
- * (a new shared array: attribute blocks that saved the old one keep it). */
-static void rib_switch_light(Rib *r, int li, int on)
+/* The light list of the current attributes with light li turned on or off.
+ * Lists are shared: attribute blocks that saved one keep it, since a list
+ * only ever grows past its own length. Turning on a light appends in place
+ * when the list is the whole of the last buffer made, so a run of
+ * LightSource requests costs time and memory in proportion to the lights,
+ * not their square; `fresh` says li is a new light, not on yet. */
+static void rib_switch_light(Rib *r, int li, int on, int fresh)
 {
     const Attributes *cur = r->attr;
     int have = 0;
-    for (int i = 0; i < cur->nlights; i++)
+    for (int i = 0; !fresh && i < cur->nlights; i++)
         have |= cur->lights[i] == li;
     if (have == on)
         return;
-    int *l = sl_arena_alloc(&r->scene->arena, (size_t)(cur->nlights + 1) * sizeof *l), n = 0;
-    for (int i = 0; i < cur->nlights; i++)
-        if (cur->lights[i] != li)
-            l[n++] = cur->lights[i];
-    if (on)
-        l[n++] = li;
+    int n = cur->nlights;
+    if (on && cur->lights == r->light_buf && n == r->light_used && n < r->light_cap) {
+        r->light_buf[r->light_used++] = li;
+    } else {
+        int cap = on ? 2 * n + 8 : n;
+        int *l = sl_arena_alloc(&r->scene->arena, (size_t)(cap > 0 ? cap : 1) * sizeof *l);
+        n = 0;
+        for (int i = 0; i < cur->nlights; i++)
+            if (cur->lights[i] != li)
+                l[n++] = cur->lights[i];
+        if (on)
+            l[n++] = li;
+        r->light_buf = l;
+        r->light_used = n;
+        r->light_cap = cap;
+    }
     Attributes *at = rib_attr_mut(r);
-    at->lights = l;
-    at->nlights = n;
+    at->lights = r->light_buf;
+    at->nlights = r->light_used;
 }
 
 /* A handle (of a light or an object): a number or a string, as RISpec 3.2
@@ -483,7 +497,7 @@ void req_lightsource(Rib *r, const RibArgs *a, int variant)
         rib_light_shadows(r, a, pos, sh, inst, name);
     SL_PUSH(r->scene->lights, l);
     r->scene->needs_light_services |= vm_shader_slo(sh)->needs_services;
-    rib_switch_light(r, r->scene->lights.len - 1, 1);
+    rib_switch_light(r, r->scene->lights.len - 1, 1, 1);
 }
 
 /* MakeTexture "picture" "texture" swrap twrap filter swidth twidth,
@@ -564,7 +578,7 @@ void req_illuminate(Rib *r, const RibArgs *a, int variant)
     /* the latest light of the handle: a handle may be reused */
     for (int i = r->scene->lights.len - 1; i >= 0; i--)
         if (strcmp(r->scene->lights.data[i].handle, handle) == 0) {
-            rib_switch_light(r, i, on != 0.0f);
+            rib_switch_light(r, i, on != 0.0f, 0);
             return;
         }
     rib_warning(r, r->req_line, "'Illuminate': no light has the handle '%s' (ignored)", handle);
