@@ -1,6 +1,7 @@
 /* main.c: the rendrib command line.
  *
- *   rendrib [--stats] [-t threads] [--searchpath dir] [--runaway N] file.rib...
+ *   rendrib [--stats] [-t threads] [--searchpath dir] [--runaway N] [--max-input BYTES]
+ *           file.rib...
  *
  * A file may be gzip-compressed, in RISpec's binary encoding, or "-" (the
  * standard input).
@@ -12,7 +13,10 @@
  * the time per stage. The exit status is 1
  * when any file had errors or any image failed to render or write.
  * --runaway N sets the work one shader run may do before it is stopped as
- * a runaway loop (Option "limits" "runaway", which it overrides). */
+ * a runaway loop (Option "limits" "runaway", which it overrides).
+ * --max-input BYTES bounds a RIB file, and the archives and program
+ * outputs it reads unless its Option "limits" "inputsize" says otherwise
+ * (default 1 GiB): past it the input is refused with an error. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -167,19 +171,22 @@ static void render_world(Scene *scene, void *user)
 
 static void usage(FILE *out)
 {
-    fprintf(out, "usage: rendrib [--stats] [-t threads] [--searchpath dir] [--runaway N] file.rib...\n"
+    fprintf(out, "usage: rendrib [--stats] [-t threads] [--searchpath dir] [--runaway N]\n"
+                 "               [--max-input BYTES] file.rib...\n"
                  "  (a file may be gzip-compressed or binary RIB; - reads the standard input)\n"
                  "  --stats            print counters and time per stage (stderr)\n"
                  "  -t N               render with N threads (default: all cores)\n"
                  "  --searchpath DIR   look for shaders in DIR before the defaults\n"
                  "  --runaway N        stop a shader run after N units of work (each\n"
-                 "                     instruction costs 1 + active points / 16; default 2e8)\n");
+                 "                     instruction costs 1 + active points / 16; default 2e8)\n"
+                 "  --max-input BYTES  refuse RIB input (a file, an archive, a program's\n"
+                 "                     output) larger than BYTES (default 1 GiB)\n");
 }
 
 int main(int argc, char **argv)
 {
     int stats = 0, threads = 0, nfiles = 0;
-    uint64_t runaway = 0;
+    uint64_t runaway = 0, max_input = 0;
     const char *searchpath = NULL;
     const char **files = calloc((size_t)argc, sizeof *files);
     if (!files)
@@ -198,15 +205,15 @@ int main(int argc, char **argv)
             }
             threads = (int)n;
             i++;
-        } else if (strcmp(a, "--runaway") == 0) {
+        } else if (strcmp(a, "--runaway") == 0 || strcmp(a, "--max-input") == 0) {
             char *end = NULL;
             unsigned long long n = i + 1 < argc ? strtoull(argv[i + 1], &end, 10) : 0;
             if (i + 1 >= argc || !end || *end || argv[i + 1][0] == '-' || n < 1) {
-                fprintf(stderr, "rendrib: error: '--runaway' needs a positive whole number\n");
+                fprintf(stderr, "rendrib: error: '%s' needs a positive whole number\n", a);
                 free(files);
                 return 1;
             }
-            runaway = n;
+            *(a[2] == 'r' ? &runaway : &max_input) = n;
             i++;
         } else if (strcmp(a, "--searchpath") == 0) {
             if (i + 1 >= argc) {
@@ -249,6 +256,7 @@ int main(int argc, char **argv)
         cfg.diag = stderr;
         cfg.searchpath = searchpath;
         cfg.threads = threads;
+        cfg.max_input = max_input;
         cfg.world_end = render_world;
         cfg.user = &rr;
 

@@ -668,6 +668,7 @@ static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
 }
 
 /* Option "searchpath" "shader" s | "limits" "bucketsize" [w h] | "limits" "runaway" [n] |
+ *        "limits" "inputsize" [bytes] |
  *        "render" "threads" n | "render" "facegrids" 0|1 | "trace" "maxdepth" n |
  *        "shading" "specularmodel" "renderers"|"rispec" */
 static void req_option(Rib *r, const RibArgs *a, int variant)
@@ -701,6 +702,13 @@ static void req_option(Rib *r, const RibArgs *a, int variant)
                     o->runaway = (uint64_t)llroundf(v[0]);
                 else
                     rib_error(r, p->line, "runaway limit %g out of range 1..1e15", v[0]);
+            }
+        } else if (strcmp(group, "limits") == 0 && strcmp(p->name, "inputsize") == 0) {
+            if (rib_param_floats(r, p, v, 1) == 0) {
+                if (v[0] >= 1 && v[0] <= 1e15f)
+                    o->max_input = (uint64_t)llroundf(v[0]);
+                else
+                    rib_error(r, p->line, "inputsize %g out of range 1..1e15", v[0]);
             }
         } else if (strcmp(group, "trace") == 0 && strcmp(p->name, "maxdepth") == 0) {
             if (rib_param_floats(r, p, v, 1) == 0) {
@@ -1670,6 +1678,7 @@ static int rib_parse(Scene *scene, const char *text, size_t len, const char *nam
     r.threads_override = cfg ? cfg->threads : 0;
     r.world_end = cfg ? cfg->world_end : NULL;
     r.user = cfg ? cfg->user : NULL;
+    r.max_input = cfg && cfg->max_input ? cfg->max_input : RIB_DEFAULT_MAX_INPUT;
     r.file = rib_scene_str(&r, name);
     r.src = text;
     r.len = len;
@@ -1725,7 +1734,22 @@ int rib_parse_mem(Scene *scene, const char *text, size_t len, const char *name,
 
 /* A whole file in a malloc'd buffer, gzip-compressed or not ("-": the
  * standard input); NULL with the reason in err. */
-char *rib_read_text(const char *path, size_t *lenp, char *err, size_t errlen)
+void rib_too_large(char *err, size_t errlen, const char *text, size_t len, uint64_t limit)
+{
+    size_t lines = 1;
+    for (const char *p = text, *end = text + len; (p = memchr(p, '\n', (size_t)(end - p))); p++)
+        lines++;
+    snprintf(err, errlen, "more than %llu bytes (line %zu reached), the input limit "
+             "(rendrib --max-input BYTES or Option \"limits\" \"inputsize\" [bytes] raises it)",
+             (unsigned long long)limit, lines);
+}
+
+uint64_t rib_max_input(const Rib *r)
+{
+    return r->scene->opt.max_input ? r->scene->opt.max_input : r->max_input;
+}
+
+char *rib_read_text(const char *path, size_t *lenp, uint64_t limit, char *err, size_t errlen)
 {
     int fd = strcmp(path, "-") == 0 ? dup(0) : open(path, O_RDONLY);
     gzFile f = fd >= 0 ? gzdopen(fd, "rb") : NULL;
@@ -1740,6 +1764,8 @@ char *rib_read_text(const char *path, size_t *lenp, char *err, size_t errlen)
     int got;
     while ((got = gzread(f, text + len, (unsigned)(cap - len))) > 0) {
         len += (size_t)got;
+        if (len > limit)
+            break;
         if (len == cap)
             text = sl_realloc(text, cap *= 2);
     }
@@ -1747,8 +1773,10 @@ char *rib_read_text(const char *path, size_t *lenp, char *err, size_t errlen)
     const char *why = got < 0 ? gzerror(f, &zerr) : NULL;
     if (why)
         snprintf(err, errlen, "%s", zerr == Z_ERRNO ? strerror(errno) : why);
+    else if (len > limit)
+        rib_too_large(err, errlen, text, (size_t)limit, limit);
     gzclose(f);
-    if (why) {
+    if (why || len > limit) {
         sl_free(text);
         return NULL;
     }
@@ -1761,9 +1789,10 @@ int rib_parse_file(Scene *scene, const char *path, const RibConfig *cfg)
     FILE *diag = cfg && cfg->diag ? cfg->diag : stderr;
     char err[512];
     size_t len = 0;
-    char *text = rib_read_text(path, &len, err, sizeof err);
+    uint64_t limit = cfg && cfg->max_input ? cfg->max_input : RIB_DEFAULT_MAX_INPUT;
+    char *text = rib_read_text(path, &len, limit, err, sizeof err);
     if (!text) {
-        fprintf(diag, "%s: error: cannot open RIB file: %s\n", path, err);
+        fprintf(diag, "%s: error: cannot read RIB file: %s\n", path, err);
         scene->nerrors++;
         return -1;
     }

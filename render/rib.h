@@ -34,7 +34,14 @@ typedef struct {
     RibWorldFn world_end;    /* called at each WorldEnd with the complete scene; may be NULL */
     void *user;              /* handed to world_end */
     int max_errors;          /* stop after this many errors; 0: 20 */
+    uint64_t max_input;      /* bytes of RIB a file, archive or program's output may
+                                have (--max-input); 0: RIB_DEFAULT_MAX_INPUT */
 } RibConfig;
+
+/* Larger than any sane RIB (which comes split into archives long before),
+ * small enough that an endless stream (/dev/zero, a program that never
+ * stops) is refused in seconds. */
+#define RIB_DEFAULT_MAX_INPUT ((uint64_t)1 << 30)
 
 /* Parse the RIB file at `path` ("-": the standard input) into `scene`
  * (scene_init'ed by the caller). cfg may be NULL. Returns 0, or -1 when there were errors (including a file

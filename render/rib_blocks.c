@@ -299,7 +299,7 @@ static void rib_read_archive(Rib *r, const char *name, const char *what)
     }
     char err[512];
     size_t len = 0;
-    char *text = rib_read_text(path, &len, err, sizeof err);
+    char *text = rib_read_text(path, &len, rib_max_input(r), err, sizeof err);
     if (!text)
         rib_error(r, r->req_line, "'%s': cannot read '%s': %s", what, name, err);
     else
@@ -365,6 +365,7 @@ static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t 
     close(in[1]);
     signal(SIGPIPE, old);
     size_t cap = 4096, len = 0;
+    uint64_t limit = rib_max_input(r);
     char *text = sl_malloc(cap);
     ssize_t got;
     while ((got = read(out[0], text + len, cap - len)) != 0) {
@@ -374,6 +375,10 @@ static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t 
             break;
         }
         len += (size_t)got;
+        if (len > limit) {
+            kill(pid, SIGKILL);
+            break;
+        }
         if (len == cap)
             text = sl_realloc(text, cap *= 2);
     }
@@ -381,6 +386,14 @@ static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t 
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
+    if (len > limit) {
+        char err[512];
+        rib_too_large(err, sizeof err, text, (size_t)limit, limit);
+        rib_error(r, r->req_line, "'Procedural' \"RunProgram\" '%s': its output has %s", prog,
+                  err);
+        sl_free(text);
+        return NULL;
+    }
     if (len && (unsigned char)text[len - 1] == 0377)
         len--;
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)

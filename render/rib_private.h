@@ -166,6 +166,7 @@ typedef struct {
     int *light_buf;            /* the light list made last (scene arena): a list
                                   that is all of its light_used entries grows in place */
     int light_used, light_cap;
+    uint64_t max_input;        /* RibConfig's, or RIB_DEFAULT_MAX_INPUT */
 } Rib;
 
 typedef SL_BUF(RibVal) RibArgs;
@@ -220,7 +221,14 @@ int rib_int_array(Rib *r, const RibVal *v, const char *what, int **out);
 Prim *rib_new_prim(Rib *r, PrimType type);
 void rib_dispatch(Rib *r, const RibArgs *a);
 void rib_run_requests(Rib *r);
-char *rib_read_text(const char *path, size_t *lenp, char *err, size_t errlen);
+/* The whole of a RIB file (gzip or not; "-": the standard input), malloc'd.
+ * NULL with the reason in err when it cannot be read or has more than
+ * `limit` bytes (the reason then names the line reached and the limit). */
+char *rib_read_text(const char *path, size_t *lenp, uint64_t limit, char *err, size_t errlen);
+/* The reason for input past the limit, for rib_read_text and RunProgram. */
+void rib_too_large(char *err, size_t errlen, const char *text, size_t len, uint64_t limit);
+/* The limit in effect: Option "limits" "inputsize", else the command line's. */
+uint64_t rib_max_input(const Rib *r);
 
 /* rib_shade.c: shaders, lights, textures and named spaces. */
 RibRequest req_surface, req_displacement, req_imager, req_lightsource, req_maketexture,

@@ -30,7 +30,8 @@
  *
  * -runaway N stops the surface's (and each light's) run after N units of
  * work, each instruction costing 1 + active points / 16 (the VM's runaway
- * budget, default 2e8), with a located error and exit status 1. */
+ * budget, default 2e8), with a located error and exit status 1.
+ * -maxsize BYTES refuses a .slo file larger than BYTES (default 64 MiB). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -111,7 +112,8 @@ static int host_textureinfo(void *h, const char *name, const char *data, float *
 static int usage(FILE *f)
 {
     fprintf(f, "usage: slshade -g NU NV [-param NAME VALUE]... [-o VAR FILE.exr]... [-p VAR]...\n"
-               "               [-light LIGHT.slo [-lparam NAME VALUE]...]... [-runaway N] SHADER.slo\n");
+               "               [-light LIGHT.slo [-lparam NAME VALUE]...]... [-runaway N]\n"
+               "               [-maxsize BYTES] SHADER.slo\n");
     return f == stderr ? 2 : 0;
 }
 
@@ -171,10 +173,12 @@ static int set_param(VmInstance *inst, const SloShader *slo, const char *name, c
 
 /* Load a shader of the wanted type and set its parameters; NULL after a
  * message. The shader is returned in *sh for freeing. */
-static VmInstance *load_instance(const ShaderArg *a, SlShaderType want, VmShader **sh)
+static VmInstance *load_instance(const ShaderArg *a, SlShaderType want, uint64_t maxsize,
+                                 VmShader **sh)
 {
     char err[512];
-    *sh = vm_shader_load(a->path, err, sizeof err);
+    SloShader *s = slo_read_max(a->path, maxsize, err, sizeof err);
+    *sh = s ? vm_shader_from_slo(s, err, sizeof err) : NULL;
     if (!*sh) {
         fprintf(stderr, "slshade: error: %s\n", err);
         return NULL;
@@ -297,7 +301,7 @@ int main(int argc, char **argv)
     const char *outs[MAX_OUT], *prints[MAX_OUT];
     const char *outfiles[MAX_OUT];
     int nouts = 0, nprints = 0;
-    unsigned long long runaway = 0;
+    unsigned long long runaway = 0, maxsize = SLO_MAX_FILE_BYTES;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0)
@@ -317,14 +321,15 @@ int main(int argc, char **argv)
             }
             t->names[t->n] = argv[++i];
             t->values[t->n++] = argv[++i];
-        } else if (strcmp(a, "-runaway") == 0 && i + 1 < argc) {
+        } else if ((strcmp(a, "-runaway") == 0 || strcmp(a, "-maxsize") == 0) && i + 1 < argc) {
             char *end = NULL;
-            runaway = strtoull(argv[++i], &end, 10);
-            if (!end || *end || argv[i][0] == '-' || runaway < 1) {
-                fprintf(stderr, "slshade: error: -runaway needs a positive whole number, not '%s'\n",
+            unsigned long long n = strtoull(argv[++i], &end, 10);
+            if (!end || *end || argv[i][0] == '-' || n < 1) {
+                fprintf(stderr, "slshade: error: %s needs a positive whole number, not '%s'\n", a,
                         argv[i]);
                 return 2;
             }
+            *(a[1] == 'r' ? &runaway : &maxsize) = n;
         } else if (strcmp(a, "-light") == 0 && i + 1 < argc) {
             if (nlights == MAX_LIGHTS) {
                 fprintf(stderr, "slshade: error: more than %d lights\n", MAX_LIGHTS);
@@ -356,11 +361,11 @@ int main(int argc, char **argv)
         return 2;
     }
     VmShader *sh = NULL, *lsh[MAX_LIGHTS] = {0};
-    VmInstance *inst = load_instance(&surf, SL_SURFACE, &sh), *linst[MAX_LIGHTS] = {0};
+    VmInstance *inst = load_instance(&surf, SL_SURFACE, maxsize, &sh), *linst[MAX_LIGHTS] = {0};
     int rc = inst ? 0 : 1;
     VmLightDef defs[MAX_LIGHTS];
     for (int i = 0; i < nlights && rc == 0; i++) {
-        linst[i] = load_instance(&lights[i], SL_LIGHT, &lsh[i]);
+        linst[i] = load_instance(&lights[i], SL_LIGHT, maxsize, &lsh[i]);
         rc = linst[i] ? 0 : 1;
         memset(&defs[i], 0, sizeof defs[i]);
         defs[i].inst = linst[i];

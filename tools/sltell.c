@@ -1,6 +1,6 @@
 /* sltell.c: what a compiled shader offers, read from its .slo alone.
  *
- *   sltell [--json] file.slo...
+ *   sltell [--json] [--max-size BYTES] file.slo...
  *
  * Prints the shader type and name, then each parameter: storage, type,
  * array length, output flag and default value, in the layout of aqsltell
@@ -13,7 +13,8 @@
  * the default `<computed>`.
  * An array parameter occupies consecutive registers from its `reg`, one
  * per element. Exit status: 0, 1 when a file is missing or not a valid
- * .slo (the message names it), 2 on a usage error. */
+ * .slo (the message names it), 2 on a usage error. A file larger than
+ * --max-size BYTES (default 64 MiB) is refused. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -262,10 +263,10 @@ static void tell_json(FILE *out, const SloShader *s, Known *k, Known *vals)
     fputs(s->nparams ? "\n]}\n" : "]}\n", out);
 }
 
-static int tell(const char *path, int json)
+static int tell(const char *path, int json, uint64_t maxsize)
 {
     char err[512];
-    SloShader *s = slo_read(path, err, sizeof err);
+    SloShader *s = slo_read_max(path, maxsize, err, sizeof err);
     if (!s) {
         fprintf(stderr, "sltell: error: %s\n", err);
         return 1;
@@ -295,37 +296,55 @@ static int tell(const char *path, int json)
 
 static void usage(FILE *out)
 {
-    fputs("usage: sltell [--json] file.slo...\n"
+    fputs("usage: sltell [--json] [--max-size BYTES] file.slo...\n"
           "  prints each shader's type, name and parameters (storage, type,\n"
           "  array length, output flag, default value)\n"
-          "  --json   one JSON object per file\n",
+          "  --json             one JSON object per file\n"
+          "  --max-size BYTES   refuse a file larger than BYTES (default 64 MiB)\n",
           out);
 }
 
 int main(int argc, char **argv)
 {
     int json = 0, nfiles = 0, status = 0;
+    uint64_t maxsize = SLO_MAX_FILE_BYTES;
+    const char **files = calloc((size_t)argc, sizeof *files);
+    if (!files)
+        return 1;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) {
             json = 1;
+        } else if (!strcmp(argv[i], "--max-size")) {
+            char *end = NULL;
+            unsigned long long n = i + 1 < argc ? strtoull(argv[i + 1], &end, 10) : 0;
+            if (i + 1 >= argc || !end || *end || argv[i + 1][0] == '-' || n < 1) {
+                fprintf(stderr, "sltell: error: '--max-size' needs a positive whole number\n");
+                free(files);
+                return 2;
+            }
+            maxsize = n;
+            i++;
         } else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             usage(stdout);
+            free(files);
             return 0;
         } else if (argv[i][0] == '-' && argv[i][1]) {
             fprintf(stderr, "sltell: error: unknown option '%s'\n", argv[i]);
             usage(stderr);
+            free(files);
             return 2;
         } else {
-            nfiles++;
+            files[nfiles++] = argv[i];
         }
     }
     if (!nfiles) {
         fprintf(stderr, "sltell: error: no .slo file given\n");
         usage(stderr);
+        free(files);
         return 2;
     }
-    for (int i = 1; i < argc; i++)
-        if (argv[i][0] != '-' || !argv[i][1])
-            status |= tell(argv[i], json);
+    for (int i = 0; i < nfiles; i++)
+        status |= tell(files[i], json, maxsize);
+    free(files);
     return status;
 }

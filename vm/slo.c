@@ -569,27 +569,40 @@ SloShader *slo_read_mem(const unsigned char *buf, size_t len, const char *name, 
 
 SloShader *slo_read(const char *path, char *err, size_t errlen)
 {
+    return slo_read_max(path, SLO_MAX_FILE_BYTES, err, errlen);
+}
+
+SloShader *slo_read_max(const char *path, uint64_t max, char *err, size_t errlen)
+{
     FILE *f = fopen(path, "rb");
     if (!f) {
         snprintf(err, errlen, "%s: cannot open", path);
         return NULL;
     }
-    Bytes b = {0};
-    unsigned char chunk[8192];
-    size_t got;
-    while ((got = fread(chunk, 1, sizeof chunk, f)) > 0)
-        for (size_t i = 0; i < got; i++)
-            SL_PUSH(b, chunk[i]);
-    int bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        snprintf(err, errlen, "%s: read error", path);
-        SL_BUF_FREE(b);
-        return NULL;
+    size_t cap = 8192, len = 0, got;
+    unsigned char *data = sl_malloc(cap);
+    const char *why = NULL;
+    while (!why && (got = fread(data + len, 1, cap - len, f)) > 0) {
+        len += got;
+        if (len >= 4 && len - got < 4 && memcmp(data, SLO_MAGIC, 4) != 0)
+            why = "bad magic (not a .slo file)";
+        else if (len > max)
+            why = "too large";
+        else if (len == cap)
+            data = sl_realloc(data, cap *= 2);
     }
-    SloShader *s = slo_read_mem(b.data ? b.data : (const unsigned char *)"", (size_t)b.len, path,
-                                err, errlen);
-    SL_BUF_FREE(b);
+    if (!why && ferror(f))
+        why = "read error";
+    fclose(f);
+    SloShader *s = NULL;
+    if (why && strcmp(why, "too large") == 0)
+        snprintf(err, errlen, "%s: more than %llu bytes, larger than any .slo file (the limit)",
+                 path, (unsigned long long)max);
+    else if (why)
+        snprintf(err, errlen, "%s: %s", path, why);
+    else
+        s = slo_read_mem(data, len, path, err, errlen);
+    sl_free(data);
     return s;
 }
 

@@ -86,8 +86,13 @@ int slo_write(const SloShader *s, const char *path, char *err, size_t errlen);
 /* Serialise to a malloc'd buffer. */
 int slo_write_mem(const SloShader *s, unsigned char **buf, size_t *len);
 
-/* Read and validate. On failure returns NULL with "path: reason" in err. */
+/* Read and validate. On failure returns NULL with "path: reason" in err.
+ * A file of more than `max` bytes (slo_read: SLO_MAX_FILE_BYTES) is
+ * refused, so an endless stream (/dev/zero) ends with an error. */
 SloShader *slo_read(const char *path, char *err, size_t errlen);
+SloShader *slo_read_max(const char *path, uint64_t max, char *err, size_t errlen);
+/* Far beyond any shader slc writes (the standard ones are a few KB). */
+#define SLO_MAX_FILE_BYTES ((uint64_t)64 << 20)
 SloShader *slo_read_mem(const unsigned char *buf, size_t len, const char *name,
                         char *err, size_t errlen);
 void slo_free(SloShader *s);

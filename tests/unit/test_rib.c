@@ -691,7 +691,7 @@ TEST(rib_missing_file)
     int rc = rib_parse_file(&s, "no/such/file.rib", &cfg);
     fclose(out);
     CHECK(rc == -1 && s.nerrors == 1);
-    CHECK(buf && strstr(buf, "no/such/file.rib: error: cannot open RIB file") != NULL);
+    CHECK(buf && strstr(buf, "no/such/file.rib: error: cannot read RIB file") != NULL);
     free(buf);
     scene_free(&s);
 }
