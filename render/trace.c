@@ -3,9 +3,10 @@
  * small near what is rendered, wherever the scene's world origin is).
  *
  * trace_build tessellates the trace-visible primitives (tess.c), builds the
- * BVH over the triangles' boxes and centres (bvh.c), and stores the
- * triangles again in the BVH's leaf order so that a leaf is one contiguous
- * run of them. The automatic bias is 1e-4 times the diagonal of the
+ * binary BVH over the triangles' boxes and centres (bvh.c), stores the
+ * triangles again in its leaf order so that a leaf is one contiguous run of
+ * them, and collapses it into the eight-wide SIMD BVH that rays traverse
+ * (tribvh.h, which holds the triangle test). The automatic bias is 1e-4 times the diagonal of the
  * bound of all triangles (0 for a scene with none), a camera-space length
  * as the ray parameter is.
  *
@@ -16,11 +17,9 @@
  * the offset origin, so no distance needs converting back; the hit point is
  * computed in camera space from it and only the normal is transformed (by
  * the inverse transpose). The triangle test is the watertight one of Woop,
- * Benthin and Wald (JCGT 2013): per ray, the axis where the direction is
- * largest becomes z and the other two are sheared so the ray runs along z;
- * per triangle, 2D edge functions decide the hit with no epsilon, falling
- * back to double precision when one of them is exactly zero, so rays cannot
- * slip between triangles that share an edge. */
+ * Benthin and Wald (JCGT 2013), so rays cannot slip between triangles that
+ * share an edge; of hits at one distance the first triangle in leaf order
+ * is the one reported. */
 #include "trace.h"
 
 #include <float.h>
@@ -31,6 +30,7 @@
 #include "../vm/services.h"
 #include "bvh.h"
 #include "tess.h"
+#include "tribvh.h"
 
 typedef struct {
     float v[3][3];
@@ -43,7 +43,8 @@ typedef struct {
 } TraceTriAttr;
 
 struct TraceScene {
-    Bvh bvh;
+    Bvh bvh;                 /* freed once `wide` is built from it */
+    TriBvh wide;
     TraceTri *tris;          /* in BVH leaf order */
     TraceTriAttr *attr;      /* the same order */
     int ntris;
@@ -72,73 +73,12 @@ static inline void to_world(const TraceScene *ts, const float oc[3], const float
     }
 }
 
-/* Per-ray state of the watertight test. */
+/* Per-ray state: the triangle hit and the primitive the ray starts on. */
 typedef struct {
-    const TraceTri *tris;
-    int kx, ky, kz;          /* the ray runs along kz; kx, ky keep the winding */
-    float sx, sy, sz;        /* shear */
-    float o[3];              /* origin */
     uint32_t hit;            /* triangle of the last reported hit */
-    const TraceTriAttr *attr;
     uint32_t own;            /* the primitive the ray starts on (UINT32_MAX: none) */
     float own_tmin;          /* its triangles' hits nearer than this are its own chords */
 } TraceRayCtx;
-
-static void setup_ray(TraceRayCtx *c, const BvhRay *ray)
-{
-    const float *d = ray->dir;
-    float ax = fabsf(d[0]), ay = fabsf(d[1]), az = fabsf(d[2]);
-    c->kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
-    c->kx = c->kz == 2 ? 0 : c->kz + 1;
-    c->ky = c->kx == 2 ? 0 : c->kx + 1;
-    if (d[c->kz] < 0) {
-        int t = c->kx;
-        c->kx = c->ky;
-        c->ky = t;
-    }
-    c->sz = 1.0f / d[c->kz];
-    c->sx = d[c->kx] * c->sz;
-    c->sy = d[c->ky] * c->sz;
-    memcpy(c->o, ray->org, sizeof c->o);
-}
-
-/* Hit distance of the ray with tri in (tmin, tmax], or a negative value. */
-static inline float tri_hit(const TraceTri *tri, const TraceRayCtx *c, float tmin, float tmax)
-{
-    const int kx = c->kx, ky = c->ky, kz = c->kz;
-    float az = tri->v[0][kz] - c->o[kz], bz = tri->v[1][kz] - c->o[kz], cz = tri->v[2][kz] - c->o[kz];
-    float ax = tri->v[0][kx] - c->o[kx] - c->sx * az, ay = tri->v[0][ky] - c->o[ky] - c->sy * az;
-    float bx = tri->v[1][kx] - c->o[kx] - c->sx * bz, by = tri->v[1][ky] - c->o[ky] - c->sy * bz;
-    float cx = tri->v[2][kx] - c->o[kx] - c->sx * cz, cy = tri->v[2][ky] - c->o[ky] - c->sy * cz;
-    float u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
-    if (u == 0 || v == 0 || w == 0) {
-        u = (float)((double)cx * by - (double)cy * bx);
-        v = (float)((double)ax * cy - (double)ay * cx);
-        w = (float)((double)bx * ay - (double)by * ax);
-    }
-    if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0))
-        return -1.0f;
-    float det = u + v + w;
-    if (det == 0)
-        return -1.0f;
-    float t = (u * az + v * bz + w * cz) * c->sz / det;
-    return t > tmin && t <= tmax ? t : -1.0f;
-}
-
-static int leaf_closest(void *vctx, BvhRay *ray, uint32_t first, uint32_t count)
-{
-    TraceRayCtx *c = vctx;
-    int hit = 0;
-    for (uint32_t i = first; i < first + count; i++) {
-        float t = tri_hit(&c->tris[i], c, ray->tmin, ray->tmax);
-        if (t >= 0 && !(t < c->own_tmin && c->attr[i].prim == c->own)) {
-            ray->tmax = t;
-            c->hit = i;
-            hit = 1;
-        }
-    }
-    return hit;
-}
 
 static void set_err(char *err, size_t errlen, const char *msg)
 {
@@ -198,6 +138,20 @@ TraceScene *trace_build(const Scene *scene, char *err, size_t errlen)
         memcpy(ts->attr[i].uv, t->uv, sizeof ts->attr[i].uv);
         ts->attr[i].prim = t->prim;
     }
+    uint32_t *tri_prim = sl_malloc((size_t)(n ? n : 1) * sizeof *tri_prim);
+    for (int i = 0; i < n; i++)
+        tri_prim[i] = ts->attr[i].prim;
+    int wide_rc = tribvh_build(&ts->wide, &ts->bvh, (const float (*)[3][3])ts->tris, tri_prim);
+    sl_free(tri_prim);
+    bvh_free(&ts->bvh);
+    if (wide_rc != 0) {
+        set_err(err, errlen, "too many triangles in one BVH leaf");
+        sl_free(box);
+        sl_free(centre);
+        SL_BUF_FREE(tb);
+        trace_free(ts);
+        return NULL;
+    }
     if (n > 0) {
         double d2 = 0;
         for (int a = 0; a < 3; a++)
@@ -215,6 +169,7 @@ void trace_free(TraceScene *ts)
     if (!ts)
         return;
     bvh_free(&ts->bvh);
+    tribvh_free(&ts->wide);
     sl_free(ts->tris);
     sl_free(ts->attr);
     sl_free(ts->prim_tol);
@@ -364,8 +319,7 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
         bias = 0;
     uint64_t traced = 0;
     TraceRayCtx c;
-    c.tris = ts ? ts->tris : NULL;
-    c.attr = ts ? ts->attr : NULL;
+    c.hit = 0;
     c.own = UINT32_MAX;
     c.own_tmin = 0;
     for (int i = 0; i < rays->n; i++) {
@@ -376,7 +330,7 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
         int hit = 0;
         float t = 0, oc[3], lead = 0;
         int moved = 0;
-        BvhRay r;
+        TriRay r;
         if (ts && unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) &&
             isfinite(o[0]) && isfinite(o[1]) && isfinite(o[2])) {
             traced++;
@@ -395,9 +349,10 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
             to_world(ts, oc, d, r.org, r.dir);
             r.tmin = 0;
             r.tmax = INFINITY;
-            setup_ray(&c, &r);
-            if (rays->any_hit && !info ? bvh_any(&ts->bvh, &r, leaf_closest, &c)
-                              : bvh_closest(&ts->bvh, &r, leaf_closest, &c)) {
+            r.own = c.own;
+            r.own_tmin = c.own_tmin;
+            if (rays->any_hit && !info ? tribvh_any(&ts->wide, &r, &c.hit)
+                              : tribvh_closest(&ts->wide, &r, &c.hit)) {
                 hit = 1;
                 t = r.tmax;
             }

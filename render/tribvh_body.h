@@ -1,0 +1,179 @@
+/* tribvh_body.h: the traversal of tribvh.h, instantiated once per
+ * instruction set. The file that includes it defines the vector type V
+ * (eight floats) and its operations: v_load (32-byte aligned), v_store,
+ * v_set1, v_add, v_sub, v_mul, v_div, v_min, v_max, the compares m_le,
+ * m_lt, m_gt and m_eq (a lane mask, bit l for lane l), pack_hits (the
+ * lanes of a mask compressed to the front of two arrays), and TRIBVH_FN,
+ * which names the two entry points.
+ *
+ * A node's eight boxes are tested as pbrt's slab test, near planes chosen
+ * by the sign of the direction, far distances widened by TRIBVH_SLAB_GROW
+ * and entry distances narrowed by TRIBVH_ENTRY_SHRINK.
+ * The children hit are pushed in order of entry distance, the nearest
+ * taken next; a popped entry is skipped when it starts beyond the nearest
+ * hit found so far. A leaf's triangles go through the watertight test
+ * lane by lane in tribvh_tri_scalar's operations and order; a lane with an
+ * edge function exactly zero is redone by tribvh_tri_scalar itself. Among
+ * the hits the least (distance, index) is kept, so the answer is the same
+ * whatever order the leaves come in. */
+
+/* The children of n the ray enters within [tmin, tmax], and their entry
+ * distances in *tn. */
+static inline unsigned node_hits(const TriBvhNode *n, const TriRayPre *r, const V o[3],
+                                 const V inv[3], V tmin, V tmax, V *tn)
+{
+    V t0 = tmin, t1;
+    V near[3], far[3];
+    for (int a = 0; a < 3; a++) {
+        near[a] = v_mul(v_sub(v_load(n->b[r->near[a]][a]), o[a]), inv[a]);
+        far[a] = v_mul(v_sub(v_load(n->b[1 - r->near[a]][a]), o[a]), inv[a]);
+    }
+    t0 = v_mul(v_max(v_max(v_max(near[0], near[1]), near[2]), tmin), v_set1(TRIBVH_ENTRY_SHRINK));
+    t1 = v_min(v_mul(v_min(v_min(far[0], far[1]), far[2]), v_set1(TRIBVH_SLAB_GROW)), tmax);
+    *tn = t0;
+    return m_le(t0, t1);
+}
+
+/* The lanes of the leaf (of `valid` triangles) the ray meets in
+ * (tmin, tmax], their distances in t[]. */
+static inline unsigned leaf_hits(const TriBvhLeaf *lf, unsigned valid, const TriRayPre *r,
+                                 float tmin, float tmax, float *t)
+{
+    const int kx = r->kx, ky = r->ky, kz = r->kz;
+    V okx = v_set1(r->org[kx]), oky = v_set1(r->org[ky]), okz = v_set1(r->org[kz]);
+    V sx = v_set1(r->sx), sy = v_set1(r->sy);
+    V az = v_sub(v_load(lf->v[0][kz]), okz);
+    V bz = v_sub(v_load(lf->v[1][kz]), okz);
+    V cz = v_sub(v_load(lf->v[2][kz]), okz);
+    V ax = v_sub(v_sub(v_load(lf->v[0][kx]), okx), v_mul(sx, az));
+    V ay = v_sub(v_sub(v_load(lf->v[0][ky]), oky), v_mul(sy, az));
+    V bx = v_sub(v_sub(v_load(lf->v[1][kx]), okx), v_mul(sx, bz));
+    V by = v_sub(v_sub(v_load(lf->v[1][ky]), oky), v_mul(sy, bz));
+    V cx = v_sub(v_sub(v_load(lf->v[2][kx]), okx), v_mul(sx, cz));
+    V cy = v_sub(v_sub(v_load(lf->v[2][ky]), oky), v_mul(sy, cz));
+    V u = v_sub(v_mul(cx, by), v_mul(cy, bx));
+    V v = v_sub(v_mul(ax, cy), v_mul(ay, cx));
+    V w = v_sub(v_mul(bx, ay), v_mul(by, ax));
+    V zero = v_set1(0.0f);
+    unsigned edge = (m_eq(u, zero) | m_eq(v, zero) | m_eq(w, zero)) & valid;
+    unsigned neg = m_lt(u, zero) | m_lt(v, zero) | m_lt(w, zero);
+    unsigned pos = m_gt(u, zero) | m_gt(v, zero) | m_gt(w, zero);
+    unsigned in = valid & ~edge & ~(neg & pos);
+    if (!(in | edge))
+        return 0;
+    V det = v_add(v_add(u, v), w);
+    V tv = v_div(v_mul(v_add(v_add(v_mul(u, az), v_mul(v, bz)), v_mul(w, cz)), v_set1(r->sz)), det);
+    unsigned ok = in & ~m_eq(det, zero) & m_gt(tv, v_set1(tmin)) & m_le(tv, v_set1(tmax));
+    v_store(t, tv);
+    while (edge) {
+        int l = __builtin_ctz(edge);
+        edge &= edge - 1;
+        float ts = tribvh_lane_scalar(lf, l, r, tmin, tmax);
+        if (ts >= 0) {
+            t[l] = ts;
+            ok |= 1u << l;
+        }
+    }
+    return ok;
+}
+
+__attribute__((always_inline))
+static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const int any)
+{
+    if (tb->ntris == 0)
+        return 0;
+    TriRayPre r;
+    if (!tribvh_setup(ray, &r))
+        return 0;
+    V o[3], inv[3];
+    for (int a = 0; a < 3; a++) {
+        o[a] = v_set1(r.org[a]);
+        inv[a] = v_set1(r.inv[a]);
+    }
+    V tminv = v_set1(r.tmin);
+    const float ttmin = ray->tmin;
+    float tmax = ray->tmax;
+    uint32_t best = UINT32_MAX;
+    int found = 0;
+    uint32_t stack[TRIBVH_STACK];
+    float stack_t[TRIBVH_STACK];
+    int sp = 0;
+    uint32_t cur = tb->root;
+    for (;;) {
+        if (!(cur & TRIBVH_LEAF)) {
+            const TriBvhNode *n = &tb->nodes[cur];
+            V tn;
+            unsigned m = node_hits(n, &r, o, inv, tminv, v_set1(tmax), &tn);
+            if (m) {
+                if (!(m & (m - 1))) {
+                    cur = n->child[__builtin_ctz(m)];
+                    continue;
+                }
+                float tt[TRIBVH_WIDTH];
+                uint32_t cc[TRIBVH_WIDTH];
+                int k = pack_hits(m, tn, n->child, tt, cc);
+                /* far to near from the bottom up: the nearest on top */
+                int base = sp;
+                for (int i = 0; i < k; i++) {
+                    int j = sp++;
+                    while (j > base && stack_t[j - 1] < tt[i]) {
+                        stack_t[j] = stack_t[j - 1];
+                        stack[j] = stack[j - 1];
+                        j--;
+                    }
+                    stack_t[j] = tt[i];
+                    stack[j] = cc[i];
+                }
+                cur = stack[--sp];
+                continue;
+            }
+        } else {
+            const TriBvhLeaf *lf = &tb->leaves[(cur & ~TRIBVH_LEAF) >> 3];
+            unsigned valid = (2u << (cur & 7)) - 1;
+            float tt[TRIBVH_WIDTH];
+            unsigned ok = leaf_hits(lf, valid, &r, ttmin, tmax, tt);
+            while (ok) {
+                int l = __builtin_ctz(ok);
+                ok &= ok - 1;
+                float t = tt[l];
+                if (t < ray->own_tmin && lf->prim[l] == ray->own)
+                    continue;
+                uint32_t idx = lf->idx[l];
+                if (any) {
+                    ray->tmax = t;
+                    *hit = idx;
+                    return 1;
+                }
+                if (t < tmax || (t == tmax && idx < best)) {
+                    tmax = t;
+                    best = idx;
+                    found = 1;
+                }
+            }
+        }
+        for (;;) {
+            if (sp == 0)
+                goto done;
+            sp--;
+            if (stack_t[sp] <= tmax)
+                break;
+        }
+        cur = stack[sp];
+    }
+done:
+    if (found) {
+        ray->tmax = tmax;
+        *hit = best;
+    }
+    return found;
+}
+
+int TRIBVH_FN(closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
+{
+    return traverse(tb, ray, hit, 0);
+}
+
+int TRIBVH_FN(any)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
+{
+    return traverse(tb, ray, hit, 1);
+}
