@@ -14,8 +14,10 @@
  *           mesh has no cracks.
  *   patch   bilinear through its four corners; one cell when the corners are
  *           coplanar, otherwise k x k cells (k <= 64) for the twist h
- *           (p00 - p10 - p01 + p11, out of the plane): a cell of a k x k
- *           grid leaves its two triangles by at most h / (4 k^2) <= tol.
+ *           (p00 - p10 - p01 + p11, out of the plane of the diagonals, or
+ *           of the largest corner triangle where the diagonals are nearly
+ *           parallel; in double): a cell of a k x k grid leaves its two
+ *           triangles by at most h / (4 k^2) <= tol.
  *   quadric the sweep about z at a step of at most 2 sqrt(tol / rho) for the
  *           largest profile radius rho (sagitta rho step^2 / 8 = tol / 2);
  *           the profile's quarters halved, down to 1/1024 of v, until each
@@ -187,19 +189,57 @@ static int tess_sphere(const Prim *prim, const Mat4 *m, uint32_t index, double t
     return count;
 }
 
+/* How far a bilinear patch's twist (p00 - p10 - p01 + p11) leaves the
+ * plane of its corners, and in *diag its longer diagonal, in double so that
+ * the rounding of coordinates far from the origin is not taken for a twist.
+ * The plane's normal is the cross product of the diagonals; when they are
+ * (nearly) parallel, as in a flat patch whose corners go round in order (a
+ * bow tie), that product says nothing about the plane, and the normal of
+ * the corner triangle of largest area is taken instead. */
+static double patch_twist(const float (*P)[3], double *diag)
+{
+    double p[4][3], d1[3], d2[3], tw[3], n[3];
+    for (int c = 0; c < 4; c++)
+        for (int k = 0; k < 3; k++)
+            p[c][k] = P[c][k];
+    for (int k = 0; k < 3; k++) {
+        d1[k] = p[3][k] - p[0][k];
+        d2[k] = p[1][k] - p[2][k];
+        tw[k] = (p[0][k] - p[1][k]) - (p[2][k] - p[3][k]);
+    }
+    n[0] = d1[1] * d2[2] - d1[2] * d2[1];
+    n[1] = d1[2] * d2[0] - d1[0] * d2[2];
+    n[2] = d1[0] * d2[1] - d1[1] * d2[0];
+    double l1 = sqrt(d1[0] * d1[0] + d1[1] * d1[1] + d1[2] * d1[2]);
+    double l2 = sqrt(d2[0] * d2[0] + d2[1] * d2[1] + d2[2] * d2[2]);
+    double nl = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    *diag = l1 > l2 ? l1 : l2;
+    if (!(nl > 1e-3 * l1 * l2)) {
+        /* each corner with its two neighbours along u and v */
+        static const int tri[4][3] = { { 0, 1, 2 }, { 1, 3, 0 }, { 3, 2, 1 }, { 2, 0, 3 } };
+        for (int c = 0; c < 4; c++) {
+            const double *a = p[tri[c][0]], *b = p[tri[c][1]], *e = p[tri[c][2]];
+            double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+            double v[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
+            double m[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                            u[0] * v[1] - u[1] * v[0] };
+            double ml = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+            if (ml > nl) {
+                nl = ml;
+                memcpy(n, m, sizeof n);
+            }
+        }
+    }
+    if (!(nl > 0) || !isfinite(nl))
+        return 0;
+    return fabs(tw[0] * n[0] + tw[1] * n[1] + tw[2] * n[2]) / nl;
+}
+
 static int tess_patch(const Prim *prim, const Mat4 *m, uint32_t index, double tol,
                       TessTriBuf *out)
 {
     const float (*P)[3] = prim->u.patch.P;
-    float d1[3], d2[3], n[3], twist[3];
-    v_sub(P[3], P[0], d1);
-    v_sub(P[1], P[2], d2);
-    v_cross(d1, d2, n);
-    for (int k = 0; k < 3; k++)
-        twist[k] = P[0][k] - P[1][k] - P[2][k] + P[3][k];
-    double nlen = sqrt((double)v_dot(n, n));
-    double diag = sqrt(fmax((double)v_dot(d1, d1), (double)v_dot(d2, d2)));
-    double h = nlen > 0 ? fabs((double)v_dot(twist, n)) / nlen : 0;
+    double diag, h = patch_twist(P, &diag);
     int k = 1;
     if (h > 1e-6 * diag) {
         k = clamp_cells(sqrt(h / (4 * tol)));

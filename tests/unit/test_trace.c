@@ -491,6 +491,41 @@ TEST(patch_tessellation)
     SL_BUF_FREE(tb);
 }
 
+/* Planar patches are two triangles however their corners are placed: a
+ * square whose corners go round in order (a flat bow tie, its diagonals
+ * parallel) turned in several ways (1,058, 188 and 98 triangles for three
+ * of them while planarity was judged by the diagonals alone), and a small
+ * tilted rectangle far from the origin, turned 64 ways. */
+TEST(planar_patches_are_not_cut)
+{
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_PATCH;
+    Mat4 id = identity();
+    TessTriBuf tb = { 0 };
+    const float bowtie[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+    for (int r = 0; r < 4; r++) {
+        Mat4 rot = mat4_rotate(10.0f + 23.0f * (float)r, 1, 2, 3);
+        for (int c = 0; c < 4; c++)
+            mat4_point(&rot, bowtie[c], p.u.patch.P[c]);
+        tb.len = 0;
+        CHECK(tess_prim(&p, &id, 0, 1e-3, &tb) == 2);
+    }
+    Mat4 tilt = mat4_mul(mat4_rotate(37, 1, 0.3f, 0.2f), mat4_translate(2000.3f, -1500.7f, 900.1f));
+    const float rect[4][3] = { { 0, 0, 0 }, { 0.1f, 0, 0 }, { 0, 0.07f, 0 }, { 0.1f, 0.07f, 0 } };
+    int most = 0;
+    for (int r = 0; r < 64; r++) {
+        Mat4 m = mat4_mul(mat4_rotate(5.0f * (float)r, 0, 0, 1), tilt);
+        for (int c = 0; c < 4; c++)
+            mat4_point(&m, rect[c], p.u.patch.P[c]);
+        tb.len = 0;
+        int n = tess_prim(&p, &id, 0, 1e-4, &tb);
+        most = n > most ? n : most;
+    }
+    CHECK(most == 2);
+    SL_BUF_FREE(tb);
+}
+
 /* An empty scene traces to misses with no bias; a singular world_to_camera
  * is an error with a message (which the caller prefixes with its own
  * location). */
@@ -573,6 +608,7 @@ int main(void)
     RUN(partial_sphere);
     RUN(sphere_tessellation_error);
     RUN(patch_tessellation);
+    RUN(planar_patches_are_not_cut);
     RUN(empty_and_singular);
     RUN(start_on_shared_edge);
     CHECK_EXIT();
