@@ -23,7 +23,8 @@
  * unexplained and the bench fails. Rates are the medians of RUNS passes,
  * contenders alternating within each pass. Last line:
  * `ours/embree ao-anyhit 1 thread: R`, R the smaller over the two scenes of
- * the project's AO rate over the better of Embree's two. */
+ * the project's AO rate over the better of Embree's two. `trace_bench N`
+ * runs scene N (0 or 1) alone. */
 #include <embree3/rtcore.h>
 #include <math.h>
 #include <stdint.h>
@@ -573,8 +574,9 @@ static void report(const Result *r)
            r->ours_prim / bestp);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    int only = argc > 1 ? atoi(argv[1]) : -1;   /* 0 or 1: that scene alone */
     RTCDevice dev = rtcNewDevice("threads=1");
     if (!dev) {
         fprintf(stderr, "trace_bench: embree: no device\n");
@@ -589,6 +591,8 @@ int main(void)
     double worst = INFINITY;
     int unexplained = 0;
     for (int k = 0; k < 2; k++) {
+        if (only >= 0 && k != only)
+            continue;
         Scene s;
         scene_init(&s);
         if (k == 0)

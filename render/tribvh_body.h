@@ -19,23 +19,26 @@
 
 /* The children of n the ray enters within [tmin, tmax], and their entry
  * distances in *tn. */
+__attribute__((always_inline))
 static inline unsigned node_hits(const TriBvhNode *n, const TriRayPre *r, const V o[3],
                                  const V inv[3], V tmin, V tmax, V *tn)
 {
-    V t0 = tmin, t1;
-    V near[3], far[3];
-    for (int a = 0; a < 3; a++) {
-        near[a] = v_mul(v_sub(v_load(n->b[r->near[a]][a]), o[a]), inv[a]);
-        far[a] = v_mul(v_sub(v_load(n->b[1 - r->near[a]][a]), o[a]), inv[a]);
-    }
-    t0 = v_mul(v_max(v_max(v_max(near[0], near[1]), near[2]), tmin), v_set1(TRIBVH_ENTRY_SHRINK));
-    t1 = v_min(v_mul(v_min(v_min(far[0], far[1]), far[2]), v_set1(TRIBVH_SLAB_GROW)), tmax);
+    const char *base = (const char *)n;
+    V nx = v_mul(v_sub(v_load((const float *)(base + r->near_off[0])), o[0]), inv[0]);
+    V ny = v_mul(v_sub(v_load((const float *)(base + r->near_off[1])), o[1]), inv[1]);
+    V nz = v_mul(v_sub(v_load((const float *)(base + r->near_off[2])), o[2]), inv[2]);
+    V fx = v_mul(v_sub(v_load((const float *)(base + r->far_off[0])), o[0]), inv[0]);
+    V fy = v_mul(v_sub(v_load((const float *)(base + r->far_off[1])), o[1]), inv[1]);
+    V fz = v_mul(v_sub(v_load((const float *)(base + r->far_off[2])), o[2]), inv[2]);
+    V t0 = v_mul(v_max(v_max(v_max(nx, ny), nz), tmin), v_set1(TRIBVH_ENTRY_SHRINK));
+    V t1 = v_min(v_mul(v_min(v_min(fx, fy), fz), v_set1(TRIBVH_SLAB_GROW)), tmax);
     *tn = t0;
     return m_le(t0, t1);
 }
 
 /* The lanes of the leaf (of `valid` triangles) the ray meets in
  * (tmin, tmax], their distances in t[]. */
+__attribute__((always_inline))
 static inline unsigned leaf_hits(const TriBvhLeaf *lf, unsigned valid, const TriRayPre *r,
                                  float tmin, float tmax, float *t)
 {
@@ -112,6 +115,14 @@ static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const i
                 float tt[TRIBVH_WIDTH];
                 uint32_t cc[TRIBVH_WIDTH];
                 int k = pack_hits(m, tn, n->child, tt, cc);
+                if (any) {
+                    for (int i = 1; i < k; i++) {
+                        stack_t[sp] = tt[i];
+                        stack[sp++] = cc[i];
+                    }
+                    cur = cc[0];
+                    continue;
+                }
                 /* far to near from the bottom up: the nearest on top */
                 int base = sp;
                 for (int i = 0; i < k; i++) {

@@ -13,6 +13,7 @@
 #define RENDER_TRIBVH_IMPL_H
 
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include "tribvh.h"
 
@@ -51,6 +52,7 @@ struct TriBvhFns {
 typedef struct {
     float org[3], inv[3];
     int near[3];             /* 1 where the direction is negative: the high plane is met first */
+    int near_off[3], far_off[3];  /* byte offsets in a node of each axis's near and far planes */
     int kx, ky, kz;
     float sx, sy, sz;
     float tmin;              /* max(ray tmin, 0) for boxes */
@@ -71,6 +73,8 @@ static inline int tribvh_setup(const TriRay *ray, TriRayPre *r)
         r->org[a] = ray->org[a];
         r->inv[a] = 1.0f / d;
         r->near[a] = r->inv[a] < 0;
+        r->near_off[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * r->near[a] + a));
+        r->far_off[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * (1 - r->near[a]) + a));
     }
     const float *d = ray->dir;
     float ax = fabsf(d[0]), ay = fabsf(d[1]), az = fabsf(d[2]);
