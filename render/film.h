@@ -36,7 +36,7 @@ typedef struct {
                                     * image is still written, but rendrib exits 1 */
     uint64_t nonfinite_shaded;     /* non-finite Ci/Oi values replaced by 0 */
     uint64_t nonfinite_pixels;     /* non-finite film values written as 0 */
-    double t_parse, t_bvh, t_dice, t_shade, t_trace, t_hide, t_filter, t_output, t_total;
+    double t_parse, t_bvh, t_dice, t_shade, t_trace, t_texture, t_hide, t_filter, t_output, t_total;
     struct {
         uint32_t globals;          /* GL_BIT of each global diced */
         uint64_t grids;

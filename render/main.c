@@ -73,16 +73,17 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             "  BVH triangles   %s\n"
             "  threads         %12d\n"
             "  RIB warnings    %12d (all counted; the first %d printed)\n"
-            "  time (s): parse %.3f  bvh %.3f  dice %.3f  shade %.3f  trace %.3f  hide %.3f"
-            "  filter %.3f  output %.3f  total %.3f\n"
-            "  (dice, shade, trace, hide and filter are summed over threads; trace is the part\n"
-            "   of shade spent in ray queries; total is elapsed time)\n",
+            "  time (s): parse %.3f  bvh %.3f  dice %.3f  shade %.3f  trace %.3f  texture %.3f"
+            "  hide %.3f  filter %.3f  output %.3f  total %.3f\n"
+            "  (dice, shade, trace, texture, hide and filter are summed over threads; trace and\n"
+            "   texture are the parts of shade spent in ray queries and in map lookups; total\n"
+            "   is elapsed time)\n",
             (unsigned long long)st->micropolygons,
             (unsigned long long)st->shaded_points,
             st->grids ? (double)st->shaded_points / (double)st->grids : 0.0,
             (unsigned long long)st->rays, bvh,
             st->threads, rib_warnings, RIB_MAX_WARNINGS_SHOWN, st->t_parse, st->t_bvh, st->t_dice,
-            st->t_shade, st->t_trace, st->t_hide, st->t_filter, st->t_output, st->t_total);
+            st->t_shade, st->t_trace, st->t_texture, st->t_hide, st->t_filter, st->t_output, st->t_total);
 }
 
 /* Called by the RIB reader at each WorldEnd with the complete scene. */

@@ -707,6 +707,7 @@ static void add_stats(RenderStats *to, const Worker *w)
     to->t_dice += s->t_dice;
     to->t_shade += s->t_shade;
     to->t_trace += w->host.t_trace;
+    to->t_texture += w->host.t_texture;
     to->t_hide += s->t_hide;
     to->t_filter += s->t_filter;
     for (int i = 0; i < s->ndiced; i++)
@@ -854,6 +855,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     stats->t_dice = st.t_dice;
     stats->t_shade = st.t_shade;
     stats->t_trace = st.t_trace;
+    stats->t_texture = st.t_texture;
     stats->t_hide = st.t_hide;
     stats->t_filter = st.t_filter;
     memcpy(stats->diced, st.diced, sizeof st.diced);

@@ -457,9 +457,14 @@ static TexThread *host_tex(ShadeHost *h)
 static int svc_texture(void *host, const VmTexBatch *b, float *const out[3], char *err,
                        size_t errlen)
 {
-    TexThread *tt = host_tex(host);
-    if (tt)
-        return tex_lookup(tt, b, out, err, errlen);
+    ShadeHost *h = host;
+    TexThread *tt = host_tex(h);
+    if (tt) {
+        double t0 = now();
+        int rc = tex_lookup(tt, b, out, err, errlen);
+        h->t_texture += now() - t0;
+        return rc;
+    }
     snprintf(err, errlen, "%s: no texture system", b->name);
     return -1;
 }

@@ -83,6 +83,7 @@ typedef struct {
     uint64_t rays, nonfinite;
     uint64_t shader_errors;  /* runtime errors the VM reported */
     double t_trace;
+    double t_texture;        /* in texture(), environment() and shadow() map lookups */
 } ShadeHost;
 
 const VmServices *shade_services(void);
