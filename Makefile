@@ -10,6 +10,8 @@
 #   make golden-update [NAME=golden_ao]   re-render the golden references, or
 #                 one of them, and print how much each changed (tests/golden)
 #   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace    benchmarks (bench/README.md)
+#   make figures  render every technique of the chapter (figures/figures.list) and one
+#                 page of them with captions and times: build/figures/index.html
 #   make compat CORPUS=dir   compile and render a corpus of shaders and scenes written elsewhere
 #
 # Libraries come from Debian (OpenEXR, OpenImageIO, OpenSubdiv); `make deps` installs them
@@ -75,7 +77,7 @@ SHADER_SRC = $(wildcard shaders/*.sl)
 # source file tracks them.
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess bench-trace
+.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures bench-trace
 .SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
 
@@ -207,6 +209,11 @@ $(BUILD)/bench/trace_bench: $(call obj,bench/trace_bench.c) $(LIB_RENDER) $(LIB_
 
 bench-trace: $(BUILD)/bench/trace_bench
 	nice -n 5 $(BUILD)/bench/trace_bench
+
+# The chapter's figures. Never part of make test (tests/scripts/figures.sh
+# renders the list small).
+figures: all
+	sh tools/figures.sh -o $(BUILD)/figures
 
 # make compat CORPUS=dir [COMPAT_OUT=dir]: compile every .sl and render every
 # .rib of a corpus written elsewhere; per-file failures in COMPAT_OUT/compat.log
