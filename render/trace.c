@@ -50,6 +50,7 @@ struct TraceScene {
     int ntris;
     Mat4 camera_to_world;
     int affine;              /* camera_to_world has no projective part */
+    int identity;            /* camera_to_world is the identity: rays need no transform */
     float bias;
     float *prim_tol;         /* per Scene.prims: chord error of its triangles, camera units */
     int nprims;
@@ -118,6 +119,8 @@ TraceScene *trace_build(const Scene *scene, char *err, size_t errlen)
     TraceScene *ts = sl_calloc(1, sizeof *ts);
     ts->camera_to_world = c2w;
     ts->affine = c2w.m[0][3] == 0 && c2w.m[1][3] == 0 && c2w.m[2][3] == 0 && c2w.m[3][3] == 1;
+    Mat4 id = mat4_identity();
+    ts->identity = memcmp(&c2w, &id, sizeof id) == 0;
     if (bvh_build(&ts->bvh, box, (const float (*)[3])centre, n, NULL) != 0) {
         set_err(err, errlen, "too many triangles to trace");
         sl_free(box);
@@ -346,7 +349,12 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
                 for (int k = 0; k < 3; k++)
                     oc[k] = o[k] + bias * d[k];
             }
-            to_world(ts, oc, d, r.org, r.dir);
+            if (ts->identity) {
+                memcpy(r.org, oc, sizeof r.org);
+                memcpy(r.dir, d, sizeof r.dir);
+            } else {
+                to_world(ts, oc, d, r.org, r.dir);
+            }
             r.tmin = 0;
             r.tmax = INFINITY;
             r.own = c.own;
@@ -373,6 +381,12 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
                 out->ph[k][i] = o[k];
                 out->nh[k][i] = 0;
             }
+            continue;
+        }
+        if (rays->any_hit && !info) {
+            /* the shader reads only whether the ray hit: no hit point,
+             * normal or plane distance */
+            out->dist[i] = t + lead;
             continue;
         }
         const TraceTri *tri = &ts->tris[c.hit];

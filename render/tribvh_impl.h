@@ -60,6 +60,7 @@ typedef struct {
 
 /* 0 when the ray can meet nothing (non-finite origin or direction, tmin
  * above tmax or NaN). */
+__attribute__((always_inline))
 static inline int tribvh_setup(const TriRay *ray, TriRayPre *r)
 {
     if (!(ray->tmin <= ray->tmax))
@@ -86,7 +87,9 @@ static inline int tribvh_setup(const TriRay *ray, TriRayPre *r)
         r->kx = r->ky;
         r->ky = t;
     }
-    r->sz = 1.0f / d[r->kz];
+    /* 1 / d[kz] is inv[kz] unless the direction was clamped (then it is
+     * all but zero, and the triangle test keeps its own reciprocal) */
+    r->sz = fabsf(d[r->kz]) >= 1e-30f ? r->inv[r->kz] : 1.0f / d[r->kz];
     r->sx = d[r->kx] * r->sz;
     r->sy = d[r->ky] * r->sz;
     r->tmin = ray->tmin > 0 ? ray->tmin : 0;
