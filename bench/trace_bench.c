@@ -41,7 +41,7 @@ typedef struct RTCRay RTCRay;
 typedef struct RTCRayHit RTCRayHit;
 typedef struct RTCIntersectContext RTCIntersectContext;
 
-enum { RES = 192, TILE = 16, AO_SAMPLES = 64, RUNS = 5, TERRAIN_N = 708 };
+enum { RES = 192, TILE = 16, AO_SAMPLES = 64, RUNS = 5, PRIMARY_REPS = 8, TERRAIN_N = 708 };
 
 static double now(void)
 {
@@ -394,28 +394,31 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     double r_ours[RUNS], r_e1[RUNS], r_em[RUNS];
     for (int run = 0; run < RUNS; run++) {
         t0 = now();
-        for (int b = 0; b < pr.nbatch; b++)
-            ours_batch(ts, &pr, b, 0, 0, mask, &ph);
-        r_ours[run] = pr.n / (now() - t0);
+        for (int rep = 0; rep < PRIMARY_REPS; rep++)
+            for (int b = 0; b < pr.nbatch; b++)
+                ours_batch(ts, &pr, b, 0, 0, mask, &ph);
+        r_ours[run] = PRIMARY_REPS * pr.n / (now() - t0);
         t0 = now();
-        for (int i = 0; i < pr.n; i++) {
-            RTCIntersectContext ctx;
-            rtcInitIntersectContext(&ctx);
-            embree_rayhit(&pr, i, 0, &erh[i]);
-            rtcIntersect1(sc, &ctx, &erh[i]);
-        }
-        r_e1[run] = pr.n / (now() - t0);
+        for (int rep = 0; rep < PRIMARY_REPS; rep++)
+            for (int i = 0; i < pr.n; i++) {
+                RTCIntersectContext ctx;
+                rtcInitIntersectContext(&ctx);
+                embree_rayhit(&pr, i, 0, &erh[i]);
+                rtcIntersect1(sc, &ctx, &erh[i]);
+            }
+        r_e1[run] = PRIMARY_REPS * pr.n / (now() - t0);
         t0 = now();
-        for (int b = 0; b < pr.nbatch; b++) {
-            int f = pr.first[b], n = pr.first[b + 1] - f;
-            for (int i = 0; i < n; i++)
-                embree_rayhit(&pr, f + i, 0, &batch[i]);
-            RTCIntersectContext ctx;
-            rtcInitIntersectContext(&ctx);
-            ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            rtcIntersect1M(sc, &ctx, batch, (unsigned)n, sizeof *batch);
-        }
-        r_em[run] = pr.n / (now() - t0);
+        for (int rep = 0; rep < PRIMARY_REPS; rep++)
+            for (int b = 0; b < pr.nbatch; b++) {
+                int f = pr.first[b], n = pr.first[b + 1] - f;
+                for (int i = 0; i < n; i++)
+                    embree_rayhit(&pr, f + i, 0, &batch[i]);
+                RTCIntersectContext ctx;
+                rtcInitIntersectContext(&ctx);
+                ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+                rtcIntersect1M(sc, &ctx, batch, (unsigned)n, sizeof *batch);
+            }
+        r_em[run] = PRIMARY_REPS * pr.n / (now() - t0);
     }
     res->ours_prim = median(r_ours, RUNS);
     res->e1_prim = median(r_e1, RUNS);

@@ -80,6 +80,26 @@ static inline unsigned leaf_hits(const TriBvhLeaf *lf, unsigned valid, const Tri
     return ok;
 }
 
+/* Any hit in leaf ref: the ray's tmax and *hit set on a hit. */
+__attribute__((always_inline))
+static inline int leaf_any(const TriBvh *tb, uint32_t ref, const TriRayPre *r, TriRay *ray,
+                           float tmin, float tmax, uint32_t *hit)
+{
+    const TriBvhLeaf *lf = &tb->leaves[(ref & ~TRIBVH_LEAF) >> 3];
+    float tt[TRIBVH_WIDTH];
+    unsigned ok = leaf_hits(lf, (2u << (ref & 7)) - 1, r, tmin, tmax, tt);
+    while (ok) {
+        int l = __builtin_ctz(ok);
+        ok &= ok - 1;
+        if (tt[l] < ray->own_tmin && lf->prim[l] == ray->own)
+            continue;
+        ray->tmax = tt[l];
+        *hit = lf->idx[l];
+        return 1;
+    }
+    return 0;
+}
+
 __attribute__((always_inline))
 static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const int any)
 {
@@ -116,12 +136,25 @@ static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const i
                 uint32_t cc[TRIBVH_WIDTH];
                 int k = pack_hits(m, tn, n->child, tt, cc);
                 if (any) {
-                    for (int i = 1; i < k; i++) {
-                        stack_t[sp] = tt[i];
-                        stack[sp++] = cc[i];
+                    /* leaves at once (a hit ends the ray), then the first
+                     * inner node, the others pushed */
+                    int next = -1;
+                    for (int i = 0; i < k; i++) {
+                        if (cc[i] & TRIBVH_LEAF) {
+                            if (leaf_any(tb, cc[i], &r, ray, ttmin, tmax, hit))
+                                return 1;
+                        } else if (next < 0) {
+                            next = i;
+                        } else {
+                            stack_t[sp] = tt[i];
+                            stack[sp++] = cc[i];
+                        }
                     }
-                    cur = cc[0];
-                    continue;
+                    if (next >= 0) {
+                        cur = cc[next];
+                        continue;
+                    }
+                    goto pop;
                 }
                 /* far to near from the bottom up: the nearest on top */
                 int base = sp;
@@ -162,6 +195,7 @@ static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const i
                 }
             }
         }
+    pop:
         for (;;) {
             if (sp == 0)
                 goto done;
