@@ -314,17 +314,110 @@ static int start_origin(const TraceScene *ts, const TraceStart *st, int i, const
     return 1;
 }
 
+/* Lane i of the batch as the ray the BVH traces (in r), with its origin
+ * moved off its start surface or by the bias (in oc; *lead: the distance
+ * from the lane's origin to oc along d, *moved: whether it left a start
+ * surface). 0 when the lane has no ray: no direction or a non-finite
+ * origin. */
+static int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, float bias,
+                    const TraceStart *start, TriRay *r, float oc[3], float d[3], float *lead,
+                    int *moved)
+{
+    const float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
+    if (!unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) ||
+        !isfinite(o[0]) || !isfinite(o[1]) || !isfinite(o[2]))
+        return 0;
+    TraceRayCtx c;
+    c.own = UINT32_MAX;
+    c.own_tmin = 0;
+    *lead = bias;
+    *moved = start_origin(ts, start, i, o, d, oc, &c);
+    if (*moved) {
+        *lead = 0;
+        for (int k = 0; k < 3; k++)
+            *lead += (oc[k] - o[k]) * d[k];
+    } else {
+        for (int k = 0; k < 3; k++)
+            oc[k] = o[k] + bias * d[k];
+    }
+    if (ts->identity) {
+        memcpy(r->org, oc, sizeof r->org);
+        memcpy(r->dir, d, sizeof r->dir);
+    } else {
+        to_world(ts, oc, d, r->org, r->dir);
+    }
+    r->tmin = 0;
+    r->tmax = INFINITY;
+    r->own = c.own;
+    r->own_tmin = c.own_tmin;
+    return 1;
+}
+
+static void miss(VmRayHits *out, const VmRayBatch *rays, int i)
+{
+    float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
+    out->dist[i] = VM_RAY_MISS;
+    for (int k = 0; k < 3; k++) {       /* ph and nh may be one array */
+        out->ph[k][i] = o[k];
+        out->nh[k][i] = 0;
+    }
+}
+
+/* An any-hit batch whose hits nobody shades goes through the BVH
+ * TRACE_BATCH rays at a time (tribvh_any_batch: packets where the
+ * processor has AVX-512), and each hit gets only its distance: no hit
+ * point, normal or plane distance, which no caller of an any-hit batch
+ * reads. */
+enum { TRACE_BATCH = 64 };
+
+static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
+                                const TraceStart *start, VmRayHits *out)
+{
+    uint64_t traced = 0;
+    TriRay r[TRACE_BATCH];
+    float lead[TRACE_BATCH];
+    int lane[TRACE_BATCH];
+    uint32_t hit[TRACE_BATCH];
+    unsigned char found[TRACE_BATCH];
+    for (int i = 0; i < rays->n;) {
+        int k = 0;
+        for (; i < rays->n && k < TRACE_BATCH; i++) {
+            if (!rays->mask[i])
+                continue;
+            float oc[3], d[3];
+            int moved;
+            if (ray_prep(ts, rays, i, bias, start, &r[k], oc, d, &lead[k], &moved))
+                lane[k++] = i;
+            else
+                miss(out, rays, i);
+        }
+        traced += (uint64_t)k;
+        tribvh_any_batch(&ts->wide, r, k, hit, found);
+        for (int j = 0; j < k; j++) {
+            if (found[j])
+                out->dist[lane[j]] = r[j].tmax + lead[j];
+            else
+                miss(out, rays, lane[j]);
+        }
+    }
+    return traced;
+}
+
 void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias,
                         const TraceStart *start, VmRayHits *out, TraceHitInfo *info,
                         uint64_t *nrays)
 {
     if (!(bias > 0) || !isfinite(bias))
         bias = 0;
+    if (ts && rays->any_hit && !info) {
+        uint64_t traced = trace_any_batch(ts, rays, bias, start, out);
+        if (nrays)
+            *nrays += traced;
+        return;
+    }
     uint64_t traced = 0;
     TraceRayCtx c;
     c.hit = 0;
-    c.own = UINT32_MAX;
-    c.own_tmin = 0;
     for (int i = 0; i < rays->n; i++) {
         if (!rays->mask[i])
             continue;
@@ -334,33 +427,9 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
         float t = 0, oc[3], lead = 0;
         int moved = 0;
         TriRay r;
-        if (ts && unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) &&
-            isfinite(o[0]) && isfinite(o[1]) && isfinite(o[2])) {
+        if (ts && ray_prep(ts, rays, i, bias, start, &r, oc, d, &lead, &moved)) {
             traced++;
-            lead = bias;
-            c.own = UINT32_MAX;
-            c.own_tmin = 0;
-            moved = start_origin(ts, start, i, o, d, oc, &c);
-            if (moved) {
-                lead = 0;
-                for (int k = 0; k < 3; k++)
-                    lead += (oc[k] - o[k]) * d[k];
-            } else {
-                for (int k = 0; k < 3; k++)
-                    oc[k] = o[k] + bias * d[k];
-            }
-            if (ts->identity) {
-                memcpy(r.org, oc, sizeof r.org);
-                memcpy(r.dir, d, sizeof r.dir);
-            } else {
-                to_world(ts, oc, d, r.org, r.dir);
-            }
-            r.tmin = 0;
-            r.tmax = INFINITY;
-            r.own = c.own;
-            r.own_tmin = c.own_tmin;
-            if (rays->any_hit && !info ? tribvh_any(&ts->wide, &r, &c.hit)
-                              : tribvh_closest(&ts->wide, &r, &c.hit)) {
+            if (tribvh_closest(&ts->wide, &r, &c.hit)) {
                 hit = 1;
                 t = r.tmax;
             }
@@ -381,12 +450,6 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
                 out->ph[k][i] = o[k];
                 out->nh[k][i] = 0;
             }
-            continue;
-        }
-        if (rays->any_hit && !info) {
-            /* the shader reads only whether the ray hit: no hit point,
-             * normal or plane distance */
-            out->dist[i] = t + lead;
             continue;
         }
         const TraceTri *tri = &ts->tris[c.hit];

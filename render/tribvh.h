@@ -63,6 +63,13 @@ void tribvh_free(TriBvh *tb);
 int tribvh_closest(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 
+/* tribvh_any for each of rays[0 .. n): out[i] non-zero when ray i hits
+ * (its tmax and hit[i] then as tribvh_any sets them). The AVX-512 path
+ * traces them sixteen at a time as packets (each node's boxes against all
+ * the rays still looking, a ray alone once few are left); the others one
+ * by one. */
+void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+
 /* The watertight test of one triangle, the reference every path matches:
  * its distance in (tmin, tmax], or a negative value. */
 float tribvh_tri_hit(const float v[3][3], const TriRay *ray);

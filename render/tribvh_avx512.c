@@ -1,6 +1,7 @@
 /* tribvh_avx512.c: the traversal of tribvh_body.h with AVX-512 (F and VL)
  * on 256-bit vectors: compares write mask registers directly and the
- * children a ray enters are packed to the front by compresses. Compiled for
+ * children a ray enters are packed to the front by compresses; any-hit
+ * batches go as packets of sixteen rays in 512-bit vectors. Compiled for
  * AVX-512 whatever the build's flags; tribvh.c calls it only on a
  * processor that has it. Empty elsewhere than x86-64. */
 #include "tribvh_impl.h"
@@ -35,4 +36,104 @@ static inline int pack_hits(unsigned m, V tn, const uint32_t *child, float *tt, 
 
 #define TRIBVH_FN(name) tribvh_##name##_avx512
 #include "tribvh_body.h"
+
+enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2 };
+
+/* Any hit for up to sixteen rays as one packet: each node's children are
+ * tested one by one against all the rays still looking (512-bit lanes, the
+ * near and far planes of each ray taken by min and max, which gives the
+ * single-ray test's numbers), a child pushed with the rays that enter it;
+ * a leaf, or a node that at most PACKET_ALONE rays enter, is left to each
+ * of those rays alone (traverse_from, the single-ray traversal), as is a
+ * ray that does not move along some axis. */
+static void any_packet(const TriBvh *tb, TriRay *rays, int m, uint32_t *hit, unsigned char *out)
+{
+    TriRayPre pre[PACKET];
+    float ox[PACKET], oy[PACKET], oz[PACKET], ix[PACKET], iy[PACKET], iz[PACKET];
+    float tn[PACKET], tx[PACKET];
+    unsigned active = 0;
+    for (int l = 0; l < PACKET; l++) {
+        ox[l] = oy[l] = oz[l] = ix[l] = iy[l] = iz[l] = tn[l] = tx[l] = 0;
+        if (l >= m)
+            continue;
+        out[l] = 0;
+        if (!tribvh_setup(&rays[l], &pre[l]))
+            continue;
+        if (pre[l].flat) {      /* not moving along an axis: alone (node_hits_flat) */
+            out[l] = (unsigned char)traverse_from(tb, &pre[l], &rays[l], &hit[l], 1, tb->root);
+            continue;
+        }
+        ox[l] = pre[l].org[0];
+        oy[l] = pre[l].org[1];
+        oz[l] = pre[l].org[2];
+        ix[l] = pre[l].inv[0];
+        iy[l] = pre[l].inv[1];
+        iz[l] = pre[l].inv[2];
+        tn[l] = pre[l].tmin;
+        tx[l] = rays[l].tmax;
+        active |= 1u << l;
+    }
+    if (!active)
+        return;
+    const __m512 Ox = _mm512_loadu_ps(ox), Oy = _mm512_loadu_ps(oy), Oz = _mm512_loadu_ps(oz);
+    const __m512 Ix = _mm512_loadu_ps(ix), Iy = _mm512_loadu_ps(iy), Iz = _mm512_loadu_ps(iz);
+    const __m512 Tn = _mm512_loadu_ps(tn), Tx = _mm512_loadu_ps(tx);
+    const __m512 shrink = _mm512_set1_ps(TRIBVH_ENTRY_SHRINK), grow = _mm512_set1_ps(TRIBVH_SLAB_GROW);
+    uint32_t st_ref[PACKET_STACK];
+    uint16_t st_mask[PACKET_STACK];
+    int sp = 0;
+    st_ref[sp] = tb->root;
+    st_mask[sp++] = (uint16_t)active;
+    while (sp > 0 && active) {
+        sp--;
+        uint32_t ref = st_ref[sp];
+        unsigned msk = st_mask[sp] & active;
+        if (!msk)
+            continue;
+        if ((ref & TRIBVH_LEAF) || __builtin_popcount(msk) <= PACKET_ALONE) {
+            while (msk) {
+                int l = __builtin_ctz(msk);
+                msk &= msk - 1;
+                if (traverse_from(tb, &pre[l], &rays[l], &hit[l], 1, ref)) {
+                    out[l] = 1;
+                    active &= ~(1u << l);
+                }
+            }
+            continue;
+        }
+        const TriBvhNode *nd = &tb->nodes[ref];
+        for (int c = 0; c < TRIBVH_WIDTH; c++) {
+            if (nd->b[0][0][c] == INFINITY && nd->b[1][0][c] == -INFINITY)
+                break;          /* an empty slot: the ones after it are too */
+            __m512 x0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[0][0][c]), Ox), Ix);
+            __m512 x1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1][0][c]), Ox), Ix);
+            __m512 y0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[0][1][c]), Oy), Iy);
+            __m512 y1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1][1][c]), Oy), Iy);
+            __m512 z0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[0][2][c]), Oz), Iz);
+            __m512 z1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1][2][c]), Oz), Iz);
+            __m512 t0 = _mm512_max_ps(_mm512_max_ps(_mm512_max_ps(_mm512_min_ps(x0, x1),
+                                                                  _mm512_min_ps(y0, y1)),
+                                                    _mm512_min_ps(z0, z1)), Tn);
+            __m512 t1 = _mm512_min_ps(_mm512_max_ps(x0, x1), _mm512_max_ps(y0, y1));
+            t1 = _mm512_min_ps(_mm512_mul_ps(_mm512_min_ps(t1, _mm512_max_ps(z0, z1)), grow), Tx);
+            unsigned cm = _mm512_mask_cmp_ps_mask((__mmask16)msk, _mm512_mul_ps(t0, shrink), t1,
+                                                  _CMP_LE_OQ);
+            if (cm) {
+                st_ref[sp] = nd->child[c];
+                st_mask[sp++] = (uint16_t)cm;
+            }
+        }
+    }
+}
+
+void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+{
+    if (tb->ntris == 0) {
+        for (int i = 0; i < n; i++)
+            out[i] = 0;
+        return;
+    }
+    for (int first = 0; first < n; first += PACKET)
+        any_packet(tb, rays + first, n - first < PACKET ? n - first : PACKET, hit + first, out + first);
+}
 #endif

@@ -8,7 +8,8 @@
  *
  * A node's eight boxes are tested as pbrt's slab test, near planes chosen
  * by the sign of the direction, far distances widened by TRIBVH_SLAB_GROW
- * and entry distances narrowed by TRIBVH_ENTRY_SHRINK.
+ * and entry distances narrowed by TRIBVH_ENTRY_SHRINK; along an axis the
+ * ray does not move, a box is entered when its slab holds the origin.
  * The children hit are pushed in order of entry distance, the nearest
  * taken next; a popped entry is skipped when it starts beyond the nearest
  * hit found so far. A leaf's triangles go through the watertight test
@@ -17,12 +18,39 @@
  * the hits the least (distance, index) is kept, so the answer is the same
  * whatever order the leaves come in. */
 
+/* node_hits for a ray with no direction along some axis: there the slab
+ * test's clamped reciprocal would put the exit of a box whose face plane
+ * holds the origin at distance 0, so along such an axis a child is entered
+ * when its slab holds the origin, at any distance. */
+static unsigned node_hits_flat(const TriBvhNode *n, const TriRayPre *r, const V o[3],
+                               const V inv[3], V tmin, V tmax, V *tn)
+{
+    V nr[3], fr[3];
+    unsigned inside = (1u << TRIBVH_WIDTH) - 1;
+    for (int a = 0; a < 3; a++) {
+        if (r->flat >> a & 1) {
+            inside &= m_le(v_load(n->b[0][a]), o[a]) & m_le(o[a], v_load(n->b[1][a]));
+            nr[a] = v_set1(-INFINITY);
+            fr[a] = v_set1(INFINITY);
+        } else {
+            nr[a] = v_mul(v_sub(v_load(n->b[r->near[a]][a]), o[a]), inv[a]);
+            fr[a] = v_mul(v_sub(v_load(n->b[1 - r->near[a]][a]), o[a]), inv[a]);
+        }
+    }
+    V t0 = v_mul(v_max(v_max(v_max(nr[0], nr[1]), nr[2]), tmin), v_set1(TRIBVH_ENTRY_SHRINK));
+    V t1 = v_min(v_mul(v_min(v_min(fr[0], fr[1]), fr[2]), v_set1(TRIBVH_SLAB_GROW)), tmax);
+    *tn = t0;
+    return m_le(t0, t1) & inside;
+}
+
 /* The children of n the ray enters within [tmin, tmax], and their entry
  * distances in *tn. */
 __attribute__((always_inline))
 static inline unsigned node_hits(const TriBvhNode *n, const TriRayPre *r, const V o[3],
                                  const V inv[3], V tmin, V tmax, V *tn)
 {
+    if (r->flat)
+        return node_hits_flat(n, r, o, inv, tmin, tmax, tn);
     const char *base = (const char *)n;
     V nx = v_mul(v_sub(v_load((const float *)(base + r->near_off[0])), o[0]), inv[0]);
     V ny = v_mul(v_sub(v_load((const float *)(base + r->near_off[1])), o[1]), inv[1]);
@@ -100,14 +128,12 @@ static inline int leaf_any(const TriBvh *tb, uint32_t ref, const TriRayPre *r, T
     return 0;
 }
 
+/* The ray (set up in r) through the subtree under start. */
 __attribute__((always_inline))
-static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const int any)
+static inline int traverse_from(const TriBvh *tb, const TriRayPre *pre, TriRay *ray, uint32_t *hit,
+                                const int any, uint32_t start)
 {
-    if (tb->ntris == 0)
-        return 0;
-    TriRayPre r;
-    if (!tribvh_setup(ray, &r))
-        return 0;
+    const TriRayPre r = *pre;
     V o[3], inv[3];
     for (int a = 0; a < 3; a++) {
         o[a] = v_set1(r.org[a]);
@@ -121,7 +147,7 @@ static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const i
     uint32_t stack[TRIBVH_STACK];
     float stack_t[TRIBVH_STACK];
     int sp = 0;
-    uint32_t cur = tb->root;
+    uint32_t cur = start;
     for (;;) {
         if (!(cur & TRIBVH_LEAF)) {
             const TriBvhNode *n = &tb->nodes[cur];
@@ -213,6 +239,17 @@ done:
     return found;
 }
 
+__attribute__((always_inline))
+static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const int any)
+{
+    if (tb->ntris == 0)
+        return 0;
+    TriRayPre r;
+    if (!tribvh_setup(ray, &r))
+        return 0;
+    return traverse_from(tb, &r, ray, hit, any, tb->root);
+}
+
 int TRIBVH_FN(closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
 {
     return traverse(tb, ray, hit, 0);
@@ -221,4 +258,11 @@ int TRIBVH_FN(closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
 int TRIBVH_FN(any)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
 {
     return traverse(tb, ray, hit, 1);
+}
+
+/* Any hit for each of rays[0 .. n), one ray after another. */
+static inline void any_each(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+{
+    for (int i = 0; i < n; i++)
+        out[i] = (unsigned char)traverse(tb, &rays[i], &hit[i], 1);
 }

@@ -33,6 +33,7 @@ struct TriBvhLeaf {
 struct TriBvhFns {
     int (*closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
     int (*any)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
+    void (*any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 };
 
 /* Box slabs are widened by this factor so that rounding in the slab test
@@ -53,6 +54,7 @@ typedef struct {
     float org[3], inv[3];
     int near[3];             /* 1 where the direction is negative: the high plane is met first */
     int near_off[3], far_off[3];  /* byte offsets in a node of each axis's near and far planes */
+    unsigned flat;           /* bit a: no direction along axis a (|d| < 1e-30) */
     int kx, ky, kz;
     float sx, sy, sz;
     float tmin;              /* max(ray tmin, 0) for boxes */
@@ -65,12 +67,15 @@ static inline int tribvh_setup(const TriRay *ray, TriRayPre *r)
 {
     if (!(ray->tmin <= ray->tmax))
         return 0;
+    r->flat = 0;
     for (int a = 0; a < 3; a++) {
         float d = ray->dir[a];
         if (!isfinite(d) || !isfinite(ray->org[a]))
             return 0;
-        if (d > -1e-30f && d < 1e-30f)
+        if (d > -1e-30f && d < 1e-30f) {
             d = d < 0 ? -1e-30f : 1e-30f;
+            r->flat |= 1u << a;
+        }
         r->org[a] = ray->org[a];
         r->inv[a] = 1.0f / d;
         r->near[a] = r->inv[a] < 0;
@@ -137,9 +142,12 @@ static inline float tribvh_lane_scalar(const TriBvhLeaf *lf, int l, const TriRay
 
 int tribvh_closest_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
+void tribvh_any_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
+void tribvh_any_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
+void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 
 #endif

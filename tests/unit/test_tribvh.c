@@ -8,7 +8,9 @@
  * eight are traced by closest and any hit. Brute force tests every triangle
  * with tribvh_tri_hit, the scalar reference, and keeps the least
  * (distance, index): the BVH must give exactly that distance and triangle,
- * and an any-hit answer must be a real hit of the triangle it names. Rays
+ * and an any-hit answer, one ray at a time or the rays traced as a batch
+ * (packets on the AVX-512 path), must be a real hit of the triangle it
+ * names. Rays
  * that start on a primitive of their own skip its triangles nearer than
  * own_tmin on both sides. */
 #include <math.h>
@@ -107,6 +109,11 @@ static float brute(const Soup *s, const TriRay *ray, uint32_t *hit)
 static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
 {
     int bad = 0;
+    TriRay *batch = sl_malloc((size_t)nrays * sizeof *batch);
+    uint32_t *bhit = sl_malloc((size_t)nrays * sizeof *bhit);
+    unsigned char *bout = sl_malloc((size_t)nrays);
+    memcpy(batch, rays, (size_t)nrays * sizeof *batch);
+    tribvh_any_batch(&s->wide, batch, nrays, bhit, bout);
     for (int i = 0; i < nrays; i++) {
         uint32_t bh = UINT32_MAX, ch = UINT32_MAX, ah = UINT32_MAX;
         float bt = brute(s, &rays[i], &bh);
@@ -120,11 +127,19 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
                  !(a.tmax < rays[i].own_tmin && s->prim[ah] == rays[i].own);
             ++*nhits;
         }
+        if (ok)         /* the batch: the same answer, a real hit */
+            ok = (bout[i] != 0) == chit &&
+                 (!chit || (bhit[i] < (uint32_t)s->n &&
+                            tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == batch[i].tmax &&
+                            !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own)));
         if (!ok && !bad++)
             printf("  ray %d (%s): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
                    i, tribvh_isa_name(tribvh_isa()), bt >= 0, (double)bt, bh, chit,
                    (double)c.tmax, ch, ahit, (double)a.tmax, ah);
     }
+    sl_free(batch);
+    sl_free(bhit);
+    sl_free(bout);
     return bad;
 }
 
@@ -250,6 +265,11 @@ static int mesh(void)
         float o[3] = { rng_f(&r, -5, 30), rng_f(&r, 10, 30), rng_f(&r, -5, 30) };
         if (k % 2)
             o[1] = -o[1];
+        if (k % 4 == 3) {               /* from one point: packets stay full */
+            o[0] = 10;
+            o[1] = 20;
+            o[2] = 10;
+        }
         for (int a = 0; a < 3; a++) {
             rays[k].org[a] = o[a];
             rays[k].dir[a] = target[a] - o[a];
