@@ -634,6 +634,11 @@ static ShadeLevel *host_level(ShadeHost *h)
         vm_exec_set_insn_limit(lv->aux, limit);
         vm_exec_set_insn_limit(vm_lights_exec(lv->lights), limit);
         vm_exec_set_insn_limit(vm_lights_exec(lv->aux_lights), limit);
+        static const char hint[] = "Option \"limits\" \"runaway\" [n] or rendrib --runaway N";
+        vm_exec_set_limit_hint(lv->exec, hint);
+        vm_exec_set_limit_hint(lv->aux, hint);
+        vm_exec_set_limit_hint(vm_lights_exec(lv->lights), hint);
+        vm_exec_set_limit_hint(vm_lights_exec(lv->aux_lights), hint);
     }
     return lv;
 }

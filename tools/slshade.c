@@ -383,6 +383,8 @@ int main(int argc, char **argv)
     vm_exec_set_lights(ex, vl);
     vm_exec_set_insn_limit(ex, runaway);
     vm_exec_set_insn_limit(vm_lights_exec(vl), runaway);
+    vm_exec_set_limit_hint(ex, "slshade -runaway N");
+    vm_exec_set_limit_hint(vm_lights_exec(vl), "slshade -runaway N");
     VmGrid g;
     memset(&g, 0, sizeof g);
     g.n = nu * nv;

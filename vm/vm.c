@@ -347,6 +347,7 @@ struct VmExec {
     SlArena arena;            /* per grid, reset by vm_run */
     VmStats stats;
     uint64_t limit;
+    const char *limit_hint;   /* how the host raises the limit, for the error */
     VmText text;
 };
 
@@ -403,6 +404,7 @@ int vm_exec_param(const VmExec *e, const char *name, int outputs_only, VmParamVi
 }
 
 void vm_exec_set_insn_limit(VmExec *e, uint64_t limit) { e->limit = limit ? limit : VM_DEFAULT_INSN_LIMIT; }
+void vm_exec_set_limit_hint(VmExec *e, const char *hint) { e->limit_hint = hint; }
 
 VmStats vm_exec_stats(const VmExec *e) { return e->stats; }
 
@@ -853,10 +855,12 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 
 static int runaway(Run *r, uint32_t pc)
 {
-    char msg[128];
+    char msg[400];
+    const char *hint = r->e->limit_hint;
     snprintf(msg, sizeof msg,
-             "runaway loop: stopped after %llu instructions on a grid of %d points",
-             (unsigned long long)r->insns, r->n);
+             "runaway loop: stopped after %llu instructions on a grid of %d points (limit %llu%s%s)",
+             (unsigned long long)r->insns, r->n, (unsigned long long)r->e->limit,
+             hint ? "; raise it with " : "", hint ? hint : "");
     const char *file = NULL;
     uint32_t line = 0;
     slo_line_of(r->slo, pc, &file, &line);

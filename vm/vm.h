@@ -183,6 +183,9 @@ void vm_exec_free(VmExec *e);
  * each instruction costs 1 + (active lanes / 16), so the limit bounds time
  * for any grid size (0 restores the default, 2e8). */
 void vm_exec_set_insn_limit(VmExec *e, uint64_t limit);
+/* How the host's user raises that limit (a static string, e.g. a command
+ * line flag), named in the runaway error; NULL: only the limit is named. */
+void vm_exec_set_limit_hint(VmExec *e, const char *hint);
 
 /* Shade a grid. Returns 0, or -1 after reporting a runtime error through
  * services->diag (e.g. a runaway loop); outputs are then left finite. */

@@ -1,7 +1,7 @@
 # Bad input of every kind: a located message, a non-zero exit where the run
 # cannot go on, never a crash (exit status >= 128) or a hang (timeout).
 . tests/scripts/lib.inc
-expect_checks 25
+expect_checks 26
 BAD="$ROOT/tests/bad"
 # expect NAME WANT_STATUS(0|nonzero) PATTERN -- COMMAND...: run in $TMP with a
 # 20 s limit; stderr must match PATTERN (grep -E)
@@ -51,6 +51,8 @@ ran_within vm_runaway_flag_budget 100000
 sed 's/^Format 8 6 1/&\nOption "limits" "runaway" [50000]/' "$TMP/inf.rib" > "$TMP/inf_opt.rib"
 (cd "$TMP" && timeout 20 "$RENDRIB" inf_opt.rib 2>"$TMP/err")
 ran_within vm_runaway_option 50000
+grep -q 'error: runaway loop: stopped after [0-9]* instructions on a grid of [0-9]* points (limit 50000; raise it with Option "limits" "runaway" \[n\] or rendrib --runaway N)' "$TMP/err" &&
+    pass vm_runaway_names_the_option || fail vm_runaway_names_the_option "$(cat "$TMP/err")"
 (cd "$TMP" && timeout 20 "$RENDRIB" --runaway 2000 inf_opt.rib 2>"$TMP/err")
 ran_within vm_runaway_flag_overrides_option 2000
 # Light shaders run under it too.

@@ -119,7 +119,8 @@ out=$("$SLSHADE" -g 2 2 "$TMP/steps.slo" 2>"$TMP/err" | head -n 1)
 "$SLSHADE" -g 2 2 -runaway 1000 "$TMP/steps.slo" >/dev/null 2>"$TMP/err"
 rc=$?
 n=$(sed -n 's/^.*steps.sl:1: error: runaway loop: stopped after \([0-9]*\) instructions.*/\1/p' "$TMP/err")
-[ $rc -eq 1 ] && [ -n "$n" ] && [ "$n" -le 1000 ] && pass slshade_runaway_budget ||
+[ $rc -eq 1 ] && [ -n "$n" ] && [ "$n" -le 1000 ] && grep -q "(limit 1000; raise it with slshade -runaway N)" "$TMP/err" &&
+    pass slshade_runaway_budget ||
     fail slshade_runaway_budget "status $rc" "$(cat "$TMP/err")"
 "$SLSHADE" -g 2 2 -runaway 1000 -light "$TMP/lsteps.slo" "$ROOT/$BUILD/shaders/matte.slo" >/dev/null 2>"$TMP/err"
 rc=$?

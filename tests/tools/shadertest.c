@@ -342,6 +342,8 @@ static int run_shader(SloShader **slos, int count, const Expect *e, Host *host, 
     vm_exec_set_lights(ex, lights);
     vm_exec_set_insn_limit(ex, e->runaway);
     vm_exec_set_insn_limit(vm_lights_exec(lights), e->runaway);
+    vm_exec_set_limit_hint(ex, "shadertest -runaway N");
+    vm_exec_set_limit_hint(vm_lights_exec(lights), "shadertest -runaway N");
     vm_lights_bind(lights, defs, nl);
     VmGrid g;
     memset(&g, 0, sizeof g);

@@ -828,8 +828,8 @@ TEST(runaway_loop)
     /* each instruction costs 1 + active/16 of the budget */
     uint64_t per = 1u + (unsigned)N / 16u, expect = (1000 + per - 1) / per;
     char want[128];
-    snprintf(want, sizeof want, "runaway loop: stopped after %llu instructions on a grid of %d points",
-             (unsigned long long)expect, N);
+    snprintf(want, sizeof want, "runaway loop: stopped after %llu instructions on a grid of %d points "
+             "(limit 1000)", (unsigned long long)expect, N);
     CHECK_STR(v.diag, want);
     CHECK_STR(v.file, "spin.sl");
     CHECK(v.line == 7);
@@ -853,8 +853,11 @@ TEST(runaway_default_limit)
     asm_line(&a, "spin.sl", 3);
     asm_op(&a, OP_JMP, 1, 0u);
     asm_op(&a, OP_END, 0);
+    /* the error names the limit and, when the host says, how to raise it */
+    vm_exec_set_limit_hint(v.e, "--more N");
     CHECK(run(&v, &a) == -1);
     CHECK(strncmp(v.diag, "runaway loop: stopped after ", 28) == 0);
+    CHECK(strstr(v.diag, " points (limit 200000000; raise it with --more N)") != NULL);
     CHECK(v.line == 3);
     vm_exec_set_insn_limit(v.e, 0);
     env_close(&v);
