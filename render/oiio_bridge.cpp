@@ -5,7 +5,8 @@
 // reads a texture. Each function catches everything so no C++ exception
 // crosses into C. Arranged as: image read/write, make_texture, then the
 // texture system (creation, handles, the batched lookup with the one
-// conversion of lat-long directions, file facts).
+// conversion of lat-long directions, file facts, the check that a
+// scanline map is whole).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <memory>
 #include <strings.h>
 #include <string>
+#include <vector>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -420,6 +422,38 @@ extern "C" int oiio_tex_info(void *tsv, void *thread, void *handle, const char *
             return 16;
         }
     } catch (...) {
+    }
+    return -1;
+}
+
+extern "C" int oiio_check_file(const char *path, char *err, size_t errlen)
+{
+    try {
+        auto in = ImageInput::open(path);
+        if (!in) {
+            set_err(err, errlen, path, first_line(OIIO::geterror()));
+            return -1;
+        }
+        const ImageSpec spec = in->spec();
+        if (spec.tile_width > 0 || spec.deep || spec.depth > 1)
+            return 0;
+        const int rows = 64;
+        std::vector<unsigned char> buf(spec.scanline_bytes(true) * rows);
+        for (int y = spec.y; y < spec.y + spec.height; y += rows) {
+            int end = y + rows < spec.y + spec.height ? y + rows : spec.y + spec.height;
+            if (!in->read_scanlines(0, 0, y, end, 0, 0, spec.nchannels, TypeDesc::UNKNOWN,
+                                    buf.data()) ||
+                in->has_error()) {
+                std::string m = first_line(in->geterror());
+                set_err(err, errlen, path, m.empty() ? "read error" : m);
+                return -1;
+            }
+        }
+        return 0;
+    } catch (const std::exception &e) {
+        set_err(err, errlen, path, e.what());
+    } catch (...) {
+        set_err(err, errlen, path, "exception in OpenImageIO");
     }
     return -1;
 }

@@ -106,6 +106,11 @@ int oiio_tex_lookup(void *ts, void *thread, void *handle, const OiioLookup *q, c
  * "worldtoscreen" (16, row vectors). Returns the number of floats written,
  * or -1 when the file does not have it. */
 int oiio_tex_info(void *ts, void *thread, void *handle, const char *data, float *vals, int max);
+/* Reads every pixel of a map stored in scanlines (the texture system reads
+ * them with no word when a strip is missing) and 0 when all of it is
+ * there, or -1 with "path: reason". Tiled maps, whose missing tiles the
+ * lookups report, are not read: 0 at once. */
+int oiio_check_file(const char *path, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }
@@ -127,6 +132,7 @@ typedef void (*OiioTexThreadFreeFn)(void *, void *);
 typedef void *(*OiioTexHandleFn)(void *, void *, const char *, char *, size_t);
 typedef int (*OiioTexLookupFn)(void *, void *, void *, const OiioLookup *, char *, size_t);
 typedef int (*OiioTexInfoFn)(void *, void *, void *, const char *, float *, int);
+typedef int (*OiioCheckFileFn)(const char *, char *, size_t);
 
 #define OIIO_BRIDGE_WRITE_IMAGE "oiio_write_image"
 #define OIIO_BRIDGE_READ_IMAGE "oiio_read_image"
@@ -140,5 +146,6 @@ typedef int (*OiioTexInfoFn)(void *, void *, void *, const char *, float *, int)
 #define OIIO_BRIDGE_TEX_HANDLE "oiio_tex_handle"
 #define OIIO_BRIDGE_TEX_LOOKUP "oiio_tex_lookup"
 #define OIIO_BRIDGE_TEX_INFO "oiio_tex_info"
+#define OIIO_BRIDGE_CHECK_FILE "oiio_check_file"
 
 #endif

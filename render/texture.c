@@ -6,7 +6,12 @@
  * reason it cannot be read, found once per thread); the lookups, which
  * translate a VmTexBatch into the bridge's OiioLookup (texture and
  * environment directly, shadow as percentage-closer filtering over
- * nearest-texel depth lookups); and the file facts of textureinfo. */
+ * nearest-texel depth lookups); and the file facts of textureinfo.
+ * Read errors are noted once per file for the whole system: a map stored
+ * in scanlines is read through once when first named (OIIO reads a
+ * missing strip as black without a word), and the first failed lookup of
+ * a file gives the reason every later failure of it, on any thread,
+ * reports, so the user sees one warning per file and call site. */
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -36,7 +41,14 @@ typedef struct {
     OiioWriteFloatImageFn write_image;
     OiioReadImageFn read_image;
     OiioFreeFn free_image;
+    OiioCheckFileFn check_file;
 } Bridge;
+
+/* What is known of a file's readability: "" fine, else the reason. */
+typedef struct {
+    char *name;
+    char err[320];
+} FileNote;
 
 struct TexSystem {
     pthread_mutex_t lock;
@@ -47,6 +59,8 @@ struct TexSystem {
     Bridge fn;
     char why[320];           /* the reason loading failed */
     float shadow_bias;
+    pthread_mutex_t notes_lock;
+    SL_BUF(FileNote) notes;  /* every map named so far */
 };
 
 typedef struct {
@@ -73,6 +87,7 @@ TexSystem *tex_system_new(const char *bridge_path)
 {
     TexSystem *ts = sl_calloc(1, sizeof *ts);
     pthread_mutex_init(&ts->lock, NULL);
+    pthread_mutex_init(&ts->notes_lock, NULL);
     ts->bridge_path = sl_strdup(bridge_path ? bridge_path : SL_BRIDGE_PATH);
     ts->shadow_bias = 0.01f;
     return ts;
@@ -87,6 +102,10 @@ void tex_system_free(TexSystem *ts)
     if (ts->dl)
         bridge_close(ts->dl);
     pthread_mutex_destroy(&ts->lock);
+    pthread_mutex_destroy(&ts->notes_lock);
+    for (int i = 0; i < ts->notes.len; i++)
+        sl_free(ts->notes.data[i].name);
+    SL_BUF_FREE(ts->notes);
     sl_free(ts->bridge_path);
     sl_free(ts);
 }
@@ -120,7 +139,8 @@ static int tex_load(TexSystem *ts)
                    !SYM(info, OIIO_BRIDGE_TEX_INFO) ||
                    !SYM(make_texture, OIIO_BRIDGE_MAKE_TEXTURE) ||
                    !SYM(write_image, OIIO_BRIDGE_WRITE_FLOAT_IMAGE) ||
-                   !SYM(read_image, OIIO_BRIDGE_READ_IMAGE) || !SYM(free_image, OIIO_BRIDGE_FREE)) {
+                   !SYM(read_image, OIIO_BRIDGE_READ_IMAGE) || !SYM(free_image, OIIO_BRIDGE_FREE) ||
+                   !SYM(check_file, OIIO_BRIDGE_CHECK_FILE)) {
             snprintf(ts->why, sizeof ts->why, "'%s' lacks the texture functions", ts->bridge_path);
         } else if (!(ts->ts = ts->fn.tex_new(ts->why, sizeof ts->why))) {
             /* the bridge wrote the reason */
@@ -135,6 +155,32 @@ static int tex_load(TexSystem *ts)
     }
     pthread_mutex_unlock(&ts->lock);
     return st > 0 ? 0 : -1;
+}
+
+/* The note on file `name` copied to out ("" when it reads): made on first
+ * call by checking the file, or, when `failure` is given (a lookup of the
+ * file failed), set to it unless an earlier reason is there. */
+static void tex_note(TexSystem *ts, const char *name, const char *failure, char *out,
+                     size_t outlen)
+{
+    pthread_mutex_lock(&ts->notes_lock);
+    FileNote *n = NULL;
+    for (int i = 0; i < ts->notes.len && !n; i++)
+        if (strcmp(ts->notes.data[i].name, name) == 0)
+            n = &ts->notes.data[i];
+    if (!n) {
+        FileNote f;
+        memset(&f, 0, sizeof f);
+        f.name = sl_strdup(name);
+        if (!failure && ts->fn.check_file(name, f.err, sizeof f.err) == 0)
+            f.err[0] = 0;
+        SL_PUSH(ts->notes, f);
+        n = &ts->notes.data[ts->notes.len - 1];
+    }
+    if (failure && !n->err[0])
+        snprintf(n->err, sizeof n->err, "%s", failure);
+    snprintf(out, outlen, "%s", n->err);
+    pthread_mutex_unlock(&ts->notes_lock);
 }
 
 /* ---- per thread -------------------------------------------------------- */
@@ -187,10 +233,15 @@ static TexMap *tex_map(TexThread *tt, const char *name, char *err, size_t errlen
         m.handle = ts->fn.handle(ts->ts, tt->pt, name, why, sizeof why);
         /* the file is there but no format OIIO knows: PRMan's txmake
          * writes such files */
-        if (!m.handle)
+        if (!m.handle) {
             snprintf(m.err, sizeof m.err, "'%s' cannot be read by OpenImageIO (a texture made "
                      "by PRMan's txmake?): make it from its source image with MakeTexture or "
                      "maketx", name);
+        } else {
+            tex_note(ts, name, NULL, m.err, sizeof m.err);
+            if (m.err[0])
+                m.handle = NULL;
+        }
     }
     SL_PUSH(tt->maps, m);
     return &tt->maps.data[tt->maps.len - 1];
@@ -355,7 +406,13 @@ static int tex_shadow(TexThread *tt, TexMap *m, const VmTexBatch *b, float *cons
         q.fill = 1e30f;
         q.interp = OIIO_INTERP_CLOSEST;
         q.out[0] = depth;
-        rc = ts->fn.lookup(ts->ts, tt->pt, m->handle, &q, err, errlen);
+        char why[320] = "";
+        rc = ts->fn.lookup(ts->ts, tt->pt, m->handle, &q, why, sizeof why);
+        if (rc < 0) {
+            char failure[400];
+            snprintf(failure, sizeof failure, "%s: %s", b->name, why);
+            tex_note(ts, b->name, failure, err, errlen);
+        }
         for (int i = 0; i < n && rc == 0; i++) {
             if (!on[i])
                 continue;
@@ -429,7 +486,9 @@ int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *er
     TexSystem *ts = tt->sys;
     char why[320] = "";
     if (ts->fn.lookup(ts->ts, tt->pt, m->handle, &q, why, sizeof why) < 0) {
-        snprintf(err, errlen, "%s: %s", b->name, why);
+        char failure[400];
+        snprintf(failure, sizeof failure, "%s: %s", b->name, why);
+        tex_note(ts, b->name, failure, err, errlen);
         fill_lanes(b, out);
         return -1;
     }
