@@ -5,6 +5,7 @@
 #include "base.h"
 
 static _Atomic long live_allocs;  /* for tests: allocations not yet freed */
+static _Atomic size_t try_limit;  /* for tests: sl_try_* above it fail; 0 none */
 
 static void *check(void *p, size_t n)
 {
@@ -22,6 +23,24 @@ void *sl_realloc(void *p, size_t n)
     if (!p)
         live_allocs++;
     return check(realloc(p, n ? n : 1), n);
+}
+void sl_alloc_set_try_limit(size_t max) { try_limit = max; }
+
+void *sl_try_malloc(size_t n)
+{
+    size_t lim = try_limit;
+    void *p = lim && n > lim ? NULL : malloc(n ? n : 1);
+    if (p)
+        live_allocs++;
+    return p;
+}
+void *sl_try_calloc(size_t c, size_t s)
+{
+    size_t lim = try_limit;
+    void *p = lim && (s && c > lim / s) ? NULL : calloc(c ? c : 1, s ? s : 1);
+    if (p)
+        live_allocs++;
+    return p;
 }
 void sl_free(void *p)
 {

@@ -5,7 +5,9 @@
  *
  * All heap memory goes through sl_malloc/sl_realloc/sl_free so tests can
  * count live allocations (sl_alloc_count). Out of memory is reported and
- * aborts: there is no partial recovery worth having. */
+ * aborts, except through sl_try_malloc and sl_try_calloc, which return NULL:
+ * the few allocations whose size the user chooses (a film, an image copy)
+ * use them and report what did not fit. */
 #ifndef BASE_BASE_H
 #define BASE_BASE_H
 
@@ -16,10 +18,14 @@ void *sl_malloc(size_t n);
 void *sl_calloc(size_t count, size_t size);
 void *sl_realloc(void *p, size_t n);
 void sl_free(void *p);
+void *sl_try_malloc(size_t n);                /* NULL when out of memory */
+void *sl_try_calloc(size_t count, size_t size);  /* NULL when out of memory */
 char *sl_strdup(const char *s);
 char *sl_strndup(const char *s, size_t n);
-/* Test hooks: count of live allocations since start. */
+/* Test hooks: count of live allocations since start; sl_try_malloc and
+ * sl_try_calloc of more than `max` bytes fail from now on (0: no limit). */
 long sl_alloc_count(void);
+void sl_alloc_set_try_limit(size_t max);
 
 /* Arena: bump allocation in chunks; freed or reset as a whole. */
 typedef struct SlArenaChunk SlArenaChunk;

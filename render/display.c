@@ -129,7 +129,12 @@ int display_write_exr_named(const char *path, int w, int h, int nchannels,
     }
     size_t npix = (size_t)w * (size_t)h;
     /* every plane has room for floats; a half one uses the first half */
-    unsigned char *planes = sl_malloc(npix * 4 * (size_t)nchannels);
+    unsigned char *planes = sl_try_malloc(npix * 4 * (size_t)nchannels);
+    if (!planes) {
+        snprintf(err, errlen, "%s: out of memory for its %zu-byte copy in EXR planes", path,
+                 npix * 4 * (size_t)nchannels);
+        return -1;
+    }
     int chalf[8];
     for (int c = 0; c < nchannels; c++) {
         chalf[c] = half && !(float_z && strcmp(names[c], "Z") == 0);
@@ -690,7 +695,13 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
     display_rect(spec, film, rc4);
     int w = rc4[2] - rc4[0] + 1, h = rc4[3] - rc4[1] + 1;
     size_t npix = (size_t)w * (size_t)h;
-    float *px = sl_malloc(npix * (size_t)nch * sizeof(float));
+    float *px = sl_try_malloc(npix * (size_t)nch * sizeof(float));
+    if (!px) {
+        display_msg(d, spec->name, "error", "out of memory for the %zu-byte copy of its %dx%d "
+                    "pixels: not written", npix * (size_t)nch * sizeof(float), w, h);
+        d->nerrors++;
+        return -1;
+    }
     size_t bad = 0;
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
@@ -761,23 +772,26 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         }
         rc = display_load_bridge(d, err, sizeof err);
         if (rc == 0) {
-            void *q;
-            size_t nv = npix * (size_t)nch;
-            if (bits == 16) {
-                uint16_t *b = sl_malloc(nv * sizeof *b);
+            size_t nv = npix * (size_t)nch, bytes = nv * (bits == 16 ? 2 : 1);
+            void *q = sl_try_malloc(bytes);
+            if (!q) {
+                snprintf(err, sizeof err, "out of memory for its %zu-byte copy in %d bits", bytes,
+                         bits);
+                rc = -1;
+            } else if (bits == 16) {
+                uint16_t *b = q;
                 for (size_t i = 0; i < nv; i++)
                     b[i] = quant ? (uint16_t)display_quantize(spec, px[i], i, 16)
                                  : display_quantize16(px[i]);
-                q = b;
             } else {
-                uint8_t *b = sl_malloc(nv);
+                uint8_t *b = q;
                 for (size_t i = 0; i < nv; i++)
                     b[i] = quant ? (uint8_t)display_quantize(spec, px[i], i, 8)
                                  : display_quantize8(px[i]);
-                q = b;
             }
-            rc = d->write_image(spec->name, w, h, nch, q, bits, display_oiio_format(spec, fmt),
-                                tiffc, err, sizeof err);
+            if (q)
+                rc = d->write_image(spec->name, w, h, nch, q, bits, display_oiio_format(spec, fmt),
+                                    tiffc, err, sizeof err);
             sl_free(q);
         }
     }

@@ -21,6 +21,7 @@ typedef struct {
                                 image to [-1,1]^2 (a shadow map's matrices) */
 } Film;
 
+/* 0, or -1 (nothing held) when the size is bad or does not fit in memory. */
 int film_init(Film *f, int width, int height);
 void film_free(Film *f);
 

@@ -130,8 +130,9 @@ static void render_world(Scene *scene, void *user)
     memset(&film, 0, sizeof film);
     double t_output = 0.0;
     if (ok && film_init(&film, o->xres, o->yres) < 0) {
-        fprintf(stderr, "rendrib: %s: error: cannot allocate a %dx%d image\n", rr->file, o->xres,
-                o->yres);
+        fprintf(stderr, "rendrib: %s: error: out of memory for the %dx%d film (%zu bytes: 4 "
+                "floats and a depth a pixel): the frame is not rendered\n", rr->file, o->xres,
+                o->yres, (size_t)o->xres * (size_t)o->yres * 5 * sizeof(float));
         ok = 0;
     }
     int rendered = ok;

@@ -750,9 +750,6 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     film->aov = NULL;
     film->naov = o->aovs.len;
     film->aov_names = o->aovs.data;
-    if (film->naov)
-        film->aov = sl_calloc((size_t)film->width * (size_t)film->height * (size_t)film->naov * 3,
-                              sizeof(float));
     R.bs = o->bucket_size > 0 ? o->bucket_size : 32;
     R.nbx = (R.cam.xres + R.bs - 1) / R.bs;
     R.nby = (R.cam.yres + R.bs - 1) / R.bs;
@@ -765,6 +762,18 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     options_crop_rect(o, R.crop);
     atomic_init(&R.next, 0);
     shade_shared_init(&R.shared);
+    if (film->naov) {
+        size_t n = (size_t)film->width * (size_t)film->height * (size_t)film->naov * 3;
+        film->aov = sl_try_calloc(n, sizeof(float));
+        if (!film->aov) {
+            char msg[160];
+            snprintf(msg, sizeof msg, "out of memory for the images of %d output variable%s "
+                     "(%zu bytes): they are not rendered", film->naov, film->naov == 1 ? "" : "s",
+                     n * sizeof(float));
+            warn_once(&R.shared.warn, VM_DIAG_ERROR, NULL, 0, msg);
+            film->naov = 0;
+        }
+    }
     if (!trace && (scene->needs_light_services & SL_NEED_TRACE))
         R.shared.lazy_scene = scene;   /* only lights may trace: build at their first ray */
     pthread_mutex_init(&R.cache.lock, NULL);

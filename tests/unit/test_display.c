@@ -297,6 +297,42 @@ TEST(display_errors)
     film_free(&f);
 }
 
+/* Memory that is not there is an error naming what did not fit, and the
+ * displays that fit are still written (failures injected through the
+ * allocation choke point: sl_try_* above a size fail). */
+TEST(out_of_memory_named)
+{
+    Film f;
+    sl_alloc_set_try_limit(1000);
+    CHECK(film_init(&f, 64, 64) == -1 && f.rgba == NULL && f.z == NULL);
+    sl_alloc_set_try_limit(0);
+    make_film(&f, 16, 16);                 /* 4 KB of rgba */
+    Env e;
+    env_init(&e);
+    sl_alloc_set_try_limit(3000);          /* a 16x16x3 float copy (3 KB) fits, rgba does not */
+    char bigname[256];
+    snprintf(bigname, sizeof bigname, "%s", tmp_path("oom_rgba.exr"));
+    DisplaySpec big = spec_of(bigname, "rgba", 0);
+    CHECK(display_write(&e.d, &big, &f) == -1);
+    CHECK(strstr(env_text(&e), "oom_rgba.exr: error: out of memory for the 4096-byte copy of its "
+                 "16x16 pixels: not written") != NULL);
+    char err[256];
+    const char *names[1] = {"Y"};
+    sl_alloc_set_try_limit(1000);          /* the EXR writer's planes: 1 KB */
+    CHECK(display_write_exr_named(tmp_path("oom_y.exr"), 16, 16, 1, names, f.rgba, 0, 0, 1, err,
+                                  sizeof err) == -1);
+    CHECK(strstr(err, "oom_y.exr: out of memory for its 1024-byte copy in EXR planes") != NULL);
+    sl_alloc_set_try_limit(1024);
+    DisplaySpec a = spec_of(tmp_path("oom_a.exr"), "a", 0);
+    CHECK(display_write(&e.d, &a, &f) == 0);      /* 1 KB and 1 KB: written */
+    CHECK(access(a.name, R_OK) == 0);
+    CHECK(access(bigname, F_OK) != 0);
+    sl_alloc_set_try_limit(0);
+    CHECK(e.d.nerrors == 1);
+    env_free(&e);
+    film_free(&f);
+}
+
 TEST(display_write_all_exr_only)
 {
     Film f;
@@ -385,6 +421,7 @@ int main(void)
     RUN(half_conversion);
     RUN(quantize);
     RUN(display_errors);
+    RUN(out_of_memory_named);
     RUN(display_write_all_exr_only);
     RUN(png_tiff_through_bridge);
     static const char *files[] = {"rt.exr", "order.exr", "nan.exr", "all1.exr", "all2.exr",
