@@ -64,7 +64,10 @@ typedef struct {
  * trailing operands are 'R'), '?' past the end. */
 char emit_operand_format(int op, int i);
 
-static inline uint32_t *operands(Emit *e, const Insn *in) { return e->ops.data + in->ops; }
+static inline uint32_t *operands(Emit *e, const Insn *in)
+{
+    return e->ops.data ? e->ops.data + in->ops : NULL;
+}
 
 /* opt.c: retarget moves, propagate copies, remove dead instructions and
  * jumps to the next instruction, reuse registers by liveness. */
