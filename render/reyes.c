@@ -77,7 +77,9 @@ typedef struct {
     PrimGroup *groups;       /* the prims in groups that may share grids (meshgrid.h) */
     int ngroups;
     _Atomic(MeshPlan *) *plans; /* per group, made by the first bucket that needs it */
-    int *bstart, *bitems;     /* bucket b's groups: bitems[bstart[b] .. bstart[b+1]) */
+    int *bstart, *bitems;     /* bucket b's groups: bitems[bstart[b] .. bstart[b+1]);
+                                 -1 - i for pieces.data[i] */
+    SL_BUF(PrimPiece) pieces; /* primitives crossing the eye plane, split once (bin_prims) */
     atomic_int next;
     ShadeShared shared;
     const TraceScene *trace;
@@ -189,33 +191,59 @@ static void group_bound(const Prim *faces, int count, float bmin[3], float bmax[
     }
 }
 
+/* One item of a bucket's list and the buckets [b0, b1] x [b2, b3] it goes to. */
+typedef struct {
+    int item, b[4];
+} BinEntry;
+
+static int presplit_prim(Reyes *R, const Prim *p, RenderStats *st);
+
+/* The entry for an item whose camera-space bound is bmin, bmax. */
+static BinEntry bin_entry(const Reyes *R, int item, const float bmin[3], const float bmax[3])
+{
+    float r0[2], r1[2];
+    int m = R->margin;
+    raster_bound(&R->cam, bmin, bmax, m, r0, r1);
+    BinEntry e = {item, {bucket_of(r0[0] - (float)m - 2.0f, R->bs, R->nbx),
+                         bucket_of(r1[0] + (float)m + 2.0f, R->bs, R->nbx),
+                         bucket_of(r0[1] - (float)m - 2.0f, R->bs, R->nby),
+                         bucket_of(r1[1] + (float)m + 2.0f, R->bs, R->nby)}};
+    return e;
+}
+
 /* File every visible group of primitives under the buckets its bound may
- * touch. */
+ * touch; a primitive that crosses the eye plane is split across it once
+ * (presplit_prim) and its pieces filed instead. */
 static void bin_prims(Reyes *R, RenderStats *st)
 {
     const Scene *sc = R->scene;
     const Camera *c = &R->cam;
     int ng = R->ngroups, m = R->margin;
-    int *lo = sl_calloc((size_t)ng * 4 + 1, sizeof(int));
+    SL_BUF(BinEntry) ents = {0};
     R->bstart = sl_calloc((size_t)R->nbuckets + 1, sizeof(int));
     for (int i = 0; i < ng; i++) {
         const Prim *p = &sc->prims.data[R->groups[i].first];
-        int *b = lo + 4 * i;
-        b[0] = 1, b[1] = 0;  /* empty bucket range */
         if (!visible_to_camera(p))
             continue;
-        float bmin[3], bmax[3], r0[2], r1[2];
+        float bmin[3], bmax[3];
         group_bound(p, R->groups[i].count, bmin, bmax);
         if (!cam_box_visible(c, bmin, bmax, (float)-m - 1.0f, (float)-m - 1.0f,
                                      (float)(c->xres + m) + 1.0f, (float)(c->yres + m) + 1.0f)) {
             st->prims_culled += (uint64_t)R->groups[i].count;
             continue;
         }
-        raster_bound(c, bmin, bmax, m, r0, r1);
-        b[0] = bucket_of(r0[0] - (float)m - 2.0f, R->bs, R->nbx);
-        b[1] = bucket_of(r1[0] + (float)m + 2.0f, R->bs, R->nbx);
-        b[2] = bucket_of(r0[1] - (float)m - 2.0f, R->bs, R->nby);
-        b[3] = bucket_of(r1[1] + (float)m + 2.0f, R->bs, R->nby);
+        int first = R->pieces.len;
+        if (R->groups[i].count == 1 && presplit_prim(R, p, st) == 0) {
+            for (int j = first; j < R->pieces.len; j++) {
+                piece_bound(&R->pieces.data[j], bmin, bmax);
+                SL_PUSH(ents, bin_entry(R, -1 - j, bmin, bmax));
+            }
+            continue;
+        }
+        SL_PUSH(ents, bin_entry(R, i, bmin, bmax));
+    }
+    for (int e = 0; e < ents.len; e++) {
+        const int *b = ents.data[e].b;
         for (int by = b[2]; by <= b[3]; by++)
             for (int bx = b[0]; bx <= b[1]; bx++)
                 R->bstart[by * R->nbx + bx + 1]++;
@@ -224,16 +252,16 @@ static void bin_prims(Reyes *R, RenderStats *st)
         R->bstart[k + 1] += R->bstart[k];
     R->bitems = sl_calloc((size_t)R->bstart[R->nbuckets] + 1, sizeof(int));
     int *fill = sl_calloc((size_t)R->nbuckets + 1, sizeof(int));
-    for (int i = 0; i < ng; i++) {
-        const int *b = lo + 4 * i;
-        for (int by = b[2]; by <= b[3] && b[0] <= b[1]; by++)
+    for (int e = 0; e < ents.len; e++) {
+        const int *b = ents.data[e].b;
+        for (int by = b[2]; by <= b[3]; by++)
             for (int bx = b[0]; bx <= b[1]; bx++) {
                 int k = by * R->nbx + bx;
-                R->bitems[R->bstart[k] + fill[k]++] = i;
+                R->bitems[R->bstart[k] + fill[k]++] = ents.data[e].item;
             }
     }
     sl_free(fill);
-    sl_free(lo);
+    SL_BUF_FREE(ents);
 }
 
 static void clamp_rate(int *nu, int *nv)
@@ -529,13 +557,96 @@ static void dice_piece(Worker *w, const PrimPiece *pc, int nu, int nv, int front
     finish_grid(w, &g, pi, 1, pc, need, reg, sides, t0);
 }
 
-/* Split, dice, shade and sample one primitive into the bucket. */
-static void render_prim(Worker *w, const Prim *p, const float reg[4])
+/* Buckets a primitive is filed under (bin_entry) beyond which it is split
+ * before filing. */
+#define PRESPLIT_BUCKETS 4
+
+/* Whether the piece splits (render_piece's rule), and in which direction. */
+static int split_wanted(const Camera *cam, const PrimPiece *pc, float rate, int *dir)
+{
+    int nu, nv;
+    float lu, lv;
+    int front = grid_dice_rate(pc, cam, rate, &nu, &nv, &lu, &lv);
+    if (pc->depth >= PRIM_MAX_SPLIT_DEPTH || (front && (int64_t)nu * nv <= GRID_MAX_MICROPOLYS))
+        return 0;
+    *dir = front ? (lu >= lv ? 0 : 1) : depth_split_dir(pc);
+    return 1;
+}
+
+/* A primitive splits the same way in every bucket (splits depend only on
+ * the piece and the camera), and one that crosses the eye plane or covers
+ * many buckets would be split again in each: it is split once, here,
+ * against the whole image (plus the filter's reach), into the pieces that
+ * dice, each added to R->pieces for bin_prims to file under the buckets
+ * it touches. A bucket then dices the grids it would have met splitting
+ * the whole, in the same order, and perhaps a few whose bound reaches it
+ * though an ancestor's did not (they cover none of its samples). The
+ * pieces are at most PRIM_MAX_PIECES plus 16 times what grids of
+ * GRID_MAX_MICROPOLYS micropolygons need to cover the image; past that
+ * (geometry beyond float range) the rest is dropped with a warning.
+ * 0, or -1 when the primitive needs no such split (it is filed whole). */
+static int presplit_prim(Reyes *R, const Prim *p, RenderStats *st)
+{
+    const Camera *cam = &R->cam;
+    float rate = p->attr ? p->attr->shading_rate : 1.0f, m = (float)R->margin;
+    const float reg[4] = {-m - 1.0f, -m - 1.0f, (float)cam->xres + m + 1.0f,
+                          (float)cam->yres + m + 1.0f};
+    int nu, nv, dir;
+    float lu, lv, bmin[3], bmax[3];
+    PrimPiece whole = prim_piece_whole(p);
+    int front = grid_dice_rate(&whole, cam, rate, &nu, &nv, &lu, &lv);
+    if (front) {
+        piece_bound(&whole, bmin, bmax);
+        BinEntry e = bin_entry(R, 0, bmin, bmax);
+        if ((int64_t)nu * nv <= GRID_MAX_MICROPOLYS ||
+            (int64_t)(e.b[1] - e.b[0] + 1) * (e.b[3] - e.b[2] + 1) <= PRESPLIT_BUCKETS)
+            return -1;
+    }
+    float r = rate > SHADING_RATE_MIN ? rate : SHADING_RATE_MIN;
+    double max = PRIM_MAX_PIECES + 16.0 * (double)cam->xres * (double)cam->yres / r /
+                                   GRID_MAX_MICROPOLYS;
+    SL_BUF(PrimPiece) stack = {0};
+    SL_PUSH(stack, whole);
+    double pieces = 0;
+    while (stack.len) {
+        PrimPiece pc = stack.data[--stack.len];
+        if (++pieces > max) {
+            char msg[160];
+            snprintf(msg, sizeof msg, "a primitive needs more than %.0f pieces to dice (extreme "
+                     "size or view); the rest is dropped", max);
+            warn_once(&R->shared.warn, VM_DIAG_WARNING, p->attr ? p->attr->source_file : NULL,
+                      p->attr ? p->attr->source_line : 0, msg);
+            break;
+        }
+        piece_bound(&pc, bmin, bmax);
+        if (!cam_box_visible(cam, bmin, bmax, reg[0], reg[1], reg[2], reg[3]) ||
+            nurbs_trim_rect(p, pc.u0, pc.v0, pc.u1, pc.v1) == 0) {
+            st->prims_culled++;
+            continue;
+        }
+        if (split_wanted(cam, &pc, rate, &dir)) {
+            PrimPiece kids[2];
+            prim_split(&pc, dir, kids);
+            SL_PUSH(stack, kids[1]);
+            SL_PUSH(stack, kids[0]);
+            st->prims_split++;
+            continue;
+        }
+        SL_PUSH(R->pieces, pc);
+    }
+    SL_BUF_FREE(stack);
+    return 0;
+}
+
+/* Split, dice, shade and sample a piece of a primitive (the whole, or one
+ * of presplit_prim's) into the bucket. */
+static void render_piece(Worker *w, const PrimPiece *start, const float reg[4])
 {
     const Camera *cam = &w->R->cam;
+    const Prim *p = start->prim;
     float rate = p->attr ? p->attr->shading_rate : 1.0f;
     w->stack.len = 0;
-    SL_PUSH(w->stack, prim_piece_whole(p));
+    SL_PUSH(w->stack, *start);
     long pieces = 0;
     while (w->stack.len) {
         PrimPiece pc = w->stack.data[--w->stack.len];
@@ -608,7 +719,8 @@ static void render_group(Worker *w, int gi, const float reg[4])
     const PrimGroup *gr = &R->groups[gi];
     const Prim *prims = R->scene->prims.data;
     if (gr->count == 1) {
-        render_prim(w, &prims[gr->first], reg);
+        PrimPiece whole = prim_piece_whole(&prims[gr->first]);
+        render_piece(w, &whole, reg);
         return;
     }
     double t0 = now();
@@ -618,7 +730,8 @@ static void render_group(Worker *w, int gi, const float reg[4])
     for (int k = 0; k < m->nranges; k++) {
         PrimGroup r = m->range[k];
         if (r.count == 1) {
-            render_prim(w, &prims[r.first], reg);
+            PrimPiece whole = prim_piece_whole(&prims[r.first]);
+            render_piece(w, &whole, reg);
             continue;
         }
         t0 = now();
@@ -657,8 +770,13 @@ static void render_bucket(Worker *w, int b)
     w->hb.naov = w->R->scene->opt.aovs.len;
     hider_begin(&w->hb, &w->bucket_arena, pix[0] - m, pix[1] - m, pix[2] - pix[0] + 2 * m,
                 pix[3] - pix[1] + 2 * m, R->xs, R->ys, R->cam.near_clip, R->cam.far_clip);
-    for (int k = R->bstart[b]; k < R->bstart[b + 1]; k++)
-        render_group(w, R->bitems[k], reg);
+    for (int k = R->bstart[b]; k < R->bstart[b + 1]; k++) {
+        int it = R->bitems[k];
+        if (it >= 0)
+            render_group(w, it, reg);
+        else
+            render_piece(w, &R->pieces.data[-1 - it], reg);
+    }
     double t0 = now();
     w->st.nonfinite_pixels += hider_filter(&w->hb, &w->bucket_arena, sc->opt.filter, R->fw,
                                            pix[0], pix[1], pix[2], pix[3], R->film);
@@ -834,6 +952,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     sl_free(ws);
     sl_free(R.bstart);
     sl_free(R.bitems);
+    SL_BUF_FREE(R.pieces);
     for (int i = 0; i < R.ngroups; i++)
         meshgrid_plan_free(atomic_load(&R.plans[i]));
     sl_free(R.plans);
