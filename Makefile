@@ -7,6 +7,9 @@
 #                 (TEST_JOBS, default 2); last line: "N passed, M failed"
 #   make asan     the same tests under AddressSanitizer + UBSan (build-asan/, -O1)
 #   make ci       the tests built with -Werror (build-ci/), then `make asan`
+#                 and `make fuzz-smoke`
+#   make fuzz     libFuzzer targets (build-fuzz/fuzz/, clang); fuzz-smoke runs
+#                 each for a fixed number of inputs (fuzz/README.md)
 #   make golden-update [NAME=golden_ao]   re-render the golden references, or
 #                 one of them, and print how much each changed (tests/golden)
 #   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace    benchmarks (bench/README.md)
@@ -90,6 +93,13 @@ $(BUILD)/%.o: %.c | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(EXR_CFLAGS) -MMD -MP -c $< -o $@
 
+# clang ignores `#pragma GCC target`: the files of one instruction set say it
+# on its command line (make fuzz builds with clang).
+ifneq ($(filter clang%,$(notdir $(CC))),)
+$(BUILD)/render/tribvh_avx2.o: CFLAGS_ALL += -mavx2
+$(BUILD)/render/tribvh_avx512.o: CFLAGS_ALL += -mavx2 -mavx512f -mavx512vl
+endif
+
 $(LIB_BASE): $(call obj,$(BASE_SRC))
 $(LIB_STDLIB): $(call obj,$(STDLIB_SRC))
 $(LIB_VM): $(call obj,$(VM_SRC))
@@ -168,6 +178,30 @@ asan:
 ci:
 	$(MAKE) BUILD=build-ci EXTRA_CFLAGS=-Werror test
 	$(MAKE) asan
+	$(MAKE) fuzz-smoke
+
+# Fuzzing (fuzz/README.md): the compiler, the .slo loader with the VM and
+# the RIB reader with a tiny render, built with clang's libFuzzer, ASan and
+# UBSan in build-fuzz/ (clang comes from Debian: tools/install-deps.sh
+# clang). `make fuzz-smoke` runs each over its seeds and a fixed number of
+# mutations (FUZZ_RUNS); `build-fuzz/fuzz/fuzz_NAME dir` fuzzes for as long
+# as it is left.
+FUZZERS   = slc slo rib
+FUZZ_SAN  = -fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+FUZZ_RUNS ?= 4000
+.PHONY: fuzz fuzz-bins fuzz-smoke
+fuzz:
+	@sh tools/install-deps.sh clang
+	$(MAKE) BUILD=build-fuzz CC=clang OPT=-O1 SAN="$(FUZZ_SAN)" fuzz-bins
+fuzz-bins: $(patsubst %,$(BUILD)/fuzz/fuzz_%,$(FUZZERS)) $(SHADER_SLO) $(SLC)
+	@mkdir -p $(BUILD)/fuzz/seeds/slo
+	@for f in fuzz/corpus/slc/*.sl; do \
+	    (cd $(BUILD)/fuzz/seeds/slo && $(abspath $(SLC)) -o $$(basename $$f .sl).slo $(abspath $$f) 2>/dev/null) || true; done
+$(BUILD)/fuzz/fuzz_%: $(call obj,fuzz/fuzz_%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -fsanitize=fuzzer -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+fuzz-smoke: fuzz
+	@BUILD=build-fuzz FUZZ_RUNS=$(FUZZ_RUNS) FUZZERS="$(FUZZERS)" sh fuzz/smoke.sh
 
 golden-update: all
 	@BUILD=$(BUILD) BIN=$(BIN_DIR) NAME="$(NAME)" sh tests/golden/update.sh
@@ -223,6 +257,6 @@ compat: all
 	bash tools/compat.sh $(if $(COMPAT_OUT),-o $(COMPAT_OUT)) $(CORPUS)
 
 clean:
-	rm -rf build build-asan build-ci bin
+	rm -rf build build-asan build-ci build-fuzz bin
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

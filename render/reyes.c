@@ -960,7 +960,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     int lazy = R.shared.lazy_trace != NULL;
     size_t lazy_tris = trace_triangle_count(R.shared.lazy_trace);
     double t_lazy = R.shared.t_lazy_bvh;
-    int baked = shade_shared_write_bakes(&R.shared);
+    int baked = o->sandbox ? 0 : shade_shared_write_bakes(&R.shared);
     shade_shared_free(&R.shared);
     if (baked < 0)
         return -1;

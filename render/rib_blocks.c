@@ -330,6 +330,11 @@ void req_readarchive(Rib *r, const RibArgs *a, int variant)
  * cannot be run. */
 static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t *lenp)
 {
+    if (r->scene->opt.sandbox) {
+        rib_error(r, r->req_line, "'Procedural' \"RunProgram\" '%s': no programs are run here",
+                  prog);
+        return NULL;
+    }
     int in[2], out[2];
     if (pipe(in) < 0) {
         rib_error(r, r->req_line, "'Procedural' \"RunProgram\" '%s': %s", prog, strerror(errno));

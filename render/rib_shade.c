@@ -507,6 +507,10 @@ void req_lightsource(Rib *r, const RibArgs *a, int variant)
  * choose. Paths are relative to the current folder. */
 void req_maketexture(Rib *r, const RibArgs *a, int variant)
 {
+    if (r->scene->opt.sandbox) {
+        rib_error(r, r->req_line, "'%s': no files are written here", r->req_name);
+        return;
+    }
     int pos = 0, latlong = variant == OIIO_MAKE_LATLONG, shadow = variant == OIIO_MAKE_SHADOW;
     const char *in = rib_take_str(r, a, &pos, "the picture name");
     const char *out = in ? rib_take_str(r, a, &pos, "the texture name") : NULL;
@@ -543,6 +547,10 @@ void req_maketexture(Rib *r, const RibArgs *a, int variant)
  * cube maps; texture.c resamples them), looked up as MakeLatLongEnvironment's. */
 void req_makecubefaceenvironment(Rib *r, const RibArgs *a, int variant)
 {
+    if (r->scene->opt.sandbox) {
+        rib_error(r, r->req_line, "'%s': no files are written here", r->req_name);
+        return;
+    }
     int pos = 0;
     const char *faces[6];
     for (int i = 0; i < 6; i++)

@@ -94,6 +94,9 @@ typedef struct {
                                 to 1/roughness as RISpec prints it, not 8/roughness */
     uint64_t runaway;        /* Option "limits" "runaway": the work one shader run may do
                                 (vm_exec_set_insn_limit); 0: the VM's default */
+    int sandbox;             /* set by the caller (the fuzzers): RunProgram and the Make*
+                                requests are refused and bake files not written, so
+                                no input runs a program or writes a file */
     uint64_t max_input;      /* Option "limits" "inputsize": the bytes a RIB file, an
                                 archive or a program's output may have; 0: the
                                 command line's or RIB_DEFAULT_MAX_INPUT */

@@ -1,6 +1,22 @@
 #!/bin/sh
 # Installs the Debian packages the build needs when they are missing.
 # As root it runs apt-get; as a plain user it prints the line to run.
+# `install-deps.sh clang`: clang (with libFuzzer and the sanitizers'
+# runtimes), for make fuzz.
+if [ "$1" = clang ]; then
+    command -v clang >/dev/null 2>&1 && exit 0
+    PKGS=clang
+    if [ "$(id -u)" = 0 ]; then
+        echo "installing $PKGS"
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -qq && apt-get install -y -qq $PKGS >/dev/null || {
+            echo "error: apt-get install failed" >&2; exit 1; }
+        exit 0
+    fi
+    echo "error: make fuzz needs clang; run:" >&2
+    echo "  sudo apt-get install -y $PKGS" >&2
+    exit 1
+fi
 PKGS="libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libosd-dev zlib1g-dev pkg-config g++"
 if pkg-config --exists OpenEXR OpenImageIO zlib 2>/dev/null && command -v g++ >/dev/null 2>&1 &&
    [ -f /usr/include/opensubdiv/far/patchTable.h ]; then

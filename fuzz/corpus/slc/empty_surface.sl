@@ -1,0 +1,2 @@
+/* Seed for fuzz_slc (fuzz/README.md). */
+surface s(){}
