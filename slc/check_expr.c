@@ -6,6 +6,7 @@
  * whole arrays spread to their elements) before overload.c picks the
  * function or builtin row. */
 #include <string.h>
+#include "../vm/opcodes.h"
 #include "check.h"
 
 /* ---- conversions ---- */
@@ -565,6 +566,12 @@ static Node *check_call(Checker *k, Node *n, SlType want)
     }
     if (f)
         return check_user_call(k, n, f);
+    if ((unsigned)i > VM_CALL_MAX_ARGS) {
+        check_err(k, &n->loc, "'%s' is given %d arguments; a call passes at most %u", n->str, i,
+                  VM_CALL_MAX_ARGS);
+        n->type = T_ERR;
+        return n;
+    }
     Node *r = check_builtin_call(k, n, want, channel);
     if (bad)
         r->type = T_ERR;

@@ -223,6 +223,9 @@ extern const VmOpInfo vm_ops[OP_COUNT];
 #define VM_INSN_OP(w) ((w) & 0xffffu)
 #define VM_INSN_N(w) ((w) >> 16)
 #define VM_INSN(op, n) ((unsigned)(op) | ((unsigned)(n) << 16))
+/* A call's operands are its import, its result and its arguments, so the
+ * 16-bit operand count bounds the arguments one call can pass. */
+#define VM_CALL_MAX_ARGS (0xffffu - 2)
 
 const char *vm_opcode_name(VmOpcode op);
 const char *vm_opcode_format(VmOpcode op);

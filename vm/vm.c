@@ -31,7 +31,6 @@
 #include "opcodes.h"
 #include "vm.h"
 
-#define VM_MAX_CALL_ARGS 32
 /* Work one vm_run may do before it is stopped as a runaway loop. Each
  * instruction costs 1 + (active lanes / 16), so the budget bounds time
  * whatever the grid size: a uniform while(1) stops after 2e8 dispatches
@@ -76,6 +75,7 @@ struct VmShader {
                                * change of code layout that keeps those calls
                                * in order, so images stay put across compilers */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
+    uint32_t max_args;        /* arguments of the call that passes most */
 };
 
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
@@ -92,13 +92,6 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
     slo_free(slo);
     if (!v)
         return NULL;
-    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc]))
-        if (VM_INSN_OP(v->code[pc]) == OP_CALL && VM_INSN_N(v->code[pc]) - 2 > VM_MAX_CALL_ARGS) {
-            snprintf(err, errlen, "%s: code word %u: call passes more than %d arguments", name,
-                     (unsigned)pc, VM_MAX_CALL_ARGS);
-            slo_free(v);
-            return NULL;
-        }
 
     VmShader *s = sl_calloc(1, sizeof *s);
     s->slo = v;
@@ -130,6 +123,8 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         if (VM_INSN_OP(v->code[pc]) != OP_CALL)
             continue;
         s->site[pc] = s->nsites++;
+        if (VM_INSN_N(v->code[pc]) - 2 > s->max_args)
+            s->max_args = VM_INSN_N(v->code[pc]) - 2;
         int row = v->import_rows[v->code[pc + 1]];
         if (sl_builtins[row].flags & (BF_VARYING | BF_RANDOM))
             s->stream[pc] = nstreams++;
@@ -430,6 +425,8 @@ typedef struct {
     uint64_t work;            /* the runaway budget's measure, see above */
     int32_t *gmask;           /* stride lanes: the points of one split call */
     unsigned char *gdone;     /* stride bytes: the points a split call has run */
+    VmSlab *args;             /* max_args: the arguments of the call being made */
+    const char **passed;      /* max_args: a split call's string arguments */
 } Run;
 
 static const int32_t one_lane_on = -1;
@@ -717,7 +714,7 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
                        VmKernel kernel)
 {
     const VmShader *sh = r->sh;
-    const char *passed[VM_MAX_CALL_ARGS];
+    const char **passed = r->passed;
     memset(r->gdone, 0, (size_t)r->n);
     for (int i0 = 0; i0 < r->n; i0++) {
         if (!r->exec[i0] || r->gdone[i0])
@@ -773,7 +770,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
     /* a traced ray costs the runaway budget about what 16 lane-instructions do */
     if (sl_builtins[row].flags & BF_TRACE)
         r->work += 16u * (unsigned)r->active;
-    VmSlab args[VM_MAX_CALL_ARGS];
+    VmSlab *args = r->args;
     float *bc = r->bcast;
     for (int i = 0; i < nargs; i++) {
         uint32_t g = o[2 + i];
@@ -1292,6 +1289,8 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     r.bytes = arena_slab(&e->arena, st);
     r.gmask = arena_slab(&e->arena, st * sizeof(int32_t));
     r.gdone = arena_slab(&e->arena, st);
+    r.args = sl_arena_alloc(&e->arena, (sh->max_args + 1) * sizeof *r.args);
+    r.passed = sl_arena_alloc(&e->arena, (sh->max_args + 1) * sizeof *r.passed);
     r.site_count = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_count);
     r.site_warned = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_warned);
     int rc = 0;

@@ -1,7 +1,7 @@
 # The slc command line: flags in the conventions of the field, output named
 # after the shader, several inputs, deterministic bytes, exit status.
 . tests/scripts/lib.inc
-expect_checks 26
+expect_checks 28
 CLI="$ROOT/tests/cli"
 # check NAME COMMAND...: PASS when the command succeeds (run in $TMP)
 check() {
@@ -56,3 +56,13 @@ awk 'BEGIN { printf "surface deepif() {\n"; for (i = 0; i < 5000; i++) printf "i
              printf "Ci = 1;\n}\n" }' > "$TMP/ifs.sl"
 check slc_cli_deep_nesting_rejected '! "$SLC" parens.sl 2>err1 && grep -q "nested too deeply" err1 && grep -q "^1 error generated" err1 && ! "$SLC" ifs.sl 2>err2 && grep -q "nested too deeply" err2 && grep -q "^1 error generated" err2'
 check slc_cli_warnings_with_errors '! "$SLC" "$CLI/warn_and_error.sl" 2>err && grep -q "warn_and_error.sl:5:14: error: unknown identifier .Kdd.; did you mean .Kd.?" err && grep -q "warn_and_error.sl:5:10: warning: variable .x. is read before it is set" err && grep -q "warn_and_error.sl:3:31: warning: unused parameter .Ks." err && test $(grep -c ": warning: " err) -eq 2 && grep -q "^2 errors generated" err'
+# A call passes as many arguments as the 16-bit operand count of the
+# bytecode holds (65533, after the import and the result): the widest spline
+# compiles, loads and runs; one argument more is one error naming the call.
+awk -v n=65532 'BEGIN { printf "// expect: 1\nsurface widecall() {\n    printf(\"%%g\\n\", spline(0.5";
+                        for (i = 0; i < n; i++) printf ", 1"; printf "));\n}\n" }' > "$TMP/widecall.sl"
+if "$BUILD"/testtools/shadertest "$TMP/widecall.sl" >"$TMP/log" 2>&1; then pass slc_cli_widest_call
+else fail slc_cli_widest_call "$(head -c 400 "$TMP/log")"; fi
+awk -v n=65533 'BEGIN { printf "surface toowide() {\n    Ci = spline(0.5";
+                        for (i = 0; i < n; i++) printf ", 1"; printf ");\n}\n" }' > "$TMP/toowide.sl"
+check slc_cli_call_too_wide '! "$SLC" toowide.sl 2>err && grep -q "toowide.sl:2:10: error: .spline. is given 65534 arguments; a call passes at most 65533" err && grep -q "^1 error generated" err'
