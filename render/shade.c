@@ -727,6 +727,10 @@ uint32_t shade_globals(const ShadeHost *h, const Prim *p)
         m = shader_globals(at->surface);
     if (at)
         m |= shader_globals(at->displacement) | shader_globals(at->atmosphere);
+    /* a light that reads Ns may see the surface's N (vm/lights.h) */
+    for (int i = 0; at && h->scene && i < at->nlights; i++)
+        if (shader_globals(h->scene->lights.data[at->lights[i]].inst) & GL_BIT(GL_Ns))
+            m |= GL_BIT(GL_N);
     for (int q = 0; h->scene && h->raylevel == 0 && q < h->scene->opt.aovs.len; q++) {
         SlGlobal gl = sl_global_lookup(h->scene->opt.aovs.data[q]);
         if (gl != GL_COUNT)

@@ -12,7 +12,9 @@
  * normalises it; what runs after on the grid sees it so); the rest are
  * read-only. Beyond the spec's tables, as Aqsis and Pixie give them: a
  * light reads I, the incident ray at the point being lit (Ps - E, the
- * surface's I: Pixie's ambient lights face N by it), and an imager reads s
+ * surface's I: Pixie's ambient lights face N by it) and Ns, the normal at
+ * the point being lit (Aqsis's occlusion lights pass occlusion(Ps, Ns);
+ * vm/lights.h says which normal), and an imager reads s
  * and t, the pixel's raster position (x + 1/2, y + 1/2, as Aqsis sets
  * them: its filmgrain.sl draws noise(s, t)). An imager leaves its result in Ci and Oi, and may write alpha
  * (BMRT's background.sl sets it; the pixel's alpha is then the alpha it
@@ -54,7 +56,8 @@
     X(GL_time,   "time",   SLT_FLOAT,  SLS_UNIFORM, "rrrrr", "current shutter time")           \
     X(GL_dtime,  "dtime",  SLT_FLOAT,  SLS_UNIFORM, "rrrrr", "shutter interval")               \
     X(GL_dPdtime,"dPdtime",SLT_VECTOR, SLS_VARYING, "r-r--", "derivative of P in time")        \
-    X(GL_alpha,  "alpha",  SLT_FLOAT,  SLS_VARYING, "----w", "pixel coverage (imagers)")
+    X(GL_alpha,  "alpha",  SLT_FLOAT,  SLS_VARYING, "----w", "pixel coverage (imagers)") \
+    X(GL_Ns,     "Ns",     SLT_NORMAL, SLS_VARYING, "-r---", "normal at the point being lit (lights)")
 
 /* Globals a shader type lacks that name another one there, as BMRT and
  * Aqsis read them: X(global, shader type, the global it stands for). Ps in

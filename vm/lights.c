@@ -36,7 +36,7 @@ struct VmLights {
     Slot *slots;
     int n, cap_defs;
     int cap;                    /* floats per slab in every slot */
-    float *Ps, *P, *E, *N;      /* 3 * cap floats each, shared by all slots */
+    float *Ps, *Ns, *P, *E, *N; /* 3 * cap floats each, shared by all slots */
     const char **category;      /* per light: its __category, "" for none */
 };
 
@@ -64,10 +64,11 @@ static void free_slabs(VmLights *l)
         memset(&l->slots[i], 0, sizeof l->slots[i]);
     }
     vm_free(l->Ps);
+    vm_free(l->Ns);
     vm_free(l->P);
     vm_free(l->E);
     vm_free(l->N);
-    l->Ps = l->P = l->E = l->N = NULL;
+    l->Ps = l->Ns = l->P = l->E = l->N = NULL;
     l->cap = 0;
 }
 
@@ -194,6 +195,7 @@ static void ensure_cap(VmLights *l, int stride)
         l->slots[i].lit = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
     }
     l->Ps = vm_alloc_floats(f);
+    l->Ns = vm_alloc_floats(f);
     l->P = vm_alloc_floats(f);
     l->E = vm_alloc_floats(f);
     l->N = vm_alloc_floats(f);
@@ -229,11 +231,26 @@ static int category_matches(const char *have, const char *want)
     return listed(have, want, strlen(want));
 }
 
-static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
+/* Ns: the request's normal where it gives one that is not (0,0,0), else
+ * the surface's N, else 0. */
+static void normals_lit(VmLights *l, const VmGrid *sg, const float *const nrm[3])
+{
+    int st = sg->stride, n = sg->n;
+    const float *sn = sg->g[GL_N];
+    for (int j = 0; j < n; j++) {
+        int own = nrm && (nrm[0][j] != 0.0f || nrm[1][j] != 0.0f || nrm[2][j] != 0.0f);
+        for (int k = 0; k < 3; k++)
+            l->Ns[(size_t)k * st + j] = own ? nrm[k][j] : sn ? sn[(size_t)k * st + j] : 0.0f;
+    }
+}
+
+static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3],
+                    const float *const nrm[3])
 {
     Slot *s = &l->slots[i];
     const VmLightDef *d = &l->defs[i];
     int st = sg->stride, n = sg->n;
+    normals_lit(l, sg, nrm);
     for (int k = 0; k < 3; k++) {
         memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
         float o = d->sample ? d->sample_P[k] : d->shader_to_current[3][k];
@@ -259,6 +276,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     g.raylevel = sg->raylevel;
     g.diffusedepth = sg->diffusedepth;
     g.g[GL_Ps] = l->Ps;
+    g.g[GL_Ns] = l->Ns;
     g.g[GL_I] = l->Ps;      /* Ps - E, E being the origin */
     g.g[GL_P] = l->P;
     g.g[GL_E] = l->E;
@@ -291,7 +309,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
 }
 
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
-                  const float *const pos[3], VmLightResult *out)
+                  const float *const pos[3], const float *const nrm[3], VmLightResult *out)
 {
     memset(out, 0, sizeof *out);
     if (!l || i < 0 || i >= l->n || !category_matches(l->category[i], category))
@@ -299,7 +317,7 @@ int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
     Slot *s = &l->slots[i];
     if (s->state == 0) {
         ensure_cap(l, grid->stride);
-        evaluate(l, i, grid, pos);
+        evaluate(l, i, grid, pos, nrm);
     }
     if (s->state < 0)
         return -1;

@@ -13,6 +13,10 @@
  * A light is evaluated on the first request of a grid, over every point,
  * at the positions that request passes (the P of illuminance(P, ...), the
  * grid's P for ambient/diffuse/specular/phong): Ps = those positions,
+ * Ns = the normal that request passes (the axis of illuminance(P, axis,
+ * angle), the N of diffuse(N), specular(N, ...), phong(N, ...), as Aqsis
+ * passes them), or where it passes none or (0,0,0) (ambient(),
+ * illuminance(P)) the surface's N (zero when the host gave no N),
  * E = the eye (the origin of current space), P = the origin of the light's
  * shader space and N its z axis (a normal, as BMRT gives them, so a
  * shader's `#ifdef BMRT` path that aims a light along N works); L, Cl, Ol
@@ -79,11 +83,11 @@ void vm_lights_set_current(VmLights *l, int i);
  * outside an illuminance body or when it has no such output. */
 int vm_lights_output(const VmLights *l, const char *name, VmParamView *out);
 /* Light i on the surface grid, evaluated at pos (three slabs of grid
- * stride) on first use. category: RISpec's __category test ("" = every
+ * stride) on first use, with Ns from nrm (NULL for none; see the top). category: RISpec's __category test ("" = every
  * light; a leading '-' excludes the named category); a light that does not
  * match, an index out of range or a failed light shader give kind NONE.
  * Returns -1 when the light shader stopped with an error. */
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
-                  const float *const pos[3], VmLightResult *out);
+                  const float *const pos[3], const float *const nrm[3], VmLightResult *out);
 
 #endif
