@@ -211,18 +211,33 @@ static int type_ok(Checker *k, SlType t, const SrcLoc *loc)
     return 1;
 }
 
+/* The length an array declared with '[]' takes from its initialiser,
+ * '{...}' with at least one value (float a[] = {1, 2, 3}, as PRMan and
+ * Pixie read it), else -1. */
+static int init_length(const Node *init)
+{
+    int count = 0;
+    if (!init || init->kind != ND_ARRAY)
+        return -1;
+    for (const Node *a = init->list; a; a = a->next)
+        count++;
+    return count ? count : -1;
+}
+
 static void check_decl(Checker *k, Node *n)
 {
     int ok = type_ok(k, n->ctype, &n->loc);
     for (Node *d = n->list; d; d = d->next) {
-        if (d->a) {
+        if (d->arraylen < 0)
+            d->arraylen = init_length(d->a);
+        if (d->arraylen < 0) {
+            check_err(k, &d->loc, "array '%s' needs a length ('[]' is for function parameters, "
+                      "or an initialiser '{...}' gives it)", d->str);
+            d->arraylen = 1;
+        } else if (d->a) {
             char what[160];
             snprintf(what, sizeof what, "the initialisation of '%s'", d->str);
             d->a = check_init(k, d->a, n->ctype, d->arraylen, ok, what);
-        }
-        if (d->arraylen < 0) {
-            check_err(k, &d->loc, "array '%s' needs a length ('[]' is for function parameters)", d->str);
-            d->arraylen = 1;
         }
         d->var = declare(k, d->str, n->ctype, n->decl, &d->loc);
         d->var->is_local = 1;
@@ -583,9 +598,13 @@ static void check_func(Checker *k, Func *f)
     for (Node *d = f->params; d; d = d->next) {
         int ok = type_ok(k, d->ctype, &d->loc);
         for (Node *v = d->list; v; v = v->next) {
+            if (v->arraylen < 0 && f->is_shader)
+                v->var->arraylen = v->arraylen = init_length(v->a);
             if (v->arraylen < 0 && f->is_shader) {
-                check_err(k, &v->loc, "shader parameter '%s' needs an array length", v->str);
+                check_err(k, &v->loc, "shader parameter '%s' needs an array length (or a default "
+                          "'{...}' that gives it)", v->str);
                 v->var->arraylen = v->arraylen = 1;
+                v->a = NULL;
             }
             if (v->a) {
                 if (!f->is_shader) {
