@@ -325,7 +325,7 @@ static int check_options(Checker *k, Node *n, int row, int nfixed)
         check_err(k, &(*link)->loc, "'%s' takes no optional parameters", n->str);
         return 0;
     }
-    int ok = 1;
+    int ok = 1, warned = 0;
     while (*link) {
         Node *name = *link, **vlink = &name->next;
         if (name->type == T_ERR)
@@ -346,6 +346,13 @@ static int check_options(Checker *k, Node *n, int row, int nfixed)
                 check_unknown_option(k, n->str, row, name, NULL, 0);
                 ok = 0;
             } else {
+                if (!warned && sl_builtin_option_ignored(row, name->str)) {
+                    diag_warning(&k->c->diag, &name->loc,
+                                 "'%s' parameter \"%s\" is not honoured: the ray-traced form of "
+                                 "'%s' is used (%d rays where samples is below 1)", n->str,
+                                 name->str, n->str, SL_STANDIN_SAMPLES);
+                    warned = 1;
+                }
                 Node *next = (*vlink)->next;
                 *vlink = check_option_value(k, n->str, row, name, *vlink);
                 (*vlink)->next = next;

@@ -85,7 +85,8 @@ int sl_builtin_option_at(int row, int i, char *buf, size_t len, SlType *type)
     size_t nl = strcspn(p, ":");
     nl = nl < n ? nl : n;
     snprintf(buf, len, "%.*s", (int)nl, p);
-    int typed = nl + 1 < n && (nl + 2 == n || p[nl + 2] == '(');
+    size_t at = nl + 2 < n && p[nl + 2] == '!' ? nl + 3 : nl + 2;
+    int typed = nl + 1 < n && (at == n || p[at] == '(');
     *type = typed ? sl_type_from_code(p[nl + 1]) : SLT_COUNT;
     return 1;
 }
@@ -127,6 +128,15 @@ int sl_builtin_option_value_at(int row, const char *name, int v, char *buf, size
         q += k + 1;
     }
     return 0;
+}
+
+int sl_builtin_option_ignored(int row, const char *name)
+{
+    size_t n;
+    int i = name ? option_index(row, name) : -1;
+    const char *p = i >= 0 ? option_entry(row, i, &n) : NULL;
+    size_t nl = p ? strcspn(p, ":") : 0;
+    return p && nl + 2 < n && p[nl + 2] == '!';
 }
 
 int sl_builtin_option_takes(int row, const char *name, const char *value)

@@ -79,6 +79,15 @@ typedef struct {
 #define SL_TEXTURE_OPTIONS "blur:f sblur:f tblur:f width:f swidth:f twidth:f bias:f fill:f " \
                            "samples:f filter:s(box|gaussian|disk|radial-bspline|closest|point)"
 
+/* The parameters of PRMan's point-based occlusion and indirectdiffuse
+ * (over a baked point cloud), which the ray-traced rows accept and ignore;
+ * a call that gives one, or Aqsis's occlusion from shadow maps, stands in
+ * for those forms by ray tracing and casts SL_STANDIN_SAMPLES rays where
+ * its samples argument (which those forms ignore) is below 1. */
+#define SL_STANDIN_SAMPLES 32
+#define SL_POINTBASED_OPTIONS "pointbased:f! filename:s! coordsystem:s! hitsides:s! " \
+                              "maxsolidangle:f! clamp:f! sortbleeding:f! microbufres:f!"
+
 extern const SlBuiltin sl_builtins[];
 extern const int sl_builtin_count;
 
@@ -149,6 +158,9 @@ int sl_builtin_option_at(int row, int i, char *buf, size_t len, SlType *type);
 /* Value v (0, 1, ...) a string option lists ("filter:s(box|gaussian)"):
  * into buf, 0 when there are not that many (or the option lists none). */
 int sl_builtin_option_value_at(int row, const char *name, int v, char *buf, size_t len);
+/* Is option `name` of row `row` one its kernel accepts and does not honour
+ * (marked '!' in builtins.def)? */
+int sl_builtin_option_ignored(int row, const char *name);
 /* May option `name` of row `row` be `value`: one it lists, or any when it
  * lists none? */
 int sl_builtin_option_takes(int row, const char *name, const char *value);

@@ -9,7 +9,13 @@
  *   within d (default: any distance): 0 unoccluded, 1 fully occluded. A
  *   point with a zero N is unoccluded. "bias" moves each ray's origin
  *   along its direction (the renderer's trace bias applies as well).
- *   Without a limit the rays are any-hit queries.
+ *   Without a limit the rays are any-hit queries. The parameters of
+ *   PRMan's point-based form ("filename", "microbufres", ...;
+ *   SL_POINTBASED_OPTIONS) are accepted and ignored: the rays are cast all
+ *   the same, SL_STANDIN_SAMPLES of them where samples is below 1.
+ * float occlusion(map, P, N, samples, ["samples", n], ...)  Aqsis's form
+ *   that reads a set of shadow maps is the same ray tracing (the maps are
+ *   not read; it warns once), with n rays where "samples" is given.
  * color transmission(Psrc, Pdst), float/color visibility(Psrc, Pdst)
  *   are 1 where the segment from Psrc to Pdst reaches Pdst and 0 where a
  *   surface blocks it: every surface is opaque to them (the ray service
@@ -81,15 +87,28 @@ static int can_trace(VmCall *c, const char *what)
     return 0;
 }
 
+/* The rays lane i casts: its samples argument (or the "samples" parameter
+ * given), at most 4096; where the call stands in for another form (a
+ * point-based parameter, the shadow-map form), SL_STANDIN_SAMPLES for
+ * fewer than 1. */
+static int lane_samples(const VmCall *c, int i, int pointbased, const VmSlab *given)
+{
+    float s = given ? value_at(given, 0, i) : value_at(&c->args[2], 0, i);
+    if (pointbased && !(s >= 1))
+        s = SL_STANDIN_SAMPLES;
+    return s >= 1 ? (s < 4096 ? (int)s : 4096) : 0;
+}
+
 /* The cone sampling of occlusion (shade = 0: the fraction of rays that hit
  * within maxdist, into the float result) and indirectdiffuse (shade = 1:
- * the mean Ci of those hits, into the colour result). */
-static void hemisphere(VmCall *c, int shade)
+ * the mean Ci of those hits, into the colour result); standin: the call
+ * stands in for Aqsis's shadow-map form. */
+static void hemisphere(VmCall *c, int shade, int standin)
 {
     int n = c->n, st = c->stride, nc = shade ? 3 : 1;
     const char *what = shade ? "indirectdiffuse" : "occlusion";
-    const VmSlab *maxdist = NULL, *cone = NULL, *bias = NULL;
-    int uniform_dist = 0;
+    const VmSlab *maxdist = NULL, *cone = NULL, *bias = NULL, *samples = NULL;
+    int uniform_dist = 0, pointbased = standin;
     for (int a = 3; a < c->nargs; a += 2) {
         const char *name = c->args[a].s;
         const VmSlab *v = a + 1 < c->nargs ? &c->args[a + 1] : NULL;
@@ -99,8 +118,13 @@ static void hemisphere(VmCall *c, int shade)
             cone = v;
         else if (name && v && !strcmp(name, "bias") && v->ncomp == 1)
             bias = v;
+        else if (name && v && !strcmp(name, "samples") && v->ncomp == 1 &&
+                 sl_builtin_option(c->row, name) == SLT_FLOAT)
+            samples = v;
         else if (name && v && !strcmp(name, "distribution") && v->s)
             uniform_dist = !strcmp(v->s, "uniform");
+        else if (sl_builtin_option_ignored(c->row, name))
+            pointbased = 1;     /* slc warned */
         else {
             char msg[128];
             snprintf(msg, sizeof msg, "%s: unknown or malformed optional parameter (ignored)", what);
@@ -119,8 +143,7 @@ static void hemisphere(VmCall *c, int shade)
     int nmax = 0;
     for (int i = 0; i < n; i++)
         if (c->mask[i]) {
-            float s = value_at(&c->args[2], 0, i);
-            int k = s >= 1 ? (s < 4096 ? (int)s : 4096) : 0;
+            int k = lane_samples(c, i, pointbased, samples);
             nmax = k > nmax ? k : nmax;
         }
     const float *P = c->grid->g[GL_P];
@@ -139,7 +162,7 @@ static void hemisphere(VmCall *c, int shade)
     for (int s = 0; s < nmax; s++) {
         for (int i = 0; i < n; i++) {
             c->bytes[i] = 0;
-            if (!c->mask[i] || s >= (int)value_at(&c->args[2], 0, i))
+            if (!c->mask[i] || s >= lane_samples(c, i, pointbased, samples))
                 continue;
             float a[3] = {value_at(&c->args[1], 0, i), value_at(&c->args[1], 1, i),
                           value_at(&c->args[1], 2, i)};
@@ -153,7 +176,7 @@ static void hemisphere(VmCall *c, int shade)
             float u1, u2, ct, d[3];
             int pt;
             uint32_t site = vm_cone_site(c, c->count, i, &pt);
-            vm_cone_uv(site, pt, s, (int)value_at(&c->args[2], 0, i), &u1, &u2);
+            vm_cone_uv(site, pt, s, lane_samples(c, i, pointbased, samples), &u1, &u2);
             if (uniform_dist) {
                 ct = 1.0f - u1 * (1.0f - cosf(ang));                /* uniform in solid angle */
             } else {
@@ -184,15 +207,26 @@ static void hemisphere(VmCall *c, int shade)
     }
     for (int i = 0; i < n; i++)
         if (c->mask[i]) {
-            float s = value_at(&c->args[2], 0, i);
-            int k = s >= 1 ? (s < 4096 ? (int)s : 4096) : 0;
+            int k = lane_samples(c, i, pointbased, samples);
             for (int q = 0; q < nc; q++)
                 out[q][i] = k ? out[q][i] / (float)k : 0.0f;
         }
 }
 
-void k_occlusion(VmCall *c) { hemisphere(c, 0); }
-void k_indirectdiffuse(VmCall *c) { hemisphere(c, 1); }
+void k_occlusion(VmCall *c) { hemisphere(c, 0, 0); }
+
+void k_occlusion_map(VmCall *c)
+{
+    char msg[200];
+    snprintf(msg, sizeof msg, "occlusion: the form that reads shadow maps (Aqsis's) is ray traced "
+             "here; '%s' is not read", c->args[0].s ? c->args[0].s : "");
+    vm_call_warn_once(c, msg);
+    VmCall rest = *c;
+    rest.args = c->args + 1;
+    rest.nargs = c->nargs - 1;
+    hemisphere(&rest, 0, 1);
+}
+void k_indirectdiffuse(VmCall *c) { hemisphere(c, 1, 0); }
 
 /* Trace the active lanes' rays (origins org, unit directions dir, three
  * slabs each) and leave c->bytes set only where a surface lies closer than
