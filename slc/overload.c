@@ -85,7 +85,8 @@ Node *check_user_call(Checker *k, Node *n, Func *f)
     n->func = f;
     n->type = f->ret;
     if (f->is_shader) {
-        check_err(k, &n->loc, "'%s' is a shader and cannot be called", f->name);
+        check_err(k, &n->loc, "'%s' is a shader and cannot be called (PRMan would call a "
+                  "DSO shadeop of that name; slc loads none)", f->name);
         n->type = T_ERR;
         return n;
     }
@@ -236,8 +237,8 @@ Node *check_builtin_call(Checker *k, Node *n, SlType want, Node *channel)
 
 /* ---- optional parameters ---- */
 
-/* `extra` (gather's outputs) and the optional parameters of row `row`,
- * as a list for a message. */
+/* `extra` (gather's outputs) and the optional parameters row `row`
+ * honours (not those it accepts and ignores), as a list for a message. */
 static void option_list(int row, const char *const *extra, int nextra, char *buf, size_t len)
 {
     size_t at = 0;
@@ -247,7 +248,8 @@ static void option_list(int row, const char *const *extra, int nextra, char *buf
     for (int i = 0; i < nextra && at + 1 < len; i++)
         at += (size_t)snprintf(buf + at, len - at, "%s%s", at ? ", " : "", extra[i]);
     for (int i = 0; sl_builtin_option_at(row, i, name, sizeof name, &t) && at + 1 < len; i++)
-        at += (size_t)snprintf(buf + at, len - at, "%s%s", at ? ", " : "", name);
+        if (!sl_builtin_option_ignored(row, name))
+            at += (size_t)snprintf(buf + at, len - at, "%s%s", at ? ", " : "", name);
 }
 
 /* `name` (a string literal) is none of row `row`'s optional parameters

@@ -696,6 +696,8 @@ static const char *elsewhere[] = {
     "__rayhittest_any", /* rayhittest's kernel asking for any hit: test_hit_only.c */
     "printf",       /* test_kernels: printf_per_active_point */
     "bake",         /* the host keeps the samples: tests/scripts/bake.sh, tests/shaders/texture/bake_without_host.sl */
+    "bake3d",       /* warns and returns 0: tests/shaders/builtins/bake3d_stub.sl */
+    "texture3d",    /* warns and returns 0: tests/shaders/builtins/texture3d_stub.sl */
     "format",       /* test_kernels_string: format_like_printf */
     "concat",       /* test_kernels_string: concat_strings */
     "match",        /* test_kernels_string: match_regex */
