@@ -15,6 +15,8 @@
 #   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace    benchmarks (bench/README.md)
 #   make figures  render every technique of the chapter (figures/figures.list) and one
 #                 page of them with captions and times: build/figures/index.html
+#   make report   speed against error, every number and plot made by the run
+#                 (tools/report.sh; installs gnuplot): build/report/index.html
 #   make compat CORPUS=dir   compile and render a corpus of shaders and scenes written elsewhere
 #
 # Libraries come from Debian (OpenEXR, OpenImageIO, OpenSubdiv); `make deps` installs them
@@ -80,7 +82,7 @@ SHADER_SRC = $(wildcard shaders/*.sl)
 # source file tracks them.
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures bench-trace
+.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace
 .SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
 
@@ -248,6 +250,11 @@ bench-trace: $(BUILD)/bench/trace_bench
 # renders the list small).
 figures: all
 	sh tools/figures.sh -o $(BUILD)/figures
+
+# The report of speed against error: its renders, numbers and gnuplot
+# plots (gnuplot-nox is installed by the report itself when missing).
+report: all $(BUILD)/testtools/imgtool
+	BIN=$(BIN_DIR) BUILD=$(BUILD) sh tools/report.sh -o $(BUILD)/report
 
 # make compat CORPUS=dir [COMPAT_OUT=dir]: compile every .sl and render every
 # .rib of a corpus written elsewhere; per-file failures in COMPAT_OUT/compat.log
