@@ -353,21 +353,11 @@ static int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, float b
     return 1;
 }
 
-static void miss(VmRayHits *out, const VmRayBatch *rays, int i)
-{
-    float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
-    out->dist[i] = VM_RAY_MISS;
-    for (int k = 0; k < 3; k++) {       /* ph and nh may be one array */
-        out->ph[k][i] = o[k];
-        out->nh[k][i] = 0;
-    }
-}
-
 /* An any-hit batch whose hits nobody shades goes through the BVH
  * TRACE_BATCH rays at a time (tribvh_any_batch: packets where the
- * processor has AVX-512), and each hit gets only its distance: no hit
- * point, normal or plane distance, which no caller of an any-hit batch
- * reads. */
+ * processor has AVX-512), and each ray gets only its distance: no hit
+ * point, normal or plane distance, nor a miss's Ph and Nh, which no caller
+ * of an any-hit batch reads. */
 enum { TRACE_BATCH = 64 };
 
 static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
@@ -389,16 +379,12 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
             if (ray_prep(ts, rays, i, bias, start, &r[k], oc, d, &lead[k], &moved))
                 lane[k++] = i;
             else
-                miss(out, rays, i);
+                out->dist[i] = VM_RAY_MISS;
         }
         traced += (uint64_t)k;
         tribvh_any_batch(&ts->wide, r, k, hit, found);
-        for (int j = 0; j < k; j++) {
-            if (found[j])
-                out->dist[lane[j]] = r[j].tmax + lead[j];
-            else
-                miss(out, rays, lane[j]);
-        }
+        for (int j = 0; j < k; j++)
+            out->dist[lane[j]] = found[j] ? r[j].tmax + lead[j] : VM_RAY_MISS;
     }
     return traced;
 }
