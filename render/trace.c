@@ -358,7 +358,7 @@ static int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, float b
  * processor has AVX-512), and each ray gets only its distance: no hit
  * point, normal or plane distance, nor a miss's Ph and Nh, which no caller
  * of an any-hit batch reads. */
-enum { TRACE_BATCH = 64 };
+enum { TRACE_BATCH = 256 };
 
 static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
                                 const TraceStart *start, VmRayHits *out)

@@ -4,6 +4,7 @@
  * batches go as packets of sixteen rays in 512-bit vectors. Compiled for
  * AVX-512 whatever the build's flags; tribvh.c calls it only on a
  * processor that has it. Empty elsewhere than x86-64. */
+#include <string.h>
 #include "tribvh_impl.h"
 
 #if defined(__x86_64__)
@@ -46,8 +47,17 @@ enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2 };
  * a leaf, or a node that at most PACKET_ALONE rays enter, is left to each
  * of those rays alone (traverse_from, the single-ray traversal), as is a
  * ray that does not move along some axis. */
-static void any_packet(const TriBvh *tb, TriRay *rays, int m, uint32_t *hit, unsigned char *out)
+static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
+                       unsigned char *all_out)
 {
+    TriRay *rays[PACKET];
+    uint32_t *hit[PACKET];
+    unsigned char *out[PACKET];
+    for (int l = 0; l < m; l++) {
+        rays[l] = &all[idx[l]];
+        hit[l] = &all_hit[idx[l]];
+        out[l] = &all_out[idx[l]];
+    }
     TriRayPre pre[PACKET];
     float ox[PACKET], oy[PACKET], oz[PACKET], ix[PACKET], iy[PACKET], iz[PACKET];
     float tn[PACKET], tx[PACKET];
@@ -56,11 +66,11 @@ static void any_packet(const TriBvh *tb, TriRay *rays, int m, uint32_t *hit, uns
         ox[l] = oy[l] = oz[l] = ix[l] = iy[l] = iz[l] = tn[l] = tx[l] = 0;
         if (l >= m)
             continue;
-        out[l] = 0;
-        if (!tribvh_setup(&rays[l], &pre[l]))
+        *out[l] = 0;
+        if (!tribvh_setup(rays[l], &pre[l]))
             continue;
         if (pre[l].flat) {      /* not moving along an axis: alone (node_hits_flat) */
-            out[l] = (unsigned char)traverse_from(tb, &pre[l], &rays[l], &hit[l], 1, tb->root);
+            *out[l] = (unsigned char)traverse_from(tb, &pre[l], rays[l], hit[l], 1, tb->root);
             continue;
         }
         ox[l] = pre[l].org[0];
@@ -70,7 +80,7 @@ static void any_packet(const TriBvh *tb, TriRay *rays, int m, uint32_t *hit, uns
         iy[l] = pre[l].inv[1];
         iz[l] = pre[l].inv[2];
         tn[l] = pre[l].tmin;
-        tx[l] = rays[l].tmax;
+        tx[l] = rays[l]->tmax;
         active |= 1u << l;
     }
     if (!active)
@@ -94,8 +104,8 @@ static void any_packet(const TriBvh *tb, TriRay *rays, int m, uint32_t *hit, uns
             while (msk) {
                 int l = __builtin_ctz(msk);
                 msk &= msk - 1;
-                if (traverse_from(tb, &pre[l], &rays[l], &hit[l], 1, ref)) {
-                    out[l] = 1;
+                if (traverse_from(tb, &pre[l], rays[l], hit[l], 1, ref)) {
+                    *out[l] = 1;
                     active &= ~(1u << l);
                 }
             }
@@ -126,6 +136,8 @@ static void any_packet(const TriBvh *tb, TriRay *rays, int m, uint32_t *hit, uns
     }
 }
 
+/* The rays in packets of one direction octant each, so that a packet's
+ * rays cross the boxes the same way round. */
 void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
 {
     if (tb->ntris == 0) {
@@ -133,7 +145,26 @@ void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hi
             out[i] = 0;
         return;
     }
-    for (int first = 0; first < n; first += PACKET)
-        any_packet(tb, rays + first, n - first < PACKET ? n - first : PACKET, hit + first, out + first);
+    enum { CHUNK = 256 };
+    int idx[CHUNK];
+    for (int first = 0; first < n; first += CHUNK) {
+        int m = n - first < CHUNK ? n - first : CHUNK;
+        int count[9] = { 0 };
+        unsigned char oct[CHUNK];
+        for (int i = 0; i < m; i++) {
+            const float *d = rays[first + i].dir;
+            oct[i] = (unsigned char)((d[0] < 0) | (d[1] < 0) << 1 | (d[2] < 0) << 2);
+            count[oct[i] + 1]++;
+        }
+        for (int o = 0; o < 8; o++)
+            count[o + 1] += count[o];
+        int start[8];
+        memcpy(start, count, sizeof start);
+        for (int i = 0; i < m; i++)
+            idx[count[oct[i]]++] = first + i;
+        for (int o = 0; o < 8; o++)
+            for (int p = start[o]; p < count[o]; p += PACKET)
+                any_packet(tb, rays, idx + p, count[o] - p < PACKET ? count[o] - p : PACKET, hit, out);
+    }
 }
 #endif
