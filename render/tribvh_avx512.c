@@ -42,7 +42,7 @@ enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2 };
 
 /* Any hit for up to sixteen rays as one packet: each node's children are
  * tested one by one against all the rays still looking (512-bit lanes, the
- * near and far planes of each ray taken by min and max, which gives the
+ * near and far planes those of the packet's direction octant: the
  * single-ray test's numbers), a child pushed with the rays that enter it;
  * a leaf, or a node that at most PACKET_ALONE rays enter, is left to each
  * of those rays alone (traverse_from, the single-ray traversal), as is a
@@ -85,6 +85,24 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
     }
     if (!active)
         return;
+    /* one octant (as the batch makes them): each axis's near plane is the
+     * same for every ray; rays of several octants go alone */
+    int near[3] = { -1, -1, -1 }, mixed = 0;
+    for (unsigned a = active; a; a &= a - 1) {
+        int l = __builtin_ctz(a);
+        for (int k = 0; k < 3; k++) {
+            if (near[k] < 0)
+                near[k] = pre[l].near[k];
+            mixed |= near[k] != pre[l].near[k];
+        }
+    }
+    if (mixed) {
+        for (unsigned a = active; a; a &= a - 1) {
+            int l = __builtin_ctz(a);
+            *out[l] = (unsigned char)traverse_from(tb, &pre[l], rays[l], hit[l], 1, tb->root);
+        }
+        return;
+    }
     const __m512 Ox = _mm512_loadu_ps(ox), Oy = _mm512_loadu_ps(oy), Oz = _mm512_loadu_ps(oz);
     const __m512 Ix = _mm512_loadu_ps(ix), Iy = _mm512_loadu_ps(iy), Iz = _mm512_loadu_ps(iz);
     const __m512 Tn = _mm512_loadu_ps(tn), Tx = _mm512_loadu_ps(tx);
@@ -115,22 +133,19 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
         for (int c = 0; c < TRIBVH_WIDTH; c++) {
             if (nd->b[0][0][c] == INFINITY && nd->b[1][0][c] == -INFINITY)
                 break;          /* an empty slot: the ones after it are too */
-            __m512 x0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[0][0][c]), Ox), Ix);
-            __m512 x1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1][0][c]), Ox), Ix);
-            __m512 y0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[0][1][c]), Oy), Iy);
-            __m512 y1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1][1][c]), Oy), Iy);
-            __m512 z0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[0][2][c]), Oz), Iz);
-            __m512 z1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1][2][c]), Oz), Iz);
-            __m512 t0 = _mm512_max_ps(_mm512_max_ps(_mm512_max_ps(_mm512_min_ps(x0, x1),
-                                                                  _mm512_min_ps(y0, y1)),
-                                                    _mm512_min_ps(z0, z1)), Tn);
-            __m512 t1 = _mm512_min_ps(_mm512_max_ps(x0, x1), _mm512_max_ps(y0, y1));
-            t1 = _mm512_min_ps(_mm512_mul_ps(_mm512_min_ps(t1, _mm512_max_ps(z0, z1)), grow), Tx);
-            unsigned cm = _mm512_mask_cmp_ps_mask((__mmask16)msk, _mm512_mul_ps(t0, shrink), t1,
+            __m512 nx = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[near[0]][0][c]), Ox), Ix);
+            __m512 fx = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1 - near[0]][0][c]), Ox), Ix);
+            __m512 ny = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[near[1]][1][c]), Oy), Iy);
+            __m512 fy = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1 - near[1]][1][c]), Oy), Iy);
+            __m512 nz = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[near[2]][2][c]), Oz), Iz);
+            __m512 fz = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1 - near[2]][2][c]), Oz), Iz);
+            __m512 e0 = _mm512_max_ps(_mm512_max_ps(_mm512_max_ps(nx, ny), nz), Tn);
+            __m512 e1 = _mm512_min_ps(_mm512_mul_ps(_mm512_min_ps(_mm512_min_ps(fx, fy), fz), grow), Tx);
+            unsigned em = _mm512_mask_cmp_ps_mask((__mmask16)msk, _mm512_mul_ps(e0, shrink), e1,
                                                   _CMP_LE_OQ);
-            if (cm) {
+            if (em) {
                 st_ref[sp] = nd->child[c];
-                st_mask[sp++] = (uint16_t)cm;
+                st_mask[sp++] = (uint16_t)em;
             }
         }
     }
