@@ -171,9 +171,10 @@ static int isa_cap = -1;    /* tribvh_set_isa's cap; -1: none */
 
 static TriBvhIsa isa_machine(void)
 {
-    static int known = -1;
-    if (known >= 0)
-        return (TriBvhIsa)known;
+    static int known = -1;      /* threads may race here: they store the same value */
+    int k = __atomic_load_n(&known, __ATOMIC_RELAXED);
+    if (k >= 0)
+        return (TriBvhIsa)k;
     int best = TRIBVH_GENERIC;
 #if defined(__x86_64__)
     __builtin_cpu_init();
@@ -187,7 +188,7 @@ static TriBvhIsa isa_machine(void)
         int cap = !strcmp(env, "generic") ? TRIBVH_GENERIC : !strcmp(env, "avx2") ? TRIBVH_AVX2 : best;
         best = cap < best ? cap : best;
     }
-    known = best;
+    __atomic_store_n(&known, best, __ATOMIC_RELAXED);
     return (TriBvhIsa)best;
 }
 
