@@ -118,7 +118,18 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
         unsigned msk = st_mask[sp] & active;
         if (!msk)
             continue;
-        if ((ref & TRIBVH_LEAF) || __builtin_popcount(msk) <= PACKET_ALONE) {
+        if (ref & TRIBVH_LEAF) {
+            while (msk) {
+                int l = __builtin_ctz(msk);
+                msk &= msk - 1;
+                if (leaf_any(tb, ref, &pre[l], rays[l], rays[l]->tmin, rays[l]->tmax, hit[l])) {
+                    *out[l] = 1;
+                    active &= ~(1u << l);
+                }
+            }
+            continue;
+        }
+        if (__builtin_popcount(msk) <= PACKET_ALONE) {
             while (msk) {
                 int l = __builtin_ctz(msk);
                 msk &= msk - 1;
@@ -143,10 +154,25 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
             __m512 e1 = _mm512_min_ps(_mm512_mul_ps(_mm512_min_ps(_mm512_min_ps(fx, fy), fz), grow), Tx);
             unsigned em = _mm512_mask_cmp_ps_mask((__mmask16)msk, _mm512_mul_ps(e0, shrink), e1,
                                                   _CMP_LE_OQ);
-            if (em) {
-                st_ref[sp] = nd->child[c];
+            if (!em)
+                continue;
+            uint32_t ch = nd->child[c];
+            if (!(ch & TRIBVH_LEAF)) {
+                st_ref[sp] = ch;
                 st_mask[sp++] = (uint16_t)em;
+                continue;
             }
+            while (em) {        /* leaves at once: a hit ends a ray */
+                int l = __builtin_ctz(em);
+                em &= em - 1;
+                if (leaf_any(tb, ch, &pre[l], rays[l], rays[l]->tmin, rays[l]->tmax, hit[l])) {
+                    *out[l] = 1;
+                    active &= ~(1u << l);
+                    msk &= ~(1u << l);
+                }
+            }
+            if (!msk)
+                break;
         }
     }
 }
