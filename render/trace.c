@@ -190,7 +190,7 @@ float trace_default_bias(const TraceScene *ts)
 }
 
 /* The unit direction of d in out, or 0 when it has none (zero, NaN, inf). */
-static int unit_dir(const float d[3], float out[3])
+static inline int unit_dir(const float d[3], float out[3])
 {
     float l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (l2 > 1e-30f && l2 < 1e30f) {         /* the common case: no rescaling */
@@ -319,7 +319,7 @@ static int start_origin(const TraceScene *ts, const TraceStart *st, int i, const
  * from the lane's origin to oc along d, *moved: whether it left a start
  * surface). 0 when the lane has no ray: no direction or a non-finite
  * origin. */
-static int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, float bias,
+static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, float bias,
                     const TraceStart *start, TriRay *r, float oc[3], float d[3], float *lead,
                     int *moved)
 {
@@ -331,7 +331,7 @@ static int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, float b
     c.own = UINT32_MAX;
     c.own_tmin = 0;
     *lead = bias;
-    *moved = start_origin(ts, start, i, o, d, oc, &c);
+    *moved = start && start_origin(ts, start, i, o, d, oc, &c);
     if (*moved) {
         *lead = 0;
         for (int k = 0; k < 3; k++)
