@@ -64,7 +64,7 @@ while IFS='|' read -r id fig image files cmd caption; do
         echo "figures.sh: figure $id failed (exit $rc; see $dir/log)" >&2
     fi
     # the times of its renders, summed: rendrib --stats prints one line a frame
-    awk -v wall="$(echo "$t1 - $t0" | bc)" -v ok="$ok" '
+    awk -v wall="$(echo "$t1 $t0" | awk '{ print $1 - $2 }')" -v ok="$ok" '
         /time \(s\):/ { for (i = 1; i < NF; i++) if ($i ~ /^(parse|bvh|dice|shade|trace|texture|hide|filter|output|total)$/) t[$i] += $(i + 1); frames++ }
         /rays cast/ { rays += $3 }
         END { printf "wall %.3f frames %d rays %d ok %d", wall, frames, rays, ok
