@@ -1,6 +1,6 @@
 # Build of slc, the VM, rendrib, the tools and their tests.
 #
-#   make          bin/slc, bin/rendrib, bin/sltell, bin/slshade, the standard
+#   make          bin/slc, bin/rendrib, bin/sltell, bin/slshade, bin/sltest, the standard
 #                 shaders, the OIIO bridge and the test tools
 #   make demo     render the examples (ao, reflocc, classic, arealight, gi, ambenv, baked, models)
 #   make test     build (OPT, default -O2) and run every test in parallel
@@ -56,6 +56,7 @@ SLC_SRC    = $(filter-out slc/main.c,$(wildcard slc/*.c))
 RENDER_SRC = $(filter-out render/main.c,$(wildcard render/*.c))
 UNIT_SRC   = $(wildcard tests/unit/test_*.c)
 TOOL_SRC   = $(wildcard tests/tools/*.c)
+SLTEST_SRC = $(wildcard tools/sltest/*.c)
 
 obj = $(patsubst %.c,$(BUILD)/%.o,$(1))
 
@@ -64,6 +65,7 @@ LIB_STDLIB = $(BUILD)/libstdlib.a
 LIB_VM     = $(BUILD)/libvm.a
 LIB_SLC    = $(BUILD)/libslc.a
 LIB_RENDER = $(BUILD)/librender.a
+LIB_SLTEST = $(BUILD)/libsltest.a
 BRIDGE     = $(BUILD)/lib/liboiiobridge.so
 OSD_BRIDGE = $(BUILD)/lib/libosdbridge.so
 
@@ -107,6 +109,7 @@ $(LIB_STDLIB): $(call obj,$(STDLIB_SRC))
 $(LIB_VM): $(call obj,$(VM_SRC))
 $(LIB_SLC): $(call obj,$(SLC_SRC))
 $(LIB_RENDER): $(call obj,$(RENDER_SRC))
+$(LIB_SLTEST): $(call obj,$(SLTEST_SRC))
 $(BUILD)/lib%.a:
 	@mkdir -p $(@D)
 	rm -f $@ && ar rcs $@ $^
@@ -128,6 +131,12 @@ $(BIN_DIR)/%: $(call obj,tools/%.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB) $(LIB_
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 
+# sltest compiles shaders in-process and shares the shader tests' runner
+# (tools/sltest/) with tests/tools/shadertest.c.
+$(BIN_DIR)/sltest: $(call obj,tools/sltest.c) $(LIB_SLTEST) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+
 # C++ only in the bridges: OpenImageIO's API as a few C functions, in a
 # shared library that rendrib dlopens only when a scene needs it.
 $(BRIDGE): render/oiio_bridge.cpp render/oiio_bridge.h | $(DEPS_STAMP)
@@ -144,7 +153,7 @@ $(BUILD)/tests/%: $(call obj,tests/unit/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) 
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 
-$(BUILD)/testtools/%: $(call obj,tests/tools/%.c) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
+$(BUILD)/testtools/%: $(call obj,tests/tools/%.c) $(LIB_SLTEST) $(LIB_RENDER) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 	@mkdir -p $(@D)
 	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 

@@ -3,7 +3,8 @@
 // Built as its own shared library and loaded with dlopen by the renderer
 // only when an image format other than EXR is asked for, or a shader
 // reads a texture. Each function catches everything so no C++ exception
-// crosses into C. Arranged as: image read/write, make_texture, then the
+// crosses into C. Arranged as: image read/write, the comparison of two
+// images (ImageBufAlgo::compare, as idiff counts), make_texture, then the
 // texture system (creation, handles, the batched lookup with the one
 // conversion of lat-long directions, file facts, the check that a
 // scanline map is whole).
@@ -148,6 +149,83 @@ extern "C" int oiio_write_float_image(const char *path, int w, int h, int nchann
             spec.attribute("worldtoscreen", OIIO::TypeMatrix, worldtoscreen);
         set_compression(spec, compression);
         return write_spec(path, format, spec, TypeDesc::FLOAT, data, err, errlen);
+    } catch (const std::exception &e) {
+        set_err(err, errlen, path, e.what());
+    } catch (...) {
+        set_err(err, errlen, path, "exception in OpenImageIO");
+    }
+    return -1;
+}
+
+// Both images read whole as float; 0, or -1 with err set when either
+// cannot be read or their sizes or channel counts differ.
+static int read_pair(const char *a, const char *b, OIIO::ImageBuf &A, OIIO::ImageBuf &B, char *err,
+                     size_t errlen)
+{
+    A.reset(a);
+    B.reset(b);
+    if (!A.read(0, 0, true, TypeDesc::FLOAT)) {
+        set_err(err, errlen, a, A.geterror());
+        return -1;
+    }
+    if (!B.read(0, 0, true, TypeDesc::FLOAT)) {
+        set_err(err, errlen, b, B.geterror());
+        return -1;
+    }
+    const ImageSpec &sa = A.spec(), &sb = B.spec();
+    if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) {
+        std::snprintf(err, errlen, "%s is %dx%d with %d channels, %s %dx%d with %d", a, sa.width,
+                      sa.height, sa.nchannels, b, sb.width, sb.height, sb.nchannels);
+        return -1;
+    }
+    return 0;
+}
+
+extern "C" int oiio_compare_images(const char *a, const char *b, double failthresh,
+                                   OiioCompare *out, char *err, size_t errlen)
+{
+    try {
+        OIIO::ImageBuf A, B;
+        if (read_pair(a, b, A, B, err, errlen) != 0)
+            return -1;
+        OIIO::ImageBufAlgo::CompareResults cr =
+            OIIO::ImageBufAlgo::compare(A, B, (float)failthresh, (float)failthresh);
+        // cr.error is set whenever some pixel fails: a reading error shows in the buffers
+        if (A.has_error() || B.has_error()) {
+            set_err(err, errlen, A.has_error() ? a : b, A.has_error() ? A.geterror() : B.geterror());
+            return -1;
+        }
+        out->meanerror = cr.meanerror;
+        out->rms = cr.rms_error;
+        out->psnr = cr.PSNR;
+        out->maxerror = cr.maxerror;
+        out->maxx = cr.maxx;
+        out->maxy = cr.maxy;
+        out->maxc = cr.maxc;
+        out->nfail = cr.nfail;
+        out->npixels = (long long)A.spec().width * A.spec().height;
+        return 0;
+    } catch (const std::exception &e) {
+        set_err(err, errlen, a, e.what());
+    } catch (...) {
+        set_err(err, errlen, a, "exception in OpenImageIO");
+    }
+    return -1;
+}
+
+extern "C" int oiio_write_difference(const char *a, const char *b, const char *path, char *err,
+                                     size_t errlen)
+{
+    try {
+        OIIO::ImageBuf A, B;
+        if (read_pair(a, b, A, B, err, errlen) != 0)
+            return -1;
+        OIIO::ImageBuf D = OIIO::ImageBufAlgo::absdiff(A, B);
+        if (D.has_error() || !D.write(path, TypeDesc::FLOAT)) {
+            set_err(err, errlen, path, D.geterror());
+            return -1;
+        }
+        return 0;
     } catch (const std::exception &e) {
         set_err(err, errlen, path, e.what());
     } catch (...) {

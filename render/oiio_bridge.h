@@ -52,6 +52,20 @@ int oiio_write_float_image(const char *path, int w, int h, int nchannels, const 
                            const float *worldtoscreen, const char *format,
                            const char *compression, char *err, size_t errlen);
 
+/* Compare two images of one size and channel count as idiff does
+ * (ImageBufAlgo::compare): a pixel fails when any channel differs by more
+ * than failthresh. oiio_write_difference writes |a - b| per channel to
+ * path as float (the format its extension names). */
+typedef struct {
+    double meanerror, rms, psnr, maxerror;
+    int maxx, maxy, maxc;           /* where the largest difference is */
+    long long nfail, npixels;
+} OiioCompare;
+int oiio_compare_images(const char *a, const char *b, double failthresh, OiioCompare *out,
+                        char *err, size_t errlen);
+int oiio_write_difference(const char *a, const char *b, const char *path, char *err,
+                          size_t errlen);
+
 /* Convert any image into a tiled, MIP-mapped texture file (OIIO's
  * make_texture, as maketx does): mode OIIO_MAKE_TEXTURE, _SHADOW or
  * _LATLONG; filter names the MIP downsampling filter ("box", "gaussian",
@@ -123,6 +137,9 @@ typedef void (*OiioFreeFn)(void *);
 typedef int (*OiioWriteFloatImageFn)(const char *, int, int, int, const float *,
                                      const char *const *, const float *, const float *,
                                      const char *, const char *, char *, size_t);
+typedef int (*OiioCompareImagesFn)(const char *, const char *, double, OiioCompare *, char *,
+                                   size_t);
+typedef int (*OiioWriteDifferenceFn)(const char *, const char *, const char *, char *, size_t);
 typedef int (*OiioMakeTextureFn)(int, const char *, const char *, const char *, const char *,
                                  const char *, char *, size_t);
 typedef void *(*OiioTexNewFn)(char *, size_t);
@@ -138,6 +155,8 @@ typedef int (*OiioCheckFileFn)(const char *, char *, size_t);
 #define OIIO_BRIDGE_READ_IMAGE "oiio_read_image"
 #define OIIO_BRIDGE_FREE "oiio_free"
 #define OIIO_BRIDGE_WRITE_FLOAT_IMAGE "oiio_write_float_image"
+#define OIIO_BRIDGE_COMPARE_IMAGES "oiio_compare_images"
+#define OIIO_BRIDGE_WRITE_DIFFERENCE "oiio_write_difference"
 #define OIIO_BRIDGE_MAKE_TEXTURE "oiio_make_texture"
 #define OIIO_BRIDGE_TEX_NEW "oiio_tex_new"
 #define OIIO_BRIDGE_TEX_FREE "oiio_tex_free"
