@@ -1,13 +1,26 @@
 /* film.h: the rendered image and the statistics of a render.
  *
  * A Film holds the filtered pixels, 4 floats (r, g, b, a) per pixel, row 0 at
- * the top of the image. reyes.c fills it; display.c writes it. */
+ * the top of the image. reyes.c fills it; display.c writes it. A watcher
+ * (FilmWatch: rendrib's progress bar) is told of each bucket as it lands. */
 #ifndef RENDER_FILM_H
 #define RENDER_FILM_H
 
 #include <stdint.h>
 
+struct Film;
+
+/* Called by reyes_render as each bucket's pixels land in the film, from the
+ * worker thread that filtered them (concurrently: the callee serialises):
+ * done of total buckets (those inside the crop window), the bucket's pixels
+ * [x0, x1) x [y0, y1), and the seconds it took. */
 typedef struct {
+    void (*bucket)(void *user, const struct Film *f, int x0, int y0, int x1, int y1, int done,
+                   int total, double seconds);
+    void *user;
+} FilmWatch;
+
+typedef struct Film {
     int width, height;
     float *rgba;             /* width * height * 4 */
     float *z;                /* width * height: the nearest opaque camera-space
@@ -19,6 +32,7 @@ typedef struct {
     int have_view;           /* the two matrices below are set (reyes.c) */
     float world_to_camera[16], world_to_screen[16]; /* row vectors; screen maps the
                                 image to [-1,1]^2 (a shadow map's matrices) */
+    FilmWatch watch;         /* set by the caller after film_init; kept by reyes_render */
 } Film;
 
 /* 0, or -1 (nothing held) when the size is bad or does not fit in memory. */

@@ -1,7 +1,7 @@
 /* main.c: the rendrib command line.
  *
- *   rendrib [--stats] [-t threads] [--searchpath dir] [--runaway N] [--max-input BYTES]
- *           file.rib...
+ *   rendrib [--stats] [--progress] [-t threads] [--searchpath dir] [--runaway N]
+ *           [--max-input BYTES] file.rib...
  *
  * A file may be gzip-compressed, in RISpec's binary encoding, or "-" (the
  * standard input).
@@ -10,7 +10,9 @@
  * only when some shader traces, renders it with REYES into a Film, and
  * writes the Displays. One progress line per frame goes to stderr, and
  * --stats adds the counters, the globals diced for each set of shaders and
- * the time per stage. The exit status is 1
+ * the time per stage; --progress (or Option "statistics" "progress" [1])
+ * reports the buckets done while a frame renders (render/progress.h: a
+ * bar on a terminal, plain lines elsewhere). The exit status is 1
  * when any file had errors or any image failed to render or write.
  * --runaway N sets the work one shader run may do before it is stopped as
  * a runaway loop (Option "limits" "runaway", which it overrides).
@@ -21,6 +23,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
+#include "progress.h"
 #include "rib.h"
 #include "reyes.h"
 #include "trace.h"
@@ -29,6 +33,7 @@
 typedef struct {
     const char *file;
     int stats;
+    int progress;         /* --progress */
     int failed;
     int frames;
     uint64_t runaway;     /* --runaway, or 0 */
@@ -136,10 +141,19 @@ static void render_world(Scene *scene, void *user)
         ok = 0;
     }
     int rendered = ok;
+    Progress progress;
+    int report = ok && (rr->progress || o->progress);
+    if (report) {
+        progress_begin(&progress, stderr, isatty(fileno(stderr)), rr->file);
+        film.watch.bucket = progress_bucket;
+        film.watch.user = &progress;
+    }
     if (ok && reyes_render(scene, ts, &film, &st) < 0) {
         fprintf(stderr, "rendrib: %s: error: rendering failed\n", rr->file);
         ok = rendered = 0;
     }
+    if (report)
+        progress_end(&progress);
     if (ok && st.shader_errors) {
         fprintf(stderr, "rendrib: %s: error: shaders reported %llu runtime error%s\n", rr->file,
                 (unsigned long long)st.shader_errors, st.shader_errors == 1 ? "" : "s");
@@ -173,10 +187,11 @@ static void render_world(Scene *scene, void *user)
 
 static void usage(FILE *out)
 {
-    fprintf(out, "usage: rendrib [--stats] [-t threads] [--searchpath dir] [--runaway N]\n"
+    fprintf(out, "usage: rendrib [--stats] [--progress] [-t threads] [--searchpath dir] [--runaway N]\n"
                  "               [--max-input BYTES] file.rib...\n"
                  "  (a file may be gzip-compressed or binary RIB; - reads the standard input)\n"
                  "  --stats            print counters and time per stage (stderr)\n"
+                 "  --progress         report the buckets done while rendering (stderr)\n"
                  "  -t N               render with N threads (default: all cores)\n"
                  "  --searchpath DIR   look for shaders in DIR before the defaults\n"
                  "  --runaway N        stop a shader run after N units of work (each\n"
@@ -187,7 +202,7 @@ static void usage(FILE *out)
 
 int main(int argc, char **argv)
 {
-    int stats = 0, threads = 0, nfiles = 0;
+    int stats = 0, progress = 0, threads = 0, nfiles = 0;
     uint64_t runaway = 0, max_input = 0;
     const char *searchpath = NULL;
     const char **files = calloc((size_t)argc, sizeof *files);
@@ -197,6 +212,8 @@ int main(int argc, char **argv)
         const char *a = argv[i];
         if (strcmp(a, "--stats") == 0) {
             stats = 1;
+        } else if (strcmp(a, "--progress") == 0) {
+            progress = 1;
         } else if (strcmp(a, "-t") == 0 || strcmp(a, "--threads") == 0) {
             char *end = NULL;
             long n = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : -1;
@@ -249,6 +266,7 @@ int main(int argc, char **argv)
         memset(&rr, 0, sizeof rr);
         rr.file = files[f];
         rr.stats = stats;
+        rr.progress = progress;
         rr.runaway = runaway;
         rr.parse_start = now_seconds();
         display_init(&rr.display, stderr);

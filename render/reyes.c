@@ -81,6 +81,8 @@ typedef struct {
                                  -1 - i for pieces.data[i] */
     SL_BUF(PrimPiece) pieces; /* primitives crossing the eye plane, split once (bin_prims) */
     atomic_int next;
+    atomic_int done;          /* buckets finished, for the film's watcher */
+    int nshown;               /* buckets inside the crop window */
     ShadeShared shared;
     const TraceScene *trace;
     GridCache cache;
@@ -757,6 +759,13 @@ static void render_group(Worker *w, int gi, const float reg[4])
     }
 }
 
+/* Whether a bucket's pixels pix[4] meet the crop window. */
+static int bucket_shown(const Reyes *R, const int pix[4])
+{
+    return !(pix[2] <= R->crop[0] || pix[0] > R->crop[2] || pix[3] <= R->crop[1] ||
+             pix[1] > R->crop[3]);
+}
+
 static void render_bucket(Worker *w, int b)
 {
     Reyes *R = w->R;
@@ -764,8 +773,9 @@ static void render_bucket(Worker *w, int b)
     int m = R->margin, pix[4];
     float reg[4];
     bucket_region(R, b, reg, pix);
-    if (pix[2] <= R->crop[0] || pix[0] > R->crop[2] || pix[3] <= R->crop[1] || pix[1] > R->crop[3])
+    if (!bucket_shown(R, pix))
         return;              /* outside the CropWindow: never written */
+    double tb = now();
     sl_arena_reset(&w->bucket_arena);
     w->hb.naov = w->R->scene->opt.aovs.len;
     hider_begin(&w->hb, &w->bucket_arena, pix[0] - m, pix[1] - m, pix[2] - pix[0] + 2 * m,
@@ -780,7 +790,12 @@ static void render_bucket(Worker *w, int b)
     double t0 = now();
     w->st.nonfinite_pixels += hider_filter(&w->hb, &w->bucket_arena, sc->opt.filter, R->fw,
                                            pix[0], pix[1], pix[2], pix[3], R->film);
-    w->st.t_filter += now() - t0;
+    double t1 = now();
+    w->st.t_filter += t1 - t0;
+    const FilmWatch *fw = &R->film->watch;
+    if (fw->bucket)
+        fw->bucket(fw->user, R->film, pix[0], pix[1], pix[2], pix[3],
+                   atomic_fetch_add(&R->done, 1) + 1, R->nshown, t1 - tb);
 }
 
 static void *worker_main(void *arg)
@@ -843,8 +858,10 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     R.film = film;
     cam_init(&R.cam, o);
     if (!(film->rgba && film->width == R.cam.xres && film->height == R.cam.yres)) {
+        FilmWatch watch = film->watch;
         if (film_init(film, R.cam.xres, R.cam.yres) != 0)
             return -1;
+        film->watch = watch;
     } else {
         memset(film->rgba, 0, (size_t)film->width * (size_t)film->height * 4 * sizeof(float));
         for (size_t i = 0; film->z && i < (size_t)film->width * (size_t)film->height; i++)
@@ -879,6 +896,13 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     R.margin = filter_margin(R.fw);
     options_crop_rect(o, R.crop);
     atomic_init(&R.next, 0);
+    atomic_init(&R.done, 0);
+    for (int b = 0; b < R.nbuckets; b++) {
+        int pix[4];
+        float reg[4];
+        bucket_region(&R, b, reg, pix);
+        R.nshown += bucket_shown(&R, pix);
+    }
     shade_shared_init(&R.shared);
     if (film->naov) {
         size_t n = (size_t)film->width * (size_t)film->height * (size_t)film->naov * 3;

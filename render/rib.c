@@ -670,6 +670,7 @@ static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
 /* Option "searchpath" "shader" s | "limits" "bucketsize" [w h] | "limits" "runaway" [n] |
  *        "limits" "inputsize" [bytes] |
  *        "render" "threads" n | "render" "facegrids" 0|1 | "trace" "maxdepth" n |
+ *        "statistics" "progress" 0|1 |
  *        "shading" "specularmodel" "renderers"|"rispec" */
 static void req_option(Rib *r, const RibArgs *a, int variant)
 {
@@ -710,6 +711,9 @@ static void req_option(Rib *r, const RibArgs *a, int variant)
                 else
                     rib_error(r, p->line, "inputsize %g out of range 1..1e15", v[0]);
             }
+        } else if (strcmp(group, "statistics") == 0 && strcmp(p->name, "progress") == 0) {
+            if (rib_param_floats(r, p, v, 1) == 0)
+                o->progress = v[0] != 0;
         } else if (strcmp(group, "trace") == 0 && strcmp(p->name, "maxdepth") == 0) {
             if (rib_param_floats(r, p, v, 1) == 0) {
                 float d = v[0] > SHADE_DEPTH_LIMIT ? SHADE_DEPTH_LIMIT : v[0] >= 0 ? v[0] : 0;

@@ -100,6 +100,8 @@ typedef struct {
     uint64_t max_input;      /* Option "limits" "inputsize": the bytes a RIB file, an
                                 archive or a program's output may have; 0: the
                                 command line's or RIB_DEFAULT_MAX_INPUT */
+    int progress;            /* Option "statistics" "progress" 1: rendrib reports the
+                                buckets done as it renders (render/progress.h) */
     char *shader_path;       /* Option "searchpath" "shader", ':' separated; may be NULL */
     SL_BUF(DisplaySpec) displays;
     SL_BUF(const char *) aovs;  /* arbitrary output variables the displays name
