@@ -8,6 +8,7 @@
 #   make asan     the same tests under AddressSanitizer + UBSan (build-asan/, -O1)
 #   make ci       the tests built with -Werror (build-ci/), then `make asan`
 #                 and `make fuzz-smoke`
+#   make tsan     the examples that read no texture under ThreadSanitizer
 #   make fuzz     libFuzzer targets (build-fuzz/fuzz/, clang); fuzz-smoke runs
 #                 each for a fixed number of inputs (fuzz/README.md)
 #   make golden-update [NAME=golden_ao]   re-render the golden references, or
@@ -191,6 +192,17 @@ ci:
 	$(MAKE) asan
 	$(MAKE) fuzz-smoke
 
+# ThreadSanitizer (build-tsan/) over the examples that read no texture map,
+# two threads each: any report fails it (README, "Threads and sanitizers",
+# says why scenes with textures are not in it).
+TSAN_EXAMPLES = ao/ao.rib arealight/arealight.rib classic/classic.rib
+.PHONY: tsan
+tsan:
+	$(MAKE) BUILD=build-tsan OPT=-O1 SAN=-fsanitize=thread all
+	@for f in $(TSAN_EXAMPLES); do \
+	    (cd examples/$$(dirname $$f) && TSAN_OPTIONS=halt_on_error=1 \
+	        ../../build-tsan/bin/rendrib -t 2 $$(basename $$f)) || exit 1; done
+
 # Fuzzing (fuzz/README.md): the compiler, the .slo loader with the VM and
 # the RIB reader with a tiny render, built with clang's libFuzzer, ASan and
 # UBSan in build-fuzz/ (clang comes from Debian: tools/install-deps.sh
@@ -273,6 +285,6 @@ compat: all
 	bash tools/compat.sh $(if $(COMPAT_OUT),-o $(COMPAT_OUT)) $(CORPUS)
 
 clean:
-	rm -rf build build-asan build-ci build-fuzz bin
+	rm -rf build build-asan build-ci build-fuzz build-tsan bin
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
