@@ -126,7 +126,7 @@ $(SLTELL): $(call obj,tools/sltell.c) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 
 $(RENDRIB): $(call obj,render/main.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 	@mkdir -p $(@D)
-	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) -lmicrohttpd $(LDLIBS_ALL)
 
 $(BIN_DIR)/%: $(call obj,tools/%.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 	@mkdir -p $(@D)

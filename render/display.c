@@ -660,9 +660,11 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         file.name = sl_malloc(len);
         snprintf(file.name, len, "%s.tif", spec->name);
         file.type = (char *)"tiff";
-        display_msg(d, spec->name, "warning", "no viewer for display type '%s': the image is "
-                    "written to '%s'", spec->type, file.name);
-        d->nwarnings++;
+        if (!d->viewer_served) {
+            display_msg(d, spec->name, "warning", "no viewer for display type '%s': the image is "
+                        "written to '%s'", spec->type, file.name);
+            d->nwarnings++;
+        }
         int rc = display_write(d, &file, film);
         sl_free(file.name);
         return rc;

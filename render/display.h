@@ -40,6 +40,9 @@ typedef struct {
     OiioFreeFn free_image;
     OiioWriteFloatImageFn write_float; /* depth ("z") displays */
     int nwarnings, nerrors;
+    int viewer_served;        /* framebuffer displays are served as a web page
+                                 (render/webfb.h): their file is written without
+                                 the warning that there is no viewer */
 } DisplayCtx;
 
 typedef enum {

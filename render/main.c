@@ -12,7 +12,9 @@
  * --stats adds the counters, the globals diced for each set of shaders and
  * the time per stage; --progress (or Option "statistics" "progress" [1])
  * reports the buckets done while a frame renders (render/progress.h: a
- * bar on a terminal, plain lines elsewhere). The exit status is 1
+ * bar on a terminal, plain lines elsewhere). A Display of type
+ * "framebuffer" is served as a web page on localhost (render/webfb.h),
+ * its URL printed when the first such frame starts. The exit status is 1
  * when any file had errors or any image failed to render or write.
  * --runaway N sets the work one shader run may do before it is stopped as
  * a runaway loop (Option "limits" "runaway", which it overrides).
@@ -26,9 +28,24 @@
 #include <unistd.h>
 #include "progress.h"
 #include "rib.h"
+#include "webfb.h"
 #include "reyes.h"
 #include "trace.h"
 #include "display.h"
+
+/* The framebuffer page of the whole run (render/webfb.h), started at the
+ * first frame with a framebuffer display. */
+typedef struct {
+    WebFb *fb;
+    int failed;          /* could not start: framebuffer displays are written to files */
+    double wait;         /* the last frame's Option "framebuffer" "wait" */
+} Viewer;
+
+/* Who watches the buckets of a frame land: the progress report, the page. */
+typedef struct {
+    Progress *progress;
+    WebFb *fb;
+} Watchers;
 
 typedef struct {
     const char *file;
@@ -37,6 +54,7 @@ typedef struct {
     int failed;
     int frames;
     uint64_t runaway;     /* --runaway, or 0 */
+    Viewer *viewer;
     double parse_start;   /* when parsing of this file (or the last frame) began */
     DisplayCtx display;
 } Rendrib;
@@ -91,6 +109,46 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             st->t_shade, st->t_trace, st->t_texture, st->t_hide, st->t_filter, st->t_output, st->t_total);
 }
 
+static void watch_bucket(void *user, const Film *f, int x0, int y0, int x1, int y1, int done,
+                         int total, double seconds)
+{
+    Watchers *w = user;
+    if (w->progress)
+        progress_bucket(w->progress, f, x0, y0, x1, y1, done, total, seconds);
+    if (w->fb)
+        webfb_bucket(w->fb, f, x0, y0, x1, y1, done, total, seconds);
+}
+
+/* The page of the run when the scene has a framebuffer display (started at
+ * the first; NULL when it cannot start, with a warning). */
+static WebFb *frame_viewer(Rendrib *rr, const Options *o, int width, int height)
+{
+    Viewer *v = rr->viewer;
+    const char *name = NULL;
+    for (int i = 0; i < o->displays.len && !name; i++)
+        if (display_driver(o->displays.data[i].type) == DRIVER_VIEWER)
+            name = o->displays.data[i].name;
+    if (!name || v->failed)
+        return NULL;
+    v->wait = o->fb_wait;
+    if (!v->fb) {
+        char err[256];
+        v->fb = webfb_start(o->fb_port, err, sizeof err);
+        if (!v->fb) {
+            fprintf(stderr, "rendrib: %s: warning: framebuffer display '%s': %s (written to a "
+                    "file instead)\n", rr->file, name, err);
+            v->failed = 1;
+            return NULL;
+        }
+        fprintf(stderr, "rendrib: framebuffer: http://127.0.0.1:%d/\n", webfb_port(v->fb));
+        if (o->fb_wait > 0 && !webfb_wait_page(v->fb, o->fb_wait))
+            fprintf(stderr, "rendrib: %s: no page opened in %g s: rendering\n", rr->file,
+                    o->fb_wait);
+    }
+    webfb_frame(v->fb, name[0] == '+' ? name + 1 : name, width, height);
+    return v->fb;
+}
+
 /* Called by the RIB reader at each WorldEnd with the complete scene. */
 static void render_world(Scene *scene, void *user)
 {
@@ -143,10 +201,13 @@ static void render_world(Scene *scene, void *user)
     int rendered = ok;
     Progress progress;
     int report = ok && (rr->progress || o->progress);
-    if (report) {
+    Watchers watchers = {report ? &progress : NULL, ok ? frame_viewer(rr, o, film.width, film.height) : NULL};
+    rr->display.viewer_served = watchers.fb != NULL;
+    if (report)
         progress_begin(&progress, stderr, isatty(fileno(stderr)), rr->file);
-        film.watch.bucket = progress_bucket;
-        film.watch.user = &progress;
+    if (watchers.progress || watchers.fb) {
+        film.watch.bucket = watch_bucket;
+        film.watch.user = &watchers;
     }
     if (ok && reyes_render(scene, ts, &film, &st) < 0) {
         fprintf(stderr, "rendrib: %s: error: rendering failed\n", rr->file);
@@ -154,6 +215,8 @@ static void render_world(Scene *scene, void *user)
     }
     if (report)
         progress_end(&progress);
+    if (rendered && watchers.fb)
+        webfb_final(watchers.fb, &film);
     if (ok && st.shader_errors) {
         fprintf(stderr, "rendrib: %s: error: shaders reported %llu runtime error%s\n", rr->file,
                 (unsigned long long)st.shader_errors, st.shader_errors == 1 ? "" : "s");
@@ -261,12 +324,14 @@ int main(int argc, char **argv)
     }
 
     int status = 0;
+    Viewer viewer = {0};
     for (int f = 0; f < nfiles; f++) {
         Rendrib rr;
         memset(&rr, 0, sizeof rr);
         rr.file = files[f];
         rr.stats = stats;
         rr.progress = progress;
+        rr.viewer = &viewer;
         rr.runaway = runaway;
         rr.parse_start = now_seconds();
         display_init(&rr.display, stderr);
@@ -290,6 +355,11 @@ int main(int argc, char **argv)
             status = 1;
         scene_free(&scene);
         display_close(&rr.display);
+    }
+    if (viewer.fb) {
+        if (viewer.wait > 0 && !webfb_wait_viewer(viewer.fb, viewer.wait))
+            fprintf(stderr, "rendrib: no page received the last frame in %g s\n", viewer.wait);
+        webfb_stop(viewer.fb);
     }
     free(files);
     return status;

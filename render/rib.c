@@ -670,7 +670,7 @@ static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
 /* Option "searchpath" "shader" s | "limits" "bucketsize" [w h] | "limits" "runaway" [n] |
  *        "limits" "inputsize" [bytes] |
  *        "render" "threads" n | "render" "facegrids" 0|1 | "trace" "maxdepth" n |
- *        "statistics" "progress" 0|1 |
+ *        "statistics" "progress" 0|1 | "framebuffer" "port" n | "framebuffer" "wait" s |
  *        "shading" "specularmodel" "renderers"|"rispec" */
 static void req_option(Rib *r, const RibArgs *a, int variant)
 {
@@ -714,6 +714,18 @@ static void req_option(Rib *r, const RibArgs *a, int variant)
         } else if (strcmp(group, "statistics") == 0 && strcmp(p->name, "progress") == 0) {
             if (rib_param_floats(r, p, v, 1) == 0)
                 o->progress = v[0] != 0;
+        } else if (strcmp(group, "framebuffer") == 0 &&
+                   (strcmp(p->name, "port") == 0 || strcmp(p->name, "wait") == 0)) {
+            int port = p->name[0] == 'p';
+            if (rib_param_floats(r, p, v, 1) == 0) {
+                if (port && v[0] >= 0 && v[0] <= 65535 && v[0] == floorf(v[0]))
+                    o->fb_port = (int)v[0];
+                else if (!port && v[0] >= 0 && v[0] <= 3600)
+                    o->fb_wait = v[0];
+                else
+                    rib_error(r, p->line, "framebuffer %s %g out of range %s", p->name, v[0],
+                              port ? "0..65535" : "0..3600 seconds");
+            }
         } else if (strcmp(group, "trace") == 0 && strcmp(p->name, "maxdepth") == 0) {
             if (rib_param_floats(r, p, v, 1) == 0) {
                 float d = v[0] > SHADE_DEPTH_LIMIT ? SHADE_DEPTH_LIMIT : v[0] >= 0 ? v[0] : 0;

@@ -102,6 +102,11 @@ typedef struct {
                                 command line's or RIB_DEFAULT_MAX_INPUT */
     int progress;            /* Option "statistics" "progress" 1: rendrib reports the
                                 buckets done as it renders (render/progress.h) */
+    int fb_port;             /* Option "framebuffer" "port": where a framebuffer display
+                                is served (render/webfb.h); 0: a free port */
+    float fb_wait;           /* Option "framebuffer" "wait": seconds rendrib waits for a
+                                page before the first frame and for the last one to
+                                reach a page (default 0) */
     char *shader_path;       /* Option "searchpath" "shader", ':' separated; may be NULL */
     SL_BUF(DisplaySpec) displays;
     SL_BUF(const char *) aovs;  /* arbitrary output variables the displays name

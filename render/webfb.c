@@ -1,0 +1,352 @@
+/* webfb.c: the framebuffer display served as a web page (webfb.h), over
+ * libmicrohttpd with a thread per connection.
+ *
+ * The frame's events are kept, in order, as the text of their server-sent
+ * event; each page's stream (a Stream) is a cursor into that list, so a
+ * page that connects late replays the frame from its start, and a new
+ * frame (a new generation) sends every page back to the start of the new
+ * list. A stream's reader blocks on the condition variable until there is
+ * more to send, sending a comment line every few seconds to keep the
+ * connection alive; stopping wakes every reader to end its stream. /done
+ * blocks the same way until a page has the frame's final image. */
+#include <arpa/inet.h>
+#include <errno.h>
+#include <microhttpd.h>
+#include <netinet/in.h>
+#include <pthread.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "../base/base.h"
+#include "webfb.h"
+
+typedef struct {
+    char *text;
+    size_t len;
+    int final;
+} Event;
+
+struct WebFb {
+    struct MHD_Daemon *daemon;
+    int port;
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
+    SL_BUF(Event) events;
+    int gen;          /* frames begun */
+    int width, height;
+    int pages;        /* streams opened */
+    int done;         /* buckets of this frame sent */
+    int final_seen;   /* pages that have received this frame's final image */
+    int stopping;
+};
+
+typedef struct {
+    WebFb *w;
+    int gen, idx;
+    size_t off;
+} Stream;
+
+typedef SL_BUF(char) Text;
+
+static void text_printf(Text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void text_printf(Text *t, const char *fmt, ...)
+{
+    char buf[512];
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    for (int i = 0; i < n && i < (int)sizeof buf - 1; i++)
+        SL_PUSH(*t, buf[i]);
+}
+
+/* base64 of the rectangle's float32 RGBA (little-endian, as x86 and ARM store it) */
+static void text_pixels(Text *t, const Film *f, int x0, int y0, int x1, int y1)
+{
+    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    unsigned char group[3];
+    int k = 0;
+    for (int y = y0; y < y1; y++) {
+        const unsigned char *row = (const unsigned char *)(f->rgba + ((size_t)y * f->width + x0) * 4);
+        size_t n = (size_t)(x1 - x0) * 4 * sizeof(float);
+        for (size_t i = 0; i < n; i++) {
+            group[k++] = row[i];
+            if (k < 3)
+                continue;
+            SL_PUSH(*t, digits[group[0] >> 2]);
+            SL_PUSH(*t, digits[(group[0] & 3) << 4 | group[1] >> 4]);
+            SL_PUSH(*t, digits[(group[1] & 15) << 2 | group[2] >> 6]);
+            SL_PUSH(*t, digits[group[2] & 63]);
+            k = 0;
+        }
+    }
+    if (k) {
+        if (k == 1)
+            group[1] = 0;
+        SL_PUSH(*t, digits[group[0] >> 2]);
+        SL_PUSH(*t, digits[(group[0] & 3) << 4 | group[1] >> 4]);
+        SL_PUSH(*t, k == 2 ? digits[(group[1] & 15) << 2] : '=');
+        SL_PUSH(*t, '=');
+    }
+}
+
+/* Appends an event (taking the text) and wakes the streams; the lock is held. */
+static void push_locked(WebFb *w, Text *t, int final)
+{
+    Event e = {t->data, (size_t)t->len, final};
+    SL_PUSH(w->events, e);
+    pthread_cond_broadcast(&w->changed);
+}
+
+static void push_event(WebFb *w, Text *t, int final)
+{
+    pthread_mutex_lock(&w->lock);
+    push_locked(w, t, final);
+    pthread_mutex_unlock(&w->lock);
+}
+
+static void clear_events(WebFb *w)
+{
+    for (int i = 0; i < w->events.len; i++)
+        sl_free(w->events.data[i].text);
+    w->events.len = 0;
+}
+
+static ssize_t stream_read(void *cls, uint64_t pos, char *buf, size_t max)
+{
+    Stream *s = cls;
+    WebFb *w = s->w;
+    pthread_mutex_lock(&w->lock);
+    for (;;) {
+        if (w->stopping) {
+            pthread_mutex_unlock(&w->lock);
+            return MHD_CONTENT_READER_END_OF_STREAM;
+        }
+        if (s->gen != w->gen) {
+            s->gen = w->gen;
+            s->idx = 0;
+            s->off = 0;
+        }
+        if (s->idx < w->events.len)
+            break;
+        struct timespec until;
+        clock_gettime(CLOCK_REALTIME, &until);
+        until.tv_sec += 5;
+        if (pthread_cond_timedwait(&w->changed, &w->lock, &until) == ETIMEDOUT) {
+            pthread_mutex_unlock(&w->lock);
+            static const char keepalive[] = ": waiting\n\n";
+            size_t n = sizeof keepalive - 1 < max ? sizeof keepalive - 1 : max;
+            memcpy(buf, keepalive, n);
+            return (ssize_t)n;
+        }
+    }
+    const Event *e = &w->events.data[s->idx];
+    size_t n = e->len - s->off < max ? e->len - s->off : max;
+    memcpy(buf, e->text + s->off, n);
+    s->off += n;
+    if (s->off == e->len) {
+        if (e->final) {
+            w->final_seen++;
+            pthread_cond_broadcast(&w->changed);
+        }
+        s->idx++;
+        s->off = 0;
+    }
+    pthread_mutex_unlock(&w->lock);
+    return (ssize_t)n;
+}
+
+static void stream_free(void *cls) { sl_free(cls); }
+
+static const char done_image[] = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1\" height=\"1\"/>";
+
+/* /done: the image, once a page has received the final image of the frame
+ * in progress (or the server stops). */
+static ssize_t done_read(void *cls, uint64_t pos, char *buf, size_t max)
+{
+    WebFb *w = cls;
+    pthread_mutex_lock(&w->lock);
+    while (!w->final_seen && !w->stopping)
+        pthread_cond_wait(&w->changed, &w->lock);
+    pthread_mutex_unlock(&w->lock);
+    size_t len = sizeof done_image - 1;
+    if (pos >= len)
+        return MHD_CONTENT_READER_END_OF_STREAM;
+    size_t n = len - (size_t)pos < max ? len - (size_t)pos : max;
+    memcpy(buf, done_image + pos, n);
+    return (ssize_t)n;
+}
+
+static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *url,
+                              const char *method, const char *version, const char *upload,
+                              size_t *upload_size, void **state)
+{
+    WebFb *w = cls;
+    struct MHD_Response *r;
+    unsigned status = MHD_HTTP_OK;
+    if (strcmp(method, "GET") != 0) {
+        static const char msg[] = "only GET\n";
+        r = MHD_create_response_from_buffer(sizeof msg - 1, (void *)msg, MHD_RESPMEM_PERSISTENT);
+        status = MHD_HTTP_METHOD_NOT_ALLOWED;
+    } else if (strcmp(url, "/") == 0) {
+        r = MHD_create_response_from_buffer(strlen(webfb_page), (void *)webfb_page,
+                                            MHD_RESPMEM_PERSISTENT);
+        MHD_add_response_header(r, "Content-Type", "text/html; charset=utf-8");
+    } else if (strcmp(url, "/events") == 0) {
+        Stream *s = sl_calloc(1, sizeof *s);
+        s->w = w;
+        s->gen = -1;
+        pthread_mutex_lock(&w->lock);
+        w->pages++;
+        pthread_cond_broadcast(&w->changed);
+        pthread_mutex_unlock(&w->lock);
+        r = MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 64 * 1024, stream_read, s,
+                                              stream_free);
+        MHD_add_response_header(r, "Content-Type", "text/event-stream");
+        MHD_add_response_header(r, "Cache-Control", "no-cache");
+    } else if (strcmp(url, "/done") == 0) {
+        r = MHD_create_response_from_callback(sizeof done_image - 1, 1024, done_read, w, NULL);
+        MHD_add_response_header(r, "Content-Type", "image/svg+xml");
+        MHD_add_response_header(r, "Cache-Control", "no-cache");
+    } else {
+        static const char msg[] = "not found\n";
+        r = MHD_create_response_from_buffer(sizeof msg - 1, (void *)msg, MHD_RESPMEM_PERSISTENT);
+        status = MHD_HTTP_NOT_FOUND;
+    }
+    if (!r)
+        return MHD_NO;
+    enum MHD_Result ok = MHD_queue_response(c, status, r);
+    MHD_destroy_response(r);
+    return ok;
+}
+
+WebFb *webfb_start(int port, char *err, size_t errlen)
+{
+    if (port < 0 || port > 65535) {
+        snprintf(err, errlen, "port %d is not one from 0 to 65535", port);
+        return NULL;
+    }
+    WebFb *w = sl_calloc(1, sizeof *w);
+    pthread_mutex_init(&w->lock, NULL);
+    pthread_cond_init(&w->changed, NULL);
+    w->gen = 0;
+    struct sockaddr_in addr;
+    memset(&addr, 0, sizeof addr);
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons((uint16_t)port);
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    w->daemon = MHD_start_daemon(MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD,
+                                 (uint16_t)port, NULL, NULL, answer, w, MHD_OPTION_SOCK_ADDR, &addr,
+                                 MHD_OPTION_END);
+    if (!w->daemon) {
+        snprintf(err, errlen, "cannot serve on 127.0.0.1:%d: %s", port,
+                 errno ? strerror(errno) : "libmicrohttpd refused");
+        pthread_mutex_destroy(&w->lock);
+        pthread_cond_destroy(&w->changed);
+        sl_free(w);
+        return NULL;
+    }
+    const union MHD_DaemonInfo *info = MHD_get_daemon_info(w->daemon, MHD_DAEMON_INFO_BIND_PORT);
+    w->port = info ? info->port : port;
+    return w;
+}
+
+int webfb_port(const WebFb *w) { return w->port; }
+
+/* name as a JSON string: quotes, backslashes and control characters escaped */
+static void text_json_string(Text *t, const char *s)
+{
+    SL_PUSH(*t, '"');
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            text_printf(t, "\\%c", c);
+        else if (c < 0x20)
+            text_printf(t, "\\u%04x", c);
+        else
+            SL_PUSH(*t, (char)c);
+    }
+    SL_PUSH(*t, '"');
+}
+
+void webfb_frame(WebFb *w, const char *name, int width, int height)
+{
+    Text t = {0};
+    text_printf(&t, "event: frame\ndata: {\"name\": ");
+    text_json_string(&t, name);
+    text_printf(&t, ", \"width\": %d, \"height\": %d}\n\n", width, height);
+    pthread_mutex_lock(&w->lock);
+    clear_events(w);
+    w->gen++;
+    w->width = width;
+    w->height = height;
+    w->final_seen = 0;
+    w->done = 0;
+    pthread_mutex_unlock(&w->lock);
+    push_event(w, &t, 0);
+}
+
+void webfb_bucket(void *user, const Film *f, int x0, int y0, int x1, int y1, int done, int total,
+                  double seconds)
+{
+    WebFb *w = user;
+    Text px = {0}, t = {0};
+    text_pixels(&px, f, x0, y0, x1, y1);
+    pthread_mutex_lock(&w->lock);
+    text_printf(&t, "event: bucket\ndata: {\"x0\": %d, \"y0\": %d, \"x1\": %d, \"y1\": %d, "
+                "\"done\": %d, \"total\": %d, \"seconds\": %.6f, \"px\": \"", x0, y0, x1, y1,
+                ++w->done, total, seconds);
+    for (int i = 0; i < px.len; i++)
+        SL_PUSH(t, px.data[i]);
+    text_printf(&t, "\"}\n\n");
+    push_locked(w, &t, 0);
+    pthread_mutex_unlock(&w->lock);
+    SL_BUF_FREE(px);
+}
+
+void webfb_final(WebFb *w, const Film *f)
+{
+    Text t = {0};
+    text_printf(&t, "event: final\ndata: {\"px\": \"");
+    text_pixels(&t, f, 0, 0, f->width, f->height);
+    text_printf(&t, "\"}\n\n");
+    push_event(w, &t, 1);
+}
+
+/* Waits up to seconds for *count to be positive. */
+static int wait_for(WebFb *w, const int *count, double seconds)
+{
+    struct timespec until;
+    clock_gettime(CLOCK_REALTIME, &until);
+    long long ns = (long long)until.tv_nsec + (long long)((seconds - (long long)seconds) * 1e9);
+    until.tv_sec += (time_t)seconds + (time_t)(ns / 1000000000);
+    until.tv_nsec = (long)(ns % 1000000000);
+    pthread_mutex_lock(&w->lock);
+    while (*count <= 0 && pthread_cond_timedwait(&w->changed, &w->lock, &until) != ETIMEDOUT)
+        ;
+    int seen = *count > 0;
+    pthread_mutex_unlock(&w->lock);
+    return seen;
+}
+
+int webfb_wait_page(WebFb *w, double seconds) { return wait_for(w, &w->pages, seconds); }
+
+int webfb_wait_viewer(WebFb *w, double seconds) { return wait_for(w, &w->final_seen, seconds); }
+
+void webfb_stop(WebFb *w)
+{
+    if (!w)
+        return;
+    pthread_mutex_lock(&w->lock);
+    w->stopping = 1;
+    pthread_cond_broadcast(&w->changed);
+    pthread_mutex_unlock(&w->lock);
+    MHD_stop_daemon(w->daemon);
+    clear_events(w);
+    SL_BUF_FREE(w->events);
+    pthread_mutex_destroy(&w->lock);
+    pthread_cond_destroy(&w->changed);
+    sl_free(w);
+}
