@@ -4,9 +4,10 @@
 # time, where that time went (rendrib --stats, summed over the figure's
 # renders) and the RIB, shaders and command that made it.
 #
-#   sh tools/figures.sh [--quick] [-o DIR]     (from the top of the tree, after make)
+#   sh tools/figures.sh [--quick] [-o DIR] [-l LIST]   (from the top of the tree, after make)
 #
-# BIN (default bin) names the folder of the built tools.
+# BIN (default bin) names the folder of the built tools; LIST defaults to
+# figures/figures.list.
 # Each figure renders in DIR/ID/ (default build/figures) from copies of its
 # files, with bin/ on the PATH; DIR/ID/stats holds its times, DIR/index.html
 # is the page. --quick renders every RIB at a quarter of its resolution
@@ -15,16 +16,18 @@
 set -u
 OUT=build/figures
 QUICK=0
+LIST=
 while [ $# -gt 0 ]; do
     case $1 in
         --quick) QUICK=1 ;;
         -o) OUT=$2; shift ;;
-        *) echo "usage: sh tools/figures.sh [--quick] [-o DIR]" >&2; exit 2 ;;
+        -l) LIST=$(cd "$(dirname "$2")" && pwd)/$(basename "$2"); shift ;;
+        *) echo "usage: sh tools/figures.sh [--quick] [-o DIR] [-l LIST]" >&2; exit 2 ;;
     esac
     shift
 done
 ROOT=$(pwd)
-LIST="$ROOT/figures/figures.list"
+LIST=${LIST:-$ROOT/figures/figures.list}
 BIN=${BIN:-bin}
 [ -x "$ROOT/$BIN/rendrib" ] || { echo "figures.sh: run make first (no $BIN/rendrib)" >&2; exit 2; }
 mkdir -p "$OUT" && OUT=$(cd "$OUT" && pwd)
