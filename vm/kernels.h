@@ -4,9 +4,9 @@
  *
  * The exec mask is kept as int32 lanes, 0 (off) or -1 (on), so a masked
  * store is a bitwise blend that gcc vectorises at -O2 without if-conversion.
- * VM_FOR splits a loop into a part whose trip count is a multiple of
- * VM_LANES (which the vectoriser's cheap cost model accepts) and a short
- * scalar tail. */
+ * VM_FOR splits a loop into blocks of VM_LANES (an inner loop of a known
+ * trip count, which the vectoriser's cheap cost model accepts even for
+ * reductions and stores of a broadcast value) and a short scalar tail. */
 #ifndef VM_KERNELS_H
 #define VM_KERNELS_H
 
@@ -18,7 +18,11 @@
 #define VM_FOR(i, n, ...)                                                     \
     do {                                                                      \
         int vm_n_ = (n), vm_n16_ = vm_n_ & ~(VM_LANES - 1);                   \
-        for (int i = 0; i < vm_n16_; i++) { __VA_ARGS__; }                    \
+        for (int vm_b_ = 0; vm_b_ < vm_n16_; vm_b_ += VM_LANES)               \
+            for (int vm_j_ = 0; vm_j_ < VM_LANES; vm_j_++) {                  \
+                const int i = vm_b_ + vm_j_;                                  \
+                __VA_ARGS__;                                                  \
+            }                                                                 \
         for (int i = vm_n16_; i < vm_n_; i++) { __VA_ARGS__; }                \
     } while (0)
 

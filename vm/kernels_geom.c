@@ -58,10 +58,70 @@ KERNEL_LANES(k_rotate,
     PUT(o1, i, vm_blend(i1[i], ry, ok));
     PUT(o2, i, vm_blend(i2[i], rz, ok)))
 
+/* The same over a wide call's lanes with the angle's cosine and sine
+ * given (co, si): the arithmetic in one vector loop, the libm calls
+ * outside it. Q = q*, P0 = a*, P1 = b*, result r*; k0 as above. */
+__attribute__((noinline)) static int32_t
+rotate_lanes(const float *restrict qx_, const float *restrict qy_, const float *restrict qz_,
+             const float *restrict ax_, const float *restrict ay_, const float *restrict az_,
+             const float *restrict bx_, const float *restrict by_, const float *restrict bz_,
+             const float *restrict co_, const float *restrict si_, float *restrict rx_,
+             float *restrict ry_, float *restrict rz_, const int32_t *restrict m_, float k0, int n)
+{
+    const float *i0 = VM_ALIGNED(qx_), *i1 = VM_ALIGNED(qy_), *i2 = VM_ALIGNED(qz_);
+    const float *i4 = VM_ALIGNED(ax_), *i5 = VM_ALIGNED(ay_), *i6 = VM_ALIGNED(az_);
+    const float *i7 = VM_ALIGNED(bx_), *i8 = VM_ALIGNED(by_), *i9 = VM_ALIGNED(bz_);
+    const float *cs = VM_ALIGNED(co_), *sn = VM_ALIGNED(si_);
+    float *o0 = VM_ALIGNED(rx_), *o1 = VM_ALIGNED(ry_), *o2 = VM_ALIGNED(rz_);
+    const int32_t *m = VM_ALIGNED(m_);
+    int32_t acc_ = 0;
+    VM_FOR(i, n, {
+        const int32_t on_ = m[i];
+        float ax = i7[i] - i4[i]; float ay = i8[i] - i5[i]; float az = i9[i] - i6[i];
+        float len2 = ax * ax + ay * ay + az * az;
+        float size2 = i4[i] * i4[i] + i5[i] * i5[i] + i6[i] * i6[i] +
+                      i7[i] * i7[i] + i8[i] * i8[i] + i9[i] * i9[i];
+        int32_t ok = vm_lane(len2 > 1e-24f * size2) & vm_lane(len2 > 0.0f);
+        acc_ |= ~ok & on_;
+        float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, len2, ok)), ok);
+        ax *= inv; ay *= inv; az *= inv;
+        float ox = k0 * i4[i]; float oy = k0 * i5[i]; float oz = k0 * i6[i];
+        float px = i0[i] - ox; float py = i1[i] - oy; float pz = i2[i] - oz;
+        float co = cs[i]; float si = sn[i];
+        float dt = (ax * px + ay * py + az * pz) * (1.0f - co);
+        float rx = px * co + (ay * pz - az * py) * si + ax * dt + ox;
+        float ry = py * co + (az * px - ax * pz) * si + ay * dt + oy;
+        float rz = pz * co + (ax * py - ay * px) * si + az * dt + oz;
+        PUT(o0, i, vm_blend(i0[i], rx, ok));
+        PUT(o1, i, vm_blend(i1[i], ry, ok));
+        PUT(o2, i, vm_blend(i2[i], rz, ok));
+    });
+    return acc_;
+}
+
 void k_rotate(VmCall *c)
 {
     float is_point = sl_builtins[c->row].sig[0] == 'p' ? 1.0f : 0.0f;
-    if (RUN_LANES(c, k_rotate, is_point, 0))
+    int32_t bad;
+    if (c->stride == 1 || c->nargs != 4 || c->res.ncomp != 3) {
+        bad = RUN_LANES(c, k_rotate, is_point, 0);
+    } else {
+        /* sincosf gives the bits of cosf and sinf, with one range reduction */
+        float *co = c->scratch, *si = c->scratch + c->stride;
+        const float *ang = c->args[1].p;
+        for (int i = 0; i < c->n; i++) {
+            float x = ang[i];
+            co[i] = si[i] = 0.0f;
+            if (c->mask[i] && isfinite(x))
+                sincosf(x, &si[i], &co[i]);
+        }
+        const VmSlab *q = &c->args[0], *p0 = &c->args[2], *p1 = &c->args[3];
+        bad = rotate_lanes(CMP(*q, 0), CMP(*q, 1), CMP(*q, 2), CMP(*p0, 0), CMP(*p0, 1),
+                           CMP(*p0, 2), CMP(*p1, 0), CMP(*p1, 1), CMP(*p1, 2), co, si,
+                           CMP(c->res, 0), CMP(c->res, 1), CMP(c->res, 2), c->mask, is_point,
+                           c->n);
+    }
+    if (bad)
         vm_call_warn_once(c, "rotate: axis from P0 to P1 has zero length; Q returned unchanged");
 }
 

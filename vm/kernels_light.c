@@ -125,6 +125,37 @@ static float same_cos(const float *ang, int n)
     return same ? cosf(ang[0]) : NAN;
 }
 
+/* k_illuminate's lanes when every lane has the same cone (cosine cosa):
+ * restrict, aligned slabs and 32-bit lanes, so that it vectorises. */
+__attribute__((noinline)) static void
+illuminate_lanes(const float *restrict px_, const float *restrict py_, const float *restrict pz_,
+                 const float *restrict fx_, const float *restrict fy_, const float *restrict fz_,
+                 const float *restrict xx_, const float *restrict xy_, const float *restrict xz_,
+                 const float *restrict ang_, float *restrict lx_, float *restrict ly_,
+                 float *restrict lz_, float *restrict res_, const int32_t *restrict m_, float cosa,
+                 int n)
+{
+    const float *px = VM_ALIGNED(px_), *py = VM_ALIGNED(py_), *pz = VM_ALIGNED(pz_);
+    const float *fx = VM_ALIGNED(fx_), *fy = VM_ALIGNED(fy_), *fz = VM_ALIGNED(fz_);
+    const float *xx = VM_ALIGNED(xx_), *xy = VM_ALIGNED(xy_), *xz = VM_ALIGNED(xz_);
+    const float *ang = VM_ALIGNED(ang_);
+    float *lx = VM_ALIGNED(lx_), *ly = VM_ALIGNED(ly_), *lz = VM_ALIGNED(lz_);
+    float *res = VM_ALIGNED(res_);
+    const int32_t *m = VM_ALIGNED(m_);
+    VM_FOR(i, n, {
+        float x = px[i] - fx[i], y = py[i] - fy[i], z = pz[i] - fz[i];
+        int32_t all = vm_lane(!(ang[i] < 3.14159265f)) |
+                      (vm_lane(xx[i] == 0.0f) & vm_lane(xy[i] == 0.0f) & vm_lane(xz[i] == 0.0f));
+        float d = x * xx[i] + y * xy[i] + z * xz[i];
+        float la = sqrtf((x * x + y * y + z * z) * (xx[i] * xx[i] + xy[i] * xy[i] + xz[i] * xz[i]));
+        int32_t on = m[i];
+        lx[i] = vm_blend(lx[i], x, on);
+        ly[i] = vm_blend(ly[i], y, on);
+        lz[i] = vm_blend(lz[i], z, on);
+        res[i] = vm_blend(res[i], vm_blend(0.0f, 1.0f, all | vm_lane(d >= cosa * la)), on);
+    });
+}
+
 void k_illuminate(VmCall *c)
 {
     VmSlab *a = c->args;
@@ -135,15 +166,19 @@ void k_illuminate(VmCall *c)
     const float *restrict xx = CMP(a[2], 0), *restrict xy = CMP(a[2], 1), *restrict xz = CMP(a[2], 2);
     float *restrict lx = CMP(a[4], 0), *restrict ly = CMP(a[4], 1), *restrict lz = CMP(a[4], 2);
     float cos1 = same_cos(ang, c->n);
-    KLOOP(c, i, {
-        float x = px[i] - fx[i], y = py[i] - fy[i], z = pz[i] - fz[i];
-        float ca = isnan(cos1) ? cosf(ang[i]) : cos1;
-        int all = !(ang[i] < 3.14159265f) || (xx[i] == 0.0f && xy[i] == 0.0f && xz[i] == 0.0f);
-        float d = x * xx[i] + y * xy[i] + z * xz[i];
-        float la = sqrtf((x * x + y * y + z * z) * (xx[i] * xx[i] + xy[i] * xy[i] + xz[i] * xz[i]));
-        PUT(lx, i, x); PUT(ly, i, y); PUT(lz, i, z);
-        PUT(res, i, all || d >= ca * la ? 1.0f : 0.0f);
-    });
+    if (isnan(cos1)) {
+        KLOOP(c, i, {
+            float x = px[i] - fx[i], y = py[i] - fy[i], z = pz[i] - fz[i];
+            float ca = cosf(ang[i]);
+            int all = !(ang[i] < 3.14159265f) || (xx[i] == 0.0f && xy[i] == 0.0f && xz[i] == 0.0f);
+            float d = x * xx[i] + y * xy[i] + z * xz[i];
+            float la = sqrtf((x * x + y * y + z * z) * (xx[i] * xx[i] + xy[i] * xy[i] + xz[i] * xz[i]));
+            PUT(lx, i, x); PUT(ly, i, y); PUT(lz, i, z);
+            PUT(res, i, all || d >= ca * la ? 1.0f : 0.0f);
+        });
+    } else {
+        illuminate_lanes(px, py, pz, fx, fy, fz, xx, xy, xz, ang, lx, ly, lz, res, c->mask, cos1, c->n);
+    }
     mark_lit(c, res, 1);
 }
 

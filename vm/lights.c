@@ -10,6 +10,7 @@
 #include <string.h>
 #include "../stdlib/builtins.h"
 #include "../base/base.h"
+#include "kernels.h"
 #include "lights.h"
 
 /* A light's output parameter after its run, for lightsource(). */
@@ -36,8 +37,9 @@ struct VmLights {
     Slot *slots;
     int n, cap_defs;
     int cap;                    /* floats per slab in every slot */
-    float *Ps, *Ns, *P, *E, *N; /* 3 * cap floats each, shared by all slots */
+    float *Ps, *Ns, *P, *N;     /* 3 * cap floats each, shared by all slots */
     const char **category;      /* per light: its __category, "" for none */
+    VmGrid grid;                /* the grid evaluate runs a light on (its other globals NULL) */
 };
 
 VmLights *vm_lights_new(const VmServices *svc, void *host)
@@ -66,9 +68,8 @@ static void free_slabs(VmLights *l)
     vm_free(l->Ps);
     vm_free(l->Ns);
     vm_free(l->P);
-    vm_free(l->E);
     vm_free(l->N);
-    l->Ps = l->Ns = l->P = l->E = l->N = NULL;
+    l->Ps = l->Ns = l->P = l->N = NULL;
     l->cap = 0;
 }
 
@@ -197,7 +198,6 @@ static void ensure_cap(VmLights *l, int stride)
     l->Ps = vm_alloc_floats(f);
     l->Ns = vm_alloc_floats(f);
     l->P = vm_alloc_floats(f);
-    l->E = vm_alloc_floats(f);
     l->N = vm_alloc_floats(f);
     l->cap = stride;
 }
@@ -244,6 +244,22 @@ static void normals_lit(VmLights *l, const VmGrid *sg, const float *const nrm[3]
     }
 }
 
+/* The unit vector from each point to the light, -L / |L| (0 where L is
+ * 0), over restrict, aligned slabs so that it vectorises. */
+static void toward_light(const float *restrict lx_, const float *restrict ly_,
+                         const float *restrict lz_, float *restrict nx_, float *restrict ny_,
+                         float *restrict nz_, int n)
+{
+    const float *lx = VM_ALIGNED(lx_), *ly = VM_ALIGNED(ly_), *lz = VM_ALIGNED(lz_);
+    float *nx = VM_ALIGNED(nx_), *ny = VM_ALIGNED(ny_), *nz = VM_ALIGNED(nz_);
+    VM_FOR(j, n, {
+        float l2 = lx[j] * lx[j] + ly[j] * ly[j] + lz[j] * lz[j];
+        int32_t ok = vm_lane(l2 > 0.0f);
+        float inv = vm_blend(0.0f, -1.0f / sqrtf(vm_blend(1.0f, l2, ok)), ok);
+        nx[j] = lx[j] * inv, ny[j] = ly[j] * inv, nz[j] = lz[j] * inv;
+    });
+}
+
 static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3],
                     const float *const nrm[3])
 {
@@ -251,45 +267,44 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     const VmLightDef *d = &l->defs[i];
     int st = sg->stride, n = sg->n;
     normals_lit(l, sg, nrm);
+    /* P and N only for a light that reads them; E, the origin, is the
+     * zeros a global left out reads as */
+    uint32_t reads = vm_shader_globals(vm_instance_shader(d->inst));
+    int wantP = (reads & GL_BIT(GL_P)) != 0, wantN = (reads & GL_BIT(GL_N)) != 0;
     for (int k = 0; k < 3; k++) {
         memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
         float o = d->sample ? d->sample_P[k] : d->shader_to_current[3][k];
         float nk = d->sample ? d->sample_N[k] : d->current_to_shader[k][2];
-        for (int j = 0; j < n; j++) {
+        for (int j = 0; wantP && j < n; j++)
             l->P[(size_t)k * st + j] = o;
+        for (int j = 0; wantN && j < n; j++)
             l->N[(size_t)k * st + j] = nk;
-        }
     }
-    memset(l->E, 0, 3 * (size_t)st * sizeof(float));
     memset(s->L, 0, 3 * (size_t)st * sizeof(float));
     memset(s->Cl, 0, 3 * (size_t)st * sizeof(float));
     memset(s->Ol, 0, 3 * (size_t)st * sizeof(float));
     memset(s->lit, 0, (size_t)st);
-    VmGrid g = {0};
-    g.n = n;
-    g.stride = st;
-    g.nu = sg->nu;
-    g.nv = sg->nv;
-    g.blocks = sg->blocks;
-    g.nblocks = sg->nblocks;
-    g.seed = sg->seed ^ (0x9e3779b9u * (uint32_t)(i + 1));
-    g.raylevel = sg->raylevel;
-    g.diffusedepth = sg->diffusedepth;
-    g.g[GL_Ps] = l->Ps;
-    g.g[GL_Ns] = l->Ns;
-    g.g[GL_I] = l->Ps;      /* Ps - E, E being the origin */
-    g.g[GL_P] = l->P;
-    g.g[GL_E] = l->E;
-    g.g[GL_N] = l->N;
-    g.g[GL_L] = s->L;
-    g.g[GL_Cl] = s->Cl;
-    g.g[GL_Ol] = s->Ol;
-    g.lit = s->lit;
-    float spaces[2][4][4];
-    memcpy(spaces[0], d->shader_to_current, sizeof spaces[0]);
-    memcpy(spaces[1], d->current_to_shader, sizeof spaces[1]);
-    g.shader_space = (const float (*)[4][4])spaces;
-    int rc = vm_run(l->exec, d->inst, &g);
+    VmGrid *g = &l->grid;     /* the globals set here, the rest NULL */
+    g->n = n;
+    g->stride = st;
+    g->nu = sg->nu;
+    g->nv = sg->nv;
+    g->blocks = sg->blocks;
+    g->nblocks = sg->nblocks;
+    g->seed = sg->seed ^ (0x9e3779b9u * (uint32_t)(i + 1));
+    g->raylevel = sg->raylevel;
+    g->diffusedepth = sg->diffusedepth;
+    g->g[GL_Ps] = l->Ps;
+    g->g[GL_Ns] = l->Ns;
+    g->g[GL_I] = l->Ps;      /* Ps - E, E being the origin */
+    g->g[GL_P] = wantP ? l->P : NULL;
+    g->g[GL_N] = wantN ? l->N : NULL;
+    g->g[GL_L] = s->L;
+    g->g[GL_Cl] = s->Cl;
+    g->g[GL_Ol] = s->Ol;
+    g->lit = s->lit;
+    g->shader_space = d->spaces;
+    int rc = vm_run(l->exec, d->inst, g);
     s->state = rc == 0 ? 1 : -1;
     if (rc == 0)
         save_outputs(l, s, d);
@@ -297,21 +312,17 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
         for (size_t j = 0; j < 3 * (size_t)st; j++)
             s->Cl[j] *= d->weight, s->Ol[j] *= d->weight;
     /* the direction to the light, which diffuse, specular and phong share */
-    const float *restrict lx = s->L, *restrict ly = s->L + st, *restrict lz = s->L + 2 * (size_t)st;
-    float *restrict nx = s->Ln, *restrict ny = s->Ln + st, *restrict nz = s->Ln + 2 * (size_t)st;
-    for (int j = 0; j < n; j++) {
-        float l2 = lx[j] * lx[j] + ly[j] * ly[j] + lz[j] * lz[j];
-        float inv = l2 > 0.0f ? -1.0f / sqrtf(l2 > 0.0f ? l2 : 1.0f) : 0.0f;
-        nx[j] = lx[j] * inv, ny[j] = ly[j] * inv, nz[j] = lz[j] * inv;
+    toward_light(s->L, s->L + st, s->L + 2 * (size_t)st, s->Ln, s->Ln + st, s->Ln + 2 * (size_t)st, n);
+    for (int j = 0; j < n; j++)
         s->litf[j] = s->lit[j] ? 1.0f : 0.0f;
-    }
     return rc;
 }
 
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
                   const float *const pos[3], const float *const nrm[3], VmLightResult *out)
 {
-    memset(out, 0, sizeof *out);
+    static const VmLightResult none;
+    *out = none;
     if (!l || i < 0 || i >= l->n || !category_matches(l->category[i], category))
         return 0;
     Slot *s = &l->slots[i];

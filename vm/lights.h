@@ -33,9 +33,14 @@
 
 typedef struct {
     const VmInstance *inst;          /* light shader and its parameters */
-    float shader_to_current[4][4];   /* the light's "shader" (= "object")
-                                        space, row vectors: p' = p M */
-    float current_to_shader[4][4];   /* its inverse */
+    union {
+        struct {
+            float shader_to_current[4][4];   /* the light's "shader" (= "object")
+                                                space, row vectors: p' = p M */
+            float current_to_shader[4][4];   /* its inverse */
+        };
+        float spaces[2][4][4];               /* the two, as VmGrid.shader_space */
+    };
     /* One sample of an area light (sample != 0): the light's P and N are
      * this point and normal (current space) instead of its shader-space
      * origin and z axis, and its Cl and Ol are scaled by weight (the sample's

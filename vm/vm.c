@@ -76,7 +76,72 @@ struct VmShader {
                                * in order, so images stay put across compilers */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
     uint32_t max_args;        /* arguments of the call that passes most */
+    /* what every run binds the same way, worked out once: */
+    uint32_t *vglob, nvglob;  /* varying registers bound to a global's slab */
+    uint32_t *uglob, nuglob;  /* uniform registers bound to a global, no constant */
+    uint32_t *vconst, nvconst;/* varying registers holding a constant */
+    uint32_t *vstrs, nvstrs;  /* varying string registers */
+    float *uimage;            /* ufloats: the uniform registers' constants and the
+                                 parameter defaults that are one move of a constant */
+    const char **simage;      /* nregs: the string registers' constants */
+    unsigned char *pfolded;   /* per parameter: its default is in uimage */
 };
+
+/* A parameter's default that is one move of a constant into a uniform
+ * register needs no code at run time: its value goes into the image. */
+static int default_is_constant(const VmShader *s, const SloParam *p)
+{
+    const SloShader *v = s->slo;
+    uint32_t pc = p->init_begin, w = v->code[pc];
+    int op = (int)VM_INSN_OP(w);
+    if (p->arraylen || s->varying[p->reg] || s->floats[p->reg] == 0 ||
+        pc + 1 + VM_INSN_N(w) != p->init_end || VM_INSN_N(w) != 2 ||
+        (op != OP_MOV_F && op != OP_MOV_T && op != OP_MOV_M))
+        return 0;
+    uint32_t d = v->code[pc + 1], src = v->code[pc + 2];
+    return d == p->reg && !s->varying[src] && v->regs[src].has_const &&
+           s->floats[src] == s->floats[d];
+}
+
+/* The per-run binding lists and the images of uniform registers. */
+static void layout_images(VmShader *s)
+{
+    const SloShader *v = s->slo;
+    s->vglob = sl_calloc(v->nregs + 1, sizeof *s->vglob);
+    s->uglob = sl_calloc(v->nregs + 1, sizeof *s->uglob);
+    s->vconst = sl_calloc(v->nregs + 1, sizeof *s->vconst);
+    s->vstrs = sl_calloc(v->nregs + 1, sizeof *s->vstrs);
+    s->uimage = sl_calloc(s->ufloats + 1, sizeof *s->uimage);
+    s->simage = sl_calloc(v->nregs + 1, sizeof *s->simage);
+    s->pfolded = sl_calloc(v->nparams + 1, 1);
+    for (uint32_t g = 0; g < v->nregs; g++) {
+        const SloReg *reg = &v->regs[g];
+        if (reg->global >= 0 && s->varying[g]) {
+            s->vglob[s->nvglob++] = g;
+            continue;
+        }
+        if (s->floats[g] == 0 && s->varying[g])
+            s->vstrs[s->nvstrs++] = g;
+        if (reg->global >= 0 && !reg->has_const)
+            s->uglob[s->nuglob++] = g;
+        if (!reg->has_const)
+            continue;
+        if (s->floats[g] == 0)
+            s->simage[g] = v->strings[reg->cstr];
+        else if (s->varying[g])
+            s->vconst[s->nvconst++] = g;
+        else
+            memcpy(s->uimage + s->offset[g], reg->cval, s->floats[g] * sizeof(float));
+    }
+    for (uint32_t i = 0; i < v->nparams; i++) {
+        const SloParam *p = &v->params[i];
+        if (!default_is_constant(s, p))
+            continue;
+        const SloReg *src = &v->regs[v->code[p->init_begin + 2]];
+        memcpy(s->uimage + s->offset[p->reg], src->cval, s->floats[p->reg] * sizeof(float));
+        s->pfolded[i] = 1;
+    }
+}
 
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
 {
@@ -115,6 +180,7 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
             s->ufloats += s->floats[r];
         }
     }
+    layout_images(s);
     s->site = sl_calloc(v->ncode, sizeof *s->site);
     s->stream = sl_calloc(v->ncode, sizeof *s->stream);
     uint32_t nstreams = 0;
@@ -159,6 +225,13 @@ void vm_shader_free(VmShader *s)
     sl_free(s->offset);
     sl_free(s->site);
     sl_free(s->stream);
+    sl_free(s->vglob);
+    sl_free(s->uglob);
+    sl_free(s->vconst);
+    sl_free(s->vstrs);
+    sl_free(s->uimage);
+    sl_free(s->simage);
+    sl_free(s->pfolded);
     sl_free(s);
 }
 
@@ -189,6 +262,8 @@ typedef struct {
 struct VmInstance {
     const VmShader *shader;
     VmOverride *ov;           /* per parameter */
+    float *uimage;            /* the shader's image with the uniform overrides */
+    unsigned char *inimage;   /* per parameter: its value is in uimage */
 };
 
 const char *vm_instance_string(const VmInstance *inst, const char *name)
@@ -215,6 +290,10 @@ VmInstance *vm_instance_new(const VmShader *s)
     VmInstance *inst = sl_calloc(1, sizeof *inst);
     inst->shader = s;
     inst->ov = sl_calloc(s->slo->nparams, sizeof *inst->ov);
+    inst->uimage = sl_malloc((s->ufloats + 1) * sizeof *inst->uimage);
+    memcpy(inst->uimage, s->uimage, (s->ufloats + 1) * sizeof *inst->uimage);
+    inst->inimage = sl_malloc(s->slo->nparams + 1);
+    memcpy(inst->inimage, s->pfolded, s->slo->nparams + 1);
     return inst;
 }
 
@@ -263,6 +342,13 @@ int vm_instance_set(VmInstance *inst, const char *name, SlType type, const float
                 o->v[e * per + k] = promote ? vals[e] : vals[e * per + k];
     }
     o->set = 1;
+    const VmShader *sh = inst->shader;
+    int uniform = want != SLK_STRING && !sh->varying[p->reg];
+    inst->inimage[i] = (unsigned char)uniform;
+    if (uniform)
+        for (int e = 0; e < elems; e++)
+            memcpy(inst->uimage + sh->offset[p->reg + (uint32_t)e], o->v + e * per,
+                   (size_t)per * sizeof(float));
     return 0;
 }
 
@@ -317,6 +403,8 @@ void vm_instance_free(VmInstance *inst)
         free_strings(&inst->ov[i], inst->shader->slo->params[i].arraylen);
     }
     sl_free(inst->ov);
+    sl_free(inst->uimage);
+    sl_free(inst->inimage);
     sl_free(inst);
 }
 
@@ -795,35 +883,40 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         }
     }
     uint32_t site = sh->site[pc];
-    VmCall c = {
-        .n = wide ? r->n : 1,
-        .stride = wide ? r->stride : 1,
-        .mask = wide ? r->exec : &one_lane_on,
-        .all_on = wide ? r->all_on : 1,
-        .args = args,
-        .nargs = nargs,
-        .row = row,
-        .pc = pc,
-        .stream = sh->stream[pc],
-        .count = r->site_count[site]++,
-        .warned = &r->site_warned[site],
-        .grid = r->grid,
-        .lights = r->e->lights,
-        .parent = r->e->parent,
-        .displaced = r->e->displaced,
-        .svc = &r->e->svc,
-        .host = r->e->host,
-        .slo = r->slo,
-        .scratch = r->kscratch,
-        .bytes = r->bytes,
-        .text = &r->e->text,
-        .arena = &r->e->arena,
-    };
+    VmCall c;                 /* every field assigned: no block clear per call */
+    c.n = wide ? r->n : 1;
+    c.stride = wide ? r->stride : 1;
+    c.mask = wide ? r->exec : &one_lane_on;
+    c.all_on = wide ? r->all_on : 1;
+    c.args = args;
+    c.nargs = nargs;
+    c.row = row;
+    c.pc = pc;
+    c.stream = sh->stream[pc];
+    c.count = r->site_count[site]++;
+    c.warned = &r->site_warned[site];
+    c.grid = r->grid;
+    c.lights = r->e->lights;
+    c.parent = r->e->parent;
+    c.displaced = r->e->displaced;
+    c.svc = &r->e->svc;
+    c.host = r->e->host;
+    c.slo = r->slo;
+    c.scratch = r->kscratch;
+    c.bytes = r->bytes;
+    c.text = &r->e->text;
+    c.arena = &r->e->arena;
+    c.res.s = NULL;
     if (res != VM_NO_REG) {
         c.res.p = r->rp[res];
         c.res.cs = cstride(r, res);
         c.res.varying = sh->varying[res];
         c.res.ncomp = sh->floats[res];
+    } else {
+        c.res.p = NULL;
+        c.res.cs = 0;
+        c.res.varying = 0;
+        c.res.ncomp = 0;
     }
     int vstr = res != VM_NO_REG && sh->floats[res] == 0 && sh->varying[res];
     for (int i = 0; i < nargs && !vstr; i++)
@@ -1087,50 +1180,69 @@ static void *arena_slab(SlArena *a, size_t bytes) { return sl_arena_alloc_aligne
 /* Binds registers to storage for this grid: globals to the host's slabs
  * (a zeroed slab for one the host left NULL; a uniform register bound to a
  * global reads the first point), the rest into one arena block. */
-static void bind_registers(Run *r)
+static void bind_registers(Run *r, const VmInstance *inst)
 {
     const VmShader *sh = r->sh;
     const SloShader *slo = r->slo;
     SlArena *a = &r->e->arena;
     size_t st = (size_t)r->stride;
-    float *vblock = arena_slab(a, (sh->vcomps * st + sh->ufloats) * sizeof(float) + 4);
-    float *ublock = vblock + sh->vcomps * st;
-    float *zero_slab[GL_COUNT] = {0};
-    r->rp = sl_arena_alloc(a, (slo->nregs + 1) * sizeof *r->rp);
-    r->rs = sl_arena_alloc(a, (slo->nregs + 1) * sizeof *r->rs);
-    r->rsv = sl_arena_alloc(a, (slo->nregs + 1) * sizeof *r->rsv);
-    for (uint32_t g = 0; g < slo->nregs; g++) {
-        const SloReg *reg = &slo->regs[g];
-        int gl = reg->global;
-        if (gl >= 0 && sh->varying[g]) {
-            float *p = gl == GL_ncomps ? NULL : r->grid->g[gl];
-            if (!p) {
-                if (!zero_slab[gl]) {
-                    zero_slab[gl] = arena_slab(a, sh->floats[g] * st * sizeof(float) + 4);
-                    if (gl == GL_ncomps)
-                        for (size_t k = 0; k < st; k++)
-                            zero_slab[gl][k] = 3.0f;
-                }
-                p = zero_slab[gl];
-            }
-            r->rp[g] = p;
-            continue;
-        }
-        if (sh->floats[g] == 0 && sh->varying[g])
-            r->rsv[g] = sl_arena_alloc(a, st * sizeof **r->rsv);
+    /* one zeroed block: the varying registers, the uniform ones, then the
+     * run's scratch and the register tables */
+    size_t nv = sh->vcomps * st, nu = (sh->ufloats + VM_LANES) / VM_LANES * VM_LANES;
+    size_t nscratch = st /* exec */ + sh->bcast_comps * st + VM_KERNEL_SCRATCH * st +
+                      st /* gmask */ + st / 4 /* bytes */ + st / 4 /* gdone */;
+    size_t nsite = ((size_t)sh->nsites + 2) & ~(size_t)1;   /* keeps the tables 8-byte aligned */
+    size_t ntab = 3 * ((size_t)slo->nregs + 1) * sizeof(void *) / sizeof(float) + 2 * nsite;
+    float *vblock = arena_slab(a, (nv + nu + nscratch + ntab) * sizeof(float));
+    float *ublock = vblock + nv, *q = ublock + nu;
+    memcpy(ublock, inst->uimage, sh->ufloats * sizeof(float));
+    r->exec = (int32_t *)q, q += st;
+    r->bcast = q, q += sh->bcast_comps * st;
+    r->kscratch = q, q += VM_KERNEL_SCRATCH * st;
+    r->gmask = (int32_t *)q, q += st;
+    r->bytes = (unsigned char *)q, q += st / 4;
+    r->gdone = (unsigned char *)q, q += st / 4;
+    r->site_count = (uint32_t *)q, q += nsite;
+    r->site_warned = (int *)q, q += nsite;
+    r->rp = (float **)q;
+    r->rs = (const char **)(r->rp + slo->nregs + 1);
+    r->rsv = (const char ***)(r->rs + slo->nregs + 1);
+    float *zero_slab[GL_COUNT];   /* valid where the bit of made is set */
+    uint32_t made = 0;
+    memcpy(r->rs, sh->simage, slo->nregs * sizeof *r->rs);
+    for (uint32_t g = 0; g < slo->nregs; g++)
         r->rp[g] = sh->varying[g] ? vblock + sh->offset[g] * st : ublock + sh->offset[g];
+    for (uint32_t k = 0; k < sh->nvglob; k++) {
+        uint32_t g = sh->vglob[k];
+        int gl = slo->regs[g].global;
+        float *p = gl == GL_ncomps ? NULL : r->grid->g[gl];
+        if (!p) {
+            if (!(made & GL_BIT(gl))) {
+                made |= GL_BIT(gl);
+                zero_slab[gl] = arena_slab(a, sh->floats[g] * st * sizeof(float) + 4);
+                if (gl == GL_ncomps)
+                    for (size_t i = 0; i < st; i++)
+                        zero_slab[gl][i] = 3.0f;
+            }
+            p = zero_slab[gl];
+        }
+        r->rp[g] = p;
+    }
+    for (uint32_t k = 0; k < sh->nuglob; k++) {
+        uint32_t g = sh->uglob[k];
+        int gl = slo->regs[g].global;
         if (gl == GL_ncomps)
             r->rp[g][0] = 3.0f;     /* colours have 3 components, whatever the host */
-        else if (gl >= 0 && r->grid->g[gl])
-            for (int k = 0; k < sh->floats[g]; k++)
-                r->rp[g][k] = r->grid->g[gl][k * st];
-        if (reg->has_const) {
-            if (sh->floats[g] == 0)
-                r->rs[g] = slo->strings[reg->cstr];
-            else
-                memcpy(r->rp[g], reg->cval, sh->floats[g] * sizeof(float));
-        }
+        else if (r->grid->g[gl])
+            for (int c = 0; c < sh->floats[g]; c++)
+                r->rp[g][c] = r->grid->g[gl][c * st];
     }
+    for (uint32_t k = 0; k < sh->nvconst; k++) {
+        uint32_t g = sh->vconst[k];
+        memcpy(r->rp[g], slo->regs[g].cval, sh->floats[g] * sizeof(float));
+    }
+    for (uint32_t k = 0; k < sh->nvstrs; k++)
+        r->rsv[sh->vstrs[k]] = sl_arena_alloc(a, st * sizeof **r->rsv);
 }
 
 static void set_param(Run *r, const SloParam *p, const VmOverride *ov)
@@ -1246,13 +1358,15 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
 {
     const VmShader *sh = inst->shader;
     const SloShader *slo = sh->slo;
-    Run r = {0};
+    Run r;                    /* bind_registers sets the storage fields */
     r.e = e;
     r.sh = sh;
     r.slo = slo;
     r.grid = grid;
     r.n = grid->n;
     r.stride = grid->stride;
+    r.active = r.all_on = 0;
+    r.insns = r.work = 0;
     e->stats.grids++;
     if (r.n <= 0)
         return 0;
@@ -1261,9 +1375,10 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
             e->svc.diag(e->host, VM_DIAG_ERROR, NULL, 0, "grid stride is not vm_pad(n)");
         return -1;
     }
-    for (uint32_t g = 0; g < slo->nregs; g++) {
+    for (uint32_t k = 0; k < sh->nvglob + sh->nuglob; k++) {
+        uint32_t g = k < sh->nvglob ? sh->vglob[k] : sh->uglob[k - sh->nvglob];
         int gl = slo->regs[g].global;
-        if (gl >= 0 && grid->g[gl] && (uintptr_t)grid->g[gl] % VM_ALIGN) {
+        if (grid->g[gl] && (uintptr_t)grid->g[gl] % VM_ALIGN) {
             char msg[96];
             snprintf(msg, sizeof msg, "grid slab of global '%s' is not %d-byte aligned",
                      sl_global_name((SlGlobal)gl), VM_ALIGN);
@@ -1276,34 +1391,28 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     if (e->lights)
         vm_lights_reset(e->lights);
     sl_arena_reset(&e->arena);
-    size_t st = (size_t)r.stride;
-    bind_registers(&r);
+    bind_registers(&r, inst);
     e->run_inst = inst;
     e->run_rp = r.rp;
     e->run_rs = r.rs;
     e->run_rsv = r.rsv;
     e->run_stride = r.stride;
-    r.exec = arena_slab(&e->arena, st * sizeof(int32_t));
-    r.bcast = arena_slab(&e->arena, sh->bcast_comps * st * sizeof(float));
-    r.kscratch = arena_slab(&e->arena, VM_KERNEL_SCRATCH * st * sizeof(float));
-    r.bytes = arena_slab(&e->arena, st);
-    r.gmask = arena_slab(&e->arena, st * sizeof(int32_t));
-    r.gdone = arena_slab(&e->arena, st);
     r.args = sl_arena_alloc(&e->arena, (sh->max_args + 1) * sizeof *r.args);
     r.passed = sl_arena_alloc(&e->arena, (sh->max_args + 1) * sizeof *r.passed);
-    r.site_count = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_count);
-    r.site_warned = sl_arena_alloc(&e->arena, (sh->nsites + 1) * sizeof *r.site_warned);
     int rc = 0;
     for (uint32_t i = 0; i < slo->nparams && rc == 0; i++) {
-        exec_all_on(&r);
         const SloParam *p = &slo->params[i];
         const VmPrimvar *pv = grid->nprimvars ? find_primvar(&r, p) : NULL;
-        if (pv)
+        if (pv) {
             set_primvar(&r, p, pv);
-        else if (inst->ov[i].set)
+        } else if (inst->inimage[i]) {
+            continue;           /* bound with the uniform image */
+        } else if (inst->ov[i].set) {
             set_param(&r, p, &inst->ov[i]);
-        else
+        } else {
+            exec_all_on(&r);
             rc = run_code(&r, p->init_begin, p->init_end);
+        }
     }
     if (rc == 0) {
         exec_all_on(&r);
