@@ -1731,6 +1731,7 @@ static int rib_parse(Scene *scene, const char *text, size_t len, const char *nam
     rib_run(&r);
 
     SL_BUF_FREE(r.frame_opt.displays);
+    SL_BUF_FREE(r.frame_opt.aovs);
     SL_BUF_FREE(r.stack);
     SL_BUF_FREE(r.decls);
     SL_BUF_FREE(r.bin_strings);
