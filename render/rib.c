@@ -630,38 +630,38 @@ done:
 }
 
 /* Expand '&' (the previous value) and '@' (the default) in a ':' list,
- * keeping the result bounded ('&' twice in a row doubles it). */
+ * wherever they stand (".:../&" reads "../" before the previous value's
+ * first folder), dropping empty folders and keeping the result bounded
+ * ('&' twice in a row doubles it). */
 #define RIB_MAX_PATH 16384
 
 static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
 {
     SL_BUF(char) out = {0};
-    const char *p = spec;
-    for (;;) {
-        const char *end = strchr(p, ':');
-        size_t n = end ? (size_t)(end - p) : strlen(p);
+    int cut = 0;
+    for (const char *p = spec; *p && !cut; p++) {
         const char *piece = p;
-        size_t pn = n;
-        if (n == 1 && p[0] == '&') {
-            piece = prev ? prev : "";
-            pn = strlen(piece);
-        } else if (n == 1 && p[0] == '@') {
-            piece = r->default_path;
+        size_t pn = 1;
+        if (*p == '&' || *p == '@') {
+            piece = *p == '&' ? (prev ? prev : "") : r->default_path;
             pn = strlen(piece);
         }
-        if (pn && out.len + pn < RIB_MAX_PATH) {
-            if (out.len)
-                SL_PUSH(out, ':');
-            for (size_t i = 0; i < pn; i++)
-                SL_PUSH(out, piece[i]);
-        } else if (pn) {
-            rib_warning(r, r->req_line, "search path longer than %d bytes (truncated)", RIB_MAX_PATH);
-            break;
+        for (size_t i = 0; i < pn && !cut; i++) {
+            if (piece[i] == ':' && (!out.len || out.data[out.len - 1] == ':'))
+                continue;
+            if (out.len + 1 >= RIB_MAX_PATH) {
+                rib_warning(r, r->req_line, "search path longer than %d bytes (truncated)",
+                            RIB_MAX_PATH);
+                cut = 1;
+                break;
+            }
+            SL_PUSH(out, piece[i]);
         }
-        if (!end)
-            break;
-        p = end + 1;
     }
+    while (cut && out.len && out.data[out.len - 1] != ':')
+        out.len--;
+    while (out.len && out.data[out.len - 1] == ':')
+        out.len--;
     char *s = sl_arena_strdup(&r->scene->arena, out.len ? out.data : "", (size_t)out.len);
     SL_BUF_FREE(out);
     return s;

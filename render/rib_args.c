@@ -127,6 +127,18 @@ static int lex_is_space(int c)
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
 
+/* "NaN" as C's printf writes it (nan, -nan, NaN), which exporters put
+ * where a computation failed: the length of such a word, or 0. */
+static size_t lex_nan_len(const char *p, size_t avail)
+{
+    size_t i = avail && (p[0] == '-' || p[0] == '+');
+    if (avail < i + 3 || (p[i] | 040) != 'n' || (p[i + 1] | 040) != 'a' || (p[i + 2] | 040) != 'n')
+        return 0;
+    if (avail > i + 3 && (lex_is_name_start((unsigned char)p[i + 3]) || lex_is_digit(p[i + 3])))
+        return 0;
+    return i + 3;
+}
+
 /* Length of a number at p: [+-] (digits [. digits] | . digits) [e [+-] digits];
  * 0 when there is none. */
 static size_t lex_number_len(const char *p, size_t avail)
@@ -410,6 +422,14 @@ static Token lex_token(Rib *r, int *again)
         return t;
     }
     size_t n = lex_number_len(p, avail);
+    size_t nan = lex_nan_len(p, avail);
+    if (nan) {
+        rib_warning(r, t.line, "number '%.*s' read as 0", (int)nan, p);
+        r->pos += nan;
+        t.num = 0.0;
+        t.kind = TK_NUM;
+        return t;
+    }
     if (n) {
         char buf[64];
         if (n >= sizeof buf) {
@@ -445,7 +465,7 @@ static Token lex_token(Rib *r, int *again)
     while (i < avail) {
         int d = (unsigned char)p[i];
         if (lex_is_space(d) || d == '#' || d == '"' || d == '[' || d == ']' || d >= 0200 ||
-            lex_is_name_start(d) || lex_number_len(p + i, avail - i))
+            lex_is_name_start(d) || lex_number_len(p + i, avail - i) || lex_nan_len(p + i, avail - i))
             break;
         i++;
     }

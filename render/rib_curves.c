@@ -27,6 +27,8 @@ typedef struct {
     int npv;
 } CurveParams;
 
+/* 0, or 1 for an empty "P" (the request is skipped with a warning), or -1
+ * on an error. */
 static int take_params(Rib *r, const RibParams *ps, CurveParams *cp)
 {
     memset(cp, 0, sizeof *cp);
@@ -73,6 +75,10 @@ static int take_params(Rib *r, const RibParams *ps, CurveParams *cp)
         return -1;
     }
     const RibParam *P = cp->P;
+    if (P->t.type == RT_POINT && P->t.arraylen == 1 && !P->val->is_str && P->val->n == 0) {
+        rib_warning(r, P->line, "'%s' with no points in \"P\" (skipped)", r->req_name);
+        return 1;
+    }
     if (P->t.type != RT_POINT || P->t.arraylen != 1 || P->val->is_str || P->val->n % 3 ||
         P->val->n == 0) {
         rib_error(r, P->line, "'%s': \"P\" must be points (a multiple of 3 numbers), found %d "
@@ -274,7 +280,7 @@ void req_curves(Rib *r, const RibArgs *a, int variant)
         goto done;
     }
     if (rib_take_params(r, a, pos, &ps) < 0 || rib_need_world(r) < 0 ||
-        take_params(r, &ps, &cp) < 0)
+        take_params(r, &ps, &cp) != 0)
         goto done;
     int ncurves = nv->n;
     if (ncurves == 0) {
@@ -377,7 +383,7 @@ void req_points(Rib *r, const RibArgs *a, int variant)
     (void)variant;
     RibParams ps = {0};
     CurveParams cp;
-    if (rib_take_params(r, a, 0, &ps) < 0 || rib_need_world(r) < 0 || take_params(r, &ps, &cp) < 0)
+    if (rib_take_params(r, a, 0, &ps) < 0 || rib_need_world(r) < 0 || take_params(r, &ps, &cp) != 0)
         goto done;
     int npoints = cp.P->val->n / 3;
     int want[6] = {[RC_CONSTANT] = 1, [RC_UNIFORM] = 1, [RC_VARYING] = npoints,

@@ -5,8 +5,10 @@
  * AreaLightSource, Illuminate; also MakeTexture and its kin, and
  * CoordinateSystem (a named space for shaders). rib.c's table dispatches
  * to the handlers. */
+#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include "rib_private.h"
 #include "oiio_bridge.h"
 #include "texture.h"
@@ -27,8 +29,35 @@ int rib_file_exists(const char *path)
     return 1;
 }
 
+/* The file of folder `dir` (dn bytes) named `file` but for the case of its
+ * letters, malloc'd; NULL when there is none. */
+static char *rib_find_folded(const char *dir, size_t dn, const char *file)
+{
+    char *d = sl_malloc(dn + 1);
+    memcpy(d, dir, dn);
+    d[dn] = 0;
+    DIR *dp = opendir(d);
+    char *full = NULL;
+    for (struct dirent *de; dp && !full && (de = readdir(dp));)
+        if (strcasecmp(de->d_name, file) == 0 && strcmp(de->d_name, file) != 0) {
+            size_t n = dn + strlen(de->d_name) + 2;
+            full = sl_malloc(n);
+            snprintf(full, n, "%s/%s", d, de->d_name);
+            if (!rib_file_exists(full)) {
+                sl_free(full);
+                full = NULL;
+            }
+        }
+    if (dp)
+        closedir(dp);
+    sl_free(d);
+    return full;
+}
+
 /* The .slo for `name` along the search path, in a malloc'd string; NULL
- * when none exists. `skip` files that exist are passed over first. */
+ * when none exists. `skip` files that exist are passed over first. When no
+ * folder holds the file, one whose name differs only in case will do (the
+ * scene was written on a file system that ignores case). */
 static char *rib_find_shader(Rib *r, const char *name, int skip)
 {
     size_t nl = strlen(name);
@@ -36,22 +65,36 @@ static char *rib_find_shader(Rib *r, const char *name, int skip)
     if (name[0] == '/')
         return rib_file_exists(name) && !skip ? sl_strdup(name) : NULL;
     const char *path = rib_shader_path(r);
-    for (const char *p = path;;) {
-        const char *end = strchr(p, ':');
-        size_t dn = end ? (size_t)(end - p) : strlen(p);
-        if (dn) {
-            size_t n = dn + 1 + nl + 5;
-            char *full = sl_malloc(n);
-            snprintf(full, n, "%.*s/%s%s", (int)dn, p, name, has_ext ? "" : ".slo");
-            if (rib_file_exists(full) && skip-- == 0)
-                return full;
-            sl_free(full);
+    char *file = sl_malloc(nl + 5);
+    snprintf(file, nl + 5, "%s%s", name, has_ext ? "" : ".slo");
+    char *found = NULL;
+    for (int folded = 0; folded < 2 && !found; folded++)
+        for (const char *p = path;;) {
+            const char *end = strchr(p, ':');
+            size_t dn = end ? (size_t)(end - p) : strlen(p);
+            if (dn && !folded) {
+                size_t n = dn + nl + 6;
+                char *full = sl_malloc(n);
+                snprintf(full, n, "%.*s/%s", (int)dn, p, file);
+                if (rib_file_exists(full) && skip-- == 0) {
+                    found = full;
+                    break;
+                }
+                sl_free(full);
+            } else if (dn) {
+                char *full = rib_find_folded(p, dn, file);
+                if (full && skip-- == 0) {
+                    found = full;
+                    break;
+                }
+                sl_free(full);
+            }
+            if (!end)
+                break;
+            p = end + 1;
         }
-        if (!end)
-            break;
-        p = end + 1;
-    }
-    return NULL;
+    sl_free(file);
+    return found;
 }
 
 /* A `name.sl` in the current folder or beside the RIB file that does not
@@ -105,6 +148,15 @@ static int compiled_from(const VmShader *sh, const char *src)
     return same;
 }
 
+/* Whether the file at `path` is named `name`.slo, letter case included. */
+static int slo_named(const char *path, const char *name)
+{
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    size_t n = strlen(name);
+    return strncmp(b, name, n) == 0 && strcmp(b + n, ".slo") == 0;
+}
+
 /* The shader of a name, loaded once per name whatever its type; NULL with a
  * warning when it is missing, unloadable or not of the type wanted (`what`
  * says what the request does instead). */
@@ -139,6 +191,9 @@ static VmShader *rib_load_shader(Rib *r, const char *name, SlShaderType want, co
         } else if (!path) {
             rib_warning(r, r->req_line, "shader '%s' not found on the path '%s' (%s)", name,
                         rib_shader_path(r), what);
+        } else if (!slo_named(path, name) && !strchr(name, '/') && !strstr(name, ".slo")) {
+            rib_warning(r, r->req_line, "shader '%s' is '%s', whose name differs in case (read "
+                        "as on a file system that ignores case)", name, path);
         } else if (src && !compiled_from(ne.shader, src)) {
             rib_warning(r, r->req_line, "shader '%s' is '%s', but '%s' beside the scene is not "
                         "compiled (run slc on it to use it)", name, path, src);

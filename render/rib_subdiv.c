@@ -202,7 +202,10 @@ static int take_tags(Rib *r, const RibArgs *a, int at, const Mesh *ms, Tags *t, 
         if (!strcmp(tag, "interpolateboundary") || !strcmp(tag, "facevaryinginterpolateboundary")) {
             int fvar = tag[0] == 'f', mx = fvar ? 5 : 2;
             int val = n_i ? ip[0] : 1;
-            if (n_i > 1 || n_f || val > mx) {
+            if (n_f)
+                rib_warning(r, tv->line, "'SubdivisionMesh': '%s' takes no float arguments (%d "
+                            "ignored)", tag, n_f);
+            if (n_i > 1 || val > mx) {
                 rib_error(r, tv->line, "'SubdivisionMesh': '%s' takes at most one integer, "
                           "0 to %d", tag, mx);
                 goto done;
@@ -240,10 +243,9 @@ static int take_tags(Rib *r, const RibArgs *a, int at, const Mesh *ms, Tags *t, 
                 SL_PUSH(t->corner_w, s);
             }
         } else if (!strcmp(tag, "hole")) {
-            if (n_f) {
-                rib_error(r, tv->line, "'SubdivisionMesh': 'hole' takes face indices only");
-                goto done;
-            }
+            if (n_f)
+                rib_warning(r, tv->line, "'SubdivisionMesh': 'hole' takes face indices only (%d "
+                            "float arguments ignored)", n_f);
             for (int e = 0; e < n_i; e++) {
                 if (ip[e] >= ms->nfaces) {
                     rib_error(r, iv->line, "'SubdivisionMesh': hole face %d out of range (%d "

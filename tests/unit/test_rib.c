@@ -241,6 +241,11 @@ TEST(rib_searchpath)
                   "Option \"searchpath\" \"shader\" [\"/c:&\"]\n");
     CHECK_STR(e.s.opt.shader_path, "/c:/a:/b");
     env_free(&e);
+    /* '&' inside a folder (BMRT's ".:../&"), empty folders dropped */
+    env_parse(&e, "Option \"searchpath\" \"shader\" [\"a:/b\"]\n"
+                  "Option \"searchpath\" \"shader\" [\".:../&::\"]\n");
+    CHECK_STR(e.s.opt.shader_path, ".:../a:/b");
+    env_free(&e);
     env_parse(&e, "Option \"searchpath\" \"shader\" \"/x:@\"\n");
     CHECK(e.s.opt.shader_path && strncmp(e.s.opt.shader_path, "/x:.:", 5) == 0);
     CHECK(e.s.opt.shader_path && strstr(e.s.opt.shader_path, SL_SHADER_DIR) != NULL);
@@ -546,6 +551,36 @@ TEST(rib_lexer)
     env_free(&e);
 }
 
+/* NaN where an exporter's arithmetic failed reads as 0 with a warning; a
+ * name that only starts like it is still a name. */
+TEST(rib_lexer_nan)
+{
+    Env e;
+    env_parse(&e, "WorldBegin\nRotate NaN 0 1 0\nTranslate -nan 2 nan\nSphere 1 -1 1 360\n"
+                  "WorldEnd\n");
+    CHECK(e.rc == 0 && e.s.nwarnings == 3);
+    CHECK(has(&e, "t.rib:2: warning: number 'NaN' read as 0"));
+    CHECK(has(&e, "t.rib:3: warning: number '-nan' read as 0"));
+    CHECK(e.s.prims.len == 1);
+    env_free(&e);
+    env_parse(&e, "Nanite 1\n");
+    CHECK(has(&e, "unknown request 'Nanite' (skipped)"));
+    env_free(&e);
+}
+
+/* An empty primitive (Houdini writes Points "P" [] for a frame without
+ * sparks) is skipped with a warning, as nothing to draw. */
+TEST(rib_empty_points)
+{
+    Env e;
+    env_parse(&e, "WorldBegin\nPoints \"P\" [] \"constantwidth\" [0.1]\nPoints \"P\" [0 0 1]\n"
+                  "Curves \"linear\" [2] \"nonperiodic\" \"P\" []\nWorldEnd\n");
+    CHECK(e.rc == 0 && e.s.nwarnings == 2 && e.s.prims.len == 1);
+    CHECK(has(&e, "t.rib:2: warning: 'Points' with no points in \"P\" (skipped)"));
+    CHECK(has(&e, "t.rib:4: warning: 'Curves' with no points in \"P\" (skipped)"));
+    env_free(&e);
+}
+
 /* ---- diagnostics --------------------------------------------------------- */
 
 TEST(rib_unknown_request)
@@ -785,6 +820,18 @@ TEST(rib_surface_shaders)
     CHECK(!(e.s.needs_services & SL_NEED_TRACE));
     env_free(&e);
 
+    /* a name that differs in case from the file's, as scenes written on
+     * file systems that ignore case have it */
+    snprintf(rib, sizeof rib,
+             "Option \"searchpath\" \"shader\" [\"%s\"]\nWorldBegin\n"
+             "Surface \"TinT\" \"Kd\" [0.25]\nSphere 1 -1 1 360\nWorldEnd\n", dir);
+    env_parse(&e, rib);
+    CHECK(e.rc == 0 && e.s.nwarnings == 1 && e.s.shaders.len == 1);
+    CHECK(has(&e, "t.rib:3: warning: shader 'TinT' is '") &&
+          has(&e, "/tint.slo', whose name differs in case (read as on a file system that ignores "
+                  "case)"));
+    env_free(&e);
+
     snprintf(rib, sizeof rib,
              "Option \"searchpath\" \"shader\" [\"%s\"]\nWorldBegin\n"
              "Surface \"ao\" \"samples\" 4\nSphere 1 -1 1 360\nWorldEnd\n", dir);
@@ -891,6 +938,8 @@ int main(void)
     RUN(rib_pointspolygons);
     RUN(rib_declare);
     RUN(rib_lexer);
+    RUN(rib_lexer_nan);
+    RUN(rib_empty_points);
     RUN(rib_unknown_request);
     RUN(rib_malformed);
     RUN(rib_keeps_going_after_errors);

@@ -353,19 +353,24 @@ TEST(holes_and_boundary)
         "[0 1 5 4  1 2 6 5  2 3 7 6  4 5 9 8  5 6 10 9  6 7 11 10  8 9 13 12  9 10 14 13  10 11 15 14]\n" \
         "%s\"P\" [0 0 0  1 0 0  2 0 0  3 0 0  0 1 0  1 1 0  2 1 0  3 1 0  0 2 0  1 2 0  2 2 0  3 2 0" \
         "  0 3 0  1 3 0  2 3 0  3 3 0]\n"
-    const char *tags[3] = {"[\"interpolateboundary\"] [0 0] [] []\n",
-                           "[\"interpolateboundary\" \"hole\"] [0 0 1 0] [4] []\n", ""};
-    int want[3] = {9, 8, 1};
-    for (int k = 0; k < 3; k++) {
+    /* the last as MayaMan writes them, a float after each tag's integers */
+    const char *tags[4] = {"[\"interpolateboundary\"] [0 0] [] []\n",
+                           "[\"interpolateboundary\" \"hole\"] [0 0 1 0] [4] []\n", "",
+                           "[\"hole\" \"interpolateboundary\"] [1 1 1 1] [4 1] [0 1]\n"};
+    int want[4] = {9, 8, 1, 8};
+    for (int k = 0; k < 4; k++) {
         char buf[2048];
         snprintf(buf, sizeof buf, GRID, tags[k]);
         Env e;
         parse_world(&e, buf);
         CHECK(e.rc == 0);
         CHECK(e.s.prims.len == want[k]);
-        if (k == 1)
+        if (k == 1 || k == 3)
             for (int i = 0; i < e.s.prims.len; i++)
                 CHECK(e.s.prims.data[i].u.subdiv.ptex != 4);
+        if (k == 3)
+            CHECK(has(&e, "warning: 'SubdivisionMesh': 'hole' takes face indices only (1 float "
+                          "arguments ignored)"));
         env_free(&e);
     }
 }
@@ -538,6 +543,10 @@ TEST(bad_input)
         {"SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"interpolateboundary\"] [1 0] [7] []"
          " \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\n",
          "error: 'SubdivisionMesh': 'interpolateboundary' takes at most one integer, 0 to 2", 1},
+        {"SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"interpolateboundary\"] [1 1] [1] [0]"
+         " \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\n",
+         "t.rib:2: warning: 'SubdivisionMesh': 'interpolateboundary' takes no float arguments (1 "
+         "ignored)", 0},
         {"SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] \"N\" [0 0 1 0 0 1 0 0 1 0 0 1]\n",
          "error: 'SubdivisionMesh' without \"P\"", 1},
         {"SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]"
