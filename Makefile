@@ -277,12 +277,14 @@ figures: all
 report: all $(BUILD)/testtools/imgtool
 	BIN=$(BIN_DIR) BUILD=$(BUILD) sh tools/report.sh -o $(BUILD)/report
 
-# make compat CORPUS=dir [COMPAT_OUT=dir]: compile every .sl and render every
-# .rib of a corpus written elsewhere; per-file failures in COMPAT_OUT/compat.log
+# make compat CORPUS=dir [COMPAT_OUT=dir] [COMPAT_ARGS=...]: compile every .sl
+# and render every .rib of a corpus written elsewhere; per-file failures in
+# COMPAT_OUT/compat.log, and the RMS difference from each image shipped with
+# a scene in COMPAT_OUT/rmse.txt
 .PHONY: compat
 compat: all
 	@test -n "$(CORPUS)" || { echo "usage: make compat CORPUS=dir [COMPAT_OUT=dir]" >&2; exit 2; }
-	bash tools/compat.sh $(if $(COMPAT_OUT),-o $(COMPAT_OUT)) $(CORPUS)
+	bash tools/compat.sh $(COMPAT_ARGS) $(if $(COMPAT_OUT),-o $(COMPAT_OUT)) $(CORPUS)
 
 clean:
 	rm -rf build build-asan build-ci build-fuzz build-tsan bin

@@ -2,25 +2,39 @@
 # Compatibility run over a corpus of shaders and scenes written elsewhere:
 # compiles every .sl under the corpus with slc, renders every .rib scene with
 # rendrib, and prints one line,
-#   compat: shaders K/N compiled, scenes R/S rendered with all their own shaders
+#   compat: shaders K/N compiled, scenes R/S rendered with all their own
+#   shaders; R/P of the scenes whose files are all present
 # with the failures of each file (first error line), crashes and timeouts in
-# OUT/compat.log.
+# OUT/compat.log, and the RMS difference of each rendered image from the one
+# shipped with its scene in OUT/rmse.txt (tools/compat_rmse.sh).
 #
-#   tools/compat.sh [-j jobs] [-t seconds] [-o outdir] CORPUS
+#   tools/compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS
 #
+# -R renders again with the shaders an earlier run left in outdir; -f renders
+# only the scenes whose paths match the extended regex.
 # Shaders: each .sl is compiled in a folder of its own with its own folder and
 # every corpus folder holding shader headers (.h with no C sources beside
 # them; those of the same collection first) as include paths.  Left out and
 # counted apart: RSL 2.0 class shaders, files whose #include names a header
 # the corpus lacks, and files that define no shader (function libraries).
 # Scenes: a .rib (or .rib.gz) with WorldBegin; an archive without it is not a
-# scene.  Each renders in a folder of links to its own folder's entries (so
-# images shipped beside it stay untouched), with compiled shaders searched in
-# the .sl files of its folder, then its collection, then the standard shaders
-# (another renderer's plastic or arealight is not the one the scene had), then
-# the whole corpus.  A scene renders with all its own shaders when rendrib
-# exits 0, writes an image (a file of an image type, or one its Display
-# lines name), and warns about no shader it cannot find or load.
+# scene.  Each renders in a folder of links to its own folder's entries and
+# copies of its images and maps (so nothing shipped beside it is written
+# over; a corpus file written anyway is listed), the folders its Display
+# names made, with compiled shaders searched in the .sl files of its folder,
+# then of the folders above it, then its collection, then the standard shaders (another renderer's plastic
+# or arealight is not the one the scene had), then the whole corpus.  The
+# scenes of its folder that write a file it names and the folder lacks (a
+# shadow or environment pass) render first, in the same folder.  A scene
+# renders with all its own shaders when rendrib exits 0, writes an image (a
+# file of an image type, or one its Display lines name), and warns about no
+# shader it cannot find or load.
+# Counted apart, as scenes that render nowhere as stored: those naming a
+# shader no .sl of the corpus defines (nor a standard one), a file no folder
+# of the corpus holds, or an absolute path of the author's machine; and
+# templates for other tools (a '$' placeholder or a bare macro name where
+# RIB has values).  Both count among all scenes (S), not among those whose
+# files are all present (P).
 # An exit by signal is a crash; a run that uses more processor time than the
 # timeout (-t, seconds) is a hang, and so is one still running after ten times
 # that on the clock (listed with the processor time it used).  Runs are niced
@@ -33,17 +47,21 @@ if [ -z "${COMPAT_STEP:-}" ]; then
     JOBS=2
     TIMEOUT=60
     OUT=
-    while getopts "j:t:o:" opt; do
+    REUSE=
+    FILTER=
+    while getopts "j:t:o:Rf:" opt; do
         case $opt in
         j) JOBS=$OPTARG ;;
         t) TIMEOUT=$OPTARG ;;
         o) OUT=$OPTARG ;;
-        *) echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] CORPUS" >&2; exit 2 ;;
+        R) REUSE=1 ;;
+        f) FILTER=$OPTARG ;;
+        *) echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS" >&2; exit 2 ;;
         esac
     done
     shift $((OPTIND - 1))
     if [ $# -ne 1 ] || [ ! -d "$1" ]; then
-        echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] CORPUS (a folder)" >&2
+        echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS (a folder)" >&2
         exit 2
     fi
     HERE=$(cd "$(dirname "$0")/.." && pwd)
@@ -96,11 +114,133 @@ compile_one() {
     fi
 }
 
-# rendrib's warnings for a shader a scene names and does not get.
-NOSHADER="shader '[^']*' (not found|is unavailable|is not compiled)|cannot load shader|' is an? [a-z]+ shader, not"
+# rendrib's warnings for a shader a scene names and does not get (or gets
+# another shader of its name while its own source beside it is not compiled).
+NOSHADER="shader '[^']*' (not found|is unavailable|is not compiled)|cannot load shader|' is an? [a-z]+ shader, not|beside the scene is not compiled"
 
 # The names of the images a RIB's Display lines write.
 display_names() { grep -a -oE '^[[:space:]]*Display[[:space:]]+"[^"]*"' | sed -E 's/.*"([^"]*)"/\1/'; }
+# The file names on a RIB's Make* lines (the maps made and their sources).
+make_names() { grep -a -E '^[[:space:]]*Make[A-Za-z]+[[:space:]]' | grep -oE '"[^"]*"' | tr -d '"'; }
+# A name without its leading "+" (another Display of the frame) and "./".
+plain_name() { local n=${1#+}; while [ "${n#./}" != "$n" ]; do n=${n#./}; done; echo "$n"; }
+
+# Files a render may write over: images, maps and textures (by extension).
+is_map() {
+    case ${1,,} in
+    *.tif|*.tiff|*.tx|*.tex|*.tdl|*.env|*.sm|*.shd|*.shad|*.z|*.zfile|*.map|*.exr|*.png|*.jpg|\
+    *.jpeg|*.ppm|*.ptc|*.bkm|*.pic|*.sgi|*.bmp|*.tga|*.hdr) return 0 ;;
+    esac
+    return 1
+}
+# stage DIR W: W gets a link to each entry of DIR, but a copy of each file
+# of an image or map type, so a render never writes through a link into
+# the corpus.
+stage() {
+    local e b
+    for e in "$1"/* "$1"/.[!.]*; do
+        [ -e "$e" ] || continue
+        b=${e##*/}
+        if [ -f "$e" ] && is_map "$b"; then cp "$e" "$2/$b"; else ln -s "$e" "$2/$b"; fi
+    done
+}
+# real_dirs W DIR REL: the folders of the relative path REL become real
+# folders of W (staged from DIR's), made when the corpus lacks them (git
+# keeps no empty folder, and renders were written into such); 1 when REL
+# leaves W.
+real_dirs() {
+    local w=$1 src=$2 part parts
+    IFS=/ read -r -a parts <<<"$3"
+    for part in "${parts[@]}"; do
+        case $part in ''|.) continue ;; ..) return 1 ;; esac
+        src="$src/$part" w="$w/$part"
+        if [ -L "$w" ] && [ -d "$w" ]; then
+            rm -f "$w" && mkdir "$w" && stage "$src" "$w"
+        elif [ ! -e "$w" ]; then
+            mkdir "$w"
+        fi
+    done
+}
+# The first line of a RIB that makes it a template for some other tool,
+# not RIB: a '$' outside strings and comments (shrimp's "$(imager_shader)")
+# or a request given bare upper-case words (cpp macros: "ShadingRate SR");
+# status 1 when there is none. Binary RIB is not looked into.
+template_line() {
+    LC_ALL=C awk '
+        /[\200-\377]/ { exit 1 }
+        { l = $0; gsub(/"[^"]*"/, "", l); sub(/#.*/, "", l)
+          if (l ~ /\$/ || l ~ /^[ \t]*[A-Z][A-Za-z]+([ \t]+[A-Z][A-Z0-9_]+)+[ \t\r]*$/) {
+              print $0; found = 1; exit 0 } }
+        END { exit !found }'
+}
+
+# outputs W DIR TEXT RIB: in W, staged from DIR, the links of the files
+# RIB's Display lines write are removed and those its Make* lines name
+# become copies.
+outputs() {
+    local w=$1 dir=$2 text=$3 rib=$4 n
+    while IFS= read -r n; do
+        n=$(plain_name "$n")
+        case $n in ''|/*|[A-Za-z]:*) continue ;; */*) real_dirs "$w" "$dir" "${n%/*}" || continue ;; esac
+        if [ -L "$w/$n" ]; then rm -f "$w/$n"; fi
+    done < <($text "$rib" 2>/dev/null | display_names)
+    while IFS= read -r n; do
+        case $n in ''|/*|[A-Za-z]:*|*/*) continue ;; esac
+        if [ -L "$w/$n" ] && [ -f "$w/$n" ]; then cp --remove-destination "$dir/$n" "$w/$n"; fi
+    done < <($text "$rib" 2>/dev/null | make_names)
+}
+
+# The scenes of a RIB's folder that write a file the RIB names and its
+# folder lacks (the shadow or environment passes a beauty pass reads).
+passes() {
+    local rib=$1 text=$2 dir=${1%/*} other ot n
+    for other in "$dir"/*.rib "$dir"/*.rib.gz; do
+        [ -f "$other" ] && [ "$other" != "$rib" ] || continue
+        if [ "$(head -c 2 "$other" | od -An -tx1 | tr -d ' ')" = 1f8b ]; then ot="gzip -dc"; else ot=cat; fi
+        while IFS= read -r n; do
+            n=$(plain_name "$n")
+            case $n in ''|*/*) continue ;; esac
+            if [ ! -e "$dir/$n" ] && $text "$rib" 2>/dev/null | grep -aqF "\"$n\""; then
+                echo "$other"; break
+            fi
+        done < <($ot "$other" 2>/dev/null | display_names)
+    done
+}
+
+# run W RIB LOG: rendrib on RIB in W, under the limits; its status.
+run() {
+    local w=$1 rib=$2 log=$3 cpu=()
+    [ -x /usr/bin/time ] && cpu=(/usr/bin/time -f '%U %S' -o "$w/.cpu")
+    (ulimit -t "$TIMEOUT"; cd "$w" &&
+        "${cpu[@]}" timeout -k 5 $((TIMEOUT * 10)) nice -n "$NICE" "$RENDRIB" -t 1 --searchpath "$SP" "$rib") >"$log" 2>&1
+}
+
+# Why a scene cannot render anywhere, on one line, from its log and text:
+# a shader it names that no .sl of the corpus defines (nor a standard
+# shader: those are found), a file it names that no folder of the corpus
+# holds, or an absolute path of the author's machine; status 1 when none.
+absent_why() {
+    local log=$1 text=$2 rib=$3 name f b
+    while IFS= read -r name; do
+        [ -n "$name" ] || continue
+        if ! grep -qixF "$name" "$OUT/shadernames"; then
+            echo "shader '$name': no .sl in the corpus defines it"; return 0
+        fi
+    done < <(grep -oE "shader '[^']*' not found" "$log" | cut -d"'" -f2
+             $text "$rib" 2>/dev/null | grep -aoE '^[[:space:]]*(Bxdf|Pattern)[[:space:]]+"[^"]*"' |
+                 sed -E 's/.*"([^"]*)"/\1/')
+    while IFS= read -r f; do
+        [ -n "$f" ] || continue
+        case $f in
+        /*|[A-Za-z]:*) [ -e "$f" ] || { echo "'$f': an absolute path on the author's machine"; return 0; } ;;
+        *) b=${f%%!*}; b=${b##*/}
+           grep -qixF "$b" "$OUT/filenames" || { echo "'$f' is not in the corpus"; return 0; } ;;
+        esac
+    done < <(grep -E ': error: ' "$log" | sed -nE -e "s/.*cannot read '([^']*)': No such file.*/\1/p" \
+                 -e 's/.*"([^"]*)" does not exist.*/\1/p' -e 's/.*Could not open file: ([^:]*): No such file.*/\1/p' \
+                 -e 's/.*cannot write image: Could not open "([^"]*)".*/\1/p')
+    return 1
+}
 
 render_one() {
     local rib=$1 k dir c res text
@@ -112,17 +252,30 @@ render_one() {
     fi
     local w="$OUT/scenes/$k"
     rm -rf "$w" && mkdir -p "$w"
-    local e
-    for e in "$dir"/* "$dir"/.[!.]*; do [ -e "$e" ] && ln -s "$e" "$w/"; done
-    while IFS= read -r img; do
-        case $img in */*) ;; *) [ -L "$w/$img" ] && rm -f "$w/$img" ;; esac
-    done < <($text "$rib" 2>/dev/null | display_names)
-    local sp="$OUT/pool/dir/$(key "$dir"):$OUT/pool/coll/$c:$STDSHADERS:$OUT/pool/all"
+    if $text "$rib" 2>/dev/null | template_line >"$w/.template"; then
+        printf 'template\t%s\tnot RIB but a template: %s\n' "$rib" "$(head -n 1 "$w/.template" | cut -c1-100)" >"$res"
+        return
+    fi
+    stage "$dir" "$w"
+    touch "$w/.begin"
+    # the shaders of its folder, then of each folder above it in its collection
+    SP=
+    local up=$dir
+    while [ "${up#"$CORPUS/"}" != "$up" ]; do
+        [ -d "$OUT/pool/dir/$(key "$up")" ] && SP="$SP$OUT/pool/dir/$(key "$up"):"
+        up=${up%/*}
+    done
+    SP="$SP$OUT/pool/coll/$c:$STDSHADERS:$OUT/pool/all"
+    local p pt
+    while IFS= read -r p; do
+        if [ "$(head -c 2 "$p" | od -An -tx1 | tr -d ' ')" = 1f8b ]; then pt="gzip -dc"; else pt=cat; fi
+        outputs "$w" "$dir" "$pt" "$p"
+        run "$w" "${p##*/}" "$w/.pass.log"
+        echo "${p##*/}" >>"$w/.passes"
+    done < <(passes "$rib" "$text")
+    outputs "$w" "$dir" "$text" "$rib"
     touch "$w/.start"
-    local cpu=()
-    [ -x /usr/bin/time ] && cpu=(/usr/bin/time -f '%U %S' -o "$w/.cpu")
-    (ulimit -t "$TIMEOUT"; cd "$w" &&
-        "${cpu[@]}" timeout -k 5 $((TIMEOUT * 10)) nice -n "$NICE" "$RENDRIB" -t 1 --searchpath "$sp" "$(basename "$rib")") >"$w/.log" 2>&1
+    run "$w" "$(basename "$rib")" "$w/.log"
     local rc=$? why img used=
     [ -s "$w/.cpu" ] && used=$(tail -n 1 "$w/.cpu" | awk '{printf ", %.0f s of processor time", $1 + $2}')
     why=$(first_error "$w/.log")
@@ -131,16 +284,20 @@ render_one() {
     # "dof.0154", a TIFF named "*.xpm" by an unknown driver)
     if [ -z "$img" ]; then
         while IFS= read -r name; do
-            name=${name#+}
+            name=$(plain_name "$name")
             if [ -f "$w/$name" ] && [ "$w/$name" -nt "$w/.start" ]; then img="$w/$name"; break; fi
         done < <($text "$rib" 2>/dev/null | display_names)
     fi
+    local absent=
+    if [ $rc -le 128 ]; then absent=$(absent_why "$w/.log" "$text" "$rib"); fi
     if [ $rc -eq 152 ] || [ $rc -eq 137 ]; then
         printf 'timeout\t%s\tno result after %s s of processor time\n' "$rib" "$TIMEOUT" >"$res"
     elif [ $rc -eq 124 ]; then
         printf 'timeout\t%s\tno result after %s s%s\n' "$rib" $((TIMEOUT * 10)) "$used" >"$res"
     elif [ $rc -gt 128 ]; then
         printf 'crash\t%s\tsignal %d: %s\n' "$rib" $((rc - 128)) "$why" >"$res"
+    elif [ -n "$absent" ]; then
+        printf 'absent\t%s\t%s\n' "$rib" "$absent" >"$res"
     elif [ $rc -ne 0 ]; then
         printf 'fail\t%s\t%s\n' "$rib" "$why" >"$res"
     elif grep -qE "$NOSHADER" "$w/.log"; then
@@ -157,6 +314,9 @@ render_one() {
     for x in tif tiff jpg jpeg png; do
         if [ -f "$base.$x" ]; then printf '%s\t%s\n' "$rib" "$base.$x" >"$OUT/res/pair/$k"; break; fi
     done
+    # the corpus stays as it is: a file of it written during the run is listed
+    find "$dir" -maxdepth 3 -newer "$w/.begin" -type f 2>/dev/null | sed "s|^|$rib\t|" >"$OUT/res/wrote/$k"
+    [ -s "$OUT/res/wrote/$k" ] || rm -f "$OUT/res/wrote/$k"
 }
 
 case ${COMPAT_STEP:-} in
@@ -164,29 +324,46 @@ sl) for f in "$@"; do compile_one "$f"; done; exit 0 ;;
 rib) for f in "$@"; do render_one "$f"; done; exit 0 ;;
 esac
 
-rm -rf "$OUT/res" "$OUT/pool" "$OUT/slo" "$OUT/scenes"
-mkdir -p "$OUT/res/sl" "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/pool/all"
-# Folders of shader headers: .h files and no C or C++ sources beside them.
-find "$CORPUS" -name '*.h' -printf '%h\n' | sort -u | while IFS= read -r d; do
-    ls "$d"/*.c "$d"/*.cpp "$d"/*.cc "$d"/*.cxx >/dev/null 2>&1 || echo "$d"
-done >"$OUT/incdirs"
+if [ -z "$REUSE" ]; then
+    rm -rf "$OUT/res" "$OUT/pool" "$OUT/slo" "$OUT/scenes"
+    mkdir -p "$OUT/res/sl" "$OUT/pool/all"
+    # Folders of shader headers: .h files and no C or C++ sources beside them.
+    find "$CORPUS" -name '*.h' -printf '%h\n' | sort -u | while IFS= read -r d; do
+        ls "$d"/*.c "$d"/*.cpp "$d"/*.cc "$d"/*.cxx >/dev/null 2>&1 || echo "$d"
+    done >"$OUT/incdirs"
 
-find "$CORPUS" -type f -name '*.sl' -print0 | sort -z |
-    COMPAT_STEP=sl xargs -0 -r -n 4 -P "$JOBS" bash "$0"
-# Pools of compiled shaders: per source folder, per collection, all; the
-# first file (in path order) to define a name wins.
-for r in "$OUT"/res/sl/*; do
-    [ -e "$r" ] || continue
-    IFS=$'\t' read -r st sl _ <"$r"
-    [ "$st" = ok ] || continue
-    k=$(key "$sl"); d=$(key "$(dirname "$sl")"); c=$(coll "$sl")
-    mkdir -p "$OUT/pool/dir/$d" "$OUT/pool/coll/$c"
-    for slo in "$OUT/slo/by/$k"/*.slo; do
-        [ -e "$slo" ] || continue
-        cp -n "$slo" "$OUT/pool/dir/$d/"; cp -n "$slo" "$OUT/pool/coll/$c/"; cp -n "$slo" "$OUT/pool/all/"
+    find "$CORPUS" -type f -name '*.sl' -print0 | sort -z |
+        COMPAT_STEP=sl xargs -0 -r -n 4 -P "$JOBS" bash "$0"
+    # Pools of compiled shaders: per source folder, per collection, all; the
+    # first file (in path order) to define a name wins.
+    for r in "$OUT"/res/sl/*; do
+        [ -e "$r" ] || continue
+        IFS=$'\t' read -r st sl _ <"$r"
+        [ "$st" = ok ] || continue
+        k=$(key "$sl"); d=$(key "$(dirname "$sl")"); c=$(coll "$sl")
+        mkdir -p "$OUT/pool/dir/$d" "$OUT/pool/coll/$c"
+        for slo in "$OUT/slo/by/$k"/*.slo; do
+            [ -e "$slo" ] || continue
+            cp -n "$slo" "$OUT/pool/dir/$d/"; cp -n "$slo" "$OUT/pool/coll/$c/"; cp -n "$slo" "$OUT/pool/all/"
+        done
     done
-done
+elif [ ! -d "$OUT/res/sl" ]; then
+    echo "compat.sh: -R needs the shaders of an earlier run in $OUT" >&2; exit 2
+fi
+rm -rf "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote" "$OUT/scenes"
+mkdir -p "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote"
+# What the corpus holds, to tell a file it lacks from one rendrib missed:
+# every file name, and every shader name (.sl file names and the names
+# their shaders declare).
+find "$CORPUS" -type f -printf '%f\n' | sort -u >"$OUT/filenames"
+find "$CORPUS" -type f -name '*.sl' -print0 | sort -z | xargs -0 -r cat 2>/dev/null | tr -s '\n\r\t' '   ' |
+    grep -aoE '(surface|displacement|light|volume|imager|transformation)[[:space:]]+[A-Za-z_][A-Za-z0-9_]*[[:space:]]*\(' |
+    awk '{ sub(/\(.*/, "", $2); print $2 }' >"$OUT/shadernames.tmp"
+find "$CORPUS" -type f -name '*.sl' -printf '%f\n' | sed 's/\.sl$//' >>"$OUT/shadernames.tmp"
+sort -u "$OUT/shadernames.tmp" >"$OUT/shadernames" && rm -f "$OUT/shadernames.tmp"
+
 find "$CORPUS" -type f \( -iname '*.rib' -o -iname '*.rib.gz' \) -print0 | sort -z |
+    { if [ -n "$FILTER" ]; then grep -zE -- "$FILTER"; else cat; fi; } |
     COMPAT_STEP=rib xargs -0 -r -n 1 -P "$JOBS" bash "$0"
 
 LOG="$OUT/compat.log"
@@ -201,21 +378,39 @@ count() { cat "$OUT/res/$1"/* 2>/dev/null | cut -f1 | grep -cx "$2"; }
     for s in fail skip-rsl2 skip-header skip-noshader; do
         echo "== shaders: $s"; cat "$OUT"/res/sl/* 2>/dev/null | awk -F'\t' -v s=$s '$1 == s'
     done
-    for s in fail noshader noimage archive ok; do
+    for s in fail noshader noimage; do
+        echo "== scenes: $s"; cat "$OUT"/res/rib/* 2>/dev/null | awk -F'\t' -v s=$s '$1 == s'
+    done
+    echo "== scenes: absent (a file they name is not in the corpus: they render nowhere as they are)"
+    cat "$OUT"/res/rib/* 2>/dev/null | awk -F'\t' '$1 == "absent"'
+    echo "== scenes: template (not RIB but input for another tool)"
+    cat "$OUT"/res/rib/* 2>/dev/null | awk -F'\t' '$1 == "template"'
+    for s in archive ok; do
         echo "== scenes: $s"; cat "$OUT"/res/rib/* 2>/dev/null | awk -F'\t' -v s=$s '$1 == s'
     done
     echo "== scenes rendered that skipped requests rendrib does not know: scene <tab> requests"
     cat "$OUT"/res/skip/* 2>/dev/null
     echo "== scenes shipped with an image: scene <tab> image"
     cat "$OUT"/res/pair/* 2>/dev/null
+    echo "== corpus files written during a scene's run (the corpus must stay untouched): scene <tab> file"
+    cat "$OUT"/res/wrote/* 2>/dev/null
 } >"$LOG"
 nsl_ok=$(count sl ok)
 nsl=$(cat "$OUT"/res/sl/* 2>/dev/null | cut -f1 | grep -cvE '^skip-')
 nrib_ok=$(count rib ok)
 nrib=$(cat "$OUT"/res/rib/* 2>/dev/null | cut -f1 | grep -cvx archive)
+nabsent=$(count rib absent) ntemplate=$(count rib template)
 echo "left out: $(count sl skip-rsl2) RSL 2.0 class shaders, $(count sl skip-header) with absent headers," \
      "$(count sl skip-noshader) without a shader; $(count rib archive) RIB archives (no WorldBegin)"
+echo "scenes that render nowhere as stored: $nabsent naming a file the corpus lacks, $ntemplate templates (not RIB)"
 echo "rendered but skipping unknown requests (objects may be missing): $(ls "$OUT/res/skip" | wc -l)"
+[ -n "$(ls "$OUT/res/wrote")" ] && echo "corpus files written during runs: $(cat "$OUT"/res/wrote/* | cut -f2 | sort -u | wc -l) (listed in $LOG)"
+if command -v "${OIIOTOOL:-oiiotool}" >/dev/null; then
+    bash "$(dirname "$0")/compat_rmse.sh" "$OUT"
+else
+    echo "rmse: not measured (no oiiotool)"
+fi
 echo "crashes: $(( $(count sl crash) + $(count rib crash) )), timeouts: $(( $(count sl timeout) + $(count rib timeout) ))" \
      "(listed in $LOG)"
-echo "compat: shaders $nsl_ok/$nsl compiled, scenes $nrib_ok/$nrib rendered with all their own shaders"
+echo "compat: shaders $nsl_ok/$nsl compiled, scenes $nrib_ok/$nrib rendered with all their own shaders;" \
+     "$nrib_ok/$((nrib - nabsent - ntemplate)) of the scenes whose files are all present"

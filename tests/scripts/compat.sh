@@ -1,13 +1,19 @@
 # tools/compat.sh over a corpus made here: one shader that compiles, one
 # that fails, one RSL 2.0 class shader (left out), a scene using the good
 # shader (shipped with an image of its own), a scene naming the broken one,
+# one naming a standard shader whose broken source sits beside it,
 # a scene using the standard matte (which a light named matte in another
 # collection must not shadow) and a request rendrib does not know, a scene
 # whose only image is a depth file of no image extension (it rendered), and
-# an archive; then a one-scene corpus under a renderer that crashes and one that
-# hangs.
+# an archive; scenes that render nowhere as stored (a shader no .sl
+# defines, an archive the corpus lacks) and a template; a scene whose
+# "./"-named image ships beside it (kept as shipped), and one that needs a
+# depth file another scene of its folder writes; the RMS difference of a
+# rendered image and the one shipped with it (tools/compat_rmse.sh); then a one-scene corpus
+# under a renderer that crashes, one that hangs and one that writes into
+# the corpus.
 . tests/scripts/lib.inc
-expect_checks 7
+expect_checks 12
 C="$TMP/corpus/coll/a"
 mkdir -p "$C"
 cat >"$C/good.sl" <<'EOF'
@@ -36,14 +42,26 @@ mkdir -p "$TMP/corpus/coll2"
 printf 'light matte() { }\n' >"$TMP/corpus/coll2/matte.sl"
 printf 'Sphere 1 -1 1 360\n' >"$C/piece.rib"
 printf 'shipped' >"$C/scene.tif"
+sed 's/"good"/"nowhere_shader"/; s/scene.tif/absent.tif/' "$C/scene.rib" >"$C/absent.rib"
+sed 's/^Surface .*/ReadArchive "missing_archive.rib"/; s/scene.tif/noarch.tif/' "$C/scene.rib" >"$C/noarch.rib"
+sed 's/^Surface .*/$(surface_here)/; s/scene.tif/tmpl.tif/' "$C/scene.rib" >"$C/tmpl.rib"
+sed 's|scene.tif|./dot.tif|' "$C/scene.rib" >"$C/dot.rib"
+printf 'shipped' >"$C/dot.tif"
+sed 's/"good"/"matte"/; s/scene.tif/same.tif/' "$C/scene.rib" >"$C/same.rib"
+(cd "$C" && "$RENDRIB" same.rib 2>/dev/null)
+printf 'surface plastic() { Ci = nothing_here; }\n' >"$C/plastic.sl"
+sed 's/"good"/"plastic"/; s/scene.tif/plas.tif/' "$C/scene.rib" >"$C/plas.rib"
+sed 's/^Display .*/Display "pass.z" "zfile" "z"/' "$C/scene.rib" >"$C/pass.rib"
+{ echo 'MakeShadow "pass.z" "pass.shd"'; sed 's/scene.tif/beauty.tif/' "$C/scene.rib"; } >"$C/beauty.rib"
 run_compat() { NICE=0 STDSHADERS="$ROOT/$BUILD/shaders" SLC="$SLC" RENDRIB=${FAKE:-$RENDRIB} bash tools/compat.sh -j 1 -t ${LIMIT:-30} -o "$TMP/out" "${CORPUS:-$TMP/corpus}" >"$TMP/sum" 2>"$TMP/err"; }
 run_compat
 LOG="$TMP/out/compat.log"
-if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/3 compiled, scenes 3/4 rendered with all their own shaders" ]
+if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/4 compiled, scenes 7/12 rendered with all their own shaders; 7/9 of the scenes whose files are all present" ]
 then pass compat_summary_line; else fail compat_summary_line "$(cat "$TMP/sum" "$TMP/err")"; fi
 if grep -q "^fail	$C/bad.sl	$C/bad.sl:1:22: error: .*undeclared_thing" "$LOG" &&
    grep -qE "^noshader	$C/other.rib	.*shader 'bad' (not found|is not compiled)" "$LOG" &&
-   grep -q "^ok	$C/std.rib	" "$LOG"
+   grep -q "^ok	$C/std.rib	" "$LOG" &&
+   grep -q "^noshader	$C/plas.rib	.*shader 'plastic' is '.*', but '.*plastic.sl' beside the scene is not compiled" "$LOG"
 then pass compat_log_first_error; else fail compat_log_first_error "$(cat "$LOG")"; fi
 if grep -q "1 RSL 2.0 class shaders" "$TMP/sum" && grep -q "1 RIB archives" "$TMP/sum" &&
    grep -q "^skip-rsl2	$C/cls.sl" "$LOG" && grep -q "^archive	$C/piece.rib" "$LOG"
@@ -51,6 +69,24 @@ then pass compat_left_out; else fail compat_left_out "$(cat "$TMP/sum")"; fi
 if grep -q "^$C/scene.rib	$C/scene.tif$" "$LOG" && [ "$(cat "$C/scene.tif")" = shipped ] &&
    [ -s "$TMP/out/scenes/coll%a%scene.rib/scene.tif" ] && ! [ -e "$C/other.tif" ]
 then pass compat_shipped_image_kept; else fail compat_shipped_image_kept "$(ls -l "$C" "$TMP/out/scenes/"*)"; fi
+
+if grep -q "^absent	$C/absent.rib	shader 'nowhere_shader': no .sl in the corpus defines it$" "$LOG" &&
+   grep -q "^absent	$C/noarch.rib	'missing_archive.rib' is not in the corpus$" "$LOG" &&
+   grep -q "^template	$C/tmpl.rib	not RIB but a template: \$(surface_here)$" "$LOG" &&
+   grep -q "2 naming a file the corpus lacks, 1 templates" "$TMP/sum"
+then pass compat_absent_and_templates; else fail compat_absent_and_templates "$(cat "$TMP/sum")" "$(grep -E '^(absent|template)' "$LOG")"; fi
+if [ "$(cat "$C/dot.tif")" = shipped ] && grep -q "^ok	$C/dot.rib	" "$LOG" &&
+   [ -z "$(sed -n '/^== corpus files written/,$p' "$LOG" | tail -n +2)" ] && ! grep -q "corpus files written" "$TMP/sum"
+then pass compat_corpus_untouched; else fail compat_corpus_untouched "$(grep -A3 '^== corpus files' "$LOG")"; fi
+if grep -q "^ok	$C/beauty.rib	" "$LOG" && [ "$(cat "$TMP/out/scenes/coll%a%beauty.rib/.passes")" = pass.rib ]
+then pass compat_passes_first; else fail compat_passes_first "$(grep beauty "$LOG")"; fi
+
+# image agreement: the scene shipped with the image rendrib makes of it
+# agrees exactly; the shipped files that are no images are named so
+if [ "$(grep -c . "$TMP/out/rmse.txt")" = 3 ] && grep -q "^0.0000	1	$C/same.rib	.*/same.tif	$C/same.tif$" "$TMP/out/rmse.txt" &&
+   grep -q "^unreadable	-	$C/scene.rib	" "$TMP/out/rmse.txt" && [ -s "$TMP/out/rmse/coll%a%same.rib.png" ] &&
+   grep -q "^rmse: 1 pairs compared (median 0.0000, 1 under 0.05; 2 unreadable)" "$TMP/sum"
+then pass compat_rmse_per_scene; else fail compat_rmse_per_scene "$(cat "$TMP/sum" "$TMP/out/rmse.txt")"; fi
 
 if grep -q "rendered but skipping unknown requests (objects may be missing): 1" "$TMP/sum" &&
    grep -q "^$C/std.rib	FooRequest$" "$LOG"
@@ -67,3 +103,8 @@ then pass compat_crash_detected; else fail compat_crash_detected "$(cat "$TMP/su
 FAKE="$TMP/hang.sh" CORPUS="$TMP/one" LIMIT=1 run_compat
 if grep -q "crashes: 0, timeouts: 1" "$TMP/sum" && grep -q "^timeout	$TMP/one/x/scene.rib	no result after" "$LOG"
 then pass compat_timeout_detected; else fail compat_timeout_detected "$(cat "$TMP/sum")"; fi
+printf '#!/bin/sh\nfor a; do :; done\nprintf x >"$(dirname "$(readlink -f "$a")")/written.tif"\n' >"$TMP/writer.sh"
+chmod +x "$TMP/writer.sh"
+FAKE="$TMP/writer.sh" CORPUS="$TMP/one" run_compat
+if grep -q "corpus files written during runs: 1" "$TMP/sum" && grep -q "^$TMP/one/x/scene.rib	$TMP/one/x/written.tif$" "$LOG"
+then pass compat_corpus_write_listed; else fail compat_corpus_write_listed "$(cat "$TMP/sum")"; fi
