@@ -181,9 +181,12 @@ int rib_need_world(Rib *r)
 }
 
 /* A new primitive under the current attributes and transform; NULL when the
- * transform is singular (a warning: the primitive is dropped). */
+ * transform is singular (a warning: the primitive is dropped) or DetailRange
+ * leaves it out at the current detail. */
 Prim *rib_new_prim(Rib *r, PrimType type)
 {
+    if (r->attr->detail_hidden)
+        return NULL;
     Mat4 inv;
     if (mat4_invert(r->xform, &inv) < 0) {
         rib_warning(r, r->req_line, "'%s' under a singular transform (skipped)", r->req_name);
@@ -1574,6 +1577,8 @@ static const struct { const char *name; RibRequest *fn; int flags, variant; } ri
     {"DepthOfField", req_depthoffield, RQ_OPTION, 0},
     {"ShadingInterpolation", req_shadinginterpolation, 0, 0},
     {"CoordSysTransform", req_coordsystransform, 0, 0},
+    {"Detail", req_detail, 0, 0},
+    {"DetailRange", req_detailrange, 0, 0},
 };
 
 /* Play one request whose arguments are read: recorded inside an object

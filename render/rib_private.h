@@ -160,7 +160,7 @@ typedef struct {
     RibObjectBuf objects;
     RibObjectBuf archives;   /* ArchiveBegin: named inline archives */
     int in_motion, motion_line, motion_times, motion_seen; /* MotionBegin [times] */
-    int solid_warned, dof_warned, interp_warned, texcoords_warned;
+    int solid_warned, dof_warned, interp_warned, texcoords_warned, lod_warned;
     int filter_line;           /* the PixelFilter, for the checks at WorldBegin */
     int display_line;
     int *light_buf;            /* the light list made last (scene arena): a list
@@ -286,6 +286,9 @@ RibRequest req_solidbegin, req_solidend, req_motionbegin, req_motionend, req_obj
     req_objectend, req_objectinstance, req_readarchive, req_procedural, req_archivebegin, req_archiveend;
 /* rib_blobby.c */
 RibRequest req_blobby;
+/* rib_lod.c: Detail and DetailRange; the detail of a bound reaching the eye. */
+#define RIB_DETAIL_MAX 1e38f
+RibRequest req_detail, req_detailrange;
 void rib_record(Rib *r, const RibArgs *a);
 
 #endif

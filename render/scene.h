@@ -154,6 +154,9 @@ typedef struct {
     const NuTrim *trim;      /* TrimCurve: the loops that trim the NuPatches made
                                 now, or NULL */
     int trim_outside;        /* Attribute "trimcurve" "sense" "outside" */
+    int have_detail;         /* Detail was given: */
+    float detail;            /* the raster area of its bound, in pixels */
+    int detail_hidden;       /* DetailRange leaves out the primitives made now */
     const int *lights;       /* indices into Scene.lights that shine on the
                                 primitive (LightSource turns a light on,
                                 Illuminate switches it); shared, read-only */

@@ -568,6 +568,39 @@ TEST(rib_lexer_nan)
     env_free(&e);
 }
 
+/* Level of detail: of an object's three representations, the one whose
+ * range holds the raster area of its Detail bound is drawn (a 2-unit cube
+ * 10 units away under a 90-degree camera of 100 pixels covers about 123
+ * pixels), the others are left out; bad ranges are refused. */
+TEST(rib_detail_range)
+{
+    static const struct { float z; float green; } cases[] = {{100, 0}, {10, 1}, {2, 0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char rib[1024];
+        snprintf(rib, sizeof rib,
+                 "Format 100 100 1\nProjection \"perspective\" \"fov\" 90\nWorldBegin\n"
+                 "Translate 0 0 %g\nAttributeBegin\nDetail [-1 1 -1 1 -1 1]\n"
+                 "DetailRange [0 0 50 60]\nColor 1 0 0\nSphere 1 -1 1 360\n"
+                 "DetailRange [50 60 500 600]\nColor 0 1 0\nSphere 1 -1 1 360\n"
+                 "DetailRange [500 600 1e38 1e38]\nColor 0 0 1\nSphere 1 -1 1 360\n"
+                 "AttributeEnd\nSphere 1 -1 1 360\nWorldEnd\n", cases[i].z);
+        Env e;
+        env_parse(&e, rib);
+        CHECK(e.rc == 0 && e.s.prims.len == 2);
+        if (e.s.prims.len == 2) {
+            const float *c = e.s.prims.data[0].attr->color;
+            CHECK(c[1] == cases[i].green && c[0] == (cases[i].z == 100) && c[2] == (cases[i].z == 2));
+            CHECK(e.s.prims.data[1].attr->color[0] == 1 && e.s.prims.data[1].attr->color[1] == 1);
+        }
+        CHECK(has(&e, "t.rib:7: warning: 'DetailRange' transitions are not blended"));
+        env_free(&e);
+    }
+    Env e;
+    env_parse(&e, "WorldBegin\nDetailRange [0 10 5 20]\nSphere 1 -1 1 360\nWorldEnd\n");
+    CHECK(has(&e, "t.rib:2: error: 'DetailRange' 0 10 5 20: the four values must not decrease"));
+    env_free(&e);
+}
+
 /* An empty primitive (Houdini writes Points "P" [] for a frame without
  * sparks) is skipped with a warning, as nothing to draw. */
 TEST(rib_empty_points)
@@ -940,6 +973,7 @@ int main(void)
     RUN(rib_lexer);
     RUN(rib_lexer_nan);
     RUN(rib_empty_points);
+    RUN(rib_detail_range);
     RUN(rib_unknown_request);
     RUN(rib_malformed);
     RUN(rib_keeps_going_after_errors);
