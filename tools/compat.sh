@@ -36,8 +36,9 @@
 # RIB has values).  Both count among all scenes (S), not among those whose
 # files are all present (P).
 # An exit by signal is a crash; a run that uses more processor time than the
-# timeout (-t, seconds) is a hang, and so is one still running after ten times
-# that on the clock (listed with the processor time it used).  Runs are niced
+# timeout (-t, seconds; as many times that as the scene has tens of frames,
+# up to ten) is a hang, and so is one still running after ten times that on
+# the clock (listed with the processor time it used).  Runs are niced
 # (NICE, 10 unless set).  A rendered scene that skipped requests rendrib does
 # not know (and so perhaps objects) is listed with them.  A scene shipped with
 # an image of the same base name is listed as a pair.
@@ -207,12 +208,23 @@ passes() {
     done
 }
 
-# run W RIB LOG: rendrib on RIB in W, under the limits; its status.
+# run W RIB LOG LIMIT: rendrib on RIB in W, under LIMIT seconds of processor
+# time and ten times that on the clock; its status.
 run() {
-    local w=$1 rib=$2 log=$3 cpu=()
+    local w=$1 rib=$2 log=$3 limit=$4 cpu=()
     [ -x /usr/bin/time ] && cpu=(/usr/bin/time -f '%U %S' -o "$w/.cpu")
-    (ulimit -t "$TIMEOUT"; cd "$w" &&
-        "${cpu[@]}" timeout -k 5 $((TIMEOUT * 10)) nice -n "$NICE" "$RENDRIB" -t 1 --searchpath "$SP" "$rib") >"$log" 2>&1
+    (ulimit -t "$limit"; cd "$w" &&
+        "${cpu[@]}" timeout -k 5 $((limit * 10)) nice -n "$NICE" "$RENDRIB" -t 1 --searchpath "$SP" "$rib") >"$log" 2>&1
+}
+# The processor time a RIB may take: the timeout for each ten frames it
+# holds (an animation is many renders), at least once and at most ten times.
+limit_of() {
+    local frames
+    frames=$($1 "$2" 2>/dev/null | grep -acE '^[[:space:]]*FrameBegin')
+    frames=$(( (frames + 9) / 10 ))
+    [ "$frames" -ge 1 ] || frames=1
+    [ "$frames" -le 10 ] || frames=10
+    echo $((TIMEOUT * frames))
 }
 
 # Why a scene cannot render anywhere, on one line, from its log and text:
@@ -270,12 +282,14 @@ render_one() {
     while IFS= read -r p; do
         if [ "$(head -c 2 "$p" | od -An -tx1 | tr -d ' ')" = 1f8b ]; then pt="gzip -dc"; else pt=cat; fi
         outputs "$w" "$dir" "$pt" "$p"
-        run "$w" "${p##*/}" "$w/.pass.log"
+        run "$w" "${p##*/}" "$w/.pass.log" "$(limit_of "$pt" "$p")"
         echo "${p##*/}" >>"$w/.passes"
     done < <(passes "$rib" "$text")
     outputs "$w" "$dir" "$text" "$rib"
     touch "$w/.start"
-    run "$w" "$(basename "$rib")" "$w/.log"
+    local limit
+    limit=$(limit_of "$text" "$rib")
+    run "$w" "$(basename "$rib")" "$w/.log" "$limit"
     local rc=$? why img used=
     [ -s "$w/.cpu" ] && used=$(tail -n 1 "$w/.cpu" | awk '{printf ", %.0f s of processor time", $1 + $2}')
     why=$(first_error "$w/.log")
@@ -291,9 +305,9 @@ render_one() {
     local absent=
     if [ $rc -le 128 ]; then absent=$(absent_why "$w/.log" "$text" "$rib"); fi
     if [ $rc -eq 152 ] || [ $rc -eq 137 ]; then
-        printf 'timeout\t%s\tno result after %s s of processor time\n' "$rib" "$TIMEOUT" >"$res"
+        printf 'timeout\t%s\tno result after %s s of processor time\n' "$rib" "$limit" >"$res"
     elif [ $rc -eq 124 ]; then
-        printf 'timeout\t%s\tno result after %s s%s\n' "$rib" $((TIMEOUT * 10)) "$used" >"$res"
+        printf 'timeout\t%s\tno result after %s s%s\n' "$rib" $((limit * 10)) "$used" >"$res"
     elif [ $rc -gt 128 ]; then
         printf 'crash\t%s\tsignal %d: %s\n' "$rib" $((rc - 128)) "$why" >"$res"
     elif [ -n "$absent" ]; then

@@ -15,7 +15,9 @@
 # then raised to 1/gamma for gamma 1, 2.2 and 1/2.2 (book figures are often
 # gamma-encoded, renderers' own files linear), and the smallest RMS error
 # over the three channels, values 0..1, is the scene's figure. Pictures of
-# other shapes are compared squeezed to the shipped shape and marked so.
+# other shapes are compared squeezed to the shipped shape and marked so, and
+# a scene whose log says it could not read maps is marked with their names
+# (its picture cannot agree).
 set -u
 W=320
 while getopts "w:" opt; do
@@ -57,6 +59,8 @@ for pair in "$OUT"/res/pair/*; do
     [ "$h" -ge 1 ] || h=1
     note=
     [ $((ow * rh)) -ne $((oh * rw)) ] && note=" (shapes differ: ${ow}x$oh against ${rw}x$rh)"
+    maps=$(grep -hoE "cannot read map '[^']+'" "$OUT/scenes/$k/.log" 2>/dev/null | cut -d"'" -f2 | sort -u | head -n 3 | tr '\n' ' ')
+    [ -n "$maps" ] && note="$note (maps it could not read: ${maps% })"
     best= bg=
     for g in 1 2.2 0.454545; do
         e=$("$OIIO" --wildcardoff "$ours" $(rgb "$oc") --resize "${w}x$h" --powc "$(awk -v g=$g 'BEGIN { printf "%g", 1 / g }')" \

@@ -9,9 +9,11 @@
 # defines, an archive the corpus lacks) and a template; a scene whose
 # "./"-named image ships beside it (kept as shipped), and one that needs a
 # depth file another scene of its folder writes; the RMS difference of a
-# rendered image and the one shipped with it (tools/compat_rmse.sh); then a one-scene corpus
-# under a renderer that crashes, one that hangs and one that writes into
-# the corpus.
+# rendered image and the one shipped with it (tools/compat_rmse.sh), marked
+# where the scene could not read its maps; then a one-scene corpus
+# under a renderer that crashes, one that hangs (on a scene and on an
+# animation, which may take a limit for each ten frames) and one that
+# writes into the corpus.
 . tests/scripts/lib.inc
 expect_checks 12
 C="$TMP/corpus/coll/a"
@@ -48,7 +50,8 @@ sed 's/^Surface .*/$(surface_here)/; s/scene.tif/tmpl.tif/' "$C/scene.rib" >"$C/
 sed 's|scene.tif|./dot.tif|' "$C/scene.rib" >"$C/dot.rib"
 printf 'shipped' >"$C/dot.tif"
 sed 's/"good"/"matte"/; s/scene.tif/same.tif/' "$C/scene.rib" >"$C/same.rib"
-(cd "$C" && "$RENDRIB" same.rib 2>/dev/null)
+sed 's/"good"/"paintedplastic" "texturename" "nomap.tx"/; s/scene.tif/tex.tif/' "$C/scene.rib" >"$C/tex.rib"
+(cd "$C" && "$RENDRIB" same.rib 2>/dev/null && "$RENDRIB" tex.rib 2>/dev/null)
 printf 'surface plastic() { Ci = nothing_here; }\n' >"$C/plastic.sl"
 sed 's/"good"/"plastic"/; s/scene.tif/plas.tif/' "$C/scene.rib" >"$C/plas.rib"
 sed 's/^Display .*/Display "pass.z" "zfile" "z"/' "$C/scene.rib" >"$C/pass.rib"
@@ -56,7 +59,7 @@ sed 's/^Display .*/Display "pass.z" "zfile" "z"/' "$C/scene.rib" >"$C/pass.rib"
 run_compat() { NICE=0 STDSHADERS="$ROOT/$BUILD/shaders" SLC="$SLC" RENDRIB=${FAKE:-$RENDRIB} bash tools/compat.sh -j 1 -t ${LIMIT:-30} -o "$TMP/out" "${CORPUS:-$TMP/corpus}" >"$TMP/sum" 2>"$TMP/err"; }
 run_compat
 LOG="$TMP/out/compat.log"
-if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/4 compiled, scenes 7/12 rendered with all their own shaders; 7/9 of the scenes whose files are all present" ]
+if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/4 compiled, scenes 8/13 rendered with all their own shaders; 8/10 of the scenes whose files are all present" ]
 then pass compat_summary_line; else fail compat_summary_line "$(cat "$TMP/sum" "$TMP/err")"; fi
 if grep -q "^fail	$C/bad.sl	$C/bad.sl:1:22: error: .*undeclared_thing" "$LOG" &&
    grep -qE "^noshader	$C/other.rib	.*shader 'bad' (not found|is not compiled)" "$LOG" &&
@@ -83,9 +86,10 @@ then pass compat_passes_first; else fail compat_passes_first "$(grep beauty "$LO
 
 # image agreement: the scene shipped with the image rendrib makes of it
 # agrees exactly; the shipped files that are no images are named so
-if [ "$(grep -c . "$TMP/out/rmse.txt")" = 3 ] && grep -q "^0.0000	1	$C/same.rib	.*/same.tif	$C/same.tif$" "$TMP/out/rmse.txt" &&
+if [ "$(grep -c . "$TMP/out/rmse.txt")" = 4 ] && grep -q "^0.0000	1	$C/same.rib	.*/same.tif	$C/same.tif$" "$TMP/out/rmse.txt" &&
+   grep -q "^0.0000	1	$C/tex.rib	.*/tex.tif	$C/tex.tif (maps it could not read: nomap.tx)$" "$TMP/out/rmse.txt" &&
    grep -q "^unreadable	-	$C/scene.rib	" "$TMP/out/rmse.txt" && [ -s "$TMP/out/rmse/coll%a%same.rib.png" ] &&
-   grep -q "^rmse: 1 pairs compared (median 0.0000, 1 under 0.05; 2 unreadable)" "$TMP/sum"
+   grep -q "^rmse: 2 pairs compared (median 0.0000, 2 under 0.05; 2 unreadable)" "$TMP/sum"
 then pass compat_rmse_per_scene; else fail compat_rmse_per_scene "$(cat "$TMP/sum" "$TMP/out/rmse.txt")"; fi
 
 if grep -q "rendered but skipping unknown requests (objects may be missing): 1" "$TMP/sum" &&
@@ -100,9 +104,13 @@ FAKE="$TMP/crash.sh" CORPUS="$TMP/one" run_compat
 if grep -q "crashes: 1, timeouts: 0" "$TMP/sum" && grep -q "^crash	$TMP/one/x/scene.rib	signal 11" "$LOG" &&
    grep -q "scenes 0/1 rendered" "$TMP/sum"
 then pass compat_crash_detected; else fail compat_crash_detected "$(cat "$TMP/sum")"; fi
-FAKE="$TMP/hang.sh" CORPUS="$TMP/one" LIMIT=1 run_compat
-if grep -q "crashes: 0, timeouts: 1" "$TMP/sum" && grep -q "^timeout	$TMP/one/x/scene.rib	no result after" "$LOG"
-then pass compat_timeout_detected; else fail compat_timeout_detected "$(cat "$TMP/sum")"; fi
+# an animation of 20 frames may take twice the limit
+mkdir -p "$TMP/hang/x" && cp "$C/scene.rib" "$TMP/hang/x/"
+{ for i in $(seq 20); do printf 'FrameBegin %d\nWorldBegin\nWorldEnd\nFrameEnd\n' "$i"; done; } >"$TMP/hang/x/anim.rib"
+FAKE="$TMP/hang.sh" CORPUS="$TMP/hang" LIMIT=1 run_compat
+if grep -q "crashes: 0, timeouts: 2" "$TMP/sum" && grep -q "^timeout	$TMP/hang/x/scene.rib	no result after 1 s of processor time" "$LOG" &&
+   grep -q "^timeout	$TMP/hang/x/anim.rib	no result after 2 s of processor time" "$LOG"
+then pass compat_timeout_detected; else fail compat_timeout_detected "$(cat "$TMP/sum")" "$(grep ^timeout "$LOG")"; fi
 printf '#!/bin/sh\nfor a; do :; done\nprintf x >"$(dirname "$(readlink -f "$a")")/written.tif"\n' >"$TMP/writer.sh"
 chmod +x "$TMP/writer.sh"
 FAKE="$TMP/writer.sh" CORPUS="$TMP/one" run_compat
