@@ -97,10 +97,65 @@ static char *rib_find_shader(Rib *r, const char *name, int skip)
     return found;
 }
 
+/* Whether the shading-language source at `path` declares a shader named
+ * `name` (a shader type's keyword, then the name, then '('), comments
+ * skipped: a file named plastic.sl may define RCPlastic, and then a
+ * "plastic" the scene asks for is another shader. Unreadable files count
+ * as declaring it (the file's name is all that is known). */
+static int source_declares(const char *path, const char *name)
+{
+    static const char *const kinds[] = {"surface", "displacement", "light", "volume", "imager",
+                                        "transformation"};
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 1;
+    char word[128], prev[128] = "";
+    int c, n = 0, found = 0, want_paren = 0;
+    size_t nl = strlen(name);
+    while (!found && (c = fgetc(f)) != EOF) {
+        if (c == '/') {
+            int d = fgetc(f);
+            if (d == '*') {
+                for (int e = 0; (c = fgetc(f)) != EOF && !(e == '*' && c == '/'); e = c) {}
+                continue;
+            }
+            if (d == '/') {
+                while ((c = fgetc(f)) != EOF && c != '\n') {}
+                continue;
+            }
+            if (d != EOF)
+                ungetc(d, f);
+        }
+        int alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' ||
+                    (n && c >= '0' && c <= '9');
+        if (alnum) {
+            if (n < (int)sizeof word - 1)
+                word[n++] = (char)c;
+            continue;
+        }
+        if (n) {
+            word[n] = 0;
+            want_paren = 0;
+            for (size_t k = 0; k < sizeof kinds / sizeof *kinds; k++)
+                want_paren |= !strcmp(prev, kinds[k]) && strlen(word) == nl &&
+                              !strcmp(word, name);
+            memcpy(prev, word, (size_t)n + 1);
+            n = 0;
+        }
+        if (c == '(' && want_paren)
+            found = 1;
+        else if (c != ' ' && c != '\t' && c != '\n' && c != '\r')
+            want_paren = 0;
+    }
+    fclose(f);
+    return found;
+}
+
 /* A `name.sl` in the current folder or beside the RIB file that does not
- * sit beside `found` (the .slo the path gave, NULL: none); malloc'd, NULL
- * when there is none. A shader written for the scene but not compiled
- * would otherwise lose silently to a standard shader of its name. */
+ * sit beside `found` (the .slo the path gave, NULL: none) and declares the
+ * shader `name`; malloc'd, NULL when there is none. A shader written for
+ * the scene but not compiled would otherwise lose silently to a standard
+ * shader of its name. */
 static char *rib_uncompiled_source(Rib *r, const char *name, const char *found)
 {
     if (strchr(name, '/') || strstr(name, ".slo"))
@@ -114,7 +169,7 @@ static char *rib_uncompiled_source(Rib *r, const char *name, const char *found)
         size_t n = (size_t)dn[k] + strlen(name) + 8;
         char *src = sl_malloc(n);
         snprintf(src, n, "%.*s%s%s.sl", dn[k], dirs[k], dn[k] ? "/" : "", name);
-        if (rib_file_exists(src)) {
+        if (rib_file_exists(src) && source_declares(src, name)) {
             const char *fs = found ? strrchr(found, '/') : NULL;
             int same_dir = fs && (size_t)(fs - found) == (size_t)dn[k] &&
                            strncmp(found, dirs[k], (size_t)dn[k]) == 0;

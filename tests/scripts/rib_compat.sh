@@ -4,7 +4,7 @@
 # name; a texture file OpenImageIO cannot read (PRMan's txmake writes
 # such files) named with its remedy.
 . tests/scripts/lib.inc
-expect_checks 14
+expect_checks 15
 # A plane lit by a point light at (-2, 0, -2) past a sphere at the origin:
 # the sphere's shadow falls at x = 1 on the plane (pixel 12, 8), beside it.
 shadow_scene() {
@@ -65,6 +65,14 @@ printf 'WorldBegin\nSurface "plastic"\nSurface "mine"\nWorldEnd\n' > "$TMP/scn/s
 grep -q "scn/s.rib:2: warning: shader 'plastic' is '.*/plastic.slo', but 'scn/plastic.sl' beside the scene is not compiled" "$TMP/err" &&
     grep -q "scn/s.rib:3: warning: shader 'mine' is not compiled: 'scn/mine.sl' has no 'mine.slo'" "$TMP/err" &&
     pass uncompiled_shader_beside_scene || fail uncompiled_shader_beside_scene "$(cat "$TMP/err")"
+# a plastic.sl that defines another shader (RCPlastic, as the RenderMan
+# Companion's) is no source of "plastic": nothing warns
+mkdir -p "$TMP/rc"
+printf '/* plastic */\nsurface\nRCPlastic(float Ks = .5) { Ci = 1; }\n' > "$TMP/rc/plastic.sl"
+printf 'WorldBegin\nSurface "plastic"\nWorldEnd\n' > "$TMP/rc/s.rib"
+(cd "$TMP" && "$RENDRIB" rc/s.rib 2>"$TMP/err")
+! grep -q "'plastic'" "$TMP/err" && pass source_of_another_shader_beside_scene ||
+    fail source_of_another_shader_beside_scene "$(cat "$TMP/err")"
 (cd "$TMP/scn" && "$SLC" plastic.sl && "$RENDRIB" s.rib 2>"$TMP/err")
 ! grep -q "'plastic'" "$TMP/err" && pass compiled_shader_beside_scene || fail compiled_shader_beside_scene "$(cat "$TMP/err")"
 # the .slo found on the path was compiled (elsewhere) from that very .sl:
