@@ -11,7 +11,8 @@
 #   tools/compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS
 #
 # -R renders again with the shaders an earlier run left in outdir; -f renders
-# only the scenes whose paths match the extended regex.
+# only the scenes whose paths match the extended regex; -S renders nothing
+# and sums up the results in outdir again (of runs over parts, merged).
 # Shaders: each .sl is compiled in a folder of its own with its own folder and
 # every corpus folder holding shader headers (.h with no C sources beside
 # them; those of the same collection first) as include paths.  Left out and
@@ -50,19 +51,21 @@ if [ -z "${COMPAT_STEP:-}" ]; then
     OUT=
     REUSE=
     FILTER=
-    while getopts "j:t:o:Rf:" opt; do
+    SUMMARY=
+    while getopts "j:t:o:Rf:S" opt; do
         case $opt in
         j) JOBS=$OPTARG ;;
         t) TIMEOUT=$OPTARG ;;
         o) OUT=$OPTARG ;;
         R) REUSE=1 ;;
         f) FILTER=$OPTARG ;;
-        *) echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS" >&2; exit 2 ;;
+        S) SUMMARY=1 REUSE=1 ;;
+        *) echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] [-S] CORPUS" >&2; exit 2 ;;
         esac
     done
     shift $((OPTIND - 1))
     if [ $# -ne 1 ] || [ ! -d "$1" ]; then
-        echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS (a folder)" >&2
+        echo "usage: compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] [-S] CORPUS (a folder)" >&2
         exit 2
     fi
     HERE=$(cd "$(dirname "$0")/.." && pwd)
@@ -364,21 +367,23 @@ if [ -z "$REUSE" ]; then
 elif [ ! -d "$OUT/res/sl" ]; then
     echo "compat.sh: -R needs the shaders of an earlier run in $OUT" >&2; exit 2
 fi
-rm -rf "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote" "$OUT/scenes"
-mkdir -p "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote"
-# What the corpus holds, to tell a file it lacks from one rendrib missed:
-# every file name, and every shader name (.sl file names and the names
-# their shaders declare).
-find "$CORPUS" -type f -printf '%f\n' | sort -u >"$OUT/filenames"
-find "$CORPUS" -type f -name '*.sl' -print0 | sort -z | xargs -0 -r cat 2>/dev/null | tr -s '\n\r\t' '   ' |
-    grep -aoE '(surface|displacement|light|volume|imager|transformation)[[:space:]]+[A-Za-z_][A-Za-z0-9_]*[[:space:]]*\(' |
-    awk '{ sub(/\(.*/, "", $2); print $2 }' >"$OUT/shadernames.tmp"
-find "$CORPUS" -type f -name '*.sl' -printf '%f\n' | sed 's/\.sl$//' >>"$OUT/shadernames.tmp"
-sort -u "$OUT/shadernames.tmp" >"$OUT/shadernames" && rm -f "$OUT/shadernames.tmp"
+if [ -z "$SUMMARY" ]; then
+    rm -rf "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote" "$OUT/scenes"
+    mkdir -p "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote"
+    # What the corpus holds, to tell a file it lacks from one rendrib missed:
+    # every file name, and every shader name (.sl file names and the names
+    # their shaders declare).
+    find "$CORPUS" -type f -printf '%f\n' | sort -u >"$OUT/filenames"
+    find "$CORPUS" -type f -name '*.sl' -print0 | sort -z | xargs -0 -r cat 2>/dev/null | tr -s '\n\r\t' '   ' |
+        grep -aoE '(surface|displacement|light|volume|imager|transformation)[[:space:]]+[A-Za-z_][A-Za-z0-9_]*[[:space:]]*\(' |
+        awk '{ sub(/\(.*/, "", $2); print $2 }' >"$OUT/shadernames.tmp"
+    find "$CORPUS" -type f -name '*.sl' -printf '%f\n' | sed 's/\.sl$//' >>"$OUT/shadernames.tmp"
+    sort -u "$OUT/shadernames.tmp" >"$OUT/shadernames" && rm -f "$OUT/shadernames.tmp"
 
-find "$CORPUS" -type f \( -iname '*.rib' -o -iname '*.rib.gz' \) -print0 | sort -z |
-    { if [ -n "$FILTER" ]; then grep -zE -- "$FILTER"; else cat; fi; } |
-    COMPAT_STEP=rib xargs -0 -r -n 1 -P "$JOBS" bash "$0"
+    find "$CORPUS" -type f \( -iname '*.rib' -o -iname '*.rib.gz' \) -print0 | sort -z |
+        { if [ -n "$FILTER" ]; then grep -zE -- "$FILTER"; else cat; fi; } |
+        COMPAT_STEP=rib xargs -0 -r -n 1 -P "$JOBS" bash "$0"
+fi
 
 LOG="$OUT/compat.log"
 count() { cat "$OUT/res/$1"/* 2>/dev/null | cut -f1 | grep -cx "$2"; }

@@ -15,7 +15,7 @@
 # animation, which may take a limit for each ten frames) and one that
 # writes into the corpus.
 . tests/scripts/lib.inc
-expect_checks 12
+expect_checks 13
 C="$TMP/corpus/coll/a"
 mkdir -p "$C"
 cat >"$C/good.sl" <<'EOF'
@@ -61,6 +61,11 @@ run_compat
 LOG="$TMP/out/compat.log"
 if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/4 compiled, scenes 8/13 rendered with all their own shaders; 8/10 of the scenes whose files are all present" ]
 then pass compat_summary_line; else fail compat_summary_line "$(cat "$TMP/sum" "$TMP/err")"; fi
+# -S sums up the same results again without rendering
+cp "$TMP/sum" "$TMP/sum1"
+NICE=0 RENDRIB=/bin/false bash tools/compat.sh -S -o "$TMP/out" "$TMP/corpus" >"$TMP/sum2" 2>&1
+if [ "$(tail -n 1 "$TMP/sum2")" = "$(tail -n 1 "$TMP/sum1")" ] && [ -s "$TMP/out/scenes/coll%a%scene.rib/scene.tif" ]
+then pass compat_summary_again; else fail compat_summary_again "$(cat "$TMP/sum2")"; fi
 if grep -q "^fail	$C/bad.sl	$C/bad.sl:1:22: error: .*undeclared_thing" "$LOG" &&
    grep -qE "^noshader	$C/other.rib	.*shader 'bad' (not found|is not compiled)" "$LOG" &&
    grep -q "^ok	$C/std.rib	" "$LOG" &&
