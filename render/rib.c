@@ -633,9 +633,10 @@ done:
 }
 
 /* Expand '&' (the previous value) and '@' (the default) in a ':' list,
- * wherever they stand (".:../&" reads "../" before the previous value's
- * first folder), dropping empty folders and keeping the result bounded
- * ('&' twice in a row doubles it). */
+ * wherever they stand: text joined to one is a folder of its own (BMRT's
+ * ".:../&" is ".", "../", then the previous folders, as its text read when
+ * the previous value began with "."), empty folders dropped, the result
+ * kept bounded ('&' twice in a row doubles it). */
 #define RIB_MAX_PATH 16384
 
 static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
@@ -648,6 +649,11 @@ static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
         if (*p == '&' || *p == '@') {
             piece = *p == '&' ? (prev ? prev : "") : r->default_path;
             pn = strlen(piece);
+            if (out.len && out.data[out.len - 1] != ':')
+                SL_PUSH(out, ':');
+        } else if (p > spec && (p[-1] == '&' || p[-1] == '@') && *p != ':' && out.len &&
+                   out.data[out.len - 1] != ':') {
+            SL_PUSH(out, ':');
         }
         for (size_t i = 0; i < pn && !cut; i++) {
             if (piece[i] == ':' && (!out.len || out.data[out.len - 1] == ':'))

@@ -241,10 +241,10 @@ TEST(rib_searchpath)
                   "Option \"searchpath\" \"shader\" [\"/c:&\"]\n");
     CHECK_STR(e.s.opt.shader_path, "/c:/a:/b");
     env_free(&e);
-    /* '&' inside a folder (BMRT's ".:../&"), empty folders dropped */
+    /* '&' joined to text (BMRT's ".:../&"), empty folders dropped */
     env_parse(&e, "Option \"searchpath\" \"shader\" [\"a:/b\"]\n"
-                  "Option \"searchpath\" \"shader\" [\".:../&::\"]\n");
-    CHECK_STR(e.s.opt.shader_path, ".:../a:/b");
+                  "Option \"searchpath\" \"shader\" [\".:../&::x&y\"]\n");
+    CHECK_STR(e.s.opt.shader_path, ".:../:a:/b:x:a:/b:y");
     env_free(&e);
     env_parse(&e, "Option \"searchpath\" \"shader\" \"/x:@\"\n");
     CHECK(e.s.opt.shader_path && strncmp(e.s.opt.shader_path, "/x:.:", 5) == 0);
