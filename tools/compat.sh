@@ -11,8 +11,9 @@
 #   tools/compat.sh [-j jobs] [-t seconds] [-o outdir] [-R] [-f regex] CORPUS
 #
 # -R renders again with the shaders an earlier run left in outdir; -f renders
-# only the scenes whose paths match the extended regex; -S renders nothing
-# and sums up the results in outdir again (of runs over parts, merged).
+# only the scenes whose paths match the extended regex, keeping the results
+# of the others in outdir; -S renders nothing and sums up the results in
+# outdir again (of runs over parts, merged).
 # Shaders: each .sl is compiled in a folder of its own with its own folder and
 # every corpus folder holding shader headers (.h with no C sources beside
 # them; those of the same collection first) as include paths.  Left out and
@@ -232,8 +233,9 @@ limit_of() {
 
 # Why a scene cannot render anywhere, on one line, from its log and text:
 # a shader it names that no .sl of the corpus defines (nor a standard
-# shader: those are found), a file it names that no folder of the corpus
-# holds, or an absolute path of the author's machine; status 1 when none.
+# shader: those are found), a file it names that no folder of its
+# collection holds, or an absolute path of the author's machine; status 1
+# when none.
 absent_why() {
     local log=$1 text=$2 rib=$3 name f b
     while IFS= read -r name; do
@@ -249,7 +251,7 @@ absent_why() {
         case $f in
         /*|[A-Za-z]:*) [ -e "$f" ] || { echo "'$f': an absolute path on the author's machine"; return 0; } ;;
         *) b=${f%%!*}; b=${b##*/}
-           grep -qixF "$b" "$OUT/filenames" || { echo "'$f' is not in the corpus"; return 0; } ;;
+           grep -qixF "$(coll "$rib")/$b" "$OUT/filenames" || { echo "'$f' is not in its collection"; return 0; } ;;
         esac
     done < <(grep -E ': error: ' "$log" | sed -nE -e "s/.*cannot read '([^']*)': No such file.*/\1/p" \
                  -e 's/.*"([^"]*)" does not exist.*/\1/p' -e 's/.*Could not open file: ([^:]*): No such file.*/\1/p' \
@@ -261,6 +263,7 @@ render_one() {
     local rib=$1 k dir c res text
     k=$(key "$rib"); dir=$(dirname "$rib"); c=$(coll "$rib")
     res="$OUT/res/rib/$k"
+    rm -f "$OUT/res/pair/$k" "$OUT/res/skip/$k" "$OUT/res/wrote/$k"
     if [ "$(head -c 2 "$rib" | od -An -tx1 | tr -d ' ')" = 1f8b ]; then text="gzip -dc"; else text=cat; fi
     if ! $text "$rib" 2>/dev/null | grep -aqE 'WorldBegin'; then
         printf 'archive\t%s\tno WorldBegin\n' "$rib" >"$res"; return
@@ -368,12 +371,15 @@ elif [ ! -d "$OUT/res/sl" ]; then
     echo "compat.sh: -R needs the shaders of an earlier run in $OUT" >&2; exit 2
 fi
 if [ -z "$SUMMARY" ]; then
-    rm -rf "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote" "$OUT/scenes"
+    if [ -z "$FILTER" ]; then
+        rm -rf "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote" "$OUT/scenes"
+    fi
     mkdir -p "$OUT/res/rib" "$OUT/res/pair" "$OUT/res/skip" "$OUT/res/wrote"
     # What the corpus holds, to tell a file it lacks from one rendrib missed:
-    # every file name, and every shader name (.sl file names and the names
-    # their shaders declare).
-    find "$CORPUS" -type f -printf '%f\n' | sort -u >"$OUT/filenames"
+    # every file name (as COLLECTION/NAME), and every shader name (.sl file
+    # names and the names their shaders declare).
+    find "$CORPUS" -mindepth 2 -type f -printf '%P\n' | sed -E 's|/.*/|/|' | sort -u >"$OUT/filenames"
+    find "$CORPUS" -maxdepth 1 -type f -printf './%f\n' >>"$OUT/filenames"
     find "$CORPUS" -type f -name '*.sl' -print0 | sort -z | xargs -0 -r cat 2>/dev/null | tr -s '\n\r\t' '   ' |
         grep -aoE '(surface|displacement|light|volume|imager|transformation)[[:space:]]+[A-Za-z_][A-Za-z0-9_]*[[:space:]]*\(' |
         awk '{ sub(/\(.*/, "", $2); print $2 }' >"$OUT/shadernames.tmp"

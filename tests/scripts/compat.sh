@@ -6,7 +6,7 @@
 # collection must not shadow) and a request rendrib does not know, a scene
 # whose only image is a depth file of no image extension (it rendered), and
 # an archive; scenes that render nowhere as stored (a shader no .sl
-# defines, an archive the corpus lacks) and a template; a scene whose
+# defines, an archive only another collection holds) and a template; a scene whose
 # "./"-named image ships beside it (kept as shipped), and one that needs a
 # depth file another scene of its folder writes; the RMS difference of a
 # rendered image and the one shipped with it (tools/compat_rmse.sh), marked
@@ -42,10 +42,11 @@ sed 's/"good"/"matte"/; s/scene.tif/std.tif/; s/^WorldEnd/FooRequest 1\nWorldEnd
 sed 's/^Display .*/Display "depth.shd" "zfile" "z"/' "$C/scene.rib" >"$C/depth.rib"
 mkdir -p "$TMP/corpus/coll2"
 printf 'light matte() { }\n' >"$TMP/corpus/coll2/matte.sl"
+printf 'Sphere 1 -1 1 360\n' >"$TMP/corpus/coll2/elsewhere.dat"
 printf 'Sphere 1 -1 1 360\n' >"$C/piece.rib"
 printf 'shipped' >"$C/scene.tif"
 sed 's/"good"/"nowhere_shader"/; s/scene.tif/absent.tif/' "$C/scene.rib" >"$C/absent.rib"
-sed 's/^Surface .*/ReadArchive "missing_archive.rib"/; s/scene.tif/noarch.tif/' "$C/scene.rib" >"$C/noarch.rib"
+sed 's/^Surface .*/ReadArchive "elsewhere.dat"/; s/scene.tif/noarch.tif/' "$C/scene.rib" >"$C/noarch.rib"
 sed 's/^Surface .*/$(surface_here)/; s/scene.tif/tmpl.tif/' "$C/scene.rib" >"$C/tmpl.rib"
 sed 's|scene.tif|./dot.tif|' "$C/scene.rib" >"$C/dot.rib"
 printf 'shipped' >"$C/dot.tif"
@@ -61,11 +62,15 @@ run_compat
 LOG="$TMP/out/compat.log"
 if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/4 compiled, scenes 8/13 rendered with all their own shaders; 8/10 of the scenes whose files are all present" ]
 then pass compat_summary_line; else fail compat_summary_line "$(cat "$TMP/sum" "$TMP/err")"; fi
-# -S sums up the same results again without rendering
+# -S sums up the same results again without rendering; -R -f renders one
+# scene again and keeps the others' results
 cp "$TMP/sum" "$TMP/sum1"
 NICE=0 RENDRIB=/bin/false bash tools/compat.sh -S -o "$TMP/out" "$TMP/corpus" >"$TMP/sum2" 2>&1
-if [ "$(tail -n 1 "$TMP/sum2")" = "$(tail -n 1 "$TMP/sum1")" ] && [ -s "$TMP/out/scenes/coll%a%scene.rib/scene.tif" ]
-then pass compat_summary_again; else fail compat_summary_again "$(cat "$TMP/sum2")"; fi
+NICE=0 STDSHADERS="$ROOT/$BUILD/shaders" SLC="$SLC" RENDRIB="$RENDRIB" bash tools/compat.sh -R -f '/std\.rib$' -j 1 -o "$TMP/out" "$TMP/corpus" >"$TMP/sum3" 2>&1
+if [ "$(tail -n 1 "$TMP/sum2")" = "$(tail -n 1 "$TMP/sum1")" ] && [ -s "$TMP/out/scenes/coll%a%scene.rib/scene.tif" ] &&
+   [ "$(tail -n 1 "$TMP/sum3")" = "$(tail -n 1 "$TMP/sum1")" ] && [ -s "$TMP/out/scenes/coll%a%std.rib/std.tif" ] &&
+   [ "$TMP/out/res/rib/coll%a%std.rib" -nt "$TMP/out/res/rib/coll%a%scene.rib" ]
+then pass compat_summary_again; else fail compat_summary_again "$(cat "$TMP/sum2" "$TMP/sum3")"; fi
 if grep -q "^fail	$C/bad.sl	$C/bad.sl:1:22: error: .*undeclared_thing" "$LOG" &&
    grep -qE "^noshader	$C/other.rib	.*shader 'bad' (not found|is not compiled)" "$LOG" &&
    grep -q "^ok	$C/std.rib	" "$LOG" &&
@@ -79,7 +84,7 @@ if grep -q "^$C/scene.rib	$C/scene.tif$" "$LOG" && [ "$(cat "$C/scene.tif")" = s
 then pass compat_shipped_image_kept; else fail compat_shipped_image_kept "$(ls -l "$C" "$TMP/out/scenes/"*)"; fi
 
 if grep -q "^absent	$C/absent.rib	shader 'nowhere_shader': no .sl in the corpus defines it$" "$LOG" &&
-   grep -q "^absent	$C/noarch.rib	'missing_archive.rib' is not in the corpus$" "$LOG" &&
+   grep -q "^absent	$C/noarch.rib	'elsewhere.dat' is not in its collection$" "$LOG" &&
    grep -q "^template	$C/tmpl.rib	not RIB but a template: \$(surface_here)$" "$LOG" &&
    grep -q "2 naming a file the corpus lacks, 1 templates" "$TMP/sum"
 then pass compat_absent_and_templates; else fail compat_absent_and_templates "$(cat "$TMP/sum")" "$(grep -E '^(absent|template)' "$LOG")"; fi
