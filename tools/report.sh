@@ -83,7 +83,7 @@ ref_noise=$(reportcalc rmse "$A/ref.exr" "$A/ref2.exr")
 # two independent renders differ by sqrt(2) sigma; what is left of the
 # reference's error against the closed form is its bias
 ref_sigma=$(echo "$ref_noise" | awk '{ printf "%.5f", $1 / sqrt(2) }')
-ref_bias=$(echo "$ref_closed $ref_sigma" | awk '{ b = $1 * $1 - $2 * $2; printf "%.5f", b > 0 ? sqrt(b) : 0 }')
+ref_bias=$(echo "$ref_closed $ref_sigma" | awk '{ b = $1 * $1 - $2 * $2; printf "%.5f", (b > 0 ? sqrt(b) : 0) }')
 : > "$A/ao.dat"
 for n in 4 8 16 32 64 128 256 512 1024; do
     ao_rib $n ao$n
