@@ -6,8 +6,12 @@
 # 5.3's shader (its own loop over rayhittest), then for PRMan 11's
 # occlusion() builtin (1 - occlusion(P, N, samples)). The RMS error should
 # fall as 1/sqrt(samples) until it meets the bias floor (sphere
-# tessellation, shading interpolation). Run from the top of the tree after
-# `make`: sh bench/ao_convergence.sh [threads]
+# tessellation, shading interpolation). Each runs with the independent
+# sampler (the default) and with Option "render" "sampler" "lowdiscrepancy";
+# the last line compares, for Listing 5.3, the time the independent sampler
+# takes to its RMS error at 64 samples with the time of the fewest
+# low-discrepancy samples that reach that error. Run from the top of the
+# tree after `make`: sh bench/ao_convergence.sh [threads]
 set -e
 T=${1:-1}
 ROOT=$(pwd)
@@ -22,21 +26,30 @@ surface aoprman(float samples = 256)
 }
 SL
 "$ROOT/bin/slc" -o "$tmp/aoprman.slo" "$tmp/aoprman.sl"
+for sampler in independent lowdiscrepancy; do
 for shader in listing occlusion; do
-    echo "$shader:"
+    echo "$shader, $sampler sampler:"
     printf '%8s %9s %11s %11s %12s\n' samples seconds mean_error rms_error rms_sigma_1pt
-    for n in 16 64 256 1024 4096; do
+    for n in 16 32 64 256 1024 4096; do
         if [ "$shader" = listing ]; then
             sed "s/\[256\]/[$n]/" tests/scenes/ao_sphere.rib > "$tmp/s.rib"
         else
             sed "s/Surface \"occlusion\" \"float samples\" \[256\]/Surface \"aoprman\" \"samples\" [$n]/" \
                 tests/scenes/ao_sphere.rib > "$tmp/s.rib"
         fi
+        sed -i "s/^WorldBegin/Option \"render\" \"sampler\" \"$sampler\"\nWorldBegin/" "$tmp/s.rib"
         t0=$(date +%s.%N)
         (cd "$tmp" && "$ROOT/bin/rendrib" -t "$T" --searchpath "$tmp" s.rib 2>/dev/null)
         t1=$(date +%s.%N)
         "$ROOT/build/testtools/imgtool" aosphere "$tmp/ao_sphere.exr" 1 1.5 3 "$n" |
             sed -n 's/.*mean error \([-0-9.]*\).*rms error \([0-9.]*\) (rms sigma of one point \([0-9.]*\)).*/\1 \2 \3/p' |
-            awk -v n="$n" -v t="$(echo "$t1 - $t0" | bc)" '{ printf "%8d %9.3f %11.5f %11.5f %12.5f\n", n, t, $1, $2, $3 }'
+            awk -v n="$n" -v t="$(echo "$t1 - $t0" | bc)" '{ printf "%8d %9.3f %11.5f %11.5f %12.5f\n", n, t, $1, $2, $3 }' |
+            tee -a "$tmp/$shader.$sampler"
     done
 done
+done
+# Listing 5.3: the independent sampler's time and error at 64 samples against
+# the fewest low-discrepancy samples whose error is no larger
+awk -v f="$tmp/listing.lowdiscrepancy" '$1 == 64 { t = $2; e = $4 }
+    END { while ((getline line < f) > 0) { split(line, a); if (a[4] <= e) { printf "listing 5.3: independent 64 samples rms %.5f in %.3f s; lowdiscrepancy %d samples rms %.5f in %.3f s: %.2f times faster\n", e, t, a[1], a[4], a[2], t / a[2]; exit } } }' \
+    "$tmp/listing.independent"

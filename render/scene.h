@@ -89,6 +89,11 @@ typedef struct {
     int face_grids;          /* Option "render" "facegrids" 1: every face of a mesh
                                 dices into grids of its own (render/meshgrid.h
                                 packs small faces together otherwise) */
+    int sampling;            /* Option "render" "sampler" "lowdiscrepancy": random() and
+                                the sample directions of occlusion, gather and
+                                environment from a scrambled low-discrepancy
+                                sequence (VM_SAMPLING_LDS); "independent" (the
+                                default, VM_SAMPLING_INDEPENDENT): independent draws */
     int trace_maxdepth;      /* Option "trace" "maxdepth": ray levels shaded (default 4) */
     int specular_rispec;     /* Option "shading" "specularmodel" "rispec": specular() raises N.H
                                 to 1/roughness as RISpec prints it, not 8/roughness */

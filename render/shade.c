@@ -671,6 +671,7 @@ static int run_on_grid(ShadeHost *h, Grid *g, const Attributes *at, const VmInst
     vg.blocks = g->blocks;
     vg.nblocks = g->nblocks;
     vg.seed = g->seed;
+    vg.sampling = h->scene ? h->scene->opt.sampling : VM_SAMPLING_INDEPENDENT;
     vg.raylevel = h->raylevel;
     vg.diffusedepth = h->diffusedepth;
     _Static_assert(sizeof vg.g == sizeof g->slab, "a grid's globals are the VM's");

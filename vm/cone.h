@@ -1,12 +1,14 @@
 /* cone.h: directions in a cone about an axis, for the kernels that sample
  * with rays (environment("reflection"), occlusion). Samples are seeded like
  * random(): from the grid's seed, the call site, the point and the sample
- * index, never from threads or time. */
+ * index, never from threads or time; independent or, where the grid asks
+ * for it, low-discrepancy (vm/sampling.h). */
 #ifndef VM_CONE_H
 #define VM_CONE_H
 
 #include <math.h>
 #include "kernels_lanes.h"
+#include "sampling.h"
 
 #define VM_PI_F 3.14159265358979f
 
@@ -42,6 +44,21 @@ static inline void vm_cone_uv(uint32_t site, int i, int s, int n, float *u1, flo
     uint32_t h2 = vm_mix32(h + 0x7f4a7c15u);
     *u1 = ((float)s + (float)(h >> 8) * (1.0f / 16777216.0f)) / (float)n;
     *u2 = (float)(h2 >> 8) * (1.0f / 16777216.0f);
+}
+
+/* The same two numbers for a call: from the scrambled low-discrepancy
+ * sequence of point i (vm/sampling.h) where the grid asks for it, else
+ * vm_cone_uv's. */
+static inline void vm_cone_uv_call(const VmCall *c, uint32_t site, int i, int s, int n, float *u1,
+                                   float *u2)
+{
+    if (c->grid->sampling != VM_SAMPLING_LDS || s < 0 || s >= 0x10000) {
+        vm_cone_uv(site, i, s, n, u1, u2);
+        return;
+    }
+    uint32_t run = vm_mix32(site ^ vm_mix32((uint32_t)i * 0x9e3779b9u + 0x2545f491u));
+    *u1 = vm_lds(0, (uint32_t)s, run >> 16, vm_mix32(run ^ 0x165667b1u));
+    *u2 = vm_lds(1, (uint32_t)s, run >> 16, vm_mix32(run ^ 0x27d4eb2fu));
 }
 
 /* The direction with cos(theta) = ct from unit axis a, at azimuth 2 pi u2. */

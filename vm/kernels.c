@@ -13,6 +13,7 @@
 #include <string.h>
 #include <pthread.h>
 #include "kernels_lanes.h"
+#include "sampling.h"
 
 void vm_call_diag(VmCall *c, VmDiagLevel level, const char *msg)
 {
@@ -103,10 +104,34 @@ static inline float random_value(uint32_t stream, uint32_t i)
 /* u0: the stream; o0: the values in [0, 1) */
 KERNEL_LANES(k_random_lanes_f, PUT(o0, i, random_value(u0, (uint32_t)i)))
 
+/* The low-discrepancy form: the site's execution count is the sample
+ * index, and the sites' ordinals pair up as the sequence's two dimensions
+ * (Listing 5.3's two random() calls a sample are one 2D point); a
+ * triple's other components take pairs of their own. */
+static void random_fill_lds(VmCall *c, float *d, uint32_t comp)
+{
+    uint32_t dim = c->stream + comp * 0x10000u;
+    for (int i = 0; i < c->n; i++) {
+        if (!c->mask[i])
+            continue;
+        int local;
+        uint32_t seed = vm_lane_seed(c->grid, i, &local);
+        uint32_t pt = vm_mix32(seed ^ vm_mix32((uint32_t)local * 0x9e3779b9u + 0x7f4a7c15u));
+        uint32_t run = vm_mix32(pt ^ (dim >> 1) * 0x85ebca6bu);
+        uint32_t shift = vm_mix32(run ^ ((dim & 1u) ? 0x27d4eb2fu : 0x165667b1u));
+        d[i] = c->count < 0x10000u ? vm_lds(dim, c->count, run >> 16, shift)
+                                   : random_value(random_stream(c, seed, comp), (uint32_t)local);
+    }
+}
+
 /* A grid of blocks: each block's stream, each point's index within it. */
 static void random_fill(VmCall *c, float *d, uint32_t comp)
 {
     const VmGrid *g = c->grid;
+    if (g->sampling == VM_SAMPLING_LDS) {
+        random_fill_lds(c, d, comp);
+        return;
+    }
     if (g->blocks && g->nblocks > 0 && c->stride > 1) {
         for (int q = 0; q < g->nblocks; q++) {
             const VmBlock *b = &g->blocks[q];

@@ -176,7 +176,7 @@ static void hemisphere(VmCall *c, int shade, int standin)
             float u1, u2, ct, d[3];
             int pt;
             uint32_t site = vm_cone_site(c, c->count, i, &pt);
-            vm_cone_uv(site, pt, s, lane_samples(c, i, pointbased, samples), &u1, &u2);
+            vm_cone_uv_call(c, site, pt, s, lane_samples(c, i, pointbased, samples), &u1, &u2);
             if (uniform_dist) {
                 ct = 1.0f - u1 * (1.0f - cosf(ang));                /* uniform in solid angle */
             } else {
@@ -519,7 +519,7 @@ void k_gather(VmCall *c)
         float u1, u2, ct, d[3];
         int pt;
         uint32_t site = vm_cone_site(c, base, i, &pt);
-        vm_cone_uv(site, pt, s, ns, &u1, &u2);
+        vm_cone_uv_call(c, site, pt, s, ns, &u1, &u2);
         if (cosine) {
             float smax = sinf(ang);
             ct = sqrtf(fmax_(0.0f, 1.0f - u1 * smax * smax));

@@ -97,7 +97,7 @@ static void traced_environment(VmCall *c, int first)
             float u1, u2, d[3];
             int pt;
             uint32_t site = vm_cone_site(c, c->count, i, &pt);
-            vm_cone_uv(site, pt, s, nsamples, &u1, &u2);
+            vm_cone_uv_call(c, site, pt, s, nsamples, &u1, &u2);
             float cosmax = cosf(b * 0.5f * VM_PI_F);
             vm_cone_dir(r, 1.0f - u1 * (1.0f - cosmax), u2, d);
             for (int k = 0; k < 3; k++)

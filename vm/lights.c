@@ -292,6 +292,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     g->blocks = sg->blocks;
     g->nblocks = sg->nblocks;
     g->seed = sg->seed ^ (0x9e3779b9u * (uint32_t)(i + 1));
+    g->sampling = sg->sampling;
     g->raylevel = sg->raylevel;
     g->diffusedepth = sg->diffusedepth;
     g->g[GL_Ps] = l->Ps;

@@ -64,6 +64,11 @@ typedef struct {
                               NULL: one (nu x nv from lane 0, seed 0) */
     int nblocks;
     uint32_t seed;         /* identity of the grid's points for random() */
+    int sampling;          /* VM_SAMPLING_INDEPENDENT (0): random() and the sample
+                              directions of occlusion, gather and environment are
+                              independent draws; VM_SAMPLING_LDS: a scrambled
+                              low-discrepancy sequence per point and call site
+                              (vm/sampling.h) */
     int raylevel;          /* 0 for camera-visible grids */
     int diffusedepth;      /* how many of the raylevel rays that led here were
                               diffuse (VmRayBatch.diffuse); the rest were specular */
@@ -78,6 +83,8 @@ typedef struct {
     const VmPrimvar *primvars; /* the primitive's variables, nprimvars of them */
     int nprimvars;
 } VmGrid;
+
+enum { VM_SAMPLING_INDEPENDENT = 0, VM_SAMPLING_LDS = 1 };
 
 static inline int vm_pad(int n) { return (n + VM_LANES - 1) / VM_LANES * VM_LANES; }
 
