@@ -1374,22 +1374,22 @@ static void req_orientation(Rib *r, const RibArgs *a, int variant)
 }
 
 /* BMRT's Attribute "render" "visibility" bits: 1 camera, 2 reflection
- * rays, 4 shadow rays; rendrib has one visibility to every ray. */
-static void rib_render_visibility(Rib *r, const RibParam *p, int bits)
+ * (trace) rays, 4 shadow (transmission) rays. */
+static void rib_render_visibility(Rib *r, int bits)
 {
     Attributes *at = rib_attr_mut(r);
     at->visible_camera = (bits & 1) != 0;
-    at->visible_trace = (bits & 6) != 0;
-    if ((bits & 6) == 2 || (bits & 6) == 4)
-        rib_warning(r, p->line, "'render' 'visibility' %d: rendrib has one visibility to rays, "
-                    "so the primitives are seen by %s rays", bits,
-                    (bits & 6) == 2 ? "shadow as well as reflection" : "reflection as well as shadow");
+    at->visible_trace = (bits & 2) != 0;
+    if (!(bits & 4))
+        at->transmission = TRANSMIT_TRANSPARENT;
+    else if (at->transmission == TRANSMIT_TRANSPARENT)
+        at->transmission = TRANSMIT_OS;
 }
 
-/* String-valued attributes PRMan 11-12 and BMRT write, mapped onto the
- * visibility and shadow settings: "visibility" "transmission" "opaque"|
- * "transparent"|"Os"|"shader", "render" "casts_shadows" "none"|"opaque"|
- * "Os"|"shade", "light" "shadows" "on"|"off". Returns 0 for another
+/* String-valued attributes PRMan 11-12 and BMRT write: "visibility"
+ * "transmission" "opaque"|"transparent"|"Os"|"shader" and BMRT's "render"
+ * "casts_shadows" "opaque"|"none"|"Os"|"shade" set how transmission rays
+ * see the primitives; "light" "shadows" "on"|"off". Returns 0 for another
  * name (the caller goes on). */
 static int rib_attribute_str(Rib *r, const char *group, const RibParam *p)
 {
@@ -1409,19 +1409,17 @@ static int rib_attribute_str(Rib *r, const char *group, const RibParam *p)
             rib_attr_mut(r)->light_shadows = v[1] == 'n';
         return 1;
     }
-    int opaque = strcmp(v, "opaque") == 0, none = strcmp(v, transmission ? "transparent" : "none") == 0;
-    int by_os = strcmp(v, "Os") == 0 || strcmp(v, transmission ? "shader" : "shade") == 0;
-    if (!opaque && !none && !by_os) {
+    Transmission mode = TRANSMIT_OPAQUE;
+    if (strcmp(v, transmission ? "transparent" : "none") == 0)
+        mode = TRANSMIT_TRANSPARENT;
+    else if (strcmp(v, "Os") == 0)
+        mode = TRANSMIT_OS;
+    else if (strcmp(v, transmission ? "shader" : "shade") == 0)
+        mode = TRANSMIT_SHADER;
+    else if (strcmp(v, "opaque") != 0)
         rib_warning(r, p->line, "unknown '%s' '%s' value '%s' (taken as \"opaque\")", group,
                     p->name, v);
-    } else if (by_os) {
-        rib_warning(r, p->line, "'%s' '%s' \"%s\": shadow rays see the primitives as opaque",
-                    group, p->name, v);
-    } else if (none && casts) {
-        rib_warning(r, p->line, "'render' 'casts_shadows' \"none\": rendrib has one visibility "
-                    "to rays, so reflection rays do not see the primitives either");
-    }
-    rib_attr_mut(r)->visible_trace = !none;
+    rib_attr_mut(r)->transmission = mode;
     return 1;
 }
 
@@ -1444,16 +1442,19 @@ static void req_attribute(Rib *r, const RibArgs *a, int variant)
             continue;
         if (strcmp(group, "render") == 0 && strcmp(p->name, "visibility") == 0) {
             if (rib_param_floats(r, p, &v, 1) == 0)
-                rib_render_visibility(r, p, (int)v);
+                rib_render_visibility(r, (int)v);
         } else if (strcmp(group, "trace") == 0 && strcmp(p->name, "bias") == 0) {
             if (rib_param_floats(r, p, &v, 1) == 0)
                 rib_attr_mut(r)->trace_bias = v;
         } else if (strcmp(group, "visibility") == 0 && strcmp(p->name, "camera") == 0) {
             if (rib_param_floats(r, p, &v, 1) == 0)
                 rib_attr_mut(r)->visible_camera = v != 0;
+        } else if (strcmp(group, "visibility") == 0 && strcmp(p->name, "transmission") == 0) {
+            if (rib_param_floats(r, p, &v, 1) == 0)
+                rib_attr_mut(r)->transmission = v != 0 ? TRANSMIT_OS : TRANSMIT_TRANSPARENT;
         } else if (strcmp(group, "visibility") == 0 &&
-                   (strcmp(p->name, "trace") == 0 || strcmp(p->name, "transmission") == 0 ||
-                    strcmp(p->name, "diffuse") == 0 || strcmp(p->name, "specular") == 0)) {
+                   (strcmp(p->name, "trace") == 0 || strcmp(p->name, "diffuse") == 0 ||
+                    strcmp(p->name, "specular") == 0)) {
             if (rib_param_floats(r, p, &v, 1) == 0)
                 rib_attr_mut(r)->visible_trace = v != 0;
         } else if (strcmp(group, "displacementbound") == 0 && strcmp(p->name, "sphere") == 0) {

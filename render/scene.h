@@ -125,6 +125,18 @@ typedef struct {
     const VmInstance *imager; /* Imager "name" params, or NULL */
 } Options;
 
+/* How transmission rays (shadows, occlusion(), transmission(), visibility(),
+ * rayhittest()) see a primitive: Attribute "visibility" "transmission", as
+ * PRMan 11-12 write it. A ray passes a surface of opacity o keeping 1 - o of
+ * its light (render/shade.c). */
+typedef enum {
+    TRANSMIT_OS,             /* "Os": as opaque as its Opacity or its "Os" variable
+                                (the default; fully opaque unless given) */
+    TRANSMIT_OPAQUE,         /* "opaque": blocks every ray */
+    TRANSMIT_SHADER,         /* "shader": its surface shader's Oi at the hit */
+    TRANSMIT_TRANSPARENT     /* "transparent" (or 0): not seen at all */
+} Transmission;
+
 typedef struct {
     float color[3];          /* Color (Cs) */
     float opacity[3];        /* Opacity (Os) */
@@ -140,7 +152,10 @@ typedef struct {
     Mat4 atmosphere_to_camera;
     float trace_bias;        /* Attribute "trace" "bias"; < 0: automatic */
     int visible_camera;      /* Attribute "visibility" "camera" */
-    int visible_trace;       /* Attribute "visibility" "trace" (ray services see it) */
+    int visible_trace;       /* Attribute "visibility" "trace": trace rays (trace(),
+                                gather, indirectdiffuse, environment("reflection"))
+                                see it */
+    Transmission transmission; /* how transmission rays see it */
     int sides;               /* Sides 1 or 2 */
     int matte;               /* Matte 1: hides what is behind, adds no colour or alpha */
     float basis[2][16];      /* Basis: u and v, row-major 4x4 (RISpec's matrices) */

@@ -193,6 +193,8 @@ static const TraceStart *host_start(ShadeHost *h)
     return h->start.n ? &h->start : NULL;
 }
 
+static void layered_hits(ShadeHost *h, const VmRayBatch *rays, VmRayHits *out);
+
 static void svc_rayhittest(void *host, const VmRayBatch *rays, VmRayHits *out)
 {
     ShadeHost *h = host;
@@ -204,8 +206,14 @@ static void svc_rayhittest(void *host, const VmRayBatch *rays, VmRayHits *out)
             for (int c = 0; c < 3; c++) {
                 out->ph[c][i] = rays->org[c][i];
                 out->nh[c][i] = 0.0f;
+                if (out->trans[0])
+                    out->trans[c][i] = 1.0f;
             }
         }
+        return;
+    }
+    if (trace_has_semi(h->trace)) {
+        layered_hits(h, rays, out);
         return;
     }
     double t0 = now();
@@ -213,6 +221,12 @@ static void svc_rayhittest(void *host, const VmRayBatch *rays, VmRayHits *out)
     trace_closest_from(h->trace, rays, host_bias(h), host_start(h), out, NULL, &n);
     h->rays += n;
     h->t_trace += now() - t0;
+    for (int i = 0; i < rays->n && out->trans[0]; i++)
+        if (rays->mask[i]) {
+            float t = out->dist[i] < (rays->tmax ? rays->tmax[i] : 1e20f) ? 0.0f : 1.0f;
+            for (int c = 0; c < 3; c++)
+                out->trans[c][i] = t;
+        }
 }
 
 /* The hit points of one primitive as a grid without topology, from the
@@ -287,31 +301,15 @@ static void hit_grid(Grid *g, SlArena *a, const Prim *p, const VmRayBatch *rays,
     primvar_grid(g, a, p, hu, hv, lanes);
 }
 
-static void svc_trace(void *host, const VmRayBatch *rays, VmRayHits *hits, float *const ci[3],
-                      float *const oi[3])
+/* Shade the hits of the active lanes whose prim[i] >= 0 (each primitive's
+ * lanes as one grid at the ray level after the batch's, prim[] is used up)
+ * and put their Ci and Oi in ci and oi; other lanes are left alone. */
+static void shade_hits(ShadeHost *h, const VmRayBatch *rays, const VmRayHits *hits,
+                       int32_t *prim, const float *hu, const float *hv, SlArena *a,
+                       float *const ci[3], float *const oi[3])
 {
-    ShadeHost *h = host;
     int n = rays->n;
-    for (int i = 0; i < n; i++)
-        if (rays->mask[i])
-            for (int c = 0; c < 3; c++)
-                ci[c][i] = oi[c][i] = 0.0f;
-    int maxdepth = h->scene ? h->scene->opt.trace_maxdepth : 0;
-    if (!host_trace(h) || rays->raylevel >= maxdepth || rays->raylevel >= SHADE_MAX_DEPTH) {
-        svc_rayhittest(host, rays, hits);
-        return;
-    }
-    ShadeLevel *lv = &h->level[rays->raylevel < 0 ? 0 : rays->raylevel];
-    SlArena *a = &lv->arena;
-    int32_t *prim = sl_arena_alloc(a, (size_t)n * sizeof *prim);
-    float *hu = sl_arena_alloc(a, (size_t)n * sizeof *hu), *hv = sl_arena_alloc(a, (size_t)n * sizeof *hv);
     int *lanes = sl_arena_alloc(a, (size_t)n * sizeof *lanes);
-    TraceHitInfo info = {prim, hu, hv};
-    double t0 = now();
-    uint64_t nr = 0;
-    trace_closest_from(h->trace, rays, host_bias(h), host_start(h), hits, &info, &nr);
-    h->rays += nr;
-    h->t_trace += now() - t0;
     const Prim *save_prim = h->prim;
     int save_level = h->raylevel, save_diffuse = h->diffusedepth;
     float save_bias = h->bias;
@@ -345,10 +343,275 @@ static void svc_trace(void *host, const VmRayBatch *rays, VmRayHits *hits, float
         int S = g.stride;
         for (int j = 0; j < k; j++)
             for (int c = 0; c < 3; c++) {
-                ci[c][lanes[j]] = g.slab[GL_Ci][c * S + j];
+                if (ci)
+                    ci[c][lanes[j]] = g.slab[GL_Ci][c * S + j];
                 oi[c][lanes[j]] = g.slab[GL_Oi][c * S + j];
             }
     }
+}
+
+/* How many surfaces a ray passes at most before the rest of it is
+ * dropped (a miss, or the transmittance it has then). */
+enum { RAY_LAYERS = 32 };
+
+/* Per-lane arrays of one layer of hits. */
+typedef struct {
+    float *org[3], *dist, *ph[3], *nh[3], *hu, *hv, *o[3], *ci[3];
+    int32_t *prim;
+    unsigned char *live;
+} Layer;
+
+static float *lane_floats(SlArena *a, int n) { return sl_arena_alloc(a, (size_t)n * sizeof(float)); }
+
+static void layer_init(Layer *L, SlArena *a, int n)
+{
+    for (int c = 0; c < 3; c++) {
+        L->org[c] = lane_floats(a, n);
+        L->ph[c] = lane_floats(a, n);
+        L->nh[c] = lane_floats(a, n);
+        L->o[c] = lane_floats(a, n);
+        L->ci[c] = lane_floats(a, n);
+    }
+    L->dist = lane_floats(a, n);
+    L->hu = lane_floats(a, n);
+    L->hv = lane_floats(a, n);
+    L->prim = sl_arena_alloc(a, (size_t)n * sizeof *L->prim);
+    L->live = sl_arena_alloc(a, (size_t)n);
+}
+
+/* Trace one layer: the rays of the live lanes from org (layer 0: the
+ * batch's own origins, which may start on the grid's surface), hits into
+ * L, the primitive hit in L->prim (-1: a miss). */
+static void trace_layer(ShadeHost *h, const VmRayBatch *rays, Layer *L, int layer, float bias)
+{
+    VmRayBatch b = *rays;
+    b.mask = L->live;
+    b.any_hit = 0;
+    if (layer > 0)
+        for (int c = 0; c < 3; c++)
+            b.org[c] = L->org[c];
+    VmRayHits hh = {L->dist, {L->ph[0], L->ph[1], L->ph[2]}, {L->nh[0], L->nh[1], L->nh[2]}, {0}};
+    TraceHitInfo info = {L->prim, L->hu, L->hv};
+    double t0 = now();
+    uint64_t nr = 0;
+    trace_closest_from(h->trace, &b, bias, layer == 0 ? host_start(h) : NULL, &hh, &info, &nr);
+    h->rays += nr;
+    h->t_trace += now() - t0;
+}
+
+/* Whether the host may shade hits of rays issued at this ray level. */
+static int can_shade_hits(const ShadeHost *h, int raylevel)
+{
+    int maxdepth = h->scene ? h->scene->opt.trace_maxdepth : 0;
+    return raylevel < maxdepth && raylevel < SHADE_MAX_DEPTH;
+}
+
+/* The opacity a transmission or hit-test ray sees at each hit of the
+ * layer (L->prim >= 0): 1 for a primitive rays cannot pass; its surface
+ * shader's Oi for transmission "shader" (run on the hits, when the ray
+ * level allows; else as "Os"); otherwise its "Os" variable there, or its
+ * Opacity. Clamped to [0, 1]. */
+static void hit_opacity(ShadeHost *h, const VmRayBatch *rays, Layer *L, SlArena *a)
+{
+    int n = rays->n, nshade = 0, deeper = can_shade_hits(h, rays->raylevel);
+    int32_t *sprim = sl_arena_alloc(a, (size_t)n * sizeof *sprim);
+    VmRayHits hh = {L->dist, {L->ph[0], L->ph[1], L->ph[2]}, {L->nh[0], L->nh[1], L->nh[2]}, {0}};
+    for (int i = 0; i < n; i++) {
+        sprim[i] = -1;
+        if (!L->live[i] || L->prim[i] < 0)
+            continue;
+        float os[3] = {1.0f, 1.0f, 1.0f}, cs[3];
+        if (trace_prim_semi(h->trace, L->prim[i])) {
+            const Prim *p = &h->scene->prims.data[L->prim[i]];
+            if (p->attr->transmission == TRANSMIT_SHADER && deeper) {
+                sprim[i] = L->prim[i];
+                nshade++;
+                continue;
+            }
+            if (!(prim_vertex_color(p, L->hu[i], L->hv[i], cs, os) & 2))
+                memcpy(os, p->attr->opacity, sizeof os);
+        }
+        for (int c = 0; c < 3; c++)
+            L->o[c][i] = os[c];
+    }
+    if (nshade) {
+        VmRayBatch b = *rays;
+        b.mask = L->live;
+        shade_hits(h, &b, &hh, sprim, L->hu, L->hv, a, NULL, L->o);
+    }
+    for (int i = 0; i < n; i++)
+        if (L->live[i] && L->prim[i] >= 0)
+            for (int c = 0; c < 3; c++)
+                L->o[c][i] = L->o[c][i] > 0.0f ? (L->o[c][i] < 1.0f ? L->o[c][i] : 1.0f) : 0.0f;
+}
+
+/* A number in [0, 1) from the ray's origin and direction and the layer:
+ * the same ray makes the same choice on any thread. */
+static float ray_hash(const VmRayBatch *rays, int i, int layer)
+{
+    uint32_t x = 0x9e3779b9u * (uint32_t)(layer + 1);
+    for (int c = 0; c < 3; c++) {
+        uint32_t a, b;
+        memcpy(&a, &rays->org[c][i], sizeof a);
+        memcpy(&b, &rays->dir[c][i], sizeof b);
+        x = grid_hash(x, a, b);
+    }
+    return (float)(x >> 8) * (1.0f / 16777216.0f);
+}
+
+/* Hit tests through surfaces rays may pass (VmRayHits in services.h): each
+ * layer traces the live lanes to their next surface, finds its opacity,
+ * and either takes the hit, or goes on from it keeping 1 - o of the ray.
+ * A ray goes on from a hit point offset by the bias along the ray, never
+ * less than the scene's automatic bias, so it cannot find the same surface
+ * again. */
+static void layered_hits(ShadeHost *h, const VmRayBatch *rays, VmRayHits *out)
+{
+    int n = rays->n;
+    int level = rays->raylevel < 0 ? 0 : rays->raylevel > SHADE_MAX_DEPTH ? SHADE_MAX_DEPTH : rays->raylevel;
+    SlArena *a = &h->level[level].arena;
+    Layer L;
+    layer_init(&L, a, n);
+    float *trav = lane_floats(a, n), *T[3];
+    unsigned char *found = sl_arena_alloc(a, (size_t)n);
+    for (int c = 0; c < 3; c++)
+        T[c] = out->trans[0] ? out->trans[c] : lane_floats(a, n);
+    int live = 0;
+    for (int i = 0; i < n; i++) {
+        L.live[i] = rays->mask[i] != 0;
+        live += L.live[i];
+        trav[i] = 0.0f;
+        found[i] = 0;
+        if (!rays->mask[i])
+            continue;
+        out->dist[i] = VM_RAY_MISS;
+        for (int c = 0; c < 3; c++) {
+            out->ph[c][i] = rays->org[c][i];
+            out->nh[c][i] = 0.0f;
+            T[c][i] = 1.0f;
+        }
+    }
+    float bias = host_bias(h), step = trace_default_bias(h->trace);
+    for (int layer = 0; layer < RAY_LAYERS && live; layer++) {
+        trace_layer(h, rays, &L, layer, layer == 0 ? bias : (bias > step ? bias : step));
+        for (int i = 0; i < n; i++) {
+            if (!L.live[i])
+                continue;
+            float d = trav[i] + L.dist[i];
+            if (L.prim[i] < 0 || !(L.dist[i] < 1e20f) || (rays->tmax && !(d < rays->tmax[i]))) {
+                L.live[i] = 0;
+                L.prim[i] = -1;
+                live--;
+            }
+        }
+        hit_opacity(h, rays, &L, a);
+        for (int i = 0; i < n; i++) {
+            if (!L.live[i])
+                continue;
+            float d = trav[i] + L.dist[i];
+            float om = (L.o[0][i] + L.o[1][i] + L.o[2][i]) / 3.0f;
+            int take = out->trans[0] ? !found[i] && om > 0.0f
+                                     : om >= 1.0f || ray_hash(rays, i, layer) < om;
+            if (take) {
+                found[i] = 1;
+                out->dist[i] = d;
+                for (int c = 0; c < 3; c++) {
+                    out->ph[c][i] = L.ph[c][i];
+                    out->nh[c][i] = L.nh[c][i];
+                }
+            }
+            int through = 0;
+            for (int c = 0; c < 3; c++) {
+                T[c][i] *= 1.0f - L.o[c][i];
+                through |= T[c][i] > 0.0f;
+            }
+            if ((take && !out->trans[0]) || !through) {
+                L.live[i] = 0;
+                live--;
+                continue;
+            }
+            trav[i] = d;
+            for (int c = 0; c < 3; c++)
+                L.org[c][i] = L.ph[c][i];
+        }
+    }
+    sl_arena_reset(a);
+}
+
+static void svc_trace(void *host, const VmRayBatch *rays, VmRayHits *hits, float *const ci[3],
+                      float *const oi[3])
+{
+    ShadeHost *h = host;
+    int n = rays->n;
+    for (int i = 0; i < n; i++)
+        if (rays->mask[i])
+            for (int c = 0; c < 3; c++)
+                ci[c][i] = oi[c][i] = 0.0f;
+    if (!host_trace(h) || !can_shade_hits(h, rays->raylevel)) {
+        VmRayHits hh = *hits;
+        hh.trans[0] = hh.trans[1] = hh.trans[2] = NULL;
+        svc_rayhittest(host, rays, &hh);
+        return;
+    }
+    ShadeLevel *lv = &h->level[rays->raylevel < 0 ? 0 : rays->raylevel];
+    SlArena *a = &lv->arena;
+    Layer L;
+    layer_init(&L, a, n);
+    float *acc[3];           /* Oi so far (the caller's oi may be one slab thrice) */
+    int live = 0;
+    for (int c = 0; c < 3; c++)
+        acc[c] = lane_floats(a, n);
+    for (int i = 0; i < n; i++) {
+        L.live[i] = rays->mask[i] != 0;
+        live += L.live[i];
+        acc[0][i] = acc[1][i] = acc[2][i] = 0.0f;
+    }
+    float bias = host_bias(h), step = trace_default_bias(h->trace);
+    /* each layer's hits are shaded and composited under the layers before
+     * (Ci, Oi premultiplied): a ray goes on while its Oi is below 1 */
+    for (int layer = 0; layer < RAY_LAYERS && live; layer++) {
+        trace_layer(h, rays, &L, layer, layer == 0 ? bias : (bias > step ? bias : step));
+        if (layer == 0)
+            for (int i = 0; i < n; i++)
+                if (rays->mask[i]) {
+                    hits->dist[i] = L.dist[i];
+                    for (int c = 0; c < 3; c++) {
+                        hits->ph[c][i] = L.ph[c][i];
+                        hits->nh[c][i] = L.nh[c][i];
+                    }
+                }
+        VmRayHits hh = {L.dist, {L.ph[0], L.ph[1], L.ph[2]}, {L.nh[0], L.nh[1], L.nh[2]}, {0}};
+        VmRayBatch b = *rays;
+        b.mask = L.live;
+        for (int c = 0; c < 3; c++)
+            b.org[c] = layer == 0 ? rays->org[c] : L.org[c];
+        int32_t *sprim = sl_arena_alloc(a, (size_t)n * sizeof *sprim);
+        memcpy(sprim, L.prim, (size_t)n * sizeof *sprim);
+        shade_hits(h, &b, &hh, sprim, L.hu, L.hv, a, L.ci, L.o);
+        for (int i = 0; i < n; i++) {
+            if (!L.live[i])
+                continue;
+            int through = 0;
+            if (L.prim[i] >= 0)
+                for (int c = 0; c < 3; c++) {
+                    float keep = 1.0f - acc[c][i];
+                    ci[c][i] += keep * L.ci[c][i];
+                    acc[c][i] += keep * L.o[c][i];
+                    through |= acc[c][i] < 1.0f;
+                }
+            if (L.prim[i] < 0 || !through || !(L.dist[i] < 1e20f)) {
+                L.live[i] = 0;
+                live--;
+                continue;
+            }
+            for (int c = 0; c < 3; c++)
+                L.org[c][i] = L.ph[c][i];
+        }
+    }
+    for (int i = 0; i < n; i++)
+        if (rays->mask[i])
+            for (int c = 0; c < 3; c++)
+                oi[c][i] = acc[c][i];
     sl_arena_reset(a);
 }
 

@@ -573,7 +573,8 @@ int tess_scene(const Scene *scene, const Mat4 *camera_to_world, TessTriBuf *out,
         const Prim *prim = &scene->prims.data[i];
         if (tol)
             tol[i] = 0;
-        if (!prim->attr || !prim->attr->visible_trace)
+        const Attributes *at = prim->attr;
+        if (!at || !(at->visible_trace || at->transmission != TRANSMIT_TRANSPARENT))
             continue;
         Mat4 m = mat4_mul(prim->obj_to_camera, *camera_to_world);
         int first = out->len;

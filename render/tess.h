@@ -61,8 +61,8 @@ double tess_tolerance(const Prim *prim, const TessView *view);
 int tess_prim(const Prim *prim, const Mat4 *obj_to_world, uint32_t prim_index, double tol,
               TessTriBuf *out);
 
-/* Appends the triangles of every primitive with Attributes.visible_trace,
- * each at its tess_tolerance for the scene's camera, using camera_to_world
+/* Appends the triangles of every primitive some rays see (visible_trace,
+ * or a transmission other than transparent), each at its tess_tolerance for the scene's camera, using camera_to_world
  * (the inverse of Options.world_to_camera); returns how many were
  * appended. With tol, tol[i] is the chord error of Scene.prims[i]'s
  * triangles in camera units as measured at sampled centroids, with a margin

@@ -29,6 +29,7 @@
 #include "../base/base.h"
 #include "../vm/services.h"
 #include "bvh.h"
+#include "prim.h"
 #include "tess.h"
 #include "tribvh.h"
 
@@ -54,7 +55,13 @@ struct TraceScene {
     float bias;
     float *prim_tol;         /* per Scene.prims: chord error of its triangles, camera units */
     int nprims;
+    uint8_t *pvis;           /* per Scene.prims: the TRACE_SEES_* kinds of ray that see it */
+    int vis_all;             /* every primitive is seen by both kinds */
+    uint8_t *psemi;          /* per Scene.prims: transmission rays may pass it */
+    int nsemi;
 };
+
+enum { TRACE_SEES_TRACE = 1, TRACE_SEES_TRANSMISSION = 2 };
 
 /* Camera to world for one ray: with an affine camera (every RIB camera built
  * from Translate/Rotate/Scale is) three multiply-adds per component in float;
@@ -85,6 +92,46 @@ static void set_err(char *err, size_t errlen, const char *msg)
 {
     if (err && errlen)
         snprintf(err, errlen, "%s", msg);
+}
+
+/* Which rays see each primitive, and which of them transmission rays may
+ * pass: those whose transmission is "shader", or "Os" with an Opacity or an
+ * "Os" variable below 1. */
+static void prim_rays(TraceScene *ts, const Scene *scene)
+{
+    int n = scene->prims.len;
+    ts->pvis = sl_malloc((size_t)(n ? n : 1));
+    ts->psemi = sl_malloc((size_t)(n ? n : 1));
+    ts->vis_all = 1;
+    ts->nsemi = 0;
+    for (int i = 0; i < n; i++) {
+        const Prim *p = &scene->prims.data[i];
+        const Attributes *at = p->attr;
+        float cs[3], os[3];
+        uint8_t v = 0, semi = 0;
+        if (at) {
+            v = (at->visible_trace ? TRACE_SEES_TRACE : 0) |
+                (at->transmission != TRANSMIT_TRANSPARENT ? TRACE_SEES_TRANSMISSION : 0);
+            semi = at->transmission == TRANSMIT_SHADER ||
+                   (at->transmission == TRANSMIT_OS &&
+                    (at->opacity[0] < 1 || at->opacity[1] < 1 || at->opacity[2] < 1 ||
+                     (prim_vertex_color(p, 0, 0, cs, os) & 2)));
+        }
+        ts->pvis[i] = v;
+        ts->psemi[i] = semi;
+        ts->vis_all &= v == (TRACE_SEES_TRACE | TRACE_SEES_TRANSMISSION);
+        ts->nsemi += semi;
+    }
+}
+
+int trace_prim_semi(const TraceScene *ts, int prim)
+{
+    return ts && prim >= 0 && prim < ts->nprims && ts->psemi[prim];
+}
+
+int trace_has_semi(const TraceScene *ts)
+{
+    return ts && ts->nsemi > 0;
 }
 
 /* On failure: NULL, and in err a bare message for the caller to prefix. */
@@ -164,6 +211,7 @@ TraceScene *trace_build(const Scene *scene, char *err, size_t errlen)
     sl_free(box);
     sl_free(centre);
     SL_BUF_FREE(tb);
+    prim_rays(ts, scene);
     return ts;
 }
 
@@ -176,6 +224,8 @@ void trace_free(TraceScene *ts)
     sl_free(ts->tris);
     sl_free(ts->attr);
     sl_free(ts->prim_tol);
+    sl_free(ts->pvis);
+    sl_free(ts->psemi);
     sl_free(ts);
 }
 
@@ -350,6 +400,8 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
     r->tmax = INFINITY;
     r->own = c.own;
     r->own_tmin = c.own_tmin;
+    r->seen = ts->vis_all ? NULL : ts->pvis;
+    r->want = rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE;
     return 1;
 }
 
@@ -395,7 +447,7 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
 {
     if (!(bias > 0) || !isfinite(bias))
         bias = 0;
-    if (ts && rays->any_hit && !info) {
+    if (ts && rays->any_hit && !info && !(rays->transmission && ts->nsemi)) {
         uint64_t traced = trace_any_batch(ts, rays, bias, start, out);
         if (nrays)
             *nrays += traced;

@@ -1,8 +1,9 @@
 /* trace.h: the ray services the renderer offers shaders.
  *
- * trace_build tessellates every trace-visible primitive of the scene into
- * world-space triangles (render/tess.c) and builds a BVH over them
- * (render/bvh.h). It is called only when some shader in the scene needs ray
+ * trace_build tessellates every primitive some rays see into camera-space
+ * triangles (render/tess.c) and builds a BVH over them (render/bvh.h). A
+ * batch's rays see the primitives visible to their kind
+ * (VmRayBatch.transmission: Attributes.transmission, else visible_trace). It is called only when some shader in the scene needs ray
  * services (Scene.needs_services & SL_NEED_TRACE). Queries take rays in
  * camera ("current") space, as shaders see them, and convert at this
  * boundary. The TraceScene is read-only after building: threads share it. */
@@ -18,6 +19,12 @@ typedef struct TraceScene TraceScene;
 TraceScene *trace_build(const Scene *scene, char *err, size_t errlen);
 void trace_free(TraceScene *ts);
 size_t trace_triangle_count(const TraceScene *ts);
+
+/* Whether transmission rays may pass through Scene.prims[prim] (its
+ * transmission is "shader", or "Os" with an opacity below 1), and whether
+ * any primitive is such. */
+int trace_prim_semi(const TraceScene *ts, int prim);
+int trace_has_semi(const TraceScene *ts);
 
 /* The automatic ray bias: a small fraction of the scene's world bound
  * diagonal, used where Attribute "trace" "bias" is not given. */

@@ -41,12 +41,15 @@ typedef struct {
 
 /* A ray segment (tmin, tmax], t in units of dir. own: a primitive whose
  * triangles the ray passes through nearer than own_tmin (UINT32_MAX:
- * none). */
+ * none). seen: per primitive, the kinds of ray that see it; the ray passes
+ * the triangles of those without its want bit (NULL: it sees every one). */
 typedef struct {
     float org[3], dir[3];
     float tmin, tmax;
     uint32_t own;
     float own_tmin;
+    const uint8_t *seen;
+    uint8_t want;
 } TriRay;
 
 /* Builds over bvh's leaf order: tri[i] and prim[i] are the corners and the

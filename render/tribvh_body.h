@@ -121,6 +121,8 @@ static inline int leaf_any(const TriBvh *tb, uint32_t ref, const TriRayPre *r, T
         ok &= ok - 1;
         if (tt[l] < ray->own_tmin && lf->prim[l] == ray->own)
             continue;
+        if (ray->seen && !(ray->seen[lf->prim[l]] & ray->want))
+            continue;
         ray->tmax = tt[l];
         *hit = lf->idx[l];
         return 1;
@@ -207,6 +209,8 @@ static inline int traverse_from(const TriBvh *tb, const TriRayPre *pre, TriRay *
                 ok &= ok - 1;
                 float t = tt[l];
                 if (t < ray->own_tmin && lf->prim[l] == ray->own)
+                    continue;
+                if (ray->seen && !(ray->seen[lf->prim[l]] & ray->want))
                     continue;
                 uint32_t idx = lf->idx[l];
                 if (any) {

@@ -5,7 +5,9 @@
  * square of the distance. Angles are in radians. shadowname: "" for
  * none, "raytrace" to trace a shadow ray to the light (transmission()), or
  * a shadow map, read with shadowbias (world units, added to the depth
- * change across one map texel) and shadowsamples. */
+ * change across one map texel) and shadowsamples. A traced shadow is the
+ * colour transmission() lets through: a surface of opacity Oi passes 1 - Oi
+ * of the light, channel by channel (coloured glass casts coloured shadows). */
 light spotlight(float intensity = 1; color lightcolor = 1;
                 point from = point "shader" (0, 0, 0);
                 point to = point "shader" (0, 0, 1);
@@ -17,9 +19,9 @@ light spotlight(float intensity = 1; color lightcolor = 1;
     uniform vector A = normalize(to - from);
     float cosoutside = cos(coneangle);
     float cosinside = cos(coneangle - conedeltaangle);
-    float unshadowed = 1;
+    color unshadowed = 1;
     if (shadowname == "raytrace")
-        unshadowed = comp(transmission(Ps, from), 0);
+        unshadowed = transmission(Ps, from);
     else if (shadowname != "")
         unshadowed = 1 - shadow(shadowname, Ps, "bias", shadowbias, "samples", shadowsamples);
     illuminate(from, A, coneangle) {

@@ -5,8 +5,10 @@
  *                 ["distribution", "cosine"|"uniform"], ["bias", b])
  *   casts `samples` rays from P in the cone of half-angle a (default PI/2,
  *   the hemisphere) about N, cosine-weighted unless "uniform", stratified
- *   and seeded like random(), and returns the fraction that hit something
- *   within d (default: any distance): 0 unoccluded, 1 fully occluded. A
+ *   and seeded like random(), and returns the mean over the rays of the
+ *   light the surfaces within d (default: any distance) take from them: 0
+ *   unoccluded, 1 fully occluded; a ray through one surface of opacity o
+ *   counts o, through two 1 - (1-o)^2 (transmission rays: services.h). A
  *   point with a zero N is unoccluded. "bias" moves each ray's origin
  *   along its direction (the renderer's trace bias applies as well).
  *   Without a limit the rays are any-hit queries. The parameters of
@@ -17,11 +19,11 @@
  *   that reads a set of shadow maps is the same ray tracing (the maps are
  *   not read; it warns once), with n rays where "samples" is given.
  * color transmission(Psrc, Pdst), float/color visibility(Psrc, Pdst)
- *   are 1 where the segment from Psrc to Pdst reaches Pdst and 0 where a
- *   surface blocks it: every surface is opaque to them (the ray service
- *   reports hits, not opacities).
- * float isshadowray() is 0: rendrib never shades a surface for a shadow
- *   ray.
+ *   are the colour fraction of light that gets along the segment from Psrc
+ *   to Pdst: 1 clear, 0 blocked, the product of 1 - Oi over the surfaces in
+ *   between (stained glass; the float form is the mean of the three).
+ * float isshadowray() is 0: a surface shaded at a transmission ray's hit
+ *   (transmission "shader", for its opacity) runs as at any ray hit.
  *
  * Rays whose hits are shaded (services->trace: the hit surface's shader
  * runs at raylevel + 1):
@@ -155,6 +157,10 @@ static void hemisphere(VmCall *c, int shade, int standin)
     float *php[3] = {ph, ph + st, ph + 2 * st};
     float *ci = shade ? sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float)) : NULL;
     float *cip[3] = {ci, ci ? ci + st : NULL, ci ? ci + 2 * st : NULL};
+    float *tr = shade ? NULL : sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float));
+    float *tmax = tr && maxdist ? tr + 3 * st : NULL;
+    for (int i = 0; i < n && tmax; i++)
+        tmax[i] = c->mask[i] ? value_at(maxdist, 0, i) : 0.0f;
     int any = !shade;
     for (int i = 0; i < n && maxdist; i++)
         if (c->mask[i] && value_at(maxdist, 0, i) < 1e20f)
@@ -196,20 +202,40 @@ static void hemisphere(VmCall *c, int shade, int standin)
             shade_rays(c, orgp, dirp, dist, php, php, cip, ci + 3 * st, 1);
         } else {
             VmRayBatch rays = {n, c->bytes, {org, org + st, org + 2 * st},
-                               {dir, dir + st, dir + 2 * st}, c->grid->raylevel, any, 0};
-            VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st}};
-            c->svc->rayhittest(c->host, &rays, &res);
+                               {dir, dir + st, dir + 2 * st}, c->grid->raylevel, any, 0, 1, tmax};
+            VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
+                             {tr, tr + st, tr + 2 * st}};
+            vm_hit_test(c, &rays, &res);
+            for (int i = 0; i < n; i++)
+                if (c->bytes[i])
+                    out[0][i] += 1.0f - (tr[i] + tr[st + i] + tr[2 * st + i]) / 3.0f;
+            continue;
         }
         for (int i = 0; i < n; i++)
             if (c->bytes[i] && dist[i] < (maxdist ? value_at(maxdist, 0, i) : 1e20f))
                 for (int k = 0; k < nc; k++)
-                    out[k][i] += shade ? cip[k][i] : 1.0f;
+                    out[k][i] += cip[k][i];
     }
     for (int i = 0; i < n; i++)
         if (c->mask[i]) {
             int k = lane_samples(c, i, pointbased, samples);
             for (int q = 0; q < nc; q++)
                 out[q][i] = k ? out[q][i] / (float)k : 0.0f;
+        }
+}
+
+void vm_hit_test(VmCall *c, const VmRayBatch *rays, VmRayHits *res)
+{
+    for (int i = 0; i < rays->n; i++)
+        if (rays->mask[i])
+            res->trans[0][i] = -1.0f;
+    c->svc->rayhittest(c->host, rays, res);
+    for (int i = 0; i < rays->n; i++)
+        if (rays->mask[i] && !(res->trans[0][i] >= 0.0f)) {
+            float lim = rays->tmax ? rays->tmax[i] : 1e20f;
+            float t = res->dist[i] < lim ? 0.0f : 1.0f;
+            for (int k = 0; k < 3; k++)
+                res->trans[k][i] = t;
         }
 }
 
@@ -228,19 +254,22 @@ void k_occlusion_map(VmCall *c)
 }
 void k_indirectdiffuse(VmCall *c) { hemisphere(c, 1, 0); }
 
-/* Trace the active lanes' rays (origins org, unit directions dir, three
- * slabs each) and leave c->bytes set only where a surface lies closer than
- * len: the blocked segments. dist and ph are scratch. */
+/* Trace the active lanes' transmission rays (origins org, unit directions
+ * dir, three slabs each) as far as len (shortened by 1e-4 of itself, so the
+ * surface a segment ends on is not in its way) and leave in tr (three
+ * slabs) the colour fraction of light that passes. dist and ph are
+ * scratch; len is overwritten. */
 static void trace_segments(VmCall *c, float *const org[3], float *dir, float *dist, float *ph,
-                           const float *len)
+                           float *len, float *const tr[3])
 {
     int n = c->n, st = c->stride;
-    VmRayBatch rays = {n, c->bytes, {org[0], org[1], org[2]}, {dir, dir + st, dir + 2 * st},
-                       c->grid->raylevel, 0, 0};
-    VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st}};
-    c->svc->rayhittest(c->host, &rays, &res);
     for (int i = 0; i < n; i++)
-        c->bytes[i] = c->bytes[i] && dist[i] < len[i] * (1.0f - 1e-4f);
+        len[i] *= 1.0f - 1e-4f;
+    VmRayBatch rays = {n, c->bytes, {org[0], org[1], org[2]}, {dir, dir + st, dir + 2 * st},
+                       c->grid->raylevel, 0, 0, 1, len};
+    VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
+                     {tr[0], tr[1], tr[2]}};
+    vm_hit_test(c, &rays, &res);
 }
 
 /* 1 where the segment from args[0] to args[1] is clear, into ncomp
@@ -280,11 +309,13 @@ static void segment(VmCall *c, const char *what)
         c->bytes[i] = 1;
     }
     float *org[3] = {CMP(*a, 0), CMP(*a, 1), CMP(*a, 2)};
-    trace_segments(c, org, dir, dist, ph, len);
+    float *t = sl_arena_alloc(c->arena, 3 * (size_t)st * sizeof(float));
+    float *tr[3] = {t, t + st, t + 2 * st};
+    trace_segments(c, org, dir, dist, ph, len, tr);
     for (int i = 0; i < n; i++)
         if (c->bytes[i])
             for (int k = 0; k < nc; k++)
-                out[k * st + i] = 0.0f;
+                out[k * st + i] = nc == 3 ? tr[k][i] : (tr[0][i] + tr[1][i] + tr[2][i]) / 3.0f;
 }
 
 void k_transmission(VmCall *c) { segment(c, "transmission"); }
@@ -398,8 +429,8 @@ static void shade_rays(VmCall *c, float *const org[3], float *const dir[3], floa
                        int diffuse)
 {
     VmRayBatch rays = {c->n, c->bytes, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]},
-                       c->grid->raylevel, 0, diffuse};
-    VmRayHits res = {dist, {ph[0], ph[1], ph[2]}, {nh[0], nh[1], nh[2]}};
+                       c->grid->raylevel, 0, diffuse, 0, NULL};
+    VmRayHits res = {dist, {ph[0], ph[1], ph[2]}, {nh[0], nh[1], nh[2]}, {0}};
     for (int i = 0; i < c->n; i++)
         dist[i] = VM_RAY_MISS;
     float *op[3] = {oi, oi, oi};
@@ -538,8 +569,8 @@ void k_gather(VmCall *c)
     if (shade ? !can_shade(c, "gather") : !can_trace(c, "gather"))
         return;
     VmRayBatch rays = {n, c->bytes, {oorg[0], oorg[1], oorg[2]}, {odir[0], odir[1], odir[2]},
-                       c->grid->raylevel, 0, cosine};
-    VmRayHits hits = {dist, {oph[0], oph[1], oph[2]}, {onh[0], onh[1], onh[2]}};
+                       c->grid->raylevel, 0, cosine, 0, NULL};
+    VmRayHits hits = {dist, {oph[0], oph[1], oph[2]}, {onh[0], onh[1], onh[2]}, {0}};
     if (shade)
         c->svc->trace(c->host, &rays, &hits, oci, ooi);
     else
@@ -577,8 +608,10 @@ void k_depth(VmCall *c)
         }
 }
 
-/* shadow("raytrace", P, ["bias", b]): in a light shader, 1 where a surface
- * lies between P and the light, 0 where the way is clear: towards -L for
+/* shadow("raytrace", P, ["bias", b]): in a light shader, the fraction of
+ * the light the surfaces between P and the light take (1 behind an opaque
+ * one, 0 where the way is clear, 1 - the transmission through coloured
+ * glass, per channel for the colour form): towards -L for
  * |L| (a light at a position) or without end (a solar direction), as the
  * light's illuminate or solar statement left L. Anywhere else (no light's
  * L to follow) it is 0, with a warning. */
@@ -611,7 +644,8 @@ void vm_shadow_traced(VmCall *c, int first)
     if (!can_trace(c, "shadow(\"raytrace\")"))
         return;
     float *org = c->scratch, *dir = c->scratch + 3 * st, *dist = c->scratch + 6 * st;
-    float *ph = c->scratch + 7 * st, *len = c->arena ? sl_arena_alloc(c->arena, (size_t)st * sizeof(float)) : NULL;
+    float *ph = c->scratch + 7 * st, *len = sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float));
+    float *tr[3] = {len + st, len + 2 * st, len + 3 * st};
     const VmSlab *P = &c->args[first];
     for (int i = 0; i < n; i++) {
         c->bytes[i] = 0;
@@ -630,9 +664,9 @@ void vm_shadow_traced(VmCall *c, int first)
         c->bytes[i] = 1;
     }
     float *orgp[3] = {org, org + st, org + 2 * st};
-    trace_segments(c, orgp, dir, dist, ph, len);
+    trace_segments(c, orgp, dir, dist, ph, len, tr);
     for (int i = 0; i < n; i++)
         if (c->bytes[i])
             for (int k = 0; k < nc; k++)
-                CMP(c->res, k)[i] = 1.0f;
+                CMP(c->res, k)[i] = 1.0f - (nc == 3 ? tr[k][i] : (tr[0][i] + tr[1][i] + tr[2][i]) / 3.0f);
 }

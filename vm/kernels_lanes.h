@@ -143,6 +143,12 @@ int vm_space_matrix(VmCall *c, const char *from, const char *to, float m[4][4]);
  * way from P to the light (kernels_gi.c). */
 void vm_shadow_traced(VmCall *c, int first);
 
+/* services->rayhittest with res->trans set: a host that leaves the
+ * transmittance of a lane unwritten gets it from the hit, 0 for a hit
+ * nearer than the lane's tmax (any hit without one), else 1
+ * (kernels_gi.c). */
+void vm_hit_test(VmCall *c, const VmRayBatch *rays, VmRayHits *res);
+
 /* Robust scalar math every family uses. */
 static inline float safe_sqrt(float x) { return sqrtf(vm_blend(0.0f, x, vm_lane(x > 0.0f))); }
 static inline float safe_cos(float x) { return isfinite(x) ? cosf(x) : 0.0f; }

@@ -5,7 +5,8 @@
  * rays from each shading point P in a cone about R and returns the fraction
  * that hit something: the reflection occlusion of Listing 5.2. The cone's
  * half-angle is b * pi/2 (b = 1 spreads over the hemisphere; b = 0 is the
- * mirror direction); directions are stratified in the cone's solid angle
+ * mirror direction; a ray through a surface of opacity o counts o, as
+ * occlusion() counts); directions are stratified in the cone's solid angle
  * and seeded like random() (grid, point, call site, sample), so images do
  * not depend on threads. Only whether a ray hits matters, so the batch goes
  * to the host as an any-hit query. The map names "reflection" and
@@ -78,6 +79,7 @@ static void traced_environment(VmCall *c, int first)
     }
     float *ci = shade ? sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float)) : NULL;
     float *cip[3] = {ci, ci ? ci + st : NULL, ci ? ci + 2 * (size_t)st : NULL};
+    float *tr = shade ? NULL : sl_arena_alloc(c->arena, 3 * (size_t)st * sizeof(float));
     const VmSlab *R = &c->args[first];
     for (int s = 0; s < nsamples; s++) {
         for (int i = 0; i < n; i++) {
@@ -104,20 +106,25 @@ static void traced_environment(VmCall *c, int first)
                 dir[k * st + i] = d[k];
         }
         VmRayBatch rays = {n, c->bytes, {P, P + st, P + 2 * st}, {dir, dir + st, dir + 2 * st},
-                           c->grid->raylevel, !shade, 0};
-        VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {nh, nh + st, nh + 2 * st}};
+                           c->grid->raylevel, !shade, 0, 0, NULL};
+        VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {nh, nh + st, nh + 2 * st},
+                         {tr, tr + st, tr + 2 * st}};
         for (int i = 0; i < n; i++)
             dist[i] = VM_RAY_MISS;
         if (shade) {
             float *op[3] = {ci + 3 * (size_t)st, ci + 3 * (size_t)st, ci + 3 * (size_t)st};
             c->svc->trace(c->host, &rays, &res, cip, op);
         } else {
-            c->svc->rayhittest(c->host, &rays, &res);
+            vm_hit_test(c, &rays, &res);
+            for (int i = 0; i < n; i++)
+                if (c->bytes[i])
+                    out[0][i] += 1.0f - (tr[i] + tr[st + i] + tr[2 * st + i]) / 3.0f;
+            continue;
         }
         for (int i = 0; i < n; i++)
             if (c->bytes[i] && dist[i] < 1e20f)
                 for (int k = 0; k < nc; k++)
-                    out[k][i] += shade ? cip[k][i] : 1.0f;
+                    out[k][i] += cip[k][i];
     }
     for (int i = 0; i < n; i++)
         if (c->mask[i])

@@ -31,14 +31,31 @@ typedef struct {
     int diffuse;                /* 1: diffuse rays (indirectdiffuse, a cosine-weighted
                                    gather), 0: specular (every other shaded ray);
                                    the hit grid's diffusedepth counts the former */
+    int transmission;           /* 1: transmission rays (occlusion, transmission,
+                                   visibility, shadow("raytrace"), rayhittest), which
+                                   see what each primitive's transmission mode says;
+                                   0: trace rays, which see what is visible to trace */
+    const float *tmax;          /* per lane: hits at or beyond this distance do not
+                                   count for VmRayHits.trans; NULL: none */
 } VmRayBatch;
 
 /* Closest-hit results. A miss sets dist > 1e20 (VM_RAY_MISS) and leaves
- * Ph = org, Nh = 0. dist is measured along the unit direction. */
+ * Ph = org, Nh = 0. dist is measured along the unit direction.
+ *
+ * Surfaces that are not opaque to the ray (opacity o < 1) let 1 - o of it
+ * through. With trans set, the host writes the colour fraction of the ray
+ * that passes every surface before the lane's tmax, the product of their
+ * 1 - o (1: nothing in the way, 0: blocked), and dist, Ph and Nh of the
+ * nearest surface that takes anything from it. Without trans, each surface
+ * is taken as the hit with a probability of its mean opacity (decided by a
+ * hash of the ray, so the same ray gets the same answer), and the first one
+ * taken is returned: a count of hits over many rays has the expectation of
+ * the fractional answer. Surfaces of opacity 1 are always hit. */
 typedef struct {
     float *dist;
     float *ph[3];               /* hit point, current space */
     float *nh[3];               /* geometric normal at the hit, current space */
+    float *trans[3];            /* NULL, or the transmittance of the ray (above) */
 } VmRayHits;
 
 #define VM_RAY_MISS 1.0e30f
@@ -132,9 +149,11 @@ typedef struct VmServices {
     /* Closest hit of each active ray as rayhittest gives it, and the colour
      * and opacity of the surface there (Ci and Oi as its shader leaves
      * them, Ci premultiplied): the shader runs at raylevel + 1 on a grid of
-     * the hit points without topology, with the primitive's lights. A miss,
-     * or a ray past the host's deepest level, gives Ci = Oi = 0. NULL:
-     * every ray misses. */
+     * the hit points without topology, with the primitive's lights. Where
+     * Oi < 1 the ray goes on through the surface and what it finds beyond is
+     * composited under it (Ci += (1 - Oi) Ci', Oi += (1 - Oi) Oi'); dist, Ph
+     * and Nh stay those of the nearest surface. A miss, or a ray past the
+     * host's deepest level, gives Ci = Oi = 0. NULL: every ray misses. */
     void (*trace)(void *host, const VmRayBatch *rays, VmRayHits *hits, float *const ci[3],
                   float *const oi[3]);
     /* bake(): keep the samples (s[i], t[i], v[0..nchannels-1][i]) of the

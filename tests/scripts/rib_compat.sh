@@ -39,7 +39,7 @@ if [ $ok = 1 ]; then
     none=$("$IMGTOOL" pixel "$TMP/none.exr" 12 8 | cut -d' ' -f1)
     awk -v a="$off" -v b="$on" 'BEGIN { exit !(a > 0.05 && b < 0.1 * a) }' && ! grep -q warning "$TMP/err_on" &&
         pass bmrt_light_shadows_on || fail bmrt_light_shadows_on "lit $off, shadowed $on" "$(cat "$TMP/err_on")"
-    [ "$none" = "$off" ] && grep -q "none.rib:13: warning: 'render' 'casts_shadows' \"none\"" "$TMP/err_none" &&
+    [ "$none" = "$off" ] && ! grep -q warning "$TMP/err_none" &&
         pass bmrt_casts_shadows_none || fail bmrt_casts_shadows_none "$none, want $off" "$(cat "$TMP/err_none")"
 else fail bmrt_light_shadows_on "$(cat "$TMP"/err_*)"; fail bmrt_casts_shadows_none "render failed"; fi
 

@@ -23,6 +23,8 @@
  *       deviation of one shading point's estimate; the mean error over the
  *       image must lie within 4 sigma_mean, sigma_mean = rms(sigma) /
  *       sqrt(pixels) (pixels ~ independent shading points at ShadingRate 1).
+ *       With --scale k the sphere takes k of the light of the rays that
+ *       meet it (a partly transparent sphere): the occlusion is k r^2 h / d^3.
  *
  *   imgtool diskarea FILE R h sw tol
  *       the area-light check: FILE is the same top view of the ground lit
@@ -223,6 +225,10 @@ static int cmd_aosphere(int argc, char **argv)
     if (argc < 5 || load(argv[0], &im) != 0)
         return verdict(0);
     double r = atof(argv[1]), h = atof(argv[2]), sw = atof(argv[3]), samples = atof(argv[4]);
+    double k = 1;
+    for (int a = 5; a + 1 < argc; a++)
+        if (!strcmp(argv[a], "--scale"))
+            k = atof(argv[a + 1]);
     double sum_err = 0, sum_var = 0, worst_z = 0, sum_sq = 0;
     long n = 0, outliers = 0, bad = 0;
     for (int y = 0; y < im.h; y++)
@@ -230,7 +236,7 @@ static int cmd_aosphere(int argc, char **argv)
             double gx = -sw + 2 * sw * (x + 0.5) / im.w;
             double gz = sw - 2 * sw * (y + 0.5) / im.h;
             double d = sqrt(gx * gx + gz * gz + h * h);
-            double p = 1 - r * r * h / (d * d * d);
+            double p = 1 - k * r * r * h / (d * d * d);
             float v = im.px[((size_t)y * im.w + x) * im.nchan];
             if (!isfinite(v)) {
                 bad++;

@@ -354,7 +354,7 @@ TEST(rib_attributes)
         CHECK_NEAR(a->opacity[2], 0.5, 0);
         CHECK_NEAR(a->shading_rate, 4, 0);
         CHECK_NEAR(a->trace_bias, 0.01, 1e-7);
-        CHECK(a->visible_camera == 0 && a->visible_trace == 0);
+        CHECK(a->visible_camera == 0 && a->visible_trace == 1 && a->transmission == TRANSMIT_TRANSPARENT);
         CHECK(a->sides == 1 && a->orientation_inside == 1);
         CHECK_NEAR(b->color[1], 1, 0);
         CHECK(b->visible_camera == 1 && b->visible_trace == 1 && b->orientation_inside == 0);

@@ -114,35 +114,46 @@ TEST(visibility_as_prman_and_bmrt_write_it)
 {
     Env e;
     const Attributes *at = attrs_after(&e, "Attribute \"visibility\" \"string transmission\" [\"opaque\"]");
-    CHECK(e.rc == 0 && at && at->visible_trace == 1 && at->visible_camera == 1 && !has(&e, "warning"));
+    CHECK(e.rc == 0 && at && at->visible_trace == 1 && at->visible_camera == 1 &&
+          at->transmission == TRANSMIT_OPAQUE && !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"visibility\" \"string transmission\" \"transparent\"");
-    CHECK(e.rc == 0 && at && at->visible_trace == 0 && !has(&e, "warning"));
+    CHECK(e.rc == 0 && at && at->visible_trace == 1 && at->transmission == TRANSMIT_TRANSPARENT &&
+          !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"visibility\" \"transmission\" [\"Os\"]");
-    CHECK(e.rc == 0 && at && at->visible_trace == 1);
-    CHECK(has(&e, "t.rib:2: warning: 'visibility' 'transmission' \"Os\": shadow rays see the "
-                  "primitives as opaque"));
+    CHECK(e.rc == 0 && at && at->transmission == TRANSMIT_OS && !has(&e, "warning"));
+    env_free(&e);
+    at = attrs_after(&e, "Attribute \"visibility\" \"transmission\" [\"shader\"]");
+    CHECK(e.rc == 0 && at && at->transmission == TRANSMIT_SHADER && !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"visibility\" \"transmission\" [0]");
-    CHECK(e.rc == 0 && at && at->visible_trace == 0);
+    CHECK(e.rc == 0 && at && at->visible_trace == 1 && at->transmission == TRANSMIT_TRANSPARENT);
+    env_free(&e);
+    at = attrs_after(&e, "Attribute \"visibility\" \"trace\" [0]");
+    CHECK(e.rc == 0 && at && at->visible_trace == 0 && at->transmission == TRANSMIT_OS);
     env_free(&e);
     at = attrs_after(&e, "Attribute \"render\" \"casts_shadows\" [\"opaque\"]");
-    CHECK(e.rc == 0 && at && at->visible_trace == 1 && !has(&e, "warning"));
+    CHECK(e.rc == 0 && at && at->transmission == TRANSMIT_OPAQUE && !has(&e, "warning"));
+    env_free(&e);
+    at = attrs_after(&e, "Attribute \"render\" \"casts_shadows\" [\"shade\"]");
+    CHECK(e.rc == 0 && at && at->transmission == TRANSMIT_SHADER && !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"render\" \"string casts_shadows\" [\"sometimes\"]");
-    CHECK(e.rc == 0 && at && at->visible_trace == 1);
+    CHECK(e.rc == 0 && at && at->transmission == TRANSMIT_OPAQUE);
     CHECK(has(&e, "t.rib:2: warning: unknown 'render' 'casts_shadows' value 'sometimes' (taken as \"opaque\")"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"render\" \"integer visibility\" [1]");
-    CHECK(e.rc == 0 && at && at->visible_camera == 1 && at->visible_trace == 0 && !has(&e, "warning"));
+    CHECK(e.rc == 0 && at && at->visible_camera == 1 && at->visible_trace == 0 &&
+          at->transmission == TRANSMIT_TRANSPARENT && !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"render\" \"visibility\" [6]");
-    CHECK(e.rc == 0 && at && at->visible_camera == 0 && at->visible_trace == 1 && !has(&e, "warning"));
+    CHECK(e.rc == 0 && at && at->visible_camera == 0 && at->visible_trace == 1 &&
+          at->transmission == TRANSMIT_OS && !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"render\" \"visibility\" [5]");
-    CHECK(e.rc == 0 && at && at->visible_camera == 1 && at->visible_trace == 1);
-    CHECK(has(&e, "t.rib:2: warning: 'render' 'visibility' 5: rendrib has one visibility to rays"));
+    CHECK(e.rc == 0 && at && at->visible_camera == 1 && at->visible_trace == 0 &&
+          at->transmission == TRANSMIT_OS && !has(&e, "warning"));
     env_free(&e);
     at = attrs_after(&e, "Attribute \"light\" \"shadows\" [\"on\"]");
     CHECK(e.rc == 0 && at && at->light_shadows == 1);

@@ -42,7 +42,8 @@ static Mat4 translation(float x, float y, float z)
 }
 
 static Attributes visible = { .visible_trace = 1, .visible_camera = 1, .trace_bias = -1 };
-static Attributes hidden = { .visible_trace = 0, .visible_camera = 1, .trace_bias = -1 };
+static Attributes hidden = { .visible_trace = 0, .visible_camera = 1, .trace_bias = -1,
+                              .transmission = TRANSMIT_TRANSPARENT };
 
 static void add_sphere(Scene *s, const Attributes *attr, Mat4 obj_to_camera, float r,
                        float zmin, float zmax, float thetamax)
@@ -103,7 +104,7 @@ static uint64_t batch_trace(const TraceScene *ts, Batch *b, float bias)
 {
     VmRayBatch rays = { .n = b->n, .mask = b->mask, .org = { b->org[0], b->org[1], b->org[2] },
                         .dir = { b->dir[0], b->dir[1], b->dir[2] } };
-    VmRayHits hits = { b->dist, { b->ph[0], b->ph[1], b->ph[2] }, { b->nh[0], b->nh[1], b->nh[2] } };
+    VmRayHits hits = { b->dist, { b->ph[0], b->ph[1], b->ph[2] }, { b->nh[0], b->nh[1], b->nh[2] }, { 0 } };
     uint64_t n = 0;
     trace_closest(ts, &rays, bias, &hits, &n);
     return n;
@@ -582,7 +583,7 @@ TEST(start_on_shared_edge)
                       { NULL, NULL, NULL }, NULL, 0 };
     VmRayBatch rays = { .n = b.n, .mask = b.mask, .org = { b.org[0], b.org[1], b.org[2] },
                         .dir = { b.dir[0], b.dir[1], b.dir[2] } };
-    VmRayHits hits = { b.dist, { b.ph[0], b.ph[1], b.ph[2] }, { b.nh[0], b.nh[1], b.nh[2] } };
+    VmRayHits hits = { b.dist, { b.ph[0], b.ph[1], b.ph[2] }, { b.nh[0], b.nh[1], b.nh[2] }, { 0 } };
     trace_closest_from(ts, &rays, 1e-3f, &st, &hits, NULL, NULL);
     CHECK(b.dist[0] < 0.05f);
     CHECK(fabsf(b.ph[0][0]) < 1e-6f && b.ph[1][0] > 0 && b.ph[1][0] < 0.05f);

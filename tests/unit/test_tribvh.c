@@ -158,6 +158,8 @@ static void random_ray(Rng *r, TriRay *ray, float extent)
     ray->tmax = rng_u32(r) % 4 == 0 ? rng_f(r, 0.1f, 2 * extent) : INFINITY;
     ray->own = UINT32_MAX;
     ray->own_tmin = 0;
+    ray->seen = NULL;
+    ray->want = 0;
     if (rng_u32(r) % 4 == 0) {
         ray->own = rng_u32(r) % 16;
         ray->own_tmin = rng_f(r, 0, extent);
@@ -278,6 +280,8 @@ static int mesh(void)
         rays[k].tmax = INFINITY;
         rays[k].own = UINT32_MAX;
         rays[k].own_tmin = 0;
+        rays[k].seen = NULL;
+        rays[k].want = 0;
     }
     int hits = 0, bad = trace_all(&s, rays, NR, &hits);
     CHECK(hits > NR * 9 / 10);
@@ -298,7 +302,7 @@ static int degenerate(void)
     int bad = 0;
     Soup s;
     CHECK(soup_build(&s, NULL, NULL, 0, 0) == 0);
-    TriRay ray = { { 0, 0, 0 }, { 0, 0, 1 }, 0, INFINITY, UINT32_MAX, 0 };
+    TriRay ray = { { 0, 0, 0 }, { 0, 0, 1 }, 0, INFINITY, UINT32_MAX, 0, NULL, 0 };
     uint32_t h;
     bad += tribvh_closest(&s.wide, &ray, &h) != 0 || tribvh_any(&s.wide, &ray, &h) != 0;
     soup_free(&s);
