@@ -173,6 +173,7 @@ demo: all
 	cd examples/baked && ../../$(RENDRIB) bake.rib && ../../$(BIN_DIR)/bake2tex --size 128 occl.bake bent.bake tile_occl.tx && ../../$(SLC) ../ambenv/sky.sl && ../../$(BIN_DIR)/slshade -g 128 64 -o Ci sky.exr sky.slo && ../../$(RENDRIB) --stats beauty.rib
 	cd examples/models && awk -f models.awk > models.geo && ../../$(RENDRIB) --stats models.rib
 	cd examples/bentlight && ../../$(RENDRIB) bentlight.rib
+	cd examples/contact && ../../$(RENDRIB) --stats contact.rib
 	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr, examples/reflocc/reflocc.png, reflocc.exr, examples/classic/classic.png, classic.exr, examples/arealight/arealight.png, arealight.exr, examples/gi/gi.png, gi.exr, examples/ambenv/ambenv.png, ambenv.exr examples/baked/baked.png, baked.exr and examples/models/models.png, models_ao.png, models_bent.png (and .exr)"
 
 TEST_JOBS ?= 2
