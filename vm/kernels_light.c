@@ -19,8 +19,11 @@
  * limit: 1 on the mirror direction, else 0). RISpec prints 1/r, which
  * makes highlights about three times wider than the renderers the classic
  * shaders were tuned on; the host's option "shading:specularmodel" = "rispec"
- * (RIB: Option "shading" "specularmodel" "rispec") selects it. Without bound
- * lights every one of them returns 0.
+ * (RIB: Option "shading" "specularmodel" "rispec") selects it. A light whose
+ * uniform float __nondiffuse is not 0 is left out of diffuse(), one with
+ * __nonspecular out of specular() and phong() (a fill light that makes no
+ * highlight, an environment reflection that gives no diffuse light), as
+ * PRMan and BMRT do. Without bound lights every one of them returns 0.
  *
  * Light side: __illuminate(Ps, from, axis, angle, L) sets L = Ps - from
  * and returns 1 inside the light's cone; __solar(axis, angle, L) sets
@@ -345,7 +348,10 @@ static void light_sum(VmCall *c, int model)
     if (model != M_DIFFUSE)
         unit(c, &c->args[1], vv);
     float scale = model == M_SPECULAR ? specular_scale(c) : 1.0f;
+    int skip = model == M_DIFFUSE ? VM_LIGHT_NONDIFFUSE : VM_LIGHT_NONSPECULAR;
     for (int l = 0; l < nl; l++) {
+        if (vm_lights_skips(c->lights, l, skip))
+            continue;
         VmLightResult lr = fetch(c, l, "", &P, &c->args[0]);
         if (lr.kind != VM_LIGHT_SOLID)
             continue;

@@ -40,6 +40,7 @@ struct VmLights {
     float *Ps, *Ns, *P, *N;     /* 3 * cap floats each, shared by all slots */
     const char **category;      /* per light: its __category, "" for none */
     VmGrid grid;                /* the grid evaluate runs a light on (its other globals NULL) */
+    unsigned char *skip;        /* per light: VM_LIGHT_NONDIFFUSE | VM_LIGHT_NONSPECULAR */
 };
 
 VmLights *vm_lights_new(const VmServices *svc, void *host)
@@ -90,6 +91,7 @@ void vm_lights_free(VmLights *l)
     sl_free(l->slots);
     sl_free(l->defs);
     sl_free(l->category);
+    sl_free(l->skip);
     vm_exec_free(l->exec);
     sl_free(l);
 }
@@ -101,6 +103,7 @@ void vm_lights_bind(VmLights *l, const VmLightDef *defs, int n)
         l->defs = sl_realloc(l->defs, (size_t)n * sizeof *l->defs);
         l->slots = sl_realloc(l->slots, (size_t)n * sizeof *l->slots);
         l->category = sl_realloc(l->category, (size_t)n * sizeof *l->category);
+        l->skip = sl_realloc(l->skip, (size_t)n);
         memset(l->slots + old, 0, (size_t)(n - old) * sizeof *l->slots);
         l->cap_defs = n;
         free_slabs(l);          /* the next grid allocates every slot anew */
@@ -110,6 +113,10 @@ void vm_lights_bind(VmLights *l, const VmLightDef *defs, int n)
     for (int i = 0; i < n; i++) {
         const char *c = vm_instance_string(defs[i].inst, "__category");
         l->category[i] = c ? c : "";
+        float nd = 0, ns = 0;
+        vm_instance_float(defs[i].inst, "__nondiffuse", &nd);
+        vm_instance_float(defs[i].inst, "__nonspecular", &ns);
+        l->skip[i] = (nd != 0 ? VM_LIGHT_NONDIFFUSE : 0) | (ns != 0 ? VM_LIGHT_NONSPECULAR : 0);
     }
     l->n = n;
     vm_lights_reset(l);
@@ -161,6 +168,11 @@ static void save_outputs(VmLights *l, Slot *s, const VmLightDef *d)
     }
     for (int j = k; j < s->outs.len; j++)
         s->outs.data[j].name = NULL;
+}
+
+int vm_lights_skips(const VmLights *l, int i, int what)
+{
+    return l && i >= 0 && i < l->n && (l->skip[i] & what) != 0;
 }
 
 int vm_lights_output(const VmLights *l, const char *name, VmParamView *out)

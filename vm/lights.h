@@ -82,6 +82,11 @@ typedef struct {
 } VmLightResult;
 
 int vm_lights_count(const VmLights *l);
+/* Whether light i asks to be left out of diffuse() (its uniform float
+ * __nondiffuse is not 0) or of specular() and phong() (__nonspecular),
+ * as PRMan and BMRT honour them. */
+enum { VM_LIGHT_NONDIFFUSE = 1, VM_LIGHT_NONSPECULAR = 2 };
+int vm_lights_skips(const VmLights *l, int i, int what);
 /* The light whose illuminance body runs now (lightsource() reads it). */
 void vm_lights_set_current(VmLights *l, int i);
 /* An output parameter of that light after its run on this grid: 0, or -1

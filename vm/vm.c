@@ -285,6 +285,29 @@ const char *vm_instance_string(const VmInstance *inst, const char *name)
     return NULL;
 }
 
+int vm_instance_float(const VmInstance *inst, const char *name, float *out)
+{
+    const SloShader *slo = inst->shader->slo;
+    for (uint32_t i = 0; i < slo->nparams; i++) {
+        const SloParam *p = &slo->params[i];
+        if (p->type != SLT_FLOAT || p->arraylen || strcmp(slo->strings[p->name], name) != 0)
+            continue;
+        if (inst->ov[i].set && inst->ov[i].v) {
+            *out = inst->ov[i].v[0];
+            return 0;
+        }
+        uint32_t pc = p->init_begin;
+        if (p->init_end - pc != 3 || VM_INSN_OP(slo->code[pc]) != OP_MOV_F)
+            return -1;
+        const SloReg *src = &slo->regs[slo->code[pc + 2]];
+        if (!src->has_const)
+            return -1;
+        *out = src->cval[0];
+        return 0;
+    }
+    return -1;
+}
+
 VmInstance *vm_instance_new(const VmShader *s)
 {
     VmInstance *inst = sl_calloc(1, sizeof *inst);

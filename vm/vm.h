@@ -157,6 +157,9 @@ const VmShader *vm_instance_shader(const VmInstance *inst);
  * when that is a constant; NULL otherwise or when there is no such
  * parameter. */
 const char *vm_instance_string(const VmInstance *inst, const char *name);
+/* The value of a uniform float parameter, the same way, into *out: 0, or
+ * -1 (out untouched) when it is not a constant or there is none. */
+int vm_instance_float(const VmInstance *inst, const char *name, float *out);
 
 typedef struct VmLights VmLights;   /* vm/lights.h */
 
