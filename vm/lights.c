@@ -37,7 +37,7 @@ struct VmLights {
     Slot *slots;
     int n, cap_defs;
     int cap;                    /* floats per slab in every slot */
-    float *Ps, *Ns, *P, *N;     /* 3 * cap floats each, shared by all slots */
+    float *Ps, *Ns, *P, *E, *I, *N; /* 3 * cap floats each, shared by all slots */
     const char **category;      /* per light: its __category, "" for none */
     VmGrid grid;                /* the grid evaluate runs a light on (its other globals NULL) */
     unsigned char *skip;        /* per light: VM_LIGHT_NONDIFFUSE | VM_LIGHT_NONSPECULAR */
@@ -69,8 +69,10 @@ static void free_slabs(VmLights *l)
     vm_free(l->Ps);
     vm_free(l->Ns);
     vm_free(l->P);
+    vm_free(l->E);
+    vm_free(l->I);
     vm_free(l->N);
-    l->Ps = l->Ns = l->P = l->N = NULL;
+    l->Ps = l->Ns = l->P = l->E = l->I = l->N = NULL;
     l->cap = 0;
 }
 
@@ -210,6 +212,8 @@ static void ensure_cap(VmLights *l, int stride)
     l->Ps = vm_alloc_floats(f);
     l->Ns = vm_alloc_floats(f);
     l->P = vm_alloc_floats(f);
+    l->E = vm_alloc_floats(f);
+    l->I = vm_alloc_floats(f);
     l->N = vm_alloc_floats(f);
     l->cap = stride;
 }
@@ -272,6 +276,21 @@ static void toward_light(const float *restrict lx_, const float *restrict ly_,
     });
 }
 
+/* The light's E and I = Ps - E: the surface grid's E (the eye, a point of
+ * an orthographic camera's image plane, the origin of the ray that found a
+ * hit), or P - I where the grid has I and P but no E, else the origin. */
+static void eye(VmLights *l, const VmGrid *sg)
+{
+    int st = sg->stride, n = sg->n;
+    const float *E = sg->g[GL_E], *I = sg->g[GL_I], *P = sg->g[GL_P];
+    for (size_t k = 0; k < 3; k++)
+        for (int j = 0; j < n; j++) {
+            size_t o = k * (size_t)st + (size_t)j;
+            l->E[o] = E ? E[o] : I && P ? P[o] - I[o] : 0.0f;
+            l->I[o] = l->Ps[o] - l->E[o];
+        }
+}
+
 static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3],
                     const float *const nrm[3])
 {
@@ -279,8 +298,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     const VmLightDef *d = &l->defs[i];
     int st = sg->stride, n = sg->n;
     normals_lit(l, sg, nrm);
-    /* P and N only for a light that reads them; E, the origin, is the
-     * zeros a global left out reads as */
+    /* P and N only for a light that reads them */
     uint32_t reads = vm_shader_globals(vm_instance_shader(d->inst));
     int wantP = (reads & GL_BIT(GL_P)) != 0, wantN = (reads & GL_BIT(GL_N)) != 0;
     for (int k = 0; k < 3; k++) {
@@ -292,6 +310,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
         for (int j = 0; wantN && j < n; j++)
             l->N[(size_t)k * st + j] = nk;
     }
+    eye(l, sg);
     memset(s->L, 0, 3 * (size_t)st * sizeof(float));
     memset(s->Cl, 0, 3 * (size_t)st * sizeof(float));
     memset(s->Ol, 0, 3 * (size_t)st * sizeof(float));
@@ -309,7 +328,8 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     g->diffusedepth = sg->diffusedepth;
     g->g[GL_Ps] = l->Ps;
     g->g[GL_Ns] = l->Ns;
-    g->g[GL_I] = l->Ps;      /* Ps - E, E being the origin */
+    g->g[GL_I] = l->I;
+    g->g[GL_E] = l->E;
     g->g[GL_P] = wantP ? l->P : NULL;
     g->g[GL_N] = wantN ? l->N : NULL;
     g->g[GL_L] = s->L;
