@@ -174,6 +174,8 @@ demo: all
 	cd examples/models && awk -f models.awk > models.geo && ../../$(RENDRIB) --stats models.rib
 	cd examples/bentlight && ../../$(RENDRIB) bentlight.rib
 	cd examples/contact && ../../$(RENDRIB) --stats contact.rib
+	cd examples/rig && ../../$(SLC) ../ambenv/sky.sl && ../../$(BIN_DIR)/slshade -g 128 64 -o Ci sky.exr sky.slo && ../../$(RENDRIB) rig.rib
+	cd examples/footage && ../../$(SLC) fire.sl && for f in "1 1.0 -1.2 0.8" "2 1.6 -1.0 1.1" "3 0.7 -0.7 0.9" "4 1.3 -0.4 1.3"; do set -- $$f; ../../$(BIN_DIR)/slshade -g 128 64 -param flame $$2 -param fireDir $$3 -param spread $$4 -o Ci fire_$$1.exr fire.slo || exit 1; done && ../../$(RENDRIB) footage.rib
 	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr, examples/reflocc/reflocc.png, reflocc.exr, examples/classic/classic.png, classic.exr, examples/arealight/arealight.png, arealight.exr, examples/gi/gi.png, gi.exr, examples/ambenv/ambenv.png, ambenv.exr examples/baked/baked.png, baked.exr and examples/models/models.png, models_ao.png, models_bent.png (and .exr)"
 
 TEST_JOBS ?= 2
