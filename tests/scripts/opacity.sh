@@ -6,8 +6,8 @@
 # its surfaces, so a sphere of opacity o takes 1 - (1 - o)^2 of it: at
 # o = 0.5 the occlusion is 0.75 r^2 h / d^3 ("imgtool aosphere --scale",
 # 256 rays, every pixel within 5 sigma, the mean within 4 sigma of it).
-# Listing 5.3's rayhittest takes each surface as a hit with the probability
-# of its opacity; PRMan's occlusion() counts the fraction of each ray the
+# Listing 5.3's rayhittest, and a gather that only counts its hits, take
+# each surface as a hit with the probability of its opacity; PRMan's occlusion() counts the fraction of each ray the
 # surfaces take, so with the same rays it is 0.75 of the opaque sphere's,
 # but for grazing rays that meet both sides of the sphere within the ray
 # bias of each other and count one surface (0.5): RMS 1e-4, max 2e-3, two
@@ -19,7 +19,7 @@
 # lies beyond; glass seen by the camera but not by rays shows in the
 # image and casts no occlusion.
 . tests/scripts/lib.inc
-expect_checks 9
+expect_checks 10
 cd "$TMP" || exit 1
 cat > aok.sl <<'SL'
 surface aok(float samples = 256; float k = 1)
@@ -29,10 +29,20 @@ surface aok(float samples = 256; float k = 1)
     Oi = 1;
 }
 SL
+cat > gatherocc.sl <<'SL'
+surface gatherocc(float samples = 256)
+{
+    normal Nf = faceforward(normalize(N), I);
+    float hits = 0;
+    gather("", P, Nf, PI / 2, samples, "distribution", "cosine") { hits += 1; }
+    Ci = 1 - hits / samples;
+    Oi = 1;
+}
+SL
 cat > halfop.sl <<'SL'
 surface halfop() { Oi = 0.5; Ci = Oi * Cs; }
 SL
-"$SLC" aok.sl halfop.sl || exit 1
+"$SLC" aok.sl halfop.sl gatherocc.sl || exit 1
 # scene SURFACE SPHERE-ATTRIBUTES
 scene() {
     sed -e "s/Surface \"occlusion\" \"float samples\" \[256\]/$1/" \
@@ -44,6 +54,11 @@ scene 'Surface "occlusion" "float samples" [256]' 'Opacity [0.5 0.5 0.5]' > l53.
 if run l53.rib l53.exr; then
     "$IMGTOOL" aosphere l53.exr 1 1.5 3 256 --scale 0.75 --name listing53_half_opaque_sphere
 else fail listing53_half_opaque_sphere "render failed: $(cat err)"; fi
+
+scene 'Surface "gatherocc"' 'Opacity [0.5 0.5 0.5]' > gather.rib
+if run gather.rib gather.exr; then
+    "$IMGTOOL" aosphere gather.exr 1 1.5 3 256 --scale 0.75 --name gather_half_opaque_sphere
+else fail gather_half_opaque_sphere "render failed: $(cat err)"; fi
 
 scene 'Surface "aok" "float k" [0.75]' '' > full.rib
 scene 'Surface "aok"' 'Opacity [0.5 0.5 0.5]' > half.rib
