@@ -22,27 +22,9 @@
 #include "../render/scene.h"
 #include "../render/tess.h"
 #include "../render/trace.h"
+#include "bench_clock.h"
 
 enum { RES = 96, AO_RAYS = 16, BATCH_POINTS = 16, RUNS = 5, BRUTE_RAYS = 384 };
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return v[n / 2];
-}
 
 typedef struct {
     int n;

@@ -20,15 +20,9 @@
 #include "../base/base.h"
 #include "../render/rib.h"
 #include "../render/reyes.h"
+#include "bench_clock.h"
 
 enum { N = 708, XRES = 1024, YRES = 768, RUNS = 3 };
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 typedef struct {
     char *p;

@@ -21,16 +21,10 @@
 #include "../render/scene.h"
 #include "../render/tess.h"
 #include "../render/trace.h"
+#include "bench_clock.h"
 
 enum { NX = 20, NZ = 10, RUNS = 3 };
 #define RADIUS 0.4f
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void build_scene(Scene *s, Attributes *attr)
 {

@@ -36,31 +36,13 @@
 #include "../render/scene.h"
 #include "../render/tess.h"
 #include "../render/trace.h"
+#include "bench_clock.h"
 
 typedef struct RTCRay RTCRay;
 typedef struct RTCRayHit RTCRayHit;
 typedef struct RTCIntersectContext RTCIntersectContext;
 
 enum { RES = 192, TILE = 16, AO_SAMPLES = 64, RUNS = 5, PRIMARY_REPS = 8, TERRAIN_N = 708 };
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp_double);
-    return v[n / 2];
-}
 
 static uint64_t rng_state = 12345;
 

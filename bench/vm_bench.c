@@ -31,6 +31,7 @@
 #include "../vm/kernels.h"
 #include "../vm/lights.h"
 #include "../vm/vm.h"
+#include "bench_clock.h"
 
 typedef struct {
     int n, stride;
@@ -317,13 +318,6 @@ static const Case cases[] = {
 };
 
 /* ---- the harness -------------------------------------------------------- */
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static uint32_t rng = 12345;
 static float frand(void)
