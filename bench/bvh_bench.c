@@ -109,8 +109,8 @@ static int shading_points(const TraceScene *ts, float (*pos)[3], float (*nrm)[3]
         ph[k] = sl_malloc((size_t)n * sizeof(float));
         nh[k] = sl_malloc((size_t)n * sizeof(float));
     }
-    VmRayBatch b = { n, mask, { r.org[0], r.org[1], r.org[2] }, { r.dir[0], r.dir[1], r.dir[2] }, 0 };
-    VmRayHits h = { dist, { ph[0], ph[1], ph[2] }, { nh[0], nh[1], nh[2] } };
+    VmRayBatch b = { .n = n, .mask = mask, .org = { r.org[0], r.org[1], r.org[2] }, .dir = { r.dir[0], r.dir[1], r.dir[2] } };
+    VmRayHits h = { .dist = dist, .ph = { ph[0], ph[1], ph[2] }, .nh = { nh[0], nh[1], nh[2] } };
     uint64_t nr = 0;
     trace_closest(ts, &b, 0, &h, &nr);
     for (int i = 0; i < n; i++) {
@@ -279,9 +279,9 @@ int main(void)
         t0 = now();
         for (int first = 0; first < nrays; first += lanes) {
             int n = nrays - first < lanes ? nrays - first : lanes;
-            VmRayBatch b = { n, mask, { r.org[0] + first, r.org[1] + first, r.org[2] + first },
-                             { r.dir[0] + first, r.dir[1] + first, r.dir[2] + first }, 0 };
-            VmRayHits h = { dist, { ph[0], ph[1], ph[2] }, { nh[0], nh[1], nh[2] } };
+            VmRayBatch b = { .n = n, .mask = mask, .org = { r.org[0] + first, r.org[1] + first, r.org[2] + first },
+                             .dir = { r.dir[0] + first, r.dir[1] + first, r.dir[2] + first } };
+            VmRayHits h = { .dist = dist, .ph = { ph[0], ph[1], ph[2] }, .nh = { nh[0], nh[1], nh[2] } };
             trace_closest(ts, &b, bias, &h, &traced);
         }
         rate_closest[run] = (double)traced / (now() - t0);

@@ -237,10 +237,10 @@ static uint64_t ours_batch(const TraceScene *ts, const Rays *r, int b, float bia
                            const unsigned char *mask, Hits *h)
 {
     int f = r->first[b], n = r->first[b + 1] - f;
-    VmRayBatch rb = { n, mask, { r->org[0] + f, r->org[1] + f, r->org[2] + f },
-                      { r->dir[0] + f, r->dir[1] + f, r->dir[2] + f }, 0, any, 0 };
-    VmRayHits rh = { h->dist + f, { h->ph[0] + f, h->ph[1] + f, h->ph[2] + f },
-                     { h->nh[0] + f, h->nh[1] + f, h->nh[2] + f } };
+    VmRayBatch rb = { .n = n, .mask = mask, .org = { r->org[0] + f, r->org[1] + f, r->org[2] + f },
+                      .dir = { r->dir[0] + f, r->dir[1] + f, r->dir[2] + f }, .any_hit = any };
+    VmRayHits rh = { .dist = h->dist + f, .ph = { h->ph[0] + f, h->ph[1] + f, h->ph[2] + f },
+                     .nh = { h->nh[0] + f, h->nh[1] + f, h->nh[2] + f } };
     uint64_t traced = 0;
     if (any) {
         trace_closest_from(ts, &rb, bias, NULL, &rh, NULL, &traced);
