@@ -115,15 +115,17 @@ int display_write_exr(const char *path, int w, int h, int nchannels, const float
         snprintf(err, errlen, "%s: bad image size or channel count", path);
         return -1;
     }
-    return display_write_exr_named(path, w, h, nchannels, exr_rgba_names, pixels, half, 0,
+    return display_write_exr_named(path, w, h, NULL, nchannels, exr_rgba_names, pixels, half, 0,
                                    compress, err, errlen);
 }
 
-int display_write_exr_named(const char *path, int w, int h, int nchannels,
+int display_write_exr_named(const char *path, int w, int h, const int origin[4], int nchannels,
                             const char *const *names, const float *pixels, int half,
                             int float_z, int compress, char *err, size_t errlen)
 {
-    if (w <= 0 || h <= 0 || nchannels < 1 || nchannels > 8) {
+    if (w <= 0 || h <= 0 || nchannels < 1 || nchannels > 8 ||
+        (origin && (origin[0] < 0 || origin[1] < 0 || origin[0] + w > origin[2] ||
+                    origin[1] + h > origin[3]))) {
         snprintf(err, errlen, "%s: bad image size or channel count", path);
         return -1;
     }
@@ -162,9 +164,21 @@ int display_write_exr_named(const char *path, int w, int h, int nchannels,
     exr_result_t rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
     if (rv != EXR_ERR_SUCCESS)
         goto fail;
+    exr_attr_box2i_t data, display;
+    data.min.x = origin ? origin[0] : 0;
+    data.min.y = origin ? origin[1] : 0;
+    data.max.x = data.min.x + w - 1;
+    data.max.y = data.min.y + h - 1;
+    display.min.x = display.min.y = 0;
+    display.max.x = origin ? origin[2] - 1 : w - 1;
+    display.max.y = origin ? origin[3] - 1 : h - 1;
+    exr_attr_v2f_t center;
+    center.x = center.y = 0.0f;
+    exr_compression_t comp = compress ? EXR_COMPRESSION_ZIP : EXR_COMPRESSION_NONE;
     if ((rv = exr_add_part(ctx, "main", EXR_STORAGE_SCANLINE, &part)) != EXR_ERR_SUCCESS ||
-        (rv = exr_initialize_required_attr_simple(
-             ctx, part, w, h, compress ? EXR_COMPRESSION_ZIP : EXR_COMPRESSION_NONE)) !=
+        (rv = origin ? exr_initialize_required_attr(ctx, part, &display, &data, 1.0f, &center,
+                                                    1.0f, EXR_LINEORDER_INCREASING_Y, comp)
+                     : exr_initialize_required_attr_simple(ctx, part, w, h, comp)) !=
             EXR_ERR_SUCCESS)
         goto fail;
     for (int c = 0; c < nchannels; c++)
@@ -179,7 +193,8 @@ int display_write_exr_named(const char *path, int w, int h, int nchannels,
         goto fail;
     for (int y = 0; y < h; y += lines) {
         exr_chunk_info_t ci;
-        if ((rv = exr_write_scanline_chunk_info(ctx, part, y, &ci)) != EXR_ERR_SUCCESS)
+        if ((rv = exr_write_scanline_chunk_info(ctx, part, data.min.y + y, &ci)) !=
+            EXR_ERR_SUCCESS)
             goto fail;
         rv = enc_started ? exr_encoding_update(ctx, part, &ci, &enc)
                          : exr_encoding_initialize(ctx, part, &ci, &enc);
@@ -484,8 +499,11 @@ static void display_msg(DisplayCtx *d, const char *name, const char *level, cons
     va_end(ap);
 }
 
-/* The pixels a display writes: the CropWindow's, else the whole image. */
-static void display_rect(const DisplaySpec *spec, const Film *film, int rect[4])
+/* The pixels a display writes: the CropWindow's, else the whole image;
+ * origin is where they sit in the frame (x, y, the frame's width and
+ * height), returned for an image smaller than the frame, else NULL. */
+static const int *display_rect(const DisplaySpec *spec, const Film *film, int rect[4],
+                               int origin[4])
 {
     if (spec->have_crop && spec->crop[2] >= spec->crop[0] && spec->crop[3] >= spec->crop[1] &&
         spec->crop[2] < film->width &&
@@ -496,6 +514,13 @@ static void display_rect(const DisplaySpec *spec, const Film *film, int rect[4])
         rect[2] = film->width - 1;
         rect[3] = film->height - 1;
     }
+    origin[0] = rect[0];
+    origin[1] = rect[1];
+    origin[2] = film->width;
+    origin[3] = film->height;
+    int whole = rect[0] == 0 && rect[1] == 0 && rect[2] == film->width - 1 &&
+                rect[3] == film->height - 1;
+    return whole ? NULL : origin;
 }
 
 /* A depth ("z") display: one float channel "Z", the camera-space depth of
@@ -516,8 +541,8 @@ static int display_write_z(DisplayCtx *d, const DisplaySpec *spec, const Film *f
         d->nerrors++;
         return -1;
     }
-    int rc[4];
-    display_rect(spec, film, rc);
+    int rc[4], org[4];
+    const int *origin = display_rect(spec, film, rc, org);
     int w = rc[2] - rc[0] + 1, h = rc[3] - rc[1] + 1;
     float *z = sl_malloc((size_t)w * (size_t)h * sizeof *z);
     for (int y = 0; y < h; y++)
@@ -525,7 +550,7 @@ static int display_write_z(DisplayCtx *d, const DisplaySpec *spec, const Film *f
                (size_t)w * sizeof *z);
     static const char *const names[] = {"Z"};
     int tiff = spec->depth_file || display_format(spec) == FMT_TIFF;
-    int r = d->write_float(spec->name, w, h, 1, z, names,
+    int r = d->write_float(spec->name, w, h, origin, 1, z, names,
                            film->have_view ? film->world_to_camera : NULL,
                            film->have_view ? film->world_to_screen : NULL,
                            spec->depth_file ? "tiff" : display_oiio_format(spec, display_format(spec)),
@@ -693,8 +718,8 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         d->nerrors++;
         return -1;
     }
-    int rc4[4];
-    display_rect(spec, film, rc4);
+    int rc4[4], org[4];
+    const int *origin = display_rect(spec, film, rc4, org);
     int w = rc4[2] - rc4[0] + 1, h = rc4[3] - rc4[1] + 1;
     size_t npix = (size_t)w * (size_t)h;
     float *px = sl_try_malloc(npix * (size_t)nch * sizeof(float));
@@ -753,13 +778,13 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
     }
     const char *tiffc = fmt == FMT_TIFF ? spec->compression : NULL;
     if (fmt == FMT_EXR) {
-        rc = display_write_exr_named(spec->name, w, h, nch, names, px, spec->exr_half, 1,
+        rc = display_write_exr_named(spec->name, w, h, origin, nch, names, px, spec->exr_half, 1,
                                      !spec->exr_uncompressed, err, sizeof err);
     } else if (has_z || (spec->have_quantize && spec->qone == 0 && fmt == FMT_TIFF)) {
         /* depth, or Quantize's "one" 0 (no quantising): float TIFF */
         rc = display_load_bridge(d, err, sizeof err);
         if (rc == 0)
-            rc = d->write_float(spec->name, w, h, nch, px, names, NULL, NULL,
+            rc = d->write_float(spec->name, w, h, origin, nch, px, names, NULL, NULL,
                                 display_oiio_format(spec, fmt), tiffc, err, sizeof err);
     } else {
         int bits = spec->bits ? spec->bits : fmt == FMT_TIFF ? 16 : 8;
@@ -792,7 +817,7 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
                                  : display_quantize8(px[i]);
             }
             if (q)
-                rc = d->write_image(spec->name, w, h, nch, q, bits, display_oiio_format(spec, fmt),
+                rc = d->write_image(spec->name, w, h, origin, nch, q, bits, display_oiio_format(spec, fmt),
                                     tiffc, err, sizeof err);
             sl_free(q);
         }

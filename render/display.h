@@ -7,7 +7,9 @@
  * OIIO bridge, clamped to [0,1] and quantised with round-to-nearest (8-bit
  * PNG, 8- or 16-bit TIFF), or by the Quantize option's one/min/max/dither
  * (depth goes to a float TIFF). Exposure maps the colour channels first;
- * a CropWindow writes only its pixels. The bridge is a shared library loaded on the first
+ * a CropWindow writes only its pixels, and records where they are in the
+ * frame: an EXR's data window inside its display window of the whole
+ * frame, a TIFF's and a PNG's origin (a TIFF also keeps the frame's size). The bridge is a shared library loaded on the first
  * PNG/TIFF write only. No NaN or Inf is ever written: such values become 0
  * and are counted as a warning.
  *
@@ -74,8 +76,10 @@ int display_write_exr(const char *path, int w, int h, int nchannels, const float
                       int half, int compress, char *err, size_t errlen);
 
 /* The same with nchannels (1 to 8) named channels; float_z: a "Z"
- * channel is float even in a half file. */
-int display_write_exr_named(const char *path, int w, int h, int nchannels,
+ * channel is float even in a half file. origin (NULL: the image is the
+ * whole frame) is x, y, width, height: the pixels are the data window
+ * from (x, y) inside a display window of width x height. */
+int display_write_exr_named(const char *path, int w, int h, const int origin[4], int nchannels,
                             const char *const *names, const float *pixels, int half,
                             int float_z, int compress, char *err, size_t errlen);
 

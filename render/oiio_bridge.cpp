@@ -58,6 +58,18 @@ static int write_spec(const char *path, const char *format, const ImageSpec &spe
     return 0;
 }
 
+// Where the pixels sit in their frame (oiio_bridge.h's origin).
+static void set_origin(ImageSpec &spec, const int *origin)
+{
+    if (!origin)
+        return;
+    spec.x = origin[0];
+    spec.y = origin[1];
+    spec.full_x = spec.full_y = 0;
+    spec.full_width = origin[2];
+    spec.full_height = origin[3];
+}
+
 // A TIFF "compression" as OIIO names it ("deflate" is its "zip").
 static void set_compression(ImageSpec &spec, const char *compression)
 {
@@ -65,8 +77,8 @@ static void set_compression(ImageSpec &spec, const char *compression)
         spec.attribute("compression", std::strcmp(compression, "deflate") == 0 ? "zip" : compression);
 }
 
-extern "C" int oiio_write_image(const char *path, int w, int h, int nchannels, const void *data,
-                                int bits, const char *format, const char *compression, char *err,
+extern "C" int oiio_write_image(const char *path, int w, int h, const int *origin, int nchannels,
+                                const void *data, int bits, const char *format, const char *compression, char *err,
                                 size_t errlen)
 {
     try {
@@ -78,6 +90,7 @@ extern "C" int oiio_write_image(const char *path, int w, int h, int nchannels, c
         ImageSpec spec(w, h, nchannels, fmt);
         if (nchannels == 4)
             spec.alpha_channel = 3;
+        set_origin(spec, origin);
         set_compression(spec, compression);
         return write_spec(path, format, spec, fmt, data, err, errlen);
     } catch (const std::exception &e) {
@@ -126,8 +139,8 @@ extern "C" int oiio_read_image(const char *path, int *w, int *h, int *nchannels,
 
 extern "C" void oiio_free(void *p) { std::free(p); }
 
-extern "C" int oiio_write_float_image(const char *path, int w, int h, int nchannels,
-                                      const float *data, const char *const *chnames,
+extern "C" int oiio_write_float_image(const char *path, int w, int h, const int *origin,
+                                      int nchannels, const float *data, const char *const *chnames,
                                       const float *worldtocamera, const float *worldtoscreen,
                                       const char *format, const char *compression, char *err,
                                       size_t errlen)
@@ -147,6 +160,7 @@ extern "C" int oiio_write_float_image(const char *path, int w, int h, int nchann
             spec.attribute("worldtocamera", OIIO::TypeMatrix, worldtocamera);
         if (worldtoscreen)
             spec.attribute("worldtoscreen", OIIO::TypeMatrix, worldtoscreen);
+        set_origin(spec, origin);
         set_compression(spec, compression);
         return write_spec(path, format, spec, TypeDesc::FLOAT, data, err, errlen);
     } catch (const std::exception &e) {

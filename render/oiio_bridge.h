@@ -6,7 +6,9 @@
  * typedefs.
  *
  * Pixels are interleaved, rows top to bottom. Errors come back as -1 with
- * a message in err.
+ * a message in err. A writer's origin (NULL: the image is the whole
+ * frame) is x, y, width, height: the pixels start at (x, y) of a frame of
+ * width x height (a TIFF keeps all four, a PNG the position only).
  *
  * Textures (used by render/texture.c): one TextureSystem (oiio_tex_new) is
  * shared by every thread; each thread makes its own per-thread record
@@ -33,7 +35,8 @@ extern "C" {
  * "png"; NULL: the name's extension says); compression (NULL: the
  * format's default) is a TIFF's "none", "lzw", "packbits", "zip" or
  * "deflate" (the same as zip). */
-int oiio_write_image(const char *path, int w, int h, int nchannels, const void *data,
+int oiio_write_image(const char *path, int w, int h, const int *origin, int nchannels,
+                     const void *data,
                      int bits, const char *format, const char *compression, char *err,
                      size_t errlen);
 /* Read any image OIIO knows as float; *pixels is malloc'd, free it with
@@ -47,7 +50,8 @@ void oiio_free(void *p);
  * worldtoscreen (4x4, row vectors: p' = p m) are stored as the file's
  * matrices, as a shadow map needs them. format names the file format
  * ("tiff"; NULL: the name's extension says); compression as above. */
-int oiio_write_float_image(const char *path, int w, int h, int nchannels, const float *data,
+int oiio_write_float_image(const char *path, int w, int h, const int *origin, int nchannels,
+                           const float *data,
                            const char *const *chnames, const float *worldtocamera,
                            const float *worldtoscreen, const char *format,
                            const char *compression, char *err, size_t errlen);
@@ -130,11 +134,11 @@ int oiio_check_file(const char *path, char *err, size_t errlen);
 }
 #endif
 
-typedef int (*OiioWriteImageFn)(const char *, int, int, int, const void *, int, const char *,
-                                const char *, char *, size_t);
+typedef int (*OiioWriteImageFn)(const char *, int, int, const int *, int, const void *, int,
+                                const char *, const char *, char *, size_t);
 typedef int (*OiioReadImageFn)(const char *, int *, int *, int *, float **, char *, size_t);
 typedef void (*OiioFreeFn)(void *);
-typedef int (*OiioWriteFloatImageFn)(const char *, int, int, int, const float *,
+typedef int (*OiioWriteFloatImageFn)(const char *, int, int, const int *, int, const float *,
                                      const char *const *, const float *, const float *,
                                      const char *, const char *, char *, size_t);
 typedef int (*OiioCompareImagesFn)(const char *, const char *, double, OiioCompare *, char *,

@@ -538,7 +538,7 @@ int tex_write_image(TexSystem *ts, const char *path, int w, int h, int nchannels
         snprintf(err, errlen, "%s: %s", path, ts->why);
         return -1;
     }
-    return ts->fn.write_image(path, w, h, nchannels, pixels, chnames, worldtocamera, worldtoscreen,
+    return ts->fn.write_image(path, w, h, NULL, nchannels, pixels, chnames, worldtocamera, worldtoscreen,
                               NULL, NULL, err, errlen);
 }
 
@@ -625,7 +625,7 @@ int tex_make_cube_latlong(TexSystem *ts, const char *const faces[6], const char 
     size_t on = strlen(out) + 16;
     char *tmp = sl_malloc(on);
     snprintf(tmp, on, "%s.faces.tif", out);
-    rc = ts->fn.write_image(tmp, W, H, nch, ll, NULL, NULL, NULL, "tiff", NULL, err, errlen);
+    rc = ts->fn.write_image(tmp, W, H, NULL, nch, ll, NULL, NULL, NULL, "tiff", NULL, err, errlen);
     sl_free(ll);
     if (rc == 0)
         rc = ts->fn.make_texture(OIIO_MAKE_LATLONG, tmp, out, filter, NULL, NULL, err, errlen);

@@ -267,8 +267,8 @@ int main(int argc, char **argv)
     size_t len = strlen(out) + 16;
     char *tmp = sl_malloc(len);
     snprintf(tmp, len, "%s.filled.tif", out);
-    if ((keep && write_image(keep, W, H, total, all, NULL, NULL, NULL, NULL, NULL, err, sizeof err) < 0) ||
-        write_image(tmp, W, H, total, all, NULL, NULL, NULL, "tiff", NULL, err, sizeof err) < 0 ||
+    if ((keep && write_image(keep, W, H, NULL, total, all, NULL, NULL, NULL, NULL, NULL, err, sizeof err) < 0) ||
+        write_image(tmp, W, H, NULL, total, all, NULL, NULL, NULL, "tiff", NULL, err, sizeof err) < 0 ||
         make_texture(OIIO_MAKE_TEXTURE, tmp, out, NULL, "clamp", "clamp", err, sizeof err) < 0)
         fprintf(stderr, "bake2tex: %s\n", err);
     else

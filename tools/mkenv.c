@@ -508,7 +508,7 @@ static int write_cube(const Oiio *io, const Rgb *im, const MkOptions *o, const f
         char *path = sl_malloc(len);
         snprintf(path, len, "%s%s.exr", o->cube, names[f]);
         char err[512];
-        if (io->write_image(path, side, side, 3, face, NULL, NULL, NULL, NULL, NULL, err, sizeof err) < 0) {
+        if (io->write_image(path, side, side, NULL, 3, face, NULL, NULL, NULL, NULL, NULL, err, sizeof err) < 0) {
             fprintf(stderr, "mkenv: %s\n", err);
             rc = -1;
         }
@@ -551,7 +551,7 @@ int main(int argc, char **argv)
         size_t len = strlen(o.out) + 16;
         char *tmp = sl_malloc(len);
         snprintf(tmp, len, "%s.latlong.tif", o.out);
-        if (io.write_image(tmp, W, W / 2, 3, ll, NULL, NULL, NULL, "tiff", NULL, err, sizeof err) < 0 ||
+        if (io.write_image(tmp, W, W / 2, NULL, 3, ll, NULL, NULL, NULL, "tiff", NULL, err, sizeof err) < 0 ||
             io.make_texture(OIIO_MAKE_LATLONG, tmp, o.out, NULL, NULL, NULL, err, sizeof err) < 0)
             fprintf(stderr, "mkenv: %s\n", err);
         else if (!o.cube || write_cube(&io, &im, &o, ax, W) == 0)

@@ -159,7 +159,7 @@ static void write_difference(const char *path, const Image *a, const Image *b)
     char err[512];
     int rc = a->nchan == 3 || a->nchan == 4
                  ? display_write_exr(path, a->w, a->h, a->nchan, d, 0, 1, err, sizeof err)
-             : a->nchan <= 8 ? display_write_exr_named(path, a->w, a->h, a->nchan, names, d, 0, 0, 1, err,
+             : a->nchan <= 8 ? display_write_exr_named(path, a->w, a->h, NULL, a->nchan, names, d, 0, 0, 1, err,
                                                       sizeof err)
                              : (snprintf(err, sizeof err, "%s: %d channels", path, a->nchan), -1);
     if (rc == 0)

@@ -319,7 +319,7 @@ TEST(out_of_memory_named)
     char err[256];
     const char *names[1] = {"Y"};
     sl_alloc_set_try_limit(1000);          /* the EXR writer's planes: 1 KB */
-    CHECK(display_write_exr_named(tmp_path("oom_y.exr"), 16, 16, 1, names, f.rgba, 0, 0, 1, err,
+    CHECK(display_write_exr_named(tmp_path("oom_y.exr"), 16, 16, NULL, 1, names, f.rgba, 0, 0, 1, err,
                                   sizeof err) == -1);
     CHECK(strstr(err, "oom_y.exr: out of memory for its 1024-byte copy in EXR planes") != NULL);
     sl_alloc_set_try_limit(1024);
