@@ -1673,69 +1673,79 @@ void rib_run_requests(Rib *r)
         int errors_before = r->scene->nerrors;
         rib_read_args(r, &args);
         if (r->scene->nerrors == errors_before)
-            rib_dispatch(r, &args);   /* else its arguments were malformed (and reported) */
+            rib_request(r, r->req_name, t.line, &args);   /* else its arguments were
+                                                              malformed (and reported) */
         sl_arena_reset(&r->req);
     }
     SL_BUF_FREE(args);
 }
 
-static void rib_run(Rib *r)
+/* A request by name with its arguments read: what the RIB reader makes of
+ * each request in its input and what the C API (render/ri.c) makes of
+ * each call, so both play the one table above. */
+void rib_request(Rib *r, const char *name, int line, const RibArgs *a)
 {
-    rib_run_requests(r);
-    if (!r->stop) {
-        r->req_line = r->line;
-        r->req_name = "end of file";
-        if (r->defining)
-            rib_warning(r, r->line, "'%s' at line %d has no '%s'",
-                        r->defining == 2 ? "ArchiveBegin" : "ObjectBegin", r->object_line,
-                        r->defining == 2 ? "ArchiveEnd" : "ObjectEnd");
-        if (r->in_motion)
-            rib_warning(r, r->line, "'MotionBegin' at line %d has no 'MotionEnd'", r->motion_line);
-        if (r->in_world) {
-            rib_warning(r, r->line, "'WorldBegin' at line %d has no 'WorldEnd'",
-                        r->stack.len ? r->stack.data[0].line : 0);
-            for (int i = r->stack.len - 1; i >= 0; i--)
-                if (r->stack.data[i].kind == LV_WORLD) {
-                    r->stack.len = i;
-                    break;
-                }
-            rib_end_world(r);
-        }
-        if (r->in_frame)
-            rib_warning(r, r->line, "'FrameBegin' has no 'FrameEnd'");
+    r->req_line = line;
+    if (name != r->req_name_buf) {
+        snprintf(r->req_name_buf, sizeof r->req_name_buf, "%s", name);
+        r->req_name = r->req_name_buf;
     }
+    rib_dispatch(r, a);
 }
 
-static int rib_parse(Scene *scene, const char *text, size_t len, const char *name,
-                     const char *dir, const RibConfig *cfg)
+void rib_session_end(Rib *r, const char *what)
 {
-    Rib r;
-    memset(&r, 0, sizeof r);
-    r.scene = scene;
-    r.diag = cfg && cfg->diag ? cfg->diag : stderr;
-    r.max_errors = cfg && cfg->max_errors > 0 ? cfg->max_errors : 20;
-    r.threads_override = cfg ? cfg->threads : 0;
-    r.world_end = cfg ? cfg->world_end : NULL;
-    r.user = cfg ? cfg->user : NULL;
-    r.max_input = cfg && cfg->max_input ? cfg->max_input : RIB_DEFAULT_MAX_INPUT;
-    r.file = rib_scene_str(&r, name);
-    r.src = text;
-    r.len = len;
-    r.line = 1;
-    int errors_before = scene->nerrors;
+    if (r->stop)
+        return;
+    r->req_line = r->line;
+    r->req_name = what;
+    if (r->defining)
+        rib_warning(r, r->line, "'%s' at line %d has no '%s'",
+                    r->defining == 2 ? "ArchiveBegin" : "ObjectBegin", r->object_line,
+                    r->defining == 2 ? "ArchiveEnd" : "ObjectEnd");
+    if (r->in_motion)
+        rib_warning(r, r->line, "'MotionBegin' at line %d has no 'MotionEnd'", r->motion_line);
+    if (r->in_world) {
+        rib_warning(r, r->line, "'WorldBegin' at line %d has no 'WorldEnd'",
+                    r->stack.len ? r->stack.data[0].line : 0);
+        for (int i = r->stack.len - 1; i >= 0; i--)
+            if (r->stack.data[i].kind == LV_WORLD) {
+                r->stack.len = i;
+                break;
+            }
+        rib_end_world(r);
+    }
+    if (r->in_frame)
+        rib_warning(r, r->line, "'FrameBegin' has no 'FrameEnd'");
+}
+
+void rib_session_init(Rib *r, Scene *scene, const RibConfig *cfg, const char *name,
+                      const char *dir)
+{
+    memset(r, 0, sizeof *r);
+    r->scene = scene;
+    r->diag = cfg && cfg->diag ? cfg->diag : stderr;
+    r->report = cfg ? cfg->report : NULL;
+    r->max_errors = cfg && cfg->max_errors > 0 ? cfg->max_errors : 20;
+    r->threads_override = cfg ? cfg->threads : 0;
+    r->world_end = cfg ? cfg->world_end : NULL;
+    r->user = cfg ? cfg->user : NULL;
+    r->max_input = cfg && cfg->max_input ? cfg->max_input : RIB_DEFAULT_MAX_INPUT;
+    r->file = rib_scene_str(r, name);
+    r->line = 1;
 
     const char *extra = cfg && cfg->searchpath ? cfg->searchpath : "";
     size_t n = strlen(extra) + strlen(dir ? dir : "") + strlen(SL_SHADER_DIR) + 8;
     char *def = sl_malloc(n);
     snprintf(def, n, "%s%s.%s%s:%s", extra, extra[0] ? ":" : "", dir ? ":" : "", dir ? dir : "",
              SL_SHADER_DIR);
-    r.default_path = rib_scene_str(&r, def);
+    r->default_path = rib_scene_str(r, def);
     sl_free(def);
-    if (r.threads_override > 0)
-        scene->opt.threads = r.threads_override;
+    if (r->threads_override > 0)
+        scene->opt.threads = r->threads_override;
 
-    rib_set_xform(&r, ribmat_identity());
-    r.world_to_camera = r.xformd;
+    rib_set_xform(r, ribmat_identity());
+    r->world_to_camera = r->xformd;
     Attributes *at = sl_arena_alloc(&scene->arena, sizeof *at);
     at->color[0] = at->color[1] = at->color[2] = 1.0f;
     at->opacity[0] = at->opacity[1] = at->opacity[2] = 1.0f;
@@ -1749,20 +1759,34 @@ static int rib_parse(Scene *scene, const char *text, size_t len, const char *nam
     rib_set_basis(at, 0, "bezier");
     rib_set_basis(at, 1, "bezier");
     SL_PUSH(scene->attrs, at);
-    r.attr = at;
+    r->attr = at;
+}
 
-    rib_run(&r);
+void rib_session_free(Rib *r)
+{
+    SL_BUF_FREE(r->frame_opt.displays);
+    SL_BUF_FREE(r->frame_opt.aovs);
+    SL_BUF_FREE(r->stack);
+    SL_BUF_FREE(r->decls);
+    SL_BUF_FREE(r->bin_strings);
+    SL_BUF_FREE(r->shader_cache);
+    SL_BUF_FREE(r->object_reqs);
+    SL_BUF_FREE(r->objects);
+    SL_BUF_FREE(r->archives);
+    sl_arena_free(&r->req);
+}
 
-    SL_BUF_FREE(r.frame_opt.displays);
-    SL_BUF_FREE(r.frame_opt.aovs);
-    SL_BUF_FREE(r.stack);
-    SL_BUF_FREE(r.decls);
-    SL_BUF_FREE(r.bin_strings);
-    SL_BUF_FREE(r.shader_cache);
-    SL_BUF_FREE(r.object_reqs);
-    SL_BUF_FREE(r.objects);
-    SL_BUF_FREE(r.archives);
-    sl_arena_free(&r.req);
+static int rib_parse(Scene *scene, const char *text, size_t len, const char *name,
+                     const char *dir, const RibConfig *cfg)
+{
+    Rib r;
+    int errors_before = scene->nerrors;
+    rib_session_init(&r, scene, cfg, name, dir);
+    r.src = text;
+    r.len = len;
+    rib_run_requests(&r);
+    rib_session_end(&r, "end of file");
+    rib_session_free(&r);
     return scene->nerrors > errors_before ? -1 : 0;
 }
 

@@ -21,6 +21,10 @@
 #include "scene.h"
 
 typedef void (*RibWorldFn)(Scene *scene, void *user);
+/* A diagnostic handed over instead of printed: where (the file and line
+ * it would print), whether it is an error, and the message alone. */
+typedef void (*RibReportFn)(void *user, const char *file, int line, int is_error,
+                            const char *message);
 
 /* Warnings printed per parse (a file and the archives it reads); the
  * rest are counted in Scene.nwarnings, and one line says they are not
@@ -32,7 +36,8 @@ typedef struct {
     const char *searchpath;  /* searched for shaders before the defaults (--searchpath); may be NULL */
     int threads;             /* > 0: overrides Option "render" "threads" (-t) */
     RibWorldFn world_end;    /* called at each WorldEnd with the complete scene; may be NULL */
-    void *user;              /* handed to world_end */
+    void *user;              /* handed to world_end and report */
+    RibReportFn report;      /* NULL: messages are printed on diag */
     int max_errors;          /* stop after this many errors; 0: 20 */
     uint64_t max_input;      /* bytes of RIB a file, archive or program's output may
                                 have (--max-input); 0: RIB_DEFAULT_MAX_INPUT */

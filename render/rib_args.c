@@ -72,11 +72,28 @@ static const struct { const char *name; RibType type; int arraylen; RibClass cls
 
 /* ---- diagnostics ----------------------------------------------------- */
 
-static void rib_vmsg(Rib *r, int line, const char *level, const char *fmt, va_list ap)
+static void rib_say(Rib *r, int line, int is_error, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+
+static void rib_vmsg(Rib *r, int line, int is_error, const char *fmt, va_list ap)
 {
-    fprintf(r->diag, "%s:%d: %s: ", r->file, line, level);
+    if (r->report) {
+        char msg[1024];
+        vsnprintf(msg, sizeof msg, fmt, ap);
+        r->report(r->user, r->file, line, is_error, msg);
+        return;
+    }
+    fprintf(r->diag, "%s:%d: %s: ", r->file, line, is_error ? "error" : "warning");
     vfprintf(r->diag, fmt, ap);
     fputc('\n', r->diag);
+}
+
+static void rib_say(Rib *r, int line, int is_error, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    rib_vmsg(r, line, is_error, fmt, ap);
+    va_end(ap);
 }
 
 __attribute__((format(printf, 3, 4)))
@@ -86,10 +103,10 @@ void rib_error(Rib *r, int line, const char *fmt, ...)
         return;
     va_list ap;
     va_start(ap, fmt);
-    rib_vmsg(r, line, "error", fmt, ap);
+    rib_vmsg(r, line, 1, fmt, ap);
     va_end(ap);
     if (++r->scene->nerrors >= r->max_errors) {
-        fprintf(r->diag, "%s:%d: error: too many errors, giving up\n", r->file, line);
+        rib_say(r, line, 1, "too many errors, giving up");
         r->stop = 1;
     }
 }
@@ -102,14 +119,14 @@ void rib_warning(Rib *r, int line, const char *fmt, ...)
     r->scene->nwarnings++;
     if (r->nwarnings_shown >= RIB_MAX_WARNINGS) {
         if (r->nwarnings_shown++ == RIB_MAX_WARNINGS)
-            fprintf(r->diag, "%s:%d: warning: more than %d warnings: further warnings not shown\n",
-                    r->file, line, RIB_MAX_WARNINGS);
+            rib_say(r, line, 0, "more than %d warnings: further warnings not shown",
+                    RIB_MAX_WARNINGS);
         return;
     }
     r->nwarnings_shown++;
     va_list ap;
     va_start(ap, fmt);
-    rib_vmsg(r, line, "warning", fmt, ap);
+    rib_vmsg(r, line, 0, fmt, ap);
     va_end(ap);
 }
 
@@ -738,7 +755,7 @@ int rib_parse_decl(Rib *r, int line, const char *decl, RibDeclType *t, const cha
 }
 
 /* The type of a bare parameter name: Declare first, then the standard names. */
-static void rib_lookup_name(Rib *r, const char *name, RibDeclType *t)
+void rib_lookup_name(Rib *r, const char *name, RibDeclType *t)
 {
     for (int i = r->decls.len - 1; i >= 0; i--)
         if (strcmp(r->decls.data[i].name, name) == 0) {

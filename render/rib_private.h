@@ -2,7 +2,7 @@
  * tokens, request arguments and typed parameters (rib_args.c reads them;
  * rib.c, rib_shade.c, rib_geom.c and rib_blocks.c turn requests into the
  * scene), and the handlers rib.c's request table names. Nothing outside
- * render/rib*.c includes it. */
+ * render/rib*.c and the C API over them (render/ri.c) includes it. */
 #ifndef RENDER_RIB_PRIVATE_H
 #define RENDER_RIB_PRIVATE_H
 
@@ -115,6 +115,7 @@ typedef SL_BUF(RibObject) RibObjectBuf;
 typedef struct {
     Scene *scene;
     FILE *diag;
+    RibReportFn report;
     int max_errors;
     int threads_override;
     RibWorldFn world_end;
@@ -186,6 +187,9 @@ int rib_type_floats(RibType t);
 const char *rib_type_name(RibType t);
 int rib_parse_decl(Rib *r, int line, const char *decl, RibDeclType *t, const char **name,
                    int want_name);
+/* The type of a bare parameter name: Declare first, then the standard
+ * names; RT_UNKNOWN when neither knows it. */
+void rib_lookup_name(Rib *r, const char *name, RibDeclType *t);
 int rib_take_params_ex(Rib *r, const RibArgs *a, int pos, RibParams *out,
                        int bare_unchecked);
 int rib_take_params(Rib *r, const RibArgs *a, int pos, RibParams *out);
@@ -221,6 +225,16 @@ int rib_int_array(Rib *r, const RibVal *v, const char *what, int **out);
 Prim *rib_new_prim(Rib *r, PrimType type);
 void rib_dispatch(Rib *r, const RibArgs *a);
 void rib_run_requests(Rib *r);
+/* A reader with no input of its own yet: the state RiBegin makes, or a
+ * file's before its first request (`name` names it in messages, `dir` is
+ * searched for shaders). rib_request plays one request, rib_session_end
+ * closes what is still open at the end of the input (`what` names that
+ * point in messages), rib_session_free frees the state. */
+void rib_session_init(Rib *r, Scene *scene, const RibConfig *cfg, const char *name,
+                      const char *dir);
+void rib_request(Rib *r, const char *name, int line, const RibArgs *a);
+void rib_session_end(Rib *r, const char *what);
+void rib_session_free(Rib *r);
 /* The whole of a RIB file (gzip or not; "-": the standard input), malloc'd.
  * NULL with the reason in err when it cannot be read or has more than
  * `limit` bytes (the reason then names the line reached and the limit). */

@@ -950,6 +950,33 @@ TEST(rib_fuzz)
     CHECK((double)(clock() - start) / CLOCKS_PER_SEC < 5.0);
 }
 
+/* RibConfig.report takes the messages instead of the diagnostic stream:
+ * where each one is and its text alone, and the scene still counts it. */
+static char report_log[512];
+static void report_collect(void *user, const char *file, int line, int is_error,
+                           const char *message)
+{
+    size_t n = strlen(report_log);
+    snprintf(report_log + n, sizeof report_log - n, "%s|%d|%s|%s\n", file, line,
+             is_error ? "error" : "warning", message);
+}
+
+TEST(rib_report_hook)
+{
+    const char *text = "WorldBegin\nSphere 1\nFoo 2\nWorldEnd\n";
+    Scene s;
+    scene_init(&s);
+    RibConfig cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.report = report_collect;
+    report_log[0] = 0;
+    CHECK(rib_parse_mem(&s, text, strlen(text), "hook.rib", &cfg) == -1);
+    CHECK_STR(report_log, "hook.rib|2|error|'Sphere' expects 4 numbers\n"
+                          "hook.rib|3|warning|unknown request 'Foo' (skipped)\n");
+    CHECK(s.nerrors == 1 && s.nwarnings == 1);
+    scene_free(&s);
+}
+
 int main(void)
 {
     RUN(mat4_rotate_z_90);
@@ -984,5 +1011,6 @@ int main(void)
     RUN(rib_file_and_missing_shader);
     RUN(rib_surface_shaders);
     RUN(rib_fuzz);
+    RUN(rib_report_hook);
     CHECK_EXIT();
 }
