@@ -4,7 +4,8 @@
  * L, Cl and Ol as three-slab triples of the grid's stride, and the lit
  * bytes. A slot is filled on first request by running the light shader on
  * a VmGrid of the surface grid's shape whose Ps (and I, Ps - E with E the
- * origin) is the requested positions; vm_lights_reset marks every slot stale. Slabs grow with the
+ * origin) is the requested positions, and again when a request asks at
+ * other positions (or normals); vm_lights_reset marks every slot stale. Slabs grow with the
  * largest grid seen and are reused, so a thread allocates once. */
 #include <math.h>
 #include <string.h>
@@ -28,6 +29,7 @@ typedef struct {
     float *L, *Cl, *Ol, *Ln;    /* 3 * cap floats each */
     float *litf;                /* cap floats */
     unsigned char *lit;         /* cap bytes */
+    float *keyP, *keyN;         /* 3 * cap floats each: the Ps and Ns it ran at */
 } Slot;
 
 struct VmLights {
@@ -64,6 +66,8 @@ static void free_slabs(VmLights *l)
         vm_free(l->slots[i].Ln);
         vm_free(l->slots[i].litf);
         vm_free(l->slots[i].lit);
+        vm_free(l->slots[i].keyP);
+        vm_free(l->slots[i].keyN);
         memset(&l->slots[i], 0, sizeof l->slots[i]);
     }
     vm_free(l->Ps);
@@ -208,6 +212,8 @@ static void ensure_cap(VmLights *l, int stride)
         l->slots[i].Ln = vm_alloc_floats(f);
         l->slots[i].litf = vm_alloc_floats((size_t)stride);
         l->slots[i].lit = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
+        l->slots[i].keyP = vm_alloc_floats(f);
+        l->slots[i].keyN = vm_alloc_floats(f);
     }
     l->Ps = vm_alloc_floats(f);
     l->Ns = vm_alloc_floats(f);
@@ -291,18 +297,18 @@ static void eye(VmLights *l, const VmGrid *sg)
         }
 }
 
-static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3],
-                    const float *const nrm[3])
+static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
 {
     Slot *s = &l->slots[i];
     const VmLightDef *d = &l->defs[i];
     int st = sg->stride, n = sg->n;
-    normals_lit(l, sg, nrm);
     /* P and N only for a light that reads them */
     uint32_t reads = vm_shader_globals(vm_instance_shader(d->inst));
     int wantP = (reads & GL_BIT(GL_P)) != 0, wantN = (reads & GL_BIT(GL_N)) != 0;
     for (int k = 0; k < 3; k++) {
         memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
+        memcpy(s->keyP + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
+        memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
         float o = d->sample ? d->sample_P[k] : d->shader_to_current[3][k];
         float nk = d->sample ? d->sample_N[k] : d->current_to_shader[k][2];
         for (int j = 0; wantP && j < n; j++)
@@ -351,6 +357,22 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     return rc;
 }
 
+/* Whether light i last ran at these positions and at the normals
+ * normals_lit left in l->Ns (those only for a light that reads Ns). */
+static int same_request(const VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
+{
+    const Slot *s = &l->slots[i];
+    size_t st = (size_t)sg->stride, bytes = (size_t)sg->n * sizeof(float);
+    int readsN = (vm_shader_globals(vm_instance_shader(l->defs[i].inst)) & GL_BIT(GL_Ns)) != 0;
+    for (int k = 0; k < 3; k++) {
+        if (memcmp(s->keyP + k * st, pos[k], bytes) != 0)
+            return 0;
+        if (readsN && memcmp(s->keyN + k * st, l->Ns + k * st, bytes) != 0)
+            return 0;
+    }
+    return 1;
+}
+
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
                   const float *const pos[3], const float *const nrm[3], VmLightResult *out)
 {
@@ -358,11 +380,13 @@ int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
     *out = none;
     if (!l || i < 0 || i >= l->n || !category_matches(l->category[i], category))
         return 0;
+    ensure_cap(l, grid->stride);
     Slot *s = &l->slots[i];
-    if (s->state == 0) {
-        ensure_cap(l, grid->stride);
-        evaluate(l, i, grid, pos, nrm);
-    }
+    normals_lit(l, grid, nrm);
+    if (s->state != 0 && !same_request(l, i, grid, pos))
+        s->state = 0;
+    if (s->state == 0)
+        evaluate(l, i, grid, pos);
     if (s->state < 0)
         return -1;
     const SloShader *slo = vm_shader_slo(vm_instance_shader(l->defs[i].inst));

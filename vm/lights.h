@@ -24,8 +24,10 @@
  * solar (its .slo lacks SL_NEED_EMITS) is an ambient light: ambient() sums
  * its Cl, illuminance skips it. For the others, the points their
  * illuminate or solar body ran for are "lit"; the rest do not see them.
- * Later requests whose positions differ from the first one reuse the first
- * evaluation: lights see the surface point once per grid, as in PRMan. */
+ * A later request at the same positions (and, for a light that reads Ns,
+ * the same normals) reuses that evaluation; one at other positions runs
+ * the light again there, as every illuminance statement does in Aqsis and
+ * PRMan: a volume shader marching along the ray sees each step lit. */
 #ifndef VM_LIGHTS_H
 #define VM_LIGHTS_H
 
