@@ -1357,18 +1357,32 @@ static void req_reverseorientation(Rib *r, const RibArgs *a, int variant)
     at->orientation_inside = !at->orientation_inside;
 }
 
-/* Orientation "outside"|"inside"|"lh"|"rh": "outside" and "lh" (the
- * camera's handedness) are the default; "inside" and "rh" flip it. */
+/* Orientation "outside"|"inside"|"lh"|"rh": "outside" (the default) keeps
+ * the natural normals, "inside" reverses them. "lh" and "rh" name a
+ * handedness, which RISpec compares with that of the current coordinate
+ * system (the camera's left-handed one, mirrored by a current transform of
+ * negative determinant): the same is "outside", the other "inside". So
+ * "rh" after a camera transform that mirrors (Scale -1 1 1, the usual way
+ * to a right-handed world) is "outside", as PRMan and BMRT render it. */
 static void req_orientation(Rib *r, const RibArgs *a, int variant)
 {
     int pos = 0;
     const char *s = rib_take_str(r, a, &pos, "the orientation");
     if (!s || rib_no_more(r, a, pos) < 0)
         return;
-    if (strcmp(s, "outside") == 0 || strcmp(s, "lh") == 0)
+    const double (*m)[4] = r->xformd.m;
+    double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                 m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                 m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    int right = det < 0;
+    if (strcmp(s, "outside") == 0)
         rib_attr_mut(r)->orientation_inside = 0;
-    else if (strcmp(s, "inside") == 0 || strcmp(s, "rh") == 0)
+    else if (strcmp(s, "inside") == 0)
         rib_attr_mut(r)->orientation_inside = 1;
+    else if (strcmp(s, "lh") == 0)
+        rib_attr_mut(r)->orientation_inside = right;
+    else if (strcmp(s, "rh") == 0)
+        rib_attr_mut(r)->orientation_inside = !right;
     else
         rib_error(r, r->req_line, "unknown orientation '%s'", s);
 }

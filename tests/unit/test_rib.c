@@ -367,6 +367,30 @@ TEST(rib_attributes)
     env_free(&e);
 }
 
+/* Orientation "lh"/"rh" name a handedness, compared with the current
+ * coordinate system's: the camera's is left-handed, a mirroring transform
+ * makes it right-handed, so "rh" there is "outside" (BMRT's Cornell box
+ * lights its room from a ceiling patch so). */
+TEST(rib_orientation_handedness)
+{
+    Env e;
+    env_parse(&e, "Scale -1 1 1\nOrientation \"rh\"\nWorldBegin\n"
+                  "Sphere 1 -1 1 360\n"
+                  "AttributeBegin\nOrientation \"lh\"\nSphere 1 -1 1 360\nAttributeEnd\n"
+                  "AttributeBegin\nScale -1 1 1\nOrientation \"rh\"\nSphere 1 -1 1 360\n"
+                  "Orientation \"lh\"\nSphere 1 -1 1 360\nAttributeEnd\n"
+                  "WorldEnd\n");
+    CHECK(e.rc == 0 && e.s.nwarnings == 0);
+    CHECK(e.s.prims.len == 4);
+    if (e.s.prims.len == 4) {
+        CHECK(e.s.prims.data[0].attr->orientation_inside == 0);
+        CHECK(e.s.prims.data[1].attr->orientation_inside == 1);
+        CHECK(e.s.prims.data[2].attr->orientation_inside == 1);
+        CHECK(e.s.prims.data[3].attr->orientation_inside == 0);
+    }
+    env_free(&e);
+}
+
 TEST(rib_attribute_defaults_and_sharing)
 {
     Env e;
@@ -991,6 +1015,7 @@ int main(void)
     RUN(rib_transforms);
     RUN(rib_transform_identity_stack);
     RUN(rib_attributes);
+    RUN(rib_orientation_handedness);
     RUN(rib_attribute_defaults_and_sharing);
     RUN(rib_sphere);
     RUN(rib_polygon_quad);
