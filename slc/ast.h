@@ -109,6 +109,8 @@ struct Var {
     int global;            /* SlGlobal, or -1 */
     int is_param, is_output;
     int is_local;          /* declared in a function body */
+    int resizable;         /* a local `type name[]`: RSL 2.0's resizable array,
+                              which slc does not support (reported once) */
     SrcLoc loc;            /* declaration */
     int reads, set, warned; /* check: the warnings' use analysis */
     int varying;           /* uv result */

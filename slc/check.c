@@ -230,9 +230,11 @@ static void check_decl(Checker *k, Node *n)
     for (Node *d = n->list; d; d = d->next) {
         if (d->arraylen < 0)
             d->arraylen = init_length(d->a);
-        if (d->arraylen < 0) {
-            check_err(k, &d->loc, "array '%s' needs a length ('[]' is for function parameters, "
-                      "or an initialiser '{...}' gives it)", d->str);
+        int resizable = d->arraylen < 0;
+        if (resizable) {
+            check_err(k, &d->loc, "array '%s' has no length: RSL 2.0 resizable arrays (push, pop, "
+                      "resize) are not supported; give it a length, or an initialiser '{...}' "
+                      "('[]' is for function parameters)", d->str);
             d->arraylen = 1;
         } else if (d->a) {
             char what[160];
@@ -242,6 +244,8 @@ static void check_decl(Checker *k, Node *n)
         d->var = declare(k, d->str, n->ctype, n->decl, &d->loc);
         d->var->is_local = 1;
         d->var->arraylen = d->arraylen;
+        if (resizable)
+            d->var->resizable = d->var->warned = 1;
     }
 }
 

@@ -191,7 +191,12 @@ Node *check_builtin_call(Checker *k, Node *n, SlType want, Node *channel)
         char buf[256];
         check_describe_args(n->list, buf, sizeof buf);
         const char *near = known ? NULL : check_suggest_func(k, n->str);
-        if (near)
+        /* the first argument, an array spread into its elements */
+        const Node *a0 = n->list && n->list->kind == ND_INDEX ? n->list->a : n->list;
+        if (!known && a0 && a0->kind == ND_IDENT && a0->var && a0->var->resizable)
+            check_err(k, &n->loc, "'%s' of the resizable array '%s' (line %d): RSL 2.0 resizable "
+                      "arrays are not supported", n->str, a0->str, a0->var->loc.line);
+        else if (near)
             check_err(k, &n->loc, "unknown function '%s'; did you mean '%s'?", n->str, near);
         else if (!known)
             check_err(k, &n->loc, "unknown function '%s'", n->str);
