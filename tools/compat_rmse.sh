@@ -17,7 +17,9 @@
 # over the three channels, values 0..1, is the scene's figure. Pictures of
 # other shapes are compared squeezed to the shipped shape and marked so, and
 # a scene whose log says it could not read maps is marked with their names
-# (its picture cannot agree).
+# (its picture cannot agree), and one that gave its shaders parameters they
+# lack with the first few (shader.parameter): a shader of that name from
+# elsewhere in the corpus may not be the one it was rendered with.
 set -u
 W=320
 while getopts "w:" opt; do
@@ -61,6 +63,9 @@ for pair in "$OUT"/res/pair/*; do
     [ $((ow * rh)) -ne $((oh * rw)) ] && note=" (shapes differ: ${ow}x$oh against ${rw}x$rh)"
     maps=$(grep -hoE "cannot read map '[^']+'" "$OUT/scenes/$k/.log" 2>/dev/null | cut -d"'" -f2 | sort -u | head -n 3 | tr '\n' ' ')
     [ -n "$maps" ] && note="$note (maps it could not read: ${maps% })"
+    lack=$(sed -nE "s/.*shader '([^']+)' has no parameter '([^']+)'.*/\1.\2/p" "$OUT/scenes/$k/.log" 2>/dev/null |
+        sort -u | head -n 3 | tr '\n' ' ')
+    [ -n "$lack" ] && note="$note (parameters its shaders lack, so perhaps not its own shaders: ${lack% })"
     best= bg=
     for g in 1 2.2 0.454545; do
         e=$("$OIIO" --wildcardoff "$ours" $(rgb "$oc") --resize "${w}x$h" --powc "$(awk -v g=$g 'BEGIN { printf "%g", 1 / g }')" \

@@ -10,7 +10,8 @@
 # "./"-named image ships beside it (kept as shipped), and one that needs a
 # depth file another scene of its folder writes; the RMS difference of a
 # rendered image and the one shipped with it (tools/compat_rmse.sh), marked
-# where the scene could not read its maps; then a one-scene corpus
+# where the scene could not read its maps and where it gave its shader a
+# parameter the shader lacks; then a one-scene corpus
 # under a renderer that crashes, one that hangs (on a scene and on an
 # animation, which may take a limit for each ten frames) and one that
 # writes into the corpus.
@@ -51,7 +52,7 @@ sed 's/^Surface .*/$(surface_here)/; s/scene.tif/tmpl.tif/' "$C/scene.rib" >"$C/
 sed 's|scene.tif|./dot.tif|' "$C/scene.rib" >"$C/dot.rib"
 printf 'shipped' >"$C/dot.tif"
 sed 's/"good"/"matte"/; s/scene.tif/same.tif/' "$C/scene.rib" >"$C/same.rib"
-sed 's/"good"/"paintedplastic" "texturename" "nomap.tx"/; s/scene.tif/tex.tif/' "$C/scene.rib" >"$C/tex.rib"
+sed 's/"good"/"paintedplastic" "texturename" "nomap.tx" "float smokevary" 3/; s/scene.tif/tex.tif/' "$C/scene.rib" >"$C/tex.rib"
 (cd "$C" && "$RENDRIB" same.rib 2>/dev/null && "$RENDRIB" tex.rib 2>/dev/null)
 printf 'surface plastic() { Ci = nothing_here; }\n' >"$C/plastic.sl"
 sed 's/"good"/"plastic"/; s/scene.tif/plas.tif/' "$C/scene.rib" >"$C/plas.rib"
@@ -97,7 +98,7 @@ then pass compat_passes_first; else fail compat_passes_first "$(grep beauty "$LO
 # image agreement: the scene shipped with the image rendrib makes of it
 # agrees exactly; the shipped files that are no images are named so
 if [ "$(grep -c . "$TMP/out/rmse.txt")" = 4 ] && grep -q "^0.0000	1	$C/same.rib	.*/same.tif	$C/same.tif$" "$TMP/out/rmse.txt" &&
-   grep -q "^0.0000	1	$C/tex.rib	.*/tex.tif	$C/tex.tif (maps it could not read: nomap.tx)$" "$TMP/out/rmse.txt" &&
+   grep -q "^0.0000	1	$C/tex.rib	.*/tex.tif	$C/tex.tif (maps it could not read: nomap.tx) (parameters its shaders lack, so perhaps not its own shaders: paintedplastic.smokevary)$" "$TMP/out/rmse.txt" &&
    grep -q "^unreadable	-	$C/scene.rib	" "$TMP/out/rmse.txt" && [ -s "$TMP/out/rmse/coll%a%same.rib.png" ] &&
    grep -q "^rmse: 2 pairs compared (median 0.0000, 2 under 0.05; 2 unreadable)" "$TMP/sum"
 then pass compat_rmse_per_scene; else fail compat_rmse_per_scene "$(cat "$TMP/sum" "$TMP/out/rmse.txt")"; fi
