@@ -43,7 +43,7 @@ PATHS      = -DSL_SHADER_DIR='"$(abspath $(BUILD))/shaders"' -DSL_BRIDGE_PATH='"
              -DSL_INCLUDE_DIR='"$(abspath stdlib/include)"'
 CFLAGS_ALL = -std=c11 -D_GNU_SOURCE $(OPT) -g -ffp-contract=off -fno-math-errno $(WARN) $(SAN) $(PATHS) $(EXTRA_CFLAGS)
 EXR_CFLAGS = $(shell pkg-config --cflags OpenEXR 2>/dev/null)
-EXR_LIBS   = -lOpenEXRCore-3_1 -lz
+EXR_LIBS   = -lOpenEXRCore-3_1 -lpng16 -ltiff -lz
 OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
 OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
 LDLIBS_ALL = -lm -lpthread -ldl $(SAN)

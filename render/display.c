@@ -15,6 +15,7 @@
 #include <openexr.h>
 #include "display.h"
 #include "bridge.h"
+#include "image_int.h"
 #include "oiio_bridge.h"
 #include "../base/base.h"
 
@@ -797,7 +798,9 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
         } else if (quant && !spec->bits) {
             bits = spec->qmax > 255 ? 16 : 8;
         }
-        rc = display_load_bridge(d, err, sizeof err);
+        /* a CropWindow's origin is written by the bridge (OIIO's TIFF
+         * position tags and PNG offsets) */
+        rc = origin ? display_load_bridge(d, err, sizeof err) : 0;
         if (rc == 0) {
             size_t nv = npix * (size_t)nch, bytes = nv * (bits == 16 ? 2 : 1);
             void *q = sl_try_malloc(bytes);
@@ -817,8 +820,11 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
                                  : display_quantize8(px[i]);
             }
             if (q)
-                rc = d->write_image(spec->name, w, h, origin, nch, q, bits, display_oiio_format(spec, fmt),
-                                    tiffc, err, sizeof err);
+                rc = origin ? d->write_image(spec->name, w, h, origin, nch, q, bits,
+                                             display_oiio_format(spec, fmt), tiffc, err, sizeof err)
+                   : fmt == FMT_PNG ? image_png_write(spec->name, w, h, nch, q, bits, err, sizeof err)
+                                    : image_tiff_write(spec->name, w, h, nch, q, bits, tiffc, err,
+                                                       sizeof err);
             sl_free(q);
         }
     }

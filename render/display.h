@@ -3,14 +3,17 @@
  * The format follows the image name's extension (then the Display type):
  * .exr goes through OpenEXR's C library (scanlines, the mode's channels
  * R,G,B / A / Z or an output variable's Y or R,G,B, half or float (Z
- * always float), zip or no compression); .png and .tif/.tiff through the
- * OIIO bridge, clamped to [0,1] and quantised with round-to-nearest (8-bit
- * PNG, 8- or 16-bit TIFF), or by the Quantize option's one/min/max/dither
- * (depth goes to a float TIFF). Exposure maps the colour channels first;
+ * always float), zip or no compression); .png and .tif/.tiff through
+ * libpng and libtiff (render/image_int.h), clamped to [0,1] and quantised
+ * with round-to-nearest (8-bit PNG, 8- or 16-bit TIFF), or by the Quantize
+ * option's one/min/max/dither; depth and unquantised TIFFs are floats,
+ * written through the OIIO bridge. Exposure maps the colour channels first;
  * a CropWindow writes only its pixels, and records where they are in the
  * frame: an EXR's data window inside its display window of the whole
- * frame, a TIFF's and a PNG's origin (a TIFF also keeps the frame's size). The bridge is a shared library loaded on the first
- * PNG/TIFF write only. No NaN or Inf is ever written: such values become 0
+ * frame, a TIFF's and a PNG's origin (a TIFF also keeps the frame's size;
+ * such a PNG or TIFF is written through the bridge). The bridge is a shared
+ * library loaded on the first float TIFF, cropped PNG/TIFF or image read
+ * only. No NaN or Inf is ever written: such values become 0
  * and are counted as a warning.
  *
  * Display types are display drivers, one row each in display.c's table:

@@ -17,8 +17,8 @@ if [ "$1" = clang ]; then
     echo "  sudo apt-get install -y $PKGS" >&2
     exit 1
 fi
-PKGS="libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libosd-dev zlib1g-dev pkg-config g++ libxml2-utils libmicrohttpd-dev chromium"
-if pkg-config --exists OpenEXR OpenImageIO zlib 2>/dev/null && command -v g++ >/dev/null 2>&1 &&
+PKGS="libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libosd-dev libpng-dev libtiff-dev zlib1g-dev pkg-config g++ libxml2-utils libmicrohttpd-dev chromium"
+if pkg-config --exists OpenEXR OpenImageIO zlib libpng libtiff-4 2>/dev/null && command -v g++ >/dev/null 2>&1 &&
    command -v xmllint >/dev/null 2>&1 && command -v idiff >/dev/null 2>&1 &&
    [ -f /usr/include/microhttpd.h ] && command -v chromium >/dev/null 2>&1 &&
    [ -f /usr/include/opensubdiv/far/patchTable.h ]; then

@@ -1,7 +1,7 @@
 /* test_display.c: EXR written and read back (half and float, rgb and
  * rgba, channel order by name), the half conversion and quantisers,
  * non-finite values replaced, errors named, and the OIIO bridge left
- * unloaded by EXR-only output but used for PNG/TIFF. */
+ * unloaded by EXR, PNG and integer TIFF output. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -230,11 +230,14 @@ TEST(display_errors)
     DisplaySpec s = spec_of("/nonexistent-dir/x.exr", "rgb", 1);
     CHECK(display_write(&e.d, &s, &f) == -1);
     CHECK(strstr(env_text(&e), "/nonexistent-dir/x.exr: error: cannot write image") != NULL);
-    /* A missing bridge is an error naming the file. */
+    /* A missing bridge is an error naming the file where a float TIFF
+     * needs it; an 8-bit PNG does not. */
     e.d.bridge_path = "/nonexistent-dir/libnobridge.so";
-    DisplaySpec p = spec_of(tmp_path("x.png"), "rgb", 0);
+    DisplaySpec p = spec_of(tmp_path("x.tif"), "rgbz", 0);
     CHECK(display_write(&e.d, &p, &f) == -1);
-    CHECK(strstr(env_text(&e), "x.png: error: cannot write image: cannot load the OpenImageIO bridge") != NULL);
+    CHECK(strstr(env_text(&e), "x.tif: error: cannot write image: cannot load the OpenImageIO bridge") != NULL);
+    DisplaySpec p8 = spec_of(tmp_path("x.png"), "rgb", 0);
+    CHECK(display_write(&e.d, &p8, &f) == 0);
     CHECK(!display_bridge_loaded(&e.d));
     CHECK(e.d.nerrors == 2);
     e.d.bridge_path = SL_BRIDGE_PATH;
@@ -353,8 +356,8 @@ TEST(display_write_all_exr_only)
     film_free(&f);
 }
 
-/* PNG and TIFF through the bridge, read back through it. Skipped when the
- * bridge library has not been built. */
+/* PNG and TIFF written without the bridge, read back through it. Skipped
+ * when the bridge library has not been built. */
 TEST(png_tiff_through_bridge)
 {
     Env e;
@@ -375,8 +378,8 @@ TEST(png_tiff_through_bridge)
     DisplaySpec p = spec_of(tmp_path("b.png"), "rgb", 0);
     DisplaySpec t = spec_of(tmp_path("b.tif"), "rgba", 0);
     CHECK(display_write(&e.d, &p, &f) == 0);
-    CHECK(display_bridge_loaded(&e.d));
     CHECK(display_write(&e.d, &t, &f) == 0);
+    CHECK(!display_bridge_loaded(&e.d));
     int w, h, n;
     float *px = NULL;
     char err[256];
@@ -425,7 +428,7 @@ int main(void)
     RUN(display_write_all_exr_only);
     RUN(png_tiff_through_bridge);
     static const char *files[] = {"rt.exr", "order.exr", "nan.exr", "all1.exr", "all2.exr",
-                                  "b.png", "b.tif", "junk.exr"};
+                                  "b.png", "b.tif", "junk.exr", "x.png", "x.tif"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
         unlink(tmp_path(files[i]));
     rmdir(tmpdir);
