@@ -176,23 +176,37 @@ void hider_resolve(const HiderBuf *hb, int si, float rgba[4])
                     : 1.0f - (T[0] + T[1] + T[2]) * (1.0f / 3.0f);
 }
 
-/* The edge function of p -> q at s, exactly antisymmetric in (p, q). */
-static float edge(const float p[2], const float q[2], float sx, float sy)
-{
-    if (p[0] < q[0] || (p[0] == q[0] && p[1] < q[1]))
-        return (q[0] - p[0]) * (sy - p[1]) - (q[1] - p[1]) * (sx - p[0]);
-    return -((p[0] - q[0]) * (sy - q[1]) - (p[1] - q[1]) * (sx - q[0]));
-}
+/* The edge function of p -> q, exactly antisymmetric in (p, q): set up once
+ * a triangle with its endpoints in canonical order, then at each sample the
+ * same operations as the one-line form
+ *   (q0 - p0) (sy - p1) - (q1 - p1) (sx - p0), negated when p, q were swapped. */
+typedef struct {
+    float ox, oy, dx, dy;
+    int neg;    /* the endpoints were swapped */
+    int owns;   /* a sample exactly on the edge is this triangle's */
+} Edge;
 
-static int owns_edge(const float p[2], const float q[2])
+static inline Edge edge_setup(const float p[2], const float q[2])
 {
+    Edge e;
+    e.neg = !(p[0] < q[0] || (p[0] == q[0] && p[1] < q[1]));
+    const float *o = e.neg ? q : p, *t = e.neg ? p : q;
+    e.ox = o[0], e.oy = o[1];
+    e.dx = t[0] - o[0], e.dy = t[1] - o[1];
     float dx = q[0] - p[0], dy = q[1] - p[1];
-    return dy > 0.0f || (dy == 0.0f && dx < 0.0f);
+    e.owns = dy > 0.0f || (dy == 0.0f && dx < 0.0f);
+    return e;
 }
 
-static int inside(float w, const float p[2], const float q[2])
+static inline float edge_at(const Edge *e, float sx, float sy)
 {
-    return w > 0.0f || (w == 0.0f && owns_edge(p, q));
+    float w = e->dx * (sy - e->oy) - e->dy * (sx - e->ox);
+    return e->neg ? -w : w;
+}
+
+static inline int inside(float w, const Edge *e)
+{
+    return w > 0.0f || (w == 0.0f && e->owns);
 }
 
 /* Plain comparisons: fminf/fmaxf are library calls here. */
@@ -206,6 +220,16 @@ static float max3(float a, float b, float c)
 {
     float m = a > b ? a : b;
     return m > c ? m : c;
+}
+
+/* floorf(x), without the library call floorf is at -O2 on x86-64 without
+ * SSE4.1: a float of magnitude 2^23 or more is an integer already. */
+static float floor_exact(float x)
+{
+    if (!(x > -8388608.0f && x < 8388608.0f))
+        return floorf(x);
+    float t = (float)(int)x;
+    return t > x ? t - 1.0f : t;
 }
 
 /* With trim set, each sample is kept only where the grid's trim keeps its
@@ -232,8 +256,8 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
     }
     float xmin = min3(a[0], b[0], c[0]), xmax = max3(a[0], b[0], c[0]);
     float ymin = min3(a[1], b[1], c[1]), ymax = max3(a[1], b[1], c[1]);
-    float fx0 = floorf(xmin) - (float)hb->x0, fx1 = floorf(xmax) - (float)hb->x0;
-    float fy0 = floorf(ymin) - (float)hb->y0, fy1 = floorf(ymax) - (float)hb->y0;
+    float fx0 = floor_exact(xmin) - (float)hb->x0, fx1 = floor_exact(xmax) - (float)hb->x0;
+    float fy0 = floor_exact(ymin) - (float)hb->y0, fy1 = floor_exact(ymax) - (float)hb->y0;
     if (fx1 < 0.0f || fy1 < 0.0f || fx0 >= (float)hb->w || fy0 >= (float)hb->h)
         return;
     int px0 = fx0 < 0.0f ? 0 : (int)fx0, py0 = fy0 < 0.0f ? 0 : (int)fy0;
@@ -249,7 +273,8 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
             ov[v][k] = g->slab[GL_Oi][k * S + idx[v]];
         }
     }
-    for (int py = py0; py <= py1; py++)
+    Edge ebc = edge_setup(b, c), eca = edge_setup(c, a), eab = edge_setup(a, b);
+    for (int py = py0; py <= py1; py++) {
         for (int px = px0; px <= px1; px++) {
             int base = (py * hb->w + px) * hb->spp;
             for (int k = 0; k < hb->spp; k++) {
@@ -257,8 +282,8 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
                 float x = s->x, y = s->y;
                 if (x < xmin || x > xmax || y < ymin || y > ymax)
                     continue;
-                float w0 = edge(b, c, x, y), w1 = edge(c, a, x, y), w2 = edge(a, b, x, y);
-                if (!inside(w0, b, c) || !inside(w1, c, a) || !inside(w2, a, b))
+                float w0 = edge_at(&ebc, x, y), w1 = edge_at(&eca, x, y), w2 = edge_at(&eab, x, y);
+                if (!inside(w0, &ebc) || !inside(w1, &eca) || !inside(w2, &eab))
                     continue;
                 float sum = w0 + w1 + w2;
                 if (!(sum > 0.0f))
@@ -273,6 +298,15 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
                         continue;
                 }
                 float z = zv[0] + l1 * (zv[1] - zv[0]) + l2 * (zv[2] - zv[0]);
+                if (!(z >= hb->near_clip && z <= hb->far_clip))
+                    continue;
+                if (z > s->z) {
+                    /* behind the nearest opaque fragment: counted as
+                     * hider_add_matte counts it, colour not needed (at an
+                     * equal depth the output variables below still follow) */
+                    hb->samples_hit++;
+                    continue;
+                }
                 float col[3], op[3];
                 for (int q = 0; q < 3; q++) {
                     col[q] = cv[0][q] + l1 * (cv[1][q] - cv[0][q]) + l2 * (cv[2][q] - cv[0][q]);
@@ -290,6 +324,7 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
                 }
             }
         }
+    }
 }
 
 /* The micropolygons of one nu x nv lattice of points from index off. */
