@@ -14,6 +14,7 @@
 #   make golden-update [NAME=golden_ao]   re-render the golden references, or
 #                 one of them, and print how much each changed (tests/golden)
 #   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace    benchmarks (bench/README.md)
+#   make bench-peers PIXIE_HOME=dir AQSIS_HOME=dir    rendrib against Pixie and Aqsis (bench/README.md)
 #   make figures  render every technique of the chapter (figures/figures.list) and one
 #                 page of them with captions and times: build/figures/index.html
 #   make report   speed against error, every number and plot made by the run
@@ -85,7 +86,7 @@ SHADER_SRC = $(wildcard shaders/*.sl)
 # source file tracks them.
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace
+.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace bench-peers
 .SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
 
@@ -253,6 +254,12 @@ bench-mesh: all $(BUILD)/bench/mesh_bench
 
 bench-tess: $(BUILD)/bench/tess_bench
 	$(BUILD)/bench/tess_bench
+
+# rendrib against Pixie and Aqsis on the scenes of bench/peers/: installed
+# peers from PIXIE_HOME and AQSIS_HOME, or built first from PIXIE_SRC,
+# AQSIS_SRC and PARTIO_SRC with the scripts in PEER_SCRIPTS.
+bench-peers: all
+	sh bench/peers/run.sh
 
 # The ray service against Embree 3, which only this benchmark uses: Debian's
 # libembree-dev, installed here (as root) when it is missing.
