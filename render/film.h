@@ -47,6 +47,9 @@ typedef struct {
     uint64_t grids, micropolygons, shaded_points, samples_hit;
     uint64_t rays;                 /* rays cast by shaders */
     uint64_t prims_split, prims_culled;
+    uint64_t hidden_pieces;        /* pieces and diced grids culled unshaded behind
+                                    * what their bucket had drawn (render/reyes.c) */
+    uint64_t pixel_samples;        /* image pixels x samples per pixel */
     uint64_t shader_errors;        /* runtime errors shaders reported (VM_DIAG_ERROR): the
                                     * image is still written, but rendrib exits 1 */
     uint64_t nonfinite_shaded;     /* non-finite Ci/Oi values replaced by 0 */

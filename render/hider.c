@@ -10,7 +10,8 @@
  * surfaces.
  *
  * Fragments: an opaque one (all opacity channels >= 1) replaces the
- * sample's nearest opaque depth and colour if nearer and drops the
+ * sample's nearest opaque depth and colour if nearer (or as near, from a
+ * grid earlier in the scene's order, HiderBuf.order) and drops the
  * transparent fragments behind it; a transparent one in front of the opaque
  * depth goes into the sample's sorted list (a pool of HiderFrag linked by
  * index, reused across buckets; fragments dropped behind a new opaque one
@@ -60,6 +61,7 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
                 s->head = -1;
                 s->count = 0;
                 s->matte = 0;
+                s->order = 0;
             }
     hb->frags.len = 0;
     hb->free_frag = -1;
@@ -87,11 +89,13 @@ void hider_add_matte(HiderBuf *hb, int si, float z, const float c[3], const floa
         return;
     hb->samples_hit++;
     HiderSample *s = &hb->samples[si];
-    if (!(z < s->z))
+    int opaque = o[0] >= OPAQUE_MIN && o[1] >= OPAQUE_MIN && o[2] >= OPAQUE_MIN;
+    if (!(z < s->z) && !(opaque && z == s->z && hb->order < s->order))
         return;
-    if (o[0] >= OPAQUE_MIN && o[1] >= OPAQUE_MIN && o[2] >= OPAQUE_MIN) {
+    if (opaque) {
         s->z = z;
         s->matte = matte;
+        s->order = hb->order;
         memcpy(s->c, c, sizeof s->c);
         int *link = &s->head, kept = 0;
         while (*link >= 0 && hb->frags.data[*link].z < z) {

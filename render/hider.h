@@ -38,6 +38,7 @@ typedef struct {
     float c[3];              /* its colour */
     int head, count;         /* transparent fragments in front of z */
     int matte;               /* the opaque fragment is a Matte object's */
+    uint64_t order;          /* HiderBuf.order of the opaque fragment's grid */
 } HiderSample;
 
 /* Or'ed into hider_grid's `sides`: the grid is a Matte object's. */
@@ -52,6 +53,12 @@ typedef struct {
     int free_frag;           /* fragments dropped or merged, for reuse; -1: none */
     uint64_t samples_hit;
     int naov;                /* set before hider_begin: AOV triples per sample */
+    uint64_t order;          /* set before sampling a grid: its place in the order
+                                the scene lists primitives and splits them (the
+                                group, then the piece). Of two opaque fragments at
+                                one depth the earlier grid's wins, in whatever order
+                                they come (a bucket of opaque primitives is drawn
+                                front to back, render/reyes.c) */
     float *aov;              /* per sample, the nearest opaque fragment's AOVs */
 } HiderBuf;
 

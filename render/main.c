@@ -92,6 +92,8 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             "  micropolygons   %12llu\n"
             "  shaded points   %12llu\n"
             "  points per grid %12.1f\n"
+            "  shaded points per pixel sample %.3f\n"
+            "  hidden culled   %12llu (pieces and grids not shaded: behind what was drawn)\n"
             "  rays cast       %12llu\n"
             "  BVH triangles   %s\n"
             "  threads         %12d\n"
@@ -104,6 +106,8 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             (unsigned long long)st->micropolygons,
             (unsigned long long)st->shaded_points,
             st->grids ? (double)st->shaded_points / (double)st->grids : 0.0,
+            st->pixel_samples ? (double)st->shaded_points / (double)st->pixel_samples : 0.0,
+            (unsigned long long)st->hidden_pieces,
             (unsigned long long)st->rays, bvh,
             st->threads, rib_warnings, RIB_MAX_WARNINGS_SHOWN, st->t_parse, st->t_bvh, st->t_dice,
             st->t_shade, st->t_trace, st->t_texture, st->t_hide, st->t_filter, st->t_output, st->t_total);

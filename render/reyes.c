@@ -13,7 +13,10 @@
  * when its bound misses the bucket's sample rectangle, split when it
  * crosses the near plane or would dice into more than GRID_MAX_MICROPOLYS
  * micropolygons at the shading rate, and diced, shaded and sampled
- * otherwise; then the bucket's pixels are filtered into the film.
+ * otherwise; then the bucket's pixels are filtered into the film. A
+ * bucket of opaque groups takes them nearest first, and pieces and grids
+ * hidden behind what it has drawn are culled before they are shaded (see
+ * "hidden surfaces" below; the image is the same bits).
  *
  * A grid that overlaps several buckets is shaded once: the first bucket to
  * reach it dices and shades it and, when other buckets' regions overlap its
@@ -35,6 +38,7 @@
 #include <stdatomic.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -52,6 +56,8 @@ typedef struct CachedGrid {
     int prim, nfaces;        /* its first prim, and how many faces it packs */
     float u0, u1, v0, v1;
     int ready;               /* 0 while its first bucket shades it */
+    int culled;              /* made by a bucket that found it hidden: not shaded,
+                                no owner yet; the next bucket that sees it shades it */
     int refs;                /* buckets that will still sample it */
     Grid g;                  /* nu, nv, n, stride, facing, rmin, rmax, raster, Ci, Oi */
     float *data;
@@ -80,12 +86,17 @@ typedef struct {
     int *bstart, *bitems;     /* bucket b's groups: bitems[bstart[b] .. bstart[b+1]);
                                  -1 - i for pieces.data[i] */
     SL_BUF(PrimPiece) pieces; /* primitives crossing the eye plane, split once (bin_prims) */
+    SL_BUF(uint64_t) piece_order; /* beside pieces: each one's HiderBuf.order (its group,
+                                     then its key, push_split) */
     atomic_int next;
     atomic_int done;          /* buckets finished, for the film's watcher */
     int nshown;               /* buckets inside the crop window */
     ShadeShared shared;
     const TraceScene *trace;
     GridCache cache;
+    int cull;                /* cull hidden pieces and grids (Option "render" "occlusioncull") */
+    unsigned char *opaque;   /* per group: its fragments are all opaque (see draw_order) */
+    float *gz;               /* per group: the near depth of its camera bound */
 } Reyes;
 
 typedef struct {
@@ -94,6 +105,12 @@ typedef struct {
     HiderBuf hb;
     SlArena grid_arena, bucket_arena, face_arena[2];
     SL_BUF(PrimPiece) stack;
+    SL_BUF(uint32_t) keys;   /* beside stack: each piece's key (push_split) */
+    int bucket;              /* the bucket being rendered */
+    int front_to_back;       /* the bucket draws its groups nearest first */
+    int nearer_first;        /* render_piece splits the nearer half first (a
+                                primitive that is its group alone, in such a bucket) */
+    uint64_t group_order;    /* the group being drawn, as HiderBuf.order's high word */
     RenderStats st;
     pthread_t tid;
 } Worker;
@@ -198,7 +215,7 @@ typedef struct {
     int item, b[4];
 } BinEntry;
 
-static int presplit_prim(Reyes *R, const Prim *p, RenderStats *st);
+static int presplit_prim(Reyes *R, int gi, const Prim *p, RenderStats *st);
 
 /* The entry for an item whose camera-space bound is bmin, bmax. */
 static BinEntry bin_entry(const Reyes *R, int item, const float bmin[3], const float bmax[3])
@@ -222,6 +239,7 @@ static void bin_prims(Reyes *R, RenderStats *st)
     const Camera *c = &R->cam;
     int ng = R->ngroups, m = R->margin;
     SL_BUF(BinEntry) ents = {0};
+    R->gz = sl_calloc((size_t)ng + 1, sizeof *R->gz);
     R->bstart = sl_calloc((size_t)R->nbuckets + 1, sizeof(int));
     for (int i = 0; i < ng; i++) {
         const Prim *p = &sc->prims.data[R->groups[i].first];
@@ -229,13 +247,14 @@ static void bin_prims(Reyes *R, RenderStats *st)
             continue;
         float bmin[3], bmax[3];
         group_bound(p, R->groups[i].count, bmin, bmax);
+        R->gz[i] = bmin[2];
         if (!cam_box_visible(c, bmin, bmax, (float)-m - 1.0f, (float)-m - 1.0f,
                                      (float)(c->xres + m) + 1.0f, (float)(c->yres + m) + 1.0f)) {
             st->prims_culled += (uint64_t)R->groups[i].count;
             continue;
         }
         int first = R->pieces.len;
-        if (R->groups[i].count == 1 && presplit_prim(R, p, st) == 0) {
+        if (R->groups[i].count == 1 && presplit_prim(R, i, p, st) == 0) {
             for (int j = first; j < R->pieces.len; j++) {
                 piece_bound(&R->pieces.data[j], bmin, bmax);
                 SL_PUSH(ents, bin_entry(R, -1 - j, bmin, bmax));
@@ -280,12 +299,32 @@ static void clamp_rate(int *nu, int *nv)
     }
 }
 
-static void push_split(Worker *w, const PrimPiece *pc, int dir)
+/* A piece's key: its place in the first-half-first order of the splits
+ * of its primitive (its path of halves from the whole, one bit a level
+ * from bit 31 down), kept beside it for the hider's ties. */
+static uint32_t second_half_key(const PrimPiece *pc, uint32_t key)
+{
+    return key | (1u << (31 - pc->depth));
+}
+
+/* Split a piece onto the stack: its first half on top, or in a bucket
+ * drawn front to back (w->nearer_first) the nearer half. */
+static void push_split(Worker *w, const PrimPiece *pc, uint32_t key, int dir)
 {
     PrimPiece kids[2];
     prim_split(pc, dir, kids);
-    SL_PUSH(w->stack, kids[1]);
-    SL_PUSH(w->stack, kids[0]);
+    uint32_t kkey[2] = { key, second_half_key(pc, key) };
+    int first = 0;
+    if (w->nearer_first) {
+        float lo0[3], hi0[3], lo1[3], hi1[3];
+        piece_bound(&kids[0], lo0, hi0);
+        piece_bound(&kids[1], lo1, hi1);
+        first = lo1[2] < lo0[2];
+    }
+    SL_PUSH(w->stack, kids[!first]);
+    SL_PUSH(w->keys, kkey[!first]);
+    SL_PUSH(w->stack, kids[first]);
+    SL_PUSH(w->keys, kkey[first]);
     w->st.prims_split++;
 }
 
@@ -370,6 +409,218 @@ static int bucket_refs(const Reyes *R, const Grid *g)
     return n;
 }
 
+/* ---- hidden surfaces ----------------------------------------------------
+ *
+ * A piece or grid is culled before shading when everything it could draw in
+ * the bucket lies behind what the bucket has drawn: over every sample of
+ * the bucket's buffer under its raster bound the nearest opaque depth is in
+ * front of its nearest point. The hider keeps a fragment only when it is
+ * nearer than that depth, and depth there only ever decreases, so such a
+ * grid would leave every sample as it is: the image is the same bits with
+ * culling on or off. Bounds: a diced grid's own raster bound and the least
+ * depth of its points (those in front of the near plane: the hider draws
+ * no micropolygon with a corner behind it); a piece's conservative camera
+ * bound, one pixel wider, and only for a piece no other bucket's region
+ * reaches (another bucket may shade and cache its grids for this one).
+ * The depth interpolated over a micropolygon can round below its corners'
+ * by a few units in the last place, hence the margin. Only primitives
+ * without displacement (their bound holds) whose shaders write nothing
+ * (printf, bake) are culled. */
+
+#define HIDDEN_MARGIN 1e-5f
+
+static int shader_writes(const VmInstance *inst)
+{
+    return inst && (vm_shader_slo(vm_instance_shader(inst))->needs_services & SL_NEED_PRINT);
+}
+
+static int cullable(const Reyes *R, const Prim *p)
+{
+    const Attributes *at = p->attr;
+    return R->cull && (!at || (!at->displacement && !shader_writes(at->surface) &&
+                               !shader_writes(at->atmosphere)));
+}
+
+/* Whether every buffer sample under the raster rectangle [x0,x1] x [y0,y1]
+ * already holds an opaque depth at or in front of zmin (less the margin). */
+static int hidden_behind(const HiderBuf *hb, float x0, float y0, float x1, float y1, float zmin)
+{
+    float zcut = zmin - HIDDEN_MARGIN * fabsf(zmin);
+    if (!(zmin > 0.0f) || !(x0 <= x1) || !(y0 <= y1) || !isfinite(zcut))
+        return 0;
+    float fx0 = floorf(x0) - (float)hb->x0, fx1 = floorf(x1) - (float)hb->x0;
+    float fy0 = floorf(y0) - (float)hb->y0, fy1 = floorf(y1) - (float)hb->y0;
+    if (fx1 < 0.0f || fy1 < 0.0f || fx0 >= (float)hb->w || fy0 >= (float)hb->h)
+        return 1;            /* nothing it draws lands in this buffer */
+    int px0 = fx0 < 0.0f ? 0 : (int)fx0, py0 = fy0 < 0.0f ? 0 : (int)fy0;
+    int px1 = fx1 >= (float)hb->w ? hb->w - 1 : (int)fx1;
+    int py1 = fy1 >= (float)hb->h ? hb->h - 1 : (int)fy1;
+    for (int py = py0; py <= py1; py++) {
+        const HiderSample *s = hb->samples + ((size_t)py * hb->w + px0) * hb->spp;
+        for (int k = 0, n = (px1 - px0 + 1) * hb->spp; k < n; k++)
+            if (!(s[k].z <= zcut))
+                return 0;
+    }
+    return 1;
+}
+
+static int grid_hidden(const HiderBuf *hb, const Grid *g)
+{
+    const float *Z = g->raster + 2 * g->stride;
+    float zmin = INFINITY;
+    for (int k = 0; k < g->n; k++)
+        if (Z[k] >= hb->near_clip && Z[k] < zmin)
+            zmin = Z[k];
+    return hidden_behind(hb, g->rmin[0], g->rmin[1], g->rmax[0], g->rmax[1], zmin);
+}
+
+/* A piece (camera bound bmin, bmax) that only bucket b's region reaches,
+ * hidden there. */
+static int piece_hidden(const Reyes *R, const HiderBuf *hb, int b, const float bmin[3],
+                        const float bmax[3])
+{
+    const Camera *c = &R->cam;
+    if (!(bmin[2] >= c->near_clip && bmin[2] > 0.0f))
+        return 0;
+    float r0[2], r1[2];
+    raster_bound(c, bmin, bmax, R->margin, r0, r1);
+    r0[0] -= 1.0f, r0[1] -= 1.0f, r1[0] += 1.0f, r1[1] += 1.0f;
+    int m = R->margin;
+    int bx0 = bucket_of(r0[0] - (float)m - 2.0f, R->bs, R->nbx);
+    int bx1 = bucket_of(r1[0] + (float)m + 2.0f, R->bs, R->nbx);
+    int by0 = bucket_of(r0[1] - (float)m - 2.0f, R->bs, R->nby);
+    int by1 = bucket_of(r1[1] + (float)m + 2.0f, R->bs, R->nby);
+    for (int by = by0; by <= by1; by++)
+        for (int bx = bx0; bx <= bx1; bx++) {
+            float reg[4];
+            int k = by * R->nbx + bx;
+            bucket_region(R, k, reg, NULL);
+            if (k != b && overlaps(r0, r1, reg))
+                return 0;
+        }
+    return hidden_behind(hb, r0[0], r0[1], r1[0], r1[1], bmin[2]);
+}
+
+/* ---- front to back -----------------------------------------------------
+ *
+ * A bucket draws its items (groups, and pieces of primitives split once
+ * for the whole image) nearest first, so that what stands in front is in
+ * the z-buffer before what it hides is diced and shaded. Only a bucket
+ * whose every item is opaque is reordered: its samples keep one opaque
+ * fragment each, the nearest, and of two at one depth the hider keeps the
+ * one earlier in the scene's order (HiderBuf.order: the group, then the
+ * piece's key), so the order of the items changes no sample. Within a
+ * group of several primitives the pieces keep their order. A group is
+ * opaque when its opacity attribute is 1 and Oi can only be that or
+ * another opaque constant: no vertex Os, no atmosphere, a surface shader
+ * that sets Oi to Os or to 1 or leaves it (vm_shader_keeps_opacity), or
+ * the default surface. */
+
+static int group_opaque(const Scene *sc, const PrimGroup *gr)
+{
+    for (int f = 0; f < gr->count; f++) {
+        const Prim *p = &sc->prims.data[gr->first + f];
+        const Attributes *at = p->attr;
+        float c[3], o[3];
+        if (prim_vertex_color(p, 0.0f, 0.0f, c, o) & 2)
+            return 0;
+        if (!at)
+            continue;
+        if (!(at->opacity[0] >= 1.0f && at->opacity[1] >= 1.0f && at->opacity[2] >= 1.0f) ||
+            at->atmosphere || (at->surface && !vm_shader_keeps_opacity(vm_instance_shader(at->surface))))
+            return 0;
+    }
+    return 1;
+}
+
+#define DEPTH_PIECES 64      /* pieces one group's depth in a bucket may look at */
+
+/* The nearest depth of a group inside a bucket's region: the least near
+ * depth of its pieces there, split until each covers about a bucket (at
+ * most DEPTH_PIECES bounds); a mesh's whole bound. */
+static float bucket_depth(Reyes *R, Worker *w, int gi, const float reg[4])
+{
+    const PrimGroup *gr = &R->groups[gi];
+    const Prim *p = &R->scene->prims.data[gr->first];
+    float bmin[3], bmax[3];
+    if (gr->count > 1)
+        return R->gz[gi];
+    float z = INFINITY;
+    w->stack.len = 0;
+    SL_PUSH(w->stack, prim_piece_whole(p));
+    for (int looked = 0; w->stack.len; looked++) {
+        PrimPiece pc = w->stack.data[--w->stack.len];
+        piece_bound(&pc, bmin, bmax);
+        if (!cam_box_visible(&R->cam, bmin, bmax, reg[0], reg[1], reg[2], reg[3]))
+            continue;
+        float r0[2], r1[2];
+        raster_bound(&R->cam, bmin, bmax, R->margin, r0, r1);
+        int small = r1[0] - r0[0] <= 2.0f * (float)R->bs && r1[1] - r0[1] <= 2.0f * (float)R->bs;
+        if (small || pc.depth >= PRIM_MAX_SPLIT_DEPTH || looked + (int)w->stack.len + 2 > DEPTH_PIECES) {
+            z = bmin[2] < z ? bmin[2] : z;
+            continue;
+        }
+        PrimPiece kids[2];
+        prim_split(&pc, r1[0] - r0[0] >= r1[1] - r0[1] ? 0 : 1, kids);
+        SL_PUSH(w->stack, kids[1]);
+        SL_PUSH(w->stack, kids[0]);
+    }
+    return z == z ? z : INFINITY;
+}
+
+typedef struct {
+    float z;
+    uint64_t order;          /* the scene's order: ties keep it */
+    int item;
+} DepthItem;
+
+static int depth_cmp(const void *a, const void *b)
+{
+    const DepthItem *x = a, *y = b;
+    if (x->z != y->z)
+        return x->z < y->z ? -1 : 1;
+    return (x->order > y->order) - (x->order < y->order);
+}
+
+/* An item's HiderBuf.order: its group's in the high word, and a piece's
+ * key in the low one. */
+static uint64_t item_order(const Reyes *R, int item)
+{
+    return item >= 0 ? (uint64_t)item << 32 : R->piece_order.data[-1 - item];
+}
+
+/* Bucket b's items in the order to draw them: nearest first when all are
+ * opaque (and no AOV is kept: of two fragments at one depth an AOV is the
+ * later one's), else as the scene lists them. */
+static const int *draw_order(Reyes *R, Worker *w, int b, const float reg[4], int *n)
+{
+    const int *items = R->bitems + R->bstart[b];
+    *n = R->bstart[b + 1] - R->bstart[b];
+    if (!R->cull || *n < 2 || R->scene->opt.aovs.len)
+        return items;
+    for (int k = 0; k < *n; k++)
+        if (!R->opaque[item_order(R, items[k]) >> 32])
+            return items;
+    DepthItem *d = sl_arena_alloc(&w->bucket_arena, (size_t)*n * sizeof *d);
+    for (int k = 0; k < *n; k++) {
+        int it = items[k];
+        d[k].item = it;
+        d[k].order = item_order(R, it);
+        if (it >= 0) {
+            d[k].z = bucket_depth(R, w, it, reg);
+        } else {
+            float bmin[3], bmax[3];
+            piece_bound(&R->pieces.data[-1 - it], bmin, bmax);
+            d[k].z = bmin[2];
+        }
+    }
+    qsort(d, (size_t)*n, sizeof *d, depth_cmp);
+    int *order = sl_arena_alloc(&w->bucket_arena, (size_t)*n * sizeof *order);
+    for (int k = 0; k < *n; k++)
+        order[k] = d[k].item;
+    return order;
+}
+
 static unsigned cache_slot(int prim, int nfaces, const PrimPiece *pc)
 {
     uint32_t a = float_bits_of(pc->u0) * 31u ^ float_bits_of(pc->u1);
@@ -424,6 +675,18 @@ static void use_cached(Worker *w, CachedGrid *e, const float reg[4], int sides)
     cache_release(c, e);
 }
 
+/* Give up this bucket's claim on a cached grid it found hidden, once the
+ * grid is ready (its owner may still be writing it). Under the lock on
+ * entry; unlocked on return. */
+static void drop_cached(GridCache *c, CachedGrid *e)
+{
+    while (!e->ready && !e->culled)
+        pthread_cond_wait(&c->ready, &c->lock);
+    if (--e->refs <= 0)
+        cache_unlink_free(c, e);
+    pthread_mutex_unlock(&c->lock);
+}
+
 /* Count n grids under the set of globals they were diced with, the sets
  * kept in increasing order of their masks (so the totals do not depend on
  * which thread met a set first). */
@@ -463,16 +726,31 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
         sl_arena_reset(&w->grid_arena);
         return;
     }
+    int hidden = cullable(R, p) && grid_hidden(&w->hb, g);
     pthread_mutex_lock(&cache->lock);
     CachedGrid *e = cache_find(cache, pi, nfaces, pc);
-    if (e) {
+    int refs = 0;
+    if (e && e->culled && !hidden) {
+        e->culled = 0;       /* found hidden by its first bucket: this one shades it */
+        if (--e->refs <= 0) {
+            cache_unlink_free(cache, e);
+            e = NULL;
+        }
+    } else if (e) {
         sl_arena_reset(&w->grid_arena);
-        use_cached(w, e, reg, sides);
+        if (hidden) {
+            w->st.hidden_pieces++;
+            drop_cached(cache, e);
+        } else {
+            use_cached(w, e, reg, sides);
+        }
         return;
+    } else {
+        refs = bucket_refs(R, g);
     }
-    int refs = bucket_refs(R, g);
     if (refs > 1) {
         e = sl_calloc(1, sizeof *e);
+        e->culled = hidden;
         e->prim = pi;
         e->nfaces = nfaces;
         e->u0 = pc->u0, e->u1 = pc->u1, e->v0 = pc->v0, e->v1 = pc->v1;
@@ -487,6 +765,11 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
         cache->slot[slot] = e;
     }
     pthread_mutex_unlock(&cache->lock);
+    if (hidden) {
+        w->st.hidden_pieces++;
+        sl_arena_reset(&w->grid_arena);
+        return;
+    }
 
     shade_grid(&w->host, g, p, &w->grid_arena);
     double t2 = now();
@@ -546,7 +829,7 @@ static void dice_piece(Worker *w, const PrimPiece *pc, int nu, int nv, int front
     int sides = prim_sides(p);
     pthread_mutex_lock(&cache->lock);
     CachedGrid *e = cache_find(cache, pi, 1, pc);
-    if (e) {
+    if (e && !e->culled) {
         w->st.t_dice += now() - t0;
         use_cached(w, e, reg, sides);
         return;
@@ -587,7 +870,7 @@ static int split_wanted(const Camera *cam, const PrimPiece *pc, float rate, int 
  * GRID_MAX_MICROPOLYS micropolygons need to cover the image; past that
  * (geometry beyond float range) the rest is dropped with a warning.
  * 0, or -1 when the primitive needs no such split (it is filed whole). */
-static int presplit_prim(Reyes *R, const Prim *p, RenderStats *st)
+static int presplit_prim(Reyes *R, int gi, const Prim *p, RenderStats *st)
 {
     const Camera *cam = &R->cam;
     float rate = p->attr ? p->attr->shading_rate : 1.0f, m = (float)R->margin;
@@ -608,10 +891,13 @@ static int presplit_prim(Reyes *R, const Prim *p, RenderStats *st)
     double max = PRIM_MAX_PIECES + 16.0 * (double)cam->xres * (double)cam->yres / r /
                                    GRID_MAX_MICROPOLYS;
     SL_BUF(PrimPiece) stack = {0};
+    SL_BUF(uint32_t) keys = {0};
     SL_PUSH(stack, whole);
+    SL_PUSH(keys, 0u);
     double pieces = 0;
     while (stack.len) {
         PrimPiece pc = stack.data[--stack.len];
+        uint32_t key = keys.data[--keys.len];
         if (++pieces > max) {
             char msg[160];
             snprintf(msg, sizeof msg, "a primitive needs more than %.0f pieces to dice (extreme "
@@ -630,28 +916,41 @@ static int presplit_prim(Reyes *R, const Prim *p, RenderStats *st)
             PrimPiece kids[2];
             prim_split(&pc, dir, kids);
             SL_PUSH(stack, kids[1]);
+            SL_PUSH(keys, second_half_key(&pc, key));
             SL_PUSH(stack, kids[0]);
+            SL_PUSH(keys, key);
             st->prims_split++;
             continue;
         }
         SL_PUSH(R->pieces, pc);
+        SL_PUSH(R->piece_order, (uint64_t)gi << 32 | key);
     }
     SL_BUF_FREE(stack);
+    SL_BUF_FREE(keys);
     return 0;
 }
 
 /* Split, dice, shade and sample a piece of a primitive (the whole, or one
- * of presplit_prim's) into the bucket. */
-static void render_piece(Worker *w, const PrimPiece *start, const float reg[4])
+ * of presplit_prim's) into the bucket. alone: the primitive is its group
+ * alone, and start's key is key (its grids' ties with others of the
+ * primitive go by their keys; the grids of a group of several keep their
+ * order and tie by it). */
+static void render_piece(Worker *w, const PrimPiece *start, uint32_t key0, int alone,
+                         const float reg[4])
 {
     const Camera *cam = &w->R->cam;
     const Prim *p = start->prim;
     float rate = p->attr ? p->attr->shading_rate : 1.0f;
+    int cull = cullable(w->R, p);
+    w->nearer_first = w->front_to_back && alone;
     w->stack.len = 0;
+    w->keys.len = 0;
     SL_PUSH(w->stack, *start);
+    SL_PUSH(w->keys, key0);
     long pieces = 0;
     while (w->stack.len) {
         PrimPiece pc = w->stack.data[--w->stack.len];
+        uint32_t key = w->keys.data[--w->keys.len];
         double t0 = now();
         if (++pieces > PRIM_MAX_PIECES) {
             /* geometry beyond float range or a degenerate view: give up on
@@ -662,6 +961,7 @@ static void render_piece(Worker *w, const PrimPiece *start, const float reg[4])
             warn_once(&w->R->shared.warn, VM_DIAG_WARNING, p->attr ? p->attr->source_file : NULL,
                            p->attr ? p->attr->source_line : 0, msg);
             w->stack.len = 0;
+            w->keys.len = 0;
             break;
         }
         float bmin[3], bmax[3];
@@ -672,15 +972,21 @@ static void render_piece(Worker *w, const PrimPiece *start, const float reg[4])
             w->st.t_dice += now() - t0;
             continue;
         }
+        if (cull && piece_hidden(w->R, &w->hb, w->bucket, bmin, bmax)) {
+            w->st.hidden_pieces++;
+            w->st.t_dice += now() - t0;
+            continue;
+        }
         int nu, nv;
         float lu, lv;
         int front = grid_dice_rate(&pc, cam, rate, &nu, &nv, &lu, &lv);
         if (pc.depth < PRIM_MAX_SPLIT_DEPTH && (!front || (int64_t)nu * nv > GRID_MAX_MICROPOLYS)) {
-            push_split(w, &pc, front ? (lu >= lv ? 0 : 1) : depth_split_dir(&pc));
+            push_split(w, &pc, key, front ? (lu >= lv ? 0 : 1) : depth_split_dir(&pc));
             w->st.t_dice += now() - t0;
             continue;
         }
         clamp_rate(&nu, &nv);
+        w->hb.order = w->group_order | (alone ? key : 0u);
         dice_piece(w, &pc, nu, nv, front, reg, t0);
     }
 }
@@ -722,7 +1028,7 @@ static void render_group(Worker *w, int gi, const float reg[4])
     const Prim *prims = R->scene->prims.data;
     if (gr->count == 1) {
         PrimPiece whole = prim_piece_whole(&prims[gr->first]);
-        render_piece(w, &whole, reg);
+        render_piece(w, &whole, 0u, 1, reg);
         return;
     }
     double t0 = now();
@@ -733,7 +1039,7 @@ static void render_group(Worker *w, int gi, const float reg[4])
         PrimGroup r = m->range[k];
         if (r.count == 1) {
             PrimPiece whole = prim_piece_whole(&prims[r.first]);
-            render_piece(w, &whole, reg);
+            render_piece(w, &whole, 0u, 0, reg);
             continue;
         }
         t0 = now();
@@ -749,7 +1055,7 @@ static void render_group(Worker *w, int gi, const float reg[4])
         PrimPiece whole = prim_piece_whole(&prims[r.first]);
         pthread_mutex_lock(&cache->lock);
         CachedGrid *e = cache_find(cache, r.first, r.count, &whole);
-        if (e) {
+        if (e && !e->culled) {
             w->st.t_dice += now() - t0;
             use_cached(w, e, reg, prim_sides(&prims[r.first]));
             continue;
@@ -773,6 +1079,7 @@ static void render_bucket(Worker *w, int b)
     int m = R->margin, pix[4];
     float reg[4];
     bucket_region(R, b, reg, pix);
+    w->bucket = b;
     if (!bucket_shown(R, pix))
         return;              /* outside the CropWindow: never written */
     double tb = now();
@@ -780,12 +1087,18 @@ static void render_bucket(Worker *w, int b)
     w->hb.naov = w->R->scene->opt.aovs.len;
     hider_begin(&w->hb, &w->bucket_arena, pix[0] - m, pix[1] - m, pix[2] - pix[0] + 2 * m,
                 pix[3] - pix[1] + 2 * m, R->xs, R->ys, R->cam.near_clip, R->cam.far_clip);
-    for (int k = R->bstart[b]; k < R->bstart[b + 1]; k++) {
-        int it = R->bitems[k];
+    int n;
+    const int *order = draw_order(R, w, b, reg, &n);
+    w->front_to_back = order != R->bitems + R->bstart[b];
+    for (int k = 0; k < n; k++) {
+        int it = order[k];
+        uint64_t o = item_order(R, it);
+        w->group_order = o & ~(uint64_t)UINT32_MAX;
+        w->hb.order = w->group_order;
         if (it >= 0)
             render_group(w, it, reg);
         else
-            render_piece(w, &R->pieces.data[-1 - it], reg);
+            render_piece(w, &R->pieces.data[-1 - it], (uint32_t)o, 1, reg);
     }
     double t0 = now();
     w->st.nonfinite_pixels += hider_filter(&w->hb, &w->bucket_arena, sc->opt.filter, R->fw,
@@ -834,6 +1147,7 @@ static void add_stats(RenderStats *to, const Worker *w)
     to->rays += w->host.rays;
     to->prims_split += s->prims_split;
     to->prims_culled += s->prims_culled;
+    to->hidden_pieces += s->hidden_pieces;
     to->nonfinite_shaded += w->host.nonfinite;
     to->shader_errors += w->host.shader_errors;
     to->nonfinite_pixels += s->nonfinite_pixels;
@@ -894,6 +1208,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     for (int k = 0; k < 2; k++)
         R.fw[k] = o->filter_width[k] > 0.0f ? o->filter_width[k] : 1.0f;
     R.margin = filter_margin(R.fw);
+    R.cull = !o->keep_hidden;
     options_crop_rect(o, R.crop);
     atomic_init(&R.next, 0);
     atomic_init(&R.done, 0);
@@ -926,6 +1241,9 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     R.ngroups = meshgrid_groups(scene, !o->face_grids, &R.groups);
     R.plans = sl_calloc((size_t)R.ngroups + 1, sizeof *R.plans);
     bin_prims(&R, &st);
+    R.opaque = sl_calloc((size_t)R.ngroups + 1, 1);
+    for (int i = 0; R.cull && i < R.ngroups; i++)
+        R.opaque[i] = (unsigned char)group_opaque(scene, &R.groups[i]);
 
     int nt = thread_count(o, R.nbuckets);
     Worker *ws = sl_calloc((size_t)nt, sizeof *ws);
@@ -961,6 +1279,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
         sl_arena_free(&ws[i].face_arena[0]);
         sl_arena_free(&ws[i].face_arena[1]);
         SL_BUF_FREE(ws[i].stack);
+        SL_BUF_FREE(ws[i].keys);
     }
     if (st.nonfinite_pixels) {
         char msg[128];
@@ -977,6 +1296,9 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     sl_free(R.bstart);
     sl_free(R.bitems);
     SL_BUF_FREE(R.pieces);
+    SL_BUF_FREE(R.piece_order);
+    sl_free(R.opaque);
+    sl_free(R.gz);
     for (int i = 0; i < R.ngroups; i++)
         meshgrid_plan_free(atomic_load(&R.plans[i]));
     sl_free(R.plans);
@@ -1001,6 +1323,8 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     stats->rays = st.rays;
     stats->prims_split = st.prims_split;
     stats->prims_culled = st.prims_culled;
+    stats->hidden_pieces = st.hidden_pieces;
+    stats->pixel_samples = (uint64_t)R.cam.xres * (uint64_t)R.cam.yres * (uint64_t)(R.xs * R.ys);
     stats->nonfinite_shaded = st.nonfinite_shaded;
     stats->shader_errors = st.shader_errors;
     stats->nonfinite_pixels = st.nonfinite_pixels;

@@ -678,7 +678,7 @@ static char *rib_expand_path(Rib *r, const char *spec, const char *prev)
 
 /* Option "searchpath" "shader" s | "limits" "bucketsize" [w h] | "limits" "runaway" [n] |
  *        "limits" "inputsize" [bytes] |
- *        "render" "threads" n | "render" "facegrids" 0|1 |
+ *        "render" "threads" n | "render" "facegrids" 0|1 | "render" "occlusioncull" 0|1 |
  *        "render" "sampler" "independent"|"lowdiscrepancy" | "trace" "maxdepth" n |
  *        "statistics" "progress" 0|1 | "framebuffer" "port" n | "framebuffer" "wait" s |
  *        "shading" "specularmodel" "renderers"|"rispec" */
@@ -770,6 +770,13 @@ static void req_option(Rib *r, const RibArgs *a, int variant)
                 rib_warning(r, p->line, "render sampler '%s' is neither 'independent' nor "
                             "'lowdiscrepancy' (kept '%s')", s,
                             o->sampling == VM_SAMPLING_LDS ? "lowdiscrepancy" : "independent");
+        } else if (strcmp(group, "render") == 0 && strcmp(p->name, "occlusioncull") == 0) {
+            if (rib_param_floats(r, p, v, 1) == 0) {
+                if (v[0] == 0 || v[0] == 1)
+                    o->keep_hidden = v[0] == 0;
+                else
+                    rib_error(r, p->line, "occlusioncull %g is neither 0 nor 1", v[0]);
+            }
         } else if (strcmp(group, "render") == 0 && strcmp(p->name, "threads") == 0) {
             if (rib_param_floats(r, p, v, 1) == 0) {
                 if (v[0] >= 0 && v[0] <= 1024) {

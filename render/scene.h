@@ -94,6 +94,9 @@ typedef struct {
                                 environment from a scrambled low-discrepancy
                                 sequence (VM_SAMPLING_LDS); "independent" (the
                                 default, VM_SAMPLING_INDEPENDENT): independent draws */
+    int keep_hidden;         /* Option "render" "occlusioncull" 0: shade every grid,
+                                also those hidden behind what a bucket has drawn
+                                (render/reyes.c culls them otherwise) */
     int trace_maxdepth;      /* Option "trace" "maxdepth": ray levels shaded (default 4) */
     int specular_rispec;     /* Option "shading" "specularmodel" "rispec": specular() raises N.H
                                 to 1/roughness as RISpec prints it, not 8/roughness */

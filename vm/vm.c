@@ -249,6 +249,30 @@ uint32_t vm_shader_globals(const VmShader *s)
     return m;
 }
 
+int vm_shader_keeps_opacity(const VmShader *s)
+{
+    const SloShader *v = s->slo;
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
+        VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
+        for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]); k++) {
+            uint32_t g = v->code[pc + 1 + k];
+            unsigned acc = vm_operand_access(op, k);
+            if (!acc || g >= v->nregs || (v->regs[g].global != GL_Oi && v->regs[g].global != GL_Os))
+                continue;
+            if (!(acc & VM_OPND_WRITE) && op != OP_CALL)
+                continue;    /* read; a call may write any argument */
+            const SloReg *src = op == OP_MOV_T ? &v->regs[v->code[pc + 2]] : NULL;
+            if (src && k == 0 && v->regs[g].global == GL_Oi &&
+                (src->global == GL_Os || (src->has_const && !s->varying[v->code[pc + 2]] &&
+                                          src->cval[0] >= 1.0f && src->cval[1] >= 1.0f &&
+                                          src->cval[2] >= 1.0f)))
+                continue;    /* Oi = Os, or Oi = an opaque constant */
+            return 0;
+        }
+    }
+    return 1;
+}
+
 /* ---- instances -------------------------------------------------------- */
 
 typedef struct {

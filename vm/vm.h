@@ -139,6 +139,12 @@ const SloShader *vm_shader_slo(const VmShader *s);
  * expected to give. A host may leave the others NULL. */
 uint32_t vm_shader_globals(const VmShader *s);
 
+/* 1 when a run of s leaves Oi as the host gave it (Os) or sets it to Os
+ * or to a constant of no component below 1, and never writes Os: no other
+ * instruction or call writes either (a call that passes one of them counts
+ * as writing it). */
+int vm_shader_keeps_opacity(const VmShader *s);
+
 VmInstance *vm_instance_new(const VmShader *s);
 /* Override a parameter. The value's type must match the parameter's, with
  * float -> triple promotion allowed. nvals floats (or one string).
