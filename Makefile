@@ -248,6 +248,7 @@ bench-vm: $(BUILD)/bench/vm_bench
 
 bench-ao: all
 	sh bench/ao_convergence.sh 1
+	sh bench/ao_cache.sh
 
 bench-mesh: all $(BUILD)/bench/mesh_bench
 	$(BUILD)/bench/mesh_bench

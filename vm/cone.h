@@ -46,6 +46,15 @@ static inline void vm_cone_uv(uint32_t site, int i, int s, int n, float *u1, flo
     *u2 = (float)(h2 >> 8) * (1.0f / 16777216.0f);
 }
 
+/* The two numbers from the scrambled low-discrepancy sequence of point i
+ * (vm/sampling.h), for s below 65536. */
+static inline void vm_cone_uv_lds(uint32_t site, int i, int s, float *u1, float *u2)
+{
+    uint32_t run = vm_mix32(site ^ vm_mix32((uint32_t)i * 0x9e3779b9u + 0x2545f491u));
+    *u1 = vm_lds(0, (uint32_t)s, run >> 16, vm_mix32(run ^ 0x165667b1u));
+    *u2 = vm_lds(1, (uint32_t)s, run >> 16, vm_mix32(run ^ 0x27d4eb2fu));
+}
+
 /* The same two numbers for a call: from the scrambled low-discrepancy
  * sequence of point i (vm/sampling.h) where the grid asks for it, else
  * vm_cone_uv's. */
@@ -56,9 +65,7 @@ static inline void vm_cone_uv_call(const VmCall *c, uint32_t site, int i, int s,
         vm_cone_uv(site, i, s, n, u1, u2);
         return;
     }
-    uint32_t run = vm_mix32(site ^ vm_mix32((uint32_t)i * 0x9e3779b9u + 0x2545f491u));
-    *u1 = vm_lds(0, (uint32_t)s, run >> 16, vm_mix32(run ^ 0x165667b1u));
-    *u2 = vm_lds(1, (uint32_t)s, run >> 16, vm_mix32(run ^ 0x27d4eb2fu));
+    vm_cone_uv_lds(site, i, s, u1, u2);
 }
 
 /* The direction with cos(theta) = ct from unit axis a, at azimuth 2 pi u2. */

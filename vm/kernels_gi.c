@@ -15,6 +15,11 @@
  *   PRMan's point-based form ("filename", "microbufres", ...;
  *   SL_POINTBASED_OPTIONS) are accepted and ignored: the rays are cast all
  *   the same, SL_STANDIN_SAMPLES of them where samples is below 1.
+ *   ["maxerror", e] with e > 0 interpolates between sparse traced points
+ *   of the grid where they are within the error bound e (Pixie's measure:
+ *   0.6 is its default) and ["maxpixeldist", d] raster pixels (default 20)
+ *   of a point, and traces where not (vm/aocache.c); e = 0, the default,
+ *   traces every point, as PRMan's ray-traced occlusion does.
  * float occlusion(map, P, N, samples, ["samples", n], ...)  Aqsis's form
  *   that reads a set of shadow maps is the same ray tracing (the maps are
  *   not read; it warns once), with n rays where "samples" is given.
@@ -33,7 +38,7 @@
  *   out Pmiss, out Rmiss)  BMRT's: 1 and the hit's colour, distance,
  *   point and normal, or 0 and (hitdist 1e30, Pmiss = P, Rmiss = R);
  * color indirectdiffuse(P, N, samples, ["maxdist", d], ["coneangle", a],
- *   ["bias", b])  the mean colour of the surfaces seen by occlusion()'s
+ *   ["bias", b], ["maxerror", e], ["maxpixeldist", d])  the mean colour of the surfaces seen by occlusion()'s
  *   cosine-weighted rays (misses and hits beyond d count 0). One diffuse
  *   bounce, as PRMan's default maxdiffusedepth: called on a ray hit it
  *   returns 0, so samples do not multiply down the levels.
@@ -56,6 +61,7 @@
  * runs from the origin to P), so for the camera origin is the eye and
  * direction I, and on a hit the issuing point and the ray's segment to the
  * hit. Where the shader type has no I (a light), direction is 0. */
+#include "aocache.h"
 #include "cone.h"
 
 #define VM_MAX_DIFFUSE_DEPTH 1
@@ -104,29 +110,36 @@ static int lane_samples(const VmCall *c, int i, int pointbased, const VmSlab *gi
 /* The cone sampling of occlusion (shade = 0: the fraction of rays that hit
  * within maxdist, into the float result) and indirectdiffuse (shade = 1:
  * the mean Ci of those hits, into the colour result); standin: the call
- * stands in for Aqsis's shadow-map form. */
+ * stands in for Aqsis's shadow-map form. With "maxerror" > 0 the grid's
+ * points go through the interpolating cache (vm/aocache.c). */
 static void hemisphere(VmCall *c, int shade, int standin)
 {
-    int n = c->n, st = c->stride, nc = shade ? 3 : 1;
+    int n = c->n, nc = shade ? 3 : 1;
     const char *what = shade ? "indirectdiffuse" : "occlusion";
-    const VmSlab *maxdist = NULL, *cone = NULL, *bias = NULL, *samples = NULL;
-    int uniform_dist = 0, pointbased = standin;
+    VmHemi h = {shade, standin, 0, 0, NULL, NULL, NULL, NULL};
+    const VmSlab *maxerror = NULL, *maxpixeldist = NULL;
     for (int a = 3; a < c->nargs; a += 2) {
         const char *name = c->args[a].s;
         const VmSlab *v = a + 1 < c->nargs ? &c->args[a + 1] : NULL;
         if (name && v && !strcmp(name, "maxdist") && v->ncomp == 1)
-            maxdist = v;
+            h.maxdist = v;
         else if (name && v && !strcmp(name, "coneangle") && v->ncomp == 1)
-            cone = v;
+            h.cone = v;
         else if (name && v && !strcmp(name, "bias") && v->ncomp == 1)
-            bias = v;
+            h.bias = v;
         else if (name && v && !strcmp(name, "samples") && v->ncomp == 1 &&
                  sl_builtin_option(c->row, name) == SLT_FLOAT)
-            samples = v;
+            h.samples = v;
+        else if (name && v && !strcmp(name, "maxerror") && v->ncomp == 1 &&
+                 sl_builtin_option(c->row, name) == SLT_FLOAT)
+            maxerror = v;
+        else if (name && v && !strcmp(name, "maxpixeldist") && v->ncomp == 1 &&
+                 sl_builtin_option(c->row, name) == SLT_FLOAT)
+            maxpixeldist = v;
         else if (name && v && !strcmp(name, "distribution") && v->s)
-            uniform_dist = !strcmp(v->s, "uniform");
+            h.uniform_dist = !strcmp(v->s, "uniform");
         else if (sl_builtin_option_ignored(c->row, name))
-            pointbased = 1;     /* slc warned */
+            h.pointbased = 1;   /* slc warned */
         else {
             char msg[128];
             snprintf(msg, sizeof msg, "%s: unknown or malformed optional parameter (ignored)", what);
@@ -142,11 +155,27 @@ static void hemisphere(VmCall *c, int shade, int standin)
         return;
     if (shade && c->grid->raylevel >= VM_MAX_DIFFUSE_DEPTH)
         return;     /* one diffuse bounce: hits do not gather again (0) */
+    if (maxerror && vm_aocache(c, &h, maxerror, maxpixeldist, out))
+        return;
+    vm_hemi_trace(c, &h, NULL, out, NULL);
+}
+
+void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *const out[3],
+                   float *rinv)
+{
+    int n = c->n, st = c->stride, shade = h->shade, nc = shade ? 3 : 1, pointbased = h->pointbased;
+    const VmSlab *maxdist = h->maxdist, *cone = h->cone, *bias = h->bias, *samples = h->samples;
+    int uniform_dist = h->uniform_dist;
+#define LANE_ON(i) (sel ? sel[i] != 0 : c->mask[i] != 0)
     int nmax = 0;
     for (int i = 0; i < n; i++)
-        if (c->mask[i]) {
+        if (LANE_ON(i)) {
             int k = lane_samples(c, i, pointbased, samples);
             nmax = k > nmax ? k : nmax;
+            for (int q = 0; q < nc; q++)
+                out[q][i] = 0.0f;
+            if (rinv)
+                rinv[i] = 0.0f;
         }
     const float *P = c->grid->g[GL_P];
     /* scratch: org 3, dir 3, dist 1, ph 3 (nh shares it); Ci and the
@@ -160,15 +189,15 @@ static void hemisphere(VmCall *c, int shade, int standin)
     float *tr = shade ? NULL : sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float));
     float *tmax = tr && maxdist ? tr + 3 * st : NULL;
     for (int i = 0; i < n && tmax; i++)
-        tmax[i] = c->mask[i] ? value_at(maxdist, 0, i) : 0.0f;
-    int any = !shade;
+        tmax[i] = LANE_ON(i) ? value_at(maxdist, 0, i) : 0.0f;
+    int any = !shade && !rinv;
     for (int i = 0; i < n && maxdist; i++)
-        if (c->mask[i] && value_at(maxdist, 0, i) < 1e20f)
+        if (LANE_ON(i) && value_at(maxdist, 0, i) < 1e20f)
             any = 0;
     for (int s = 0; s < nmax; s++) {
         for (int i = 0; i < n; i++) {
             c->bytes[i] = 0;
-            if (!c->mask[i] || s >= lane_samples(c, i, pointbased, samples))
+            if (!LANE_ON(i) || s >= lane_samples(c, i, pointbased, samples))
                 continue;
             float a[3] = {value_at(&c->args[1], 0, i), value_at(&c->args[1], 1, i),
                           value_at(&c->args[1], 2, i)};
@@ -182,7 +211,10 @@ static void hemisphere(VmCall *c, int shade, int standin)
             float u1, u2, ct, d[3];
             int pt;
             uint32_t site = vm_cone_site(c, c->count, i, &pt);
-            vm_cone_uv_call(c, site, pt, s, lane_samples(c, i, pointbased, samples), &u1, &u2);
+            if (h->lds && s < 0x10000)
+                vm_cone_uv_lds(site, pt, s, &u1, &u2);
+            else
+                vm_cone_uv_call(c, site, pt, s, lane_samples(c, i, pointbased, samples), &u1, &u2);
             if (uniform_dist) {
                 ct = 1.0f - u1 * (1.0f - cosf(ang));                /* uniform in solid angle */
             } else {
@@ -209,19 +241,26 @@ static void hemisphere(VmCall *c, int shade, int standin)
             for (int i = 0; i < n; i++)
                 if (c->bytes[i])
                     out[0][i] += 1.0f - (tr[i] + tr[st + i] + tr[2 * st + i]) / 3.0f;
-            continue;
         }
+        if (rinv)
+            for (int i = 0; i < n; i++)
+                if (c->bytes[i] && dist[i] < 1e20f)
+                    rinv[i] = fmax_(rinv[i], 2.0f / fmax_(dist[i], 1e-6f));
+        if (!shade)
+            continue;
         for (int i = 0; i < n; i++)
             if (c->bytes[i] && dist[i] < (maxdist ? value_at(maxdist, 0, i) : 1e20f))
                 for (int k = 0; k < nc; k++)
                     out[k][i] += cip[k][i];
     }
     for (int i = 0; i < n; i++)
-        if (c->mask[i]) {
+        if (LANE_ON(i)) {
             int k = lane_samples(c, i, pointbased, samples);
             for (int q = 0; q < nc; q++)
                 out[q][i] = k ? out[q][i] / (float)k : 0.0f;
+
         }
+#undef LANE_ON
 }
 
 void vm_hit_test(VmCall *c, const VmRayBatch *rays, VmRayHits *res)

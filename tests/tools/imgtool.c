@@ -25,6 +25,9 @@
  *       sqrt(pixels) (pixels ~ independent shading points at ShadingRate 1).
  *       With --scale k the sphere takes k of the light of the rays that
  *       meet it (a partly transparent sphere): the occlusion is k r^2 h / d^3.
+ *       With --rms B the check is instead the RMS error over the image at
+ *       most B and the mean error within B / 2 (an interpolating cache,
+ *       whose pixels are not independent estimates).
  *
  *   imgtool diskarea FILE R h sw tol
  *       the area-light check: FILE is the same top view of the ground lit
@@ -225,10 +228,12 @@ static int cmd_aosphere(int argc, char **argv)
     if (argc < 5 || load(argv[0], &im) != 0)
         return verdict(0);
     double r = atof(argv[1]), h = atof(argv[2]), sw = atof(argv[3]), samples = atof(argv[4]);
-    double k = 1;
+    double k = 1, rms_bound = -1;
     for (int a = 5; a + 1 < argc; a++)
         if (!strcmp(argv[a], "--scale"))
             k = atof(argv[a + 1]);
+        else if (!strcmp(argv[a], "--rms"))
+            rms_bound = atof(argv[a + 1]);
     double sum_err = 0, sum_var = 0, worst_z = 0, sum_sq = 0;
     long n = 0, outliers = 0, bad = 0;
     for (int y = 0; y < im.h; y++)
@@ -260,6 +265,9 @@ static int cmd_aosphere(int argc, char **argv)
            "non-finite %ld\n",
            n, mean_err, 4 * sigma_mean, sqrt(sum_sq / n), sqrt(sum_var / n), worst_z, outliers, bad);
     sl_free(im.px);
+    if (rms_bound >= 0)
+        return verdict(bad == 0 && n > 0 && sqrt(sum_sq / n) <= rms_bound &&
+                       fabs(mean_err) <= rms_bound / 2);
     return verdict(bad == 0 && outliers == 0 && fabs(mean_err) <= 4 * sigma_mean);
 }
 
