@@ -1,7 +1,8 @@
 # Build of slc, the VM, rendrib, the tools and their tests.
 #
 #   make          bin/slc, bin/rendrib, bin/sltell, bin/slshade, bin/sltest, the standard
-#                 shaders, the OIIO bridge and the test tools
+#                 shaders, the OIIO bridge, the test tools and lib/libri.a (the
+#                 RenderMan C API of include/ri.h)
 #   make demo     render the examples (ao, reflocc, classic, arealight, gi, ambenv, baked, models)
 #   make test     build (OPT, default -O2) and run every test in parallel
 #                 (TEST_JOBS, default 2); last line: "N passed, M failed"
@@ -72,6 +73,10 @@ BRIDGE     = $(BUILD)/lib/liboiiobridge.so
 OSD_BRIDGE = $(BUILD)/lib/libosdbridge.so
 
 BIN_DIR    = $(if $(filter build,$(BUILD)),bin,$(BUILD)/bin)
+# The RenderMan C API as one static library: the renderer and the VM, for
+# programs that include include/ri.h (README, "The RenderMan C API").
+LIBRI      = $(if $(filter build,$(BUILD)),lib,$(BUILD)/lib)/libri.a
+LIBRI_LIBS = $(EXR_LIBS) -lmicrohttpd -lm -lpthread -ldl
 SLC        = $(BIN_DIR)/slc
 RENDRIB    = $(BIN_DIR)/rendrib
 SLTELL     = $(BIN_DIR)/sltell
@@ -88,7 +93,7 @@ SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
 .PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace bench-peers
 .SECONDARY:
-all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS)
+all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS) $(LIBRI)
 
 deps: $(DEPS_STAMP)
 $(DEPS_STAMP): tools/install-deps.sh
@@ -113,6 +118,9 @@ $(LIB_SLC): $(call obj,$(SLC_SRC))
 $(LIB_RENDER): $(call obj,$(RENDER_SRC))
 $(LIB_SLTEST): $(call obj,$(SLTEST_SRC))
 $(BUILD)/lib%.a:
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
+$(LIBRI): $(call obj,$(RENDER_SRC) $(VM_SRC) $(STDLIB_SRC) $(BASE_SRC))
 	@mkdir -p $(@D)
 	rm -f $@ && ar rcs $@ $^
 
@@ -181,7 +189,7 @@ demo: all
 
 TEST_JOBS ?= 2
 test: all $(UNIT_BINS)
-	@BUILD=$(BUILD) BIN=$(BIN_DIR) TEST_JOBS=$(TEST_JOBS) CC="$(CC)" SAN="$(SAN)" sh tests/run.sh
+	@BUILD=$(BUILD) BIN=$(BIN_DIR) TEST_JOBS=$(TEST_JOBS) CC="$(CC)" SAN="$(SAN)" LIBRI="$(LIBRI)" LIBRI_LIBS="$(LIBRI_LIBS)" sh tests/run.sh
 
 # intercept_tls_get_addr=0: gcc 12's LeakSanitizer misreads glibc 2.36's
 # dynamic TLS blocks of the dlopen'ed OpenImageIO bridge and its plugins
@@ -299,6 +307,6 @@ compat: all
 	bash tools/compat.sh $(COMPAT_ARGS) $(if $(COMPAT_OUT),-o $(COMPAT_OUT)) $(CORPUS)
 
 clean:
-	rm -rf build build-asan build-ci build-fuzz build-tsan bin
+	rm -rf build build-asan build-ci build-fuzz build-tsan bin lib
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
