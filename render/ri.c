@@ -47,6 +47,7 @@ typedef struct {
     Rib rib;                 /* the reader's state (writing: only the declarations) */
     DisplayCtx display;
     const char *call;        /* the Ri call being made, for messages */
+    const char *self;        /* the reader's name for the calls (not a file it reads) */
     int ncalls;
     int nlights, nobjects;
     int step_stack[64][2];   /* writing: the basis steps of the open blocks */
@@ -110,7 +111,7 @@ void ri_error(RtInt code, const char *fmt, ...)
 static void ri_report(void *user, const char *file, int line, int is_error, const char *message)
 {
     char full[1200];
-    if (file == ri.rib.file || !file)
+    if (file == ri.self || !file)
         snprintf(full, sizeof full, "%s: %s", ri.call ? ri.call : "RiEnd", message);
     else
         snprintf(full, sizeof full, "%s:%d: %s", file, line, message);
@@ -496,6 +497,7 @@ RtVoid RiBegin(RtToken name)
     cfg.max_errors = INT_MAX;
     cfg.world_end = ri.writing ? NULL : ri_render_world;
     rib_session_init(&ri.rib, &ri.scene, &cfg, "RiBegin", NULL);
+    ri.self = ri.rib.file;
     display_init(&ri.display, stderr);
     ri.step[0] = ri.step[1] = RI_BEZIERSTEP;
     ri.active = 1;

@@ -275,6 +275,85 @@ TEST(ri_error_abort)
     CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 1);
 }
 
+static int freed;
+static RtVoid proc_sphere(RtPointer data, RtFloat detail)
+{
+    RiSphere(*(RtFloat *)data, -1, 1, 360, RI_NULL);
+}
+static RtVoid proc_free(RtPointer data) { freed++; }
+
+/* Handles, bases, motion, procedurals and the V forms as RIB. */
+static void scene_structure(void)
+{
+    RiBasis(RiCatmullRomBasis, RI_CATMULLROMSTEP, RiBSplineBasis, RI_BSPLINESTEP);
+    RiWorldBegin();
+    RtLightHandle l = RiLightSource(RI_POINTLIGHT, RI_NULL);
+    RiIlluminate(l, 0);
+    RtObjectHandle o = RiObjectBegin();
+    RiSphere(1, -1, 1, 360, RI_NULL);
+    RiObjectEnd();
+    RiObjectInstance(o);
+    RtFloat times[2] = {0, 1};
+    RiMotionBeginV(2, times);
+    RiTranslate(1, 0, 0);
+    RiTranslate(2, 0, 0);
+    RiMotionEnd();
+    /* catmull-rom (step 1) in u over 5 periodic points: 5 patches; b-spline
+     * in v over 4 points: 1 patch, 2 varying rows */
+    RtFloat P[60], c[10];
+    for (int i = 0; i < 60; i++)
+        P[i] = (float)i;
+    for (int i = 0; i < 10; i++)
+        c[i] = (float)i;
+    RtToken tok[2] = {"P", "varying float c"};
+    RtPointer val[2] = {P, c};
+    RiPatchMeshV(RI_BICUBIC, 5, RI_PERIODIC, 4, RI_NONPERIODIC, 2, tok, val);
+    RtFloat r = 0.5f;
+    RtBound b = {-1, 1, -1, 1, -1, 1};
+    RiProcedural(&r, b, proc_sphere, proc_free);
+    RiWorldEnd();
+}
+
+TEST(ri_structure_as_rib)
+{
+    freed = 0;
+    char *text = write_rib(scene_structure);
+    CHECK(text != NULL);
+    if (!text)
+        return;
+    CHECK(strstr(text, "Basis \"catmull-rom\" 1 \"b-spline\" 1\n"));
+    CHECK(strstr(text, "  LightSource \"pointlight\" 1\n  Illuminate 1 0\n"));
+    CHECK(strstr(text, "  ObjectBegin 1\n    Sphere 1 -1 1 360\n  ObjectEnd\n  ObjectInstance 1\n"));
+    CHECK(strstr(text, "  MotionBegin [0 1]\n    Translate 1 0 0\n    Translate 2 0 0\n  MotionEnd\n"));
+    CHECK(strstr(text, "\"varying float c\" [0 1 2 3 4 5 6 7 8 9]\n"));
+    CHECK(strstr(text, "  AttributeBegin\n    Sphere 0.5 -1 1 360\n  AttributeEnd\n"));
+    CHECK(freed == 1);
+    free(text);
+}
+
+/* A file the program reads keeps its own names and lines in messages. */
+TEST(ri_read_archive_messages)
+{
+    FILE *f = fopen(tmp("arch.rib"), "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("AttributeBegin\nSphere 1\nAttributeEnd\n", f);
+    fclose(f);
+    log_reset();
+    RiErrorHandler(collect);
+    RiBegin(RI_NULL);
+    RiWorldBegin();
+    RiReadArchive((RtToken)tmp("arch.rib"), NULL, RI_NULL);
+    char want[256];
+    snprintf(want, sizeof want, "43 %s:2: 'Sphere' expects 4 numbers\n", tmp("arch.rib"));
+    CHECK_STR(logbuf, want);
+    RiErrorHandler(RiErrorIgnore);
+    RiWorldEnd();
+    RiEnd();
+    RiErrorHandler(RiErrorPrint);
+}
+
 /* The filter functions are the renderer's own weights. */
 TEST(ri_filter_functions)
 {
@@ -297,6 +376,8 @@ int main(void)
     RUN(ri_error_outside_begin);
     RUN(ri_error_abort);
     RUN(ri_filter_functions);
+    RUN(ri_structure_as_rib);
+    RUN(ri_read_archive_messages);
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
     if (system(cmd) != 0)
