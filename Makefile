@@ -3,7 +3,8 @@
 #   make          bin/slc, bin/rendrib, bin/sltell, bin/slshade, bin/sltest, the standard
 #                 shaders, the OIIO bridge, the test tools and lib/libri.a (the
 #                 RenderMan C API of include/ri.h)
-#   make demo     render the examples (ao, reflocc, classic, arealight, gi, ambenv, baked, models)
+#   make demo     render the examples (ao, reflocc, classic, arealight, gi, ambenv, baked, models,
+#                 ..., and api: examples/ao built by a C program through lib/libri.a)
 #   make test     build (OPT, default -O2) and run every test in parallel
 #                 (TEST_JOBS, default 2); last line: "N passed, M failed"
 #   make asan     the same tests under AddressSanitizer + UBSan (build-asan/, -O1)
@@ -185,6 +186,7 @@ demo: all
 	cd examples/contact && ../../$(RENDRIB) --stats contact.rib
 	cd examples/rig && ../../$(SLC) ../ambenv/sky.sl && ../../$(BIN_DIR)/slshade -g 128 64 -o Ci sky.exr sky.slo && ../../$(RENDRIB) rig.rib
 	cd examples/footage && ../../$(SLC) fire.sl && for f in "1 1.0 -1.2 0.8" "2 1.6 -1.0 1.1" "3 0.7 -0.7 0.9" "4 1.3 -0.4 1.3"; do set -- $$f; ../../$(BIN_DIR)/slshade -g 128 64 -param flame $$2 -param fireDir $$3 -param spread $$4 -o Ci fire_$$1.exr fire.slo || exit 1; done && ../../$(RENDRIB) footage.rib
+	cd examples/api && $(CC) ao.c -I../../include ../../$(LIBRI) $(LIBRI_LIBS) -o ao && ./ao
 	@echo "wrote examples/ao/ao.png, ao.exr, ao_bent.png, ao_bent.exr, examples/reflocc/reflocc.png, reflocc.exr, examples/classic/classic.png, classic.exr, examples/arealight/arealight.png, arealight.exr, examples/gi/gi.png, gi.exr, examples/ambenv/ambenv.png, ambenv.exr examples/baked/baked.png, baked.exr and examples/models/models.png, models_ao.png, models_bent.png (and .exr)"
 
 TEST_JOBS ?= 2
