@@ -111,10 +111,10 @@ static void scene_counts(void)
     RtToken tokens[4] = {"P", "uniform float f", "facevarying float g", "constant float k"};
     RtPointer parms[4] = {P, face, fv, &k};
     RiPointsPolygonsV(2, nverts, verts, 4, tokens, parms);
-    RtFloat width = 0.5f;
+    RtFloat width[2] = {0.5f, 0.25f};
     RtInt nc[1] = {4};
     RtFloat cp[12] = {0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0};
-    RiCurves(RI_CUBIC, 1, nc, RI_NONPERIODIC, RI_P, cp, "varying float width", &width, RI_NULL);
+    RiCurves(RI_CUBIC, 1, nc, RI_NONPERIODIC, RI_P, cp, "varying float width", width, RI_NULL);
     RiDeclare("myname", "uniform string");
     RtString s = "a \"quoted\" \\ name";
     RiAttribute("identifier", "myname", &s, RI_NULL);
@@ -131,7 +131,7 @@ TEST(ri_counts_parameters_by_class)
                        "\"uniform float f\" [5 6] \"facevarying float g\" [1 2 3 4 5 6] "
                        "\"constant float k\" [9]\n"));
     /* one cubic segment of the bezier basis: two varying values */
-    CHECK(strstr(text, "\"varying float width\" [0.5 "));
+    CHECK(strstr(text, "\"varying float width\" [0.5 0.25]\n"));
     CHECK(strstr(text, "  Declare \"myname\" \"uniform string\"\n"));
     CHECK(strstr(text, "  Attribute \"identifier\" \"myname\" [\"a \\\"quoted\\\" \\\\ name\"]\n"));
     free(text);
