@@ -18,6 +18,7 @@
 #include "image_int.h"
 #include "oiio_bridge.h"
 #include "../base/base.h"
+#include "frames.h"
 
 #ifndef SL_BRIDGE_PATH
 #define SL_BRIDGE_PATH "liboiiobridge.so"
@@ -253,6 +254,12 @@ static int exr_channel_rank(const char *name)
 int display_read_exr(const char *path, int *w, int *h, int *nchannels, float **pixels,
                      char *err, size_t errlen)
 {
+    return display_read_exr_info(path, NULL, w, h, nchannels, pixels, err, errlen);
+}
+
+int display_read_exr_info(const char *path, DisplayExrInfo *info, int *w, int *h,
+                          int *nchannels, float **pixels, char *err, size_t errlen)
+{
     *pixels = NULL;
     ExrErr ee = {{0}};
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
@@ -283,7 +290,8 @@ int display_read_exr(const char *path, int *w, int *h, int *nchannels, float **p
     W = dw.max.x - dw.min.x + 1;
     H = dw.max.y - dw.min.y + 1;
     nch = chl->num_channels;
-    if (W <= 0 || H <= 0 || W > 65536 || H > 65536 || nch <= 0 || nch > 64) {
+    if (W <= 0 || H <= 0 || W > 65536 || H > 65536 || nch <= 0 ||
+        nch > DISPLAY_EXR_MAX_CHANNELS) {
         snprintf(ee.msg, sizeof ee.msg, "unsupported image size %dx%d with %d channels", W, H, nch);
         goto fail;
     }
@@ -302,6 +310,24 @@ int display_read_exr(const char *path, int *w, int *h, int *nchannels, float **p
                     goto fail;
                 }
             }
+    }
+    if (info) {
+        exr_attr_box2i_t disp;
+        exr_compression_t comp;
+        if ((rv = exr_get_display_window(ctx, 0, &disp)) != EXR_ERR_SUCCESS ||
+            (rv = exr_get_compression(ctx, 0, &comp)) != EXR_ERR_SUCCESS)
+            goto fail;
+        info->x = dw.min.x;
+        info->y = dw.min.y;
+        info->full_x = disp.min.x;
+        info->full_y = disp.min.y;
+        info->full_w = disp.max.x - disp.min.x + 1;
+        info->full_h = disp.max.y - disp.min.y + 1;
+        info->compressed = comp != EXR_COMPRESSION_NONE;
+        for (int i = 0; i < nch; i++) {
+            snprintf(info->names[order[i]], sizeof info->names[0], "%s", chl->entries[i].name.str);
+            info->half[order[i]] = chl->entries[i].pixel_type == EXR_PIXEL_HALF;
+        }
     }
     npix = (size_t)W * (size_t)H;
     planes = sl_calloc(npix * (size_t)nch, sizeof(float));
@@ -594,6 +620,16 @@ static unsigned display_quantize(const DisplaySpec *spec, float v, size_t i, int
     return (unsigned)q;
 }
 
+/* The place of value i of an image w pixels wide of nch channels, cut at
+ * rect from a frame film_w wide, among the whole frame's values: a crop
+ * window's or a tile's dither is the whole frame's. */
+static size_t frame_value(size_t i, int nch, int w, const int rect[4], int film_w)
+{
+    size_t p = i / (size_t)nch;
+    size_t x = p % (size_t)w + (size_t)rect[0], y = p / (size_t)w + (size_t)rect[1];
+    return (y * (size_t)film_w + x) * (size_t)nch + i % (size_t)nch;
+}
+
 int display_mode_parts(const char *m, int *rgb, int *a, int *z)
 {
     *rgb = *a = *z = 0;
@@ -811,12 +847,12 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
             } else if (bits == 16) {
                 uint16_t *b = q;
                 for (size_t i = 0; i < nv; i++)
-                    b[i] = quant ? (uint16_t)display_quantize(spec, px[i], i, 16)
+                    b[i] = quant ? (uint16_t)display_quantize(spec, px[i], frame_value(i, nch, w, rc4, film->width), 16)
                                  : display_quantize16(px[i]);
             } else {
                 uint8_t *b = q;
                 for (size_t i = 0; i < nv; i++)
-                    b[i] = quant ? (uint8_t)display_quantize(spec, px[i], i, 8)
+                    b[i] = quant ? (uint8_t)display_quantize(spec, px[i], frame_value(i, nch, w, rc4, film->width), 8)
                                  : display_quantize8(px[i]);
             }
             if (q)
@@ -844,6 +880,16 @@ int display_write_all(DisplayCtx *d, const Options *opt, const Film *film)
     int rc = 0;
     for (int i = 0; i < opt->displays.len; i++) {
         DisplaySpec spec = opt->displays.data[i];
+        char name[4096];
+        if (frames_image_name(spec.name, opt->frame, opt->tile, opt->ntiles, name,
+                              sizeof name) < 0) {
+            display_msg(d, spec.name, "error", "the image name of frame %d is too long",
+                        opt->frame);
+            d->nerrors++;
+            rc = -1;
+            continue;
+        }
+        spec.name = name;
         options_crop_rect(opt, spec.crop);
         spec.have_crop = 1;
         spec.have_exposure = 1;

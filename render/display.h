@@ -70,6 +70,8 @@ int display_bridge_loaded(const DisplayCtx *d);
 /* Write one display / every display of the options. 0, or -1 after a
  * message "name: error: ..." (each failing display is reported). */
 int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film);
+/* display_write_all writes each image to the name its Display gives, with
+ * the frame number and the tile of the run (frames_image_name). */
 int display_write_all(DisplayCtx *d, const Options *opt, const Film *film);
 
 /* An EXR of w x h pixels, nchannels (3: R,G,B, 4: R,G,B,A) interleaved
@@ -91,6 +93,21 @@ int display_write_exr_named(const char *path, int w, int h, const int origin[4],
  * floats in *pixels (free with sl_free). 0, or -1 with "path: reason". */
 int display_read_exr(const char *path, int *w, int *h, int *nchannels, float **pixels,
                      char *err, size_t errlen);
+
+/* The same, telling also where the pixels lie and how they are stored:
+ * the data window's corner, the display window's corner and size, each
+ * channel's name and pixel type (in the order of the pixels), and whether
+ * the file is compressed (any compression but none). */
+#define DISPLAY_EXR_MAX_CHANNELS 64
+typedef struct {
+    int x, y;
+    int full_x, full_y, full_w, full_h;
+    int compressed;
+    char names[DISPLAY_EXR_MAX_CHANNELS][64];
+    int half[DISPLAY_EXR_MAX_CHANNELS];
+} DisplayExrInfo;
+int display_read_exr_info(const char *path, DisplayExrInfo *info, int *w, int *h,
+                          int *nchannels, float **pixels, char *err, size_t errlen);
 
 /* Read a PNG/TIFF (any OIIO format) through the bridge, loading it. The
  * pixels are sl_malloc'd interleaved floats. */

@@ -1,7 +1,9 @@
 /* main.c: the rendrib command line.
  *
  *   rendrib [--stats] [--progress] [-t threads] [--searchpath dir] [--runaway N]
- *           [--max-input BYTES] file.rib...
+ *           [--max-input BYTES] [--frames A-B] [--tile I/N] [--outputs] file.rib...
+ *   rendrib --merge OUT TILE...
+ *   rendrib --merge-tiles N [--remove] IMAGE...
  *
  * A file may be gzip-compressed, in RISpec's binary encoding, or "-" (the
  * standard input).
@@ -20,7 +22,14 @@
  * a runaway loop (Option "limits" "runaway", which it overrides).
  * --max-input BYTES bounds a RIB file, and the archives and program
  * outputs it reads unless its Option "limits" "inputsize" says otherwise
- * (default 1 GiB): past it the input is refused with an error. */
+ * (default 1 GiB): past it the input is refused with an error.
+ * --frames A-B renders only the frames (FrameBegin n) numbered A to B, an
+ * error naming the file's frames when some of them are not in it; --tile I/N
+ * renders tile I of N of each frame (render/frames.h); --outputs prints the
+ * frame number and name of every image the run would write, one a line,
+ * and renders nothing. --merge joins tile images into OUT, --merge-tiles the
+ * N tiles --tile wrote of each IMAGE (render/merge.h), removing them once
+ * joined under --remove. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +41,8 @@
 #include "reyes.h"
 #include "trace.h"
 #include "display.h"
+#include "frames.h"
+#include "merge.h"
 
 /* The framebuffer page of the whole run (render/webfb.h), started at the
  * first frame with a framebuffer display. */
@@ -40,6 +51,13 @@ typedef struct {
     int failed;          /* could not start: framebuffer displays are written to files */
     double wait;         /* the last frame's Option "framebuffer" "wait" */
 } Viewer;
+
+/* Which frames and which part of them the run renders. */
+typedef struct {
+    int have_range, first, last;   /* --frames */
+    int tile, ntiles;              /* --tile; 0 0: whole frames */
+    int outputs;                   /* --outputs */
+} RunFrames;
 
 /* Who watches the buckets of a frame land: the progress report, the page. */
 typedef struct {
@@ -54,6 +72,8 @@ typedef struct {
     int failed;
     int frames;
     uint64_t runaway;     /* --runaway, or 0 */
+    const RunFrames *sel; /* --frames, --tile, --outputs */
+    SL_BUF(int) seen;     /* the numbers of the file's frames */
     Viewer *viewer;
     double parse_start;   /* when parsing of this file (or the last frame) began */
     DisplayCtx display;
@@ -153,6 +173,61 @@ static WebFb *frame_viewer(Rendrib *rr, const Options *o, int width, int height)
     return v->fb;
 }
 
+/* Whether the run renders this world (--frames), its tile set (--tile)
+ * and, under --outputs, the names of its images printed instead. */
+static int frame_selected(Rendrib *rr, Scene *scene)
+{
+    const RunFrames *sel = rr->sel;
+    Options *o = &scene->opt;
+    if (sel->have_range && !(o->have_frame && o->frame >= sel->first && o->frame <= sel->last))
+        return 0;
+    if (sel->ntiles) {
+        int crop[4], tile[4];
+        o->ntiles = 0;
+        options_crop_rect(o, crop);
+        if (frames_tile_rect(crop, o->bucket_size, sel->tile, sel->ntiles, tile) < 0) {
+            fprintf(stderr, "rendrib: %s: error: --tile %d/%d: the %dx%d pixels of the frame%s "
+                    "cannot be cut into %d tiles\n", rr->file, sel->tile, sel->ntiles,
+                    crop[2] - crop[0] + 1, crop[3] - crop[1] + 1,
+                    crop[2] - crop[0] + 1 < o->xres || crop[3] - crop[1] + 1 < o->yres
+                        ? "'s crop window" : "", sel->ntiles);
+            rr->failed = 1;
+            return 0;
+        }
+        o->tile = sel->tile;
+        o->ntiles = sel->ntiles;
+    }
+    if (!sel->outputs)
+        return 1;
+    for (int i = 0; i < o->displays.len; i++) {
+        char name[4096];
+        if (frames_image_name(o->displays.data[i].name, o->frame, o->tile, o->ntiles, name,
+                              sizeof name) < 0)
+            continue;
+        if (o->have_frame)
+            printf("%d\t%s\n", o->frame, name);
+        else
+            printf("-\t%s\n", name);
+    }
+    return 0;
+}
+
+/* After a file: the frames --frames asks for that it does not have. */
+static void check_frames(Rendrib *rr)
+{
+    const RunFrames *sel = rr->sel;
+    char want[256], have[256];
+    if (!sel->have_range ||
+        frames_missing(rr->seen.data, rr->seen.len, sel->first, sel->last, want, sizeof want) == 0)
+        return;
+    frames_describe(rr->seen.data, rr->seen.len, have, sizeof have);
+    fprintf(stderr, "rendrib: %s: error: --frames %d-%d: frame%s %s %s not in the file (%s%s)\n",
+            rr->file, sel->first, sel->last, strpbrk(want, "-,") ? "s" : "", want,
+            strpbrk(want, "-,") ? "are" : "is",
+            rr->seen.len ? "its frames: " : "it has no FrameBegin", have);
+    rr->failed = 1;
+}
+
 /* Called by the RIB reader at each WorldEnd with the complete scene. */
 static void render_world(Scene *scene, void *user)
 {
@@ -160,6 +235,12 @@ static void render_world(Scene *scene, void *user)
     double t_start = now_seconds();
     double t_parse = t_start - rr->parse_start;
     rr->frames++;
+    if (scene->opt.have_frame)
+        SL_PUSH(rr->seen, scene->opt.frame);
+    if (!frame_selected(rr, scene)) {
+        rr->parse_start = now_seconds();
+        return;
+    }
     if (scene->nerrors) {
         fprintf(stderr, "rendrib: %s: not rendered because of errors\n", rr->file);
         rr->failed = 1;
@@ -264,7 +345,61 @@ static void usage(FILE *out)
                  "  --runaway N        stop a shader run after N units of work (each\n"
                  "                     instruction costs 1 + active points / 16; default 2e8)\n"
                  "  --max-input BYTES  refuse RIB input (a file, an archive, a program's\n"
-                 "                     output) larger than BYTES (default 1 GiB)\n");
+                 "                     output) larger than BYTES (default 1 GiB)\n"
+                 "  --frames A-B       render only the frames (FrameBegin n) numbered A to B\n"
+                 "  --tile I/N         render tile I of N of each frame, to NAME.tileIofN.EXT\n"
+                 "  --outputs          print the frame and name of each image, render nothing\n"
+                 "       rendrib --merge OUT TILE...         join tile images into OUT\n"
+                 "       rendrib --merge-tiles N [--remove] IMAGE...\n"
+                 "                     join the N tiles of each IMAGE (--remove: then delete them)\n");
+}
+
+/* rendrib --merge OUT TILE... and --merge-tiles N [--remove] IMAGE...: the
+ * exit status. */
+static int merge_main(int argc, char **argv)
+{
+    DisplayCtx d;
+    display_init(&d, stderr);
+    int status = 0;
+    if (strcmp(argv[1], "--merge") == 0) {
+        if (argc < 4) {
+            fprintf(stderr, "rendrib: error: '--merge' needs an output image and its tiles\n");
+            return 1;
+        }
+        status = merge_images(&d, argv[2], (const char *const *)argv + 3, argc - 3) < 0;
+    } else {
+        char *end = NULL;
+        long n = argc > 2 ? strtol(argv[2], &end, 10) : 0;
+        if (argc < 4 || !end || *end || n < 1 || n > 65536) {
+            fprintf(stderr, "rendrib: error: '--merge-tiles' needs a tile count (1 to 65536) "
+                    "and images\n");
+            return 1;
+        }
+        int remove_tiles = strcmp(argv[3], "--remove") == 0;
+        if (argc < 4 + remove_tiles) {
+            fprintf(stderr, "rendrib: error: '--merge-tiles' needs images\n");
+            return 1;
+        }
+        char **tiles = sl_calloc((size_t)n, sizeof *tiles);
+        for (int i = 3 + remove_tiles; i < argc; i++) {
+            size_t len = strlen(argv[i]) + 32;
+            for (int k = 0; k < n; k++) {
+                tiles[k] = sl_malloc(len);
+                frames_tile_name(argv[i], k + 1, (int)n, tiles[k], len);
+            }
+            int rc = merge_images(&d, argv[i], (const char *const *)tiles, (int)n);
+            if (rc < 0)
+                status = 1;
+            for (int k = 0; k < n; k++) {
+                if (rc == 0 && remove_tiles)
+                    remove(tiles[k]);
+                sl_free(tiles[k]);
+            }
+        }
+        sl_free(tiles);
+    }
+    display_close(&d);
+    return status;
 }
 
 int main(int argc, char **argv)
@@ -272,12 +407,38 @@ int main(int argc, char **argv)
     int stats = 0, progress = 0, threads = 0, nfiles = 0;
     uint64_t runaway = 0, max_input = 0;
     const char *searchpath = NULL;
+    RunFrames sel = {0};
+    char err[256];
+    if (argc > 1 && (strcmp(argv[1], "--merge") == 0 || strcmp(argv[1], "--merge-tiles") == 0))
+        return merge_main(argc, argv);
     const char **files = calloc((size_t)argc, sizeof *files);
     if (!files)
         return 1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (strcmp(a, "--stats") == 0) {
+        if (strcmp(a, "--frames") == 0 || strcmp(a, "--tile") == 0) {
+            int bad = i + 1 >= argc;
+            if (bad)
+                snprintf(err, sizeof err, "'%s' needs %s", a,
+                         a[2] == 'f' ? "a range A-B" : "a tile I/N");
+            else if (a[2] == 'f')
+                bad = frames_parse_range(argv[i + 1], &sel.first, &sel.last, err, sizeof err) < 0;
+            else
+                bad = frames_parse_tile(argv[i + 1], &sel.tile, &sel.ntiles, err, sizeof err) < 0;
+            if (bad) {
+                fprintf(stderr, "rendrib: error: %s\n", err);
+                free(files);
+                return 1;
+            }
+            sel.have_range |= a[2] == 'f';
+            i++;
+        } else if (strcmp(a, "--outputs") == 0) {
+            sel.outputs = 1;
+        } else if (strcmp(a, "--merge") == 0 || strcmp(a, "--merge-tiles") == 0) {
+            fprintf(stderr, "rendrib: error: '%s' comes first, before the images\n", a);
+            free(files);
+            return 1;
+        } else if (strcmp(a, "--stats") == 0) {
             stats = 1;
         } else if (strcmp(a, "--progress") == 0) {
             progress = 1;
@@ -337,6 +498,7 @@ int main(int argc, char **argv)
         rr.progress = progress;
         rr.viewer = &viewer;
         rr.runaway = runaway;
+        rr.sel = &sel;
         rr.parse_start = now_seconds();
         display_init(&rr.display, stderr);
 
@@ -355,8 +517,10 @@ int main(int argc, char **argv)
         if (rc == 0 && rr.frames == 0)
             fprintf(stderr, "rendrib: %s: warning: no 'WorldBegin'/'WorldEnd': nothing rendered\n",
                     files[f]);
+        check_frames(&rr);
         if (rc < 0 || rr.failed)
             status = 1;
+        SL_BUF_FREE(rr.seen);
         scene_free(&scene);
         display_close(&rr.display);
     }

@@ -3,7 +3,8 @@
 // Built as its own shared library and loaded with dlopen by the renderer
 // only when an image format other than EXR is asked for, or a shader
 // reads a texture. Each function catches everything so no C++ exception
-// crosses into C. Arranged as: image read/write, the comparison of two
+// crosses into C. Arranged as: image read/write, the tiles of a frame
+// (where an image lies, pasting tiles into one), the comparison of two
 // images (ImageBufAlgo::compare, as idiff counts), make_texture, then the
 // texture system (creation, handles, the batched lookup with the one
 // conversion of lat-long directions, file facts, the check that a
@@ -163,6 +164,88 @@ extern "C" int oiio_write_float_image(const char *path, int w, int h, const int 
         set_origin(spec, origin);
         set_compression(spec, compression);
         return write_spec(path, format, spec, TypeDesc::FLOAT, data, err, errlen);
+    } catch (const std::exception &e) {
+        set_err(err, errlen, path, e.what());
+    } catch (...) {
+        set_err(err, errlen, path, "exception in OpenImageIO");
+    }
+    return -1;
+}
+
+// ---- tiles --------------------------------------------------------------
+
+extern "C" int oiio_image_geometry(const char *path, int geom[6], int *nchannels, char *err,
+                                   size_t errlen)
+{
+    try {
+        std::unique_ptr<ImageInput> in = ImageInput::open(path);
+        if (!in) {
+            set_err(err, errlen, path, OIIO::geterror());
+            return -1;
+        }
+        const ImageSpec &spec = in->spec();
+        bool keeps_frame = std::strcmp(in->format_name(), "png") != 0;
+        geom[0] = spec.x;
+        geom[1] = spec.y;
+        geom[2] = spec.width;
+        geom[3] = spec.height;
+        geom[4] = keeps_frame ? spec.full_x + spec.full_width : 0;
+        geom[5] = keeps_frame ? spec.full_y + spec.full_height : 0;
+        *nchannels = spec.nchannels;
+        in->close();
+        return 0;
+    } catch (const std::exception &e) {
+        set_err(err, errlen, path, e.what());
+    } catch (...) {
+        set_err(err, errlen, path, "exception in OpenImageIO");
+    }
+    return -1;
+}
+
+extern "C" int oiio_merge_images(const char *path, const char *format, const char *const *tiles,
+                                 int n, const int rect[4], const int full[2], char *err,
+                                 size_t errlen)
+{
+    try {
+        ImageSpec spec;
+        std::vector<unsigned char> px;
+        size_t pixel = 0;
+        for (int i = 0; i < n; i++) {
+            std::unique_ptr<ImageInput> in = ImageInput::open(tiles[i]);
+            if (!in) {
+                set_err(err, errlen, tiles[i], OIIO::geterror());
+                return -1;
+            }
+            const ImageSpec &ts = in->spec();
+            if (i == 0) {
+                spec = ts;
+                spec.x = rect[0];
+                spec.y = rect[1];
+                spec.width = rect[2];
+                spec.height = rect[3];
+                spec.full_x = spec.full_y = 0;
+                spec.full_width = full[0];
+                spec.full_height = full[1];
+                spec.tile_width = spec.tile_height = spec.tile_depth = 0;
+                pixel = spec.pixel_bytes(true);
+                px.assign((size_t)rect[2] * (size_t)rect[3] * pixel, 0);
+            } else if (ts.format != spec.format || ts.nchannels != spec.nchannels) {
+                set_err(err, errlen, tiles[i], "its pixel type or channels differ from the first "
+                        "tile's");
+                return -1;
+            }
+            std::vector<unsigned char> tp((size_t)ts.width * (size_t)ts.height * pixel);
+            if (!in->read_image(0, 0, 0, ts.nchannels, spec.format, tp.data())) {
+                set_err(err, errlen, tiles[i], in->geterror());
+                return -1;
+            }
+            for (int y = 0; y < ts.height; y++)
+                std::memcpy(&px[((size_t)(ts.y - rect[1] + y) * (size_t)rect[2] +
+                                 (size_t)(ts.x - rect[0])) * pixel],
+                            &tp[(size_t)y * (size_t)ts.width * pixel], (size_t)ts.width * pixel);
+            in->close();
+        }
+        return write_spec(path, format, spec, spec.format, px.data(), err, errlen);
     } catch (const std::exception &e) {
         set_err(err, errlen, path, e.what());
     } catch (...) {
@@ -549,3 +632,4 @@ extern "C" int oiio_check_file(const char *path, char *err, size_t errlen)
     }
     return -1;
 }
+

@@ -56,6 +56,19 @@ int oiio_write_float_image(const char *path, int w, int h, const int *origin, in
                            const float *worldtoscreen, const char *format,
                            const char *compression, char *err, size_t errlen);
 
+/* Where an image's pixels lie: geom = x, y, width, height of the pixels,
+ * then the frame's width and height (0 0 for a format that keeps no frame
+ * size, as PNG). */
+int oiio_image_geometry(const char *path, int geom[6], int *nchannels, char *err,
+                        size_t errlen);
+/* Paste the tiles (each at its own origin, in its own pixel type) into
+ * one image of the pixels rect (x, y, width, height) of a frame of full[0] x
+ * full[1], written to path in the format of the name `format` with the
+ * first tile's pixel type and attributes. The caller has checked that the
+ * tiles cover rect. */
+int oiio_merge_images(const char *path, const char *format, const char *const *tiles, int n,
+                      const int rect[4], const int full[2], char *err, size_t errlen);
+
 /* Compare two images of one size and channel count as idiff does
  * (ImageBufAlgo::compare): a pixel fails when any channel differs by more
  * than failthresh. oiio_write_difference writes |a - b| per channel to
@@ -141,6 +154,9 @@ typedef void (*OiioFreeFn)(void *);
 typedef int (*OiioWriteFloatImageFn)(const char *, int, int, const int *, int, const float *,
                                      const char *const *, const float *, const float *,
                                      const char *, const char *, char *, size_t);
+typedef int (*OiioImageGeometryFn)(const char *, int *, int *, char *, size_t);
+typedef int (*OiioMergeImagesFn)(const char *, const char *, const char *const *, int,
+                                 const int *, const int *, char *, size_t);
 typedef int (*OiioCompareImagesFn)(const char *, const char *, double, OiioCompare *, char *,
                                    size_t);
 typedef int (*OiioWriteDifferenceFn)(const char *, const char *, const char *, char *, size_t);
@@ -159,6 +175,8 @@ typedef int (*OiioCheckFileFn)(const char *, char *, size_t);
 #define OIIO_BRIDGE_READ_IMAGE "oiio_read_image"
 #define OIIO_BRIDGE_FREE "oiio_free"
 #define OIIO_BRIDGE_WRITE_FLOAT_IMAGE "oiio_write_float_image"
+#define OIIO_BRIDGE_IMAGE_GEOMETRY "oiio_image_geometry"
+#define OIIO_BRIDGE_MERGE_IMAGES "oiio_merge_images"
 #define OIIO_BRIDGE_COMPARE_IMAGES "oiio_compare_images"
 #define OIIO_BRIDGE_WRITE_DIFFERENCE "oiio_write_difference"
 #define OIIO_BRIDGE_MAKE_TEXTURE "oiio_make_texture"

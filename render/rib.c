@@ -941,11 +941,16 @@ static void req_framebegin(Rib *r, const RibArgs *a, int variant)
         return;
     if (rib_no_more(r, a, pos) < 0)
         return;
+    if (a->len && !(fabsf(n) <= 1e9f)) {
+        rib_error(r, r->req_line, "'FrameBegin' number %g is out of range", n);
+        return;
+    }
     if (r->in_frame || r->in_world) {
         rib_error(r, r->req_line, "'FrameBegin' inside a %s", r->in_world ? "world" : "frame");
         return;
     }
     r->in_frame = 1;
+    r->last_frame = a->len ? (int)n : r->last_frame + 1;
     r->frame_opt = r->scene->opt;
     r->frame_opt.displays.data = NULL;
     r->frame_opt.displays.len = r->frame_opt.displays.cap = 0;
@@ -956,6 +961,8 @@ static void req_framebegin(Rib *r, const RibArgs *a, int variant)
     r->frame_opt.aovs.len = r->frame_opt.aovs.cap = 0;
     for (int i = 0; i < r->scene->opt.aovs.len; i++)
         SL_PUSH(r->frame_opt.aovs, r->scene->opt.aovs.data[i]);
+    r->scene->opt.have_frame = 1;
+    r->scene->opt.frame = r->last_frame;
     rib_push(r, LV_FRAME);
 }
 

@@ -147,6 +147,7 @@ typedef struct {
     int attr_shared;           /* attr is referenced elsewhere: copy before changing */
     int in_world, in_frame;
     Options frame_opt;         /* options saved at FrameBegin */
+    int last_frame;            /* the number of the latest FrameBegin (0 before any) */
     int stop;                  /* too many errors */
 
     SL_BUF(RibDecl) decls;

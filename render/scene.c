@@ -8,6 +8,7 @@
 #include <math.h>
 #include <string.h>
 #include "scene.h"
+#include "frames.h"
 #include "prim.h"
 #include "subdiv.h"
 
@@ -240,6 +241,10 @@ void options_crop_rect(const Options *o, int rect[4])
     rect[2] = crop_clamp(ceil((double)w * o->crop[1] - 1.0), w);
     rect[1] = crop_clamp(ceil((double)h * o->crop[2]), h);
     rect[3] = crop_clamp(ceil((double)h * o->crop[3] - 1.0), h);
+    int tile[4];
+    if (o->ntiles > 0 &&
+        frames_tile_rect(rect, o->bucket_size, o->tile, o->ntiles, tile) == 0)
+        memcpy(rect, tile, sizeof tile);
 }
 
 void scene_free(Scene *s)

@@ -124,6 +124,11 @@ typedef struct {
     float quantize[4];
     float crop[4];           /* CropWindow xmin xmax ymin ymax (0 1 0 1) */
     float frame_aspect;      /* FrameAspectRatio; 0: xres * pixel_aspect / yres */
+    int have_frame, frame;   /* inside FrameBegin: its number (the previous frame's plus 1
+                                when it gives none), a Display name's %d (frames.h) */
+    int tile, ntiles;        /* set by rendrib --tile I/N: only tile I of N of the crop
+                                window is rendered and written, to NAME.tileIofN.EXT
+                                (frames.h); 0 0: the whole */
     Mat4 world_to_camera;    /* the transform current at WorldBegin */
     const VmInstance *imager; /* Imager "name" params, or NULL */
 } Options;
@@ -330,6 +335,9 @@ typedef struct {
 void scene_init(Scene *s);
 /* The raster pixels CropWindow selects (RISpec's rounding): x0 y0 x1 y1,
  * inclusive, inside the xres x yres image. */
+/* The pixels rendered and written (inclusive): the CropWindow's, or under
+ * --tile the tile's of them (frames_tile_rect; all of them when there
+ * cannot be so many tiles, which rendrib refuses first). */
 void options_crop_rect(const Options *o, int rect[4]);
 void scene_free(Scene *s);
 /* The sample points of every area light on its primitives (render/scene.c,
