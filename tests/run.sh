@@ -1,6 +1,7 @@
 #!/bin/sh
 # Runs every test, TEST_JOBS (default 2) at a time, and prints one summary
-# line: "N passed, M failed".
+# line: "N passed, M failed", with ", K skipped" when a script skipped checks
+# it cannot make on this machine ("SKIP name: why" lines, listed before it).
 #
 # A test program ($BUILD/tests/test_*) prints "PASS name" / "FAIL name"
 # lines; a program that exits non-zero without printing a FAIL line counts
@@ -49,7 +50,7 @@ while read -r name cmd; do
     out="$dir/out/$name.out"
     [ -f "$out" ] || : >"$out"
     rc=$(cat "$dir/out/$name.rc" 2>/dev/null || echo "not run")
-    grep -E '^(PASS|FAIL) ' "$out" >>"$dir/all"
+    grep -E '^(PASS|FAIL|SKIP) ' "$out" >>"$dir/all"
     grep -E '^FAIL |^  ' "$out" | sed "s|^|[$name] |"
     if [ "$rc" != 0 ] && ! grep -q '^FAIL ' "$out"; then
         echo "FAIL $name (exit $rc)" >>"$dir/all"
@@ -57,7 +58,7 @@ while read -r name cmd; do
     fi
     case "$name" in *.sh)
         want=$(sed -n 's/^CHECKS //p' "$out" | tail -n 1)
-        got=$(grep -cE '^(PASS|FAIL) ' "$out")
+        got=$(grep -cE '^(PASS|FAIL|SKIP) ' "$out")
         if [ -z "$want" ]; then
             echo "FAIL $name (no expect_checks)" >>"$dir/all"
             echo "[$name] states no number of checks (expect_checks N in tests/scripts/lib.inc)"
@@ -69,5 +70,7 @@ while read -r name cmd; do
 done <"$dir/jobs"
 pass=$(grep -c '^PASS ' "$dir/all")
 fail=$(grep -c '^FAIL ' "$dir/all")
-echo "$pass passed, $fail failed"
+skip=$(grep -c '^SKIP ' "$dir/all")
+grep '^SKIP ' "$dir/all"
+echo "$pass passed, $fail failed$([ "$skip" -gt 0 ] && echo ", $skip skipped")"
 [ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]

@@ -3,6 +3,14 @@
 # As root it runs apt-get; as a plain user it prints the line to run.
 # `install-deps.sh clang`: clang (with libFuzzer and the sanitizers'
 # runtimes), for make fuzz.
+# Slurm and munge run the one-node cluster of tests/scripts/slurm.sh.
+if [ "$1" != clang ] && [ "$(id -u)" = 0 ] && ! { command -v sbatch >/dev/null 2>&1 &&
+   [ -x /usr/sbin/slurmd ] && [ -x /usr/sbin/munged ]; }; then
+    echo "installing slurm-wlm munge"
+    DEBIAN_FRONTEND=noninteractive apt-get update -qq &&
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge >/dev/null ||
+        echo "warning: apt-get install slurm-wlm munge failed: tests/scripts/slurm.sh will skip" >&2
+fi
 if [ "$1" = clang ]; then
     command -v clang >/dev/null 2>&1 && exit 0
     PKGS=clang

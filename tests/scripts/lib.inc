@@ -12,6 +12,8 @@ trap 'rm -rf "$TMP"' EXIT
 expect_checks() { echo "CHECKS $1"; }
 pass() { echo "PASS $1"; }
 fail() { echo "FAIL $1"; shift; for l in "$@"; do echo "  $l"; done; }
+# skip NAME WHY: a check this machine cannot make (counted as skipped)
+skip() { echo "SKIP $1: $2"; }
 # render SCENE [ARGS...]: render a scene of tests/scenes in $TMP; stderr in $TMP/err
 render() {
     scene=$1; shift
