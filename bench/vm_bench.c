@@ -5,7 +5,8 @@
  * its arithmetic over the same SoA arrays (compiled with the same flags).
  * Both run on the same seeded grid; their Ci must agree (the largest
  * difference is printed), and each timing is the best of several runs of
- * at least 50 ms, so the ratio is stable on a shared machine.
+ * at least 4 ms of the thread's CPU time, the two sides in turn, so the
+ * ratio is stable on a shared machine.
  *
  *   dynrange    Listing 5.1's dynamic-range expansion of an environment
  *               colour (here Cs stands in for the environment lookup)
@@ -21,7 +22,8 @@
  *               lights into one loop
  *
  * The last line reads "vm/native worst ratio at 256: R"; `vm_bench NAME`
- * runs one case. */
+ * runs one case, `vm_bench NAME POINTS` one size of it, and `vm_bench NAME
+ * POINTS vm` (or `native`) times only that side, for a profiler. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -360,26 +362,55 @@ static void grid_free(Grid *g)
     vm_free(g->ci);
 }
 
-/* Best seconds per run of fn over several repetitions of >= 50 ms each,
- * reading the clock once per 16 runs (on 16-point grids a clock read costs
- * as much as a tenth of the native run). */
-typedef void (*RunFn)(void *ctx);
-static double best_time(RunFn fn, void *ctx)
+/* Seconds of CPU time this thread has used: on a machine shared with other
+ * work a wall clock also counts the time the thread waits for a CPU. */
+static double cpu_now(void)
 {
-    double best = 1e30;
-    for (int rep = 0; rep < 5; rep++) {
-        int iters = 0;
-        double t0 = now(), t;
-        do {
-            for (int k = 0; k < 16; k++)   /* the clock read outside the runs */
-                fn(ctx);
-            iters += 16;
-            t = now() - t0;
-        } while (t < 0.05);
-        if (t / iters < best)
-            best = t / iters;
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Seconds per run of fn: a repetition of >= 4 ms of CPU time, the clock
+ * read once per batch of >= 0.5 ms of runs (a read of the thread's clock is
+ * a system call, as long as a whole native run on a 16-point grid). */
+typedef void (*RunFn)(void *ctx);
+static double rep_time(RunFn fn, void *ctx)
+{
+    double t0 = cpu_now();
+    for (int k = 0; k < 16; k++)
+        fn(ctx);
+    double once = (cpu_now() - t0) / 16;
+    long batch = once > 0 ? (long)(5e-4 / once) + 1 : 1000, iters = 0;
+    double t;
+    t0 = cpu_now();
+    do {
+        for (long k = 0; k < batch; k++)
+            fn(ctx);
+        iters += batch;
+        t = cpu_now() - t0;
+    } while (t < 0.004);
+    return t / (double)iters;
+}
+
+/* The best per-run times of a and b over REPS repetitions of each, taken
+ * in turn (a, b, a, b, ...) so that a change of load or clock speed
+ * during the measurement falls on both sides alike. side: 1 times only a,
+ * 2 only b, 0 both. */
+#define REPS 25
+static void best_times(RunFn a, RunFn b, void *ctx, int side, double *ta, double *tb)
+{
+    *ta = *tb = 1e30;
+    for (int rep = 0; rep < REPS; rep++) {
+        if (side != 2) {
+            double t = rep_time(a, ctx);
+            *ta = t < *ta ? t : *ta;
+        }
+        if (side != 1) {
+            double t = rep_time(b, ctx);
+            *tb = t < *tb ? t : *tb;
+        }
     }
-    return best;
 }
 
 typedef struct {
@@ -430,6 +461,7 @@ int main(int argc, char **argv)
     const char *srcs[] = {src_dynrange, src_marble, src_bentdecode, src_plastic};
     VmServices svc = {.diag = host_diag, .space = host_space};
     double worst256 = 0;
+    int side = argc > 3 ? (!strcmp(argv[3], "vm") ? 1 : !strcmp(argv[3], "native") ? 2 : 0) : 0;
     printf("%-11s %6s %12s %12s %7s %10s\n", "shader", "points", "vm ns/pt", "native ns/pt",
            "ratio", "max |diff|");
     for (size_t ci = 0; ci < sizeof cases / sizeof *cases; ci++) {
@@ -476,8 +508,12 @@ int main(int argc, char **argv)
             x.vg.nv = 1;
             x.vg.seed = 7;
             memcpy(x.vg.g, g.g, sizeof g.g);
-            double tv = best_time(run_vm, &x);
-            double tn = best_time(run_native, &x);
+            double tv, tn;
+            best_times(run_vm, run_native, &x, side, &tv, &tn);
+            if (side) {
+                run_vm(&x);     /* both results, for the check below */
+                run_native(&x);
+            }
             float diff = 0;
             const float *vci = g.g[GL_Ci];
             for (int c = 0; c < 3; c++)
