@@ -40,6 +40,7 @@ struct VmLights {
     int n, cap_defs;
     int cap;                    /* floats per slab in every slot */
     float *Ps, *Ns, *P, *E, *I, *N; /* 3 * cap floats each, shared by all slots */
+    float *zero;                /* 3 * cap floats of 0: the N of a grid without one */
     const char **category;      /* per light: its __category, "" for none */
     VmGrid grid;                /* the grid evaluate runs a light on (its other globals NULL) */
     unsigned char *skip;        /* per light: VM_LIGHT_NONDIFFUSE | VM_LIGHT_NONSPECULAR */
@@ -76,7 +77,8 @@ static void free_slabs(VmLights *l)
     vm_free(l->E);
     vm_free(l->I);
     vm_free(l->N);
-    l->Ps = l->Ns = l->P = l->E = l->I = l->N = NULL;
+    vm_free(l->zero);
+    l->Ps = l->Ns = l->P = l->E = l->I = l->N = l->zero = NULL;
     l->cap = 0;
 }
 
@@ -221,6 +223,7 @@ static void ensure_cap(VmLights *l, int stride)
     l->E = vm_alloc_floats(f);
     l->I = vm_alloc_floats(f);
     l->N = vm_alloc_floats(f);
+    l->zero = vm_alloc_floats(f);
     l->cap = stride;
 }
 
@@ -254,16 +257,34 @@ static int category_matches(const char *have, const char *want)
 }
 
 /* Ns: the request's normal where it gives one that is not (0,0,0), else
- * the surface's N, else 0. */
+ * the surface's N, else 0; a blend per lane over restrict, aligned slabs,
+ * so that it vectorises. */
+static void normals_from(const float *restrict ax_, const float *restrict ay_,
+                         const float *restrict az_, const float *restrict bx_,
+                         const float *restrict by_, const float *restrict bz_,
+                         float *restrict dx_, float *restrict dy_, float *restrict dz_, int n)
+{
+    const float *ax = VM_ALIGNED(ax_), *ay = VM_ALIGNED(ay_), *az = VM_ALIGNED(az_);
+    const float *bx = VM_ALIGNED(bx_), *by = VM_ALIGNED(by_), *bz = VM_ALIGNED(bz_);
+    float *dx = VM_ALIGNED(dx_), *dy = VM_ALIGNED(dy_), *dz = VM_ALIGNED(dz_);
+    VM_FOR(j, n, {
+        int32_t own = vm_lane(ax[j] != 0.0f) | vm_lane(ay[j] != 0.0f) | vm_lane(az[j] != 0.0f);
+        dx[j] = vm_blend(bx[j], ax[j], own);
+        dy[j] = vm_blend(by[j], ay[j], own);
+        dz[j] = vm_blend(bz[j], az[j], own);
+    });
+}
+
 static void normals_lit(VmLights *l, const VmGrid *sg, const float *const nrm[3])
 {
-    int st = sg->stride, n = sg->n;
-    const float *sn = sg->g[GL_N];
-    for (int j = 0; j < n; j++) {
-        int own = nrm && (nrm[0][j] != 0.0f || nrm[1][j] != 0.0f || nrm[2][j] != 0.0f);
-        for (int k = 0; k < 3; k++)
-            l->Ns[(size_t)k * st + j] = own ? nrm[k][j] : sn ? sn[(size_t)k * st + j] : 0.0f;
-    }
+    size_t st = (size_t)sg->stride;
+    int n = sg->n;
+    const float *sn = sg->g[GL_N] ? sg->g[GL_N] : l->zero;
+    if (nrm)
+        normals_from(nrm[0], nrm[1], nrm[2], sn, sn + st, sn + 2 * st, l->Ns, l->Ns + st,
+                     l->Ns + 2 * st, n);
+    else
+        memcpy(l->Ns, sn, 3 * st * sizeof(float));
 }
 
 /* The unit vector from each point to the light, -L / |L| (0 where L is
@@ -285,16 +306,40 @@ static void toward_light(const float *restrict lx_, const float *restrict ly_,
 /* The light's E and I = Ps - E: the surface grid's E (the eye, a point of
  * an orthographic camera's image plane, the origin of the ray that found a
  * hit), or P - I where the grid has I and P but no E, else the origin. */
+static void sub_lanes(const float *restrict a_, const float *restrict b_, float *restrict d_, int n)
+{
+    const float *a = VM_ALIGNED(a_), *b = VM_ALIGNED(b_);
+    float *d = VM_ALIGNED(d_);
+    VM_FOR(j, n, d[j] = a[j] - b[j]);
+}
+
 static void eye(VmLights *l, const VmGrid *sg)
 {
     int st = sg->stride, n = sg->n;
     const float *E = sg->g[GL_E], *I = sg->g[GL_I], *P = sg->g[GL_P];
-    for (size_t k = 0; k < 3; k++)
-        for (int j = 0; j < n; j++) {
-            size_t o = k * (size_t)st + (size_t)j;
-            l->E[o] = E ? E[o] : I && P ? P[o] - I[o] : 0.0f;
-            l->I[o] = l->Ps[o] - l->E[o];
-        }
+    for (size_t k = 0; k < 3; k++) {
+        size_t o = k * (size_t)st;
+        if (E)
+            memcpy(l->E + o, E + o, (size_t)n * sizeof(float));
+        else if (I && P)
+            sub_lanes(P + o, I + o, l->E + o, n);
+        else
+            memset(l->E + o, 0, (size_t)n * sizeof(float));
+        sub_lanes(l->Ps + o, l->E + o, l->I + o, n);
+    }
+}
+
+static void fill_lanes(float *restrict d_, float v, int n)
+{
+    float *d = VM_ALIGNED(d_);
+    VM_FOR(j, n, d[j] = v);
+}
+
+/* 1 where a light reaches the point, else 0, as floats for vector loops. */
+static void lit_floats(const unsigned char *restrict lit, float *restrict f_, int n)
+{
+    float *f = VM_ALIGNED(f_);
+    VM_FOR(j, n, f[j] = lit[j] ? 1.0f : 0.0f);
 }
 
 static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
@@ -311,10 +356,10 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
         memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
         float o = d->sample ? d->sample_P[k] : d->shader_to_current[3][k];
         float nk = d->sample ? d->sample_N[k] : d->current_to_shader[k][2];
-        for (int j = 0; wantP && j < n; j++)
-            l->P[(size_t)k * st + j] = o;
-        for (int j = 0; wantN && j < n; j++)
-            l->N[(size_t)k * st + j] = nk;
+        if (wantP)
+            fill_lanes(l->P + (size_t)k * st, o, n);
+        if (wantN)
+            fill_lanes(l->N + (size_t)k * st, nk, n);
     }
     eye(l, sg);
     memset(s->L, 0, 3 * (size_t)st * sizeof(float));
@@ -352,8 +397,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
             s->Cl[j] *= d->weight, s->Ol[j] *= d->weight;
     /* the direction to the light, which diffuse, specular and phong share */
     toward_light(s->L, s->L + st, s->L + 2 * (size_t)st, s->Ln, s->Ln + st, s->Ln + 2 * (size_t)st, n);
-    for (int j = 0; j < n; j++)
-        s->litf[j] = s->lit[j] ? 1.0f : 0.0f;
+    lit_floats(s->lit, s->litf, n);
     return rc;
 }
 
