@@ -47,11 +47,13 @@ enum {
 };
 static SlSignature row_sigs[VM_ROWS];
 static pthread_once_t row_sigs_once = PTHREAD_ONCE_INIT;
+static int row_sigs_ready;    /* set (release) once row_sigs is filled */
 
 static void parse_row_sigs(void)
 {
     for (int r = 0; r < VM_ROWS; r++)
         sl_builtin_signature(r, &row_sigs[r]);
+    __atomic_store_n(&row_sigs_ready, 1, __ATOMIC_RELEASE);
 }
 
 int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, uint32_t u0)
@@ -59,15 +61,16 @@ int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, 
     float *o[8];
     const float *in[16];
     int no = 0, ni = 0;
-    pthread_once(&row_sigs_once, parse_row_sigs);
-    const SlSignature sig = row_sigs[c->row];
+    if (!__atomic_load_n(&row_sigs_ready, __ATOMIC_ACQUIRE))
+        pthread_once(&row_sigs_once, parse_row_sigs);
+    const SlSignature *sig = &row_sigs[c->row];
     for (int k = 0; k < c->res.ncomp && no < 8; k++)
         o[no++] = CMP(c->res, k);
-    for (int a = 0; a < c->nargs && a < sig.nargs; a++)
+    for (int a = 0; a < c->nargs && a < sig->nargs; a++)
         for (int k = 0; k < c->args[a].ncomp; k++) {
-            if (sig.is_output[a] && no < 8)
+            if (sig->is_output[a] && no < 8)
                 o[no++] = CMP(c->args[a], k);
-            else if (!sig.is_output[a] && ni < 16)
+            else if (!sig->is_output[a] && ni < 16)
                 in[ni++] = CMP(c->args[a], k);
         }
     for (int k = no; k < 8; k++)

@@ -108,14 +108,16 @@ void k_illuminance(VmCall *c)
 
 /* Mark the lanes a light reaches: 1 from an illuminate position, 2 along
  * a solar direction (shadow("raytrace") tells them apart). */
+static void mark_lanes(unsigned char *restrict lit, const float *restrict res,
+                       const int32_t *restrict m, unsigned char how, int n)
+{
+    VM_FOR(i, n, lit[i] = (m[i] != 0) & (res[i] != 0.0f) ? how : lit[i]);
+}
+
 static void mark_lit(VmCall *c, const float *res, unsigned char how)
 {
-    unsigned char *lit = c->grid->lit;
-    if (!lit)
-        return;
-    for (int i = 0; i < c->n; i++)
-        if (c->mask[i] && res[i] != 0.0f)
-            lit[i] = how;
+    if (c->grid->lit)
+        mark_lanes(c->grid->lit, res, c->mask, how, c->n);
 }
 
 /* cos(angle) when every lane has the same angle (the usual uniform one),
@@ -307,12 +309,21 @@ __attribute__((noinline)) static void phong_lanes(BASE_PARAMS)
 
 static const BaseFn base_lanes[] = {diffuse_lanes, specular_lanes, phong_lanes};
 
-/* d += Cl * w where w > 0. */
-__attribute__((noinline)) static void accumulate_lanes(float *restrict d_, const float *restrict cl_, const float *restrict w_, int n)
+/* d += Cl * w where w > 0, for the three components at once. */
+__attribute__((noinline)) static void
+accumulate_lanes(float *restrict d0_, float *restrict d1_, float *restrict d2_,
+                 const float *restrict c0_, const float *restrict c1_, const float *restrict c2_,
+                 const float *restrict w_, int n)
 {
-    float *d = VM_ALIGNED(d_);
-    const float *cl = VM_ALIGNED(cl_), *w = VM_ALIGNED(w_);
-    VM_FOR(i, n, { d[i] += vm_blend(0.0f, cl[i] * w[i], vm_lane(w[i] > 0.0f)); });
+    float *d0 = VM_ALIGNED(d0_), *d1 = VM_ALIGNED(d1_), *d2 = VM_ALIGNED(d2_);
+    const float *c0 = VM_ALIGNED(c0_), *c1 = VM_ALIGNED(c1_), *c2 = VM_ALIGNED(c2_);
+    const float *w = VM_ALIGNED(w_);
+    VM_FOR(i, n, {
+        int32_t on = vm_lane(w[i] > 0.0f);
+        d0[i] += vm_blend(0.0f, c0[i] * w[i], on);
+        d1[i] += vm_blend(0.0f, c1[i] * w[i], on);
+        d2[i] += vm_blend(0.0f, c2[i] * w[i], on);
+    });
 }
 
 /* The lit-light sums of diffuse, specular and phong: N and V normalized
@@ -369,8 +380,7 @@ static void light_sum(VmCall *c, int model)
                 w[i] = isfinite(p) ? p : 0.0f;
             }
         }
-        for (int k = 0; k < 3; k++)
-            accumulate_lanes(r[k], lr.Cl[k], w, n);
+        accumulate_lanes(r[0], r[1], r[2], lr.Cl[0], lr.Cl[1], lr.Cl[2], w, n);
     }
 }
 

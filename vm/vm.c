@@ -60,6 +60,18 @@ void vm_free(void *p)
 
 /* ---- shaders ---------------------------------------------------------- */
 
+/* A call site's facts that depend only on the code: the builtin's row and
+ * kernel, whether the call runs over the grid (wide: a varying result or
+ * argument, a void call that is not pure, an always-varying builtin),
+ * whether it is given strings that vary per point (split) and then once
+ * per point (per_point), whether it traces rays, and whether any string
+ * goes in or out (strs). */
+typedef struct {
+    VmKernel kernel;
+    int row;
+    unsigned char wide, split, per_point, trace, strs;
+} VmSite;
+
 struct VmShader {
     SloShader *slo;
     VmKernel *kernels;        /* per import */
@@ -74,9 +86,12 @@ struct VmShader {
                                * identity random() seeds from: it survives any
                                * change of code layout that keeps those calls
                                * in order, so images stay put across compilers */
+    VmSite *sites;            /* per call site: what its call does that the code fixes */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
     uint32_t max_args;        /* arguments of the call that passes most */
     /* what every run binds the same way, worked out once: */
+    uint32_t *vlocal, nvlocal;/* varying registers in the run's block */
+    uint32_t *ulocal, nulocal;/* uniform registers (each in the block) */
     uint32_t *vglob, nvglob;  /* varying registers bound to a global's slab */
     uint32_t *uglob, nuglob;  /* uniform registers bound to a global, no constant */
     uint32_t *vconst, nvconst;/* varying registers holding a constant */
@@ -107,6 +122,8 @@ static int default_is_constant(const VmShader *s, const SloParam *p)
 static void layout_images(VmShader *s)
 {
     const SloShader *v = s->slo;
+    s->vlocal = sl_calloc(v->nregs + 1, sizeof *s->vlocal);
+    s->ulocal = sl_calloc(v->nregs + 1, sizeof *s->ulocal);
     s->vglob = sl_calloc(v->nregs + 1, sizeof *s->vglob);
     s->uglob = sl_calloc(v->nregs + 1, sizeof *s->uglob);
     s->vconst = sl_calloc(v->nregs + 1, sizeof *s->vconst);
@@ -120,6 +137,10 @@ static void layout_images(VmShader *s)
             s->vglob[s->nvglob++] = g;
             continue;
         }
+        if (s->varying[g])
+            s->vlocal[s->nvlocal++] = g;
+        else
+            s->ulocal[s->nulocal++] = g;
         if (s->floats[g] == 0 && s->varying[g])
             s->vstrs[s->nvstrs++] = g;
         if (reg->global >= 0 && !reg->has_const)
@@ -141,6 +162,27 @@ static void layout_images(VmShader *s)
         memcpy(s->uimage + s->offset[p->reg], src->cval, s->floats[p->reg] * sizeof(float));
         s->pfolded[i] = 1;
     }
+}
+
+static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs)
+{
+    uint32_t res = o[1];
+    int row = s->slo->import_rows[o[0]];
+    unsigned flags = sl_builtins[row].flags;
+    int res_str = res != VM_NO_REG && s->floats[res] == 0;
+    cs->kernel = s->kernels[o[0]];
+    cs->row = row;
+    cs->wide = (res == VM_NO_REG ? !(flags & BF_PURE) : s->varying[res]) || (flags & BF_VARYING);
+    cs->split = res_str && s->varying[res];
+    cs->strs = res_str;
+    for (int i = 0; i < nargs; i++) {
+        uint32_t g = o[2 + i];
+        cs->wide |= s->varying[g];
+        cs->strs |= s->floats[g] == 0;
+        cs->split |= s->floats[g] == 0 && s->varying[g];
+    }
+    cs->per_point = (flags & BF_PRINT) || res_str;
+    cs->trace = (flags & BF_TRACE) != 0;
 }
 
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
@@ -183,15 +225,18 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
     layout_images(s);
     s->site = sl_calloc(v->ncode, sizeof *s->site);
     s->stream = sl_calloc(v->ncode, sizeof *s->stream);
+    s->sites = sl_calloc(v->ncode / 3 + 1, sizeof *s->sites);   /* a call is >= 3 words */
     uint32_t nstreams = 0;
     s->bcast_comps = 6;
     for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
         if (VM_INSN_OP(v->code[pc]) != OP_CALL)
             continue;
+        VmSite *cs = &s->sites[s->nsites];
         s->site[pc] = s->nsites++;
         if (VM_INSN_N(v->code[pc]) - 2 > s->max_args)
             s->max_args = VM_INSN_N(v->code[pc]) - 2;
         int row = v->import_rows[v->code[pc + 1]];
+        site_facts(s, cs, v->code + pc + 1, (int)VM_INSN_N(v->code[pc]) - 2);
         if (sl_builtins[row].flags & (BF_VARYING | BF_RANDOM))
             s->stream[pc] = nstreams++;
         uint32_t comps = 0;
@@ -225,6 +270,9 @@ void vm_shader_free(VmShader *s)
     sl_free(s->offset);
     sl_free(s->site);
     sl_free(s->stream);
+    sl_free(s->sites);
+    sl_free(s->vlocal);
+    sl_free(s->ulocal);
     sl_free(s->vglob);
     sl_free(s->uglob);
     sl_free(s->vconst);
@@ -475,6 +523,8 @@ struct VmExec {
     const char ***run_rsv;
     int run_stride;
     SlArena arena;            /* per grid, reset by vm_run */
+    float *block;             /* a run's registers, scratch and register tables */
+    size_t block_cap;         /* floats in block; it grows with the largest run */
     VmStats stats;
     uint64_t limit;
     const char *limit_hint;   /* how the host raises the limit, for the error */
@@ -496,6 +546,7 @@ void vm_exec_free(VmExec *e)
     if (!e)
         return;
     sl_arena_free(&e->arena);
+    vm_free(e->block);
     SL_BUF_FREE(e->text);
     sl_free(e);
 }
@@ -573,19 +624,10 @@ static const char *lane_str(const Run *r, uint32_t g, int i)
     return s ? s : "";
 }
 
-static void count_active(Run *r)
-{
-    int c = 0;
-    const int32_t *m = r->exec;
-    VM_FOR(i, r->n, c += m[i] & 1);
-    r->active = c;
-    r->all_on = c == r->n;
-}
-
 static void exec_all_on(Run *r)
 {
-    for (int i = 0; i < r->n; i++)
-        r->exec[i] = -1;
+    int32_t *restrict m = r->exec;
+    VM_FOR(i, r->n, m[i] = -1);
     r->active = r->n;
     r->all_on = 1;
 }
@@ -803,9 +845,31 @@ static float *vview(const Run *r, uint32_t g, float *dst)
         }                                                                                \
     } while (0)
 
+/* dot over varying triples at b and c (component stride st) into d, under
+ * the mask m or with every lane on (m NULL): restrict, aligned slabs, so
+ * that it vectorises (d, a float register, is never a part of b or c). */
+static void dot_lanes(float *restrict d_, const float *restrict b_, const float *restrict c_,
+                      const int32_t *restrict m_, int st, int n)
+{
+    float *d = VM_ALIGNED(d_);
+    const float *bx = VM_ALIGNED(b_), *by = VM_ALIGNED(b_ + st), *bz = VM_ALIGNED(b_ + 2 * st);
+    const float *cx = VM_ALIGNED(c_), *cy = VM_ALIGNED(c_ + st), *cz = VM_ALIGNED(c_ + 2 * st);
+    if (!m_) {
+        VM_FOR(i, n, d[i] = bx[i] * cx[i] + by[i] * cy[i] + bz[i] * cz[i]);
+        return;
+    }
+    const int32_t *m = VM_ALIGNED(m_);
+    VM_FOR(i, n, d[i] = vm_blend(d[i], bx[i] * cx[i] + by[i] * cy[i] + bz[i] * cz[i], m[i]));
+}
+
 static void op_dot(Run *r, const uint32_t *o)
 {
     float *d = r->rp[o[0]];
+    if (r->sh->varying[o[0]]) {
+        const float *bv = vview(r, o[1], r->bcast), *cv = vview(r, o[2], r->bcast + 3 * r->stride);
+        dot_lanes(d, bv, cv, r->all_on ? NULL : r->exec, r->stride, r->n);
+        return;
+    }
     const float *b = r->rp[o[1]], *c = r->rp[o[2]];
     TRIPLE_LANES(r, {
         float v = b[i] * c[i] + b[bst + i] * c[cst + i] + b[2 * bst + i] * c[2 * cst + i];
@@ -893,17 +957,15 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
 static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 {
     const VmShader *sh = r->sh;
+    uint32_t site = sh->site[pc];
+    const VmSite *cs = &sh->sites[site];
     uint32_t res = o[1];
     int nargs = nops - 2;
-    int row = r->slo->import_rows[o[0]];
-    int wide = (res == VM_NO_REG ? !(sl_builtins[row].flags & BF_PURE) : sh->varying[res]) ||
-               (sl_builtins[row].flags & BF_VARYING);
-    for (int i = 0; i < nargs; i++)
-        wide |= sh->varying[o[2 + i]];
+    int wide = cs->wide;
     if (wide && r->active == 0)
         return;
     /* a traced ray costs the runaway budget about what 16 lane-instructions do */
-    if (sl_builtins[row].flags & BF_TRACE)
+    if (cs->trace)
         r->work += 16u * (unsigned)r->active;
     VmSlab *args = r->args;
     float *bc = r->bcast;
@@ -929,7 +991,6 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
             a->varying = 0;
         }
     }
-    uint32_t site = sh->site[pc];
     VmCall c;                 /* every field assigned: no block clear per call */
     c.n = wide ? r->n : 1;
     c.stride = wide ? r->stride : 1;
@@ -937,7 +998,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
     c.all_on = wide ? r->all_on : 1;
     c.args = args;
     c.nargs = nargs;
-    c.row = row;
+    c.row = cs->row;
     c.pc = pc;
     c.stream = sh->stream[pc];
     c.count = r->site_count[site]++;
@@ -965,17 +1026,13 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
         c.res.varying = 0;
         c.res.ncomp = 0;
     }
-    int vstr = res != VM_NO_REG && sh->floats[res] == 0 && sh->varying[res];
-    for (int i = 0; i < nargs && !vstr; i++)
-        vstr = args[i].ncomp == 0 && sh->varying[o[2 + i]];
-    if (vstr) {
-        split_call(r, &c, o, nargs, res,
-                   (sl_builtins[row].flags & BF_PRINT) ||
-                       (res != VM_NO_REG && sh->floats[res] == 0),
-                   sh->kernels[o[0]]);
+    if (cs->split) {
+        split_call(r, &c, o, nargs, res, cs->per_point, cs->kernel);
         return;
     }
-    sh->kernels[o[0]](&c);
+    cs->kernel(&c);
+    if (!cs->strs)
+        return;
     if (res != VM_NO_REG && sh->floats[res] == 0)
         r->rs[res] = c.res.s;
     /* a kernel sets an output string argument by pointing its slab at it */
@@ -1008,6 +1065,21 @@ static int runaway(Run *r, uint32_t pc)
     return -1;
 }
 
+/* An op on varying triples (whose three slabs lie back to back, vm.h) as
+ * one pass over 3n lanes: when every lane is on and the grid has no
+ * padding lanes between the slabs. */
+#define WHOLE_TRIPLES(varying) ((varying) && r->all_on && r->n == r->stride)
+
+/* A mask op: the new mask lane by lane, counted in the same pass. */
+#define MASK_OP(...)                                                          \
+    do {                                                                      \
+        int32_t *restrict m = r->exec;                                        \
+        int c_ = 0;                                                           \
+        VM_FOR(i, r->n, __VA_ARGS__; c_ += m[i] & 1);                         \
+        r->active = c_;                                                       \
+        r->all_on = c_ == r->n;                                               \
+    } while (0)
+
 /* Runs from pc until `stop` is reached or an `end` executes. */
 static int run_code(Run *r, uint32_t pc, uint32_t stop)
 {
@@ -1018,13 +1090,17 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
 #define RP(k) rp[o[k]]
 #define RV(k) vary[o[k]]
 #define RC(k, c) comp(r, o[k], c)
+    uint64_t insns = r->insns, work = r->work;   /* kept in registers, stored on the way out */
     for (;;) {
         if (pc == stop)
-            return 0;
-        if (r->work >= limit)
+            break;
+        if (work >= limit) {
+            r->insns = insns;
+            r->work = work;
             return runaway(r, pc);
-        r->insns++;
-        r->work += 1u + ((unsigned)r->active >> 4);
+        }
+        insns++;
+        work += 1u + ((unsigned)r->active >> 4);
         uint32_t w = code[pc];
         const uint32_t *o = code + pc + 1;
         uint32_t next = pc + 1 + VM_INSN_N(w);
@@ -1035,8 +1111,11 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             mov_f(r, RP(0), RV(0), RP(1), RV(1));
             VM_NEXT();
         VM_CASE(OP_MOV_T)
-            for (int c = 0; c < 3; c++)
-                mov_f(r, RC(0, c), RV(0), RC(1, c), RV(1));
+            if (WHOLE_TRIPLES(RV(0) && RV(1)))
+                copy_v(RP(0), RP(1), 3 * r->n);
+            else
+                for (int c = 0; c < 3; c++)
+                    mov_f(r, RC(0, c), RV(0), RC(1, c), RV(1));
             VM_NEXT();
         VM_CASE(OP_MOV_S)
             if (r->sh->varying[o[0]]) {
@@ -1089,21 +1168,30 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         VM_CASE(OP_MUL_T)
         VM_CASE(OP_DIV_T) {
             const BinaryOp *f = &binary_ops[vm_ops[VM_INSN_OP(w)].fn];
-            for (int c = 0; c < 3; c++)
-                run_binary(r, f, RC(0, c), RV(0), RC(1, c), RV(1), RC(2, c), RV(2));
+            if (WHOLE_TRIPLES(RV(0) && RV(1) && RV(2)))
+                f->vvv(RP(0), RP(1), RP(2), 3 * r->n);
+            else
+                for (int c = 0; c < 3; c++)
+                    run_binary(r, f, RC(0, c), RV(0), RC(1, c), RV(1), RC(2, c), RV(2));
             VM_NEXT();
         }
         VM_CASE(OP_MUL_TF)
         VM_CASE(OP_DIV_TF) {
             const BinaryOp *f = &binary_ops[vm_ops[VM_INSN_OP(w)].fn];
-            for (int c = 0; c < 3; c++)
-                run_binary(r, f, RC(0, c), RV(0), RC(1, c), RV(1), RP(2), RV(2));
+            if (WHOLE_TRIPLES(RV(0) && RV(1) && !RV(2)))
+                f->vvu(RP(0), RP(1), RP(2)[0], 3 * r->n);
+            else
+                for (int c = 0; c < 3; c++)
+                    run_binary(r, f, RC(0, c), RV(0), RC(1, c), RV(1), RP(2), RV(2));
             VM_NEXT();
         }
         VM_CASE(OP_NEG_T) {
             const UnaryOp *f = &unary_ops[vm_ops[VM_INSN_OP(w)].fn];
-            for (int c = 0; c < 3; c++)
-                run_unary(r, f, RC(0, c), RV(0), RC(1, c), RV(1));
+            if (WHOLE_TRIPLES(RV(0) && RV(1)))
+                f->vv(RP(0), RP(1), 3 * r->n);
+            else
+                for (int c = 0; c < 3; c++)
+                    run_unary(r, f, RC(0, c), RV(0), RC(1, c), RV(1));
             VM_NEXT();
         }
         VM_CASE(OP_DOT)
@@ -1157,37 +1245,27 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         }
         VM_CASE(OP_MASK_SET) {
             const float *restrict a = RP(0);
-            int32_t *restrict m = r->exec;
-            VM_FOR(i, r->n, m[i] = vm_lane(a[i] != 0.0f));
-            count_active(r);
+            MASK_OP(m[i] = vm_lane(a[i] != 0.0f));
             VM_NEXT();
         }
         VM_CASE(OP_MASK_AND) {
             const float *restrict a = RP(0);
-            int32_t *restrict m = r->exec;
-            VM_FOR(i, r->n, m[i] &= vm_lane(a[i] != 0.0f));
-            count_active(r);
+            MASK_OP(m[i] &= vm_lane(a[i] != 0.0f));
             VM_NEXT();
         }
         VM_CASE(OP_MASK_ANDNOT) {
             const float *restrict a = RP(0);
-            int32_t *restrict m = r->exec;
-            VM_FOR(i, r->n, m[i] &= vm_lane(a[i] == 0.0f));
-            count_active(r);
+            MASK_OP(m[i] &= vm_lane(a[i] == 0.0f));
             VM_NEXT();
         }
         VM_CASE(OP_MASK_OR) {
             const float *restrict a = RP(0);
-            int32_t *restrict m = r->exec;
-            VM_FOR(i, r->n, m[i] |= vm_lane(a[i] != 0.0f));
-            count_active(r);
+            MASK_OP(m[i] |= vm_lane(a[i] != 0.0f));
             VM_NEXT();
         }
         VM_CASE(OP_MASK_SETANDNOT) {
             const float *a = RP(0), *b = RP(1);
-            int32_t *restrict m = r->exec;
-            VM_FOR(i, r->n, m[i] = vm_lane(a[i] != 0.0f) & vm_lane(b[i] == 0.0f));
-            count_active(r);
+            MASK_OP(m[i] = vm_lane(a[i] != 0.0f) & vm_lane(b[i] == 0.0f));
             VM_NEXT();
         }
         VM_CASE(OP_MASK_ADDTO) {
@@ -1205,15 +1283,21 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             memset(RP(0), 0, (size_t)r->n * sizeof(float));
             VM_NEXT();
         VM_CASE(OP_CALL)
+            r->work = work;
             op_call(r, pc, o, (int)VM_INSN_N(w));
+            work = r->work;
             VM_NEXT();
         VM_CASE(OP_END)
-            return 0;
+            goto done;
         default:
-            return 0;
+            goto done;
         }
         pc = next;
     }
+done:
+    r->insns = insns;
+    r->work = work;
+    return 0;
 #undef RP
 #undef RV
 #undef RC
@@ -1226,22 +1310,36 @@ static void *arena_slab(SlArena *a, size_t bytes) { return sl_arena_alloc_aligne
 
 /* Binds registers to storage for this grid: globals to the host's slabs
  * (a zeroed slab for one the host left NULL; a uniform register bound to a
- * global reads the first point), the rest into one arena block. */
+ * global reads the first point), the rest into the exec's block, which
+ * persists from run to run. Only what a run may read before it writes is
+ * cleared: the varying registers (a lane a shader never assigns reads 0)
+ * and the call sites' counters; the uniform registers come from the
+ * instance's image, and the scratch, the exec mask and the register
+ * tables are written before they are read. */
 static void bind_registers(Run *r, const VmInstance *inst)
 {
     const VmShader *sh = r->sh;
     const SloShader *slo = r->slo;
-    SlArena *a = &r->e->arena;
+    VmExec *e = r->e;
+    SlArena *a = &e->arena;
     size_t st = (size_t)r->stride;
-    /* one zeroed block: the varying registers, the uniform ones, then the
-     * run's scratch and the register tables */
+    /* one block: the varying registers, the uniform ones, then the run's
+     * scratch, the register tables and the argument records of a call */
     size_t nv = sh->vcomps * st, nu = (sh->ufloats + VM_LANES) / VM_LANES * VM_LANES;
     size_t nscratch = st /* exec */ + sh->bcast_comps * st + VM_KERNEL_SCRATCH * st +
                       st /* gmask */ + st / 4 /* bytes */ + st / 4 /* gdone */;
     size_t nsite = ((size_t)sh->nsites + 2) & ~(size_t)1;   /* keeps the tables 8-byte aligned */
     size_t ntab = 3 * ((size_t)slo->nregs + 1) * sizeof(void *) / sizeof(float) + 2 * nsite;
-    float *vblock = arena_slab(a, (nv + nu + nscratch + ntab) * sizeof(float));
+    size_t ncall = ((size_t)sh->max_args + 1) * (sizeof(VmSlab) + sizeof(void *)) / sizeof(float);
+    size_t total = nv + nu + nscratch + ntab + ncall;
+    if (total > e->block_cap) {
+        vm_free(e->block);
+        e->block = vm_alloc_floats(total);
+        e->block_cap = total;
+    }
+    float *vblock = e->block;
     float *ublock = vblock + nv, *q = ublock + nu;
+    memset(vblock, 0, nv * sizeof(float));
     memcpy(ublock, inst->uimage, sh->ufloats * sizeof(float));
     r->exec = (int32_t *)q, q += st;
     r->bcast = q, q += sh->bcast_comps * st;
@@ -1249,16 +1347,21 @@ static void bind_registers(Run *r, const VmInstance *inst)
     r->gmask = (int32_t *)q, q += st;
     r->bytes = (unsigned char *)q, q += st / 4;
     r->gdone = (unsigned char *)q, q += st / 4;
+    memset(q, 0, 2 * nsite * sizeof(float));
     r->site_count = (uint32_t *)q, q += nsite;
     r->site_warned = (int *)q, q += nsite;
     r->rp = (float **)q;
     r->rs = (const char **)(r->rp + slo->nregs + 1);
     r->rsv = (const char ***)(r->rs + slo->nregs + 1);
+    r->args = (VmSlab *)(r->rsv + slo->nregs + 1);
+    r->passed = (const char **)(r->args + sh->max_args + 1);
     float *zero_slab[GL_COUNT];   /* valid where the bit of made is set */
     uint32_t made = 0;
     memcpy(r->rs, sh->simage, slo->nregs * sizeof *r->rs);
-    for (uint32_t g = 0; g < slo->nregs; g++)
-        r->rp[g] = sh->varying[g] ? vblock + sh->offset[g] * st : ublock + sh->offset[g];
+    for (uint32_t k = 0; k < sh->nvlocal; k++)
+        r->rp[sh->vlocal[k]] = vblock + sh->offset[sh->vlocal[k]] * st;
+    for (uint32_t k = 0; k < sh->nulocal; k++)
+        r->rp[sh->ulocal[k]] = ublock + sh->offset[sh->ulocal[k]];
     for (uint32_t k = 0; k < sh->nvglob; k++) {
         uint32_t g = sh->vglob[k];
         int gl = slo->regs[g].global;
@@ -1444,8 +1547,6 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     e->run_rs = r.rs;
     e->run_rsv = r.rsv;
     e->run_stride = r.stride;
-    r.args = sl_arena_alloc(&e->arena, (sh->max_args + 1) * sizeof *r.args);
-    r.passed = sl_arena_alloc(&e->arena, (sh->max_args + 1) * sizeof *r.passed);
     int rc = 0;
     for (uint32_t i = 0; i < slo->nparams && rc == 0; i++) {
         const SloParam *p = &slo->params[i];

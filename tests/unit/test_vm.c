@@ -949,6 +949,93 @@ static int insn_valid(const Asm *a, const uint32_t *w, int len)
  * instruction drawn until the loader accepts it, with random jumps: they
  * must run without a crash (under ASan in `make asan`), stop within the
  * instruction limit, and leave the host's padding alone. */
+/* A grid without padding lanes (n == stride) runs an op on whole varying
+ * triples with every lane on as one pass over the three slabs: the same
+ * values as the op component by component, on every lane. */
+TEST(whole_triple_passes)
+{
+    static const struct { VmOpcode op; RefT ref; int c_float; } ops[] = {
+        {OP_ADD_T, t_add, 0}, {OP_SUB_T, t_sub, 0}, {OP_MUL_T, t_mul, 0},
+        {OP_DIV_T, t_div, 0}, {OP_MUL_TF, t_mul_f, 1}, {OP_DIV_TF, t_div_f, 1},
+    };
+    for (size_t k = 0; k < sizeof ops / sizeof *ops; k++)
+        for (int masked = 0; masked < 2; masked++) {
+            Env v;
+            env_open(&v);
+            v.g.n = v.g.stride = 32;
+            int st = 32;
+            Asm a;
+            asm_init(&a, "whole");
+            uint32_t P = asm_global(&a, GL_P), Nn = asm_global(&a, GL_N);
+            uint32_t Ci = asm_global(&a, GL_Ci), Oi = asm_global(&a, GL_Oi);
+            uint32_t M = asm_global(&a, GL_v), K = asm_constf(&a, -1.5f);
+            if (masked)
+                asm_op(&a, OP_MASK_SET, 1, M);
+            asm_op(&a, ops[k].op, 3, Ci, P, ops[k].c_float ? K : Nn);
+            asm_op(&a, k % 2 ? OP_NEG_T : OP_MOV_T, 2, Oi, P);
+            asm_op(&a, OP_END, 0);
+            float *pv = sl_malloc(sizeof(float) * 3 * st), *nv = sl_malloc(sizeof(float) * 3 * st);
+            memcpy(pv, G(&v, GL_P, 0), sizeof(float) * 3 * st);
+            memcpy(nv, G(&v, GL_N, 0), sizeof(float) * 3 * st);
+            CHECK(run(&v, &a) == 0);
+            for (int i = 0; i < st; i++) {
+                float bb[3], cc[3], want[3];
+                for (int c = 0; c < 3; c++) {
+                    bb[c] = pv[c * st + i];
+                    cc[c] = ops[k].c_float ? -1.5f : nv[c * st + i];
+                }
+                ops[k].ref(bb, cc, want);
+                int on = !masked || v.g.g[GL_v][i] != 0.0f;
+                for (int c = 0; c < 3; c++) {
+                    float got = G(&v, GL_Ci, c)[i], w = on ? want[c] : SENTINEL;
+                    float go = G(&v, GL_Oi, c)[i], wo = on ? (k % 2 ? -bb[c] : bb[c]) : SENTINEL;
+                    if ((got != w || go != wo) && !check_failed_++)
+                        printf("  %s masked %d lane %d comp %d: %g %g, expected %g %g\n",
+                               vm_opcode_name(ops[k].op), masked, i, c, got, go, w, wo);
+                }
+            }
+            sl_free(pv);
+            sl_free(nv);
+            env_close(&v);
+        }
+}
+
+/* An exec keeps its register block from run to run, and a varying register
+ * a run never assigns at a lane still reads 0 there, whatever the run
+ * before left in the same storage. */
+TEST(block_reuse_reads_zero)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "first");
+    uint32_t P = asm_global(&a, GL_P), Ci = asm_global(&a, GL_Ci), D = ASM_VT(&a, "d");
+    uint32_t E = ASM_VT(&a, "e");   /* a larger block than the second run's */
+    asm_op(&a, OP_MOV_T, 2, D, P);
+    asm_op(&a, OP_MOV_T, 2, E, P);
+    asm_op(&a, OP_ADD_T, 3, Ci, D, E);
+    asm_op(&a, OP_END, 0);
+    CHECK(run(&v, &a) == 0);
+    Asm b;
+    asm_init(&b, "second");
+    uint32_t Nn = asm_global(&b, GL_N), Ci2 = asm_global(&b, GL_Ci), M = asm_global(&b, GL_v);
+    uint32_t D2 = ASM_VT(&b, "d"), all = ASM_VF(&b, "all");
+    asm_op(&b, OP_MASK_GET, 1, all);
+    asm_op(&b, OP_MASK_SET, 1, M);
+    asm_op(&b, OP_MOV_T, 2, D2, Nn);
+    asm_op(&b, OP_MASK_SET, 1, all);
+    asm_op(&b, OP_MOV_T, 2, Ci2, D2);
+    asm_op(&b, OP_END, 0);
+    CHECK(run(&v, &b) == 0);
+    for (int i = 0; i < N; i++)
+        for (int c = 0; c < 3; c++) {
+            float want = v.g.g[GL_v][i] != 0.0f ? G(&v, GL_N, c)[i] : 0.0f;
+            if (G(&v, GL_Ci, c)[i] != want && !check_failed_++)
+                printf("  lane %d comp %d: %g, expected %g\n", i, c, G(&v, GL_Ci, c)[i], want);
+        }
+    env_close(&v);
+}
+
 TEST(random_programs)
 {
     Env v;
@@ -1112,6 +1199,8 @@ int main(void)
     RUN(runaway_default_limit);
     RUN(stats_and_empty_grid);
     RUN(bad_grids);
+    RUN(whole_triple_passes);
+    RUN(block_reuse_reads_zero);
     RUN(random_programs);
     RUN(random_seed_survives_code_layout);
     RUN(load_errors);
