@@ -441,8 +441,9 @@ static int cullable(const Reyes *R, const Prim *p)
                                !shader_writes(at->atmosphere)));
 }
 
-/* Whether every buffer sample under the raster rectangle [x0,x1] x [y0,y1]
- * already holds an opaque depth at or in front of zmin (less the margin). */
+/* Whether every buffer sample inside the raster rectangle [x0,x1] x [y0,y1]
+ * already holds an opaque depth at or in front of zmin (less the margin):
+ * the hider writes no sample outside a micropolygon's rectangle. */
 static int hidden_behind(const HiderBuf *hb, float x0, float y0, float x1, float y1, float zmin)
 {
     float zcut = zmin - HIDDEN_MARGIN * fabsf(zmin);
@@ -458,20 +459,63 @@ static int hidden_behind(const HiderBuf *hb, float x0, float y0, float x1, float
     for (int py = py0; py <= py1; py++) {
         const HiderSample *s = hb->samples + ((size_t)py * hb->w + px0) * hb->spp;
         for (int k = 0, n = (px1 - px0 + 1) * hb->spp; k < n; k++)
-            if (!(s[k].z <= zcut))
+            if (!(s[k].z <= zcut) && !(s[k].x < x0 || s[k].x > x1 || s[k].y < y0 || s[k].y > y1))
                 return 0;
     }
     return 1;
 }
 
+/* The least and greatest of v at the corners k[0..3], or 0 when one is
+ * not finite. */
+static int quad_range(const float *v, const int k[4], float *lo, float *hi)
+{
+    *lo = INFINITY, *hi = -INFINITY;
+    for (int c = 0; c < 4; c++) {
+        float x = v[k[c]];
+        if (!isfinite(x))
+            return 0;
+        *lo = x < *lo ? x : *lo;
+        *hi = x > *hi ? x : *hi;
+    }
+    return 1;
+}
+
+/* Whether every micropolygon of one nu x nv lattice of points from index
+ * off (as hider_grid walks them) is hidden on its own rectangle and least
+ * depth. The hider draws none that has a corner behind the near plane or
+ * all behind the far one; one with a corner off the raster's range is
+ * taken as seen. */
+static int lattice_hidden(const HiderBuf *hb, const Grid *g, int off, int nu, int nv)
+{
+    int S = g->stride;
+    const float *X = g->raster, *Y = g->raster + S, *Z = g->raster + 2 * S;
+    for (int j = 0; j + 1 < nv; j++)
+        for (int i = 0; i + 1 < nu; i++) {
+            int k[4] = { off + j * nu + i, off + j * nu + i + 1, off + (j + 1) * nu + i,
+                         off + (j + 1) * nu + i + 1 };
+            float z0, z1, x0, x1, y0, y1;
+            if (!(Z[k[0]] >= hb->near_clip && Z[k[1]] >= hb->near_clip &&
+                  Z[k[2]] >= hb->near_clip && Z[k[3]] >= hb->near_clip))
+                continue;
+            if (!quad_range(Z, k, &z0, &z1) || !quad_range(X, k, &x0, &x1) ||
+                !quad_range(Y, k, &y0, &y1))
+                return 0;
+            if (z0 > hb->far_clip)
+                continue;
+            if (!hidden_behind(hb, x0, y0, x1, y1, z0))
+                return 0;
+        }
+    return 1;
+}
+
 static int grid_hidden(const HiderBuf *hb, const Grid *g)
 {
-    const float *Z = g->raster + 2 * g->stride;
-    float zmin = INFINITY;
-    for (int k = 0; k < g->n; k++)
-        if (Z[k] >= hb->near_clip && Z[k] < zmin)
-            zmin = Z[k];
-    return hidden_behind(hb, g->rmin[0], g->rmin[1], g->rmax[0], g->rmax[1], zmin);
+    if (!g->blocks)
+        return lattice_hidden(hb, g, 0, g->nu, g->nv);
+    for (int b = 0; b < g->nblocks; b++)
+        if (!lattice_hidden(hb, g, g->blocks[b].off, g->blocks[b].nu, g->blocks[b].nv))
+            return 0;
+    return 1;
 }
 
 /* A piece (camera bound bmin, bmax) that only bucket b's region reaches,

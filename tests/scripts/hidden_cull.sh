@@ -7,9 +7,12 @@
 # the same square in green, at the same depth, and whose second face is
 # nearer (so a bucket drawn front to back meets the mesh first: the red
 # square, listed first, must still win every sample at that depth); and a
-# hidden patch whose shader prints, which is shaded all the same.
+# hidden patch whose shader prints, which is shaded all the same. Last, a
+# diamond behind a larger one, whose raster rectangle reaches past the
+# front diamond though each of its micropolygons is hidden: no point of it
+# is shaded.
 . tests/scripts/lib.inc
-expect_checks 6
+expect_checks 7
 cat > "$TMP/say.sl" <<'SL'
 surface say() { printf("shaded\n"); Ci = Cs; Oi = Os; }
 SL
@@ -97,3 +100,27 @@ r=$(stat on1.exr mean_r 80 8 92 26) g=$(stat on1.exr mean_g 80 8 92 26)
 awk -v r="$r" -v g="$g" 'BEGIN { exit !(r > 0.3 && g < 0.01) }' &&
     pass hidden_cull_tie_keeps_scene_order ||
     fail hidden_cull_tie_keeps_scene_order "square: mean_r '$r' mean_g '$g'"
+diamonds() {   # diamonds NAME BACK: a front diamond, and the back one when BACK is 1
+    {
+        cat <<'RIB'
+Option "limits" "bucketsize" [16 16]
+Format 64 64 1
+PixelSamples 2 2
+Display "d.exr" "openexr" "rgba" "string exrpixeltype" "float"
+Projection "perspective" "fov" [40]
+WorldBegin
+  Polygon "P" [0 0.9 5  0.9 0 5  0 -0.9 5  -0.9 0 5]
+RIB
+        [ "$2" = 1 ] && echo '  Patch "bilinear" "P" [-0.6 0 6  0 0.6 6  0 -0.6 6  0.6 0 6]'
+        echo WorldEnd
+    } >"$TMP/$1.rib"
+}
+diamonds front 0
+diamonds both 1
+set -- $(stats front -t 1)
+front_points=$1
+set -- $(stats both -t 1)
+[ -n "$front_points" ] && [ "$1" = "$front_points" ] && [ "$2" -gt 0 ] &&
+    pass hidden_cull_micropolygons_behind ||
+    fail hidden_cull_micropolygons_behind "shaded points: front diamond alone '$front_points'," \
+        "with the back one '$1' (hidden culled '$2')"
