@@ -417,11 +417,11 @@ static int bucket_refs(const Reyes *R, const Grid *g)
  * front of its nearest point. The hider keeps a fragment only when it is
  * nearer than that depth, and depth there only ever decreases, so such a
  * grid would leave every sample as it is: the image is the same bits with
- * culling on or off. Bounds: a diced grid's own raster bound and the least
- * depth of its points (those in front of the near plane: the hider draws
- * no micropolygon with a corner behind it); a piece's conservative camera
- * bound, one pixel wider, and only for a piece no other bucket's region
- * reaches (another bucket may shade and cache its grids for this one).
+ * culling on or off. Bounds: each micropolygon of a diced grid, on its
+ * own raster rectangle and the least depth of its corners (lattice_hidden);
+ * a piece's conservative camera bound, one pixel wider, and only for a
+ * piece no other bucket's region reaches (another bucket may shade and
+ * cache its grids for this one).
  * The depth interpolated over a micropolygon can round below its corners'
  * by a few units in the last place, hence the margin. Only primitives
  * without displacement (their bound holds) whose shaders write nothing
