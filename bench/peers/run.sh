@@ -17,7 +17,8 @@
 # $PEERS_PREFIX (default build/peers). A peer that is absent is left out.
 # RENDRIB and SLC name another build of the project to measure. RUNS
 # (default 3), THREADS (default "1 2") and SCENES (default all) narrow
-# a run. Aqsis has no threads: it runs on one in every row.
+# a run. Aqsis has no threads (it runs on one in every row) and no ray
+# tracing (its ao and occlusion rows say "norays").
 set -eu
 TOP=$(pwd)
 OURS=${RENDRIB:-$TOP/bin/rendrib}
@@ -79,6 +80,7 @@ done
 
 run_one() { # renderer scene threads -> "cpu wall rss_kib" or "fail"
     dir=$WORK/$1 who=$1 scene=$2
+    case $who:$scene in aqsis:ao | aqsis:occlusion) echo norays; return ;; esac
     case $1 in
     ours) set -- "$OURS" -t "$3" "$2.rib" ;;
     pixie) set -- env PIXIEHOME="$PIXIE_HOME" "$PIXIE_HOME/bin/rndr" -t:"$3" "$2.rib" ;;
@@ -111,7 +113,9 @@ for scene in $SCENES; do
             i=$((i + 1))
         done
         for r in ours $PEERS; do
-            if grep -q fail "$WORK/$r.runs"; then
+            if grep -q norays "$WORK/$r.runs"; then
+                echo "norays - -" >"$WORK/$r.med"
+            elif grep -q fail "$WORK/$r.runs"; then
                 echo "fail fail fail" >"$WORK/$r.med"
             else
                 for k in 1 2 3; do awk -v k="$k" '{ print $k }' "$WORK/$r.runs" | median; done |
@@ -123,7 +127,7 @@ for scene in $SCENES; do
         printf '%-10s %3s %8s %7s' "$scene" "$t" "$oc" "$(echo "$om" | awk '$1 != "fail" { printf "%.1f", $1 / 1024 } $1 == "fail" { print "fail" }')"
         for p in $PEERS; do
             read -r pc pw pm <"$WORK/$p.med"
-            if [ "$pc" = fail ] || [ "$oc" = fail ]; then
+            if [ "$pc" = fail ] || [ "$pc" = norays ] || [ "$oc" = fail ]; then
                 printf ' | %-6s %7s %7s %9s %7s' "$p" "$pc" - - -
             else
                 cr=$(awk -v a="$oc" -v b="$pc" 'BEGIN { printf "%.2f", (b > 0) ? a / b : 0 }')
