@@ -66,9 +66,10 @@ sed 's/^Format 8 6 1/&\nOption "limits" "runaway" [0]/' "$TMP/inf.rib" > "$TMP/i
 expect rib_runaway_out_of_range nonzero 'inf_zero\.rib:2: error: runaway limit 0 out of range' -- "$RENDRIB" inf_zero.rib
 expect rendrib_runaway_needs_number nonzero "'--runaway' needs a positive whole number" -- "$RENDRIB" --runaway 1e5 inf.rib
 # Scale: 100,000 declarations in one scope compile in well under the limit
-# (scope lookups and constant interning are hashed, not linear).
+# (scope lookups and constant interning are hashed, not linear); the limit
+# is processor time, which a loaded machine does not stretch.
 awk 'BEGIN { printf "surface many() { "; for (i = 0; i < 100000; i++) printf "float v%d = %d; ", i, i; print "Ci = v99999; }" }' > "$TMP/many.sl"
-if (cd "$TMP" && timeout 10 "$SLC" -o many.slo many.sl 2>"$TMP/err"); then pass slc_many_declarations
+if (cd "$TMP" && ulimit -t 10 && timeout 600 "$SLC" -o many.slo many.sl 2>"$TMP/err"); then pass slc_many_declarations
 else fail slc_many_declarations "status $? $(tail -n 3 "$TMP/err")"; fi
 # An empty array where numbers are expected (this once passed a NULL to memcpy).
 printf 'Display "o.exr" "openexr" "rgb"\nWorldBegin\nLightSource "pointlight" 1\nIlluminate 1 []\nWorldEnd\n' > "$TMP/empty.rib"

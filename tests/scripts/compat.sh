@@ -119,8 +119,10 @@ then pass compat_crash_detected; else fail compat_crash_detected "$(cat "$TMP/su
 mkdir -p "$TMP/hang/x" && cp "$C/scene.rib" "$TMP/hang/x/"
 { for i in $(seq 20); do printf 'FrameBegin %d\nWorldBegin\nWorldEnd\nFrameEnd\n' "$i"; done; } >"$TMP/hang/x/anim.rib"
 FAKE="$TMP/hang.sh" CORPUS="$TMP/hang" LIMIT=1 run_compat
-if grep -q "crashes: 0, timeouts: 2" "$TMP/sum" && grep -q "^timeout	$TMP/hang/x/scene.rib	no result after 1 s of processor time" "$LOG" &&
-   grep -q "^timeout	$TMP/hang/x/anim.rib	no result after 2 s of processor time" "$LOG"
+# (on a loaded machine the clock's limit, ten times as long, may come first)
+if grep -q "crashes: 0, timeouts: 2" "$TMP/sum" &&
+   grep -qE "^timeout	$TMP/hang/x/scene.rib	no result after (1 s of processor time|10 s)" "$LOG" &&
+   grep -qE "^timeout	$TMP/hang/x/anim.rib	no result after (2 s of processor time|20 s)" "$LOG"
 then pass compat_timeout_detected; else fail compat_timeout_detected "$(cat "$TMP/sum")" "$(grep ^timeout "$LOG")"; fi
 printf '#!/bin/sh\nfor a; do :; done\nprintf x >"$(dirname "$(readlink -f "$a")")/written.tif"\n' >"$TMP/writer.sh"
 chmod +x "$TMP/writer.sh"

@@ -80,7 +80,9 @@ else fail bvh_built_for_tracing "$(cat "$TMP/err")"; fi
 
 # Scenes that once broke the dicer: a ground plane far larger than the view
 # keeps its near half, a polygon at 1e30 and a sphere of radius 1e30 around
-# the camera finish with a warning instead of crashing or hanging.
+# the camera finish with a warning instead of crashing or hanging.  A hang
+# is told by processor time (20 s), not by the clock, which a loaded machine
+# stretches.
 cat > "$TMP/huge_ground.rib" <<'RIB'
 Format 64 48 1
 Projection "perspective" "fov" [40]
@@ -93,7 +95,7 @@ Surface "matte"
 Polygon "P" [-1e6 0 -1e6 -1e6 0 1e6 1e6 0 1e6 1e6 0 -1e6]
 WorldEnd
 RIB
-if (cd "$TMP" && timeout 20 "$RENDRIB" huge_ground.rib 2>"$TMP/err"); then
+if (cd "$TMP" && ulimit -t 20 && timeout 600 "$RENDRIB" huge_ground.rib 2>"$TMP/err"); then
     mn=$(stat huge_ground.exr min 0 36 64 48)
     awk -v m="$mn" 'BEGIN { exit !(m > 0.3) }' && pass huge_ground_plane_near_half ||
         fail huge_ground_plane_near_half "bottom rows min $mn (want the lit plane, > 0.3)"
@@ -108,7 +110,7 @@ Polygon "P" [-1e30 -1e30 0 1e30 -1e30 0 1e30 1e30 0 -1e30 1e30 0]
 Sphere 1e30 -1e30 1e30 360
 WorldEnd
 RIB
-(cd "$TMP" && timeout 20 "$RENDRIB" extreme.rib 2>"$TMP/err")
+(cd "$TMP" && ulimit -t 20 && timeout 600 "$RENDRIB" extreme.rib 2>"$TMP/err")
 rc=$?
 if [ $rc -eq 0 ] && [ "$(stat extreme.exr nonfinite)" = 0 ]; then pass extreme_geometry_terminates
 else fail extreme_geometry_terminates "status $rc" "$(tail -n 3 "$TMP/err")"; fi
