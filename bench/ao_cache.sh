@@ -73,7 +73,29 @@ printf '%-6s %7s %8s %8s %10s %10s %9s\n' who samples maxerror cpu_s rays mean_e
 : > "$tmp/ours" ; : > "$tmp/pixie"
 DISP='Display "ao.exr" "openexr" "rgba" "string exrpixeltype" "float"'
 scene 'Surface "flat"' "$tmp/flat.rib" "$DISP"
+PIXIE=""
+if [ -n "$PIXIEHOME" ] && [ -x "$PIXIEHOME/bin/rndr" ]; then
+    PIXIE=1
+    export PIXIEHOME PATH="$PIXIEHOME/bin:$PATH"
+    mkdir -p "$tmp/px"
+    cp "$tmp/aocache.sl" "$tmp/flat.sl" "$tmp/px/"
+    (cd "$tmp/px" && sdrc aocache.sl >/dev/null 2>&1 && sdrc flat.sl >/dev/null 2>&1)
+fi
+# Pixie writes float TIFF; its rays see the sphere through "diffuse" and
+# "transmission" visibility
+PDISP='Quantize "rgba" 0 0 0 0\nDisplay "ao.tif" "file" "rgba"'
+pscene() {
+    scene "$1" "$2" "$PDISP"
+    sed -i 's/^    Attribute "visibility" "camera" \[0\]/    Attribute "visibility" "camera" [0]\n    Attribute "visibility" "diffuse" [1]\n    Attribute "visibility" "transmission" [1]/' "$2"
+}
 floor_ours=$(cd "$tmp" && best "$ROOT/bin/rendrib" -t 1 --searchpath "$tmp" flat.rib)
+floor_pixie=""
+if [ -n "$PIXIE" ]; then
+    pscene 'Surface "flat"' "$tmp/px/flat.rib"
+    floor_pixie=$(cd "$tmp/px" && best rndr -t:1 flat.rib)
+fi
+# ours and Pixie alternate, configuration by configuration, so a change in
+# the machine's load falls on both
 for n in $SAMPLES; do
     for e in 0 $ERRORS; do
         scene "Surface \"aocache\" \"samples\" [$n] \"maxerror\" [$e]" "$tmp/s.rib" "$DISP"
@@ -83,33 +105,14 @@ for n in $SAMPLES; do
         set -- $(errors "$tmp/ao.exr")
         printf '%-6s %7d %8s %8s %10s %10s %9s\n' ours "$n" "$e" "$t" "$rays" "$1" "$2"
         echo "$n $e $t $2" >> "$tmp/ours"
+        [ -n "$PIXIE" ] || continue
+        pscene "Surface \"aocache\" \"samples\" [$n] \"maxerror\" [$e]" "$tmp/px/s.rib"
+        t=$(cd "$tmp/px" && best rndr -t:1 s.rib)
+        set -- $(errors "$tmp/px/ao.tif")
+        printf '%-6s %7d %8s %8s %10s %10s %9s\n' pixie "$n" "$e" "$t" - "$1" "$2"
+        echo "$n $e $t $2" >> "$tmp/pixie"
     done
 done
-floor_pixie=""
-if [ -n "$PIXIEHOME" ] && [ -x "$PIXIEHOME/bin/rndr" ]; then
-    export PIXIEHOME PATH="$PIXIEHOME/bin:$PATH"
-    mkdir -p "$tmp/px"
-    cp "$tmp/aocache.sl" "$tmp/flat.sl" "$tmp/px/"
-    (cd "$tmp/px" && sdrc aocache.sl >/dev/null && sdrc flat.sl >/dev/null)
-    # Pixie writes float TIFF; its rays see the sphere through "diffuse" and
-    # "transmission" visibility
-    PDISP='Quantize "rgba" 0 0 0 0\nDisplay "ao.tif" "file" "rgba"'
-    pscene() {
-        scene "$1" "$2" "$PDISP"
-        sed -i 's/^    Attribute "visibility" "camera" \[0\]/    Attribute "visibility" "camera" [0]\n    Attribute "visibility" "diffuse" [1]\n    Attribute "visibility" "transmission" [1]/' "$2"
-    }
-    pscene 'Surface "flat"' "$tmp/px/flat.rib"
-    floor_pixie=$(cd "$tmp/px" && best rndr -t:1 flat.rib)
-    for n in $SAMPLES; do
-        for e in 0 $ERRORS; do
-            pscene "Surface \"aocache\" \"samples\" [$n] \"maxerror\" [$e]" "$tmp/px/s.rib"
-            t=$(cd "$tmp/px" && best rndr -t:1 s.rib)
-            set -- $(errors "$tmp/px/ao.tif")
-            printf '%-6s %7d %8s %8s %10s %10s %9s\n' pixie "$n" "$e" "$t" - "$1" "$2"
-            echo "$n $e $t $2" >> "$tmp/pixie"
-        done
-    done
-fi
 echo "fixed cost (no rays): ours $floor_ours s${floor_pixie:+, pixie $floor_pixie s}"
 if [ -s "$tmp/pixie" ]; then
     # for each of Pixie's cached points, our fastest with no larger error

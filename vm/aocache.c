@@ -2,7 +2,8 @@
  * with "maxerror" > 0, over the diced grid being shaded.
  *
  * Each diced block of the grid (vm.h) is cut into cells of at most
- * AOC_CELL x AOC_CELL micropolygons. The corners of every cell are traced
+ * AOC_CELL x AOC_CELL micropolygons (a grid of the default 256 is one
+ * cell). The corners of every cell are traced
  * (vm_hemi_trace, one batch of rays for all the cells of a level). A cell
  * whose every active point lies within the error bound of the corners it
  * would be interpolated from takes the bilinear blend of their values;
@@ -16,8 +17,9 @@
  * distance from Pk to the nearest surface its rays meet; infinite when
  * they all miss) when
  *     (0.4 / maxerror) max(|P - Pk| / Rk, sqrt((1 - N.Nk) / (1 - cos 10deg))) < 1
- * and P is within "maxpixeldist" raster pixels of Pk (20 unless given; not
- * checked where the host knows no raster space). "maxerror" 0 (the
+ * and P is within sqrt(2) "maxpixeldist" raster pixels of Pk (20 unless
+ * given: the traced points of a cell are at most that many pixels apart;
+ * not checked where the host knows no raster space). "maxerror" 0 (the
  * default) leaves the cache out: every point is traced.
  *
  * A traced point casts its rays along the low-discrepancy sequence of
@@ -33,7 +35,7 @@
 #include "aocache.h"
 #include "kernels_lanes.h"
 
-#define AOC_CELL 16             /* largest cell side, in micropolygons */
+#define AOC_CELL 32             /* largest cell side, in micropolygons */
 #define AOC_PIXELDIST 20.0f     /* "maxpixeldist" when not given */
 
 /* 1 / (1 - cos 10 degrees): the normal's share of the bound */
@@ -79,7 +81,7 @@ static int aoc_valid(const AocCtx *x, int i, int k)
         float lim = x->pixeldist ? lane_value(x->pixeldist, i) : AOC_PIXELDIST;
         lim = lim > 0.0f ? lim : AOC_PIXELDIST;
         float dx = x->ras[i] - x->ras[k], dy = x->ras[st + i] - x->ras[st + k];
-        if (!(dx * dx + dy * dy <= lim * lim))
+        if (!(dx * dx + dy * dy <= 2.0f * lim * lim))
             return 0;
     }
     return 1;

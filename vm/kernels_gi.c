@@ -160,6 +160,33 @@ static void hemisphere(VmCall *c, int shade, int standin)
     vm_hemi_trace(c, &h, NULL, out, NULL);
 }
 
+/* A lane's rays as vm_hemi_trace casts them: the unit axis, what fixes
+ * the cone, the seed and the count. */
+typedef struct {
+    int lane, ns, pt;
+    uint32_t site;
+    float a[3], ang, smax, b;
+} HemiLane;
+
+/* The closest-hit batch of vm_hit_test for the lanes of idx only. */
+static void hit_test_lanes(VmCall *c, const VmRayBatch *rays, VmRayHits *res, const HemiLane *hl,
+                           int m)
+{
+    for (int j = 0; j < m; j++)
+        if (rays->mask[hl[j].lane])
+            res->trans[0][hl[j].lane] = -1.0f;
+    c->svc->rayhittest(c->host, rays, res);
+    for (int j = 0; j < m; j++) {
+        int i = hl[j].lane;
+        if (rays->mask[i] && !(res->trans[0][i] >= 0.0f)) {
+            float lim = rays->tmax ? rays->tmax[i] : 1e20f;
+            float t = res->dist[i] < lim ? 0.0f : 1.0f;
+            for (int k = 0; k < 3; k++)
+                res->trans[k][i] = t;
+        }
+    }
+}
+
 void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *const out[3],
                    float *rinv)
 {
@@ -167,16 +194,37 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
     const VmSlab *maxdist = h->maxdist, *cone = h->cone, *bias = h->bias, *samples = h->samples;
     int uniform_dist = h->uniform_dist;
 #define LANE_ON(i) (sel ? sel[i] != 0 : c->mask[i] != 0)
-    int nmax = 0;
-    for (int i = 0; i < n; i++)
-        if (LANE_ON(i)) {
-            int k = lane_samples(c, i, pointbased, samples);
-            nmax = k > nmax ? k : nmax;
-            for (int q = 0; q < nc; q++)
-                out[q][i] = 0.0f;
-            if (rinv)
-                rinv[i] = 0.0f;
+    int nmax = 0, m = 0;
+    HemiLane *hl = sl_arena_alloc(c->arena, (size_t)n * sizeof *hl);
+    for (int i = 0; i < n; i++) {
+        c->bytes[i] = 0;
+        if (!LANE_ON(i))
+            continue;
+        int k = lane_samples(c, i, pointbased, samples);
+        nmax = k > nmax ? k : nmax;
+        for (int q = 0; q < nc; q++)
+            out[q][i] = 0.0f;
+        if (rinv)
+            rinv[i] = 0.0f;
+        HemiLane *e = &hl[m++];
+        e->lane = i;
+        e->ns = k;
+        float *a = e->a;
+        a[0] = value_at(&c->args[1], 0, i), a[1] = value_at(&c->args[1], 1, i);
+        a[2] = value_at(&c->args[1], 2, i);
+        float l = sqrtf(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        if (!(l > 0.0f) || !isfinite(l)) {
+            e->ns = 0;                      /* no direction: nothing seen */
+            continue;
         }
+        for (int q = 0; q < 3; q++)
+            a[q] /= l;
+        float ang = cone ? value_at(cone, 0, i) : VM_PI_F / 2;
+        e->ang = ang > 0.0f ? (ang < VM_PI_F / 2 ? ang : VM_PI_F / 2) : 0.0f;
+        e->smax = sinf(e->ang);
+        e->site = vm_cone_site(c, c->count, i, &e->pt);
+        e->b = bias ? fmax_(value_at(bias, 0, i), 0.0f) : 0.0f;
+    }
     const float *P = c->grid->g[GL_P];
     /* scratch: org 3, dir 3, dist 1, ph 3 (nh shares it); Ci and the
      * unused Oi from the per-grid arena */
@@ -195,37 +243,25 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
         if (LANE_ON(i) && value_at(maxdist, 0, i) < 1e20f)
             any = 0;
     for (int s = 0; s < nmax; s++) {
-        for (int i = 0; i < n; i++) {
+        for (int j = 0; j < m; j++) {
+            const HemiLane *e = &hl[j];
+            int i = e->lane;
             c->bytes[i] = 0;
-            if (!LANE_ON(i) || s >= lane_samples(c, i, pointbased, samples))
+            if (s >= e->ns)
                 continue;
-            float a[3] = {value_at(&c->args[1], 0, i), value_at(&c->args[1], 1, i),
-                          value_at(&c->args[1], 2, i)};
-            float l = sqrtf(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-            if (!(l > 0.0f) || !isfinite(l))
-                continue;                   /* no direction: nothing seen */
-            for (int k = 0; k < 3; k++)
-                a[k] /= l;
-            float ang = cone ? value_at(cone, 0, i) : VM_PI_F / 2;
-            ang = ang > 0.0f ? (ang < VM_PI_F / 2 ? ang : VM_PI_F / 2) : 0.0f;
             float u1, u2, ct, d[3];
-            int pt;
-            uint32_t site = vm_cone_site(c, c->count, i, &pt);
             if (h->lds && s < 0x10000)
-                vm_cone_uv_lds(site, pt, s, &u1, &u2);
+                vm_cone_uv_lds(e->site, e->pt, s, &u1, &u2);
             else
-                vm_cone_uv_call(c, site, pt, s, lane_samples(c, i, pointbased, samples), &u1, &u2);
-            if (uniform_dist) {
-                ct = 1.0f - u1 * (1.0f - cosf(ang));                /* uniform in solid angle */
-            } else {
-                float smax = sinf(ang);
-                ct = sqrtf(fmax_(0.0f, 1.0f - u1 * smax * smax));  /* cosine-weighted */
-            }
-            vm_cone_dir(a, ct, u2, d);
-            float b = bias ? fmax_(value_at(bias, 0, i), 0.0f) : 0.0f;
+                vm_cone_uv_call(c, e->site, e->pt, s, e->ns, &u1, &u2);
+            if (uniform_dist)
+                ct = 1.0f - u1 * (1.0f - cosf(e->ang));            /* uniform in solid angle */
+            else
+                ct = sqrtf(fmax_(0.0f, 1.0f - u1 * e->smax * e->smax)); /* cosine-weighted */
+            vm_cone_dir(e->a, ct, u2, d);
             for (int k = 0; k < 3; k++) {
                 dir[k * st + i] = d[k];
-                org[k * st + i] = P[k * st + i] + b * d[k];
+                org[k * st + i] = P[k * st + i] + e->b * d[k];
             }
             dist[i] = VM_RAY_MISS;
             c->bytes[i] = 1;
@@ -237,29 +273,33 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
                                {dir, dir + st, dir + 2 * st}, c->grid->raylevel, any, 0, 1, tmax};
             VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
                              {tr, tr + st, tr + 2 * st}};
-            vm_hit_test(c, &rays, &res);
-            for (int i = 0; i < n; i++)
+            hit_test_lanes(c, &rays, &res, hl, m);
+            for (int j = 0; j < m; j++) {
+                int i = hl[j].lane;
                 if (c->bytes[i])
                     out[0][i] += 1.0f - (tr[i] + tr[st + i] + tr[2 * st + i]) / 3.0f;
+            }
         }
         if (rinv)
-            for (int i = 0; i < n; i++)
+            for (int j = 0; j < m; j++) {
+                int i = hl[j].lane;
                 if (c->bytes[i] && dist[i] < 1e20f)
                     rinv[i] = fmax_(rinv[i], 2.0f / fmax_(dist[i], 1e-6f));
+            }
         if (!shade)
             continue;
-        for (int i = 0; i < n; i++)
+        for (int j = 0; j < m; j++) {
+            int i = hl[j].lane;
             if (c->bytes[i] && dist[i] < (maxdist ? value_at(maxdist, 0, i) : 1e20f))
                 for (int k = 0; k < nc; k++)
                     out[k][i] += cip[k][i];
-    }
-    for (int i = 0; i < n; i++)
-        if (LANE_ON(i)) {
-            int k = lane_samples(c, i, pointbased, samples);
-            for (int q = 0; q < nc; q++)
-                out[q][i] = k ? out[q][i] / (float)k : 0.0f;
-
         }
+    }
+    for (int j = 0; j < m; j++) {
+        int i = hl[j].lane, k = lane_samples(c, i, pointbased, samples);
+        for (int q = 0; q < nc; q++)
+            out[q][i] = k ? out[q][i] / (float)k : 0.0f;
+    }
 #undef LANE_ON
 }
 
