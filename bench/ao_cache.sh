@@ -26,7 +26,7 @@ mkdir -p "$OUT"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 IMGTOOL="$ROOT/build/testtools/imgtool"
-SAMPLES=${SAMPLES:-"64 256 1024"}
+SAMPLES=${SAMPLES:-"16 64 256 1024"}
 ERRORS=${ERRORS:-"0.6 0.3 0.1 0.03"}
 
 cat > "$tmp/aocache.sl" <<'SL'
@@ -122,7 +122,7 @@ if [ -s "$tmp/pixie" ]; then
             b = -1
             for (i = 1; i <= n; i++) if (oe[i] <= $4 && (b < 0 || ot[i] < ot[b])) b = i
             if (b < 0) { printf "pixie %d rays maxerror %s rms %s in %s s: none of ours is as accurate\n", $1, $2, $4, $3; worst = 1e9; next }
-            r = ot[b] / $3; ra = (ot[b] - fo) / ($3 - fp > 0.001 ? $3 - fp : 0.001)
+            r = (ot[b] > 0.01 ? ot[b] : 0.01) / ($3 > 0.01 ? $3 : 0.01); ra = (ot[b] - fo) / ($3 - fp > 0.001 ? $3 - fp : 0.001)
             printf "ours/pixie at equal rmse: %.2f (above each fixed cost %.2f): pixie %d rays maxerror %s rms %s in %s s, ours rms %s in %s s\n", r, ra, $1, $2, $4, $3, oe[b], ot[b]
             if (r > worst) worst = r
         }
@@ -130,22 +130,27 @@ if [ -s "$tmp/pixie" ]; then
 fi
 if command -v gnuplot >/dev/null 2>&1; then
     {
-        echo 'set terminal pngcairo size 800,560 noenhanced'
+        echo 'set terminal pngcairo size 1000,560 noenhanced'
         echo "set output '$OUT/ao_cache.png'"
         echo "set title 'occlusion() against the closed form, ${RES}x${RES}, 1 thread'"
         echo 'set logscale xy; set xlabel "CPU seconds"; set ylabel "RMS error"; set grid'
+        echo 'set key outside right top'
         printf 'plot '
         sep=""
         for who in ours pixie; do
             [ -s "$tmp/$who" ] || continue
+            style="lw 2 pt 7"
+            [ "$who" = pixie ] && style="dt 2 pt 4"
+            k=0
             for n in $SAMPLES; do
+                k=$((k + 1))
                 awk -v n="$n" '$1 == n && $2 != 0' "$tmp/$who" > "$tmp/$who.$n"
                 awk -v n="$n" '$1 == n && $2 == 0' "$tmp/$who" > "$tmp/$who.$n.0"
-                printf "%s'%s' using 3:4 with linespoints title '%s %s rays, maxerror %s'" \
-                    "$sep" "$tmp/$who.$n" "$who" "$n" "$(echo $ERRORS | tr ' ' '/')"
+                printf "%s'%s' using 3:4 with linespoints lc %d %s title '%s %s rays, maxerror %s'" \
+                    "$sep" "$tmp/$who.$n" "$k" "$style" "$who" "$n" "$(echo $ERRORS | tr ' ' '/')"
                 sep=", "
-                printf "%s'%s' using 3:4 with points pt 7 title '%s %s rays, every point traced'" \
-                    "$sep" "$tmp/$who.$n.0" "$who" "$n"
+                printf "%s'%s' using 3:4 with points lc %d pt %s ps 1.5 title '%s %s rays, every point'" \
+                    "$sep" "$tmp/$who.$n.0" "$k" "$([ "$who" = pixie ] && echo 12 || echo 5)" "$who" "$n"
             done
         done
         echo

@@ -3,8 +3,8 @@
  *
  * Each diced block of the grid (vm.h) is cut into cells of at most
  * AOC_CELL x AOC_CELL micropolygons (a grid of the default 256 is one
- * cell). The corners of every cell are traced
- * (vm_hemi_trace, one batch of rays for all the cells of a level). A cell
+ * cell). The corners of every cell are traced (vm_hemi_trace, one batch
+ * of rays for all the cells of a level). A cell
  * whose every active point lies within the error bound of the corners it
  * would be interpolated from takes the bilinear blend of their values;
  * any other cell is cut in four, whose new corners are traced at the next
