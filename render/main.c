@@ -336,7 +336,8 @@ static void render_world(Scene *scene, void *user)
 static void usage(FILE *out)
 {
     fprintf(out, "usage: rendrib [--stats] [--progress] [-t threads] [--searchpath dir] [--runaway N]\n"
-                 "               [--max-input BYTES] file.rib...\n"
+                 "               [--max-input BYTES] [--max-token BYTES] [--max-request BYTES]\n"
+                 "               file.rib...\n"
                  "  (a file may be gzip-compressed or binary RIB; - reads the standard input)\n"
                  "  --stats            print counters and time per stage (stderr)\n"
                  "  --progress         report the buckets done while rendering (stderr)\n"
@@ -346,6 +347,10 @@ static void usage(FILE *out)
                  "                     instruction costs 1 + active points / 16; default 2e8)\n"
                  "  --max-input BYTES  refuse RIB input (a file, an archive, a program's\n"
                  "                     output) larger than BYTES (default 1 GiB)\n"
+                 "  --max-token BYTES  refuse a token (word, number, string, comment) of RIB\n"
+                 "                     longer than BYTES (default 1 MiB)\n"
+                 "  --max-request BYTES refuse one request with its values larger than\n"
+                 "                     BYTES (default 64 MiB)\n"
                  "  --frames A-B       render only the frames (FrameBegin n) numbered A to B\n"
                  "  --tile I/N         render tile I of N of each frame, to NAME.tileIofN.EXT\n"
                  "  --outputs          print the frame and name of each image, render nothing\n"
@@ -405,7 +410,7 @@ static int merge_main(int argc, char **argv)
 int main(int argc, char **argv)
 {
     int stats = 0, progress = 0, threads = 0, nfiles = 0;
-    uint64_t runaway = 0, max_input = 0;
+    uint64_t runaway = 0, max_input = 0, max_token = 0, max_request = 0;
     const char *searchpath = NULL;
     RunFrames sel = {0};
     char err[256];
@@ -452,7 +457,8 @@ int main(int argc, char **argv)
             }
             threads = (int)n;
             i++;
-        } else if (strcmp(a, "--runaway") == 0 || strcmp(a, "--max-input") == 0) {
+        } else if (strcmp(a, "--runaway") == 0 || strcmp(a, "--max-input") == 0 ||
+                   strcmp(a, "--max-token") == 0 || strcmp(a, "--max-request") == 0) {
             char *end = NULL;
             unsigned long long n = i + 1 < argc ? strtoull(argv[i + 1], &end, 10) : 0;
             if (i + 1 >= argc || !end || *end || argv[i + 1][0] == '-' || n < 1) {
@@ -460,7 +466,8 @@ int main(int argc, char **argv)
                 free(files);
                 return 1;
             }
-            *(a[2] == 'r' ? &runaway : &max_input) = n;
+            *(a[2] == 'r' ? &runaway : a[6] == 'i' ? &max_input : a[6] == 't' ? &max_token
+                                                                              : &max_request) = n;
             i++;
         } else if (strcmp(a, "--searchpath") == 0) {
             if (i + 1 >= argc) {
@@ -508,6 +515,8 @@ int main(int argc, char **argv)
         cfg.searchpath = searchpath;
         cfg.threads = threads;
         cfg.max_input = max_input;
+        cfg.max_token = max_token;
+        cfg.max_request = max_request;
         cfg.world_end = render_world;
         cfg.user = &rr;
 

@@ -714,12 +714,16 @@ static void req_option(Rib *r, const RibArgs *a, int variant)
                 else
                     rib_error(r, p->line, "runaway limit %g out of range 1..1e15", v[0]);
             }
-        } else if (strcmp(group, "limits") == 0 && strcmp(p->name, "inputsize") == 0) {
+        } else if (strcmp(group, "limits") == 0 &&
+                   (strcmp(p->name, "inputsize") == 0 || strcmp(p->name, "tokensize") == 0 ||
+                    strcmp(p->name, "requestsize") == 0)) {
+            uint64_t *to = p->name[0] == 'i' ? &o->max_input
+                         : p->name[0] == 't' ? &o->max_token : &o->max_request;
             if (rib_param_floats(r, p, v, 1) == 0) {
                 if (v[0] >= 1 && v[0] <= 1e15f)
-                    o->max_input = (uint64_t)llroundf(v[0]);
+                    *to = (uint64_t)llroundf(v[0]);
                 else
-                    rib_error(r, p->line, "inputsize %g out of range 1..1e15", v[0]);
+                    rib_error(r, p->line, "%s %g out of range 1..1e15", p->name, v[0]);
             }
         } else if (strcmp(group, "statistics") == 0 && strcmp(p->name, "progress") == 0) {
             if (rib_param_floats(r, p, v, 1) == 0)
@@ -1759,6 +1763,8 @@ void rib_session_init(Rib *r, Scene *scene, const RibConfig *cfg, const char *na
     r->world_end = cfg ? cfg->world_end : NULL;
     r->user = cfg ? cfg->user : NULL;
     r->max_input = cfg && cfg->max_input ? cfg->max_input : RIB_DEFAULT_MAX_INPUT;
+    r->max_token = cfg ? cfg->max_token : 0;
+    r->max_request = cfg ? cfg->max_request : 0;
     r->file = rib_scene_str(r, name);
     r->line = 1;
 
@@ -1836,13 +1842,21 @@ void rib_too_large(char *err, size_t errlen, const char *text, size_t len, uint6
              (unsigned long long)limit, lines);
 }
 
-uint64_t rib_max_input(const Rib *r)
+RibLimits rib_limits(const Rib *r)
 {
-    return r->scene->opt.max_input ? r->scene->opt.max_input : r->max_input;
+    const Options *o = &r->scene->opt;
+    RibLimits l = {o->max_input ? o->max_input : r->max_input,
+                   o->max_token ? o->max_token : r->max_token,
+                   o->max_request ? o->max_request : r->max_request};
+    return l;
 }
 
-char *rib_read_text(const char *path, size_t *lenp, uint64_t limit, char *err, size_t errlen)
+char *rib_read_text(const char *path, size_t *lenp, const RibLimits *lim, char *err,
+                    size_t errlen)
 {
+    uint64_t limit = lim->input ? lim->input : RIB_DEFAULT_MAX_INPUT;
+    RibScan scan;
+    rib_scan_init(&scan, lim->token, lim->request);
     int fd = strcmp(path, "-") == 0 ? dup(0) : open(path, O_RDONLY);
     gzFile f = fd >= 0 ? gzdopen(fd, "rb") : NULL;
     if (!f) {
@@ -1853,10 +1867,11 @@ char *rib_read_text(const char *path, size_t *lenp, uint64_t limit, char *err, s
     }
     size_t cap = 1 << 16, len = 0;
     char *text = sl_malloc(cap);
-    int got;
+    int got, endless = 0;
     while ((got = gzread(f, text + len, (unsigned)(cap - len))) > 0) {
+        endless = rib_scan(&scan, text + len, (size_t)got, err, errlen) < 0;
         len += (size_t)got;
-        if (len > limit)
+        if (len > limit || endless)
             break;
         if (len == cap)
             text = sl_realloc(text, cap *= 2);
@@ -1865,10 +1880,10 @@ char *rib_read_text(const char *path, size_t *lenp, uint64_t limit, char *err, s
     const char *why = got < 0 ? gzerror(f, &zerr) : NULL;
     if (why)
         snprintf(err, errlen, "%s", zerr == Z_ERRNO ? strerror(errno) : why);
-    else if (len > limit)
+    else if (len > limit && !endless)
         rib_too_large(err, errlen, text, (size_t)limit, limit);
     gzclose(f);
-    if (why || len > limit) {
+    if (why || len > limit || endless) {
         sl_free(text);
         return NULL;
     }
@@ -1881,8 +1896,9 @@ int rib_parse_file(Scene *scene, const char *path, const RibConfig *cfg)
     FILE *diag = cfg && cfg->diag ? cfg->diag : stderr;
     char err[512];
     size_t len = 0;
-    uint64_t limit = cfg && cfg->max_input ? cfg->max_input : RIB_DEFAULT_MAX_INPUT;
-    char *text = rib_read_text(path, &len, limit, err, sizeof err);
+    RibLimits lim = {cfg ? cfg->max_input : 0, cfg ? cfg->max_token : 0,
+                     cfg ? cfg->max_request : 0};
+    char *text = rib_read_text(path, &len, &lim, err, sizeof err);
     if (!text) {
         fprintf(diag, "%s: error: cannot read RIB file: %s\n", path, err);
         scene->nerrors++;

@@ -41,12 +41,21 @@ typedef struct {
     int max_errors;          /* stop after this many errors; 0: 20 */
     uint64_t max_input;      /* bytes of RIB a file, archive or program's output may
                                 have (--max-input); 0: RIB_DEFAULT_MAX_INPUT */
+    uint64_t max_token;      /* bytes of one token (--max-token); 0: RIB_DEFAULT_MAX_TOKEN */
+    uint64_t max_request;    /* bytes of one request with its values (--max-request);
+                                0: RIB_DEFAULT_MAX_REQUEST */
 } RibConfig;
 
 /* Larger than any sane RIB (which comes split into archives long before),
  * small enough that an endless stream (/dev/zero, a program that never
  * stops) is refused in seconds. */
 #define RIB_DEFAULT_MAX_INPUT ((uint64_t)1 << 30)
+/* A token (a word, a number, a quoted string, a comment) longer than any
+ * RIB writes, and a request (its name and all its values, binary arrays
+ * included) larger than a mesh of a few million points in text: input that
+ * never ends one is refused after this much, not at the input limit. */
+#define RIB_DEFAULT_MAX_TOKEN ((uint64_t)1 << 20)
+#define RIB_DEFAULT_MAX_REQUEST ((uint64_t)1 << 26)
 
 /* Parse the RIB file at `path` ("-": the standard input) into `scene`
  * (scene_init'ed by the caller). cfg may be NULL. Returns 0, or -1 when there were errors (including a file

@@ -299,7 +299,8 @@ static void rib_read_archive(Rib *r, const char *name, const char *what)
     }
     char err[512];
     size_t len = 0;
-    char *text = rib_read_text(path, &len, rib_max_input(r), err, sizeof err);
+    RibLimits lim = rib_limits(r);
+    char *text = rib_read_text(path, &len, &lim, err, sizeof err);
     if (!text)
         rib_error(r, r->req_line, "'%s': cannot read '%s': %s", what, name, err);
     else
@@ -370,8 +371,11 @@ static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t 
     close(in[1]);
     signal(SIGPIPE, old);
     size_t cap = 4096, len = 0;
-    uint64_t limit = rib_max_input(r);
-    char *text = sl_malloc(cap);
+    RibLimits lim = rib_limits(r);
+    uint64_t limit = lim.input;
+    RibScan scan;
+    rib_scan_init(&scan, lim.token, lim.request);
+    char *text = sl_malloc(cap), endless[400] = "";
     ssize_t got;
     while ((got = read(out[0], text + len, cap - len)) != 0) {
         if (got < 0) {
@@ -379,8 +383,9 @@ static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t 
                 continue;
             break;
         }
+        int stop = rib_scan(&scan, text + len, (size_t)got, endless, sizeof endless) < 0;
         len += (size_t)got;
-        if (len > limit) {
+        if (len > limit || stop) {
             kill(pid, SIGKILL);
             break;
         }
@@ -391,9 +396,12 @@ static char *rib_run_program(Rib *r, const char *prog, const char *args, size_t 
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
         ;
-    if (len > limit) {
+    if (len > limit || endless[0]) {
         char err[512];
-        rib_too_large(err, sizeof err, text, (size_t)limit, limit);
+        if (endless[0])
+            snprintf(err, sizeof err, "%s", endless);
+        else
+            rib_too_large(err, sizeof err, text, (size_t)limit, limit);
         rib_error(r, r->req_line, "'Procedural' \"RunProgram\" '%s': its output has %s", prog,
                   err);
         sl_free(text);

@@ -169,6 +169,7 @@ typedef struct {
                                   that is all of its light_used entries grows in place */
     int light_used, light_cap;
     uint64_t max_input;        /* RibConfig's, or RIB_DEFAULT_MAX_INPUT */
+    uint64_t max_token, max_request; /* RibConfig's, or 0 for the defaults */
 } Rib;
 
 typedef SL_BUF(RibVal) RibArgs;
@@ -236,14 +237,34 @@ void rib_session_init(Rib *r, Scene *scene, const RibConfig *cfg, const char *na
 void rib_request(Rib *r, const char *name, int line, const RibArgs *a);
 void rib_session_end(Rib *r, const char *what);
 void rib_session_free(Rib *r);
+/* The byte limits on RIB input: the whole, one token, one request. */
+typedef struct {
+    uint64_t input, token, request;   /* 0: the defaults of rib.h */
+} RibLimits;
+
 /* The whole of a RIB file (gzip or not; "-": the standard input), malloc'd.
- * NULL with the reason in err when it cannot be read or has more than
- * `limit` bytes (the reason then names the line reached and the limit). */
-char *rib_read_text(const char *path, size_t *lenp, uint64_t limit, char *err, size_t errlen);
+ * NULL with the reason in err when it cannot be read, has more than the
+ * input limit's bytes (the reason then names the line reached and the
+ * limit), or holds a token or request past its limit (rib_scan). */
+char *rib_read_text(const char *path, size_t *lenp, const RibLimits *lim, char *err,
+                    size_t errlen);
 /* The reason for input past the limit, for rib_read_text and RunProgram. */
 void rib_too_large(char *err, size_t errlen, const char *text, size_t len, uint64_t limit);
-/* The limit in effect: Option "limits" "inputsize", else the command line's. */
-uint64_t rib_max_input(const Rib *r);
+/* The limits in effect: Option "limits" "inputsize", "tokensize" and
+ * "requestsize", else the command line's. */
+RibLimits rib_limits(const Rib *r);
+
+/* rib_scan.c: follows input as it is read, in pieces, far enough to see a
+ * token or a request that does not end (rib_scan: -1 with the reason and
+ * the line where it began in err). */
+typedef struct {
+    uint64_t max_token, max_request;
+    int state, len_left, unit;
+    uint64_t token, request, skip, len_value;
+    size_t line, token_line, request_line;
+} RibScan;
+void rib_scan_init(RibScan *s, uint64_t max_token, uint64_t max_request);
+int rib_scan(RibScan *s, const char *text, size_t n, char *err, size_t errlen);
 
 /* rib_shade.c: shaders, lights, textures and named spaces. */
 RibRequest req_surface, req_displacement, req_imager, req_lightsource, req_maketexture,

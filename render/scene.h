@@ -108,6 +108,9 @@ typedef struct {
     uint64_t max_input;      /* Option "limits" "inputsize": the bytes a RIB file, an
                                 archive or a program's output may have; 0: the
                                 command line's or RIB_DEFAULT_MAX_INPUT */
+    uint64_t max_token, max_request; /* Option "limits" "tokensize" and "requestsize":
+                                the bytes of one token and of one request in that
+                                input (render/rib_scan.c); 0: the command line's */
     int progress;            /* Option "statistics" "progress" 1: rendrib reports the
                                 buckets done as it renders (render/progress.h) */
     int fb_port;             /* Option "framebuffer" "port": where a framebuffer display
