@@ -21,6 +21,9 @@ die() { echo "slurm-local.sh: error: $*" >&2; exit 1; }
 case $dir in /*) ;; *) dir=$(pwd)/$dir ;; esac
 conf=$dir/slurm.conf
 
+# detached CMD...: a daemon starts with none of the caller's descriptors but
+# stderr (a lock or a pipe it inherited would stay held as long as it runs)
+detached() { "$@" </dev/null >/dev/null 3>&- 4>&- 5>&- 6>&- 7>&- 8>&- 9>&-; }
 # the pid in a pid file, when that process still runs
 alive() { p=$(cat "$1" 2>/dev/null) && [ -n "$p" ] && kill -0 "$p" 2>/dev/null && echo "$p"; }
 
@@ -62,7 +65,7 @@ start() {
     chmod 400 "$dir/munge/munge.key"
     chown -R munge:munge "$dir/munge"
     sock=$dir/munge/munge.socket
-    runuser -u munge -- /usr/sbin/munged --force --socket="$sock" --key-file="$dir/munge/munge.key" \
+    detached runuser -u munge -- /usr/sbin/munged --force --socket="$sock" --key-file="$dir/munge/munge.key" \
         --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" \
         --seed-file="$dir/munge/munged.seed" || { stop; die "munged did not start: $(tail -3 "$dir/munge/munged.log" 2>/dev/null)"; }
     ln -sf "$dir/munge/munged.pid" "$dir/run/munged.pid"
@@ -95,8 +98,8 @@ SlurmdPort=$((port + 1))
 NodeName=$host CPUs=$(nproc) RealMemory=$mem State=UNKNOWN
 PartitionName=main Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
-    /usr/sbin/slurmctld -f "$conf" || { stop; die "slurmctld did not start: $(tail -3 "$dir/log/slurmctld.log")"; }
-    /usr/sbin/slurmd -f "$conf" || { stop; die "slurmd did not start: $(tail -3 "$dir/log/slurmd.log")"; }
+    detached /usr/sbin/slurmctld -f "$conf" || { stop; die "slurmctld did not start: $(tail -3 "$dir/log/slurmctld.log")"; }
+    detached /usr/sbin/slurmd -f "$conf" || { stop; die "slurmd did not start: $(tail -3 "$dir/log/slurmd.log")"; }
     n=0
     until SLURM_CONF=$conf sinfo -h -o %T 2>/dev/null | grep -qx idle; do
         n=$((n + 1))

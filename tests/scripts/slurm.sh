@@ -7,18 +7,18 @@
 # stopped as a runaway loop there) leaves its merge job failed, naming the
 # tiles, and no image; a frame range the file does not have is refused
 # before anything is submitted. The cluster is stopped at the end, whatever
-# happens. Where Slurm cannot run (not installed, not root), every check is
+# happens, and its daemons keep none of the caller's descriptors. Where Slurm cannot run (not installed, not root), every check is
 # reported skipped with the reason.
 . tests/scripts/lib.inc
-expect_checks 9
+expect_checks 10
 checks="slurm_cluster_started slurm_frame_1_bit_equal slurm_frame_2_bit_equal
 slurm_frame_3_bit_equal slurm_jobs_printed slurm_tiles_removed slurm_failing_tile_reported
-slurm_frames_outside slurm_cluster_stopped"
+slurm_frames_outside slurm_cluster_stopped slurm_daemons_hold_nothing"
 C="$TMP/cluster"
 trap 'sh tools/slurm-local.sh stop "$C" >/dev/null 2>&1; rm -rf "$TMP"' EXIT
 trap 'exit 1' INT TERM
 chmod 755 "$TMP"
-sh tools/slurm-local.sh start "$C" >"$TMP/start" 2>&1
+sh tools/slurm-local.sh start "$C" >"$TMP/start" 2>&1 3>"$TMP/held"
 rc=$?
 if [ $rc = 2 ]; then
     why=$(sed 's/^slurm-local.sh: //' "$TMP/start")
@@ -31,6 +31,13 @@ if [ $rc != 0 ]; then
     exit 0
 fi
 pass slurm_cluster_started
+# a descriptor of the caller (here a file; in a test run, a lock or a pipe)
+# is not kept open by the daemons it started
+held=
+for f in "$C"/run/*.pid; do
+    p=$(cat "$f" 2>/dev/null) && ls -l "/proc/$p/fd" 2>/dev/null | grep -q "$TMP/held" && held="$held $(basename "$f" .pid)"
+done
+[ -z "$held" ] && pass slurm_daemons_hold_nothing || fail slurm_daemons_hold_nothing "still open in:$held"
 export SLURM_CONF="$C/slurm.conf"
 FARM="$ROOT/tools/farm.sh"
 
