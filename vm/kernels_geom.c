@@ -37,26 +37,34 @@ KERNEL(k_reflect,
  * about the axis line; a vector or normal (rows v(vfpp), n(nfpp)) is a
  * direction and is turned about the axis direction only (k0 = 0). An axis
  * shorter than 1e-12 of the points' size leaves Q unchanged and warns once.
- * Q = i0..i2, angle = i3, P0 = i4..i6, P1 = i7..i9. */
-KERNEL_LANES(k_rotate,
-    float ax = i7[i] - i4[i]; float ay = i8[i] - i5[i]; float az = i9[i] - i6[i];
+ * Q = i0..i2, angle = i3, P0 = i4..i6, P1 = i7..i9. rotate_one turns one
+ * lane by the angle's cosine and sine; its mask is 0 where Q is kept. */
+typedef struct { float x, y, z; int32_t ok; } Turned;
+static inline __attribute__((always_inline)) Turned
+rotate_one(float qx, float qy, float qz, float p0x, float p0y, float p0z, float p1x, float p1y,
+           float p1z, float co, float si, float k0)
+{
+    float ax = p1x - p0x; float ay = p1y - p0y; float az = p1z - p0z;
     float len2 = ax * ax + ay * ay + az * az;
-    float size2 = i4[i] * i4[i] + i5[i] * i5[i] + i6[i] * i6[i] +
-                  i7[i] * i7[i] + i8[i] * i8[i] + i9[i] * i9[i];
+    float size2 = p0x * p0x + p0y * p0y + p0z * p0z + p1x * p1x + p1y * p1y + p1z * p1z;
     int32_t ok = vm_lane(len2 > 1e-24f * size2) & vm_lane(len2 > 0.0f);
-    acc_ |= ~ok & on_;
     float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, len2, ok)), ok);
     ax *= inv; ay *= inv; az *= inv;
-    float ox = k0 * i4[i]; float oy = k0 * i5[i]; float oz = k0 * i6[i];
-    float px = i0[i] - ox; float py = i1[i] - oy; float pz = i2[i] - oz;
-    float co = safe_cos(i3[i]); float si = safe_sin(i3[i]);
+    float ox = k0 * p0x; float oy = k0 * p0y; float oz = k0 * p0z;
+    float px = qx - ox; float py = qy - oy; float pz = qz - oz;
     float dt = (ax * px + ay * py + az * pz) * (1.0f - co);
-    float rx = px * co + (ay * pz - az * py) * si + ax * dt + ox;
-    float ry = py * co + (az * px - ax * pz) * si + ay * dt + oy;
-    float rz = pz * co + (ax * py - ay * px) * si + az * dt + oz;
-    PUT(o0, i, vm_blend(i0[i], rx, ok));
-    PUT(o1, i, vm_blend(i1[i], ry, ok));
-    PUT(o2, i, vm_blend(i2[i], rz, ok)))
+    return (Turned){vm_blend(qx, px * co + (ay * pz - az * py) * si + ax * dt + ox, ok),
+                    vm_blend(qy, py * co + (az * px - ax * pz) * si + ay * dt + oy, ok),
+                    vm_blend(qz, pz * co + (ax * py - ay * px) * si + az * dt + oz, ok), ok};
+}
+
+KERNEL_LANES(k_rotate,
+    Turned r = rotate_one(i0[i], i1[i], i2[i], i4[i], i5[i], i6[i], i7[i], i8[i], i9[i],
+                          safe_cos(i3[i]), safe_sin(i3[i]), k0);
+    acc_ |= ~r.ok & on_;
+    PUT(o0, i, r.x);
+    PUT(o1, i, r.y);
+    PUT(o2, i, r.z))
 
 /* The same over a wide call's lanes with the angle's cosine and sine
  * given (co, si): the arithmetic in one vector loop, the libm calls
@@ -77,24 +85,12 @@ rotate_lanes(const float *restrict qx_, const float *restrict qy_, const float *
     int32_t acc_ = 0;
     VM_FOR(i, n, {
         const int32_t on_ = m[i];
-        float ax = i7[i] - i4[i]; float ay = i8[i] - i5[i]; float az = i9[i] - i6[i];
-        float len2 = ax * ax + ay * ay + az * az;
-        float size2 = i4[i] * i4[i] + i5[i] * i5[i] + i6[i] * i6[i] +
-                      i7[i] * i7[i] + i8[i] * i8[i] + i9[i] * i9[i];
-        int32_t ok = vm_lane(len2 > 1e-24f * size2) & vm_lane(len2 > 0.0f);
-        acc_ |= ~ok & on_;
-        float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, len2, ok)), ok);
-        ax *= inv; ay *= inv; az *= inv;
-        float ox = k0 * i4[i]; float oy = k0 * i5[i]; float oz = k0 * i6[i];
-        float px = i0[i] - ox; float py = i1[i] - oy; float pz = i2[i] - oz;
-        float co = cs[i]; float si = sn[i];
-        float dt = (ax * px + ay * py + az * pz) * (1.0f - co);
-        float rx = px * co + (ay * pz - az * py) * si + ax * dt + ox;
-        float ry = py * co + (az * px - ax * pz) * si + ay * dt + oy;
-        float rz = pz * co + (ax * py - ay * px) * si + az * dt + oz;
-        PUT(o0, i, vm_blend(i0[i], rx, ok));
-        PUT(o1, i, vm_blend(i1[i], ry, ok));
-        PUT(o2, i, vm_blend(i2[i], rz, ok));
+        Turned r = rotate_one(i0[i], i1[i], i2[i], i4[i], i5[i], i6[i], i7[i], i8[i], i9[i],
+                              cs[i], sn[i], k0);
+        acc_ |= ~r.ok & on_;
+        PUT(o0, i, r.x);
+        PUT(o1, i, r.y);
+        PUT(o2, i, r.z);
     });
     return acc_;
 }
