@@ -15,7 +15,8 @@
 #                 each for a fixed number of inputs (fuzz/README.md)
 #   make golden-update [NAME=golden_ao]   re-render the golden references, or
 #                 one of them, and print how much each changed (tests/golden)
-#   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace, bench-cull    benchmarks (bench/README.md)
+#   make bench-vm, bench-bvh, bench-ao, bench-mesh, bench-tess, bench-trace, bench-cull,
+#                 bench-film    benchmarks (bench/README.md)
 #   make bench-peers PIXIE_HOME=dir AQSIS_HOME=dir    rendrib against Pixie and Aqsis (bench/README.md)
 #   make figures  render every technique of the chapter (figures/figures.list) and one
 #                 page of them with captions and times: build/figures/index.html
@@ -92,7 +93,7 @@ SHADER_SRC = $(wildcard shaders/*.sl)
 # source file tracks them.
 SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
-.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace bench-peers bench-cull
+.PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace bench-peers bench-cull bench-film
 .SECONDARY:
 all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS) $(LIBRI)
 
@@ -265,6 +266,10 @@ bench-cull: all
 
 bench-mesh: all $(BUILD)/bench/mesh_bench
 	$(BUILD)/bench/mesh_bench
+
+# BASE=path/to/another/rendrib: its peak memory beside this one's
+bench-film: all
+	sh bench/film_rss.sh $(RENDRIB) $(BASE)
 
 bench-tess: $(BUILD)/bench/tess_bench
 	$(BUILD)/bench/tess_bench

@@ -1,12 +1,14 @@
 /* display.c: the display drivers (see display.h).
  *
  * Arranged as: the scalar conversions (half, quantisers); the EXR writer
- * and reader over OpenEXRCore, both working in per-channel planes (3.1.5
- * decodes 4-channel half files into interleaved float with the channels
- * reversed, and the library keeps channels sorted by name, so everything
- * is matched by name); the bridge loader (dlopen on first use); and
- * display_write, which picks the format, cleans non-finite values and
- * reports errors with the image name. */
+ * (rows in order, one chunk of them held in per-channel planes) and reader
+ * over OpenEXRCore (3.1.5 decodes 4-channel half files into interleaved
+ * float with the channels reversed, and the library keeps channels sorted
+ * by name, so everything is matched by name); the bridge loader (dlopen on
+ * first use); and the displays of a frame, each opened when the film's
+ * first rows arrive, fed row by row (the format picked, exposure applied,
+ * non-finite values cleaned, quantised) and closed at the end, with errors
+ * reported under the image name. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -121,124 +123,212 @@ int display_write_exr(const char *path, int w, int h, int nchannels, const float
                                    compress, err, errlen);
 }
 
+struct ExrOut {
+    char *path;
+    exr_context_t ctx;
+    ExrErr ee;
+    exr_encode_pipeline_t enc;
+    int enc_started;
+    int w, h, nchannels, lines, row, failed;
+    int x0, y0;                /* the data window's origin */
+    const char *names[8];
+    int chalf[8];
+    unsigned char *planes;     /* a chunk of rows, per channel, room for floats */
+};
+
+static int exr_out_fail(ExrOut *o, exr_result_t rv, char *err, size_t errlen)
+{
+    exr_report(o->path, rv, &o->ee, err, errlen);
+    o->failed = 1;
+    return -1;
+}
+
+ExrOut *display_exr_open(const char *path, const DisplayWindow *win, int nchannels,
+                         const char *const *names, int half, int float_z, int compress,
+                         char *err, size_t errlen)
+{
+    int w = win->w, h = win->h;
+    if (w <= 0 || h <= 0 || nchannels < 1 || nchannels > 8 || win->x < 0 || win->y < 0 ||
+        win->x + w > win->full_w || win->y + h > win->full_h) {
+        snprintf(err, errlen, "%s: bad image size or channel count", path);
+        return NULL;
+    }
+    ExrOut *o = sl_calloc(1, sizeof *o);
+    o->path = sl_strdup(path);
+    o->w = w, o->h = h, o->nchannels = nchannels;
+    o->x0 = win->x, o->y0 = win->y;
+    for (int c = 0; c < nchannels; c++) {
+        o->names[c] = names[c];
+        o->chalf[c] = half && !(float_z && strcmp(names[c], "Z") == 0);
+    }
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = exr_on_error;
+    init.user_data = &o->ee;
+    int part = 0;
+    exr_result_t rv = exr_start_write(&o->ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
+    if (rv != EXR_ERR_SUCCESS)
+        goto fail;
+    if ((rv = exr_add_part(o->ctx, "main", EXR_STORAGE_SCANLINE, &part)) != EXR_ERR_SUCCESS)
+        goto fail;
+    exr_compression_t comp = compress ? EXR_COMPRESSION_ZIP : EXR_COMPRESSION_NONE;
+    if (win->x == 0 && win->y == 0 && win->full_w == w && win->full_h == h) {
+        rv = exr_initialize_required_attr_simple(o->ctx, part, w, h, comp);
+    } else {
+        exr_attr_box2i_t dataw, dispw;
+        dataw.min.x = win->x, dataw.min.y = win->y;
+        dataw.max.x = win->x + w - 1, dataw.max.y = win->y + h - 1;
+        dispw.min.x = dispw.min.y = 0;
+        dispw.max.x = win->full_w - 1, dispw.max.y = win->full_h - 1;
+        exr_attr_v2f_t swc;
+        swc.x = swc.y = 0.0f;
+        rv = exr_initialize_required_attr(o->ctx, part, &dispw, &dataw, 1.0f, &swc, 1.0f,
+                                          EXR_LINEORDER_INCREASING_Y, comp);
+    }
+    if (rv != EXR_ERR_SUCCESS)
+        goto fail;
+    for (int c = 0; c < nchannels; c++)
+        if ((rv = exr_add_channel(o->ctx, part, names[c], o->chalf[c] ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT,
+                                  strcmp(names[c], "Z") == 0 ? EXR_PERCEPTUALLY_LINEAR : EXR_PERCEPTUALLY_LOGARITHMIC,
+                                  1, 1)) != EXR_ERR_SUCCESS)
+            goto fail;
+    if ((rv = exr_write_header(o->ctx)) != EXR_ERR_SUCCESS)
+        goto fail;
+    int32_t lines = 1;
+    if ((rv = exr_get_scanlines_per_chunk(o->ctx, part, &lines)) != EXR_ERR_SUCCESS || lines < 1)
+        goto fail;
+    o->lines = lines;
+    /* every plane has room for floats; a half one uses the first half */
+    size_t bytes = (size_t)lines * (size_t)w * 4 * (size_t)nchannels;
+    o->planes = sl_try_malloc(bytes);
+    if (!o->planes) {
+        snprintf(err, errlen, "%s: out of memory for its %zu-byte chunk of %d rows in EXR planes",
+                 path, bytes, lines);
+        o->failed = 1;
+        display_exr_close(o, NULL, 0);
+        remove(path);
+        return NULL;
+    }
+    return o;
+fail:
+    exr_report(path, rv, &o->ee, err, errlen);
+    o->failed = 1;
+    int started = o->ctx != NULL;
+    display_exr_close(o, NULL, 0);
+    if (started)
+        remove(path);
+    return NULL;
+}
+
+/* Encodes the rows held (a chunk, or the short last one). */
+static int exr_out_chunk(ExrOut *o, int nrows, char *err, size_t errlen)
+{
+    int y = o->row - nrows;
+    exr_chunk_info_t ci;
+    exr_result_t rv = exr_write_scanline_chunk_info(o->ctx, 0, o->y0 + y, &ci);
+    if (rv != EXR_ERR_SUCCESS)
+        return exr_out_fail(o, rv, err, errlen);
+    rv = o->enc_started ? exr_encoding_update(o->ctx, 0, &ci, &o->enc)
+                        : exr_encoding_initialize(o->ctx, 0, &ci, &o->enc);
+    if (rv != EXR_ERR_SUCCESS)
+        return exr_out_fail(o, rv, err, errlen);
+    size_t plane = (size_t)o->lines * (size_t)o->w * 4;
+    for (int k = 0; k < o->enc.channel_count; k++) {
+        exr_coding_channel_info_t *ch = &o->enc.channels[k];
+        int c = 0;
+        while (c < o->nchannels && strcmp(ch->channel_name, o->names[c]) != 0)
+            c++;
+        if (c == o->nchannels)
+            return exr_out_fail(o, EXR_ERR_INVALID_ARGUMENT, err, errlen);
+        size_t bpe = o->chalf[c] ? 2 : 4;
+        ch->user_bytes_per_element = (int16_t)bpe;
+        ch->user_data_type = o->chalf[c] ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
+        ch->user_pixel_stride = (int32_t)bpe;
+        ch->user_line_stride = (int32_t)((size_t)o->w * bpe);
+        ch->encode_from_ptr = o->planes + (size_t)c * plane;
+    }
+    if (!o->enc_started) {
+        if ((rv = exr_encoding_choose_default_routines(o->ctx, 0, &o->enc)) != EXR_ERR_SUCCESS)
+            return exr_out_fail(o, rv, err, errlen);
+        o->enc_started = 1;
+    }
+    if ((rv = exr_encoding_run(o->ctx, 0, &o->enc)) != EXR_ERR_SUCCESS)
+        return exr_out_fail(o, rv, err, errlen);
+    return 0;
+}
+
+int display_exr_rows(ExrOut *o, const float *pixels, int nrows, char *err, size_t errlen)
+{
+    if (o->failed || o->row + nrows > o->h) {
+        snprintf(err, errlen, "%s: rows past the image", o->path);
+        return -1;
+    }
+    size_t plane = (size_t)o->lines * (size_t)o->w * 4;
+    for (int r = 0; r < nrows; r++) {
+        int at = o->row % o->lines;
+        const float *src = pixels + (size_t)r * (size_t)o->w * (size_t)o->nchannels;
+        for (int c = 0; c < o->nchannels; c++) {
+            unsigned char *pl = o->planes + (size_t)c * plane;
+            if (o->chalf[c]) {
+                uint16_t *dst = (uint16_t *)(void *)pl + (size_t)at * (size_t)o->w;
+                for (int x = 0; x < o->w; x++)
+                    dst[x] = display_float_to_half(src[(size_t)x * (size_t)o->nchannels + (size_t)c]);
+            } else {
+                float *dst = (float *)(void *)pl + (size_t)at * (size_t)o->w;
+                for (int x = 0; x < o->w; x++)
+                    dst[x] = src[(size_t)x * (size_t)o->nchannels + (size_t)c];
+            }
+        }
+        o->row++;
+        if (o->row % o->lines == 0 || o->row == o->h) {
+            int n = o->row % o->lines ? o->row % o->lines : o->lines;
+            if (exr_out_chunk(o, n, err, errlen) < 0)
+                return -1;
+        }
+    }
+    return 0;
+}
+
+int display_exr_close(ExrOut *o, char *err, size_t errlen)
+{
+    int rc = o->failed ? -1 : 0;
+    if (rc == 0 && o->row < o->h) {
+        if (err)
+            snprintf(err, errlen, "%s: %d of its %d rows were written", o->path, o->row, o->h);
+        rc = -1;
+    }
+    if (o->ctx) {
+        exr_encoding_destroy(o->ctx, &o->enc);
+        exr_result_t frv = exr_finish(&o->ctx);
+        if (rc == 0 && frv != EXR_ERR_SUCCESS && err) {
+            exr_report(o->path, frv, &o->ee, err, errlen);
+            rc = -1;
+        }
+    }
+    sl_free(o->planes);
+    sl_free(o->path);
+    sl_free(o);
+    return rc;
+}
+
 int display_write_exr_named(const char *path, int w, int h, const int origin[4], int nchannels,
                             const char *const *names, const float *pixels, int half,
                             int float_z, int compress, char *err, size_t errlen)
 {
-    if (w <= 0 || h <= 0 || nchannels < 1 || nchannels > 8 ||
-        (origin && (origin[0] < 0 || origin[1] < 0 || origin[0] + w > origin[2] ||
-                    origin[1] + h > origin[3]))) {
-        snprintf(err, errlen, "%s: bad image size or channel count", path);
+    DisplayWindow win = {w, h, 0, 0, w, h};
+    if (origin) {
+        win.x = origin[0], win.y = origin[1];
+        win.full_w = origin[2], win.full_h = origin[3];
+    }
+    ExrOut *o = display_exr_open(path, &win, nchannels, names, half, float_z, compress, err,
+                                 errlen);
+    if (!o)
         return -1;
+    int rc = display_exr_rows(o, pixels, h, err, errlen);
+    char cerr[512] = "";
+    if (display_exr_close(o, cerr, sizeof cerr) < 0 && rc == 0) {
+        snprintf(err, errlen, "%s", cerr);
+        rc = -1;
     }
-    size_t npix = (size_t)w * (size_t)h;
-    /* every plane has room for floats; a half one uses the first half */
-    unsigned char *planes = sl_try_malloc(npix * 4 * (size_t)nchannels);
-    if (!planes) {
-        snprintf(err, errlen, "%s: out of memory for its %zu-byte copy in EXR planes", path,
-                 npix * 4 * (size_t)nchannels);
-        return -1;
-    }
-    int chalf[8];
-    for (int c = 0; c < nchannels; c++) {
-        chalf[c] = half && !(float_z && strcmp(names[c], "Z") == 0);
-        size_t bpe = chalf[c] ? 2 : 4;
-        unsigned char *pl = planes + (size_t)c * npix * 4;
-        for (size_t i = 0; i < npix; i++) {
-            float v = pixels[i * (size_t)nchannels + (size_t)c];
-            if (bpe == 2) {
-                uint16_t hv = display_float_to_half(v);
-                memcpy(pl + i * 2, &hv, 2);
-            } else {
-                memcpy(pl + i * 4, &v, 4);
-            }
-        }
-    }
-
-    ExrErr ee = {{0}};
-    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-    init.error_handler_fn = exr_on_error;
-    init.user_data = &ee;
-    exr_context_t ctx = NULL;
-    int part = 0, rc = -1;
-    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
-    int enc_started = 0;
-    exr_result_t rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
-    if (rv != EXR_ERR_SUCCESS)
-        goto fail;
-    exr_attr_box2i_t data, display;
-    data.min.x = origin ? origin[0] : 0;
-    data.min.y = origin ? origin[1] : 0;
-    data.max.x = data.min.x + w - 1;
-    data.max.y = data.min.y + h - 1;
-    display.min.x = display.min.y = 0;
-    display.max.x = origin ? origin[2] - 1 : w - 1;
-    display.max.y = origin ? origin[3] - 1 : h - 1;
-    exr_attr_v2f_t center;
-    center.x = center.y = 0.0f;
-    exr_compression_t comp = compress ? EXR_COMPRESSION_ZIP : EXR_COMPRESSION_NONE;
-    if ((rv = exr_add_part(ctx, "main", EXR_STORAGE_SCANLINE, &part)) != EXR_ERR_SUCCESS ||
-        (rv = origin ? exr_initialize_required_attr(ctx, part, &display, &data, 1.0f, &center,
-                                                    1.0f, EXR_LINEORDER_INCREASING_Y, comp)
-                     : exr_initialize_required_attr_simple(ctx, part, w, h, comp)) !=
-            EXR_ERR_SUCCESS)
-        goto fail;
-    for (int c = 0; c < nchannels; c++)
-        if ((rv = exr_add_channel(ctx, part, names[c], chalf[c] ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT,
-                                  strcmp(names[c], "Z") == 0 ? EXR_PERCEPTUALLY_LINEAR : EXR_PERCEPTUALLY_LOGARITHMIC,
-                                  1, 1)) != EXR_ERR_SUCCESS)
-            goto fail;
-    if ((rv = exr_write_header(ctx)) != EXR_ERR_SUCCESS)
-        goto fail;
-    int32_t lines = 1;
-    if ((rv = exr_get_scanlines_per_chunk(ctx, part, &lines)) != EXR_ERR_SUCCESS || lines < 1)
-        goto fail;
-    for (int y = 0; y < h; y += lines) {
-        exr_chunk_info_t ci;
-        if ((rv = exr_write_scanline_chunk_info(ctx, part, data.min.y + y, &ci)) !=
-            EXR_ERR_SUCCESS)
-            goto fail;
-        rv = enc_started ? exr_encoding_update(ctx, part, &ci, &enc)
-                         : exr_encoding_initialize(ctx, part, &ci, &enc);
-        if (rv != EXR_ERR_SUCCESS)
-            goto fail;
-        for (int k = 0; k < enc.channel_count; k++) {
-            exr_coding_channel_info_t *ch = &enc.channels[k];
-            int c = 0;
-            while (c < nchannels && strcmp(ch->channel_name, names[c]) != 0)
-                c++;
-            if (c == nchannels) {
-                rv = EXR_ERR_INVALID_ARGUMENT;
-                goto fail;
-            }
-            size_t bpe = chalf[c] ? 2 : 4;
-            ch->user_bytes_per_element = (int16_t)bpe;
-            ch->user_data_type = chalf[c] ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT;
-            ch->user_pixel_stride = (int32_t)bpe;
-            ch->user_line_stride = (int32_t)((size_t)w * bpe);
-            ch->encode_from_ptr = planes + (size_t)c * npix * 4 + (size_t)y * (size_t)w * bpe;
-        }
-        if (!enc_started) {
-            if ((rv = exr_encoding_choose_default_routines(ctx, part, &enc)) != EXR_ERR_SUCCESS)
-                goto fail;
-            enc_started = 1;
-        }
-        if ((rv = exr_encoding_run(ctx, part, &enc)) != EXR_ERR_SUCCESS)
-            goto fail;
-    }
-    rc = 0;
-fail:
-    if (rc < 0)
-        exr_report(path, rv, &ee, err, errlen);
-    if (ctx) {
-        exr_encoding_destroy(ctx, &enc);
-        exr_result_t frv = exr_finish(&ctx);
-        if (rc == 0 && frv != EXR_ERR_SUCCESS) {
-            exr_report(path, frv, &ee, err, errlen);
-            rc = -1;
-        }
-    }
-    sl_free(planes);
     return rc;
 }
 
@@ -407,10 +497,11 @@ void display_close(DisplayCtx *d)
 {
     bridge_close(d->bridge);
     d->bridge = NULL;
-    d->write_image = NULL;
+    d->open_image = NULL;
+    d->write_rows = NULL;
+    d->close_image = NULL;
     d->read_image = NULL;
     d->free_image = NULL;
-    d->write_float = NULL;
 }
 
 int display_bridge_loaded(const DisplayCtx *d) { return d->bridge != NULL; }
@@ -428,10 +519,11 @@ static int display_load_bridge(DisplayCtx *d, char *err, size_t errlen)
         d->bridge_failed = 1;
         return -1;
     }
-    if (!BRIDGE_SYM(h, OIIO_BRIDGE_WRITE_IMAGE, d->write_image) ||
+    if (!BRIDGE_SYM(h, OIIO_BRIDGE_OPEN_IMAGE, d->open_image) ||
+        !BRIDGE_SYM(h, OIIO_BRIDGE_WRITE_ROWS, d->write_rows) ||
+        !BRIDGE_SYM(h, OIIO_BRIDGE_CLOSE_IMAGE, d->close_image) ||
         !BRIDGE_SYM(h, OIIO_BRIDGE_READ_IMAGE, d->read_image) ||
-        !BRIDGE_SYM(h, OIIO_BRIDGE_FREE, d->free_image) ||
-        !BRIDGE_SYM(h, OIIO_BRIDGE_WRITE_FLOAT_IMAGE, d->write_float)) {
+        !BRIDGE_SYM(h, OIIO_BRIDGE_FREE, d->free_image)) {
         snprintf(err, errlen, "'%s' lacks the bridge functions", d->bridge_path);
         bridge_close(h);
         d->bridge_failed = 1;
@@ -526,70 +618,18 @@ static void display_msg(DisplayCtx *d, const char *name, const char *level, cons
     va_end(ap);
 }
 
-/* The pixels a display writes: the CropWindow's, else the whole image;
- * origin is where they sit in the frame (x, y, the frame's width and
- * height), returned for an image smaller than the frame, else NULL. */
-static const int *display_rect(const DisplaySpec *spec, const Film *film, int rect[4],
-                               int origin[4])
+/* The pixels a display writes: the CropWindow's, else the whole image. */
+static void display_rect(const DisplaySpec *spec, int width, int height, int rect[4])
 {
     if (spec->have_crop && spec->crop[2] >= spec->crop[0] && spec->crop[3] >= spec->crop[1] &&
-        spec->crop[2] < film->width &&
-        spec->crop[3] < film->height && spec->crop[0] >= 0 && spec->crop[1] >= 0) {
+        spec->crop[2] < width && spec->crop[3] < height && spec->crop[0] >= 0 &&
+        spec->crop[1] >= 0) {
         memcpy(rect, spec->crop, sizeof spec->crop);
     } else {
         rect[0] = rect[1] = 0;
-        rect[2] = film->width - 1;
-        rect[3] = film->height - 1;
+        rect[2] = width - 1;
+        rect[3] = height - 1;
     }
-    origin[0] = rect[0];
-    origin[1] = rect[1];
-    origin[2] = film->width;
-    origin[3] = film->height;
-    int whole = rect[0] == 0 && rect[1] == 0 && rect[2] == film->width - 1 &&
-                rect[3] == film->height - 1;
-    return whole ? NULL : origin;
-}
-
-/* A depth ("z") display: one float channel "Z", the camera-space depth of
- * the nearest opaque surface (1e30 where there is none), with the view's
- * worldtocamera and worldtoscreen matrices, as MakeShadow wants; written
- * through the OIIO bridge in the format the name says, or as TIFF for a
- * "zfile" or "shadow" display whatever its name ends in. */
-static int display_write_z(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
-{
-    char err[512];
-    if (!film->z || film->width <= 0 || film->height <= 0) {
-        display_msg(d, spec->name, "error", "no depth to write");
-        d->nerrors++;
-        return -1;
-    }
-    if (display_load_bridge(d, err, sizeof err) < 0) {
-        display_msg(d, spec->name, "error", "%s", err);
-        d->nerrors++;
-        return -1;
-    }
-    int rc[4], org[4];
-    const int *origin = display_rect(spec, film, rc, org);
-    int w = rc[2] - rc[0] + 1, h = rc[3] - rc[1] + 1;
-    float *z = sl_malloc((size_t)w * (size_t)h * sizeof *z);
-    for (int y = 0; y < h; y++)
-        memcpy(z + (size_t)y * w, film->z + (size_t)(y + rc[1]) * film->width + rc[0],
-               (size_t)w * sizeof *z);
-    static const char *const names[] = {"Z"};
-    int tiff = spec->depth_file || display_format(spec) == FMT_TIFF;
-    int r = d->write_float(spec->name, w, h, origin, 1, z, names,
-                           film->have_view ? film->world_to_camera : NULL,
-                           film->have_view ? film->world_to_screen : NULL,
-                           spec->depth_file ? "tiff" : display_oiio_format(spec, display_format(spec)),
-                           tiff ? spec->compression : NULL, err,
-                           sizeof err);
-    sl_free(z);
-    if (r < 0) {
-        display_msg(d, spec->name, "error", "%s", err);
-        d->nerrors++;
-        return -1;
-    }
-    return 0;
 }
 
 /* Exposure on a colour component, sign kept (filter lobes go negative). */
@@ -618,16 +658,6 @@ static unsigned display_quantize(const DisplaySpec *spec, float v, size_t i, int
     double hi = spec->qmax < top ? spec->qmax : top;
     q = q < lo ? lo : q > hi ? hi : q;
     return (unsigned)q;
-}
-
-/* The place of value i of an image w pixels wide of nch channels, cut at
- * rect from a frame film_w wide, among the whole frame's values: a crop
- * window's or a tile's dither is the whole frame's. */
-static size_t frame_value(size_t i, int nch, int w, const int rect[4], int film_w)
-{
-    size_t p = i / (size_t)nch;
-    size_t x = p % (size_t)w + (size_t)rect[0], y = p / (size_t)w + (size_t)rect[1];
-    return (y * (size_t)film_w + x) * (size_t)nch + i % (size_t)nch;
 }
 
 int display_mode_parts(const char *m, int *rgb, int *a, int *z)
@@ -660,7 +690,7 @@ static int display_var_channels(DisplayCtx *d, const DisplaySpec *spec, const Fi
         for (int i = 0; i < film->naov && film->aov_names; i++)
             if (!strcmp(film->aov_names[i], spec->vars[k]))
                 aov[k] = i;
-        if (aov[k] < 0 || !film->aov) {
+        if (aov[k] < 0) {
             display_msg(d, spec->name, "error", "no output variable '%s' was rendered",
                         spec->vars[k]);
             d->nerrors++;
@@ -693,116 +723,180 @@ static int display_var_channels(DisplayCtx *d, const DisplaySpec *spec, const Fi
     return 0;
 }
 
-int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
-{
-    char err[512];
-    if ((spec->mode && strcmp(spec->mode, "z") == 0) || spec->depth_file)
-        return display_write_z(d, spec, film);
-    int has_rgb, has_a, has_z;
-    int standard = display_mode_parts(spec->mode, &has_rgb, &has_a, &has_z);
-    /* the channels: rgb, a, z of the film, or the planes of output variables */
+/* One display being written as the film's rows arrive: its channels, the
+ * rectangle it writes, one row converted at a time, and the open file (an
+ * EXR through OpenEXRCore, anything else through the bridge). */
+typedef enum { OUT_EXR, OUT_QUANT, OUT_FLOAT } OutKind;
+
+typedef struct {
+    DisplaySpec spec;
+    char *name;               /* the file written (a viewer's gets ".tif") */
+    OutKind kind;
+    int depth;                /* a depth display: Z alone with the view's matrices */
+    int standard, has_rgb, has_a, has_z;
+    int aov[DISPLAY_MAX_VARS], aov_nch[DISPLAY_MAX_VARS];
+    int nch;
     const char *names[DISPLAY_MAX_CHANNELS];
     char vnames[DISPLAY_MAX_CHANNELS][72];
-    int nch = 0, aov[DISPLAY_MAX_VARS], aov_nch[DISPLAY_MAX_VARS];
-    if (standard) {
-        if (has_rgb)
-            names[nch++] = "R", names[nch++] = "G", names[nch++] = "B";
-        if (has_a)
-            names[nch++] = "A";
-        if (has_z)
-            names[nch++] = "Z";
-    } else if (display_var_channels(d, spec, film, aov, aov_nch, names, vnames, &nch) < 0) {
+    int rect[4], w, h;
+    int origin[4];            /* where the pixels sit in the frame (x, y, width, height) */
+    const int *org;           /* origin, or NULL when they are the whole frame */
+    int bits, quant;
+    size_t bad;               /* non-finite values replaced by 0 */
+    float *row;               /* one row, w * nch floats */
+    void *qrow;               /* the row quantised */
+    ExrOut *exr;
+    ImageIntOut *ints;        /* an integer PNG/TIFF with no origin: libpng, libtiff */
+    void *oiio;
+    int failed;
+} DisplayOut;
+
+struct DisplayStream {
+    DisplayCtx *d;
+    const Options *opt;
+    int opened, open_failed;
+    SL_BUF(DisplayOut *) out;
+};
+
+static void display_fail(DisplayCtx *d, DisplayOut *o, const char *err)
+{
+    /* The EXR writer and the bridge name the path themselves. */
+    size_t nl = strlen(o->spec.name);
+    const char *why = strncmp(err, o->spec.name, nl) == 0 && err[nl] == ':' ? err + nl + 2 : err;
+    display_msg(d, o->spec.name, "error", "cannot write image: %s", why);
+    d->nerrors++;
+    o->failed = 1;
+}
+
+static int display_out_bridge(DisplayCtx *d, DisplayOut *o)
+{
+    char err[512];
+    if (display_load_bridge(d, err, sizeof err) < 0) {
+        if (o->depth) {
+            display_msg(d, o->spec.name, "error", "%s", err);
+            d->nerrors++;
+        } else {
+            display_fail(d, o, err);
+        }
         return -1;
     }
+    return 0;
+}
+
+static void display_out_free(DisplayOut *o)
+{
+    if (o->exr)
+        display_exr_close(o->exr, NULL, 0);
+    if (o->ints) {
+        char ignored[8];
+        image_int_close(o->ints, ignored, sizeof ignored);
+    }
+    sl_free(o->name);
+    sl_free(o->row);
+    sl_free(o->qrow);
+    sl_free(o);
+}
+
+/* Opens the display for the film (its size, output variables and view):
+ * NULL after a message when it cannot be written. */
+static DisplayOut *display_out_open(DisplayCtx *d, const DisplaySpec *spec_in, const Film *film)
+{
+    char err[512];
+    DisplayOut *o = sl_calloc(1, sizeof *o);
+    o->spec = *spec_in;
+    o->name = sl_strdup(spec_in->name);
+    DisplaySpec *spec = &o->spec;
+    spec->name = o->name;
+    o->depth = (spec->mode && strcmp(spec->mode, "z") == 0) || spec->depth_file;
     DisplayDriver driver = display_driver(spec->type);
-    if (driver == DRIVER_VIEWER && display_name_format(spec->name) == FMT_UNKNOWN) {
-        /* no viewer: the image goes to a file of the display's name */
-        DisplaySpec file = *spec;
-        size_t len = strlen(spec->name) + 5;
-        file.name = sl_malloc(len);
-        snprintf(file.name, len, "%s.tif", spec->name);
-        file.type = (char *)"tiff";
-        if (!d->viewer_served) {
-            display_msg(d, spec->name, "warning", "no viewer for display type '%s': the image is "
-                        "written to '%s'", spec->type, file.name);
+    if (!o->depth) {
+        o->standard = display_mode_parts(spec->mode, &o->has_rgb, &o->has_a, &o->has_z);
+        if (o->standard) {
+            if (o->has_rgb)
+                o->names[o->nch++] = "R", o->names[o->nch++] = "G", o->names[o->nch++] = "B";
+            if (o->has_a)
+                o->names[o->nch++] = "A";
+            if (o->has_z)
+                o->names[o->nch++] = "Z";
+        } else if (display_var_channels(d, spec, film, o->aov, o->aov_nch, o->names, o->vnames,
+                                        &o->nch) < 0) {
+            display_out_free(o);
+            return NULL;
+        }
+        if (driver == DRIVER_VIEWER && display_name_format(spec->name) == FMT_UNKNOWN) {
+            /* no viewer: the image goes to a file of the display's name */
+            size_t len = strlen(spec->name) + 5;
+            char *file = sl_malloc(len);
+            snprintf(file, len, "%s.tif", spec->name);
+            if (!d->viewer_served) {
+                display_msg(d, spec->name, "warning", "no viewer for display type '%s': the image is "
+                            "written to '%s'", spec->type, file);
+                d->nwarnings++;
+            }
+            sl_free(o->name);
+            o->name = file;
+            spec->name = file;
+            spec->type = (char *)"tiff";
+            driver = DRIVER_TIFF;
+        }
+        if (driver == DRIVER_UNKNOWN) {
+            display_msg(d, spec->name, "warning", "unknown display type '%s': written as %s",
+                        spec->type ? spec->type : "",
+                        display_name_format(spec->name) != FMT_UNKNOWN ? "its extension says" : "TIFF");
             d->nwarnings++;
         }
-        int rc = display_write(d, &file, film);
-        sl_free(file.name);
-        return rc;
-    }
-    if (driver == DRIVER_UNKNOWN) {
-        display_msg(d, spec->name, "warning", "unknown display type '%s': written as %s",
-                    spec->type ? spec->type : "",
-                    display_name_format(spec->name) != FMT_UNKNOWN ? "its extension says" : "TIFF");
-        d->nwarnings++;
     }
     ImageFormat fmt = display_format(spec);
-    if (!film->rgba || film->width <= 0 || film->height <= 0 || (has_z && !film->z)) {
-        display_msg(d, spec->name, "error", "no image to write");
+    if (film->width <= 0 || film->height <= 0) {
+        display_msg(d, spec->name, "error", o->depth ? "no depth to write" : "no image to write");
         d->nerrors++;
-        return -1;
+        display_out_free(o);
+        return NULL;
     }
-    if (nch > 4 && fmt != FMT_EXR) {
+    if (!o->depth && o->nch > 4 && fmt != FMT_EXR) {
         display_msg(d, spec->name, "error", "%d channels need an EXR (PNG and TIFF hold at most "
-                    "4)", nch);
+                    "4)", o->nch);
         d->nerrors++;
-        return -1;
+        display_out_free(o);
+        return NULL;
     }
-    if (has_z && fmt == FMT_PNG) {
+    if (!o->depth && o->has_z && fmt == FMT_PNG) {
         display_msg(d, spec->name, "error", "a depth channel cannot be written to PNG (use .exr "
                     "or .tif)");
         d->nerrors++;
-        return -1;
+        display_out_free(o);
+        return NULL;
     }
-    int rc4[4], org[4];
-    const int *origin = display_rect(spec, film, rc4, org);
-    int w = rc4[2] - rc4[0] + 1, h = rc4[3] - rc4[1] + 1;
-    size_t npix = (size_t)w * (size_t)h;
-    float *px = sl_try_malloc(npix * (size_t)nch * sizeof(float));
-    if (!px) {
-        display_msg(d, spec->name, "error", "out of memory for the %zu-byte copy of its %dx%d "
-                    "pixels: not written", npix * (size_t)nch * sizeof(float), w, h);
-        d->nerrors++;
-        return -1;
-    }
-    size_t bad = 0;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            size_t fi = (size_t)(y + rc4[1]) * (size_t)film->width + (size_t)(x + rc4[0]);
-            size_t o = ((size_t)y * (size_t)w + (size_t)x) * (size_t)nch;
-            float v[DISPLAY_MAX_CHANNELS];
-            int n = 0;
-            if (!standard) {
-                for (int k = 0; k < spec->nvars; k++) {
-                    const float *src = film->aov + fi * (size_t)film->naov * 3 + (size_t)aov[k] * 3;
-                    for (int c = 0; c < aov_nch[k]; c++)
-                        v[n++] = src[c];
-                }
-            } else {
-                const float *src = film->rgba + fi * 4;
-                if (has_rgb)
-                    for (int c = 0; c < 3; c++)
-                        v[n++] = display_expose(spec, src[c]);
-                if (has_a)
-                    v[n++] = src[3];
-                if (has_z)
-                    v[n++] = film->z[fi];
-            }
-            for (int c = 0; c < nch; c++) {
-                if (!isfinite(v[c])) {
-                    v[c] = 0.0f;
-                    bad++;
-                }
-                px[o + (size_t)c] = v[c];
-            }
+    display_rect(spec, film->width, film->height, o->rect);
+    o->w = o->rect[2] - o->rect[0] + 1;
+    o->h = o->rect[3] - o->rect[1] + 1;
+    o->origin[0] = o->rect[0], o->origin[1] = o->rect[1];
+    o->origin[2] = film->width, o->origin[3] = film->height;
+    o->org = o->w == film->width && o->h == film->height ? NULL : o->origin;
+    if (o->depth) {
+        static const char *const znames[] = {"Z"};
+        o->nch = 1;
+        o->names[0] = znames[0];
+        o->kind = OUT_FLOAT;
+        if (display_out_bridge(d, o) < 0) {
+            display_out_free(o);
+            return NULL;
         }
-    if (bad) {
-        display_msg(d, spec->name, "warning", "%zu non-finite pixel value%s replaced by 0", bad,
-                    bad == 1 ? "" : "s");
-        d->nwarnings++;
+        int tiff = spec->depth_file || fmt == FMT_TIFF;
+        o->oiio = d->open_image(spec->name, o->w, o->h, o->org, 1, 32, znames,
+                                film->have_view ? film->world_to_camera : NULL,
+                                film->have_view ? film->world_to_screen : NULL,
+                                spec->depth_file ? "tiff" : display_oiio_format(spec, fmt),
+                                tiff ? spec->compression : NULL, err, sizeof err);
+        if (!o->oiio) {
+            display_msg(d, spec->name, "error", "%s", err);
+            d->nerrors++;
+            display_out_free(o);
+            return NULL;
+        }
+        o->row = sl_malloc((size_t)o->w * sizeof(float));
+        return o;
     }
-    int rc;
     if (spec->compression && fmt == FMT_PNG) {
         display_msg(d, spec->name, "warning", "'compression' '%s' is for TIFF and EXR (a PNG is "
                     "always deflated)", spec->compression);
@@ -813,79 +907,216 @@ int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
                     "with zip", spec->compression);
         d->nwarnings++;
     }
+    o->row = sl_try_malloc((size_t)o->w * (size_t)o->nch * sizeof(float));
+    if (!o->row) {
+        display_msg(d, spec->name, "error", "out of memory for a row of its %dx%d pixels: not "
+                    "written", o->w, o->h);
+        d->nerrors++;
+        display_out_free(o);
+        return NULL;
+    }
     const char *tiffc = fmt == FMT_TIFF ? spec->compression : NULL;
     if (fmt == FMT_EXR) {
-        rc = display_write_exr_named(spec->name, w, h, origin, nch, names, px, spec->exr_half, 1,
-                                     !spec->exr_uncompressed, err, sizeof err);
-    } else if (has_z || (spec->have_quantize && spec->qone == 0 && fmt == FMT_TIFF)) {
+        o->kind = OUT_EXR;
+        DisplayWindow win = {film->width, film->height, o->rect[0], o->rect[1], o->w, o->h};
+        o->exr = display_exr_open(spec->name, &win, o->nch, o->names, spec->exr_half, 1,
+                                  !spec->exr_uncompressed, err, sizeof err);
+        if (!o->exr) {
+            display_fail(d, o, err);
+            display_out_free(o);
+            return NULL;
+        }
+        return o;
+    }
+    if (o->has_z || (spec->have_quantize && spec->qone == 0 && fmt == FMT_TIFF)) {
         /* depth, or Quantize's "one" 0 (no quantising): float TIFF */
-        rc = display_load_bridge(d, err, sizeof err);
-        if (rc == 0)
-            rc = d->write_float(spec->name, w, h, origin, nch, px, names, NULL, NULL,
+        if (display_out_bridge(d, o) < 0) {
+            display_out_free(o);
+            return NULL;
+        }
+        o->kind = OUT_FLOAT;
+        o->oiio = d->open_image(spec->name, o->w, o->h, o->org, o->nch, 32, o->names, NULL, NULL,
                                 display_oiio_format(spec, fmt), tiffc, err, sizeof err);
     } else {
-        int bits = spec->bits ? spec->bits : fmt == FMT_TIFF ? 16 : 8;
-        int quant = spec->have_quantize && spec->qone > 0;
+        o->kind = OUT_QUANT;
+        o->bits = spec->bits ? spec->bits : fmt == FMT_TIFF ? 16 : 8;
+        o->quant = spec->have_quantize && spec->qone > 0;
         if (spec->have_quantize && spec->qone == 0) {
             display_msg(d, spec->name, "warning", "'Quantize' asks for floats, which PNG cannot "
                         "hold: quantised to 8 bits");
             d->nwarnings++;
-            bits = 8;
-        } else if (quant && !spec->bits) {
-            bits = spec->qmax > 255 ? 16 : 8;
+            o->bits = 8;
+        } else if (o->quant && !spec->bits) {
+            o->bits = spec->qmax > 255 ? 16 : 8;
+        }
+        o->qrow = sl_malloc((size_t)o->w * (size_t)o->nch * (o->bits == 16 ? 2 : 1));
+        if (!o->org) {
+            o->ints = image_int_open(spec->name, fmt != FMT_PNG, o->w, o->h, o->nch, o->bits, tiffc,
+                                     err, sizeof err);
+            if (!o->ints) {
+                display_fail(d, o, err);
+                display_out_free(o);
+                return NULL;
+            }
+            return o;
         }
         /* a CropWindow's origin is written by the bridge (OIIO's TIFF
          * position tags and PNG offsets) */
-        rc = origin ? display_load_bridge(d, err, sizeof err) : 0;
-        if (rc == 0) {
-            size_t nv = npix * (size_t)nch, bytes = nv * (bits == 16 ? 2 : 1);
-            void *q = sl_try_malloc(bytes);
-            if (!q) {
-                snprintf(err, sizeof err, "out of memory for its %zu-byte copy in %d bits", bytes,
-                         bits);
-                rc = -1;
-            } else if (bits == 16) {
-                uint16_t *b = q;
-                for (size_t i = 0; i < nv; i++)
-                    b[i] = quant ? (uint16_t)display_quantize(spec, px[i], frame_value(i, nch, w, rc4, film->width), 16)
-                                 : display_quantize16(px[i]);
+        if (display_out_bridge(d, o) < 0) {
+            display_out_free(o);
+            return NULL;
+        }
+        o->oiio = d->open_image(spec->name, o->w, o->h, o->org, o->nch, o->bits, NULL, NULL, NULL,
+                                display_oiio_format(spec, fmt), tiffc, err, sizeof err);
+    }
+    if (!o->oiio) {
+        display_fail(d, o, err);
+        display_out_free(o);
+        return NULL;
+    }
+    return o;
+}
+
+/* Row y of the film (inside the display's rectangle) into the file. */
+static void display_out_row(DisplayCtx *d, DisplayOut *o, const Film *film, int y)
+{
+    char err[512];
+    const DisplaySpec *spec = &o->spec;
+    int row = y - o->rect[1], nch = o->nch;
+    if (o->depth) {
+        memcpy(o->row, film_z(film, o->rect[0], y), (size_t)o->w * sizeof(float));
+    } else {
+        for (int x = 0; x < o->w; x++) {
+            int fx = x + o->rect[0];
+            float v[DISPLAY_MAX_CHANNELS];
+            int n = 0;
+            if (!o->standard) {
+                for (int k = 0; k < spec->nvars; k++) {
+                    const float *src = film_aov(film, fx, y) + (size_t)o->aov[k] * 3;
+                    for (int c = 0; c < o->aov_nch[k]; c++)
+                        v[n++] = src[c];
+                }
             } else {
-                uint8_t *b = q;
-                for (size_t i = 0; i < nv; i++)
-                    b[i] = quant ? (uint8_t)display_quantize(spec, px[i], frame_value(i, nch, w, rc4, film->width), 8)
-                                 : display_quantize8(px[i]);
+                const float *src = film_rgba(film, fx, y);
+                if (o->has_rgb)
+                    for (int c = 0; c < 3; c++)
+                        v[n++] = display_expose(spec, src[c]);
+                if (o->has_a)
+                    v[n++] = src[3];
+                if (o->has_z)
+                    v[n++] = *film_z(film, fx, y);
             }
-            if (q)
-                rc = origin ? d->write_image(spec->name, w, h, origin, nch, q, bits,
-                                             display_oiio_format(spec, fmt), tiffc, err, sizeof err)
-                   : fmt == FMT_PNG ? image_png_write(spec->name, w, h, nch, q, bits, err, sizeof err)
-                                    : image_tiff_write(spec->name, w, h, nch, q, bits, tiffc, err,
-                                                       sizeof err);
-            sl_free(q);
+            float *out = o->row + (size_t)x * (size_t)nch;
+            for (int c = 0; c < nch; c++) {
+                if (!isfinite(v[c])) {
+                    v[c] = 0.0f;
+                    o->bad++;
+                }
+                out[c] = v[c];
+            }
         }
     }
-    sl_free(px);
-    if (rc < 0) {
-        /* The EXR writer and the bridge name the path themselves. */
-        size_t nl = strlen(spec->name);
-        const char *why = strncmp(err, spec->name, nl) == 0 && err[nl] == ':' ? err + nl + 2 : err;
-        display_msg(d, spec->name, "error", "cannot write image: %s", why);
-        d->nerrors++;
+    int rc;
+    if (o->kind == OUT_EXR) {
+        rc = display_exr_rows(o->exr, o->row, 1, err, sizeof err);
+    } else if (o->kind == OUT_FLOAT) {
+        rc = d->write_rows(o->oiio, row, row + 1, o->row, err, sizeof err);
+    } else {
+        /* the dither of a crop window or tile is the whole frame's */
+        size_t nv = (size_t)o->w * (size_t)nch;
+        size_t base = ((size_t)y * (size_t)film->width + (size_t)o->rect[0]) * (size_t)nch;
+        if (o->bits == 16) {
+            uint16_t *b = o->qrow;
+            for (size_t i = 0; i < nv; i++)
+                b[i] = o->quant ? (uint16_t)display_quantize(spec, o->row[i], base + i, 16)
+                                : display_quantize16(o->row[i]);
+        } else {
+            uint8_t *b = o->qrow;
+            for (size_t i = 0; i < nv; i++)
+                b[i] = o->quant ? (uint8_t)display_quantize(spec, o->row[i], base + i, 8)
+                                : display_quantize8(o->row[i]);
+        }
+        rc = o->ints ? image_int_rows(o->ints, 1, o->qrow, err, sizeof err)
+                     : d->write_rows(o->oiio, row, row + 1, o->qrow, err, sizeof err);
     }
+    if (rc < 0) {
+        if (o->depth) {
+            display_msg(d, spec->name, "error", "%s", err);
+            d->nerrors++;
+            o->failed = 1;
+        } else {
+            display_fail(d, o, err);
+        }
+    }
+}
+
+/* Finishes the file (removed when discard): 0, or -1 after a message. */
+static int display_out_close(DisplayCtx *d, DisplayOut *o, int discard)
+{
+    char err[512] = "";
+    int rc = o->failed ? -1 : 0;
+    if (o->bad && !discard) {
+        display_msg(d, o->spec.name, "warning", "%zu non-finite pixel value%s replaced by 0",
+                    o->bad, o->bad == 1 ? "" : "s");
+        d->nwarnings++;
+    }
+    int crc = 0;
+    if (o->exr) {
+        crc = display_exr_close(o->exr, err, sizeof err);
+        o->exr = NULL;
+    } else if (o->ints) {
+        crc = image_int_close(o->ints, err, sizeof err);
+        o->ints = NULL;
+    } else if (o->oiio) {
+        crc = d->close_image(o->oiio, err, sizeof err);
+        o->oiio = NULL;
+    }
+    if (crc < 0 && rc == 0 && !discard) {
+        if (o->depth) {
+            display_msg(d, o->spec.name, "error", "%s", err);
+            d->nerrors++;
+        } else {
+            display_fail(d, o, err);
+        }
+        rc = -1;
+    }
+    if (discard)
+        remove(o->name);
+    display_out_free(o);
     return rc;
 }
 
-int display_write_all(DisplayCtx *d, const Options *opt, const Film *film)
+DisplayStream *display_stream_new(DisplayCtx *d, const Options *opt)
 {
+    DisplayStream *s = sl_calloc(1, sizeof *s);
+    s->d = d;
+    s->opt = opt;
+    return s;
+}
+
+/* The displays of the options with their crop, exposure and quantising,
+ * opened for the film; a display whose file a later one of the frame
+ * writes again is left out, as the later one would replace it. */
+static int display_stream_open(DisplayStream *s, const Film *film)
+{
+    const Options *opt = s->opt;
     int rc = 0;
+    s->opened = 1;
     for (int i = 0; i < opt->displays.len; i++) {
         DisplaySpec spec = opt->displays.data[i];
+        int later = 0;
+        for (int j = i + 1; j < opt->displays.len && !later; j++)
+            later = strcmp(opt->displays.data[j].name, spec.name) == 0 &&
+                    display_driver(opt->displays.data[j].type) ==
+                        display_driver(spec.type);
+        if (later)
+            continue;
         char name[4096];
         if (frames_image_name(spec.name, opt->frame, opt->tile, opt->ntiles, name,
                               sizeof name) < 0) {
-            display_msg(d, spec.name, "error", "the image name of frame %d is too long",
+            display_msg(s->d, spec.name, "error", "the image name of frame %d is too long",
                         opt->frame);
-            d->nerrors++;
+            s->d->nerrors++;
             rc = -1;
             continue;
         }
@@ -900,8 +1131,55 @@ int display_write_all(DisplayCtx *d, const Options *opt, const Film *film)
         spec.qmin = opt->quantize[1];
         spec.qmax = opt->quantize[2];
         spec.qdither = opt->quantize[3];
-        if (display_write(d, &spec, film) < 0)
+        DisplayOut *o = display_out_open(s->d, &spec, film);
+        if (o)
+            SL_PUSH(s->out, o);
+        else
             rc = -1;
     }
     return rc;
+}
+
+static void display_rows(DisplayCtx *d, DisplayOut *o, const Film *film, int y0, int y1)
+{
+    int a = y0 > o->rect[1] ? y0 : o->rect[1], b = y1 < o->rect[3] + 1 ? y1 : o->rect[3] + 1;
+    for (int y = a; y < b && !o->failed; y++)
+        display_out_row(d, o, film, y);
+}
+
+int display_stream_rows(void *user, const Film *film, int y0, int y1)
+{
+    DisplayStream *s = user;
+    if (!s->opened && display_stream_open(s, film) < 0)
+        s->open_failed = 1;
+    for (int i = 0; i < s->out.len; i++)
+        display_rows(s->d, s->out.data[i], film, y0, y1);
+    return 0;
+}
+
+int display_stream_close(DisplayStream *s, int discard)
+{
+    int rc = s->open_failed ? -1 : 0;
+    for (int i = 0; i < s->out.len; i++)
+        if (display_out_close(s->d, s->out.data[i], discard) < 0)
+            rc = -1;
+    SL_BUF_FREE(s->out);
+    sl_free(s);
+    return rc;
+}
+
+int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film)
+{
+    DisplayOut *o = display_out_open(d, spec, film);
+    if (!o)
+        return -1;
+    display_rows(d, o, film, 0, film->height);
+    return display_out_close(d, o, 0);
+}
+
+int display_write_all(DisplayCtx *d, const Options *opt, const Film *film)
+{
+    DisplayStream *s = display_stream_new(d, opt);
+    display_stream_rows(s, film, 0, film->height);
+    return display_stream_close(s, 0);
 }

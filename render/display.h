@@ -1,5 +1,10 @@
 /* display.h: writing a Film to the scene's Displays, and reading EXR back.
  *
+ * Displays are written row by row as the film's rows become final
+ * (DisplayStream), so a frame never needs a copy of the image: EXR as
+ * scanlines, chunk by chunk; TIFF and PNG scanline by scanline through the
+ * bridge (PNG cannot be tiled, and scanlines in order suit all three).
+ *
  * The format follows the image name's extension (then the Display type):
  * .exr goes through OpenEXR's C library (scanlines, the mode's channels
  * R,G,B / A / Z or an output variable's Y or R,G,B, half or float (Z
@@ -40,10 +45,11 @@ typedef struct {
     const char *bridge_path;  /* the OIIO bridge library (SL_BRIDGE_PATH by default) */
     void *bridge;             /* dlopen handle: NULL until a PNG/TIFF is written */
     int bridge_failed;        /* tried and failed: do not retry */
-    OiioWriteImageFn write_image; /* looked up in the bridge */
+    OiioOpenImageFn open_image;   /* looked up in the bridge */
+    OiioWriteRowsFn write_rows;
+    OiioCloseImageFn close_image;
     OiioReadImageFn read_image;
     OiioFreeFn free_image;
-    OiioWriteFloatImageFn write_float; /* depth ("z") displays */
     int nwarnings, nerrors;
     int viewer_served;        /* framebuffer displays are served as a web page
                                  (render/webfb.h): their file is written without
@@ -67,12 +73,45 @@ void display_init(DisplayCtx *d, FILE *diag);
 void display_close(DisplayCtx *d);      /* unloads the bridge */
 int display_bridge_loaded(const DisplayCtx *d);
 
-/* Write one display / every display of the options. 0, or -1 after a
- * message "name: error: ..." (each failing display is reported). */
+/* Write one display / every display of the options from a whole film. 0,
+ * or -1 after a message "name: error: ..." (each failing display is
+ * reported). */
 int display_write(DisplayCtx *d, const DisplaySpec *spec, const Film *film);
 /* display_write_all writes each image to the name its Display gives, with
  * the frame number and the tile of the run (frames_image_name). */
 int display_write_all(DisplayCtx *d, const Options *opt, const Film *film);
+
+/* The displays of a frame written as its rows arrive: display_stream_rows
+ * is a FilmSink (user: the stream); the first rows open every display of
+ * the options (with the film's size, output variables and view; one that
+ * cannot be written is reported and left out), each row is converted and
+ * written as it comes, and at most one EXR chunk (16 rows) is held per
+ * display. display_stream_close finishes the files, or removes them when
+ * discard (the frame failed): 0, or -1 when a display failed. */
+typedef struct DisplayStream DisplayStream;
+DisplayStream *display_stream_new(DisplayCtx *d, const Options *opt);
+int display_stream_rows(void *user, const Film *film, int y0, int y1);
+int display_stream_close(DisplayStream *s, int discard);
+
+/* Where an image's pixels lie: a data window of w x h pixels at (x, y)
+ * inside a display window of full_w x full_h at the origin. */
+typedef struct {
+    int full_w, full_h;
+    int x, y, w, h;
+} DisplayWindow;
+
+/* An EXR written a few rows at a time, in order: nchannels (1 to 8) named
+ * channels, half or float (float_z: a "Z" channel stays float), zip or no
+ * compression. display_exr_rows takes the next nrows rows of interleaved
+ * floats (non-finite values must already be gone); display_exr_close
+ * finishes the file (an error when rows are missing) and frees it. NULL /
+ * -1 with "path: reason" in err. */
+typedef struct ExrOut ExrOut;
+ExrOut *display_exr_open(const char *path, const DisplayWindow *win, int nchannels,
+                         const char *const *names, int half, int float_z, int compress,
+                         char *err, size_t errlen);
+int display_exr_rows(ExrOut *o, const float *pixels, int nrows, char *err, size_t errlen);
+int display_exr_close(ExrOut *o, char *err, size_t errlen);
 
 /* An EXR of w x h pixels, nchannels (3: R,G,B, 4: R,G,B,A) interleaved
  * floats. Non-finite values must already be gone (display_write sees to

@@ -386,7 +386,7 @@ uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float 
             float cx = (float)px + 0.5f, cy = (float)py + 0.5f;
             float sum[4] = { 0, 0, 0, 0 }, wsum = 0.0f;
             float asum[3 * 16];
-            int na = hb->aov && film->aov ? 3 * (hb->naov < 16 ? hb->naov : 16) : 0;
+            int na = hb->aov && film->naov ? 3 * (hb->naov < 16 ? hb->naov : 16) : 0;
             for (int q = 0; q < na; q++)
                 asum[q] = 0.0f;
             for (int qy = py - m; qy <= py + m; qy++) {
@@ -415,7 +415,7 @@ uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float 
             }
             if (px < 0 || py < 0 || px >= film->width || py >= film->height)
                 continue;
-            if (film->z) {
+            {
                 /* the depth is not filtered: the nearest of the pixel's own samples */
                 int ry = py - hb->y0, rx = px - hb->x0;
                 float zmin = 1e30f;
@@ -424,16 +424,16 @@ uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float 
                         float z = hb->samples[(ry * hb->w + rx) * hb->spp + k].z;
                         zmin = z < zmin ? z : zmin;
                     }
-                film->z[(size_t)py * film->width + px] = zmin;
+                *film_z(film, px, py) = zmin;
             }
             if (na) {
-                float *ao = film->aov + ((size_t)py * film->width + px) * (size_t)film->naov * 3;
+                float *ao = film_aov(film, px, py);
                 for (int q = 0; q < na; q++) {
                     float v = wsum != 0.0f ? asum[q] / wsum : 0.0f;
                     ao[q] = isfinite(v) ? v : 0.0f;
                 }
             }
-            float *out = film->rgba + ((size_t)py * film->width + px) * 4;
+            float *out = film_rgba(film, px, py);
             for (int q = 0; q < 4; q++) {
                 float v = wsum != 0.0f ? sum[q] / wsum : 0.0f;
                 if (!isfinite(v)) {

@@ -1,7 +1,9 @@
 /* image_int.c: the PNG and TIFF writers of integer samples (see
  * image_int.h). Each writes row by row from the caller's pixels through one
  * row buffer: the PNG's rows are unpremultiplied there, the TIFF's copied
- * (libtiff's predictor changes the row it is given). Errors from either
+ * (libtiff's predictor changes the row it is given). A file is opened, given
+ * its rows in order in as many calls as the caller likes, and closed; the
+ * whole-image calls are the three in one. Errors from either
  * library are caught per file (libpng's longjmp, libtiff's per-file error
  * handler) and returned with the path. */
 #include <errno.h>
@@ -31,6 +33,13 @@ typedef struct {
     size_t errlen;
     const char *path;
 } PngErr;
+
+typedef struct {
+    char *err;
+    size_t errlen;
+    const char *path;
+    int failed;
+} TiffErr;
 
 static void png_on_error(png_structp png, png_const_charp msg)
 {
@@ -80,65 +89,93 @@ static void png_row(void *dst, const void *src, int w, int nch, int bits)
     }
 }
 
-int image_png_write(const char *path, int w, int h, int nchannels, const void *data, int bits,
-                    char *err, size_t errlen)
+struct ImageIntOut {
+    int tiff;                  /* 1: TIFF, 0: PNG */
+    int failed;                /* a library call failed: the file is not finished */
+    int w, h, nch, bits, next; /* next: the row the file takes next */
+    size_t rowbytes;
+    unsigned char *row;        /* one row as the library is handed it */
+    char *path;
+    FILE *f;                   /* PNG */
+    png_structp png;
+    png_infop info;
+    PngErr pe;
+    TIFF *tif;                 /* TIFF */
+    TiffErr te;
+};
+
+static void out_free(ImageIntOut *o)
 {
-    if (bad_args(path, w, h, nchannels, bits, err, errlen))
-        return -1;
+    if (o->png || o->info)
+        png_destroy_write_struct(&o->png, &o->info);
+    if (o->f)
+        fclose(o->f);
+    if (o->tif)
+        TIFFClose(o->tif);
+    sl_free(o->row);
+    sl_free(o->path);
+    sl_free(o);
+}
+
+static int png_open(ImageIntOut *o, char *err, size_t errlen)
+{
     static const int color_types[4] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
                                        PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-    size_t rowbytes = (size_t)w * (size_t)nchannels * (size_t)(bits / 8);
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        snprintf(err, errlen, "%s: cannot open for writing: %s", path, strerror(errno));
+    o->f = fopen(o->path, "wb");
+    if (!o->f) {
+        snprintf(err, errlen, "%s: cannot open for writing: %s", o->path, strerror(errno));
         return -1;
     }
-    unsigned char *row = sl_try_malloc(rowbytes);
-    PngErr pe = {err, errlen, path};
-    png_structp png = row ? png_create_write_struct(PNG_LIBPNG_VER_STRING, &pe, png_on_error,
-                                                    png_on_warning) : NULL;
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!info) {
-        snprintf(err, errlen, "%s: out of memory for the PNG writer", path);
-        png_destroy_write_struct(png ? &png : NULL, NULL);
-        sl_free(row);
-        fclose(f);
+    o->pe = (PngErr){err, errlen, o->path};
+    o->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &o->pe, png_on_error, png_on_warning);
+    o->info = o->png ? png_create_info_struct(o->png) : NULL;
+    if (!o->info) {
+        snprintf(err, errlen, "%s: out of memory for the PNG writer", o->path);
         return -1;
     }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        sl_free(row);
-        fclose(f);
+    if (setjmp(png_jmpbuf(o->png)))
         return -1;
+    png_init_io(o->png, o->f);
+    png_set_IHDR(o->png, o->info, (png_uint_32)o->w, (png_uint_32)o->h, o->bits,
+                 color_types[o->nch - 1], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(o->png, o->info);
+    if (o->bits == 16)
+        png_set_swap(o->png);
+    return 0;
+}
+
+static int png_rows(ImageIntOut *o, int n, const unsigned char *data, char *err, size_t errlen)
+{
+    o->pe.err = err;
+    o->pe.errlen = errlen;
+    if (setjmp(png_jmpbuf(o->png)))
+        return -1;
+    for (int y = 0; y < n; y++) {
+        png_row(o->row, data + (size_t)y * o->rowbytes, o->w, o->nch, o->bits);
+        png_write_row(o->png, o->row);
     }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, bits, color_types[nchannels - 1],
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    if (bits == 16)
-        png_set_swap(png);
-    for (int y = 0; y < h; y++) {
-        png_row(row, (const unsigned char *)data + (size_t)y * rowbytes, w, nchannels, bits);
-        png_write_row(png, row);
-    }
-    png_write_end(png, info);
-    png_destroy_write_struct(&png, &info);
-    sl_free(row);
+    return 0;
+}
+
+static int png_close(ImageIntOut *o, char *err, size_t errlen)
+{
+    o->pe.err = err;
+    o->pe.errlen = errlen;
+    if (setjmp(png_jmpbuf(o->png)))
+        return -1;
+    png_write_end(o->png, o->info);
+    png_destroy_write_struct(&o->png, &o->info);
+    FILE *f = o->f;
+    o->f = NULL;
     if (fclose(f) != 0) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: %s", o->path, strerror(errno));
         return -1;
     }
     return 0;
 }
 
 /* ---- TIFF -------------------------------------------------------------- */
-
-typedef struct {
-    char *err;
-    size_t errlen;
-    const char *path;
-    int failed;
-} TiffErr;
 
 static int tiff_on_error(TIFF *tif, void *user, const char *module, const char *fmt, va_list ap)
 {
@@ -173,71 +210,164 @@ static const struct { const char *name; uint16_t code; } tiff_compressions[] = {
     {"packbits", COMPRESSION_PACKBITS},
 };
 
-int image_tiff_write(const char *path, int w, int h, int nchannels, const void *data, int bits,
-                     const char *compression, char *err, size_t errlen)
+static int tiff_open(ImageIntOut *o, const char *compression, char *err, size_t errlen)
 {
-    if (bad_args(path, w, h, nchannels, bits, err, errlen))
-        return -1;
     uint16_t comp = COMPRESSION_ADOBE_DEFLATE;
     if (compression) {
         size_t k = 0, n = sizeof tiff_compressions / sizeof tiff_compressions[0];
         while (k < n && strcmp(compression, tiff_compressions[k].name) != 0)
             k++;
         if (k == n) {
-            snprintf(err, errlen, "%s: unknown TIFF compression '%s'", path, compression);
+            snprintf(err, errlen, "%s: unknown TIFF compression '%s'", o->path, compression);
             return -1;
         }
         comp = tiff_compressions[k].code;
     }
-    size_t rowbytes = (size_t)w * (size_t)nchannels * (size_t)(bits / 8);
-    unsigned char *row = sl_try_malloc(rowbytes);
-    if (!row) {
-        snprintf(err, errlen, "%s: out of memory for the TIFF writer", path);
-        return -1;
-    }
-    TiffErr te = {err, errlen, path, 0};
+    o->te = (TiffErr){err, errlen, o->path, 0};
     TIFFOpenOptions *opts = TIFFOpenOptionsAlloc();
-    TIFF *tif = NULL;
     if (opts) {
-        TIFFOpenOptionsSetErrorHandlerExtR(opts, tiff_on_error, &te);
-        TIFFOpenOptionsSetWarningHandlerExtR(opts, tiff_on_warning, &te);
-        tif = TIFFOpenExt(path, "w", opts);
+        TIFFOpenOptionsSetErrorHandlerExtR(opts, tiff_on_error, &o->te);
+        TIFFOpenOptionsSetWarningHandlerExtR(opts, tiff_on_warning, &o->te);
+        o->tif = TIFFOpenExt(o->path, "w", opts);
         TIFFOpenOptionsFree(opts);
     }
-    if (!tif) {
-        if (!te.failed)
-            snprintf(err, errlen, "%s: cannot open for writing: %s", path, strerror(errno));
-        sl_free(row);
+    if (!o->tif) {
+        if (!o->te.failed)
+            snprintf(err, errlen, "%s: cannot open for writing: %s", o->path, strerror(errno));
         return -1;
     }
-    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, (uint32_t)w);
-    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, (uint32_t)h);
-    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, (uint16_t)bits);
-    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, (uint16_t)nchannels);
+    TIFF *tif = o->tif;
+    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, (uint32_t)o->w);
+    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, (uint32_t)o->h);
+    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, (uint16_t)o->bits);
+    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, (uint16_t)o->nch);
     TIFFSetField(tif, TIFFTAG_COMPRESSION, comp);
-    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, nchannels >= 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK);
+    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, o->nch >= 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK);
     TIFFSetField(tif, TIFFTAG_ORIENTATION, ORIENTATION_TOPLEFT);
     TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, (uint32_t)32);
     TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
     TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, SAMPLEFORMAT_UINT);
     if (comp == COMPRESSION_ADOBE_DEFLATE || comp == COMPRESSION_LZW)
         TIFFSetField(tif, TIFFTAG_PREDICTOR, PREDICTOR_HORIZONTAL);
-    if (nchannels == 4) {
+    if (o->nch == 4) {
         uint16_t extra = EXTRASAMPLE_ASSOCALPHA;
         TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, 1, &extra);
     }
-    for (int y = 0; y < h && !te.failed; y++) {
-        memcpy(row, (const unsigned char *)data + (size_t)y * rowbytes, rowbytes);
-        if (TIFFWriteScanline(tif, row, (uint32_t)y, 0) < 0 && !te.failed) {
-            snprintf(err, errlen, "%s: cannot write row %d", path, y);
-            te.failed = 1;
+    return o->te.failed ? -1 : 0;
+}
+
+static int tiff_rows(ImageIntOut *o, int n, const unsigned char *data, char *err, size_t errlen)
+{
+    o->te.err = err;
+    o->te.errlen = errlen;
+    for (int y = 0; y < n && !o->te.failed; y++) {
+        memcpy(o->row, data + (size_t)y * o->rowbytes, o->rowbytes);
+        if (TIFFWriteScanline(o->tif, o->row, (uint32_t)(o->next + y), 0) < 0 && !o->te.failed) {
+            snprintf(err, errlen, "%s: cannot write row %d", o->path, o->next + y);
+            o->te.failed = 1;
         }
     }
-    if (!te.failed && !TIFFFlush(tif) && !te.failed) {
-        snprintf(err, errlen, "%s: cannot write the file", path);
-        te.failed = 1;
+    return o->te.failed ? -1 : 0;
+}
+
+static int tiff_close(ImageIntOut *o, char *err, size_t errlen)
+{
+    o->te.err = err;
+    o->te.errlen = errlen;
+    if (!o->te.failed && !TIFFFlush(o->tif) && !o->te.failed) {
+        snprintf(err, errlen, "%s: cannot write the file", o->path);
+        o->te.failed = 1;
     }
-    TIFFClose(tif);
-    sl_free(row);
-    return te.failed ? -1 : 0;
+    TIFFClose(o->tif);
+    o->tif = NULL;
+    return o->te.failed ? -1 : 0;
+}
+
+/* ---- both -------------------------------------------------------------- */
+
+ImageIntOut *image_int_open(const char *path, int tiff, int w, int h, int nchannels, int bits,
+                            const char *compression, char *err, size_t errlen)
+{
+    if (bad_args(path, w, h, nchannels, bits, err, errlen))
+        return NULL;
+    ImageIntOut *o = sl_try_calloc(1, sizeof *o);
+    if (o) {
+        o->rowbytes = (size_t)w * (size_t)nchannels * (size_t)(bits / 8);
+        o->row = sl_try_malloc(o->rowbytes);
+    }
+    if (!o || !o->row) {
+        snprintf(err, errlen, "%s: out of memory for the %s writer", path, tiff ? "TIFF" : "PNG");
+        if (o)
+            sl_free(o);
+        return NULL;
+    }
+    o->path = sl_strdup(path);
+    o->tiff = tiff;
+    o->w = w;
+    o->h = h;
+    o->nch = nchannels;
+    o->bits = bits;
+    if ((tiff ? tiff_open(o, compression, err, errlen) : png_open(o, err, errlen)) < 0) {
+        out_free(o);
+        return NULL;
+    }
+    return o;
+}
+
+int image_int_rows(ImageIntOut *o, int n, const void *data, char *err, size_t errlen)
+{
+    if (n < 0 || n > o->h - o->next) {
+        snprintf(err, errlen, "%s: %d rows past the image's %d", o->path, n, o->h);
+        return -1;
+    }
+    if (o->failed) {
+        snprintf(err, errlen, "%s: not written after an earlier error", o->path);
+        return -1;
+    }
+    int rc = o->tiff ? tiff_rows(o, n, data, err, errlen) : png_rows(o, n, data, err, errlen);
+    o->next += n;
+    o->failed = rc < 0;
+    return rc;
+}
+
+int image_int_close(ImageIntOut *o, char *err, size_t errlen)
+{
+    int rc = 0;
+    if (o->failed) {
+        snprintf(err, errlen, "%s: not written after an earlier error", o->path);
+        rc = -1;
+    } else if (o->next != o->h) {
+        snprintf(err, errlen, "%s: closed after %d of its %d rows", o->path, o->next, o->h);
+        rc = -1;
+    } else {
+        rc = o->tiff ? tiff_close(o, err, errlen) : png_close(o, err, errlen);
+    }
+    out_free(o);
+    return rc;
+}
+
+static int write_whole(const char *path, int tiff, int w, int h, int nchannels, const void *data,
+                       int bits, const char *compression, char *err, size_t errlen)
+{
+    ImageIntOut *o = image_int_open(path, tiff, w, h, nchannels, bits, compression, err, errlen);
+    if (!o)
+        return -1;
+    if (image_int_rows(o, h, data, err, errlen) < 0) {
+        char ignored[8];
+        image_int_close(o, ignored, sizeof ignored);
+        return -1;
+    }
+    return image_int_close(o, err, errlen);
+}
+
+int image_png_write(const char *path, int w, int h, int nchannels, const void *data, int bits,
+                    char *err, size_t errlen)
+{
+    return write_whole(path, 0, w, h, nchannels, data, bits, NULL, err, errlen);
+}
+
+int image_tiff_write(const char *path, int w, int h, int nchannels, const void *data, int bits,
+                     const char *compression, char *err, size_t errlen)
+{
+    return write_whole(path, 1, w, h, nchannels, data, bits, compression, err, errlen);
 }

@@ -23,4 +23,16 @@ int image_png_write(const char *path, int w, int h, int nchannels, const void *d
 int image_tiff_write(const char *path, int w, int h, int nchannels, const void *data, int bits,
                      const char *compression, char *err, size_t errlen);
 
+/* The same written a few rows at a time, in order, as a render's rows become
+ * final: image_int_open (tiff 1: a TIFF, 0: a PNG; NULL with err set when
+ * it cannot be opened), image_int_rows (the next n rows, interleaved as
+ * above), image_int_close (finishes the file and frees the handle, even on
+ * failure; a file closed before its last row, or after a failed write, is
+ * an error). */
+typedef struct ImageIntOut ImageIntOut;
+ImageIntOut *image_int_open(const char *path, int tiff, int w, int h, int nchannels, int bits,
+                            const char *compression, char *err, size_t errlen);
+int image_int_rows(ImageIntOut *o, int n, const void *data, char *err, size_t errlen);
+int image_int_close(ImageIntOut *o, char *err, size_t errlen);
+
 #endif

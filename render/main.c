@@ -59,10 +59,13 @@ typedef struct {
     int outputs;                   /* --outputs */
 } RunFrames;
 
-/* Who watches the buckets of a frame land: the progress report, the page. */
+/* Who watches the buckets of a frame land: the progress report, the page;
+ * and who takes its final rows: the displays, the page. */
 typedef struct {
     Progress *progress;
     WebFb *fb;
+    DisplayStream *displays;
+    double t_output;      /* seconds spent writing the displays' rows */
 } Watchers;
 
 typedef struct {
@@ -108,6 +111,8 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
     if (st->diced_other)
         fprintf(stderr, "  globals diced   other sets (%llu grids)\n",
                 (unsigned long long)st->diced_other);
+    fprintf(stderr, "  film held       %12zu bytes at most (bands of %d rows)\n", st->film_bytes,
+            st->film_band_rows);
     fprintf(stderr,
             "  micropolygons   %12llu\n"
             "  shaded points   %12llu\n"
@@ -141,6 +146,17 @@ static void watch_bucket(void *user, const Film *f, int x0, int y0, int x1, int 
         progress_bucket(w->progress, f, x0, y0, x1, y1, done, total, seconds);
     if (w->fb)
         webfb_bucket(w->fb, f, x0, y0, x1, y1, done, total, seconds);
+}
+
+static int sink_rows(void *user, const Film *f, int y0, int y1)
+{
+    Watchers *w = user;
+    double t0 = now_seconds();
+    display_stream_rows(w->displays, f, y0, y1);
+    w->t_output += now_seconds() - t0;
+    if (w->fb)
+        webfb_rows(w->fb, f, y0, y1);
+    return 0;
 }
 
 /* The page of the run when the scene has a framebuffer display (started at
@@ -276,17 +292,11 @@ static void render_world(Scene *scene, void *user)
     RenderStats st;
     memset(&st, 0, sizeof st);
     memset(&film, 0, sizeof film);
-    double t_output = 0.0;
-    if (ok && film_init(&film, o->xres, o->yres) < 0) {
-        fprintf(stderr, "rendrib: %s: error: out of memory for the %dx%d film (%zu bytes: 4 "
-                "floats and a depth a pixel): the frame is not rendered\n", rr->file, o->xres,
-                o->yres, (size_t)o->xres * (size_t)o->yres * 5 * sizeof(float));
-        ok = 0;
-    }
     int rendered = ok;
     Progress progress;
     int report = ok && (rr->progress || o->progress);
-    Watchers watchers = {report ? &progress : NULL, ok ? frame_viewer(rr, o, film.width, film.height) : NULL};
+    Watchers watchers = {report ? &progress : NULL, ok ? frame_viewer(rr, o, o->xres, o->yres) : NULL,
+                         NULL, 0.0};
     rr->display.viewer_served = watchers.fb != NULL;
     if (report)
         progress_begin(&progress, stderr, isatty(fileno(stderr)), rr->file);
@@ -294,6 +304,11 @@ static void render_world(Scene *scene, void *user)
         film.watch.bucket = watch_bucket;
         film.watch.user = &watchers;
     }
+    /* the film streams its rows to the displays and the page as its bands
+     * complete: no copy of the whole image is held */
+    watchers.displays = display_stream_new(&rr->display, o);
+    film.sink.rows = sink_rows;
+    film.sink.user = &watchers;
     if (ok && reyes_render(scene, ts, &film, &st) < 0) {
         fprintf(stderr, "rendrib: %s: error: rendering failed\n", rr->file);
         ok = rendered = 0;
@@ -301,18 +316,18 @@ static void render_world(Scene *scene, void *user)
     if (report)
         progress_end(&progress);
     if (rendered && watchers.fb)
-        webfb_final(watchers.fb, &film);
+        webfb_final(watchers.fb);
     if (ok && st.shader_errors) {
         fprintf(stderr, "rendrib: %s: error: shaders reported %llu runtime error%s\n", rr->file,
                 (unsigned long long)st.shader_errors, st.shader_errors == 1 ? "" : "s");
         ok = 0;
     }
-    if (rendered) {
-        double t0 = now_seconds();
-        if (display_write_all(&rr->display, o, &film) < 0)
-            ok = 0;
-        t_output = now_seconds() - t0;
-    }
+    double t0 = now_seconds();
+    if (display_stream_close(watchers.displays, !rendered) < 0)
+        ok = 0;
+    double t_output = watchers.t_output + (now_seconds() - t0);
+    st.film_bytes = film.peak_bytes;
+    st.film_band_rows = film.band_rows;
     film_free(&film);
     trace_free(ts);
 

@@ -3,8 +3,9 @@
 // Built as its own shared library and loaded with dlopen by the renderer
 // only when an image format other than EXR is asked for, or a shader
 // reads a texture. Each function catches everything so no C++ exception
-// crosses into C. Arranged as: image read/write, the tiles of a frame
-// (where an image lies, pasting tiles into one), the comparison of two
+// crosses into C. Arranged as: image read/write (whole, or a file written
+// row by row as a render's rows arrive), the tiles of a frame (where an
+// image lies, pasting tiles into one), the comparison of two
 // images (ImageBufAlgo::compare, as idiff counts), make_texture, then the
 // texture system (creation, handles, the batched lookup with the one
 // conversion of lat-long directions, file facts, the check that a
@@ -170,6 +171,99 @@ extern "C" int oiio_write_float_image(const char *path, int w, int h, const int 
         set_err(err, errlen, path, "exception in OpenImageIO");
     }
     return -1;
+}
+
+// A file opened for rows in order (oiio_open_image): the output, its path
+// and the bytes of one row.
+struct RowOut {
+    std::unique_ptr<ImageOutput> out;
+    std::string path;
+    TypeDesc fmt;
+    size_t row_bytes;
+};
+
+extern "C" void *oiio_open_image(const char *path, int w, int h, const int *origin, int nchannels,
+                                 int bits,
+                                 const char *const *chnames, const float *worldtocamera,
+                                 const float *worldtoscreen, const char *format,
+                                 const char *compression, char *err, size_t errlen)
+{
+    try {
+        if (w <= 0 || h <= 0 || nchannels <= 0 || nchannels > 64 ||
+            (bits != 8 && bits != 16 && bits != 32)) {
+            set_err(err, errlen, path, "bad image size, channel count or bit depth");
+            return nullptr;
+        }
+        TypeDesc fmt = bits == 32 ? TypeDesc::FLOAT : bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8;
+        ImageSpec spec(w, h, nchannels, fmt);
+        if (chnames)
+            for (int c = 0; c < nchannels; c++)
+                spec.channelnames[c] = chnames[c];
+        if (nchannels == 4 && spec.channelnames[3] == "A")
+            spec.alpha_channel = 3;
+        if (worldtocamera)
+            spec.attribute("worldtocamera", OIIO::TypeMatrix, worldtocamera);
+        if (worldtoscreen)
+            spec.attribute("worldtoscreen", OIIO::TypeMatrix, worldtoscreen);
+        set_origin(spec, origin);
+        set_compression(spec, compression);
+        std::unique_ptr<RowOut> r(new RowOut);
+        r->out = ImageOutput::create(format && *format ? format : path);
+        if (!r->out) {
+            set_err(err, errlen, path, OIIO::geterror());
+            return nullptr;
+        }
+        if (!r->out->open(path, spec)) {
+            set_err(err, errlen, path, r->out->geterror());
+            r->out->close();
+            return nullptr;
+        }
+        r->path = path;
+        r->fmt = fmt;
+        r->row_bytes = (size_t)w * (size_t)nchannels * fmt.size();
+        return r.release();
+    } catch (const std::exception &e) {
+        set_err(err, errlen, path, e.what());
+    } catch (...) {
+        set_err(err, errlen, path, "exception in OpenImageIO");
+    }
+    return nullptr;
+}
+
+extern "C" int oiio_write_rows(void *handle, int y0, int y1, const void *data, char *err,
+                               size_t errlen)
+{
+    RowOut *r = static_cast<RowOut *>(handle);
+    try {
+        const ImageSpec &spec = r->out->spec();
+        if (!r->out->write_scanlines(spec.y + y0, spec.y + y1, 0, r->fmt, data)) {
+            set_err(err, errlen, r->path.c_str(), r->out->geterror());
+            return -1;
+        }
+        return 0;
+    } catch (const std::exception &e) {
+        set_err(err, errlen, r->path.c_str(), e.what());
+    } catch (...) {
+        set_err(err, errlen, r->path.c_str(), "exception in OpenImageIO");
+    }
+    return -1;
+}
+
+extern "C" int oiio_close_image(void *handle, char *err, size_t errlen)
+{
+    RowOut *r = static_cast<RowOut *>(handle);
+    int rc = 0;
+    try {
+        if (!r->out->close()) {
+            set_err(err, errlen, r->path.c_str(), r->out->geterror());
+            rc = -1;
+        }
+    } catch (...) {
+        set_err(err, errlen, r->path.c_str(), "exception in OpenImageIO");
+        rc = -1;
+    }
+    delete r;
+    return rc;
 }
 
 // ---- tiles --------------------------------------------------------------

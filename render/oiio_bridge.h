@@ -68,6 +68,22 @@ int oiio_image_geometry(const char *path, int geom[6], int *nchannels, char *err
  * tiles cover rect. */
 int oiio_merge_images(const char *path, const char *format, const char *const *tiles, int n,
                       const int rect[4], const int full[2], char *err, size_t errlen);
+/* A file written a few rows at a time, in order, as a render's rows
+ * become final (rendrib's displays): w x h pixels of nchannels, bits 8
+ * (uint8_t), 16 (uint16_t) or 32 (float) per channel; origin, chnames,
+ * the matrices, format and compression as above (with chnames NULL and 8 or
+ * 16 bits, the file is what oiio_write_image writes; with 32, what
+ * oiio_write_float_image writes). NULL with err set when it cannot be
+ * opened. oiio_write_rows writes rows [y0, y1) of the image (0 its first
+ * row, wherever origin puts it), interleaved;
+ * oiio_close_image finishes the file and frees the handle (even on
+ * failure). */
+void *oiio_open_image(const char *path, int w, int h, const int *origin, int nchannels, int bits,
+                      const char *const *chnames, const float *worldtocamera,
+                      const float *worldtoscreen, const char *format, const char *compression,
+                      char *err, size_t errlen);
+int oiio_write_rows(void *out, int y0, int y1, const void *data, char *err, size_t errlen);
+int oiio_close_image(void *out, char *err, size_t errlen);
 
 /* Compare two images of one size and channel count as idiff does
  * (ImageBufAlgo::compare): a pixel fails when any channel differs by more
@@ -157,6 +173,11 @@ typedef int (*OiioWriteFloatImageFn)(const char *, int, int, const int *, int, c
 typedef int (*OiioImageGeometryFn)(const char *, int *, int *, char *, size_t);
 typedef int (*OiioMergeImagesFn)(const char *, const char *, const char *const *, int,
                                  const int *, const int *, char *, size_t);
+typedef void *(*OiioOpenImageFn)(const char *, int, int, const int *, int, int, const char *const *,
+                                 const float *, const float *, const char *, const char *,
+                                 char *, size_t);
+typedef int (*OiioWriteRowsFn)(void *, int, int, const void *, char *, size_t);
+typedef int (*OiioCloseImageFn)(void *, char *, size_t);
 typedef int (*OiioCompareImagesFn)(const char *, const char *, double, OiioCompare *, char *,
                                    size_t);
 typedef int (*OiioWriteDifferenceFn)(const char *, const char *, const char *, char *, size_t);
@@ -177,6 +198,9 @@ typedef int (*OiioCheckFileFn)(const char *, char *, size_t);
 #define OIIO_BRIDGE_WRITE_FLOAT_IMAGE "oiio_write_float_image"
 #define OIIO_BRIDGE_IMAGE_GEOMETRY "oiio_image_geometry"
 #define OIIO_BRIDGE_MERGE_IMAGES "oiio_merge_images"
+#define OIIO_BRIDGE_OPEN_IMAGE "oiio_open_image"
+#define OIIO_BRIDGE_WRITE_ROWS "oiio_write_rows"
+#define OIIO_BRIDGE_CLOSE_IMAGE "oiio_close_image"
 #define OIIO_BRIDGE_COMPARE_IMAGES "oiio_compare_images"
 #define OIIO_BRIDGE_WRITE_DIFFERENCE "oiio_write_difference"
 #define OIIO_BRIDGE_MAKE_TEXTURE "oiio_make_texture"

@@ -34,7 +34,11 @@
  * Memory per thread: an arena reset after every grid, an arena reset per
  * bucket (its samples), two for the faces of a packed grid, the fragment
  * pool and the split stack; per render, the groups' plans (a few numbers
- * per face). */
+ * per face) and, when the film streams to a sink (rendrib's displays), the
+ * bands of the buckets in flight: each bucket row is a band, a bucket
+ * waits to start while its band is threads + 2 bands past the oldest
+ * unsent one, and a band goes to the sink (through the imager) when its
+ * last bucket lands (film.h). */
 #include <stdatomic.h>
 #include <math.h>
 #include <stdio.h>
@@ -97,6 +101,10 @@ typedef struct {
     int cull;                /* cull hidden pieces and grids (Option "render" "occlusioncull") */
     unsigned char *opaque;   /* per group: its fragments are all opaque (see draw_order) */
     float *gz;               /* per group: the near depth of its camera bound */
+    int streamed;             /* the film streams to its sink band by band */
+    ShadeHost imager_host;    /* runs the imager on each band (one at a time) */
+    int imager_failed;
+    double t_imager;
 } Reyes;
 
 typedef struct {
@@ -1126,6 +1134,22 @@ static void render_bucket(Worker *w, int b)
     w->bucket = b;
     if (!bucket_shown(R, pix))
         return;              /* outside the CropWindow: never written */
+    if (R->streamed) {
+        int rc = film_band_take(R->film, pix[1] / R->bs);
+        if (rc < 0) {
+            if (rc == -2) {
+                char msg[160];
+                snprintf(msg, sizeof msg, "out of memory for rows %d to %d of the film (%zu "
+                         "bytes): the frame stops", pix[1], pix[3] - 1,
+                         (size_t)R->film->width * (size_t)(pix[3] - pix[1]) *
+                             (size_t)(5 + 3 * R->film->naov) * sizeof(float));
+                warn_once(&R->shared.warn, VM_DIAG_ERROR, NULL, 0, msg);
+            }
+            atomic_store(&R->shared.failed, 1);
+            film_stream_stop(R->film);
+            return;
+        }
+    }
     double tb = now();
     sl_arena_reset(&w->bucket_arena);
     w->hb.naov = w->R->scene->opt.aovs.len;
@@ -1153,6 +1177,8 @@ static void render_bucket(Worker *w, int b)
     if (fw->bucket)
         fw->bucket(fw->user, R->film, pix[0], pix[1], pix[2], pix[3],
                    atomic_fetch_add(&R->done, 1) + 1, R->nshown, t1 - tb);
+    if (R->streamed)
+        film_band_done(R->film, pix[1] / R->bs);
 }
 
 static void *worker_main(void *arg)
@@ -1160,8 +1186,13 @@ static void *worker_main(void *arg)
     Worker *w = arg;
     for (;;) {
         int b = atomic_fetch_add(&w->R->next, 1);
-        if (b >= w->R->nbuckets || atomic_load(&w->R->shared.failed))
+        if (b >= w->R->nbuckets)
             break;
+        if (atomic_load(&w->R->shared.failed)) {
+            if (w->R->streamed)
+                film_stream_stop(w->R->film);   /* wakes the buckets waiting on this one */
+            break;
+        }
         render_bucket(w, b);
     }
     return NULL;
@@ -1206,6 +1237,22 @@ static void add_stats(RenderStats *to, const Worker *w)
     to->diced_other += s->diced_other;
 }
 
+/* The imager on a band's rows before they are sent (FilmPrepareFn); after a
+ * shader error the rows go as they are, as a whole film's would. */
+static void imager_rows(void *user, Film *f, int y0, int y1)
+{
+    Reyes *R = user;
+    if (R->imager_failed || atomic_load(&R->shared.failed))
+        return;
+    double t0 = now();
+    if (shade_imager(&R->imager_host, R->scene->opt.imager, film_rgba(f, 0, y0), f->width,
+                     f->height, y0, y1) < 0) {
+        R->imager_failed = 1;
+        atomic_store(&R->shared.failed, 1);
+    }
+    R->t_imager += now() - t0;
+}
+
 int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, RenderStats *stats)
 {
     const Options *o = &scene->opt;
@@ -1215,7 +1262,36 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     R.trace = trace;
     R.film = film;
     cam_init(&R.cam, o);
-    if (!(film->rgba && film->width == R.cam.xres && film->height == R.cam.yres)) {
+    R.streamed = film->sink.rows != NULL;
+    R.bs = o->bucket_size > 0 ? o->bucket_size : 32;
+    R.nbx = (R.cam.xres + R.bs - 1) / R.bs;
+    R.nby = (R.cam.yres + R.bs - 1) / R.bs;
+    R.nbuckets = R.nbx * R.nby;
+    options_crop_rect(o, R.crop);
+    R.xs = o->xsamples > 0 ? o->xsamples : 1;
+    R.ys = o->ysamples > 0 ? o->ysamples : 1;
+    for (int k = 0; k < 2; k++)
+        R.fw[k] = o->filter_width[k] > 0.0f ? o->filter_width[k] : 1.0f;
+    R.margin = filter_margin(R.fw);
+    R.cull = !o->keep_hidden;
+    int nt = thread_count(o, R.nbuckets);
+    if (R.streamed) {
+        /* every bucket row is a band; a bucket starts at most nt + 1 bands
+         * past the oldest unsent one, so nt + 2 bands are held at most */
+        int *expect = sl_calloc((size_t)R.nby, sizeof *expect);
+        for (int b = 0; b < R.nbuckets; b++) {
+            int pix[4];
+            float reg[4];
+            bucket_region(&R, b, reg, pix);
+            expect[b / R.nbx] += bucket_shown(&R, pix);
+        }
+        int rc = film_stream_begin(film, R.cam.xres, R.cam.yres, R.bs, o->aovs.len,
+                                   o->aovs.data, expect, nt + 2, o->imager ? imager_rows : NULL,
+                                   &R);
+        sl_free(expect);
+        if (rc < 0)
+            return -1;
+    } else if (!(film->rgba && film->width == R.cam.xres && film->height == R.cam.yres)) {
         FilmWatch watch = film->watch;
         if (film_init(film, R.cam.xres, R.cam.yres) != 0)
             return -1;
@@ -1239,21 +1315,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
         memcpy(film->world_to_screen, w2s.m, sizeof film->world_to_screen);
         film->have_view = 1;
     }
-    sl_free(film->aov);
-    film->aov = NULL;
-    film->naov = o->aovs.len;
     film->aov_names = o->aovs.data;
-    R.bs = o->bucket_size > 0 ? o->bucket_size : 32;
-    R.nbx = (R.cam.xres + R.bs - 1) / R.bs;
-    R.nby = (R.cam.yres + R.bs - 1) / R.bs;
-    R.nbuckets = R.nbx * R.nby;
-    R.xs = o->xsamples > 0 ? o->xsamples : 1;
-    R.ys = o->ysamples > 0 ? o->ysamples : 1;
-    for (int k = 0; k < 2; k++)
-        R.fw[k] = o->filter_width[k] > 0.0f ? o->filter_width[k] : 1.0f;
-    R.margin = filter_margin(R.fw);
-    R.cull = !o->keep_hidden;
-    options_crop_rect(o, R.crop);
     atomic_init(&R.next, 0);
     atomic_init(&R.done, 0);
     for (int b = 0; b < R.nbuckets; b++) {
@@ -1263,17 +1325,13 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
         R.nshown += bucket_shown(&R, pix);
     }
     shade_shared_init(&R.shared);
-    if (film->naov) {
-        size_t n = (size_t)film->width * (size_t)film->height * (size_t)film->naov * 3;
-        film->aov = sl_try_calloc(n, sizeof(float));
-        if (!film->aov) {
-            char msg[160];
-            snprintf(msg, sizeof msg, "out of memory for the images of %d output variable%s "
-                     "(%zu bytes): they are not rendered", film->naov, film->naov == 1 ? "" : "s",
-                     n * sizeof(float));
-            warn_once(&R.shared.warn, VM_DIAG_ERROR, NULL, 0, msg);
-            film->naov = 0;
-        }
+    if (!R.streamed && film_alloc_aov(film, o->aovs.len) < 0) {
+        char msg[160];
+        snprintf(msg, sizeof msg, "out of memory for the images of %d output variable%s "
+                 "(%zu bytes): they are not rendered", o->aovs.len, o->aovs.len == 1 ? "" : "s",
+                 (size_t)film->width * (size_t)film->height * (size_t)o->aovs.len * 3 *
+                     sizeof(float));
+        warn_once(&R.shared.warn, VM_DIAG_ERROR, NULL, 0, msg);
     }
     if (!trace && (scene->needs_light_services & SL_NEED_TRACE))
         R.shared.lazy_scene = scene;   /* only lights may trace: build at their first ray */
@@ -1289,7 +1347,10 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     for (int i = 0; R.cull && i < R.ngroups; i++)
         R.opaque[i] = (unsigned char)group_opaque(scene, &R.groups[i]);
 
-    int nt = thread_count(o, R.nbuckets);
+    R.imager_host.shared = &R.shared;
+    R.imager_host.trace = trace;
+    R.imager_host.scene = scene;
+    R.imager_host.cam = &R.cam;
     Worker *ws = sl_calloc((size_t)nt, sizeof *ws);
     for (int i = 0; i < nt; i++) {
         ws[i].R = &R;
@@ -1308,12 +1369,18 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     for (int i = 1; i < started; i++)
         pthread_join(ws[i].tid, NULL);
 
-    if (o->imager && !atomic_load(&R.shared.failed)) {
-        double t0 = now();
-        if (shade_imager(&ws[0].host, o->imager, film->rgba, film->width, film->height) < 0)
-            atomic_store(&R.shared.failed, 1);
-        ws[0].st.t_filter += now() - t0;
+    int sent = 0;
+    if (R.streamed) {
+        if ((sent = film_stream_end(film)) < 0 && !atomic_load(&R.shared.failed))
+            warn_once(&R.shared.warn, VM_DIAG_ERROR, NULL, 0,
+                      "out of memory for a band of the film: the frame stops");
+    } else if (o->imager) {
+        imager_rows(&R, film, 0, film->height);
     }
+    ws[0].st.t_filter += R.t_imager;
+    ws[0].host.shader_errors += R.imager_host.shader_errors;
+    ws[0].host.nonfinite += R.imager_host.nonfinite;
+    shade_host_free(&R.imager_host);
     for (int i = 0; i < nt; i++) {
         add_stats(&st, &ws[i]);
         shade_host_free(&ws[i].host);
@@ -1352,7 +1419,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     double t_lazy = R.shared.t_lazy_bvh;
     int baked = o->sandbox ? 0 : shade_shared_write_bakes(&R.shared);
     shade_shared_free(&R.shared);
-    if (baked < 0)
+    if (baked < 0 || sent < 0)
         return -1;
 
     if (!stats)

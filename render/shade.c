@@ -1123,7 +1123,8 @@ int shade_grid(ShadeHost *h, Grid *g, const Prim *p, SlArena *a)
     return rc;
 }
 
-int shade_imager(ShadeHost *h, const VmInstance *inst, float *rgba, int w, int h_px)
+int shade_imager(ShadeHost *h, const VmInstance *inst, float *rgba, int w, int h_px, int y_begin,
+                 int y_end)
 {
     enum { ROW = 256 };
     int S = vm_pad(ROW), rc = 0;
@@ -1132,12 +1133,12 @@ int shade_imager(ShadeHost *h, const VmInstance *inst, float *rgba, int w, int h
     h->prim = NULL;
     h->start_grid = NULL;
     int sets_alpha = (vm_shader_slo(vm_instance_shader(inst))->globals_written & GL_BIT(GL_alpha)) != 0;
-    for (int y = 0; y < h_px && rc == 0; y++)
+    for (int y = y_begin; y < y_end && rc == 0; y++)
         for (int x0 = 0; x0 < w && rc == 0; x0 += ROW) {
             int n = w - x0 < ROW ? w - x0 : ROW, st = vm_pad(n);
             float *P = slab, *Ci = slab + 3 * st, *Oi = slab + 6 * st, *alpha = slab + 9 * st;
             float *u = slab + 10 * st, *v = slab + 11 * st;
-            float *px = rgba + ((size_t)y * w + x0) * 4;
+            float *px = rgba + ((size_t)(y - y_begin) * w + x0) * 4;
             for (int k = 0; k < n; k++) {
                 P[k] = (float)(x0 + k) + 0.5f, P[st + k] = (float)y + 0.5f, P[2 * st + k] = 0.0f;
                 for (int c = 0; c < 3; c++) {

@@ -94,13 +94,16 @@ void shade_host_free(ShadeHost *h);
  * become 0, are counted in h->nonfinite and reported once per shader.
  * Returns the VM's result (0, or -1 after a reported runtime error). */
 int shade_grid(ShadeHost *h, Grid *g, const Prim *p, SlArena *a);
-/* Run an imager shader over the filtered pixels (rgba, w x h, premultiplied),
- * a row of up to 256 pixels a grid: P is the pixel centre in raster space
- * (z = 0), Ci its colour, Oi (grey) and alpha its coverage (RISpec table
- * 12.5); the Ci it leaves becomes the pixel's colour and the mean of its
- * Oi the pixel's alpha. Non-finite results become 0 and are counted in
- * h->nonfinite. Returns 0, or -1 after a runtime error. */
-int shade_imager(ShadeHost *h, const VmInstance *inst, float *rgba, int w, int h_px);
+/* Run an imager shader over the filtered pixels of rows [y_begin, y_end) of
+ * an image of w x h_px (rgba: those rows, premultiplied), a row of up to
+ * 256 pixels a grid, so a band of rows gets what the whole image would: P
+ * is the pixel centre in raster space (z = 0), Ci its colour, Oi (grey) and
+ * alpha its coverage (RISpec table 12.5); the Ci it leaves becomes the
+ * pixel's colour and the mean of its Oi the pixel's alpha. Non-finite
+ * results become 0 and are counted in h->nonfinite. Returns 0, or -1
+ * after a runtime error. */
+int shade_imager(ShadeHost *h, const VmInstance *inst, float *rgba, int w, int h_px, int y_begin,
+                 int y_end);
 /* The globals (GL_BIT of each) shading the prim's grids at the host's ray
  * level reads: its surface's (the default surface's N and I when it has
  * none), displacement's and atmosphere's (vm_shader_globals), and the

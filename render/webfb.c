@@ -22,6 +22,14 @@
 #include "../base/base.h"
 #include "webfb.h"
 
+typedef SL_BUF(char) Text;
+
+/* base64 text built a piece at a time: up to two bytes wait for their group */
+typedef struct {
+    unsigned char group[3];
+    int k;
+} B64;
+
 typedef struct {
     char *text;
     size_t len;
@@ -40,6 +48,9 @@ struct WebFb {
     int done;         /* buckets of this frame sent */
     int final_seen;   /* pages that have received this frame's final image */
     int stopping;
+    Text final;       /* the final event being built as the rows arrive */
+    B64 final_b64;
+    int final_rows;   /* rows of the frame in it */
 };
 
 typedef struct {
@@ -48,7 +59,6 @@ typedef struct {
     size_t off;
 } Stream;
 
-typedef SL_BUF(char) Text;
 
 static void text_printf(Text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 static void text_printf(Text *t, const char *fmt, ...)
@@ -62,34 +72,47 @@ static void text_printf(Text *t, const char *fmt, ...)
         SL_PUSH(*t, buf[i]);
 }
 
-/* base64 of the rectangle's float32 RGBA (little-endian, as x86 and ARM store it) */
-static void text_pixels(Text *t, const Film *f, int x0, int y0, int x1, int y1)
+static const char b64_digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+static void b64_put(Text *t, B64 *b, const unsigned char *bytes, size_t n)
 {
-    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    unsigned char group[3];
-    int k = 0;
-    for (int y = y0; y < y1; y++) {
-        const unsigned char *row = (const unsigned char *)(f->rgba + ((size_t)y * f->width + x0) * 4);
-        size_t n = (size_t)(x1 - x0) * 4 * sizeof(float);
-        for (size_t i = 0; i < n; i++) {
-            group[k++] = row[i];
-            if (k < 3)
-                continue;
-            SL_PUSH(*t, digits[group[0] >> 2]);
-            SL_PUSH(*t, digits[(group[0] & 3) << 4 | group[1] >> 4]);
-            SL_PUSH(*t, digits[(group[1] & 15) << 2 | group[2] >> 6]);
-            SL_PUSH(*t, digits[group[2] & 63]);
-            k = 0;
-        }
+    for (size_t i = 0; i < n; i++) {
+        b->group[b->k++] = bytes ? bytes[i] : 0;
+        if (b->k < 3)
+            continue;
+        SL_PUSH(*t, b64_digits[b->group[0] >> 2]);
+        SL_PUSH(*t, b64_digits[(b->group[0] & 3) << 4 | b->group[1] >> 4]);
+        SL_PUSH(*t, b64_digits[(b->group[1] & 15) << 2 | b->group[2] >> 6]);
+        SL_PUSH(*t, b64_digits[b->group[2] & 63]);
+        b->k = 0;
     }
-    if (k) {
-        if (k == 1)
-            group[1] = 0;
-        SL_PUSH(*t, digits[group[0] >> 2]);
-        SL_PUSH(*t, digits[(group[0] & 3) << 4 | group[1] >> 4]);
-        SL_PUSH(*t, k == 2 ? digits[(group[1] & 15) << 2] : '=');
+}
+
+static void b64_end(Text *t, B64 *b)
+{
+    if (b->k) {
+        if (b->k == 1)
+            b->group[1] = 0;
+        SL_PUSH(*t, b64_digits[b->group[0] >> 2]);
+        SL_PUSH(*t, b64_digits[(b->group[0] & 3) << 4 | b->group[1] >> 4]);
+        SL_PUSH(*t, b->k == 2 ? b64_digits[(b->group[1] & 15) << 2] : '=');
         SL_PUSH(*t, '=');
     }
+    b->k = 0;
+}
+
+/* The rectangle's float32 RGBA (little-endian, as x86 and ARM store it). */
+static void b64_pixels(Text *t, B64 *b, const Film *f, int x0, int y0, int x1, int y1)
+{
+    for (int y = y0; y < y1; y++)
+        b64_put(t, b, (const unsigned char *)film_rgba(f, x0, y), (size_t)(x1 - x0) * 4 * sizeof(float));
+}
+
+static void text_pixels(Text *t, const Film *f, int x0, int y0, int x1, int y1)
+{
+    B64 b = {{0}, 0};
+    b64_pixels(t, &b, f, x0, y0, x1, y1);
+    b64_end(t, &b);
 }
 
 /* Appends an event (taking the text) and wakes the streams; the lock is held. */
@@ -284,6 +307,9 @@ void webfb_frame(WebFb *w, const char *name, int width, int height)
     w->height = height;
     w->final_seen = 0;
     w->done = 0;
+    SL_BUF_FREE(w->final);
+    w->final_rows = 0;
+    w->final_b64.k = 0;
     pthread_mutex_unlock(&w->lock);
     push_event(w, &t, 0);
 }
@@ -306,12 +332,34 @@ void webfb_bucket(void *user, const Film *f, int x0, int y0, int x1, int y1, int
     SL_BUF_FREE(px);
 }
 
-void webfb_final(WebFb *w, const Film *f)
+/* Rows that were never sent (outside the crop window) are zero. */
+static void final_zero_rows(WebFb *w, int y1)
 {
-    Text t = {0};
-    text_printf(&t, "event: final\ndata: {\"px\": \"");
-    text_pixels(&t, f, 0, 0, f->width, f->height);
-    text_printf(&t, "\"}\n\n");
+    for (; w->final_rows < y1; w->final_rows++)
+        b64_put(&w->final, &w->final_b64, NULL, (size_t)w->width * 4 * sizeof(float));
+}
+
+int webfb_rows(void *user, const Film *f, int y0, int y1)
+{
+    WebFb *w = user;
+    if (w->final_rows == 0 && w->final.len == 0)
+        text_printf(&w->final, "event: final\ndata: {\"px\": \"");
+    final_zero_rows(w, y0);
+    b64_pixels(&w->final, &w->final_b64, f, 0, y0, f->width, y1);
+    w->final_rows = y1;
+    return 0;
+}
+
+void webfb_final(WebFb *w)
+{
+    if (w->final_rows == 0 && w->final.len == 0)
+        text_printf(&w->final, "event: final\ndata: {\"px\": \"");
+    final_zero_rows(w, w->height);
+    b64_end(&w->final, &w->final_b64);
+    text_printf(&w->final, "\"}\n\n");
+    Text t = w->final;
+    memset(&w->final, 0, sizeof w->final);
+    w->final_rows = 0;
     push_event(w, &t, 1);
 }
 
@@ -346,6 +394,7 @@ void webfb_stop(WebFb *w)
     MHD_stop_daemon(w->daemon);
     clear_events(w);
     SL_BUF_FREE(w->events);
+    SL_BUF_FREE(w->final);
     pthread_mutex_destroy(&w->lock);
     pthread_cond_destroy(&w->changed);
     sl_free(w);

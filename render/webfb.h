@@ -34,8 +34,11 @@ void webfb_frame(WebFb *w, const char *name, int width, int height);
  * the order they are sent, whatever the thread. */
 void webfb_bucket(void *user, const Film *f, int x0, int y0, int x1, int y1, int done, int total,
                   double seconds);
-/* The finished frame. */
-void webfb_final(WebFb *w, const Film *f);
+/* The FilmSink function (user is the WebFb): the frame's final rows, kept
+ * for its final event. */
+int webfb_rows(void *user, const Film *f, int y0, int y1);
+/* The finished frame: the rows received (rows never sent are zero). */
+void webfb_final(WebFb *w);
 /* Waits up to seconds for a page to connect: 1 when one has. */
 int webfb_wait_page(WebFb *w, double seconds);
 /* Waits up to seconds for a page to have received the last frame's final

@@ -312,19 +312,20 @@ TEST(out_of_memory_named)
     make_film(&f, 16, 16);                 /* 4 KB of rgba */
     Env e;
     env_init(&e);
-    sl_alloc_set_try_limit(3000);          /* a 16x16x3 float copy (3 KB) fits, rgba does not */
+    sl_alloc_set_try_limit(3000);          /* a row fits, 16 rows of rgba planes (4 KB) do not */
     char bigname[256];
     snprintf(bigname, sizeof bigname, "%s", tmp_path("oom_rgba.exr"));
     DisplaySpec big = spec_of(bigname, "rgba", 0);
     CHECK(display_write(&e.d, &big, &f) == -1);
-    CHECK(strstr(env_text(&e), "oom_rgba.exr: error: out of memory for the 4096-byte copy of its "
-                 "16x16 pixels: not written") != NULL);
+    CHECK(strstr(env_text(&e), "oom_rgba.exr: error: cannot write image: out of memory for its "
+                 "4096-byte chunk of 16 rows in EXR planes") != NULL);
     char err[256];
     const char *names[1] = {"Y"};
     sl_alloc_set_try_limit(1000);          /* the EXR writer's planes: 1 KB */
     CHECK(display_write_exr_named(tmp_path("oom_y.exr"), 16, 16, NULL, 1, names, f.rgba, 0, 0, 1, err,
                                   sizeof err) == -1);
-    CHECK(strstr(err, "oom_y.exr: out of memory for its 1024-byte copy in EXR planes") != NULL);
+    CHECK(strstr(err, "oom_y.exr: out of memory for its 1024-byte chunk of 16 rows in EXR "
+                 "planes") != NULL);
     sl_alloc_set_try_limit(1024);
     DisplaySpec a = spec_of(tmp_path("oom_a.exr"), "a", 0);
     CHECK(display_write(&e.d, &a, &f) == 0);      /* 1 KB and 1 KB: written */

@@ -4,7 +4,8 @@
  * compression, each file is decoded raw with libpng or libtiff and compared
  * sample for sample and tag for tag with the bridge's file; every pair of
  * 8-bit colour and alpha is covered, so the PNG's unpremultiplication is
- * exact. Errors name the file. */
+ * exact. A file written a few rows at a time is the same file. Errors name
+ * the file. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -213,6 +214,79 @@ TEST(png_unpremultiplies)
     free(r);
 }
 
+/* The bytes of a file (malloc'd), NULL when it cannot be read. */
+static unsigned char *slurp(const char *path, size_t *n)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    unsigned char *buf = NULL;
+    size_t cap = 0;
+    *n = 0;
+    for (;;) {
+        if (*n == cap) {
+            cap = cap ? cap * 2 : 65536;
+            buf = realloc(buf, cap);
+        }
+        size_t k = fread(buf + *n, 1, cap - *n, f);
+        if (k == 0)
+            break;
+        *n += k;
+    }
+    fclose(f);
+    return buf;
+}
+
+/* Rows given a few at a time, in uneven runs, make the bytes the
+ * whole-image call makes; a file closed before its last row, or given
+ * rows past it, is an error naming it. */
+TEST(rows_in_pieces_same_file)
+{
+    char err[256];
+    static const int runs[] = {1, 7, 32, 33, 0, 100, 83};
+    for (int tiff = 0; tiff <= 1; tiff++)
+        for (int bits = 8; bits <= 16; bits += 8) {
+            int nch = 4;
+            void *src = make_samples(nch, bits);
+            size_t rowbytes = (size_t)W * (size_t)nch * (size_t)(bits / 8);
+            const char *whole = tmp_path(tiff ? "whole.tif" : "whole.png");
+            const char *parts = tmp_path(tiff ? "parts.tif" : "parts.png");
+            CHECK((tiff ? image_tiff_write(whole, W, H, nch, src, bits, NULL, err, sizeof err)
+                        : image_png_write(whole, W, H, nch, src, bits, err, sizeof err)) == 0);
+            ImageIntOut *o = image_int_open(parts, tiff, W, H, nch, bits, NULL, err, sizeof err);
+            CHECK(o != NULL);
+            if (!o) {
+                sl_free(src);
+                continue;
+            }
+            int y = 0;
+            for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+                CHECK(image_int_rows(o, runs[k], (const unsigned char *)src + (size_t)y * rowbytes,
+                                     err, sizeof err) == 0);
+                y += runs[k];
+            }
+            CHECK(y == H);
+            CHECK(image_int_close(o, err, sizeof err) == 0);
+            size_t na = 0, nb = 0;
+            unsigned char *a = slurp(whole, &na), *b = slurp(parts, &nb);
+            CHECK(a && b && na == nb && memcmp(a, b, na) == 0);
+            free(a);
+            free(b);
+            sl_free(src);
+        }
+    uint8_t px[6] = {1, 2, 3, 4, 5, 6};
+    ImageIntOut *o = image_int_open(tmp_path("short.png"), 0, 1, 2, 3, 8, NULL, err, sizeof err);
+    CHECK(o && image_int_rows(o, 1, px, err, sizeof err) == 0);
+    CHECK(o && image_int_rows(o, 2, px, err, sizeof err) == -1);
+    CHECK(strstr(err, "short.png: 2 rows past the image's 2") != NULL);
+    CHECK(o && image_int_close(o, err, sizeof err) == -1);
+    CHECK(strstr(err, "short.png: closed after 1 of its 2 rows") != NULL);
+    o = image_int_open(tmp_path("short.tif"), 1, 1, 2, 3, 8, NULL, err, sizeof err);
+    CHECK(o && image_int_rows(o, 1, px, err, sizeof err) == 0);
+    CHECK(o && image_int_close(o, err, sizeof err) == -1);
+    CHECK(strstr(err, "short.tif: closed after 1 of its 2 rows") != NULL);
+}
+
 TEST(errors_name_the_file)
 {
     uint8_t px[3] = {1, 2, 3};
@@ -239,9 +313,11 @@ int main(void)
     }
     RUN(same_files_as_the_bridge);
     RUN(png_unpremultiplies);
+    RUN(rows_in_pieces_same_file);
     RUN(errors_name_the_file);
     static const char *files[] = {"mine.png", "theirs.png", "mine.tif", "theirs.tif", "u.png",
-                                  "u.tif", "b.png", "b.tif"};
+                                  "u.tif", "b.png", "b.tif", "whole.png", "parts.png", "whole.tif",
+                                  "parts.tif", "short.png", "short.tif"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
         unlink(tmp_path(files[i]));
     rmdir(tmpdir);

@@ -80,6 +80,53 @@ TEST(threads_give_identical_films)
     scene_free(&s);
 }
 
+/* A streamed film's rows, copied into a whole image as they arrive. */
+typedef struct {
+    float *rgba, *z;
+    int next_row, in_order;
+} Copy;
+
+static int copy_rows(void *user, const Film *f, int y0, int y1)
+{
+    Copy *c = user;
+    c->in_order &= y0 == c->next_row;
+    c->next_row = y1;
+    for (int y = y0; y < y1; y++) {
+        memcpy(c->rgba + (size_t)y * f->width * 4, film_rgba(f, 0, y), sizeof(float) * f->width * 4);
+        memcpy(c->z + (size_t)y * f->width, film_z(f, 0, y), sizeof(float) * f->width);
+    }
+    return 0;
+}
+
+TEST(streamed_film_is_the_whole_film)
+{
+    /* rows streamed band by band on 2 threads (buckets landing out of
+     * order, grids straddling bands) are the whole film's, to the bit */
+    Scene s;
+    scene_setup(&s, 40, 30);
+    add_sphere(&s, 2.0f, 0.5f, 0.0f, 5.0f);
+    add_sphere(&s, 1.0f, -1.5f, 1.0f, 4.0f);
+    s.opt.bucket_size = 8;
+    s.opt.threads = 2;
+    Film whole = { 0 }, streamed = { 0 };
+    CHECK(reyes_render(&s, NULL, &whole, NULL) == 0);
+    Copy c = { sl_calloc(40 * 30 * 4, sizeof(float)), sl_calloc(40 * 30, sizeof(float)), 0, 1 };
+    streamed.sink.rows = copy_rows;
+    streamed.sink.user = &c;
+    CHECK(reyes_render(&s, NULL, &streamed, NULL) == 0);
+    CHECK(c.in_order && c.next_row == 30);
+    CHECK(memcmp(c.rgba, whole.rgba, sizeof(float) * 40 * 30 * 4) == 0);
+    CHECK(memcmp(c.z, whole.z, sizeof(float) * 40 * 30) == 0);
+    CHECK(streamed.rgba == NULL && streamed.band_rows == 8);
+    /* at most 2 + 2 bands of 40 x 8 pixels (4 floats and a depth) were held */
+    CHECK(streamed.peak_bytes > 0 && streamed.peak_bytes <= 4 * 40 * 8 * 5 * sizeof(float));
+    sl_free(c.rgba);
+    sl_free(c.z);
+    film_free(&whole);
+    film_free(&streamed);
+    scene_free(&s);
+}
+
 TEST(grids_shaded_once_whatever_the_buckets)
 {
     /* a grid overlapping several buckets is shaded once and sampled by
@@ -410,6 +457,7 @@ TEST(warnings_printed_once)
 int main(void)
 {
     RUN(threads_give_identical_films);
+    RUN(streamed_film_is_the_whole_film);
     RUN(grids_shaded_once_whatever_the_buckets);
     RUN(shader_random_is_seeded_by_grid);
     RUN(nonfinite_shader_output_is_replaced);
