@@ -6,7 +6,10 @@
  * reason it cannot be read, found once per thread); the lookups, which
  * translate a VmTexBatch into the bridge's OiioLookup (texture and
  * environment directly, shadow as percentage-closer filtering over
- * nearest-texel depth lookups); and the file facts of textureinfo.
+ * nearest-texel depth lookups; an environment lookup with a lobe, as
+ * "irradiance", reads the map convolved with it (envmap.h), made once per
+ * map at its first such lookup under its own mutex and kept by the
+ * system); and the file facts of textureinfo.
  * Read errors are noted once per file for the whole system: a map stored
  * in scanlines is read through once when first named (OIIO reads a
  * missing strip as black without a word), and the first failed lookup of
@@ -23,6 +26,7 @@
 #include "bridge.h"
 #include "oiio_bridge.h"
 #include "scene.h"
+#include "envmap.h"
 #include "../base/base.h"
 
 #ifndef SL_BRIDGE_PATH
@@ -44,6 +48,16 @@ typedef struct {
     OiioCheckFileFn check_file;
 } Bridge;
 
+/* A map convolved with a lobe (envmap.h), made at its first lookup for
+ * one first channel; NULL map: it could not be, for the reason in err. */
+typedef struct {
+    char *name;
+    int channel;
+    VmTexLobe lobe;
+    Envmap *map;
+    char err[320];
+} Convolved;
+
 /* What is known of a file's readability: "" fine, else the reason. */
 typedef struct {
     char *name;
@@ -61,6 +75,8 @@ struct TexSystem {
     float shadow_bias;
     pthread_mutex_t notes_lock;
     SL_BUF(FileNote) notes;  /* every map named so far */
+    pthread_mutex_t conv_lock; /* held while a convolved map is made */
+    SL_BUF(Convolved) convs;
 };
 
 typedef struct {
@@ -88,6 +104,7 @@ TexSystem *tex_system_new(const char *bridge_path)
     TexSystem *ts = sl_calloc(1, sizeof *ts);
     pthread_mutex_init(&ts->lock, NULL);
     pthread_mutex_init(&ts->notes_lock, NULL);
+    pthread_mutex_init(&ts->conv_lock, NULL);
     ts->bridge_path = sl_strdup(bridge_path ? bridge_path : SL_BRIDGE_PATH);
     ts->shadow_bias = 0.01f;
     return ts;
@@ -103,9 +120,15 @@ void tex_system_free(TexSystem *ts)
         bridge_close(ts->dl);
     pthread_mutex_destroy(&ts->lock);
     pthread_mutex_destroy(&ts->notes_lock);
+    pthread_mutex_destroy(&ts->conv_lock);
     for (int i = 0; i < ts->notes.len; i++)
         sl_free(ts->notes.data[i].name);
     SL_BUF_FREE(ts->notes);
+    for (int i = 0; i < ts->convs.len; i++) {
+        sl_free(ts->convs.data[i].name);
+        envmap_free(ts->convs.data[i].map);
+    }
+    SL_BUF_FREE(ts->convs);
     sl_free(ts->bridge_path);
     sl_free(ts);
 }
@@ -446,6 +469,139 @@ static int map_channels(TexThread *tt, TexMap *m)
     return m->nchan;
 }
 
+/* The largest grid a map is read on to be convolved: larger maps are
+ * read with each sample filtered over its cell. */
+enum { CONV_READ_W = 1024, CONV_READ_H = 512 };
+
+/* The map's light at the texel centres of a w x h lat-long grid, nch
+ * channels from `channel`, read through the same environment lookup as
+ * every other (so the map's layout is the one lookups see); a grid
+ * coarser than the file filters each sample over its cell. */
+static float *read_latlong(TexThread *tt, TexMap *m, int channel, int nch, int w, int h,
+                           int filtered, char *why, size_t whylen)
+{
+    TexSystem *ts = tt->sys;
+    float *px = sl_malloc((size_t)w * (size_t)h * (size_t)nch * sizeof(float));
+    float *sl = sl_malloc((size_t)w * (12 + (size_t)nch) * sizeof(float));
+    unsigned char *on = sl_malloc((size_t)w);
+    memset(on, 1, (size_t)w);
+    OiioLookup q;
+    memset(&q, 0, sizeof q);
+    q.kind = OIIO_LOOKUP_ENVIRONMENT;
+    q.n = w;
+    q.mask = on;
+    q.firstchannel = channel;
+    q.nchannels = nch;
+    for (int k = 0; k < 3; k++) {
+        q.coord[k] = sl + (size_t)k * (size_t)w;
+        if (filtered) {
+            q.dx[k] = sl + (size_t)(3 + k) * (size_t)w;
+            q.dy[k] = sl + (size_t)(6 + k) * (size_t)w;
+        }
+    }
+    for (int k = 0; k < nch; k++)
+        q.out[k] = sl + (size_t)(12 + k) * (size_t)w;
+    q.interp = OIIO_INTERP_BILINEAR;
+    int rc = 0;
+    for (int y = 0; y < h && rc == 0; y++) {
+        double th = M_PI * (y + 0.5) / h;
+        for (int x = 0; x < w; x++) {
+            double ph = 2 * M_PI * (x + 0.5) / w;
+            float *c[9];
+            for (int k = 0; k < 9; k++)
+                c[k] = sl + (size_t)k * (size_t)w + (size_t)x;
+            *c[0] = (float)(sin(th) * cos(ph)), *c[1] = (float)(sin(th) * sin(ph)), *c[2] = (float)cos(th);
+            *c[3] = (float)(-sin(th) * sin(ph) * 2 * M_PI / w);
+            *c[4] = (float)(sin(th) * cos(ph) * 2 * M_PI / w), *c[5] = 0.0f;
+            *c[6] = (float)(cos(th) * cos(ph) * M_PI / h);
+            *c[7] = (float)(cos(th) * sin(ph) * M_PI / h), *c[8] = (float)(-sin(th) * M_PI / h);
+        }
+        rc = ts->fn.lookup(ts->ts, tt->pt, m->handle, &q, why, whylen);
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < nch; k++)
+                px[((size_t)y * (size_t)w + (size_t)x) * (size_t)nch + (size_t)k] =
+                    q.out[k][x];
+    }
+    sl_free(sl);
+    sl_free(on);
+    if (rc < 0) {
+        sl_free(px);
+        return NULL;
+    }
+    return px;
+}
+
+/* The map convolved with the batch's lobe, or NULL with the reason in
+ * err: made at the first lookup that asks (every thread asking for a
+ * convolved map meanwhile waits), found in the system's list after. The
+ * list's entries move as it grows; the maps they point to do not. */
+static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, char *err,
+                               size_t errlen)
+{
+    TexSystem *ts = tt->sys;
+    pthread_mutex_lock(&ts->conv_lock);
+    Convolved *cv = NULL;
+    for (int i = 0; i < ts->convs.len && !cv; i++) {
+        Convolved *c = &ts->convs.data[i];
+        if (c->channel == b->channel && c->lobe == b->lobe && !strcmp(c->name, b->name))
+            cv = c;
+    }
+    if (!cv) {
+        Convolved c;
+        memset(&c, 0, sizeof c);
+        c.name = sl_strdup(b->name);
+        c.channel = b->channel;
+        c.lobe = b->lobe;
+        float res[2];
+        int nch = m->nchan - b->channel;
+        nch = nch > 3 ? 3 : nch;
+        if (ts->fn.info(ts->ts, tt->pt, m->handle, "resolution", res, 2) != 2 || !(res[0] >= 1) ||
+            !(res[1] >= 1) || nch < 1) {
+            snprintf(c.err, sizeof c.err, "%s: the map's resolution or channels are unknown",
+                     b->name);
+        } else {
+            int w = (int)res[0], h = (int)res[1], filtered = w > CONV_READ_W || h > CONV_READ_H;
+            w = w > CONV_READ_W ? CONV_READ_W : w;
+            h = h > CONV_READ_H ? CONV_READ_H : h;
+            char why[320] = "";
+            float *px = read_latlong(tt, m, b->channel, nch, w, h, filtered, why, sizeof why);
+            if (!px)
+                snprintf(c.err, sizeof c.err, "%s: %s", b->name, why);
+            else if (!(c.map = envmap_build(ENVMAP_IRRADIANCE, px, w, h, nch)))
+                snprintf(c.err, sizeof c.err, "%s: cannot be convolved", b->name);
+            sl_free(px);
+        }
+        SL_PUSH(ts->convs, c);
+        cv = &ts->convs.data[ts->convs.len - 1];
+    }
+    const Envmap *e = cv->map;
+    if (!e)
+        snprintf(err, errlen, "%s", cv->err);
+    pthread_mutex_unlock(&ts->conv_lock);
+    return e;
+}
+
+/* An environment lookup of a convolved map: one bilinear lookup of its
+ * table per lane; channels past the map's take the fill value. */
+static int tex_convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, float *const out[3],
+                         char *err, size_t errlen)
+{
+    const Envmap *e = convolved(tt, m, b, err, errlen);
+    if (!e) {
+        fill_lanes(b, out);
+        return -1;
+    }
+    for (int i = 0; i < b->n; i++) {
+        if (!b->mask[i])
+            continue;
+        float d[3] = {b->dir[0][i], b->dir[1][i], b->dir[2][i]}, v[4];
+        envmap_lookup(e, d, v);
+        for (int k = 0; k < b->nchannels; k++)
+            out[k][i] = k < e->nch ? v[k] : b->fill;
+    }
+    return 0;
+}
+
 int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *err, size_t errlen)
 {
     TexMap *m = tex_map(tt, b->name ? b->name : "", err, errlen);
@@ -464,6 +620,8 @@ int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *er
     }
     if (b->kind == VM_TEX_SHADOW)
         return tex_shadow(tt, m, b, out, err, errlen);
+    if (b->kind == VM_TEX_ENVIRONMENT && b->lobe != VM_TEX_LOBE_NONE)
+        return tex_convolved(tt, m, b, out, err, errlen);
     OiioLookup q;
     memset(&q, 0, sizeof q);
     q.kind = b->kind == VM_TEX_ENVIRONMENT ? OIIO_LOOKUP_ENVIRONMENT : OIIO_LOOKUP_TEXTURE;

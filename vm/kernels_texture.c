@@ -14,7 +14,9 @@
  * ("box": bilinear, the default; "gaussian", "disk", "radial-bspline":
  * bicubic when magnifying; "closest"/"point"), "fill" (missing channels
  * and unreadable maps), "samples" (shadow, default 16; a map lookup is
- * one filtered lookup and ignores it), "bias" (shadow depth bias). Unknown
+ * one filtered lookup and ignores it), "bias" (shadow depth bias),
+ * "irradiance" (environment: non-zero returns E(R)/pi, the map's diffuse
+ * light on a surface of normal R; its first active lane decides). Unknown
  * ones warn once and are ignored.
  *
  * The footprint. A quadrilateral gives it directly: (corner 2 - corner 1
@@ -42,6 +44,7 @@ typedef struct {
     float fill;
     VmTexFilter filter;
     int samples;
+    VmTexLobe lobe;
 } TexOpts;
 
 static const char *fname(const VmCall *c) { return sl_builtins[c->row].name; }
@@ -147,6 +150,8 @@ static void parse_opts(VmCall *c, int from, TexOpts *o)
         } else if (!strcmp(name, "samples")) {
             float s = first_value(c, v);
             o->samples = s >= 1 ? (s < 256 ? (int)s : 256) : 1;
+        } else if (!strcmp(name, "irradiance")) {
+            o->lobe = first_value(c, v) != 0.0f ? VM_TEX_LOBE_IRRADIANCE : VM_TEX_LOBE_NONE;
         } else {
             warnf(c, "unknown optional parameter '%s' (ignored)", name);
         }
@@ -195,6 +200,7 @@ static void run_batch(VmCall *c, VmTexBatch *b, const TexOpts *o)
     b->fill = o->fill;
     b->filter = o->filter;
     b->samples = o->samples;
+    b->lobe = b->kind == VM_TEX_ENVIRONMENT ? o->lobe : VM_TEX_LOBE_NONE;
     char err[400] = "";
     int rc = -1;
     if (c->svc && c->svc->texture)

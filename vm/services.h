@@ -72,13 +72,21 @@ typedef struct {
  * dir) across one micropolygon along the grid's u and v (already scaled by
  * "width"/"swidth"/"twidth"); NULL: a point lookup. sblur and tblur are
  * per-lane blurs in fractions of the map (NULL: 0), bias a per-lane shadow
- * bias in the map's depth units (NULL: the host's default). */
+ * bias in the map's depth units (NULL: the host's default). An
+ * environment lookup with lobe VM_TEX_LOBE_IRRADIANCE returns E(dir)/pi,
+ * the light of the whole map reflected by a white Lambertian surface of
+ * normal dir, in place of the map's light along dir (footprint and blur
+ * are then ignored). */
 typedef enum { VM_TEX_TEXTURE, VM_TEX_ENVIRONMENT, VM_TEX_SHADOW } VmTexKind;
 typedef enum {
     VM_TEX_FILTER_BOX,          /* bilinear within a MIP level: the default */
     VM_TEX_FILTER_GAUSSIAN,     /* bicubic when magnifying, smoother */
     VM_TEX_FILTER_CLOSEST       /* the nearest texel */
 } VmTexFilter;
+typedef enum {
+    VM_TEX_LOBE_NONE,           /* the map's light along dir */
+    VM_TEX_LOBE_IRRADIANCE      /* E(dir) / pi: "irradiance", 1 */
+} VmTexLobe;
 
 typedef struct {
     VmTexKind kind;
@@ -95,6 +103,7 @@ typedef struct {
     float fill;                 /* missing channels, missing maps */
     VmTexFilter filter;
     int samples;                /* shadow samples per lane (>= 1) */
+    VmTexLobe lobe;             /* VM_TEX_ENVIRONMENT */
 } VmTexBatch;
 
 /* A batch of bake() samples: lane i is kept when mask[i] != 0. */

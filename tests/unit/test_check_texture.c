@@ -156,6 +156,23 @@ TEST(option_values_the_kernels_honour)
     done(&k);
 }
 
+/* "irradiance" is environment()'s alone: texture() and shadow() refuse it. */
+TEST(irradiance_is_an_environment_option)
+{
+    C k;
+    front(&k, "surface s() { Ci = color environment(\"m\", N, \"irradiance\", 1); }");
+    CHECK(k.ok);
+    if (!k.ok)
+        printf("%s", k.errs);
+    done(&k);
+    front(&k, "surface s() { Ci = texture(\"m\", s, t, \"irradiance\", 1); }");
+    CHECK(!k.ok && errs_have(&k, "irradiance"));
+    done(&k);
+    front(&k, "surface s() { Ci = shadow(\"m\", P, \"irradiance\", 1); }");
+    CHECK(!k.ok && errs_have(&k, "irradiance"));
+    done(&k);
+}
+
 int main(void)
 {
     RUN(channel_becomes_the_second_argument);
@@ -163,5 +180,6 @@ int main(void)
     RUN(result_type_from_context);
     RUN(channel_errors);
     RUN(option_values_the_kernels_honour);
+    RUN(irradiance_is_an_environment_option);
     CHECK_EXIT();
 }

@@ -1,0 +1,226 @@
+/* envmap.c: lat-long environment maps convolved with a lobe (envmap.h).
+ *
+ * Made in two steps. The map is first reduced to at most CELLS_W x
+ * CELLS_H cells: each cell keeps the light of its texels times their
+ * solid angles and the light-weighted mean of their directions, so the
+ * cells are point lights that carry the map's whole energy and a sun
+ * keeps its direction. Then every direction of the table (the texel
+ * centres of a TABLE_W x TABLE_H lat-long grid) sums the lobe over every
+ * cell. The loop runs cells outside and the table's directions inside,
+ * over structure-of-arrays slabs with no reduction, so the compiler
+ * vectorises it: 8192 x 32768 terms take ~0.2 s once per map. A lookup is
+ * a bilinear interpolation of the table, wrapping in s and clamped in t. */
+#include <math.h>
+#include <string.h>
+#include "envmap.h"
+#include "../base/base.h"
+
+enum { CELLS_W = 256, CELLS_H = 128, TABLE_W = 128, TABLE_H = 64 };
+
+void envmap_direction(double s, double t, double d[3])
+{
+    double phi = 2 * M_PI * s, theta = M_PI * t;
+    d[0] = sin(theta) * cos(phi);
+    d[1] = sin(theta) * sin(phi);
+    d[2] = cos(theta);
+}
+
+void envmap_st(const float d[3], float *s, float *t)
+{
+    float l = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(l > 0.0f) || !isfinite(l)) {
+        *s = 0.0f, *t = 0.0f;
+        return;
+    }
+    float z = d[2] / l;
+    z = z > 1.0f ? 1.0f : z < -1.0f ? -1.0f : z;
+    float a = atan2f(d[1], d[0]) * (float)(0.5 / M_PI);
+    *s = a < 0.0f ? a + 1.0f : a >= 1.0f ? 0.0f : a;
+    *t = acosf(z) * (float)(1.0 / M_PI);
+}
+
+/* The solid angle of a texel of row y of an h-row lat-long map, w wide. */
+static double texel_solid_angle(int y, int w, int h)
+{
+    return (cos(M_PI * y / h) - cos(M_PI * (y + 1) / h)) * 2 * M_PI / w;
+}
+
+typedef struct {
+    int n;
+    float *dir[3];     /* each cell's mean direction, unit */
+    float *pow[4];     /* its light times its solid angle, per channel */
+} Cells;
+
+static void cells_free(Cells *c)
+{
+    for (int k = 0; k < 3; k++)
+        sl_free(c->dir[k]);
+    for (int k = 0; k < 4; k++)
+        sl_free(c->pow[k]);
+}
+
+/* The map reduced to cells; empty cells are left out. A map of fewer
+ * texels than cells is first cut into as many pieces of its texels (each
+ * keeping its texel's light), so that a coarse map's texel still spreads
+ * its light over its whole solid angle. */
+static void reduce(const float *L, int w, int h, int nch, Cells *out)
+{
+    int fx = (CELLS_W + w - 1) / w, fy = (CELLS_H + h - 1) / h;
+    int sw = w * fx, sh = h * fy;
+    int cw = sw < CELLS_W ? sw : CELLS_W, ch = sh < CELLS_H ? sh : CELLS_H;
+    size_t nc = (size_t)cw * (size_t)ch;
+    /* per cell: light times solid angle of 4 channels, the light-weighted
+     * direction sum */
+    double *acc = sl_calloc(nc * 7, sizeof *acc);
+    for (int y = 0; y < sh; y++) {
+        double dw = texel_solid_angle(y, sw, sh);
+        int cy = (int)((long long)y * ch / sh);
+        for (int x = 0; x < sw; x++) {
+            int cx = (int)((long long)x * cw / sw);
+            double *a = acc + 7 * ((size_t)cy * (size_t)cw + (size_t)cx), d[3], lum = 0;
+            envmap_direction((x + 0.5) / sw, (y + 0.5) / sh, d);
+            const float *px = L + ((size_t)(y / fy) * (size_t)w + (size_t)(x / fx)) * (size_t)nch;
+            for (int c = 0; c < nch; c++) {
+                double v = isfinite(px[c]) && px[c] > 0 ? px[c] : 0.0;
+                a[c] += v * dw;
+                lum += v;
+            }
+            double wgt = lum * dw;
+            for (int k = 0; k < 3; k++)
+                a[4 + k] += wgt * d[k];
+        }
+    }
+    memset(out, 0, sizeof *out);
+    for (int k = 0; k < 3; k++)
+        out->dir[k] = sl_malloc(nc * sizeof(float));
+    for (int k = 0; k < 4; k++)
+        out->pow[k] = sl_calloc(nc, sizeof(float));
+    for (size_t i = 0; i < nc; i++) {
+        const double *a = acc + 7 * i;
+        double any = 0;
+        for (int c = 0; c < nch; c++)
+            any += a[c];
+        double l = sqrt(a[4] * a[4] + a[5] * a[5] + a[6] * a[6]);
+        if (!(any > 0) || !(l > 0))
+            continue;
+        int j = out->n++;
+        for (int k = 0; k < 3; k++)
+            out->dir[k][j] = (float)(a[4 + k] / l);
+        for (int c = 0; c < nch; c++)
+            out->pow[c][j] = (float)a[c];
+    }
+    sl_free(acc);
+}
+
+/* E(n) / pi over the cells for the table's directions, channel-planar
+ * (planes holds 4 planes of tw x th), and for the two poles. */
+static void convolve_irradiance(const Cells *cl, int nch, int tw, int th, float *planes,
+                                float pole[2][4])
+{
+    size_t n = (size_t)tw * (size_t)th;
+    float *nx = sl_malloc(n * sizeof(float)), *ny = sl_malloc(n * sizeof(float));
+    float *nz = sl_malloc(n * sizeof(float));
+    for (int y = 0; y < th; y++)
+        for (int x = 0; x < tw; x++) {
+            double d[3];
+            envmap_direction((x + 0.5) / tw, (y + 0.5) / th, d);
+            size_t i = (size_t)y * (size_t)tw + (size_t)x;
+            nx[i] = (float)d[0], ny[i] = (float)d[1], nz[i] = (float)d[2];
+        }
+    memset(planes, 0, n * 4 * sizeof(float));
+    float *restrict o0 = planes, *restrict o1 = planes + n;
+    float *restrict o2 = planes + 2 * n, *restrict o3 = planes + 3 * n;
+    for (int k = 0; k < cl->n; k++) {
+        float dx = cl->dir[0][k], dy = cl->dir[1][k], dz = cl->dir[2][k], p[4] = {0, 0, 0, 0};
+        for (int c = 0; c < nch; c++)
+            p[c] = cl->pow[c][k] * (float)(1.0 / M_PI);
+        /* n . d <= cos(theta_n - theta_d): only rows within 90 degrees of
+         * the cell's colatitude see it */
+        double td = acos(dz > 1 ? 1 : dz < -1 ? -1 : dz) * th / M_PI;
+        int r0 = (int)floor(td - th / 2.0 - 1), r1 = (int)ceil(td + th / 2.0 + 1);
+        r0 = r0 < 0 ? 0 : r0;
+        r1 = r1 > th ? th : r1;
+        size_t i0 = (size_t)r0 * (size_t)tw, i1 = (size_t)r1 * (size_t)tw;
+        /* three channels at once (a grey map adds zeros), a fourth apart */
+        for (size_t i = i0; i < i1; i++) {
+            float cs = nx[i] * dx + ny[i] * dy + nz[i] * dz;
+            cs = cs > 0.0f ? cs : 0.0f;
+            o0[i] += cs * p[0];
+            o1[i] += cs * p[1];
+            o2[i] += cs * p[2];
+        }
+        if (nch == 4)
+            for (size_t i = i0; i < i1; i++) {
+                float cs = nx[i] * dx + ny[i] * dy + nz[i] * dz;
+                o3[i] += (cs > 0.0f ? cs : 0.0f) * p[3];
+            }
+    }
+    sl_free(nx);
+    sl_free(ny);
+    sl_free(nz);
+    for (int c = 0; c < 4; c++) {
+        double up = 0, down = 0;
+        for (int k = 0; k < cl->n && c < nch; k++) {
+            double dz = cl->dir[2][k], p = cl->pow[c][k] / M_PI;
+            up += dz > 0 ? dz * p : 0;
+            down += dz < 0 ? -dz * p : 0;
+        }
+        pole[0][c] = (float)up, pole[1][c] = (float)down;
+    }
+}
+
+Envmap *envmap_build(EnvmapKind kind, const float *L, int w, int h, int nch)
+{
+    if (!L || w < 1 || h < 1 || w > 65536 || h > 65536 || nch < 1 || nch > 4)
+        return NULL;
+    Cells cl;
+    reduce(L, w, h, nch, &cl);
+    Envmap *e = sl_calloc(1, sizeof *e);
+    e->kind = kind;
+    e->w = TABLE_W, e->h = TABLE_H, e->nch = nch;
+    size_t n = (size_t)e->w * (size_t)e->h;
+    float *planes = sl_malloc(n * 4 * sizeof(float));
+    convolve_irradiance(&cl, nch, e->w, e->h, planes, e->pole);
+    e->px = sl_malloc(n * (size_t)nch * sizeof(float));
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < nch; c++)
+            e->px[i * (size_t)nch + (size_t)c] = planes[(size_t)c * n + i];
+    sl_free(planes);
+    cells_free(&cl);
+    return e;
+}
+
+void envmap_free(Envmap *e)
+{
+    if (!e)
+        return;
+    sl_free(e->px);
+    sl_free(e);
+}
+
+void envmap_lookup(const Envmap *e, const float d[3], float *out)
+{
+    float s, t;
+    envmap_st(d, &s, &t);
+    float x = s * (float)e->w - 0.5f, y = t * (float)e->h - 0.5f;
+    float fx = floorf(x), fy = floorf(y), ax = x - fx, ay = y - fy;
+    int x0 = (int)fx, y0 = (int)fy, x1 = x0 + 1, y1 = y0 + 1;
+    x0 = (x0 % e->w + e->w) % e->w;
+    x1 = (x1 % e->w + e->w) % e->w;
+    /* within half a row of a pole: from the last row to the pole's value */
+    const float *pole = NULL;
+    float ap = 0.0f;
+    if (y0 < 0)
+        y0 = 0, pole = e->pole[0], ap = 1.0f - 2.0f * (t * (float)e->h);
+    if (y1 > e->h - 1)
+        y1 = e->h - 1, pole = e->pole[1], ap = 1.0f - 2.0f * ((1.0f - t) * (float)e->h), y0 = y1;
+    ap = ap < 0.0f ? 0.0f : ap > 1.0f ? 1.0f : ap;
+    const float *r0 = e->px + (size_t)y0 * (size_t)e->w * (size_t)e->nch;
+    const float *r1 = e->px + (size_t)y1 * (size_t)e->w * (size_t)e->nch;
+    for (int c = 0; c < e->nch; c++) {
+        float top = r0[x0 * e->nch + c] + ax * (r0[x1 * e->nch + c] - r0[x0 * e->nch + c]);
+        float bot = r1[x0 * e->nch + c] + ax * (r1[x1 * e->nch + c] - r1[x0 * e->nch + c]);
+        float v = top + ay * (bot - top);
+        out[c] = pole ? v + ap * (pole[c] - v) : v;
+    }
+}

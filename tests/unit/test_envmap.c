@@ -1,0 +1,173 @@
+/* test_envmap.c: the convolved environment maps of render/envmap.c
+ * against closed forms: the diffuse light of a linear sky L = 1 + z is
+ * E(n)/pi = 1 + 2/3 n.z everywhere (the poles too), a sun smaller than a
+ * texel lights like a point light of its power in its own direction (a
+ * cell of the reduced map keeps the direction of its light), the
+ * table wraps in longitude without a seam, and the lat-long coordinates
+ * go both ways. */
+#include <stdint.h>
+#include "check.h"
+#include "../../render/envmap.h"
+#include "../../base/base.h"
+
+/* A w x h x nch map of f(direction) at the texel centres. */
+static float *make_map(int w, int h, int nch, float (*f)(const double d[3], int c))
+{
+    float *px = sl_malloc((size_t)w * (size_t)h * (size_t)nch * sizeof(float));
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double d[3];
+            envmap_direction((x + 0.5) / w, (y + 0.5) / h, d);
+            for (int c = 0; c < nch; c++)
+                px[((size_t)y * (size_t)w + (size_t)x) * (size_t)nch + (size_t)c] = f(d, c);
+        }
+    return px;
+}
+
+static float linear_sky(const double d[3], int c) { return (float)((1 + d[2]) * (c + 1)); }
+
+/* A seeded direction on the sphere, uniform in solid angle. */
+static void random_dir(uint32_t *h, float d[3])
+{
+    *h = *h * 1664525u + 1013904223u;
+    double z = 2.0 * (*h >> 8) / 16777216.0 - 1;
+    *h = *h * 1664525u + 1013904223u;
+    double phi = 2 * M_PI * (*h >> 8) / 16777216.0, r = sqrt(1 - z * z);
+    d[0] = (float)(r * cos(phi)), d[1] = (float)(r * sin(phi)), d[2] = (float)z;
+}
+
+TEST(linear_sky_closed_form)
+{
+    float *L = make_map(128, 64, 3, linear_sky);
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, L, 128, 64, 3);
+    CHECK(e && e->nch == 3);
+    uint32_t h = 7;
+    double worst = 0;
+    for (int k = 0; e && k < 4000; k++) {
+        float d[3], v[4];
+        random_dir(&h, d);
+        /* every hundredth at a pole or next to one */
+        if (k % 100 == 0)
+            d[0] = d[1] = 0.001f * (float)(k % 7), d[2] = k % 200 ? -1.0f : 1.0f;
+        envmap_lookup(e, d, v);
+        double z = d[2] / sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int c = 0; c < 3; c++) {
+            double err = fabs(v[c] / (c + 1) - (1 + 2.0 / 3.0 * z));
+            worst = err > worst ? err : worst;
+        }
+    }
+    CHECK_NEAR(worst, 0, 1e-3);
+    envmap_free(e);
+    sl_free(L);
+}
+
+/* One texel of 1000 on a black map of 1024 x 512 (four times finer than
+ * the cells it is reduced to), the one towards (0.48, -0.36, 0.8);
+ * sun_dir is set to its centre. */
+static double sun_dir[3];
+
+static float *sun_map(double *power)
+{
+    float *L = sl_calloc(1024 * 512, sizeof(float));
+    float sd[3] = {0.48f, -0.36f, 0.8f}, s, t;
+    envmap_st(sd, &s, &t);
+    int x = (int)(s * 1024), y = (int)(t * 512);
+    envmap_direction((x + 0.5) / 1024, (y + 0.5) / 512, sun_dir);
+    L[y * 1024 + x] = 1000;
+    *power = 1000 * (cos(M_PI * y / 512) - cos(M_PI * (y + 1) / 512)) * 2 * M_PI / 1024;
+    return L;
+}
+
+TEST(sun_is_a_point_light)
+{
+    double power;
+    float *L = sun_map(&power);
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, L, 1024, 512, 1);
+    double num = 0, den = 0, sd = 0;
+    uint32_t h = 11;
+    for (int k = 0; e && k < 20000; k++) {
+        float d[3], v[4];
+        random_dir(&h, d);
+        envmap_lookup(e, d, v);
+        double c = d[0] * sun_dir[0] + d[1] * sun_dir[1] + d[2] * sun_dir[2];
+        double truth = power / M_PI * (c > 0 ? c : 0);
+        num += (v[0] - truth) * (v[0] - truth);
+        den += truth * truth;
+    }
+    CHECK(e && den > 0);
+    CHECK_NEAR(sqrt(num / den), 0, 3e-3);
+    /* at the sun's own direction: its whole power */
+    float toward[3] = {(float)sun_dir[0], (float)sun_dir[1], (float)sun_dir[2]}, v[4];
+    if (e) {
+        envmap_lookup(e, toward, v);
+        sd = v[0];
+    }
+    CHECK_NEAR(sd / (power / M_PI), 1, 3e-3);
+    envmap_free(e);
+    sl_free(L);
+}
+
+TEST(no_seam_in_longitude)
+{
+    float *L = make_map(64, 32, 1, linear_sky);
+    for (int i = 0; i < 64 * 32; i++)
+        L[i] += (float)(i % 64 == 5) * 20;   /* a bright meridian near s = 0 */
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, L, 64, 32, 1);
+    double jump = 0;
+    for (int k = 0; e && k < 50; k++) {
+        double t = (k + 0.5) / 50, a[3], b[3];
+        envmap_direction(1e-6, t, a);
+        envmap_direction(1 - 1e-6, t, b);
+        float fa[3] = {(float)a[0], (float)a[1], (float)a[2]}, fb[3] = {(float)b[0], (float)b[1], (float)b[2]};
+        float va[4], vb[4];
+        envmap_lookup(e, fa, va);
+        envmap_lookup(e, fb, vb);
+        jump = fabs(va[0] - vb[0]) > jump ? fabs(va[0] - vb[0]) : jump;
+    }
+    CHECK(e != NULL);
+    CHECK_NEAR(jump, 0, 1e-3);
+    envmap_free(e);
+    sl_free(L);
+}
+
+TEST(coordinates_round_trip)
+{
+    for (int k = 0; k < 100; k++) {
+        double s = (k * 37 % 100 + 0.5) / 100, t = (k + 0.5) / 100, d[3];
+        envmap_direction(s, t, d);
+        float fd[3] = {(float)(3 * d[0]), (float)(3 * d[1]), (float)(3 * d[2])}, s2, t2;
+        envmap_st(fd, &s2, &t2);
+        CHECK_NEAR(s2, s, 1e-5);
+        CHECK_NEAR(t2, t, 1e-5);
+    }
+    float zero[3] = {0, 0, 0}, s, t;
+    envmap_st(zero, &s, &t);
+    CHECK(s == 0 && t == 0);
+}
+
+TEST(bad_sizes)
+{
+    float px[4] = {1, 1, 1, 1};
+    CHECK(envmap_build(ENVMAP_IRRADIANCE, NULL, 1, 1, 1) == NULL);
+    CHECK(envmap_build(ENVMAP_IRRADIANCE, px, 0, 1, 1) == NULL);
+    CHECK(envmap_build(ENVMAP_IRRADIANCE, px, 1, 1, 5) == NULL);
+    /* a 1 x 1 map of 1: a constant light gives its own value */
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, px, 1, 1, 1);
+    float d[3] = {0.3f, 0.1f, -0.9f}, v[4];
+    CHECK(e != NULL);
+    if (e) {
+        envmap_lookup(e, d, v);
+        CHECK_NEAR(v[0], 1, 0.01);
+    }
+    envmap_free(e);
+}
+
+int main(void)
+{
+    RUN(linear_sky_closed_form);
+    RUN(sun_is_a_point_light);
+    RUN(no_seam_in_longitude);
+    RUN(coordinates_round_trip);
+    RUN(bad_sizes);
+    return check_total_failed_ ? 1 : 0;
+}
