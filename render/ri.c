@@ -43,6 +43,11 @@ typedef struct {
     int close_out;
     int depth;               /* block nesting, for the written RIB's indentation */
     int in_error;            /* this call reported an error: it is not played */
+    int also_read;           /* writing: this call is also played to the reader (the
+                                declarations and shader search paths the written
+                                RIB's reader will know) */
+    const char *request;     /* the request being built, and the shader it names */
+    const char *shader;      /* (NULL: none), whose declarations type bare tokens */
     Scene scene;
     Rib rib;                 /* the reader's state (writing: only the declarations) */
     DisplayCtx display;
@@ -159,6 +164,8 @@ int ri_enter(const char *call)
 {
     ri.call = call;
     ri.in_error = 0;
+    ri.also_read = 0;
+    ri.shader = NULL;
     if (!ri.active) {
         ri_error(RIE_NOTSTARTED, "called outside RiBegin/RiEnd");
         return -1;
@@ -232,17 +239,52 @@ void ri_strs(RtToken *s, long n)
 }
 
 /* The values of parameter `tok` on a request of sizes sz, or -1 after an
- * error (an unknown token or type). */
-static long ri_param_count(RtToken tok, const RiSizes *sz, RibDeclType *t)
+ * error (an unknown token or type). A bare token of a request naming a
+ * shader is typed as the RIB reader types it: by the shader's declaration
+ * first, then by RiDeclare and the standard names. *decl is the token as
+ * the written RIB gives it: with the shader's declaration ("float
+ * doBendNormal") where the standard names and RiDeclare know it otherwise. */
+static long ri_param_count(RtToken tok, const RiSizes *sz, RibDeclType *t, const char **decl)
 {
     const char *name;
     int errors = ri.scene.nerrors;
+    *decl = tok;
     if (rib_parse_decl(&ri.rib, ri.ncalls, tok, t, &name, 1) < 0 || ri.scene.nerrors != errors) {
         ri.in_error = 1;
         return -1;
     }
-    if (t->type == RT_UNKNOWN)
+    int found = RIB_NOT_A_SHADER_REQUEST;
+    if (t->type == RT_UNKNOWN && ri.shader) {
+        ri.rib.req_line = ri.ncalls;
+        found = rib_shader_token(&ri.rib, ri.request, ri.shader, name, t);
+    }
+    RibDeclType known;
+    if (found == RIB_SHADER_DECLARES)
+        rib_lookup_name(&ri.rib, name, &known);
+    if (found == RIB_SHADER_DECLARES &&
+        (known.type != t->type || known.arraylen != t->arraylen)) {
+        char arr[16] = "";
+        if (t->arraylen > 1)
+            snprintf(arr, sizeof arr, "[%d]", t->arraylen);
+        size_t n = strlen(name) + sizeof arr + 16;
+        char *d = sl_arena_alloc(&ri.rib.req, n);
+        snprintf(d, n, "%s%s %s", rib_type_name(t->type), arr, name);
+        *decl = d;
+    } else if (t->type == RT_UNKNOWN) {
         rib_lookup_name(&ri.rib, name, t);
+    }
+    if (t->type == RT_UNKNOWN && found == RIB_SHADER_LACKS) {
+        ri_error(RIE_BADTOKEN, "unknown token '%s': shader '%s' has no parameter '%s' and "
+                 "it is not declared (RiDeclare, or inline as \"uniform float %s\")", tok,
+                 ri.shader, name, name);
+        return -1;
+    }
+    if (t->type == RT_UNKNOWN && found == RIB_SHADER_NOT_FOUND) {
+        ri_error(RIE_BADTOKEN, "unknown token '%s': shader '%s' that would declare it is not "
+                 "found on the path '%s' (declare it with RiDeclare or inline, as \"uniform "
+                 "float %s\")", tok, ri.shader, rib_shader_path(&ri.rib), name);
+        return -1;
+    }
     if (t->type == RT_UNKNOWN) {
         ri_error(RIE_BADTOKEN, "unknown token '%s' in the parameter list (declare it with "
                  "RiDeclare or inline, as \"uniform float %s\")", tok, name);
@@ -275,7 +317,8 @@ void ri_params(const RiSizes *sz, RtInt n, RtToken tokens[], RtPointer parms[])
             return;
         }
         RibDeclType t;
-        long count = ri_param_count(tokens[i], sz, &t);
+        const char *decl;
+        long count = ri_param_count(tokens[i], sz, &t, &decl);
         if (count < 0)
             return;
         if (count > (1L << 28)) {
@@ -286,7 +329,7 @@ void ri_params(const RiSizes *sz, RtInt n, RtToken tokens[], RtPointer parms[])
             ri_error(RIE_MISSINGDATA, "parameter '%s' has no values", tokens[i]);
             return;
         }
-        ri_str(tokens[i]);
+        ri_str(ri.writing ? decl : tokens[i]);
         if (t.type == RT_STRING)
             ri_strs(parms[i], count);
         else if (t.type == RT_INT)
@@ -371,17 +414,29 @@ void ri_play(const char *request)
     if (!ri.in_error) {
         if (ri.writing)
             ri_write(request);
-        else
+        if (!ri.writing || ri.also_read)
             rib_request(&ri.rib, request, ri.ncalls, &ri.args);
     }
     ri.args.len = 0;
     sl_arena_reset(&ri.rib.req);
 }
 
+/* The parameter list of a request named `request` whose first value is
+ * the name `name`: a shader's name, when the request binds one, types its
+ * bare tokens. */
+static void ri_named_params(const char *request, RtToken name, RtInt n, RtToken tokens[],
+                            RtPointer parms[])
+{
+    ri.request = request;
+    ri.shader = name;
+    ri_params(&ri_one, n, tokens, parms);
+    ri.shader = NULL;
+}
+
 /* A request of a shader or option kind: a name, then a parameter list of
- * single values. */
-static void ri_named(const char *call, const char *request, RtToken name, RtInt n,
-                     RtToken tokens[], RtPointer parms[])
+ * single values; `also_read`: writing, it is read as well. */
+static void ri_named_ex(const char *call, const char *request, RtToken name, RtInt n,
+                        RtToken tokens[], RtPointer parms[], int also_read)
 {
     if (ri_enter(call) < 0)
         return;
@@ -390,8 +445,15 @@ static void ri_named(const char *call, const char *request, RtToken name, RtInt 
         return;
     }
     ri_str(name);
-    ri_params(&ri_one, n, tokens, parms);
+    ri_named_params(request, name, n, tokens, parms);
+    ri.also_read = also_read;
     ri_play(request);
+}
+
+static void ri_named(const char *call, const char *request, RtToken name, RtInt n,
+                     RtToken tokens[], RtPointer parms[])
+{
+    ri_named_ex(call, request, name, n, tokens, parms, 0);
 }
 
 static void ri_simple(const char *call, const char *request)
@@ -426,14 +488,8 @@ RtToken RiDeclare(char *name, char *declaration)
         return RI_NULL;
     ri_str(name);
     ri_str(declaration ? declaration : "");
-    if (ri.writing) {
-        ri_write("Declare");
-        rib_request(&ri.rib, "Declare", ri.ncalls, &ri.args);
-        ri.args.len = 0;
-        sl_arena_reset(&ri.rib.req);
-    } else {
-        ri_play("Declare");
-    }
+    ri.also_read = 1;
+    ri_play("Declare");
     char *copy = sl_strndup(name, strlen(name));
     SL_PUSH(ri.decls, copy);
     return copy;
@@ -496,7 +552,11 @@ RtVoid RiBegin(RtToken name)
     cfg.report = ri_report;
     cfg.max_errors = INT_MAX;
     cfg.world_end = ri.writing ? NULL : ri_render_world;
-    rib_session_init(&ri.rib, &ri.scene, &cfg, "RiBegin", NULL);
+    /* the folder of the RIB written is on its reader's shader search path */
+    const char *slash = ri.writing && ri.close_out ? strrchr(name, '/') : NULL;
+    char *dir = slash ? sl_strndup(name, (size_t)(slash - name) + (slash == name)) : NULL;
+    rib_session_init(&ri.rib, &ri.scene, &cfg, "RiBegin", dir);
+    sl_free(dir);
     ri.self = ri.rib.file;
     display_init(&ri.display, stderr);
     ri.step[0] = ri.step[1] = RI_BEZIERSTEP;
@@ -849,9 +909,12 @@ RtVoid RiHider(RtToken type, ...)
     RiHiderV(type, l.n, l.tokens, l.parms);
 }
 
+/* Writing, Option "searchpath" is read as well: the shaders that type
+ * bare tokens are looked for where the written RIB's reader will look. */
 RtVoid RiOptionV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[])
 {
-    ri_named("RiOption", "Option", name, n, tokens, parms);
+    ri_named_ex("RiOption", "Option", name, n, tokens, parms,
+                name && strcmp(name, "searchpath") == 0);
 }
 
 RtVoid RiOption(RtToken name, ...)
@@ -897,7 +960,7 @@ static RtLightHandle ri_light(const char *call, const char *request, RtToken nam
     int h = ++ri.nlights;
     ri_str(name);
     ri_num((float)h);
-    ri_params(&ri_one, n, tokens, parms);
+    ri_named_params(request, name, n, tokens, parms);
     int bad = ri.in_error;
     ri_play(request);
     return bad ? NULL : (RtLightHandle)(intptr_t)h;

@@ -271,6 +271,17 @@ RibRequest req_surface, req_displacement, req_imager, req_lightsource, req_maket
     req_makecubefaceenvironment,
     req_illuminate, req_coordinatesystem;
 int rib_file_exists(const char *path);
+/* How a parameter list types the bare name `token` for request `request`
+ * naming shader `shader`: the shader's own declaration of it (aliases
+ * included), which beats Declare and the standard names. RIB_SHADER_DECLARES
+ * sets *t (type and array length); the shader is looked for along the
+ * search path and kept as the request will load it, but one not found is
+ * not reported here. */
+enum { RIB_SHADER_DECLARES, RIB_SHADER_LACKS, RIB_SHADER_NOT_FOUND, RIB_NOT_A_SHADER_REQUEST };
+int rib_shader_token(Rib *r, const char *request, const char *shader, const char *token,
+                     RibDeclType *t);
+/* The shader search path in effect: Option "searchpath" "shader", else the default. */
+const char *rib_shader_path(Rib *r);
 const char *rib_handle(Rib *r, const RibArgs *a, int *pos, const char *what);
 
 /* rib_geom.c: primitives and their bases. */

@@ -5,6 +5,7 @@
  * AreaLightSource, Illuminate; also MakeTexture and its kin, and
  * CoordinateSystem (a named space for shaders). rib.c's table dispatches
  * to the handlers. */
+#include <assert.h>
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,7 +16,7 @@
 
 /* ---- requests: shaders ----------------------------------------------- */
 
-static const char *rib_shader_path(Rib *r)
+const char *rib_shader_path(Rib *r)
 {
     return r->scene->opt.shader_path ? r->scene->opt.shader_path : r->default_path;
 }
@@ -212,62 +213,97 @@ static int slo_named(const char *path, const char *name)
     return strncmp(b, name, n) == 0 && strcmp(b + n, ".slo") == 0;
 }
 
+/* The requests that name a shader (their first value): the type of shader
+ * each binds and what it does when the shader is unavailable. The RIB
+ * reader's handlers and the C API (which types a parameter list before it
+ * plays the request) both read it. */
+static const struct { const char *request; SlShaderType type; const char *without; }
+    rib_shader_requests[] = {
+    {"Surface", SL_SURFACE, "using the default surface"},
+    {"Displacement", SL_DISPLACEMENT, "no displacement"},
+    {"Atmosphere", SL_VOLUME, "no atmosphere"},
+    {"Imager", SL_IMAGER, "no imager"},
+    {"LightSource", SL_LIGHT, "the light is ignored"},
+    {"AreaLightSource", SL_LIGHT, "the light is ignored"},
+};
+
+static int rib_shader_request(const char *request)
+{
+    for (size_t i = 0; i < sizeof rib_shader_requests / sizeof rib_shader_requests[0]; i++)
+        if (strcmp(rib_shader_requests[i].request, request) == 0)
+            return (int)i;
+    return -1;
+}
+
 /* The shader of a name, loaded once per name whatever its type; NULL with a
- * warning when it is missing, unloadable or not of the type wanted (`what`
- * says what the request does instead). */
-static VmShader *rib_load_shader(Rib *r, const char *name, SlShaderType want, const char *what)
+ * warning (`what` says what the request does instead) when it is missing
+ * or unloadable. `quiet`: a shader not found is not reported and not
+ * remembered as missing (the request that uses it reports it). */
+static VmShader *rib_cached_shader(Rib *r, const char *name, const char *what, int quiet)
 {
     RibShaderEntry *e = NULL;
     for (int i = 0; i < r->shader_cache.len && !e; i++)
         if (strcmp(r->shader_cache.data[i].name, name) == 0)
             e = &r->shader_cache.data[i];
-    if (e && !e->shader) {
+    if (e && !e->shader && !quiet)
         rib_warning(r, r->req_line, "shader '%s' is unavailable (%s)", name, what);
+    if (e)
+        return e->shader;
+    RibShaderEntry ne = {NULL, NULL};
+    /* another renderer's .slo of the name (its own magic) is passed over */
+    char *path = NULL;
+    for (int skip = 0; (path = rib_find_shader(r, name, skip)); skip++) {
+        char err[512];
+        ne.shader = vm_shader_load(path, err, sizeof err);
+        if (ne.shader || !strstr(err, "bad magic"))
+            break;
+        rib_warning(r, r->req_line, "'%s' is not a shader compiled by slc (another renderer's "
+                    ".slo?): passed over", path);
+        sl_free(path);
+    }
+    if (!path && quiet)
         return NULL;
+    ne.name = rib_scene_str(r, name);
+    char *src = rib_uncompiled_source(r, name, path);
+    if (!path && src) {
+        rib_warning(r, r->req_line, "shader '%s' is not compiled: '%s' has no '%s.slo' on "
+                    "the path '%s' (run slc on it; %s)", name, src, name, rib_shader_path(r),
+                    what);
+    } else if (!path) {
+        rib_warning(r, r->req_line, "shader '%s' not found on the path '%s' (%s)", name,
+                    rib_shader_path(r), what);
+    } else if (!slo_named(path, name) && !strchr(name, '/') && !strstr(name, ".slo")) {
+        rib_warning(r, r->req_line, "shader '%s' is '%s', whose name differs in case (read "
+                    "as on a file system that ignores case)", name, path);
+    } else if (src && !compiled_from(ne.shader, src)) {
+        rib_warning(r, r->req_line, "shader '%s' is '%s', but '%s' beside the scene is not "
+                    "compiled (run slc on it to use it)", name, path, src);
     }
-    if (!e) {
-        RibShaderEntry ne = {rib_scene_str(r, name), NULL};
-        /* another renderer's .slo of the name (its own magic) is passed over */
-        char *path = NULL;
-        for (int skip = 0; (path = rib_find_shader(r, name, skip)); skip++) {
-            char err[512];
-            ne.shader = vm_shader_load(path, err, sizeof err);
-            if (ne.shader || !strstr(err, "bad magic"))
-                break;
-            rib_warning(r, r->req_line, "'%s' is not a shader compiled by slc (another renderer's "
-                        ".slo?): passed over", path);
-            sl_free(path);
-        }
-        char *src = rib_uncompiled_source(r, name, path);
-        if (!path && src) {
-            rib_warning(r, r->req_line, "shader '%s' is not compiled: '%s' has no '%s.slo' on "
-                        "the path '%s' (run slc on it; %s)", name, src, name, rib_shader_path(r),
-                        what);
-        } else if (!path) {
-            rib_warning(r, r->req_line, "shader '%s' not found on the path '%s' (%s)", name,
-                        rib_shader_path(r), what);
-        } else if (!slo_named(path, name) && !strchr(name, '/') && !strstr(name, ".slo")) {
-            rib_warning(r, r->req_line, "shader '%s' is '%s', whose name differs in case (read "
-                        "as on a file system that ignores case)", name, path);
-        } else if (src && !compiled_from(ne.shader, src)) {
-            rib_warning(r, r->req_line, "shader '%s' is '%s', but '%s' beside the scene is not "
-                        "compiled (run slc on it to use it)", name, path, src);
-        }
-        sl_free(src);
-        if (path) {
-            char err[512];
-            if (!ne.shader && !(ne.shader = vm_shader_load(path, err, sizeof err)))
-                rib_warning(r, r->req_line, "cannot load shader '%s': %s (%s)", name, err, what);
-            else
-                SL_PUSH(r->scene->shaders, ne.shader);
-            sl_free(path);
-        }
-        SL_PUSH(r->shader_cache, ne);
-        e = &r->shader_cache.data[r->shader_cache.len - 1];
-        if (!e->shader)
-            return NULL;
+    sl_free(src);
+    if (path) {
+        char err[512];
+        if (!ne.shader && !(ne.shader = vm_shader_load(path, err, sizeof err)))
+            rib_warning(r, r->req_line, "cannot load shader '%s': %s (%s)", name, err, what);
+        else
+            SL_PUSH(r->scene->shaders, ne.shader);
+        sl_free(path);
     }
-    SlShaderType have = vm_shader_slo(e->shader)->type;
+    SL_PUSH(r->shader_cache, ne);
+    return ne.shader;
+}
+
+/* The shader the current request names, of the type the request binds;
+ * NULL with a warning when it is unavailable or of another type. */
+static VmShader *rib_load_shader(Rib *r, const char *name)
+{
+    int k = rib_shader_request(r->req_name);
+    assert(k >= 0);
+    const char *what = rib_shader_requests[k].without;
+    SlShaderType want = rib_shader_requests[k].type;
+    VmShader *sh = rib_cached_shader(r, name, what, 0);
+    if (!sh)
+        return NULL;
+    SlShaderType have = vm_shader_slo(sh)->type;
     if (have != want) {
         const char *hn = sl_shadertype_name(have), *wn = sl_shadertype_name(want);
         rib_warning(r, r->req_line, "'%s' is %s %s shader, not %s %s (%s)", name,
@@ -275,7 +311,7 @@ static VmShader *rib_load_shader(Rib *r, const char *name, SlShaderType want, co
                     wn, what);
         return NULL;
     }
-    return e->shader;
+    return sh;
 }
 
 /* The type of a parameter as the shader declares it, for RIB parameters
@@ -362,6 +398,20 @@ static const char *rib_param_alias(const VmShader *sh, const char *shader, const
     return param;
 }
 
+int rib_shader_token(Rib *r, const char *request, const char *shader, const char *token,
+                     RibDeclType *t)
+{
+    int k = rib_shader_request(request);
+    if (k < 0)
+        return RIB_NOT_A_SHADER_REQUEST;
+    const VmShader *sh = rib_cached_shader(r, shader, rib_shader_requests[k].without, 1);
+    t->cls = RC_NONE;
+    if (!sh)
+        return RIB_SHADER_NOT_FOUND;
+    return rib_shader_param_type(sh, rib_param_alias(sh, shader, token), t) == 0
+               ? RIB_SHADER_DECLARES : RIB_SHADER_LACKS;
+}
+
 /* An instance of sh with the request's parameters from position pos on;
  * NULL when the parameter list is malformed. */
 static VmInstance *rib_instance(Rib *r, const RibArgs *a, int pos, VmShader *sh, const char *name)
@@ -442,7 +492,7 @@ void req_surface(Rib *r, const RibArgs *a, int variant)
     const char *name = rib_take_str(r, a, &pos, "the shader name");
     if (!name)
         return;
-    VmShader *sh = rib_load_shader(r, name, SL_SURFACE, "using the default surface");
+    VmShader *sh = rib_load_shader(r, name);
     VmInstance *inst = sh ? rib_instance(r, a, pos, sh, name) : NULL;
     if (sh && !inst)
         return;
@@ -461,8 +511,7 @@ void req_displacement(Rib *r, const RibArgs *a, int variant)
     const char *name = rib_take_str(r, a, &pos, "the shader name");
     if (!name)
         return;
-    VmShader *sh = rib_load_shader(r, name, atmos ? SL_VOLUME : SL_DISPLACEMENT,
-                                   atmos ? "no atmosphere" : "no displacement");
+    VmShader *sh = rib_load_shader(r, name);
     VmInstance *inst = sh ? rib_instance(r, a, pos, sh, name) : NULL;
     if (sh && !inst)
         return;
@@ -490,7 +539,7 @@ void req_imager(Rib *r, const RibArgs *a, int variant)
         r->scene->opt.imager = NULL;
         return;
     }
-    VmShader *sh = rib_load_shader(r, name, SL_IMAGER, "no imager");
+    VmShader *sh = rib_load_shader(r, name);
     VmInstance *inst = sh ? rib_instance(r, a, pos, sh, name) : NULL;
     if (inst)
         r->scene->opt.imager = inst;
@@ -585,7 +634,7 @@ void req_lightsource(Rib *r, const RibArgs *a, int variant)
     const char *handle = rib_handle(r, a, &pos, "a light handle");
     if (!handle)
         return;
-    VmShader *sh = rib_load_shader(r, name, SL_LIGHT, "the light is ignored");
+    VmShader *sh = rib_load_shader(r, name);
     VmInstance *inst = sh ? rib_instance(r, a, pos, sh, name) : NULL;
     if (!inst)
         return;

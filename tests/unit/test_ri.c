@@ -199,6 +199,49 @@ TEST(ri_error_unknown_token)
     RiErrorHandler(RiErrorPrint);
 }
 
+/* A token only the shader declares needs no RiDeclare: its type comes
+ * from the shader's .slo on the search path, in both modes; writing, the
+ * token is written with that type unless it is a standard name of it. A token the shader lacks, or one of a
+ * shader not found, is an error naming both. */
+static void shader_tokens(const char *begin)
+{
+    log_reset();
+    RiErrorHandler(collect);
+    RiBegin((RtToken)begin);
+    RiWorldBegin();
+    RtFloat v = 1, half = 0.5f;
+    RiLightSource("ambientlight", "intensity", &half, RI_NULL);
+    RiSurface("occlusion", "doBendNormal", &v, RI_NULL);
+    CHECK_STR(logbuf, "");
+    RiSurface("occlusion", "frob", &v, RI_NULL);
+    CHECK_STR(logbuf, "41 RiSurface: unknown token 'frob': shader 'occlusion' has no parameter "
+                      "'frob' and it is not declared (RiDeclare, or inline as \"uniform float "
+                      "frob\")\n");
+    CHECK(RiLastError == RIE_BADTOKEN);
+    log_reset();
+    RiDisplacement("nosuchshader", "frob", &v, RI_NULL);
+    CHECK(strstr(logbuf, "41 RiDisplacement: unknown token 'frob': shader 'nosuchshader' that "
+                         "would declare it is not found on the path '.:") == logbuf);
+    CHECK(RiLastError == RIE_BADTOKEN && nlog == 1);
+    RiWorldEnd();
+    RiEnd();
+    RiErrorHandler(RiErrorPrint);
+}
+
+TEST(ri_shader_declared_tokens)
+{
+    shader_tokens("launch:test");
+    shader_tokens(tmp("tokens.rib"));
+    char *text = slurp(tmp("tokens.rib"));
+    CHECK(text != NULL);
+    if (!text)
+        return;
+    CHECK(strstr(text, "  LightSource \"ambientlight\" 1 \"intensity\" [0.5]\n"));
+    CHECK(strstr(text, "  Surface \"occlusion\" \"float doBendNormal\" [1]\n"));
+    CHECK(!strstr(text, "frob"));
+    free(text);
+}
+
 static RtFloat own_filter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth)
 {
     return 1;
@@ -372,6 +415,7 @@ int main(void)
     RUN(ri_written_rib_reads_back);
     RUN(ri_error_world_twice);
     RUN(ri_error_unknown_token);
+    RUN(ri_shader_declared_tokens);
     RUN(ri_error_bad_counts);
     RUN(ri_error_outside_begin);
     RUN(ri_error_abort);
