@@ -10,7 +10,7 @@
  *                    golden_ao_bent.exr
  *
  * Build (from the top of the tree, after make):
- *   cc examples/api/ao.c -Iinclude lib/libri.a -lOpenEXRCore-3_1 -lz \
+ *   cc examples/api/ao.c -Iinclude lib/libri.a -lOpenEXRCore-3_1 -lpng16 -ltiff -lz \
  *      -lmicrohttpd -lm -lpthread -ldl -o ao */
 #include <stdio.h>
 #include <string.h>

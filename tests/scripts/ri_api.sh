@@ -9,7 +9,7 @@
 . tests/scripts/lib.inc
 expect_checks 8
 LIBRI=${LIBRI:-lib/libri.a}
-LIBRI_LIBS=${LIBRI_LIBS:--lmicrohttpd -lOpenEXRCore-3_1 -lz -lm -lpthread -ldl}
+LIBRI_LIBS=${LIBRI_LIBS:--lOpenEXRCore-3_1 -lpng16 -ltiff -lz -lmicrohttpd -lm -lpthread -ldl}
 # shellcheck disable=SC2086
 if "${CC:-cc}" $SAN -std=c11 -Wall -Wextra -Werror "$ROOT/examples/api/ao.c" -I"$ROOT/include" \
         "$ROOT/$LIBRI" $LIBRI_LIBS -o "$TMP/ao" 2>"$TMP/cc.err"; then
@@ -54,14 +54,20 @@ fi
 if [ "$api_rc" = 0 ] && [ ! -s "$TMP/api.err" ]; then pass ri_renders_in_process
 else fail ri_renders_in_process "exit $api_rc: $(cat "$TMP/api.err")"; fi
 # README's example program builds and renders its sphere: matte Kd 0.8
-# under a distant light of intensity 1 is 0.8 where it faces the light
+# under a distant light of intensity 1 is 0.8 where it faces the light;
+# its link line names every library the build links the API's programs with
 awk '/^## The RenderMan C API/ { on = 1 } on && /^```$/ && c { exit } c { print } on && /^```c$/ { c = 1 }' \
     "$ROOT/README.md" >"$TMP/readme.c"
+awk '/^## The RenderMan C API/ { on = 1 } on && /^cc sphere.c/ { c = 1 } c { print } c && !/\\$/ { exit }' \
+    "$ROOT/README.md" >"$TMP/readme.cc"
+for l in $LIBRI_LIBS; do
+    grep -q -- "$l" "$TMP/readme.cc" || echo "README's cc line lacks $l"
+done >"$TMP/readme.libs"
 # shellcheck disable=SC2086
-if [ -s "$TMP/readme.c" ] && "${CC:-cc}" $SAN "$TMP/readme.c" -I"$ROOT/include" "$ROOT/$LIBRI" $LIBRI_LIBS \
+if [ -s "$TMP/readme.c" ] && [ -s "$TMP/readme.cc" ] && [ ! -s "$TMP/readme.libs" ] && "${CC:-cc}" $SAN "$TMP/readme.c" -I"$ROOT/include" "$ROOT/$LIBRI" $LIBRI_LIBS \
         -o "$TMP/readme" 2>"$TMP/cc2.err" && (cd "$TMP" && ./readme 2>"$TMP/readme.err") &&
     awk -v m="$(stat sphere.exr max)" 'BEGIN { exit !(m > 0.79 && m <= 0.8) }'; then
     pass ri_readme_example
 else
-    fail ri_readme_example "$(cat "$TMP/cc2.err" "$TMP/readme.err" 2>/dev/null)"
+    fail ri_readme_example "$(cat "$TMP/readme.libs" "$TMP/cc2.err" "$TMP/readme.err" 2>/dev/null)"
 fi
