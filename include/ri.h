@@ -7,18 +7,19 @@
  * ("-": the standard output); the numbers are printed so that they read
  * back to the same floats. Parameter lists are (token, value pointer)
  * pairs ending in RI_NULL, or the ...V forms' (n, tokens[], parms[]); a
- * token is a standard name, one declared with RiDeclare, or declared
- * inline ("uniform float Kd"). How many values a parameter has follows
+ * token is a standard name, one declared with RiDeclare, declared inline
+ * ("uniform float Kd"), or, in a call naming a shader, a parameter the
+ * shader's .slo on the shader search path declares (written to RIB with
+ * its type, "float doBendNormal"). How many values a parameter has follows
  * from its type and storage class and from the primitive, as RISpec
  * says. Errors go to the handler RiErrorHandler sets (RiErrorPrint by
  * default) with a code and a severity, and RiLastError keeps the code of
  * the last one; a call in error does nothing more. One context at a time.
  *
  * Requests of RISpec the renderer does not take (RiClippingPlane,
- * RiDeformation, RiInterior, RiExterior, RiBound, RiRelativeDetail,
- * RiColorSamples, RiMakeBump, RiTransformPoints, RiContext) are not
- * declared, so a program using them fails to build rather than to
- * render. */
+ * RiDeformation, RiBound, RiRelativeDetail, RiColorSamples, RiMakeBump,
+ * RiTransformPoints, RiContext) are not declared, so a program using
+ * them fails to build rather than to render. */
 #ifndef RI_H
 #define RI_H
 
@@ -204,6 +205,13 @@ RtVoid RiDisplacement(RtToken name, ...);
 RtVoid RiDisplacementV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[]);
 RtVoid RiAtmosphere(RtToken name, ...);
 RtVoid RiAtmosphereV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[]);
+/* Volume shaders inside and outside the surfaces: their parameters are
+ * checked against the shader, but the renderer runs neither (a warning
+ * says so once). */
+RtVoid RiInterior(RtToken name, ...);
+RtVoid RiInteriorV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[]);
+RtVoid RiExterior(RtToken name, ...);
+RtVoid RiExteriorV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[]);
 RtVoid RiShadingRate(RtFloat size);
 RtVoid RiShadingInterpolation(RtToken type);
 RtVoid RiMatte(RtBoolean onoff);

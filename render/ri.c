@@ -1035,6 +1035,28 @@ RtVoid RiAtmosphere(RtToken name, ...)
     RiAtmosphereV(name, l.n, l.tokens, l.parms);
 }
 
+RtVoid RiInteriorV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[])
+{
+    ri_named("RiInterior", "Interior", name, n, tokens, parms);
+}
+
+RtVoid RiInterior(RtToken name, ...)
+{
+    RI_VARARGS(name, l);
+    RiInteriorV(name, l.n, l.tokens, l.parms);
+}
+
+RtVoid RiExteriorV(RtToken name, RtInt n, RtToken tokens[], RtPointer parms[])
+{
+    ri_named("RiExterior", "Exterior", name, n, tokens, parms);
+}
+
+RtVoid RiExterior(RtToken name, ...)
+{
+    RI_VARARGS(name, l);
+    RiExteriorV(name, l.n, l.tokens, l.parms);
+}
+
 RtVoid RiShadingRate(RtFloat size) { ri_nums("RiShadingRate", "ShadingRate", &size, 1); }
 
 RtVoid RiShadingInterpolation(RtToken type)

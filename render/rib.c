@@ -1565,6 +1565,8 @@ static const struct { const char *name; RibRequest *fn; int flags, variant; } ri
     {"Surface", req_surface, 0, 0},
     {"Displacement", req_displacement, 0, RIB_DISPLACEMENT},
     {"Atmosphere", req_displacement, 0, RIB_ATMOSPHERE},
+    {"Interior", req_interior, 0, 0},
+    {"Exterior", req_interior, 0, 0},
     {"LightSource", req_lightsource, 0, RIB_LIGHT},
     {"AreaLightSource", req_lightsource, 0, RIB_AREALIGHT},
     {"Imager", req_imager, RQ_OPTION, 0},

@@ -162,7 +162,7 @@ typedef struct {
     RibObjectBuf objects;
     RibObjectBuf archives;   /* ArchiveBegin: named inline archives */
     int in_motion, motion_line, motion_times, motion_seen; /* MotionBegin [times] */
-    int solid_warned, dof_warned, interp_warned, texcoords_warned, lod_warned;
+    int solid_warned, dof_warned, interp_warned, texcoords_warned, lod_warned, volume_warned;
     int filter_line;           /* the PixelFilter, for the checks at WorldBegin */
     int display_line;
     int *light_buf;            /* the light list made last (scene arena): a list
@@ -267,7 +267,8 @@ void rib_scan_init(RibScan *s, uint64_t max_token, uint64_t max_request);
 int rib_scan(RibScan *s, const char *text, size_t n, char *err, size_t errlen);
 
 /* rib_shade.c: shaders, lights, textures and named spaces. */
-RibRequest req_surface, req_displacement, req_imager, req_lightsource, req_maketexture,
+RibRequest req_surface, req_displacement, req_interior, req_imager, req_lightsource,
+    req_maketexture,
     req_makecubefaceenvironment,
     req_illuminate, req_coordinatesystem;
 int rib_file_exists(const char *path);

@@ -1,10 +1,11 @@
-/* rib_shade.c: the RIB requests that bind shaders and lights: a shader
- * found along the search path and loaded once per name, an instance's
- * parameters typed by the shader's declarations and carried into current
- * space, then Surface, Displacement and Atmosphere, Imager, LightSource and
- * AreaLightSource, Illuminate; also MakeTexture and its kin, and
- * CoordinateSystem (a named space for shaders). rib.c's table dispatches
- * to the handlers. */
+/* rib_shade.c: the RIB requests that bind shaders and lights: the table
+ * of requests that name a shader, a shader found along the search path
+ * and loaded once per name, an instance's parameters typed by the
+ * shader's declarations (for the C API too, rib_shader_token) and carried
+ * into current space, then Surface, Displacement and Atmosphere, Interior
+ * and Exterior, Imager, LightSource and AreaLightSource, Illuminate; also
+ * MakeTexture and its kin, and CoordinateSystem (a named space for
+ * shaders). rib.c's table dispatches to the handlers. */
 #include <assert.h>
 #include <dirent.h>
 #include <stdlib.h>
@@ -222,6 +223,8 @@ static const struct { const char *request; SlShaderType type; const char *withou
     {"Surface", SL_SURFACE, "using the default surface"},
     {"Displacement", SL_DISPLACEMENT, "no displacement"},
     {"Atmosphere", SL_VOLUME, "no atmosphere"},
+    {"Interior", SL_VOLUME, "no interior volume"},
+    {"Exterior", SL_VOLUME, "no exterior volume"},
     {"Imager", SL_IMAGER, "no imager"},
     {"LightSource", SL_LIGHT, "the light is ignored"},
     {"AreaLightSource", SL_LIGHT, "the light is ignored"},
@@ -525,6 +528,22 @@ void req_displacement(Rib *r, const RibArgs *a, int variant)
     }
     if (sh)
         r->scene->needs_services |= vm_shader_slo(sh)->needs_services;
+}
+
+/* Interior "name" params and Exterior "name" params: volume shaders for
+ * the space inside and outside the surfaces, which rendrib does not run
+ * (its rays carry no volumes): the shader is loaded and its parameters
+ * checked as any shader's, then left unused, with one warning saying so. */
+void req_interior(Rib *r, const RibArgs *a, int variant)
+{
+    int pos = 0;
+    const char *name = rib_take_str(r, a, &pos, "the shader name");
+    VmShader *sh = name ? rib_load_shader(r, name) : NULL;
+    if (!sh || !rib_instance(r, a, pos, sh, name) || r->volume_warned)
+        return;
+    rib_warning(r, r->req_line, "'%s': rendrib runs no interior or exterior volume shaders "
+                "('%s' and the later ones are ignored)", r->req_name, name);
+    r->volume_warned = 1;
 }
 
 /* Imager "name" params: an imager shader run over the finished pixels of

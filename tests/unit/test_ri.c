@@ -242,6 +242,44 @@ TEST(ri_shader_declared_tokens)
     free(text);
 }
 
+/* Interior and Exterior type their tokens by the volume shader as the
+ * other shader calls do; rendering, one warning says they are not run. */
+TEST(ri_interior_exterior)
+{
+    log_reset();
+    RiErrorHandler(collect);
+    RiBegin((RtToken)tmp("volumes.rib"));
+    RiWorldBegin();
+    RtFloat v = 1;
+    RiInterior("depthcue", "mindistance", &v, RI_NULL);
+    RiExterior("fog", "distance", &v, RI_NULL);
+    CHECK_STR(logbuf, "");
+    RiInterior("depthcue", "frob", &v, RI_NULL);
+    CHECK(strstr(logbuf, "41 RiInterior: unknown token 'frob': shader 'depthcue' has no "
+                         "parameter 'frob'") == logbuf);
+    RiWorldEnd();
+    RiEnd();
+    char *text = slurp(tmp("volumes.rib"));
+    CHECK(text && strstr(text, "  Interior \"depthcue\" \"float mindistance\" [1]\n"));
+    CHECK(text && strstr(text, "  Exterior \"fog\" \"float distance\" [1]\n"));
+    free(text);
+
+    log_reset();
+    RiBegin("launch:test");
+    RiWorldBegin();
+    RiInterior("depthcue", "mindistance", &v, RI_NULL);
+    RiExterior("fog", "distance", &v, RI_NULL);
+    CHECK_STR(logbuf, "43 RiInterior: 'Interior': rendrib runs no interior or exterior volume "
+                      "shaders ('depthcue' and the later ones are ignored)\n");
+    CHECK(last_severity == RIE_WARNING && RiLastError == RIE_NOERROR);
+    log_reset();
+    RiExterior("matte", RI_NULL);
+    CHECK_STR(logbuf, "43 RiExterior: 'matte' is a surface shader, not a volume (no "
+                      "exterior volume)\n");
+    RiEnd();
+    RiErrorHandler(RiErrorPrint);
+}
+
 static RtFloat own_filter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth)
 {
     return 1;
@@ -416,6 +454,7 @@ int main(void)
     RUN(ri_error_world_twice);
     RUN(ri_error_unknown_token);
     RUN(ri_shader_declared_tokens);
+    RUN(ri_interior_exterior);
     RUN(ri_error_bad_counts);
     RUN(ri_error_outside_begin);
     RUN(ri_error_abort);
