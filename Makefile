@@ -1,8 +1,8 @@
 # Build of slc, the VM, rendrib, the tools and their tests.
 #
 #   make          bin/slc, bin/rendrib, bin/sltell, bin/slshade, bin/sltest, the standard
-#                 shaders, the OIIO bridge, the test tools and lib/libri.a (the
-#                 RenderMan C API of include/ri.h)
+#                 shaders, the OIIO bridge, the test tools, and lib/libri.a and
+#                 lib/libri.so (the RenderMan C API of include/ri.h)
 #   make demo     render the examples (ao, reflocc, classic, arealight, gi, ambenv, baked, models,
 #                 ..., and api: examples/ao built by a C program through lib/libri.a)
 #   make test     build (OPT, default -O2) and run every test in parallel
@@ -45,7 +45,9 @@ WARN     = -Wall -Wextra -Wshadow -Wformat=2 -Wstrict-prototypes -Wmissing-proto
 PATHS      = -DSL_SHADER_DIR='"$(abspath $(BUILD))/shaders"' -DSL_BRIDGE_PATH='"$(abspath $(BUILD))/lib/liboiiobridge.so"' \
              -DSL_OSD_BRIDGE_PATH='"$(abspath $(BUILD))/lib/libosdbridge.so"' \
              -DSL_INCLUDE_DIR='"$(abspath stdlib/include)"'
-CFLAGS_ALL = -std=c11 -D_GNU_SOURCE $(OPT) -g -ffp-contract=off -fno-math-errno $(WARN) $(SAN) $(PATHS) $(EXTRA_CFLAGS)
+# -fPIC: every object also goes into lib/libri.so (-fno-semantic-interposition
+# keeps calls between them as direct and inlinable as without it).
+CFLAGS_ALL = -std=c11 -D_GNU_SOURCE -fPIC -fno-semantic-interposition $(OPT) -g -ffp-contract=off -fno-math-errno $(WARN) $(SAN) $(PATHS) $(EXTRA_CFLAGS)
 EXR_CFLAGS = $(shell pkg-config --cflags OpenEXR 2>/dev/null)
 EXR_LIBS   = -lOpenEXRCore-3_1 -lpng16 -ltiff -lz
 OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
@@ -53,6 +55,14 @@ OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
 LDLIBS_ALL = -lm -lpthread -ldl $(SAN)
 
 DEPS_STAMP = $(BUILD)/.deps-ok
+# The compiler and flags the objects of $(BUILD) were built with: when they
+# change (a flag added here, another CC), every object is built again.
+FLAGS_STAMP = $(BUILD)/.flags
+FLAGS_NOW   = $(CC) $(CFLAGS_ALL) $(EXR_CFLAGS)
+ifneq ($(file <$(FLAGS_STAMP)),$(FLAGS_NOW))
+$(shell mkdir -p $(BUILD))
+$(file >$(FLAGS_STAMP),$(FLAGS_NOW))
+endif
 
 BASE_SRC   = $(wildcard base/*.c)
 STDLIB_SRC = $(wildcard stdlib/*.c)
@@ -78,6 +88,7 @@ BIN_DIR    = $(if $(filter build,$(BUILD)),bin,$(BUILD)/bin)
 # The RenderMan C API as one static library: the renderer and the VM, for
 # programs that include include/ri.h (README, "The RenderMan C API").
 LIBRI      = $(if $(filter build,$(BUILD)),lib,$(BUILD)/lib)/libri.a
+LIBRI_SO   = $(LIBRI:.a=.so)
 LIBRI_LIBS = $(EXR_LIBS) -lmicrohttpd -lm -lpthread -ldl
 SLC        = $(BIN_DIR)/slc
 RENDRIB    = $(BIN_DIR)/rendrib
@@ -95,14 +106,14 @@ SHADER_SLO = $(patsubst shaders/%.sl,$(BUILD)/shaders/.%.stamp,$(SHADER_SRC))
 
 .PHONY: all deps demo test asan ci golden-update clean bench-bvh bench-ao bench-vm bench-mesh bench-tess figures report bench-trace bench-peers bench-cull bench-film
 .SECONDARY:
-all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS) $(LIBRI)
+all: $(SLC) $(RENDRIB) $(BRIDGE) $(OSD_BRIDGE) $(SHADER_SLO) $(TOOL_BINS) $(CLI_TOOLS) $(LIBRI) $(LIBRI_SO)
 
 deps: $(DEPS_STAMP)
 $(DEPS_STAMP): tools/install-deps.sh
 	@sh tools/install-deps.sh
 	@mkdir -p $(@D) && touch $@
 
-$(BUILD)/%.o: %.c | $(DEPS_STAMP)
+$(BUILD)/%.o: %.c $(FLAGS_STAMP) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(EXR_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -125,6 +136,12 @@ $(BUILD)/lib%.a:
 $(LIBRI): $(call obj,$(RENDER_SRC) $(VM_SRC) $(STDLIB_SRC) $(BASE_SRC))
 	@mkdir -p $(@D)
 	rm -f $@ && ar rcs $@ $^
+# The same objects as a shared library that exports the API alone
+# (render/ri.map) and brings the libraries it uses: programs link -lri.
+$(LIBRI_SO): $(call obj,$(RENDER_SRC) $(VM_SRC) $(STDLIB_SRC) $(BASE_SRC)) render/ri.map
+	@mkdir -p $(@D)
+	$(CC) $(SAN) -shared -Wl,-soname,libri.so -Wl,--version-script=render/ri.map -o $@ \
+	    $(filter %.o,$^) $(LIBRI_LIBS) $(SAN)
 
 $(SLC): $(call obj,slc/main.c) $(LIB_SLC) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 	@mkdir -p $(@D)
@@ -192,7 +209,7 @@ demo: all
 
 TEST_JOBS ?= 2
 test: all $(UNIT_BINS)
-	@BUILD=$(BUILD) BIN=$(BIN_DIR) TEST_JOBS=$(TEST_JOBS) CC="$(CC)" SAN="$(SAN)" LIBRI="$(LIBRI)" LIBRI_LIBS="$(LIBRI_LIBS)" sh tests/run.sh
+	@BUILD=$(BUILD) BIN=$(BIN_DIR) TEST_JOBS=$(TEST_JOBS) CC="$(CC)" SAN="$(SAN)" LIBRI="$(LIBRI)" LIBRI_SO="$(LIBRI_SO)" LIBRI_LIBS="$(LIBRI_LIBS)" sh tests/run.sh
 
 # intercept_tls_get_addr=0: gcc 12's LeakSanitizer misreads glibc 2.36's
 # dynamic TLS blocks of the dlopen'ed OpenImageIO bridge and its plugins

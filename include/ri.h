@@ -1,5 +1,6 @@
 /* ri.h: the RenderMan Interface's C binding (RISpec 3.2, Appendix C),
- * implemented by lib/libri.a over the renderer's scene code.
+ * implemented by lib/libri.a and lib/libri.so over the renderer's scene
+ * code.
  *
  * RiBegin(RI_NULL) (or any name starting "launch:") renders in this
  * process: each RiWorldEnd renders the frame and writes its Displays.
