@@ -15,12 +15,13 @@
  * from its type and storage class and from the primitive, as RISpec
  * says. Errors go to the handler RiErrorHandler sets (RiErrorPrint by
  * default) with a code and a severity, and RiLastError keeps the code of
- * the last one; a call in error does nothing more. One context at a time.
+ * the last one; a call in error does nothing more. Several contexts may be
+ * open at once, each with its own scene or file (RiContext).
  *
  * Requests of RISpec the renderer does not take (RiClippingPlane,
  * RiDeformation, RiBound, RiRelativeDetail, RiColorSamples, RiMakeBump,
- * RiTransformPoints, RiContext) are not declared, so a program using
- * them fails to build rather than to render. */
+ * RiTransformPoints) are not declared, so a program using them fails to
+ * build rather than to render. */
 #ifndef RI_H
 #define RI_H
 
@@ -51,6 +52,7 @@ typedef RtVoid (*RtArchiveCallback)(RtToken type, char *format, ...);
 typedef RtPointer RtObjectHandle;
 typedef RtPointer RtLightHandle;
 typedef RtPointer RtArchiveHandle;
+typedef RtPointer RtContextHandle;
 
 #define RI_FALSE 0
 #define RI_TRUE 1
@@ -141,6 +143,12 @@ RtFloat RiSincFilter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth);
 /* Structure */
 RtVoid RiBegin(RtToken name);
 RtVoid RiEnd(void);
+/* Each RiBegin opens a new context and makes it current, leaving the one
+ * current before it open; RiContext makes another open one current
+ * again. After RiEnd no context is current until RiContext names one.
+ * The error handler and RiLastError are shared by all. */
+RtContextHandle RiGetContext(void);
+RtVoid RiContext(RtContextHandle handle);
 RtVoid RiFrameBegin(RtInt frame);
 RtVoid RiFrameEnd(void);
 RtVoid RiWorldBegin(void);

@@ -8,8 +8,9 @@
  * program and from a file, and what a program writes renders the same.
  *
  * Arrangement, in reading order:
- *   context    the one context between RiBegin and RiEnd, its errors
- *              (the handler, RiLastError) and the in-process render
+ *   context    the current context (each RiBegin opens one; RiContext
+ *              switches), the errors (the handler, RiLastError) and the
+ *              in-process render
  *   values     building a request's RibArgs; a parameter list's values
  *              counted from each token's type and class and the
  *              primitive's sizes (RISpec 3.2 section 5 and Appendix A)
@@ -36,7 +37,7 @@
  * parameter of each class has (constant always 1). */
 const RiSizes ri_one = {1, 1, 1, 1};
 
-typedef struct {
+typedef struct RiState {
     int active;
     int writing;             /* RiBegin("file.rib") */
     FILE *out;
@@ -60,9 +61,16 @@ typedef struct {
     int nstep;
     RibArgs args;
     SL_BUF(char *) decls;    /* RiDeclare's returned names */
-} RiContext;
+    int id;                  /* its RtContextHandle */
+    struct RiState *next;    /* the open contexts */
+} RiState;
 
-static RiContext ri;
+/* The current context: one RiBegin made, or, when none is current, an
+ * inactive one every call but RiBegin refuses. */
+static RiState ri_none;
+static RiState *ri = &ri_none;
+static RiState *ri_open;
+static int ri_last_id;
 static RtErrorHandler ri_handler = RiErrorPrint;
 RtInt RiLastError = RIE_NOERROR;
 
@@ -104,10 +112,10 @@ void ri_error(RtInt code, const char *fmt, ...)
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     char full[1100];
-    snprintf(full, sizeof full, "%s: %s", ri.call ? ri.call : "Ri", msg);
-    ri.in_error = 1;
-    if (ri.active)
-        ri.scene.nerrors++;
+    snprintf(full, sizeof full, "%s: %s", ri->call ? ri->call : "Ri", msg);
+    ri->in_error = 1;
+    if (ri->active)
+        ri->scene.nerrors++;
     ri_say(code, RIE_ERROR, full);
 }
 
@@ -116,8 +124,8 @@ void ri_error(RtInt code, const char *fmt, ...)
 static void ri_report(void *user, const char *file, int line, int is_error, const char *message)
 {
     char full[1200];
-    if (file == ri.self || !file)
-        snprintf(full, sizeof full, "%s: %s", ri.call ? ri.call : "RiEnd", message);
+    if (file == ri->self || !file)
+        snprintf(full, sizeof full, "%s: %s", ri->call ? ri->call : "RiEnd", message);
     else
         snprintf(full, sizeof full, "%s:%d: %s", file, line, message);
     ri_say(RIE_CONSISTENCY, is_error ? RIE_ERROR : RIE_WARNING, full);
@@ -153,7 +161,7 @@ static void ri_render_world(Scene *scene, void *user)
     } else {
         if (st.shader_errors)
             ri_say(RIE_CONSISTENCY, RIE_ERROR, "RiWorldEnd: shaders reported runtime errors");
-        if (display_write_all(&ri.display, &scene->opt, &film) < 0)
+        if (display_write_all(&ri->display, &scene->opt, &film) < 0)
             ri_say(RIE_SYSTEM, RIE_ERROR, "RiWorldEnd: a display could not be written");
     }
     film_free(&film);
@@ -162,15 +170,15 @@ static void ri_render_world(Scene *scene, void *user)
 
 int ri_enter(const char *call)
 {
-    ri.call = call;
-    ri.in_error = 0;
-    ri.also_read = 0;
-    ri.shader = NULL;
-    if (!ri.active) {
+    ri->call = call;
+    ri->in_error = 0;
+    ri->also_read = 0;
+    ri->shader = NULL;
+    if (!ri->active) {
         ri_error(RIE_NOTSTARTED, "called outside RiBegin/RiEnd");
         return -1;
     }
-    ri.ncalls++;
+    ri->ncalls++;
     return 0;
 }
 
@@ -183,13 +191,13 @@ static RibVal *ri_val(int is_str, int bracketed, int n)
     v.is_str = is_str;
     v.bracketed = bracketed;
     v.n = n;
-    v.line = ri.ncalls;
+    v.line = ri->ncalls;
     if (n > 0 && is_str)
-        v.s = sl_arena_alloc(&ri.rib.req, sizeof(char *) * (size_t)n);
+        v.s = sl_arena_alloc(&ri->rib.req, sizeof(char *) * (size_t)n);
     else if (n > 0)
-        v.f = sl_arena_alloc(&ri.rib.req, sizeof(float) * (size_t)n);
-    SL_PUSH(ri.args, v);
-    return &ri.args.data[ri.args.len - 1];
+        v.f = sl_arena_alloc(&ri->rib.req, sizeof(float) * (size_t)n);
+    SL_PUSH(ri->args, v);
+    return &ri->args.data[ri->args.len - 1];
 }
 
 void ri_num(float f)
@@ -247,42 +255,42 @@ void ri_strs(RtToken *s, long n)
 static long ri_param_count(RtToken tok, const RiSizes *sz, RibDeclType *t, const char **decl)
 {
     const char *name;
-    int errors = ri.scene.nerrors;
+    int errors = ri->scene.nerrors;
     *decl = tok;
-    if (rib_parse_decl(&ri.rib, ri.ncalls, tok, t, &name, 1) < 0 || ri.scene.nerrors != errors) {
-        ri.in_error = 1;
+    if (rib_parse_decl(&ri->rib, ri->ncalls, tok, t, &name, 1) < 0 || ri->scene.nerrors != errors) {
+        ri->in_error = 1;
         return -1;
     }
     int found = RIB_NOT_A_SHADER_REQUEST;
-    if (t->type == RT_UNKNOWN && ri.shader) {
-        ri.rib.req_line = ri.ncalls;
-        found = rib_shader_token(&ri.rib, ri.request, ri.shader, name, t);
+    if (t->type == RT_UNKNOWN && ri->shader) {
+        ri->rib.req_line = ri->ncalls;
+        found = rib_shader_token(&ri->rib, ri->request, ri->shader, name, t);
     }
     RibDeclType known;
     if (found == RIB_SHADER_DECLARES)
-        rib_lookup_name(&ri.rib, name, &known);
+        rib_lookup_name(&ri->rib, name, &known);
     if (found == RIB_SHADER_DECLARES &&
         (known.type != t->type || known.arraylen != t->arraylen)) {
         char arr[16] = "";
         if (t->arraylen > 1)
             snprintf(arr, sizeof arr, "[%d]", t->arraylen);
         size_t n = strlen(name) + sizeof arr + 16;
-        char *d = sl_arena_alloc(&ri.rib.req, n);
+        char *d = sl_arena_alloc(&ri->rib.req, n);
         snprintf(d, n, "%s%s %s", rib_type_name(t->type), arr, name);
         *decl = d;
     } else if (t->type == RT_UNKNOWN) {
-        rib_lookup_name(&ri.rib, name, t);
+        rib_lookup_name(&ri->rib, name, t);
     }
     if (t->type == RT_UNKNOWN && found == RIB_SHADER_LACKS) {
         ri_error(RIE_BADTOKEN, "unknown token '%s': shader '%s' has no parameter '%s' and "
                  "it is not declared (RiDeclare, or inline as \"uniform float %s\")", tok,
-                 ri.shader, name, name);
+                 ri->shader, name, name);
         return -1;
     }
     if (t->type == RT_UNKNOWN && found == RIB_SHADER_NOT_FOUND) {
         ri_error(RIE_BADTOKEN, "unknown token '%s': shader '%s' that would declare it is not "
                  "found on the path '%s' (declare it with RiDeclare or inline, as \"uniform "
-                 "float %s\")", tok, ri.shader, rib_shader_path(&ri.rib), name);
+                 "float %s\")", tok, ri->shader, rib_shader_path(&ri->rib), name);
         return -1;
     }
     if (t->type == RT_UNKNOWN) {
@@ -311,7 +319,7 @@ void ri_params(const RiSizes *sz, RtInt n, RtToken tokens[], RtPointer parms[])
         ri_error(RIE_RANGE, "%d parameters", (int)n);
         return;
     }
-    for (RtInt i = 0; i < n && !ri.in_error; i++) {
+    for (RtInt i = 0; i < n && !ri->in_error; i++) {
         if (!tokens[i]) {
             ri_error(RIE_BADTOKEN, "parameter %d has no token", (int)i + 1);
             return;
@@ -329,7 +337,7 @@ void ri_params(const RiSizes *sz, RtInt n, RtToken tokens[], RtPointer parms[])
             ri_error(RIE_MISSINGDATA, "parameter '%s' has no values", tokens[i]);
             return;
         }
-        ri_str(ri.writing ? decl : tokens[i]);
+        ri_str(ri->writing ? decl : tokens[i]);
         if (t.type == RT_STRING)
             ri_strs(parms[i], count);
         else if (t.type == RT_INT)
@@ -382,14 +390,14 @@ static int ri_ends_with(const char *s, const char *tail)
 
 static void ri_write(const char *name)
 {
-    FILE *f = ri.out;
-    if (ri_ends_with(name, "End") && ri.depth > 0)
-        ri.depth--;
-    for (int i = 0; i < ri.depth; i++)
+    FILE *f = ri->out;
+    if (ri_ends_with(name, "End") && ri->depth > 0)
+        ri->depth--;
+    for (int i = 0; i < ri->depth; i++)
         fputs("  ", f);
     fputs(name, f);
-    for (int i = 0; i < ri.args.len; i++) {
-        const RibVal *v = &ri.args.data[i];
+    for (int i = 0; i < ri->args.len; i++) {
+        const RibVal *v = &ri->args.data[i];
         fputc(' ', f);
         if (v->bracketed)
             fputc('[', f);
@@ -406,19 +414,19 @@ static void ri_write(const char *name)
     }
     fputc('\n', f);
     if (ri_ends_with(name, "Begin"))
-        ri.depth++;
+        ri->depth++;
 }
 
 void ri_play(const char *request)
 {
-    if (!ri.in_error) {
-        if (ri.writing)
+    if (!ri->in_error) {
+        if (ri->writing)
             ri_write(request);
-        if (!ri.writing || ri.also_read)
-            rib_request(&ri.rib, request, ri.ncalls, &ri.args);
+        if (!ri->writing || ri->also_read)
+            rib_request(&ri->rib, request, ri->ncalls, &ri->args);
     }
-    ri.args.len = 0;
-    sl_arena_reset(&ri.rib.req);
+    ri->args.len = 0;
+    sl_arena_reset(&ri->rib.req);
 }
 
 /* The parameter list of a request named `request` whose first value is
@@ -427,10 +435,10 @@ void ri_play(const char *request)
 static void ri_named_params(const char *request, RtToken name, RtInt n, RtToken tokens[],
                             RtPointer parms[])
 {
-    ri.request = request;
-    ri.shader = name;
+    ri->request = request;
+    ri->shader = name;
     ri_params(&ri_one, n, tokens, parms);
-    ri.shader = NULL;
+    ri->shader = NULL;
 }
 
 /* A request of a shader or option kind: a name, then a parameter list of
@@ -446,7 +454,7 @@ static void ri_named_ex(const char *call, const char *request, RtToken name, RtI
     }
     ri_str(name);
     ri_named_params(request, name, n, tokens, parms);
-    ri.also_read = also_read;
+    ri->also_read = also_read;
     ri_play(request);
 }
 
@@ -488,10 +496,10 @@ RtToken RiDeclare(char *name, char *declaration)
         return RI_NULL;
     ri_str(name);
     ri_str(declaration ? declaration : "");
-    ri.also_read = 1;
+    ri->also_read = 1;
     ri_play("Declare");
     char *copy = sl_strndup(name, strlen(name));
-    SL_PUSH(ri.decls, copy);
+    SL_PUSH(ri->decls, copy);
     return copy;
 }
 
@@ -525,98 +533,125 @@ static const char *ri_filter_name(RtFilterFunc f)
 
 /* ---- requests: structure ---------------------------------------------- */
 
+/* RiBegin makes a new context, current until RiContext names another;
+ * the one current before it stays open. */
 RtVoid RiBegin(RtToken name)
 {
-    ri.call = "RiBegin";
-    if (ri.active) {
-        ri_error(RIE_NESTING, "a context is already open (one at a time)");
-        return;
-    }
-    RiContext fresh;
-    memset(&fresh, 0, sizeof fresh);
-    ri = fresh;
+    RiState *prev = ri;
+    ri = sl_malloc(sizeof *ri);
+    memset(ri, 0, sizeof *ri);
+    ri->call = "RiBegin";
     if (name && strncmp(name, "launch:", 7) != 0) {
         int std = strcmp(name, "-") == 0;
-        ri.out = std ? stdout : fopen(name, "w");
-        if (!ri.out) {
+        ri->out = std ? stdout : fopen(name, "w");
+        if (!ri->out) {
             ri_error(RIE_NOFILE, "cannot write '%s'", name);
+            sl_free(ri);
+            ri = prev;
             return;
         }
-        ri.close_out = !std;
-        ri.writing = 1;
-        fputs("##RenderMan RIB\nversion 3.04\n", ri.out);
+        ri->close_out = !std;
+        ri->writing = 1;
+        fputs("##RenderMan RIB\nversion 3.04\n", ri->out);
     }
-    scene_init(&ri.scene);
+    scene_init(&ri->scene);
     RibConfig cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.report = ri_report;
     cfg.max_errors = INT_MAX;
-    cfg.world_end = ri.writing ? NULL : ri_render_world;
+    cfg.world_end = ri->writing ? NULL : ri_render_world;
     /* the folder of the RIB written is on its reader's shader search path */
-    const char *slash = ri.writing && ri.close_out ? strrchr(name, '/') : NULL;
+    const char *slash = ri->writing && ri->close_out ? strrchr(name, '/') : NULL;
     char *dir = slash ? sl_strndup(name, (size_t)(slash - name) + (slash == name)) : NULL;
-    rib_session_init(&ri.rib, &ri.scene, &cfg, "RiBegin", dir);
+    rib_session_init(&ri->rib, &ri->scene, &cfg, "RiBegin", dir);
     sl_free(dir);
-    ri.self = ri.rib.file;
-    display_init(&ri.display, stderr);
-    ri.step[0] = ri.step[1] = RI_BEZIERSTEP;
-    ri.active = 1;
+    ri->self = ri->rib.file;
+    display_init(&ri->display, stderr);
+    ri->step[0] = ri->step[1] = RI_BEZIERSTEP;
+    ri->active = 1;
+    ri->id = ++ri_last_id;
+    ri->next = ri_open;
+    ri_open = ri;
+}
+
+RtContextHandle RiGetContext(void)
+{
+    return ri->active ? (RtContextHandle)(intptr_t)ri->id : RI_NULL;
+}
+
+RtVoid RiContext(RtContextHandle handle)
+{
+    for (RiState *c = ri_open; c; c = c->next)
+        if ((intptr_t)handle == c->id) {
+            ri = c;
+            return;
+        }
+    ri->call = "RiContext";
+    ri->in_error = 1;
+    ri_say(RIE_BADHANDLE, RIE_ERROR, "RiContext: not the handle of an open context "
+           "(RiGetContext's, before its RiEnd)");
 }
 
 RtVoid RiEnd(void)
 {
     if (ri_enter("RiEnd") < 0)
         return;
-    if (!ri.writing) {
-        ri.rib.line = ri.ncalls;
-        rib_session_end(&ri.rib, "RiEnd");
-    } else if (ri.close_out) {
-        if (fclose(ri.out) != 0)
+    if (!ri->writing) {
+        ri->rib.line = ri->ncalls;
+        rib_session_end(&ri->rib, "RiEnd");
+    } else if (ri->close_out) {
+        if (fclose(ri->out) != 0)
             ri_error(RIE_SYSTEM, "the RIB file could not be written");
     } else {
-        fflush(ri.out);
+        fflush(ri->out);
     }
-    rib_session_free(&ri.rib);
-    display_close(&ri.display);
-    scene_free(&ri.scene);
-    SL_BUF_FREE(ri.args);
-    for (int i = 0; i < ri.decls.len; i++)
-        sl_free(ri.decls.data[i]);
-    SL_BUF_FREE(ri.decls);
-    ri.active = 0;
+    rib_session_free(&ri->rib);
+    display_close(&ri->display);
+    scene_free(&ri->scene);
+    SL_BUF_FREE(ri->args);
+    for (int i = 0; i < ri->decls.len; i++)
+        sl_free(ri->decls.data[i]);
+    SL_BUF_FREE(ri->decls);
+    for (RiState **c = &ri_open; *c; c = &(*c)->next)
+        if (*c == ri) {
+            *c = ri->next;
+            break;
+        }
+    sl_free(ri);
+    ri = &ri_none;
 }
 
 /* Writing: the basis steps are attributes, saved by the blocks. */
 static void ri_steps_push(void)
 {
-    if (ri.nstep < 64)
-        memcpy(ri.step_stack[ri.nstep], ri.step, sizeof ri.step);
-    ri.nstep++;
+    if (ri->nstep < 64)
+        memcpy(ri->step_stack[ri->nstep], ri->step, sizeof ri->step);
+    ri->nstep++;
 }
 
 static void ri_steps_pop(void)
 {
-    if (ri.nstep > 0 && --ri.nstep < 64)
-        memcpy(ri.step, ri.step_stack[ri.nstep], sizeof ri.step);
+    if (ri->nstep > 0 && --ri->nstep < 64)
+        memcpy(ri->step, ri->step_stack[ri->nstep], sizeof ri->step);
 }
 
 void ri_set_steps(int ustep, int vstep)
 {
-    ri.step[0] = ustep, ri.step[1] = vstep;
+    ri->step[0] = ustep, ri->step[1] = vstep;
 }
 
 int ri_in_error(void)
 {
-    return ri.in_error;
+    return ri->in_error;
 }
 
 void ri_steps(int step[2])
 {
-    if (ri.writing) {
-        step[0] = ri.step[0], step[1] = ri.step[1];
+    if (ri->writing) {
+        step[0] = ri->step[0], step[1] = ri->step[1];
     } else {
-        step[0] = ri.rib.attr->basis_step[0];
-        step[1] = ri.rib.attr->basis_step[1];
+        step[0] = ri->rib.attr->basis_step[0];
+        step[1] = ri->rib.attr->basis_step[1];
     }
 }
 
@@ -668,7 +703,7 @@ RtObjectHandle RiObjectBegin(void)
 {
     if (ri_enter("RiObjectBegin") < 0)
         return NULL;
-    int h = ++ri.nobjects;
+    int h = ++ri->nobjects;
     ri_num((float)h);
     ri_steps_push();
     ri_play("ObjectBegin");
@@ -686,7 +721,7 @@ RtVoid RiObjectInstance(RtObjectHandle handle)
     if (ri_enter("RiObjectInstance") < 0)
         return;
     intptr_t h = (intptr_t)handle;
-    if (h < 1 || h > ri.nobjects) {
+    if (h < 1 || h > ri->nobjects) {
         ri_error(RIE_BADHANDLE, "not a handle RiObjectBegin returned");
         return;
     }
@@ -737,7 +772,7 @@ RtVoid RiArchiveEnd(void) { ri_simple("RiArchiveEnd", "ArchiveEnd"); }
  * in the RIB written; nothing when rendering. */
 RtVoid RiArchiveRecord(RtToken type, char *format, ...)
 {
-    if (ri_enter("RiArchiveRecord") < 0 || !ri.writing || !type || !format)
+    if (ri_enter("RiArchiveRecord") < 0 || !ri->writing || !type || !format)
         return;
     char text[4096];
     va_list ap;
@@ -745,7 +780,7 @@ RtVoid RiArchiveRecord(RtToken type, char *format, ...)
     vsnprintf(text, sizeof text, format, ap);
     va_end(ap);
     if (strcmp(type, "verbatim") == 0) {
-        fputs(text, ri.out);
+        fputs(text, ri->out);
         return;
     }
     const char *lead = strcmp(type, "structure") == 0 ? "##" : "#";
@@ -753,7 +788,7 @@ RtVoid RiArchiveRecord(RtToken type, char *format, ...)
         next = strchr(line, '\n');
         if (next)
             *next++ = 0;
-        fprintf(ri.out, "%s%s\n", lead, line);
+        fprintf(ri->out, "%s%s\n", lead, line);
     }
 }
 
@@ -957,11 +992,11 @@ static RtLightHandle ri_light(const char *call, const char *request, RtToken nam
         ri_error(RIE_MISSINGDATA, "no shader name");
         return NULL;
     }
-    int h = ++ri.nlights;
+    int h = ++ri->nlights;
     ri_str(name);
     ri_num((float)h);
     ri_named_params(request, name, n, tokens, parms);
-    int bad = ri.in_error;
+    int bad = ri->in_error;
     ri_play(request);
     return bad ? NULL : (RtLightHandle)(intptr_t)h;
 }
@@ -993,7 +1028,7 @@ RtVoid RiIlluminate(RtLightHandle light, RtBoolean onoff)
     if (ri_enter("RiIlluminate") < 0)
         return;
     intptr_t h = (intptr_t)light;
-    if (h < 1 || h > ri.nlights) {
+    if (h < 1 || h > ri->nlights) {
         ri_error(RIE_BADHANDLE, "not a handle RiLightSource or RiAreaLightSource returned");
         return;
     }

@@ -280,6 +280,63 @@ TEST(ri_interior_exterior)
     RiErrorHandler(RiErrorPrint);
 }
 
+/* Contexts: a second RiBegin leaves the first open, RiContext switches
+ * between them, and each keeps its own requests, handles and frame: a
+ * render in one is not disturbed by a file written in the other. */
+TEST(ri_contexts)
+{
+    log_reset();
+    RiErrorHandler(collect);
+    CHECK(RiGetContext() == RI_NULL);
+    RiBegin("launch:test");
+    RtContextHandle a = RiGetContext();
+    RiFormat(8, 6, 1);
+    RtString exr = "float";
+    RiDisplay((char *)tmp("ctx.exr"), "openexr", RI_RGBA, "string exrpixeltype", &exr, RI_NULL);
+    RiBegin((RtToken)tmp("ctx.rib"));
+    RtContextHandle b = RiGetContext();
+    CHECK(a != RI_NULL && b != RI_NULL && a != b);
+    RiFormat(16, 12, 1);
+    RiContext(a);
+    RiTranslate(0, 0, 3);
+    RiWorldBegin();
+    RtLightHandle la = RiLightSource("ambientlight", RI_NULL);
+    RiContext(b);
+    RiWorldBegin();
+    RtLightHandle lb = RiLightSource("pointlight", RI_NULL);
+    RiIlluminate(lb, RI_FALSE);
+    RiSphere(2, -2, 2, 360, RI_NULL);
+    RiContext(a);
+    RiIlluminate(la, RI_TRUE);
+    RiSurface("constant", RI_NULL);
+    RiSphere(1, -1, 1, 360, RI_NULL);
+    RiWorldEnd();
+    RiEnd();
+    CHECK(RiGetContext() == RI_NULL);
+    RiSphere(1, -1, 1, 360, RI_NULL);
+    CHECK(strstr(logbuf, "23 RiSphere: called outside RiBegin/RiEnd\n") == logbuf);
+    log_reset();
+    RiContext(a);
+    CHECK_STR(logbuf, "44 RiContext: not the handle of an open context (RiGetContext's, "
+                      "before its RiEnd)\n");
+    log_reset();
+    RiContext(b);
+    RiWorldEnd();
+    RiEnd();
+    CHECK_STR(logbuf, "");
+    char *text = slurp(tmp("ctx.rib"));
+    CHECK(text && strstr(text, "version 3.04\nFormat 16 12 1\nWorldBegin\n  LightSource "
+                               "\"pointlight\" 1\n  Illuminate 1 0\n  Sphere 2 -2 2 360\n"
+                               "WorldEnd\n"));
+    CHECK(text && !strstr(text, "Format 8") && !strstr(text, "constant"));
+    free(text);
+    FILE *f = fopen(tmp("ctx.exr"), "rb");
+    CHECK(f != NULL);   /* a's frame rendered */
+    if (f)
+        fclose(f);
+    RiErrorHandler(RiErrorPrint);
+}
+
 static RtFloat own_filter(RtFloat x, RtFloat y, RtFloat xwidth, RtFloat ywidth)
 {
     return 1;
@@ -455,6 +512,7 @@ int main(void)
     RUN(ri_error_unknown_token);
     RUN(ri_shader_declared_tokens);
     RUN(ri_interior_exterior);
+    RUN(ri_contexts);
     RUN(ri_error_bad_counts);
     RUN(ri_error_outside_begin);
     RUN(ri_error_abort);
