@@ -79,6 +79,28 @@ static void set_compression(ImageSpec &spec, const char *compression)
         spec.attribute("compression", std::strcmp(compression, "deflate") == 0 ? "zip" : compression);
 }
 
+// The spec of an image to write: its size, pixel type, channel names
+// (OIIO's defaults when NULL), alpha when the fourth channel is "A", the
+// view's matrices when given, its place in the frame and its compression.
+static ImageSpec out_spec(int w, int h, int nchannels, TypeDesc fmt, const char *const *chnames,
+                          const float *worldtocamera, const float *worldtoscreen,
+                          const int *origin, const char *compression)
+{
+    ImageSpec spec(w, h, nchannels, fmt);
+    if (chnames)
+        for (int c = 0; c < nchannels; c++)
+            spec.channelnames[c] = chnames[c];
+    if (nchannels == 4 && spec.channelnames[3] == "A")
+        spec.alpha_channel = 3;
+    if (worldtocamera)
+        spec.attribute("worldtocamera", OIIO::TypeMatrix, worldtocamera);
+    if (worldtoscreen)
+        spec.attribute("worldtoscreen", OIIO::TypeMatrix, worldtoscreen);
+    set_origin(spec, origin);
+    set_compression(spec, compression);
+    return spec;
+}
+
 extern "C" int oiio_write_image(const char *path, int w, int h, const int *origin, int nchannels,
                                 const void *data, int bits, const char *format, const char *compression, char *err,
                                 size_t errlen)
@@ -89,11 +111,8 @@ extern "C" int oiio_write_image(const char *path, int w, int h, const int *origi
             return -1;
         }
         TypeDesc fmt = bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8;
-        ImageSpec spec(w, h, nchannels, fmt);
-        if (nchannels == 4)
-            spec.alpha_channel = 3;
-        set_origin(spec, origin);
-        set_compression(spec, compression);
+        ImageSpec spec = out_spec(w, h, nchannels, fmt, nullptr, nullptr, nullptr, origin,
+                                  compression);
         return write_spec(path, format, spec, fmt, data, err, errlen);
     } catch (const std::exception &e) {
         set_err(err, errlen, path, e.what());
@@ -152,18 +171,8 @@ extern "C" int oiio_write_float_image(const char *path, int w, int h, const int 
             set_err(err, errlen, path, "bad image size or channel count");
             return -1;
         }
-        ImageSpec spec(w, h, nchannels, TypeDesc::FLOAT);
-        if (chnames)
-            for (int c = 0; c < nchannels; c++)
-                spec.channelnames[c] = chnames[c];
-        if (nchannels == 4 && spec.channelnames[3] == "A")
-            spec.alpha_channel = 3;
-        if (worldtocamera)
-            spec.attribute("worldtocamera", OIIO::TypeMatrix, worldtocamera);
-        if (worldtoscreen)
-            spec.attribute("worldtoscreen", OIIO::TypeMatrix, worldtoscreen);
-        set_origin(spec, origin);
-        set_compression(spec, compression);
+        ImageSpec spec = out_spec(w, h, nchannels, TypeDesc::FLOAT, chnames, worldtocamera,
+                                  worldtoscreen, origin, compression);
         return write_spec(path, format, spec, TypeDesc::FLOAT, data, err, errlen);
     } catch (const std::exception &e) {
         set_err(err, errlen, path, e.what());
@@ -195,18 +204,8 @@ extern "C" void *oiio_open_image(const char *path, int w, int h, const int *orig
             return nullptr;
         }
         TypeDesc fmt = bits == 32 ? TypeDesc::FLOAT : bits == 16 ? TypeDesc::UINT16 : TypeDesc::UINT8;
-        ImageSpec spec(w, h, nchannels, fmt);
-        if (chnames)
-            for (int c = 0; c < nchannels; c++)
-                spec.channelnames[c] = chnames[c];
-        if (nchannels == 4 && spec.channelnames[3] == "A")
-            spec.alpha_channel = 3;
-        if (worldtocamera)
-            spec.attribute("worldtocamera", OIIO::TypeMatrix, worldtocamera);
-        if (worldtoscreen)
-            spec.attribute("worldtoscreen", OIIO::TypeMatrix, worldtoscreen);
-        set_origin(spec, origin);
-        set_compression(spec, compression);
+        ImageSpec spec = out_spec(w, h, nchannels, fmt, chnames, worldtocamera, worldtoscreen,
+                                  origin, compression);
         std::unique_ptr<RowOut> r(new RowOut);
         r->out = ImageOutput::create(format && *format ? format : path);
         if (!r->out) {
