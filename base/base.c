@@ -73,7 +73,7 @@ static size_t aligned_offset(const SlArenaChunk *c, size_t used, size_t align)
     return used + (size_t)((align - (p & (align - 1))) & (align - 1));
 }
 
-void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align)
+void *sl_arena_alloc_raw(SlArena *a, size_t n, size_t align)
 {
     size_t off = a->head ? aligned_offset(a->head, a->used, align) : 0;
     if (!a->head || off + n > a->cap) {
@@ -87,8 +87,13 @@ void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align)
         a->cap = cap;
         off = aligned_offset(c, 0, align);
     }
-    void *p = a->head->mem + off;
     a->used = off + n;
+    return a->head->mem + off;
+}
+
+void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align)
+{
+    void *p = sl_arena_alloc_raw(a, n, align);
     memset(p, 0, n);
     return p;
 }

@@ -36,6 +36,8 @@ typedef struct {
 
 void *sl_arena_alloc(SlArena *a, size_t n);          /* 16-byte aligned, zeroed */
 void *sl_arena_alloc_aligned(SlArena *a, size_t n, size_t align); /* zeroed */
+/* Not zeroed: for memory every byte of which is written before it is read. */
+void *sl_arena_alloc_raw(SlArena *a, size_t n, size_t align);
 char *sl_arena_strdup(SlArena *a, const char *s, size_t n);
 void sl_arena_reset(SlArena *a);                    /* keep the first chunk */
 void sl_arena_free(SlArena *a);

@@ -70,8 +70,7 @@ static float filter_TRIANGLE(float dx, float dy, float hx, float hy)
 
 static float filter_GAUSSIAN(float dx, float dy, float hx, float hy)
 {
-    float x = dx / hx, y = dy / hy;
-    return expf(-2.0f * (x * x + y * y));
+    return filter_gaussian_in(dx, dy, hx, hy);
 }
 
 static float filter_CATMULLROM(float dx, float dy, float hx, float hy)
@@ -111,8 +110,8 @@ static float filter_DISK(float dx, float dy, float hx, float hy)
     return x * x + y * y < 1.0f ? 1.0f : 0.0f;
 }
 
-static const struct { const char *name, *alias; float reach; } filter_rows[FILTER_COUNT] = {
-#define FILTER_ROW(id, name, alias, reach) [FILTER_##id] = {name, alias, reach},
+static const struct { const char *name, *alias; float reach; int nonneg; } filter_rows[FILTER_COUNT] = {
+#define FILTER_ROW(id, name, alias, reach, nonneg) [FILTER_##id] = {name, alias, reach, nonneg},
     FILTER_LIST(FILTER_ROW)
 #undef FILTER_ROW
 };
@@ -136,13 +135,18 @@ float filter_reach(FilterType f)
     return (unsigned)f < FILTER_COUNT ? filter_rows[f].reach : 1.0f;
 }
 
+int filter_nonneg(FilterType f)
+{
+    return (unsigned)f < FILTER_COUNT && filter_rows[f].nonneg;
+}
+
 float filter_weight(FilterType f, float xw, float yw, float dx, float dy)
 {
     float hx = 0.5f * xw, hy = 0.5f * yw;
     if (!(fabsf(dx) < hx) || !(fabsf(dy) < hy))
         return 0.0f;
     switch (f) {
-#define FILTER_CASE(id, name, alias, reach) case FILTER_##id: return filter_##id(dx, dy, hx, hy);
+#define FILTER_CASE(id, name, alias, reach, nonneg) case FILTER_##id: return filter_##id(dx, dy, hx, hy);
     FILTER_LIST(FILTER_CASE)
 #undef FILTER_CASE
     case FILTER_COUNT:

@@ -243,7 +243,8 @@ static void edge_walk(EdgeWalk *w, float l, float r, const float Pl[3], const fl
 GridEdges *grid_edges(SlArena *a, const PrimPiece *pc, const Camera *cam, float shading_rate,
                       int *nu, int *nv)
 {
-    GridEdges *ge = sl_arena_alloc(a, sizeof *ge);
+    /* a line's leaves are read only below its count n */
+    GridEdges *ge = sl_arena_alloc_raw(a, sizeof *ge, 16);
     float rate = shading_rate > SHADING_RATE_MIN ? shading_rate : SHADING_RATE_MIN;
     float lines[4][4] = { { 0, pc->v0, pc->u0, pc->u1 }, { 0, pc->v1, pc->u0, pc->u1 },
                           { 1, pc->u0, pc->v0, pc->v1 }, { 1, pc->u1, pc->v0, pc->v1 } };

@@ -25,10 +25,38 @@
  * samples. */
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include "hider.h"
 #include "nurbs.h"
 
 #define OPAQUE_MIN 0.999999f
+
+/* Four samples at a time: the tests that reject most candidates (a
+ * triangle's bound and edges, a filter's reach) are done on four lanes
+ * with the same float operations as the one-sample code, and the lanes
+ * that pass go on one by one, in order, through it. */
+typedef float V4f __attribute__((vector_size(16)));
+typedef int32_t V4i __attribute__((vector_size(16)));
+
+static inline V4f load4(const float *p)
+{
+    V4f v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+/* Bit l set where lane l of m is set, for the lanes below `lanes`. */
+static inline unsigned lane_bits(V4i m, int lanes)
+{
+#if defined(__SSE2__)
+    unsigned b = (unsigned)_mm_movemask_ps((__m128)m);
+#else
+    unsigned b = (unsigned)((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+#endif
+    return lanes >= 4 ? b : b & ((1u << lanes) - 1u);
+}
 
 void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)
 {
@@ -51,13 +79,21 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
     hb->near_clip = near_clip;
     hb->far_clip = far_clip;
     size_t n = (size_t)w * (size_t)h * (size_t)hb->spp;
-    hb->samples = sl_arena_alloc(a, n * sizeof *hb->samples);
+    hb->samples = sl_arena_alloc_raw(a, n * sizeof *hb->samples, 16);
+    hb->sx = sl_arena_alloc_raw(a, (2 * n + 2 * HIDER_PAD) * sizeof(float), 16);
+    hb->sy = hb->sx + n + HIDER_PAD;
+    for (int k = 0; k < HIDER_PAD; k++)
+        hb->sx[n + k] = hb->sy[n + k] = 0.0f;
     for (int py = 0; py < h; py++)
         for (int px = 0; px < w; px++)
             for (int k = 0; k < hb->spp; k++) {
-                HiderSample *s = &hb->samples[((size_t)py * w + px) * hb->spp + k];
+                size_t i = ((size_t)py * w + px) * hb->spp + k;
+                HiderSample *s = &hb->samples[i];
                 hider_sample_pos(x0 + px, y0 + py, k, hb->xs, hb->ys, &s->x, &s->y);
+                hb->sx[i] = s->x;
+                hb->sy[i] = s->y;
                 s->z = INFINITY;
+                s->c[0] = s->c[1] = s->c[2] = 0.0f;
                 s->head = -1;
                 s->count = 0;
                 s->matte = 0;
@@ -68,7 +104,7 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
     hb->aov = NULL;
     if (hb->naov > 0) {
         size_t m = n * (size_t)hb->naov * 3;
-        hb->aov = sl_arena_alloc(a, m * sizeof *hb->aov);
+        hb->aov = sl_arena_alloc_raw(a, m * sizeof *hb->aov, 16);
         memset(hb->aov, 0, m * sizeof *hb->aov);
     }
 }
@@ -213,6 +249,18 @@ static inline int inside(float w, const Edge *e)
     return w > 0.0f || (w == 0.0f && e->owns);
 }
 
+/* edge_at and inside on four lanes */
+static inline V4i inside4(const Edge *e, V4f x, V4f y)
+{
+    V4f w = e->dx * (y - e->oy) - e->dy * (x - e->ox);
+    if (e->neg)
+        w = -w;
+    V4i in = w > 0.0f;
+    if (e->owns)
+        in |= w == 0.0f;
+    return in;
+}
+
 /* Plain comparisons: fminf/fmaxf are library calls here. */
 static float min3(float a, float b, float c)
 {
@@ -236,12 +284,73 @@ static float floor_exact(float x)
     return t > x ? t - 1.0f : t;
 }
 
-/* With trim set, each sample is kept only where the grid's trim keeps its
- * (u, v), interpolated as depth is. */
+/* One triangle, set up for its samples. */
+typedef struct {
+    Edge ebc, eca, eab;
+    float xmin, xmax, ymin, ymax;
+    int idx[3];
+    float zv[3], cv[3][3], ov[3][3];
+    int trim, matte;
+} Tri;
+
+/* Sample `si` against the triangle: with trim set, it is kept only where
+ * the grid's trim keeps its (u, v), interpolated as depth is. */
+static inline void hide_sample(HiderBuf *hb, const Grid *g, const Tri *t, int si)
+{
+    int S = g->stride;
+    const HiderSample *s = &hb->samples[si];
+    float x = s->x, y = s->y;
+    if (x < t->xmin || x > t->xmax || y < t->ymin || y > t->ymax)
+        return;
+    float w0 = edge_at(&t->ebc, x, y), w1 = edge_at(&t->eca, x, y), w2 = edge_at(&t->eab, x, y);
+    if (!inside(w0, &t->ebc) || !inside(w1, &t->eca) || !inside(w2, &t->eab))
+        return;
+    float sum = w0 + w1 + w2;
+    if (!(sum > 0.0f))
+        return;
+    /* a + l1 (b - a) + l2 (c - a): exact where the corners agree */
+    float l1 = w1 / sum, l2 = w2 / sum;
+    const int *idx = t->idx;
+    if (t->trim) {
+        const float *U = g->uv, *V = g->uv + S;
+        float u = U[idx[0]] + l1 * (U[idx[1]] - U[idx[0]]) + l2 * (U[idx[2]] - U[idx[0]]);
+        float v = V[idx[0]] + l1 * (V[idx[1]] - V[idx[0]]) + l2 * (V[idx[2]] - V[idx[0]]);
+        if (!nurbs_trim_keep(g->trimmed, u, v))
+            return;
+    }
+    const float *zv = t->zv;
+    float z = zv[0] + l1 * (zv[1] - zv[0]) + l2 * (zv[2] - zv[0]);
+    if (!(z >= hb->near_clip && z <= hb->far_clip))
+        return;
+    if (z > s->z) {
+        /* behind the nearest opaque fragment: counted as
+         * hider_add_matte counts it, colour not needed (at an
+         * equal depth the output variables below still follow) */
+        hb->samples_hit++;
+        return;
+    }
+    float col[3], op[3];
+    for (int q = 0; q < 3; q++) {
+        col[q] = t->cv[0][q] + l1 * (t->cv[1][q] - t->cv[0][q]) + l2 * (t->cv[2][q] - t->cv[0][q]);
+        op[q] = t->ov[0][q] + l1 * (t->ov[1][q] - t->ov[0][q]) + l2 * (t->ov[2][q] - t->ov[0][q]);
+    }
+    hider_add_matte(hb, si, z, col, op, t->matte);
+    if (hb->aov && g->aov && hb->samples[si].z == z) {
+        /* this fragment is now the sample's nearest opaque one */
+        float *d = hb->aov + (size_t)si * (size_t)hb->naov * 3;
+        for (int q = 0; q < 3 * hb->naov; q++) {
+            const float *av = g->aov + (size_t)q * S;
+            d[q] = av[idx[0]] + l1 * (av[idx[1]] - av[idx[0]]) + l2 * (av[idx[2]] - av[idx[0]]);
+        }
+    }
+}
+
 static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, int sides,
                           int trim)
 {
-    int matte = (sides & HIDER_MATTE) != 0;
+    Tri t;
+    t.matte = (sides & HIDER_MATTE) != 0;
+    t.trim = trim;
     sides &= ~HIDER_MATTE;
     int S = g->stride;
     const float *R = g->raster;
@@ -251,11 +360,12 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
         return;
     if (sides == 1 && !(g->facing * area > 0.0f))
         return;
-    int idx[3] = { ia, ib, ic };
+    int *idx = t.idx;
+    idx[0] = ia, idx[1] = ib, idx[2] = ic;
     if (area < 0.0f) {
-        float t[2] = { b[0], b[1] };
+        float tmp[2] = { b[0], b[1] };
         b[0] = c[0], b[1] = c[1];
-        c[0] = t[0], c[1] = t[1];
+        c[0] = tmp[0], c[1] = tmp[1];
         idx[1] = ic, idx[2] = ib;
     }
     float xmin = min3(a[0], b[0], c[0]), xmax = max3(a[0], b[0], c[0]);
@@ -267,66 +377,27 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
     int px0 = fx0 < 0.0f ? 0 : (int)fx0, py0 = fy0 < 0.0f ? 0 : (int)fy0;
     int px1 = fx1 >= (float)hb->w ? hb->w - 1 : (int)fx1;
     int py1 = fy1 >= (float)hb->h ? hb->h - 1 : (int)fy1;
+    t.xmin = xmin, t.xmax = xmax, t.ymin = ymin, t.ymax = ymax;
 
     const float *Z = R + 2 * S;
-    float zv[3], cv[3][3], ov[3][3];
     for (int v = 0; v < 3; v++) {
-        zv[v] = Z[idx[v]];
+        t.zv[v] = Z[idx[v]];
         for (int k = 0; k < 3; k++) {
-            cv[v][k] = g->slab[GL_Ci][k * S + idx[v]];
-            ov[v][k] = g->slab[GL_Oi][k * S + idx[v]];
+            t.cv[v][k] = g->slab[GL_Ci][k * S + idx[v]];
+            t.ov[v][k] = g->slab[GL_Oi][k * S + idx[v]];
         }
     }
-    Edge ebc = edge_setup(b, c), eca = edge_setup(c, a), eab = edge_setup(a, b);
+    t.ebc = edge_setup(b, c), t.eca = edge_setup(c, a), t.eab = edge_setup(a, b);
+    int cnt = (px1 - px0 + 1) * hb->spp;
     for (int py = py0; py <= py1; py++) {
-        for (int px = px0; px <= px1; px++) {
-            int base = (py * hb->w + px) * hb->spp;
-            for (int k = 0; k < hb->spp; k++) {
-                const HiderSample *s = &hb->samples[base + k];
-                float x = s->x, y = s->y;
-                if (x < xmin || x > xmax || y < ymin || y > ymax)
-                    continue;
-                float w0 = edge_at(&ebc, x, y), w1 = edge_at(&eca, x, y), w2 = edge_at(&eab, x, y);
-                if (!inside(w0, &ebc) || !inside(w1, &eca) || !inside(w2, &eab))
-                    continue;
-                float sum = w0 + w1 + w2;
-                if (!(sum > 0.0f))
-                    continue;
-                /* a + l1 (b - a) + l2 (c - a): exact where the corners agree */
-                float l1 = w1 / sum, l2 = w2 / sum;
-                if (trim) {
-                    const float *U = g->uv, *V = g->uv + S;
-                    float u = U[idx[0]] + l1 * (U[idx[1]] - U[idx[0]]) + l2 * (U[idx[2]] - U[idx[0]]);
-                    float v = V[idx[0]] + l1 * (V[idx[1]] - V[idx[0]]) + l2 * (V[idx[2]] - V[idx[0]]);
-                    if (!nurbs_trim_keep(g->trimmed, u, v))
-                        continue;
-                }
-                float z = zv[0] + l1 * (zv[1] - zv[0]) + l2 * (zv[2] - zv[0]);
-                if (!(z >= hb->near_clip && z <= hb->far_clip))
-                    continue;
-                if (z > s->z) {
-                    /* behind the nearest opaque fragment: counted as
-                     * hider_add_matte counts it, colour not needed (at an
-                     * equal depth the output variables below still follow) */
-                    hb->samples_hit++;
-                    continue;
-                }
-                float col[3], op[3];
-                for (int q = 0; q < 3; q++) {
-                    col[q] = cv[0][q] + l1 * (cv[1][q] - cv[0][q]) + l2 * (cv[2][q] - cv[0][q]);
-                    op[q] = ov[0][q] + l1 * (ov[1][q] - ov[0][q]) + l2 * (ov[2][q] - ov[0][q]);
-                }
-                hider_add_matte(hb, base + k, z, col, op, matte);
-                if (hb->aov && g->aov && hb->samples[base + k].z == z) {
-                    /* this fragment is now the sample's nearest opaque one */
-                    float *d = hb->aov + (size_t)(base + k) * (size_t)hb->naov * 3;
-                    for (int q = 0; q < 3 * hb->naov; q++) {
-                        const float *av = g->aov + (size_t)q * S;
-                        d[q] = av[idx[0]] + l1 * (av[idx[1]] - av[idx[0]]) +
-                               l2 * (av[idx[2]] - av[idx[0]]);
-                    }
-                }
-            }
+        /* the row's samples under the bound lie in one run */
+        int base = (py * hb->w + px0) * hb->spp;
+        for (int i = 0; i < cnt; i += 4) {
+            V4f x = load4(hb->sx + base + i), y = load4(hb->sy + base + i);
+            V4i m = ~((x < xmin) | (x > xmax) | (y < ymin) | (y > ymax));
+            m &= inside4(&t.ebc, x, y) & inside4(&t.eca, x, y) & inside4(&t.eab, x, y);
+            for (unsigned bits = lane_bits(m, cnt - i); bits; bits &= bits - 1)
+                hide_sample(hb, g, &t, base + i + __builtin_ctz(bits));
         }
     }
 }
@@ -375,11 +446,27 @@ void hider_grid(HiderBuf *hb, const Grid *g, int sides)
 uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float width[2],
                       int px0, int py0, int px1, int py1, Film *film)
 {
-    size_t n = (size_t)hb->w * (size_t)hb->h * (size_t)hb->spp;
-    float *rgba = sl_arena_alloc(a, n * 4 * sizeof(float));
-    for (size_t i = 0; i < n; i++)
-        hider_resolve(hb, (int)i, rgba + 4 * i);
+    size_t np = (size_t)hb->w * (size_t)hb->h, spp = (size_t)hb->spp;
+    float *rgba = sl_arena_alloc_raw(a, np * spp * 4 * sizeof(float), 16);
+    /* seen[p]: a sample of buffer pixel p holds a fragment (an empty one
+     * resolves to 0 in every channel, and its AOVs are 0) */
+    unsigned char *seen = sl_arena_alloc_raw(a, np, 16);
+    for (size_t p = 0; p < np; p++) {
+        int any = 0;
+        for (size_t k = p * spp; k < (p + 1) * spp; k++) {
+            const HiderSample *s = &hb->samples[k];
+            if (s->z < INFINITY || s->head >= 0) {
+                hider_resolve(hb, (int)k, rgba + 4 * k);
+                any = 1;
+            } else {
+                memset(rgba + 4 * k, 0, 4 * sizeof(float));
+            }
+        }
+        seen[p] = (unsigned char)any;
+    }
     int m = filter_margin(width);
+    int gauss = f == FILTER_GAUSSIAN, skip_empty = filter_nonneg(f);
+    float hx = 0.5f * width[0], hy = 0.5f * width[1];
     uint64_t bad = 0;
     for (int py = py0; py < py1; py++)
         for (int px = px0; px < px1; px++) {
@@ -389,24 +476,38 @@ uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float 
             int na = hb->aov && film->naov ? 3 * (hb->naov < 16 ? hb->naov : 16) : 0;
             for (int q = 0; q < na; q++)
                 asum[q] = 0.0f;
-            for (int qy = py - m; qy <= py + m; qy++) {
-                int ry = qy - hb->y0;
-                if (ry < 0 || ry >= hb->h)
-                    continue;
-                for (int qx = px - m; qx <= px + m; qx++) {
-                    int rx = qx - hb->x0;
-                    if (rx < 0 || rx >= hb->w)
-                        continue;
-                    int base = (ry * hb->w + rx) * hb->spp;
-                    for (int k = 0; k < hb->spp; k++) {
-                        const HiderSample *s = &hb->samples[base + k];
-                        float w = filter_weight(f, width[0], width[1], s->x - cx, s->y - cy);
+            int rx0 = px - m - hb->x0, rx1 = px + m - hb->x0;
+            rx0 = rx0 < 0 ? 0 : rx0;
+            rx1 = rx1 >= hb->w ? hb->w - 1 : rx1;
+            int ry0 = py - m - hb->y0, ry1 = py + m - hb->y0;
+            ry0 = ry0 < 0 ? 0 : ry0;
+            ry1 = ry1 >= hb->h ? hb->h - 1 : ry1;
+            int empty = skip_empty;
+            for (int ry = ry0; ry <= ry1 && empty; ry++)
+                for (int rx = rx0; rx <= rx1; rx++)
+                    if (seen[(size_t)ry * hb->w + rx]) {
+                        empty = 0;
+                        break;
+                    }
+            /* with no weight negative, a pixel that sees only empty
+             * samples sums to 0 whatever its weights */
+            for (int ry = ry0; ry <= ry1 && !empty; ry++) {
+                /* the samples of the row's pixels in reach lie in one run */
+                int base = (ry * hb->w + rx0) * hb->spp, cnt = (rx1 - rx0 + 1) * hb->spp;
+                for (int i = 0; i < cnt; i += 4) {
+                    V4f dx = load4(hb->sx + base + i) - cx, dy = load4(hb->sy + base + i) - cy;
+                    /* filter_weight is 0 outside the half widths */
+                    V4i in = (dx < hx) & (dx > -hx) & (dy < hy) & (dy > -hy);
+                    for (unsigned bits = lane_bits(in, cnt - i); bits; bits &= bits - 1) {
+                        int l = __builtin_ctz(bits), si = base + i + l;
+                        float w = gauss ? filter_gaussian_in(dx[l], dy[l], hx, hy)
+                                        : filter_weight(f, width[0], width[1], dx[l], dy[l]);
                         if (w == 0.0f)
                             continue;
-                        const float *c = rgba + 4 * (size_t)(base + k);
+                        const float *c = rgba + 4 * (size_t)si;
                         for (int q = 0; q < 4; q++)
                             sum[q] += w * c[q];
-                        const float *av = na ? hb->aov + (size_t)(base + k) * (size_t)hb->naov * 3 : NULL;
+                        const float *av = na ? hb->aov + (size_t)si * (size_t)hb->naov * 3 : NULL;
                         for (int q = 0; q < na; q++)
                             asum[q] += w * av[q];
                         wsum += w;

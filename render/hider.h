@@ -24,6 +24,7 @@
 /* Longest transparent list per sample; beyond it the two farthest
  * fragments are composited into one. */
 #define HIDER_MAX_FRAGS 16
+#define HIDER_PAD 4
 
 typedef struct {
     float z;
@@ -49,6 +50,9 @@ typedef struct {
     int xs, ys, spp;
     float near_clip, far_clip;
     HiderSample *samples;    /* (py * w + px) * spp + k, from the bucket arena */
+    float *sx, *sy;          /* the samples' x and y again, in one run each (the
+                                hider tests them four at a time), readable
+                                HIDER_PAD floats past the end */
     SL_BUF(HiderFrag) frags; /* kept across buckets, emptied by hider_begin */
     int free_frag;           /* fragments dropped or merged, for reuse; -1: none */
     uint64_t samples_hit;

@@ -34,6 +34,22 @@ TEST(arena_memory_is_zeroed_and_reset_reuses)
     sl_arena_free(&a);
 }
 
+TEST(arena_raw_memory_is_aligned_and_follows_the_last_allocation)
+{
+    SlArena a = {0};
+    unsigned char *p = sl_arena_alloc(&a, 3);
+    unsigned char *q = sl_arena_alloc_raw(&a, 100, 64);
+    CHECK(((uintptr_t)q & 63) == 0);
+    CHECK(q >= p + 3 && q < p + 3 + 64);
+    memset(q, 0xcd, 100);
+    unsigned char *r = sl_arena_alloc(&a, 16);
+    CHECK(r >= q + 100 && r[0] == 0 && r[15] == 0);
+    unsigned char *big = sl_arena_alloc_raw(&a, 1 << 20, 16);
+    big[(1 << 20) - 1] = 1;
+    CHECK(((uintptr_t)big & 15) == 0);
+    sl_arena_free(&a);
+}
+
 TEST(allocations_are_counted)
 {
     long before = sl_alloc_count();
@@ -57,6 +73,7 @@ int main(void)
 {
     RUN(arena_alignment_is_by_address);
     RUN(arena_memory_is_zeroed_and_reset_reuses);
+    RUN(arena_raw_memory_is_aligned_and_follows_the_last_allocation);
     RUN(allocations_are_counted);
     RUN(growable_array);
     CHECK_EXIT();

@@ -297,6 +297,26 @@ TEST(filter_weights)
     CHECK(filter_margin(box1) == 1 && filter_margin(w2) == 1 && filter_margin(w4) == 2);
 }
 
+TEST(filter_nonneg_column_holds)
+{
+    /* hider_filter skips the pixels that see only empty samples for the
+     * filters the list calls nonneg: none of their weights may be below 0 */
+    int negative_seen = 0;
+    for (int f = 0; f < FILTER_COUNT; f++) {
+        float lo = 0.0f;
+        for (int j = -40; j <= 40; j++)
+            for (int i = -40; i <= 40; i++) {
+                float w = filter_weight((FilterType)f, 4, 3, 0.05f * (float)i, 0.04f * (float)j);
+                lo = w < lo ? w : lo;
+            }
+        if (filter_nonneg((FilterType)f))
+            CHECK(lo == 0.0f);
+        negative_seen |= lo < 0.0f;
+    }
+    CHECK(negative_seen);
+    CHECK(filter_nonneg(FILTER_GAUSSIAN) && !filter_nonneg(FILTER_CATMULLROM));
+}
+
 TEST(gaussian_filter_normalises)
 {
     /* a uniformly covered buffer filters to exactly its colour, through
@@ -334,6 +354,7 @@ int main(void)
     RUN(near_and_far_clipping);
     RUN(samples_deterministic_and_stratified);
     RUN(filter_weights);
+    RUN(filter_nonneg_column_holds);
     RUN(gaussian_filter_normalises);
     CHECK_EXIT();
 }
