@@ -104,7 +104,11 @@ void grid_project(Grid *g, SlArena *a, const Camera *cam);
  * point as each one's type has, from the arena. */
 void grid_alloc_globals(Grid *g, SlArena *a, uint32_t mask);
 
+/* A hash of three words; grid_hash_c(grid_hash_ab(a, b), c) is the same
+ * value, for hashing many c under one (a, b). */
 uint32_t grid_hash(uint32_t a, uint32_t b, uint32_t c);
+uint32_t grid_hash_ab(uint32_t a, uint32_t b);
+uint32_t grid_hash_c(uint32_t ab, uint32_t c);
 /* k zeroed slabs of `stride` floats, VM_ALIGN-aligned, from the arena. */
 float *grid_slab(SlArena *a, int stride, int k);
 

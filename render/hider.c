@@ -58,15 +58,21 @@ static inline unsigned lane_bits(V4i m, int lanes)
     return lanes >= 4 ? b : b & ((1u << lanes) - 1u);
 }
 
-void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)
+/* hider_sample_pos with the pixel's part of the hash, grid_hash_ab(px, py) */
+static void sample_pos(uint32_t ab, int px, int py, int k, int xs, int ys, float *x, float *y)
 {
     int i = k % xs, j = k / xs;
-    uint32_t h1 = grid_hash((uint32_t)px, (uint32_t)py, 2u * (uint32_t)k);
-    uint32_t h2 = grid_hash((uint32_t)px, (uint32_t)py, 2u * (uint32_t)k + 1u);
+    uint32_t h1 = grid_hash_c(ab, 2u * (uint32_t)k);
+    uint32_t h2 = grid_hash_c(ab, 2u * (uint32_t)k + 1u);
     float r1 = ((float)(h1 >> 8) + 0.5f) * (1.0f / 16777216.0f);
     float r2 = ((float)(h2 >> 8) + 0.5f) * (1.0f / 16777216.0f);
     *x = (float)px + ((float)i + r1) / (float)xs;
     *y = (float)py + ((float)j + r2) / (float)ys;
+}
+
+void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)
+{
+    sample_pos(grid_hash_ab((uint32_t)px, (uint32_t)py), px, py, k, xs, ys, x, y);
 }
 
 void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs, int ys,
@@ -85,11 +91,12 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
     for (int k = 0; k < HIDER_PAD; k++)
         hb->sx[n + k] = hb->sy[n + k] = 0.0f;
     for (int py = 0; py < h; py++)
-        for (int px = 0; px < w; px++)
+        for (int px = 0; px < w; px++) {
+            uint32_t ab = grid_hash_ab((uint32_t)(x0 + px), (uint32_t)(y0 + py));
             for (int k = 0; k < hb->spp; k++) {
                 size_t i = ((size_t)py * w + px) * hb->spp + k;
                 HiderSample *s = &hb->samples[i];
-                hider_sample_pos(x0 + px, y0 + py, k, hb->xs, hb->ys, &s->x, &s->y);
+                sample_pos(ab, x0 + px, y0 + py, k, hb->xs, hb->ys, &s->x, &s->y);
                 hb->sx[i] = s->x;
                 hb->sy[i] = s->y;
                 s->z = INFINITY;
@@ -99,6 +106,7 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
                 s->matte = 0;
                 s->order = 0;
             }
+        }
     hb->frags.len = 0;
     hb->free_frag = -1;
     hb->aov = NULL;

@@ -26,13 +26,15 @@ void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
     prim_bernstein(v, bv, dv);
     double P[3] = {0, 0, 0}, Pu[3] = {0, 0, 0}, Pv[3] = {0, 0, 0};
     for (int j = 0; j < 4; j++)
-        for (int i = 0; i < 4; i++)
-            for (int k = 0; k < 3; k++) {
-                double c = C[j * 4 + i][k];
-                P[k] += bu[i] * bv[j] * c;
-                Pu[k] += du[i] * bv[j] * c;
-                Pv[k] += bu[i] * dv[j] * c;
-            }
+        for (int i = 0; i < 4; i++) {
+            /* each term is (B_i B_j) c, summed in this order */
+            double w = bu[i] * bv[j], wu = du[i] * bv[j], wv = bu[i] * dv[j];
+            const float *cp = C[j * 4 + i];
+            double c0 = cp[0], c1 = cp[1], c2 = cp[2];
+            P[0] += w * c0, P[1] += w * c1, P[2] += w * c2;
+            Pu[0] += wu * c0, Pu[1] += wu * c1, Pu[2] += wu * c2;
+            Pv[0] += wv * c0, Pv[1] += wv * c1, Pv[2] += wv * c2;
+        }
     double n[3] = {Pu[1] * Pv[2] - Pu[2] * Pv[1], Pu[2] * Pv[0] - Pu[0] * Pv[2],
                    Pu[0] * Pv[1] - Pu[1] * Pv[0]};
     double l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);

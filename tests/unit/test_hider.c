@@ -282,6 +282,20 @@ TEST(samples_deterministic_and_stratified)
     sl_arena_free(&a);
 }
 
+TEST(hash_split_is_the_same_hash)
+{
+    /* the hider hashes a pixel's (x, y) once for all its samples */
+    int same = 1, spread = 0;
+    for (uint32_t a = 0; a < 40; a++)
+        for (uint32_t c = 0; c < 20; c++) {
+            uint32_t b = a * 7u + 3u, h = grid_hash(a, b, c);
+            same &= h == grid_hash_c(grid_hash_ab(a, b), c);
+            spread += h != grid_hash(a, b, c + 1u);
+        }
+    CHECK(same);
+    CHECK(spread == 40 * 20);
+}
+
 TEST(filter_weights)
 {
     CHECK(filter_weight(FILTER_BOX, 1, 1, 0.49f, -0.49f) == 1.0f);
@@ -353,6 +367,7 @@ int main(void)
     RUN(sides_one_culls_back_faces);
     RUN(near_and_far_clipping);
     RUN(samples_deterministic_and_stratified);
+    RUN(hash_split_is_the_same_hash);
     RUN(filter_weights);
     RUN(filter_nonneg_column_holds);
     RUN(gaussian_filter_normalises);
