@@ -64,6 +64,11 @@ static inline float fmax_(float a, float b) { return a > b ? a : b; }
         const float *restrict i14_, const float *restrict i15_,               \
         const int32_t *restrict m_, int n, float k0, uint32_t u0
 
+/* The parameters of LANE_PARAMS passed on to another lane function. */
+#define LANE_ARGS                                                             \
+    o0_, o1_, o2_, o3_, o4_, o5_, o6_, o7_, i0_, i1_, i2_, i3_, i4_, i5_, i6_, i7_, i8_, i9_, \
+        i10_, i11_, i12_, i13_, i14_, i15_, m_, n, k0, u0
+
 #define LANE_SLABS(AL)                                                        \
     float *o0 = AL(o0_), *o1 = AL(o1_), *o2 = AL(o2_), *o3 = AL(o3_);         \
     float *o4 = AL(o4_), *o5 = AL(o5_), *o6 = AL(o6_), *o7 = AL(o7_);         \

@@ -148,8 +148,8 @@ static inline float gnoise3(float x, float y, float z, const int32_t *p, uint32_
 }
 
 /* The same without periods, with the 8 corners written out and no
- * branch, so that gcc vectorises the lane loop at -O2 (which does not
- * unroll the corner loop before vectorising). Same values, bit for bit. */
+ * branch; gnoise3_free8 below is its eight-lane form. Same values, bit for
+ * bit. */
 #define CORNER3(dx, dy, dz)                                                   \
     grad3_dot(hash4(seed, ix + dx, iy + dy, iz + dz, 0), fx - (float)dx, fy - (float)dy, \
               fz - (float)dz)
@@ -165,6 +165,119 @@ static inline float gnoise3_free(float x, float y, float z, uint32_t seed)
                     lerp_(CORNER3(0, 1, 1), CORNER3(1, 1, 1), u), w);
     return NOISE_SCALE3 * lerp_(a, b, fade(fz));
 }
+
+static inline float to_unit(float n) { return clamp01(0.5f + 0.5f * n); }
+
+/* gnoise3_free on eight lanes, written with vectors (gcc does not
+ * vectorise the lane loop of the kernel: the clamps and selects stay
+ * branches), for CPUs with AVX2 (eight lanes, a 32-bit multiply in one
+ * instruction; checked when the kernel runs, the lane loop serves the
+ * others). Each lane does the scalar code's operations in its order, with
+ * no FMA: the same bits. */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define NOISE_AVX2 1
+#if defined(__GNUC__) && !defined(__clang__)
+/* every function passing F8 is inlined (the warning comes at the file's end) */
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+typedef float F8 __attribute__((vector_size(32)));
+typedef int32_t I8 __attribute__((vector_size(32)));
+typedef uint32_t U8 __attribute__((vector_size(32)));
+
+#define INL __attribute__((always_inline)) static inline
+INL F8 sel8(I8 m, F8 a, F8 b) { return (F8)(((I8)a & m) | ((I8)b & ~m)); }
+INL U8 selu8(I8 m, U8 a, U8 b) { return (a & (U8)m) | (b & ~(U8)m); }
+
+INL I8 cell8(F8 x, F8 *frac)
+{
+    const F8 zero = {0};
+    x = sel8(x > -NOISE_LIMIT, x, zero - NOISE_LIMIT);   /* NaN reads as -2^30 */
+    x = sel8(x < NOISE_LIMIT, x, zero + NOISE_LIMIT);
+    I8 i = __builtin_convertvector(x, I8);
+    i += __builtin_convertvector(i, F8) > x;
+    *frac = x - __builtin_convertvector(i, F8);
+    return i;
+}
+
+INL U8 mix8(U8 h)
+{
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return h;
+}
+
+INL F8 grad3_dot8(U8 h, F8 x, F8 y, F8 z)
+{
+    U8 g = h >> 28;
+    g = selu8(g == 12u, g - g, g);
+    g = selu8(g == 13u, g - g + 1u, g);
+    g = selu8(g == 14u, g - g + 9u, g);
+    g = selu8(g == 15u, g - g + 11u, g);
+    U8 group = g >> 2;
+    F8 first = sel8(group == 2u, y, x), second = sel8(group == 0u, y, z);
+    F8 a = sel8((g & 1u) != 0u, -first, first), b = sel8((g & 2u) != 0u, -second, second);
+    return a + b;
+}
+
+INL F8 fade8(F8 t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
+INL F8 lerp8(F8 a, F8 b, F8 t) { return a + (b - a) * t; }
+
+#define CORNER8(dx, dy, dz)                                                   \
+    grad3_dot8(mix8(seed + (U8)(ix + dx) * 0x8da6b343u + (U8)(iy + dy) * 0xd8163841u +   \
+                    (U8)(iz + dz) * 0xcb1ab31fu + 0u * 0x165667b1u),          \
+               fx - (float)dx, fy - (float)dy, fz - (float)dz)
+
+INL F8 gnoise3_free8(F8 x, F8 y, F8 z, uint32_t seed)
+{
+    F8 fx, fy, fz;
+    I8 ix = cell8(x, &fx), iy = cell8(y, &fy), iz = cell8(z, &fz);
+    F8 u = fade8(fx), w = fade8(fy);
+    F8 a = lerp8(lerp8(CORNER8(0, 0, 0), CORNER8(1, 0, 0), u),
+                 lerp8(CORNER8(0, 1, 0), CORNER8(1, 1, 0), u), w);
+    F8 b = lerp8(lerp8(CORNER8(0, 0, 1), CORNER8(1, 0, 1), u),
+                 lerp8(CORNER8(0, 1, 1), CORNER8(1, 1, 1), u), w);
+    F8 n = NOISE_SCALE3 * lerp8(a, b, fade8(fz));
+    const F8 zero = {0};
+    n = 0.5f + 0.5f * n;          /* to_unit */
+    n = sel8(n > 0.0f, n, zero);
+    return sel8(n < 1.0f, n, zero + 1.0f);
+}
+
+/* 3-d noise over n lanes (masked by m when m is not NULL), eight at a
+ * time: the last eight read the slabs' padding (a varying slab holds a
+ * multiple of VM_LANES floats) and store only the lanes below n. */
+INL int32_t
+noise3_wide(float *o, const float *x, const float *y, const float *z, const int32_t *m, int n,
+            uint32_t seed)
+{
+    for (int i = 0; i < n; i += 8) {
+        F8 vx, vy, vz, old = {0};
+        memcpy(&vx, x + i, sizeof vx);
+        memcpy(&vy, y + i, sizeof vy);
+        memcpy(&vz, z + i, sizeof vz);
+        F8 v = gnoise3_free8(vx, vy, vz, seed);
+        int k = n - i < 8 ? n - i : 8;
+        if (m) {
+            I8 on = {0};
+            memcpy(&on, m + i, (size_t)k * sizeof(int32_t));
+            memcpy(&old, o + i, (size_t)k * sizeof(float));
+            v = sel8(on, v, old);
+        }
+        memcpy(o + i, &v, (size_t)k * sizeof(float));
+    }
+    return 0;
+}
+
+__attribute__((target("avx2"))) static int32_t noise3_avx2(float *o, const float *x,
+                                                          const float *y, const float *z,
+                                                          const int32_t *m, int n, uint32_t seed)
+{
+    return noise3_wide(o, x, y, z, m, n, seed);
+}
+#endif
 
 /* The 4-d gradient of hash h: component (h & 3) is zero, the other three
  * are +-1 by bits 2..4. */
@@ -206,7 +319,6 @@ static inline float gnoise4(const float *x, const int32_t *p, uint32_t seed)
     return NOISE_SCALE4 * v[0];
 }
 
-static inline float to_unit(float n) { return clamp01(0.5f + 0.5f * n); }
 
 /* ---- cellnoise -------------------------------------------------------- */
 
@@ -275,7 +387,26 @@ static void run_noise(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, uint32_t 
 
 NOISE_KERNEL(k_noise1, noise1, 1)
 NOISE_KERNEL(k_noise2, noise2, 1)
-NOISE_KERNEL(k_noise3, noise3, 1)
+
+static int32_t noise3w_lanes_on(LANE_PARAMS)
+{
+#ifdef NOISE_AVX2
+    if (__builtin_cpu_supports("avx2"))
+        return noise3_avx2(o0_, i0_, i1_, i2_, NULL, n, u0);
+#endif
+    return noise3_lanes_on(LANE_ARGS);
+}
+
+static int32_t noise3w_lanes(LANE_PARAMS)
+{
+#ifdef NOISE_AVX2
+    if (__builtin_cpu_supports("avx2"))
+        return noise3_avx2(o0_, i0_, i1_, i2_, m_, n, u0);
+#endif
+    return noise3_lanes(LANE_ARGS);
+}
+
+void k_noise3(VmCall *c) { run_noise(c, noise3w_lanes_on, noise3w_lanes, noise3_lanes_one, 1); }
 NOISE_KERNEL(k_noise4, noise4, 1)
 NOISE_KERNEL(k_pnoise1, pnoise1, 1)
 NOISE_KERNEL(k_pnoise2, pnoise2, 1)

@@ -207,6 +207,62 @@ TEST(extreme_coordinates_finite)
         }
 }
 
+/* "noise f(p)" and "noise c(p)" over 37 lanes (eight at a time, then one
+ * by one), all on and every other lane on, against the one-point path,
+ * bit for bit, on extreme, lattice and ordinary coordinates. */
+TEST(batched_noise3_same_bits)
+{
+    static const float special[] = {FLT_MAX, -FLT_MAX, INFINITY, -INFINITY, NAN, 1e20f, -1e9f,
+                                    0.0f, -0.0f, 1.0f, -1.0f, 2.5f, 1073741824.0f, -1073741824.0f};
+    const char *keys[2] = {"noise f(p)", "noise c(p)"};
+    enum { NL = 37 };
+    int st = vm_pad(NL), same = 1;
+    for (int kk = 0; kk < 2; kk++)
+        for (int mk = 0; mk < 2; mk++) {
+            int row = sl_builtin_find_key(keys[kk]);
+            int rc = kk ? 3 : 1;
+            float *x = vm_alloc_floats(3 * (size_t)st), *res = vm_alloc_floats(3 * (size_t)st);
+            int32_t mask[64];
+            for (int i = 0; i < st; i++)
+                for (int c = 0; c < 3; c++) {
+                    int j = (i * 3 + c) % 23;
+                    x[c * st + i] = j < 14 ? special[(j + c) % 14] : frand(-40.0f, 40.0f);
+                }
+            for (int i = 0; i < 3 * st; i++)
+                res[i] = 777.0f;
+            for (int i = 0; i < NL; i++)
+                mask[i] = mk ? -(int32_t)(i & 1) : -1;
+            static const SloShader slo;
+            VmServices svc = {0};
+            int warned = 0;
+            float scratch[VM_KERNEL_SCRATCH * 64];
+            unsigned char bytes[64];
+            VmText text = {0};
+            VmGrid grid = {.n = NL, .stride = st};
+            VmSlab arg = {x, st, 1, 3, NULL};
+            VmCall c = {.n = NL, .stride = st, .mask = mask, .all_on = !mk, .args = &arg,
+                        .nargs = 1, .row = row, .warned = &warned, .grid = &grid, .svc = &svc,
+                        .slo = &slo, .scratch = scratch, .bytes = bytes, .text = &text};
+            c.res = (VmSlab){res, st, 1, rc, NULL};
+            SlArena arena = {0};
+            c.arena = &arena;
+            vm_kernels[row](&c);
+            for (int i = 0; i < NL; i++) {
+                KArg a = KT(x[i], x[st + i], x[2 * st + i]);
+                float one[3];
+                kc_run(keys[kk], &a, 1, one);
+                for (int q = 0; q < rc; q++) {
+                    float want = mask[i] ? one[q] : 777.0f;
+                    same &= memcmp(&res[q * st + i], &want, sizeof want) == 0;
+                }
+            }
+            sl_arena_free(&arena);
+            vm_free(x);
+            vm_free(res);
+        }
+    CHECK(same);
+}
+
 int main(void)
 {
     RUN(pinned_values);
@@ -216,5 +272,6 @@ int main(void)
     RUN(cellnoise_constant_per_cell);
     RUN(triple_components_independent);
     RUN(extreme_coordinates_finite);
+    RUN(batched_noise3_same_bits);
     CHECK_EXIT();
 }
