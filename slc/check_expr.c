@@ -187,8 +187,72 @@ static Node *check_array_expr(Checker *k, Node *n, SlType want)
     return check_expr(k, n, want);
 }
 
+static Node *check_call(Checker *k, Node *n, SlType want);
+
+/* Is index n (before it is checked) a component of a triple, as PRMan and
+ * Aqsis read `c[1]`: a triple variable indexed once, or an element of an
+ * array of triples indexed again? */
+static int triple_component(Checker *k, const Node *n)
+{
+    const Node *base = n->a;
+    int element = base->kind == ND_INDEX;
+    if (element)
+        base = base->a;
+    if (base->kind != ND_IDENT)
+        return 0;
+    const Var *v = check_lookup(k, base->str);
+    return v && is_triple(v->type) && (element ? v->arraylen != 0 : v->arraylen == 0);
+}
+
+/* The triple and the component index of component n, linked as the first
+ * arguments of a comp or setcomp call; NULL (reported) when a constant
+ * index lies outside 0 to 2. */
+static Node *component_args(Checker *k, Node *n)
+{
+    double ix;
+    if (const_index(n->b, &ix) && (ix < 0 || ix > 2 || ix != (double)(int)ix)) {
+        check_err(k, &n->b->loc, "component %g is out of range for a triple (0 to 2)", ix);
+        return NULL;
+    }
+    Node *triple = sl_arena_alloc(&k->c->arena, sizeof *triple);
+    Node *index = sl_arena_alloc(&k->c->arena, sizeof *index);
+    *triple = *n->a;
+    *index = *n->b;
+    triple->next = index;
+    index->next = NULL;
+    return triple;
+}
+
+/* n, a component index or an assignment to one, becomes a call of
+ * builtin `name` (comp or setcomp) on args. */
+static Node *component_call(Checker *k, Node *n, const char *name, Node *args)
+{
+    if (sl_builtin_next(name, 0) < 0) {
+        check_err(k, &n->loc, "a triple's component '[i]' needs the builtin '%s', which this build lacks",
+            name);
+        n->type = T_ERR;
+        return n;
+    }
+    n->kind = ND_CALL;
+    n->str = name;
+    n->list = args;
+    n->op = AOP_NONE;
+    n->a = n->b = NULL;
+    n->row = -1;
+    n->height++;
+    return check_call(k, n, SLT_VOID);
+}
+
 static Node *check_index(Checker *k, Node *n)
 {
+    if (triple_component(k, n)) {
+        Node *args = component_args(k, n);
+        if (!args) {
+            n->type = T_ERR;
+            return n;
+        }
+        return component_call(k, n, "comp", args);
+    }
     if (n->a->kind != ND_IDENT) {
         check_err(k, &n->loc, "'[...]' after %s is a texture channel, which only texture, environment "
             "and shadow take", n->a->kind == ND_STR ? "a string" : "an element");
@@ -730,8 +794,40 @@ static Node *check_ctor(Checker *k, Node *n)
     return n;
 }
 
+/* c[i] op= x on a triple's component: setcomp(c, i, x), or for a compound
+ * operator setcomp(c, i, comp(c, i) op x). */
+static Node *check_component_assign(Checker *k, Node *n)
+{
+    static const AstOp base[] = {[AOP_ADDSET] = AOP_ADD, [AOP_SUBSET] = AOP_SUB,
+                                 [AOP_MULSET] = AOP_MUL, [AOP_DIVSET] = AOP_DIV};
+    Node *target = n->a, *args = component_args(k, target);
+    if (!args) {
+        n->type = T_ERR;
+        return n;
+    }
+    Node *value = n->b;
+    if (n->op != AOP_SET) {
+        Node *read = sl_arena_alloc(&k->c->arena, sizeof *read);
+        *read = *target;
+        Node *bin = sl_arena_alloc(&k->c->arena, sizeof *bin);
+        bin->kind = ND_BINARY;
+        bin->loc = n->loc;
+        bin->op = base[n->op];
+        bin->a = read;
+        bin->b = value;
+        bin->row = -1;
+        bin->height = (read->height > value->height ? read->height : value->height) + 1;
+        value = bin;
+    }
+    value->next = NULL;
+    args->next->next = value;
+    return component_call(k, n, "setcomp", args);
+}
+
 static Node *check_assign(Checker *k, Node *n)
 {
+    if (n->a->kind == ND_INDEX && triple_component(k, n->a))
+        return check_component_assign(k, n);
     k->set_target = n->op == AOP_SET && n->a->kind == ND_IDENT;
     n->a = check_array_expr(k, n->a, SLT_VOID);
     k->set_target = 0;

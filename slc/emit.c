@@ -527,6 +527,8 @@ static int component_read(Emit *e, Node *n)
 }
 
 static void index_write(Emit *e, Node *target, int r);
+static int const_element(const Node *ix, int len, int *k);
+static int ex_index(Emit *e, Node *n);
 
 static int ex_call(Emit *e, Node *n)
 {
@@ -544,10 +546,11 @@ static int ex_call(Emit *e, Node *n)
     int vary = (sl_builtins[n->row].flags & BF_VARYING) != 0, i = 0;
     for (Node *a = n->list; a; a = a->next, i++) {
         int out = i < sig.nargs && sig.is_output[i];
-        int elem = out && a->kind == ND_INDEX && a->var;
-        int reg = elem ? temp(e, a->type, a->var->varying)
-                       : out && a->var ? var_reg(e, a->var) : ex(e, a);
-        if (elem) {
+        int elem = out && a->kind == ND_INDEX && a->var, k;
+        /* an element output holds the element's value before the call (setcomp
+         * reads it); one of a variable index is written back after it */
+        int reg = elem ? ex_index(e, a) : out && a->var ? var_reg(e, a->var) : ex(e, a);
+        if (elem && !const_element(a->b, a->var->arraylen, &k)) {
             SL_PUSH(elems, a);
             SL_PUSH(elem_regs, reg);
         }

@@ -102,8 +102,12 @@ TEST(channel_errors)
     front(&k, "surface s() {\n  float f = texture(\"x\"[\"y\"], s, t); }");
     CHECK(errs_have(&k, "cannot convert 'string' to 'float' in a channel"));
     done(&k);
+    front(&k, "surface s() {\n  float f = texture(u[1], s, t); }");
+    CHECK(errs_have(&k, "t.sl:2:22: error: 'u' is not an array"));
+    done(&k);
+    /* a colour's [1] is its component, a float, and no map name */
     front(&k, "surface s() {\n  float f = texture(Cs[1], s, t); }");
-    CHECK(errs_have(&k, "t.sl:2:23: error: 'Cs' is not an array"));
+    CHECK(errs_have(&k, "t.sl:2:13: error: no version of 'texture' takes (float, float, float)"));
     done(&k);
 }
 
