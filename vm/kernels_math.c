@@ -53,7 +53,15 @@ static inline float clamp11(float x) { return x < -1.0f ? -1.0f : x > 1.0f ? 1.0
 static inline float safe_acos(float x) { return acosf(clamp11(x)); }
 static inline float safe_asin(float x) { return asinf(clamp11(x)); }
 static inline float safe_tan(float x) { return isfinite(x) ? tanf(x) : 0.0f; }
-static inline float safe_exp(float x) { return isnan(x) ? x : expf(fmin_(x, 88.72f)); }
+/* Below log(2^-150) expf's result is +0, which libm reaches through its
+ * slow underflow path (errno and flags): a density falling off as exp(-400 r)
+ * spends most of a ray march there. */
+static inline float safe_exp(float x)
+{
+    if (isnan(x))
+        return x;
+    return x < -0x1.9fe368p6f ? 0.0f : expf(fmin_(x, 88.72f));
+}
 
 static inline float safe_log(float x)
 {
