@@ -119,7 +119,7 @@ static void make_start(ShadeHost *h)
     if (!P || g->n <= 0)
         return;
     int n = g->n, S = g->stride;
-    VmBlock one = { 0, g->nu, g->nv, 0 };
+    VmBlock one = { 0, g->nu, g->nv, 0, 0 };
     const VmBlock *blocks = g->blocks && g->nblocks > 0 ? g->blocks : &one;
     int nblocks = g->blocks && g->nblocks > 0 ? g->nblocks : 1;
     float *nrm = sl_arena_alloc(h->start_arena, 3 * (size_t)S * sizeof(float));

@@ -142,7 +142,7 @@ static void random_fill(VmCall *c, float *d, uint32_t comp)
             int end = b->off + b->nu * b->nv;
             for (int i = b->off < 0 ? 0 : b->off; i < end && i < c->n; i++)
                 if (c->mask[i])
-                    d[i] = random_value(stream, (uint32_t)(i - b->off));
+                    d[i] = random_value(stream, (uint32_t)(i - b->off + b->first));
         }
         return;
     }

@@ -5,8 +5,16 @@
  * bytes. A slot is filled on first request by running the light shader on
  * a VmGrid of the surface grid's shape whose Ps (and I, Ps - E with E the
  * origin) is the requested positions, and again when a request asks at
- * other positions (or normals); vm_lights_reset marks every slot stale. Slabs grow with the
- * largest grid seen and are reused, so a thread allocates once. */
+ * other positions (or normals); vm_lights_reset marks every slot stale.
+ * A light whose result at a point depends on that point alone (it takes
+ * no derivatives, reads no map and traces no ray) keeps the position and
+ * normal each point last ran at, and runs again only for the points of a
+ * request that are active and were not run there: gathered into a grid
+ * without topology whose blocks keep each point's random() identity, and
+ * its results scattered back. A volume shader marching along its rays
+ * then runs its lights once per step for the rays still marching, not for
+ * the whole grid. Slabs grow with the largest grid seen and are reused,
+ * so a thread allocates once. */
 #include <math.h>
 #include <string.h>
 #include "../stdlib/builtins.h"
@@ -30,6 +38,8 @@ typedef struct {
     float *litf;                /* cap floats */
     unsigned char *lit;         /* cap bytes */
     float *keyP, *keyN;         /* 3 * cap floats each: the Ps and Ns it ran at */
+    unsigned char *valid;       /* cap bytes: the points whose results are those
+                                   of a run at keyP and keyN (state 1) */
 } Slot;
 
 struct VmLights {
@@ -44,6 +54,11 @@ struct VmLights {
     const char **category;      /* per light: its __category, "" for none */
     VmGrid grid;                /* the grid evaluate runs a light on (its other globals NULL) */
     unsigned char *skip;        /* per light: VM_LIGHT_NONDIFFUSE | VM_LIGHT_NONSPECULAR */
+    /* a run on some points: cap entries each, 3 * cap floats per triple */
+    int *idx;                   /* the gathered points' lanes, ascending */
+    VmBlock *blocks;
+    float *cPs, *cNs, *cE, *cI, *cL, *cCl, *cOl;
+    unsigned char *clit;
 };
 
 VmLights *vm_lights_new(const VmServices *svc, void *host)
@@ -69,8 +84,20 @@ static void free_slabs(VmLights *l)
         vm_free(l->slots[i].lit);
         vm_free(l->slots[i].keyP);
         vm_free(l->slots[i].keyN);
+        vm_free(l->slots[i].valid);
         memset(&l->slots[i], 0, sizeof l->slots[i]);
     }
+    float **gathered[] = {&l->cPs, &l->cNs, &l->cE, &l->cI, &l->cL, &l->cCl, &l->cOl};
+    for (size_t k = 0; k < sizeof gathered / sizeof *gathered; k++) {
+        vm_free(*gathered[k]);
+        *gathered[k] = NULL;
+    }
+    vm_free(l->clit);
+    sl_free(l->idx);
+    sl_free(l->blocks);
+    l->clit = NULL;
+    l->idx = NULL;
+    l->blocks = NULL;
     vm_free(l->Ps);
     vm_free(l->Ns);
     vm_free(l->P);
@@ -144,8 +171,11 @@ void vm_lights_set_current(VmLights *l, int i)
 }
 
 /* Copy the light's output parameters out of its exec's registers, which
- * the next light's run reuses. */
-static void save_outputs(VmLights *l, Slot *s, const VmLightDef *d)
+ * the next light's run reuses. After a run on m gathered points (idx not
+ * NULL), a varying output goes to those points' lanes of a slab of the
+ * surface grid's stride st, the other lanes keeping what earlier runs
+ * left. */
+static void save_outputs(VmLights *l, Slot *s, const VmLightDef *d, const int *idx, int m, int st)
 {
     const SloShader *slo = vm_shader_slo(vm_instance_shader(d->inst));
     int k = 0;
@@ -162,17 +192,29 @@ static void save_outputs(VmLights *l, Slot *s, const VmLightDef *d)
         o->name = slo->strings[p->name];
         o->view = v;
         int nf = sl_kind_floats(sl_type_kind(v.type));
-        size_t need = (size_t)nf * (size_t)(v.varying ? v.stride : 1);
+        int scatter = idx && v.varying;
+        size_t need = (size_t)nf * (size_t)(scatter ? st : v.varying ? v.stride : 1);
+        int kept = scatter && o->view.varying && o->view.stride == st && o->view.type == v.type &&
+                   o->cap >= need;
         if (need > o->cap) {
             o->buf = sl_realloc(o->buf, need * sizeof *o->buf);
             o->cap = need;
         }
-        if (need)
+        if (scatter) {
+            if (!kept)
+                memset(o->buf, 0, need * sizeof *o->buf);
+            for (int c = 0; c < nf; c++)
+                for (int j = 0; j < m; j++)
+                    o->buf[(size_t)c * st + idx[j]] = v.vals[(size_t)c * v.stride + j];
+        } else if (need) {
             memcpy(o->buf, v.vals, need * sizeof *o->buf);
+        }
         sl_free(o->str);
         o->str = v.str ? sl_strdup(v.str) : NULL;
         o->view.vals = o->buf;
         o->view.str = o->str;
+        if (scatter)
+            o->view.stride = st;
     }
     for (int j = k; j < s->outs.len; j++)
         s->outs.data[j].name = NULL;
@@ -216,7 +258,14 @@ static void ensure_cap(VmLights *l, int stride)
         l->slots[i].lit = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
         l->slots[i].keyP = vm_alloc_floats(f);
         l->slots[i].keyN = vm_alloc_floats(f);
+        l->slots[i].valid = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
     }
+    float **gathered[] = {&l->cPs, &l->cNs, &l->cE, &l->cI, &l->cL, &l->cCl, &l->cOl};
+    for (size_t k = 0; k < sizeof gathered / sizeof *gathered; k++)
+        *gathered[k] = vm_alloc_floats(f);
+    l->clit = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
+    l->idx = sl_malloc((size_t)stride * sizeof *l->idx);
+    l->blocks = sl_malloc((size_t)stride * sizeof *l->blocks);
     l->Ps = vm_alloc_floats(f);
     l->Ns = vm_alloc_floats(f);
     l->P = vm_alloc_floats(f);
@@ -342,18 +391,17 @@ static void lit_floats(const unsigned char *restrict lit, float *restrict f_, in
     VM_FOR(j, n, f[j] = lit[j] ? 1.0f : 0.0f);
 }
 
-static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
+/* Run light i on a grid of n points and stride st whose slabs are Ps, Ns,
+ * E, I (given) and L, Cl, Ol, lit (zeroed here), the rest of the grid's
+ * shape from g0; P and N are the light's origin and axis. */
+static int run_light(VmLights *l, int i, const VmGrid *sg, const VmGrid *shape, float *Ps, float *Ns,
+                     float *E, float *I, float *L, float *Cl, float *Ol, unsigned char *lit)
 {
-    Slot *s = &l->slots[i];
     const VmLightDef *d = &l->defs[i];
-    int st = sg->stride, n = sg->n;
-    /* P and N only for a light that reads them */
+    int n = shape->n, st = shape->stride;
     uint32_t reads = vm_shader_globals(vm_instance_shader(d->inst));
     int wantP = (reads & GL_BIT(GL_P)) != 0, wantN = (reads & GL_BIT(GL_N)) != 0;
     for (int k = 0; k < 3; k++) {
-        memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
-        memcpy(s->keyP + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
-        memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
         float o = d->sample ? d->sample_P[k] : d->shader_to_current[3][k];
         float nk = d->sample ? d->sample_N[k] : d->current_to_shader[k][2];
         if (wantP)
@@ -361,44 +409,146 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
         if (wantN)
             fill_lanes(l->N + (size_t)k * st, nk, n);
     }
-    eye(l, sg);
-    memset(s->L, 0, 3 * (size_t)st * sizeof(float));
-    memset(s->Cl, 0, 3 * (size_t)st * sizeof(float));
-    memset(s->Ol, 0, 3 * (size_t)st * sizeof(float));
-    memset(s->lit, 0, (size_t)st);
+    memset(L, 0, 3 * (size_t)st * sizeof(float));
+    memset(Cl, 0, 3 * (size_t)st * sizeof(float));
+    memset(Ol, 0, 3 * (size_t)st * sizeof(float));
+    memset(lit, 0, (size_t)st);
     VmGrid *g = &l->grid;     /* the globals set here, the rest NULL */
     g->n = n;
     g->stride = st;
-    g->nu = sg->nu;
-    g->nv = sg->nv;
-    g->blocks = sg->blocks;
-    g->nblocks = sg->nblocks;
+    g->nu = shape->nu;
+    g->nv = shape->nv;
+    g->blocks = shape->blocks;
+    g->nblocks = shape->nblocks;
     g->seed = sg->seed ^ (0x9e3779b9u * (uint32_t)(i + 1));
     g->sampling = sg->sampling;
     g->raylevel = sg->raylevel;
     g->diffusedepth = sg->diffusedepth;
-    g->g[GL_Ps] = l->Ps;
-    g->g[GL_Ns] = l->Ns;
-    g->g[GL_I] = l->I;
-    g->g[GL_E] = l->E;
+    g->g[GL_Ps] = Ps;
+    g->g[GL_Ns] = Ns;
+    g->g[GL_I] = I;
+    g->g[GL_E] = E;
     g->g[GL_P] = wantP ? l->P : NULL;
     g->g[GL_N] = wantN ? l->N : NULL;
-    g->g[GL_L] = s->L;
-    g->g[GL_Cl] = s->Cl;
-    g->g[GL_Ol] = s->Ol;
-    g->lit = s->lit;
+    g->g[GL_L] = L;
+    g->g[GL_Cl] = Cl;
+    g->g[GL_Ol] = Ol;
+    g->lit = lit;
     g->shader_space = d->spaces;
     int rc = vm_run(l->exec, d->inst, g);
-    s->state = rc == 0 ? 1 : -1;
-    if (rc == 0)
-        save_outputs(l, s, d);
     if (d->sample)
         for (size_t j = 0; j < 3 * (size_t)st; j++)
-            s->Cl[j] *= d->weight, s->Ol[j] *= d->weight;
-    /* the direction to the light, which diffuse, specular and phong share */
+            Cl[j] *= d->weight, Ol[j] *= d->weight;
+    return rc;
+}
+
+/* The direction to the light, which diffuse, specular and phong share,
+ * and the lit bytes as floats. */
+static void derived(Slot *s, int n, int st)
+{
     toward_light(s->L, s->L + st, s->L + 2 * (size_t)st, s->Ln, s->Ln + st, s->Ln + 2 * (size_t)st, n);
     lit_floats(s->lit, s->litf, n);
+}
+
+/* Light i on every point of the surface grid, at pos. */
+static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
+{
+    Slot *s = &l->slots[i];
+    int st = sg->stride, n = sg->n;
+    for (int k = 0; k < 3; k++) {
+        memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
+        memcpy(s->keyP + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
+        memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
+    }
+    eye(l, sg);
+    int rc = run_light(l, i, sg, sg, l->Ps, l->Ns, l->E, l->I, s->L, s->Cl, s->Ol, s->lit);
+    s->state = rc == 0 ? 1 : -1;
+    if (rc == 0)
+        save_outputs(l, s, &l->defs[i], NULL, 0, st);
+    memset(s->valid, 1, (size_t)n);
+    derived(s, n, st);
     return rc;
+}
+
+/* The blocks of the m points l->idx gathered from grid sg: each run of
+ * them that lies in one block of sg, with that block's seed and the run's
+ * first index in it. Returns how many. */
+static int gather_blocks(VmLights *l, const VmGrid *sg, int m)
+{
+    VmBlock whole = {0, sg->n, 1, 0, 0};
+    const VmBlock *ob = sg->blocks && sg->nblocks > 0 ? sg->blocks : &whole;
+    int nob = sg->blocks && sg->nblocks > 0 ? sg->nblocks : 1, q = 0, nb = 0;
+    for (int j = 0; j < m; j++) {
+        int lane = l->idx[j];
+        while (q + 1 < nob && lane >= ob[q].off + ob[q].nu * ob[q].nv)
+            q++;
+        VmBlock *last = nb ? &l->blocks[nb - 1] : NULL;
+        if (last && lane == l->idx[j - 1] + 1 && last->seed == ob[q].seed &&
+            lane - ob[q].off == last->first + last->nu) {
+            last->nu++;
+            continue;
+        }
+        l->blocks[nb++] = (VmBlock){j, 1, 1, ob[q].seed, lane - ob[q].off};
+    }
+    return nb;
+}
+
+static void gather(const float *restrict from, float *restrict to, const int *restrict idx, int m,
+                   int st, int cst)
+{
+    for (int k = 0; k < 3; k++)
+        for (int j = 0; j < m; j++)
+            to[(size_t)k * cst + j] = from[(size_t)k * st + idx[j]];
+}
+
+static void scatter(const float *restrict from, float *restrict to, const int *restrict idx, int m,
+                    int st, int cst)
+{
+    for (int k = 0; k < 3; k++)
+        for (int j = 0; j < m; j++)
+            to[(size_t)k * st + idx[j]] = from[(size_t)k * cst + j];
+}
+
+/* Light i on the m points l->idx of the surface grid, at pos. */
+static int evaluate_points(VmLights *l, int i, const VmGrid *sg, const float *const pos[3], int m)
+{
+    Slot *s = &l->slots[i];
+    int st = sg->stride, n = sg->n, cst = vm_pad(m);
+    const int *idx = l->idx;
+    for (int k = 0; k < 3; k++) {
+        memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
+        for (int j = 0; j < m; j++) {
+            size_t at = (size_t)k * st + idx[j];
+            s->keyP[at] = pos[k][idx[j]];
+            s->keyN[at] = l->Ns[at];
+        }
+    }
+    eye(l, sg);
+    gather(l->Ps, l->cPs, idx, m, st, cst);
+    gather(l->Ns, l->cNs, idx, m, st, cst);
+    gather(l->E, l->cE, idx, m, st, cst);
+    gather(l->I, l->cI, idx, m, st, cst);
+    VmGrid shape = {0};
+    shape.n = m;
+    shape.stride = cst;
+    shape.blocks = l->blocks;
+    shape.nblocks = gather_blocks(l, sg, m);
+    int rc = run_light(l, i, sg, &shape, l->cPs, l->cNs, l->cE, l->cI, l->cL, l->cCl, l->cOl, l->clit);
+    if (rc != 0) {
+        s->state = -1;
+        return rc;
+    }
+    scatter(l->cL, s->L, idx, m, st, cst);
+    scatter(l->cCl, s->Cl, idx, m, st, cst);
+    scatter(l->cOl, s->Ol, idx, m, st, cst);
+    for (int j = 0; j < m; j++) {
+        s->lit[idx[j]] = l->clit[j];
+        s->valid[idx[j]] = 1;
+    }
+    save_outputs(l, s, &l->defs[i], idx, m, st);
+    derived(s, n, st);
+    s->state = 1;
+    return 0;
 }
 
 /* Whether light i last ran at these positions and at the normals
@@ -417,8 +567,51 @@ static int same_request(const VmLights *l, int i, const VmGrid *sg, const float 
     return 1;
 }
 
+/* The points of a request (its active lanes, every lane for mask NULL)
+ * that light i has no result for at their position and normal, into
+ * l->idx; how many. */
+static int points_to_run(VmLights *l, int i, const VmGrid *sg, const float *const pos[3],
+                         const int32_t *mask)
+{
+    const Slot *s = &l->slots[i];
+    size_t st = (size_t)sg->stride;
+    int readsN = (vm_shader_globals(vm_instance_shader(l->defs[i].inst)) & GL_BIT(GL_Ns)) != 0;
+    int m = 0;
+    for (int j = 0; j < sg->n; j++) {
+        if (mask && !mask[j])
+            continue;
+        int same = s->state == 1 && s->valid[j];
+        for (int k = 0; k < 3 && same; k++) {
+            same = memcmp(&s->keyP[k * st + j], &pos[k][j], sizeof(float)) == 0;
+            if (readsN && same)
+                same = memcmp(&s->keyN[k * st + j], &l->Ns[k * st + j], sizeof(float)) == 0;
+        }
+        if (!same)
+            l->idx[m++] = j;
+    }
+    return m;
+}
+
+/* Whether light i's result at a point depends on that point alone: no
+ * derivatives (which read the neighbours), no map lookups (whose filter
+ * widths are derivatives) and no rays (whose cones are). */
+static int per_point(const VmLights *l, int i)
+{
+    const SloShader *slo = vm_shader_slo(vm_instance_shader(l->defs[i].inst));
+    return !(slo->needs_services & (SL_NEED_DERIVS | SL_NEED_TEXTURE | SL_NEED_TRACE));
+}
+
+VmLightKind vm_lights_kind(const VmLights *l, int i)
+{
+    if (!l || i < 0 || i >= l->n)
+        return VM_LIGHT_NONE;
+    const SloShader *slo = vm_shader_slo(vm_instance_shader(l->defs[i].inst));
+    return slo->needs_services & SL_NEED_EMITS ? VM_LIGHT_SOLID : VM_LIGHT_AMBIENT;
+}
+
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
-                  const float *const pos[3], const float *const nrm[3], VmLightResult *out)
+                  const float *const pos[3], const float *const nrm[3], const int32_t *mask,
+                  VmLightResult *out)
 {
     static const VmLightResult none;
     *out = none;
@@ -427,15 +620,24 @@ int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
     ensure_cap(l, grid->stride);
     Slot *s = &l->slots[i];
     normals_lit(l, grid, nrm);
-    if (s->state != 0 && !same_request(l, i, grid, pos))
-        s->state = 0;
-    if (s->state == 0)
-        evaluate(l, i, grid, pos);
+    if (!per_point(l, i)) {
+        if (s->state != 0 && !same_request(l, i, grid, pos))
+            s->state = 0;
+        if (s->state == 0)
+            evaluate(l, i, grid, pos);
+    } else if (s->state >= 0) {
+        if (s->state == 0)
+            memset(s->valid, 0, (size_t)grid->n);
+        int m = points_to_run(l, i, grid, pos, mask);
+        if (m == grid->n)
+            evaluate(l, i, grid, pos);
+        else if (m > 0)
+            evaluate_points(l, i, grid, pos, m);
+    }
     if (s->state < 0)
         return -1;
-    const SloShader *slo = vm_shader_slo(vm_instance_shader(l->defs[i].inst));
     int st = grid->stride;
-    out->kind = slo->needs_services & SL_NEED_EMITS ? VM_LIGHT_SOLID : VM_LIGHT_AMBIENT;
+    out->kind = vm_lights_kind(l, i);
     for (int k = 0; k < 3; k++) {
         out->L[k] = s->L + (size_t)k * st;
         out->Cl[k] = s->Cl + (size_t)k * st;

@@ -27,7 +27,12 @@
  * A later request at the same positions (and, for a light that reads Ns,
  * the same normals) reuses that evaluation; one at other positions runs
  * the light again there, as every illuminance statement does in Aqsis and
- * PRMan: a volume shader marching along the ray sees each step lit. */
+ * PRMan: a volume shader marching along the ray sees each step lit. A
+ * light that takes no derivatives, reads no map and traces no ray runs
+ * again only for the active points of the request whose position (or
+ * normal) changed; the others keep their results. ambient() runs only the
+ * ambient lights, illuminance, diffuse(), specular() and phong() only the
+ * others. */
 #ifndef VM_LIGHTS_H
 #define VM_LIGHTS_H
 
@@ -95,11 +100,17 @@ void vm_lights_set_current(VmLights *l, int i);
  * outside an illuminance body or when it has no such output. */
 int vm_lights_output(const VmLights *l, const char *name, VmParamView *out);
 /* Light i on the surface grid, evaluated at pos (three slabs of grid
- * stride) on first use, with Ns from nrm (NULL for none; see the top). category: RISpec's __category test ("" = every
+ * stride) on first use, with Ns from nrm (NULL for none; see the top), for
+ * the lanes of mask that are not 0 (NULL: every lane; the results of the
+ * other lanes are left as they were). category: RISpec's __category test ("" = every
  * light; a leading '-' excludes the named category); a light that does not
  * match, an index out of range or a failed light shader give kind NONE.
  * Returns -1 when the light shader stopped with an error. */
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
-                  const float *const pos[3], const float *const nrm[3], VmLightResult *out);
+                  const float *const pos[3], const float *const nrm[3], const int32_t *mask,
+                  VmLightResult *out);
+/* The kind light i gives (AMBIENT or SOLID) without running it; NONE for
+ * an index out of range. */
+VmLightKind vm_lights_kind(const VmLights *l, int i);
 
 #endif

@@ -50,10 +50,14 @@ typedef struct {
  * their own topology, so derivatives never reach across into another
  * block; its random() and sampling streams seed from seed ^ the grid's
  * seed and each point's index within the block, so a point shades alike
- * whatever blocks it is packed with. */
+ * whatever blocks it is packed with. `first` is the index its lane `off`
+ * has in that sub-grid: 0, except in a grid without topology that gathers
+ * some points of another (a light run on only the points a surface asks
+ * about, vm/lights.c), whose blocks are runs of those points. */
 typedef struct {
     int off, nu, nv;
     uint32_t seed;
+    int first;
 } VmBlock;
 
 typedef struct {
@@ -96,7 +100,7 @@ static inline int vm_grid_blocks(const VmGrid *g, const VmBlock **b, VmBlock *on
         *b = g->blocks;
         return g->nblocks;
     }
-    one->off = 0, one->nu = g->nu, one->nv = g->nv, one->seed = 0;
+    one->off = 0, one->nu = g->nu, one->nv = g->nv, one->seed = 0, one->first = 0;
     *b = one;
     return 1;
 }
@@ -117,7 +121,7 @@ static inline uint32_t vm_lane_seed(const VmGrid *g, int i, int *local)
         else
             hi = mid - 1;
     }
-    *local = i - g->blocks[lo].off;
+    *local = i - g->blocks[lo].off + g->blocks[lo].first;
     return g->seed ^ g->blocks[lo].seed;
 }
 /* 64-byte aligned, zeroed allocation of nfloats floats; free with vm_free. */

@@ -200,7 +200,7 @@ TEST(blocks_shade_as_separate_grids)
         "surface d() { normal n = calculatenormal(P);"
         " Ci = color(Du(xcomp(P)) + Dv(ycomp(P)) * 10, area(P) + zcomp(n) * 100,"
         " random() + Deriv(zcomp(P), u)); Oi = color(random(), xcomp(n), Dv(zcomp(P))); }";
-    VmBlock blocks[3];
+    VmBlock blocks[3] = {{0}};
     int n = 0;
     for (int b = 0; b < 3; b++) {
         blocks[b].off = n, blocks[b].nu = shape[b].nu, blocks[b].nv = shape[b].nv;
