@@ -622,23 +622,23 @@ const char *rib_handle(Rib *r, const RibArgs *a, int *pos, const char *what)
 
 /* BMRT's Attribute "light" "shadows" "on": the light traces its shadows,
  * which the standard lights do when their "shadowname" is "raytrace" (a
- * shadowname the request gives wins). */
-static void rib_light_shadows(Rib *r, const RibArgs *a, int pos, VmShader *sh, VmInstance *inst,
-                              const char *name)
+ * shadowname the request gives wins). A light shader without one (BMRT's
+ * own lights trace none) has its light shadowed by the renderer, as BMRT
+ * does: returns 1 for that (VmLightDef.shadows). */
+static int rib_light_shadows(Rib *r, const RibArgs *a, int pos, VmShader *sh, VmInstance *inst,
+                             const char *name)
 {
     for (int i = pos; i < a->len; i += 2)
         if (a->data[i].is_str && a->data[i].n == 1 && strstr(a->data[i].s[0], "shadowname"))
-            return;
+            return 0;
     RibDeclType t;
-    if (rib_shader_param_type(sh, "shadowname", &t) < 0 || t.type != RT_STRING) {
-        rib_warning(r, r->req_line, "'light' 'shadows' \"on\": light shader '%s' has no "
-                    "\"shadowname\" parameter to trace shadows with (no shadows)", name);
-        return;
-    }
+    if (rib_shader_param_type(sh, "shadowname", &t) < 0 || t.type != RT_STRING)
+        return 1;
     static const char *const raytrace[] = {"raytrace"};
     char err[256];
     if (vm_instance_set_strings(inst, "shadowname", raytrace, 1, err, sizeof err) < 0)
         rib_warning(r, r->req_line, "shader '%s': %s (no shadows)", name, err);
+    return 0;
 }
 
 /* LightSource "name" handle params; AreaLightSource too, whose surface is
@@ -672,9 +672,11 @@ void req_lightsource(Rib *r, const RibArgs *a, int variant)
         rib_attr_mut(r)->area_light = r->scene->lights.len;
     }
     if (r->attr->light_shadows)
-        rib_light_shadows(r, a, pos, sh, inst, name);
+        l.shadows = rib_light_shadows(r, a, pos, sh, inst, name);
     SL_PUSH(r->scene->lights, l);
     r->scene->needs_light_services |= vm_shader_slo(sh)->needs_services;
+    if (l.shadows)
+        r->scene->needs_light_services |= SL_NEED_TRACE;
     rib_switch_light(r, r->scene->lights.len - 1, 1, 1);
 }
 

@@ -310,6 +310,7 @@ typedef struct {
     int area, nsamples;
     SL_BUF(int) area_prims;
     float *sample_P, *sample_N, *sample_w;
+    int shadows;             /* the renderer shadows it (VmLightDef.shadows) */
 } Light;
 
 /* A CoordinateSystem: a name for the transform current when it was given. */

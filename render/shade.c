@@ -829,6 +829,7 @@ static void bind_lights(ShadeHost *h, ShadeLevel *lv, const Attributes *at)
         VmLightDef d;
         memset(&d, 0, sizeof d);
         d.inst = l->inst;
+        d.shadows = l->shadows;
         memcpy(d.shader_to_current, l->to_camera.m, sizeof d.shader_to_current);
         memcpy(d.current_to_shader, l->from_camera.m, sizeof d.current_to_shader);
         if (!l->area) {

@@ -44,6 +44,8 @@ typedef struct {
 
 struct VmLights {
     VmExec *exec;
+    VmServices svc;             /* the light shaders' (shadow rays) */
+    void *host;
     int current;                /* the light of the illuminance body running, or -1 */
     VmLightDef *defs;
     Slot *slots;
@@ -59,12 +61,18 @@ struct VmLights {
     VmBlock *blocks;
     float *cPs, *cNs, *cE, *cI, *cL, *cCl, *cOl;
     unsigned char *clit;
+    /* shadow rays (VmLightDef.shadows): 3 * cap floats each, cap bytes */
+    float *rorg, *rdir, *rph, *rtr, *rdist, *rlen;
+    unsigned char *rmask;
 };
 
 VmLights *vm_lights_new(const VmServices *svc, void *host)
 {
     VmLights *l = sl_calloc(1, sizeof *l);
     l->exec = vm_exec_new(svc, host);
+    if (svc)
+        l->svc = *svc;
+    l->host = host;
     l->current = -1;
     return l;
 }
@@ -87,12 +95,15 @@ static void free_slabs(VmLights *l)
         vm_free(l->slots[i].valid);
         memset(&l->slots[i], 0, sizeof l->slots[i]);
     }
-    float **gathered[] = {&l->cPs, &l->cNs, &l->cE, &l->cI, &l->cL, &l->cCl, &l->cOl};
+    float **gathered[] = {&l->cPs, &l->cNs, &l->cE, &l->cI, &l->cL, &l->cCl, &l->cOl,
+                          &l->rorg, &l->rdir, &l->rph, &l->rtr, &l->rdist, &l->rlen};
     for (size_t k = 0; k < sizeof gathered / sizeof *gathered; k++) {
         vm_free(*gathered[k]);
         *gathered[k] = NULL;
     }
     vm_free(l->clit);
+    vm_free(l->rmask);
+    l->rmask = NULL;
     sl_free(l->idx);
     sl_free(l->blocks);
     l->clit = NULL;
@@ -260,10 +271,12 @@ static void ensure_cap(VmLights *l, int stride)
         l->slots[i].keyN = vm_alloc_floats(f);
         l->slots[i].valid = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
     }
-    float **gathered[] = {&l->cPs, &l->cNs, &l->cE, &l->cI, &l->cL, &l->cCl, &l->cOl};
+    float **gathered[] = {&l->cPs, &l->cNs, &l->cE, &l->cI, &l->cL, &l->cCl, &l->cOl,
+                          &l->rorg, &l->rdir, &l->rph, &l->rtr, &l->rdist, &l->rlen};
     for (size_t k = 0; k < sizeof gathered / sizeof *gathered; k++)
         *gathered[k] = vm_alloc_floats(f);
     l->clit = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
+    l->rmask = (unsigned char *)vm_alloc_floats((size_t)stride / 4 + 1);
     l->idx = sl_malloc((size_t)stride * sizeof *l->idx);
     l->blocks = sl_malloc((size_t)stride * sizeof *l->blocks);
     l->Ps = vm_alloc_floats(f);
@@ -391,6 +404,52 @@ static void lit_floats(const unsigned char *restrict lit, float *restrict f_, in
     VM_FOR(j, n, f[j] = lit[j] ? 1.0f : 0.0f);
 }
 
+/* VmLightDef.shadows: Cl of the lit points of a run on n points (stride
+ * st) times the light that passes between Ps and the light. */
+static void shadow_rays(VmLights *l, const VmGrid *g, const float *Ps, const float *L,
+                        const unsigned char *lit, float *Cl)
+{
+    if (!l->svc.rayhittest)
+        return;
+    int n = g->n, st = g->stride, any = 0;
+    for (int i = 0; i < n; i++) {
+        l->rmask[i] = 0;
+        if (!lit[i])
+            continue;
+        float d[3] = {-L[i], -L[st + i], -L[2 * st + i]};
+        float len = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        if (!(len > 0.0f) || !isfinite(len))
+            continue;
+        for (int k = 0; k < 3; k++) {
+            l->rdir[k * st + i] = d[k] / len;
+            l->rorg[k * st + i] = Ps[k * st + i];
+            l->rtr[k * st + i] = -1.0f;
+        }
+        l->rlen[i] = lit[i] == 2 ? 1e20f : len * (1.0f - 1e-4f);
+        l->rdist[i] = VM_RAY_MISS;
+        l->rmask[i] = 1;
+        any = 1;
+    }
+    if (!any)
+        return;
+    float *dir = l->rdir, *org = l->rorg, *ph = l->rph, *tr = l->rtr;
+    VmRayBatch rays = {n, l->rmask, {org, org + st, org + 2 * st}, {dir, dir + st, dir + 2 * st},
+                       g->raylevel, 0, 0, 1, l->rlen};
+    VmRayHits hits = {l->rdist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
+                      {tr, tr + st, tr + 2 * st}};
+    l->svc.rayhittest(l->host, &rays, &hits);
+    for (int i = 0; i < n; i++) {
+        if (!l->rmask[i])
+            continue;
+        for (int k = 0; k < 3; k++) {
+            float t = tr[k * st + i];
+            if (!(t >= 0.0f))
+                t = l->rdist[i] < l->rlen[i] ? 0.0f : 1.0f;
+            Cl[k * st + i] *= t;
+        }
+    }
+}
+
 /* Run light i on a grid of n points and stride st whose slabs are Ps, Ns,
  * E, I (given) and L, Cl, Ol, lit (zeroed here), the rest of the grid's
  * shape from g0; P and N are the light's origin and axis. */
@@ -436,6 +495,8 @@ static int run_light(VmLights *l, int i, const VmGrid *sg, const VmGrid *shape, 
     g->lit = lit;
     g->shader_space = d->spaces;
     int rc = vm_run(l->exec, d->inst, g);
+    if (rc == 0 && d->shadows)
+        shadow_rays(l, g, Ps, L, lit, Cl);
     if (d->sample)
         for (size_t j = 0; j < 3 * (size_t)st; j++)
             Cl[j] *= d->weight, Ol[j] *= d->weight;

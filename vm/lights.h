@@ -56,6 +56,13 @@ typedef struct {
      * as a light of its own, and illuminance visits them in turn. */
     int sample;
     float sample_P[3], sample_N[3], weight;
+    /* BMRT's Attribute "light" "shadows" "on" for a light shader that
+     * traces none itself: after each run, the Cl of every point it lights
+     * is scaled by the light that passes the surfaces between the point and
+     * the light (a transmission ray from Ps along -L, |L| long from an
+     * illuminate position, without end along a solar direction), as
+     * shadow("raytrace") finds it. */
+    int shadows;
 } VmLightDef;
 
 

@@ -7,6 +7,7 @@
 expect_checks 15
 # A plane lit by a point light at (-2, 0, -2) past a sphere at the origin:
 # the sphere's shadow falls at x = 1 on the plane (pixel 12, 8), beside it.
+# LIGHT names the light shader (pointlight unless set).
 shadow_scene() {
     cat <<RIB
 Format 16 16 1
@@ -18,7 +19,7 @@ Display "$1" "openexr" "rgba" "string exrpixeltype" "float"
 Translate 0 0 5
 WorldBegin
 $2
-LightSource "pointlight" 1 "from" [-2 0 -2] "intensity" 10
+LightSource "${LIGHT:-pointlight}" 1 "from" [-2 0 -2] "intensity" 10
 Surface "matte"
 AttributeBegin
 $3
@@ -43,16 +44,21 @@ if [ $ok = 1 ]; then
         pass bmrt_casts_shadows_none || fail bmrt_casts_shadows_none "$none, want $off" "$(cat "$TMP/err_none")"
 else fail bmrt_light_shadows_on "$(cat "$TMP"/err_*)"; fail bmrt_casts_shadows_none "render failed"; fi
 
-# A light without "shadowname": the request is kept, with a warning
-cat > "$TMP/ambl.rib" <<'RIB'
-WorldBegin
-Attribute "light" "shadows" ["on"]
-LightSource "ambientlight" 1
-WorldEnd
-RIB
-(cd "$TMP" && "$RENDRIB" ambl.rib 2>"$TMP/err")
-grep -q "ambl.rib:3: warning: 'light' 'shadows' \"on\": light shader 'ambientlight' has no \"shadowname\"" "$TMP/err" &&
-    pass bmrt_shadows_need_shadowname || fail bmrt_shadows_need_shadowname "$(cat "$TMP/err")"
+# A light shader that traces no shadows itself (no "shadowname", as BMRT's
+# own lights): with "shadows" "on" the renderer shadows its light, as BMRT
+# does, and without it the plane is lit
+printf 'light bare(float intensity = 1; point from = point "shader" (0, 0, 0);)\n{ illuminate(from) Cl = intensity / (L . L); }\n' > "$TMP/bare.sl"
+(cd "$TMP" && "$SLC" bare.sl) || fail bmrt_shadows_without_shadowname "compile"
+LIGHT=bare shadow_scene bare_off.exr "" "" > "$TMP/bare_off.rib"
+LIGHT=bare shadow_scene bare_on.exr 'Attribute "light" "shadows" ["on"]' "" > "$TMP/bare_on.rib"
+if (cd "$TMP" && "$RENDRIB" bare_off.rib 2>"$TMP/err" && "$RENDRIB" bare_on.rib 2>>"$TMP/err"); then
+    off=$("$IMGTOOL" pixel "$TMP/bare_off.exr" 12 8 | cut -d' ' -f1)
+    on=$("$IMGTOOL" pixel "$TMP/bare_on.exr" 12 8 | cut -d' ' -f1)
+    beside=$("$IMGTOOL" pixel "$TMP/bare_on.exr" 12 2 | cut -d' ' -f1)
+    awk -v a="$off" -v b="$on" -v c="$beside" 'BEGIN { exit !(a > 0.05 && b < 0.1 * a && c > 0.05) }' &&
+        ! grep -q warning "$TMP/err" &&
+        pass bmrt_shadows_without_shadowname || fail bmrt_shadows_without_shadowname "lit $off, shadowed $on, beside $beside" "$(cat "$TMP/err")"
+else fail bmrt_shadows_without_shadowname "$(cat "$TMP/err")"; fi
 
 # plastic.sl beside the scene, not compiled: the standard plastic is used,
 # and a warning names both files; an uncompiled shader of a new name is
