@@ -43,7 +43,8 @@
 # the clock (listed with the processor time it used).  Runs are niced
 # (NICE, 10 unless set).  A rendered scene that skipped requests rendrib does
 # not know (and so perhaps objects) is listed with them.  A scene shipped with
-# an image of the same base name is listed as a pair.
+# an image of the same base name is listed as a pair (with the one its
+# Display writes, where a .tif and a .tiff both ship).
 set -u
 
 if [ -z "${COMPAT_STEP:-}" ]; then
@@ -330,10 +331,20 @@ render_one() {
         skipped=$(grep -oE "unknown request '[A-Za-z]+' \(skipped\)" "$w/.log" | cut -d"'" -f2 | sort -u | tr '\n' ' ')
         [ -n "$skipped" ] && printf '%s\t%s\n' "$rib" "${skipped% }" >"$OUT/res/skip/$k"
     fi
-    local base=${rib%.gz} x; base=${base%.rib}
+    # of the images of its base name, the one its Display writes (a .tif
+    # and a .tiff may both ship, from different renderers), else the first
+    local base=${rib%.gz} x shipped=; base=${base%.rib}
+    while IFS= read -r name; do
+        name=$(plain_name "$name")
+        case $name in */*) continue ;; esac
+        for x in tif tiff jpg jpeg png; do
+            [ "$name" = "${base##*/}.$x" ] && [ -f "$base.$x" ] && { shipped=$base.$x; break 2; }
+        done
+    done < <($text "$rib" 2>/dev/null | display_names)
     for x in tif tiff jpg jpeg png; do
-        if [ -f "$base.$x" ]; then printf '%s\t%s\n' "$rib" "$base.$x" >"$OUT/res/pair/$k"; break; fi
+        [ -z "$shipped" ] && [ -f "$base.$x" ] && shipped=$base.$x
     done
+    [ -n "$shipped" ] && printf '%s\t%s\n' "$rib" "$shipped" >"$OUT/res/pair/$k"
     # the corpus stays as it is: a file of it written during the run is listed
     find "$dir" -maxdepth 3 -newer "$w/.begin" -type f 2>/dev/null | sed "s|^|$rib\t|" >"$OUT/res/wrote/$k"
     [ -s "$OUT/res/wrote/$k" ] || rm -f "$OUT/res/wrote/$k"

@@ -7,7 +7,8 @@
 # whose only image is a depth file of no image extension (it rendered), and
 # an archive; scenes that render nowhere as stored (a shader no .sl
 # defines, an archive only another collection holds) and a template; a scene whose
-# "./"-named image ships beside it (kept as shipped), and one that needs a
+# "./"-named image ships beside it (kept as shipped, and the one it is paired
+# with rather than a .tif of its name), and one that needs a
 # depth file another scene of its folder writes; the RMS difference of a
 # rendered image and the one shipped with it (tools/compat_rmse.sh), marked
 # where the scene could not read its maps and where it gave its shader a
@@ -16,7 +17,7 @@
 # animation, which may take a limit for each ten frames) and one that
 # writes into the corpus.
 . tests/scripts/lib.inc
-expect_checks 13
+expect_checks 14
 C="$TMP/corpus/coll/a"
 mkdir -p "$C"
 cat >"$C/good.sl" <<'EOF'
@@ -49,8 +50,9 @@ printf 'shipped' >"$C/scene.tif"
 sed 's/"good"/"nowhere_shader"/; s/scene.tif/absent.tif/' "$C/scene.rib" >"$C/absent.rib"
 sed 's/^Surface .*/ReadArchive "elsewhere.dat"/; s/scene.tif/noarch.tif/' "$C/scene.rib" >"$C/noarch.rib"
 sed 's/^Surface .*/$(surface_here)/; s/scene.tif/tmpl.tif/' "$C/scene.rib" >"$C/tmpl.rib"
-sed 's|scene.tif|./dot.tif|' "$C/scene.rib" >"$C/dot.rib"
-printf 'shipped' >"$C/dot.tif"
+sed 's|scene.tif|./dot.tiff|' "$C/scene.rib" >"$C/dot.rib"
+printf 'shipped' >"$C/dot.tiff"
+printf 'another' >"$C/dot.tif"
 sed 's/"good"/"matte"/; s/scene.tif/same.tif/' "$C/scene.rib" >"$C/same.rib"
 sed 's/"good"/"paintedplastic" "texturename" "nomap.tx" "float smokevary" 3/; s/scene.tif/tex.tif/' "$C/scene.rib" >"$C/tex.rib"
 (cd "$C" && "$RENDRIB" same.rib 2>/dev/null && "$RENDRIB" tex.rib 2>/dev/null)
@@ -89,9 +91,12 @@ if grep -q "^absent	$C/absent.rib	shader 'nowhere_shader': no .sl in the corpus 
    grep -q "^template	$C/tmpl.rib	not RIB but a template: \$(surface_here)$" "$LOG" &&
    grep -q "2 naming a file the corpus lacks, 1 templates" "$TMP/sum"
 then pass compat_absent_and_templates; else fail compat_absent_and_templates "$(cat "$TMP/sum")" "$(grep -E '^(absent|template)' "$LOG")"; fi
-if [ "$(cat "$C/dot.tif")" = shipped ] && grep -q "^ok	$C/dot.rib	" "$LOG" &&
+if [ "$(cat "$C/dot.tiff")" = shipped ] && [ "$(cat "$C/dot.tif")" = another ] && grep -q "^ok	$C/dot.rib	" "$LOG" &&
    [ -z "$(sed -n '/^== corpus files written/,$p' "$LOG" | tail -n +2)" ] && ! grep -q "corpus files written" "$TMP/sum"
 then pass compat_corpus_untouched; else fail compat_corpus_untouched "$(grep -A3 '^== corpus files' "$LOG")"; fi
+# of a .tif and a .tiff of its name, a scene pairs with the one it writes
+if grep -q "^$C/dot.rib	$C/dot.tiff$" "$LOG"
+then pass compat_pair_displayed_image; else fail compat_pair_displayed_image "$(grep dot "$LOG")"; fi
 if grep -q "^ok	$C/beauty.rib	" "$LOG" && [ "$(cat "$TMP/out/scenes/coll%a%beauty.rib/.passes")" = pass.rib ]
 then pass compat_passes_first; else fail compat_passes_first "$(grep beauty "$LOG")"; fi
 
