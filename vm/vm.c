@@ -602,6 +602,7 @@ typedef struct {
     const char ***rsv;        /* per varying string register: stride strings */
     int32_t *exec;            /* run mask, stride lanes of 0 / -1 */
     int active, all_on;
+    int lo, hi;               /* the 16-lane blocks [lo, hi) hold every active lane */
     float *bcast;             /* bcast_comps * stride floats */
     float *kscratch;          /* VM_KERNEL_SCRATCH * stride floats */
     unsigned char *bytes;     /* stride bytes */
@@ -630,6 +631,8 @@ static void exec_all_on(Run *r)
     VM_FOR(i, r->n, m[i] = -1);
     r->active = r->n;
     r->all_on = 1;
+    r->lo = 0;
+    r->hi = r->n;
 }
 
 /* Component stride of register g. */
@@ -663,15 +666,18 @@ static void fill_v_masked(float *restrict d_, float u, const int32_t *restrict m
     VM_FOR(i, n, d[i] = vm_blend(d[i], u, m[i]));
 }
 
-/* d := s for one float component, honouring storage and the mask. */
+/* d := s for one float component, honouring storage and the mask. A
+ * masked op runs over the blocks holding active lanes only: the others
+ * would keep every value (a varying loop's last rays). */
 static void mov_f(const Run *r, float *d, int dv, const float *s, int sv)
 {
+    int lo = r->lo, len = r->hi - r->lo;
     if (!dv)
         d[0] = s[0];
     else if (sv)
-        r->all_on ? copy_v(d, s, r->n) : copy_v_masked(d, s, r->exec, r->n);
+        r->all_on ? copy_v(d, s, r->n) : copy_v_masked(d + lo, s + lo, r->exec + lo, len);
     else
-        r->all_on ? fill_v(d, s[0], r->n) : fill_v_masked(d, s[0], r->exec, r->n);
+        r->all_on ? fill_v(d, s[0], r->n) : fill_v_masked(d + lo, s[0], r->exec + lo, len);
 }
 
 /* x, y: the source values; the expression computes the result. The
@@ -768,19 +774,19 @@ static const BinaryOp binary_ops[FN_COUNT] = {
 static void run_binary(const Run *r, const BinaryOp *f, float *d, int dv, const float *b, int bv,
                        const float *c, int cv)
 {
-    int n = r->n;
-    const int32_t *m = r->exec;
+    int n = r->n, lo = r->lo, len = r->hi - r->lo;
+    const int32_t *m = r->exec + lo;
     if (!dv) {
         d[0] = f->uuu(b[0], c[0]);
     } else if (bv && cv) {
-        r->all_on ? f->vvv(d, b, c, n) : f->vvv_masked(d, b, c, m, n);
+        r->all_on ? f->vvv(d, b, c, n) : f->vvv_masked(d + lo, b + lo, c + lo, m, len);
     } else if (bv) {
-        r->all_on ? f->vvu(d, b, c[0], n) : f->vvu_masked(d, b, c[0], m, n);
+        r->all_on ? f->vvu(d, b, c[0], n) : f->vvu_masked(d + lo, b + lo, c[0], m, len);
     } else if (cv) {
-        r->all_on ? f->vuv(d, b[0], c, n) : f->vuv_masked(d, b[0], c, m, n);
+        r->all_on ? f->vuv(d, b[0], c, n) : f->vuv_masked(d + lo, b[0], c + lo, m, len);
     } else {
         float u = f->uuu(b[0], c[0]);
-        r->all_on ? fill_v(d, u, n) : fill_v_masked(d, u, m, n);
+        r->all_on ? fill_v(d, u, n) : fill_v_masked(d + lo, u, m, len);
     }
 }
 
@@ -802,13 +808,14 @@ static const UnaryOp unary_ops[FN_COUNT] = {
 
 static void run_unary(const Run *r, const UnaryOp *f, float *d, int dv, const float *b, int bv)
 {
+    int lo = r->lo, len = r->hi - r->lo;
     if (!dv) {
         d[0] = f->uu(b[0]);
     } else if (bv) {
-        r->all_on ? f->vv(d, b, r->n) : f->vv_masked(d, b, r->exec, r->n);
+        r->all_on ? f->vv(d, b, r->n) : f->vv_masked(d + lo, b + lo, r->exec + lo, len);
     } else {
         float u = f->uu(b[0]);
-        r->all_on ? fill_v(d, u, r->n) : fill_v_masked(d, u, r->exec, r->n);
+        r->all_on ? fill_v(d, u, r->n) : fill_v_masked(d + lo, u, r->exec + lo, len);
     }
 }
 
@@ -1070,6 +1077,26 @@ static int runaway(Run *r, uint32_t pc)
  * padding lanes between the slabs. */
 #define WHOLE_TRIPLES(varying) ((varying) && r->all_on && r->n == r->stride)
 
+/* r->lo and r->hi from the run mask: the first block with an active lane
+ * and the end of the last (empty when none is active). */
+static void active_span(Run *r)
+{
+    const int32_t *m = r->exec;
+    int n = r->n, lo = 0, hi = n;
+    if (r->active == 0) {
+        r->lo = r->hi = 0;
+        return;
+    }
+    while (lo < n && !m[lo])
+        lo++;
+    while (hi > lo && !m[hi - 1])
+        hi--;
+    r->lo = lo & ~(VM_LANES - 1);
+    r->hi = (hi + VM_LANES - 1) & ~(VM_LANES - 1);
+    if (r->hi > n)
+        r->hi = n;
+}
+
 /* A mask op: the new mask lane by lane, counted in the same pass. */
 #define MASK_OP(...)                                                          \
     do {                                                                      \
@@ -1078,6 +1105,7 @@ static int runaway(Run *r, uint32_t pc)
         VM_FOR(i, r->n, __VA_ARGS__; c_ += m[i] & 1);                         \
         r->active = c_;                                                       \
         r->all_on = c_ == r->n;                                               \
+        active_span(r);                                                       \
     } while (0)
 
 /* Runs from pc until `stop` is reached or an `end` executes. */
@@ -1278,6 +1306,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             memset(r->exec, 0, (size_t)r->n * sizeof *r->exec);
             r->active = 0;
             r->all_on = r->n == 0;
+            r->lo = r->hi = 0;
             VM_NEXT();
         VM_CASE(OP_MASK_ZERO)
             memset(RP(0), 0, (size_t)r->n * sizeof(float));
@@ -1516,6 +1545,7 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     r.n = grid->n;
     r.stride = grid->stride;
     r.active = r.all_on = 0;
+    r.lo = r.hi = 0;
     r.insns = r.work = 0;
     e->stats.grids++;
     if (r.n <= 0)
