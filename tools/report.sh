@@ -7,7 +7,9 @@
 #   2. the chapter's claim that an environment lookup along the normal
 #      blurred 25-30% stands in for the diffuse light of the map: its
 #      error against the map's true irradiance (tools/reportcalc.c sums
-#      over every texel), per blur, with the error images;
+#      over every texel), per blur, with the error images, and on four
+#      maps made to test it (tools/irrtable.sh) beside the exact mode,
+#      environment(map, N, "irradiance", 1);
 #   3. reflection occlusion (Listing 5.2) at 10% and 30% blur against a
 #      1024-ray render of the same blur, RMSE against wall time;
 #   4. where the time of each figure of `make figures` goes (rendrib
@@ -144,6 +146,9 @@ plot "$OUT/blur.png" "set grid; set key top right; set xlabel 'blur'; set ylabel
     plot '$L/blur.dat' u 1:3 w lp pt 7 t 'relative RMSE (RMS error / RMS irradiance)',
          '' u 1:2 w lp pt 5 t 'RMSE'"
 
+echo "report: the exact diffuse mode on four maps" >&2
+BIN=$B sh "$ROOT/tools/irrtable.sh" -o "$L/maps" > "$L/irrtable.md" 2>>"$OUT/log"
+
 # ---- 3. reflection occlusion against a 1024-ray render
 R="$OUT/refl" && mkdir -p "$R"
 echo "report: reflection occlusion" >&2
@@ -229,6 +234,13 @@ then the error |lookup - truth| (mean of r, g, b, times 4) at 30% and at $bestb.
 <p><img class="map" src="look$bestb.png"> <img class="map" src="look0.png"></p>
 <p><img class="map" src="err0.3.png"> <img class="map" src="errbest.png"></p>
 <p><img class="map" src="selferr.png"></p>
+<p>The same on four maps made to test it (tests/scenes/skies.sl at 512x256: a smooth sky L = 1 + z, whose irradiance has the closed
+form 1 + 2/3 n<sub>z</sub>; a sun 5&deg; across at 50 and at 1000 times the zenith; a detailed outdoor map with clouds, a 3&deg; sun, a
+tree line and a lit wall), over 96x48 normals, beside the exact mode <code>environment(map, N, "irradiance", 1)</code> (README, Textures):
+relative RMS error over the sphere of normals and, in parentheses, the largest relative error of one normal; the best blur over a sweep
+of 0.1 to 0.8 (<code>sh tools/irrtable.sh</code> prints this table).</p>
+$(awk -F'|' 'NR == 1 { printf "<table><tr>"; for (i = 2; i < NF; i++) printf "<th>%s</th>", $i; print "</tr>" }
+    NR > 2 { printf "<tr>"; for (i = 2; i < NF; i++) printf "<td>%s</td>", $i; print "</tr>" } END { print "</table>" }' "$L/irrtable.md")
 
 <h2>3. Reflection occlusion: RMSE against time, per blur</h2>
 <p>Listing 5.2 (shaders/refloctl.sl) on the stage of the figures (figures/reflocc10.rib at 120x90, one sample a pixel), rays

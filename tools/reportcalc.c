@@ -8,6 +8,9 @@
  *       the same over channels 0-2 of two lat-long images, each row
  *       weighted by its solid angle (so every direction counts alike),
  *       and the relative error: that RMS over the RMS of B
+ *   reportcalc latlong-max A B
+ *       the largest relative error of A against B over the directions of
+ *       two lat-long images: |A - B| / B, both the mean of channels 0-2
  *   reportcalc irradiance ENV W H OUT
  *       the diffuse light of the lat-long map ENV (RISpec layout: z up,
  *       s the longitude from +x towards +y, t = 0 the zenith) arriving at
@@ -113,6 +116,27 @@ static int cmd_latlong_rmse(int argc, char **argv)
     return 0;
 }
 
+static int cmd_latlong_max(int argc, char **argv)
+{
+    Img a, b;
+    if (argc < 2 || load_pair(argv[0], argv[1], &a, &b) < 0)
+        return 1;
+    double worst = 0;
+    for (size_t i = 0; i < (size_t)a.w * a.h; i++) {
+        double d = 0, r = 0;
+        for (int c = 0; c < 3; c++) {
+            d += (double)chan(&a, i, c) - chan(&b, i, c);
+            r += chan(&b, i, c);
+        }
+        double e = r > 0 ? fabs(d) / r : d != 0 ? INFINITY : 0;
+        worst = e > worst ? e : worst;
+    }
+    printf("%.6g\n", worst);
+    sl_free(a.px);
+    sl_free(b.px);
+    return 0;
+}
+
 static void direction(double s, double t, double d[3])
 {
     double phi = 2 * M_PI * s, theta = M_PI * t;
@@ -204,11 +228,13 @@ int main(int argc, char **argv)
         const char *name;
         int (*fn)(int, char **);
     } cmds[] = {{"rmse", cmd_rmse}, {"latlong-rmse", cmd_latlong_rmse},
+                {"latlong-max", cmd_latlong_max},
                 {"irradiance", cmd_irradiance}, {"errimage", cmd_errimage}};
     for (size_t i = 0; argc > 1 && i < sizeof cmds / sizeof cmds[0]; i++)
         if (strcmp(argv[1], cmds[i].name) == 0)
             return cmds[i].fn(argc - 2, argv + 2);
-    fprintf(stderr, "usage: reportcalc rmse A B [C0 C1] | latlong-rmse A B | irradiance ENV W H OUT"
+    fprintf(stderr, "usage: reportcalc rmse A B [C0 C1] | latlong-rmse A B | latlong-max A B"
+                    " | irradiance ENV W H OUT"
                     " | errimage A B SCALE OUT\n");
     return 2;
 }

@@ -4,9 +4,10 @@
 # and 0 below gives E(n)/pi = (1 + n_z) / 2), within 0.002 (the texels'
 # cosine taken at their centres; measured 0.0008), and the RMS
 # differences: 0 between an image and itself, the known value between
-# two constant images.
+# two constant images; the largest relative error of one direction, the
+# known one of two constant images.
 . tests/scripts/lib.inc
-expect_checks 3
+expect_checks 4
 RC="$ROOT/$BIN/reportcalc"
 cd "$TMP" || exit 1
 cat > maps.sl <<'SL'
@@ -28,3 +29,5 @@ same=$("$RC" latlong-rmse half.exr half.exr)
 [ "$same" = "0 0" ] && pass reportcalc_rmse_same || fail reportcalc_rmse_same "$same"
 d=$("$RC" rmse flat.exr quarter.exr 0 2); l=$("$RC" latlong-rmse quarter.exr flat.exr)
 [ "$d" = 0.25 ] && [ "$l" = "0.25 0.5" ] && pass reportcalc_rmse_known || fail reportcalc_rmse_known "rmse $d, latlong $l"
+mx=$("$RC" latlong-max quarter.exr flat.exr); m0=$("$RC" latlong-max half.exr half.exr)
+[ "$mx" = 0.5 ] && [ "$m0" = 0 ] && pass reportcalc_latlong_max || fail reportcalc_latlong_max "quarter against flat $mx, half against itself $m0"
