@@ -15,7 +15,7 @@
 #include "envmap.h"
 #include "../base/base.h"
 
-enum { CELLS_W = 256, CELLS_H = 128, TABLE_W = 128, TABLE_H = 64 };
+enum { CELLS_W = 256, CELLS_H = 128, TABLE_W = 128, TABLE_H = 64, BLUR_TABLE_H = 512, BLUR_CELLS_H = 512 };
 
 void envmap_direction(double s, double t, double d[3])
 {
@@ -46,9 +46,11 @@ static double texel_solid_angle(int y, int w, int h)
 }
 
 typedef struct {
-    int n;
+    int n;             /* cells kept */
+    int cw, ch;        /* the grid of cells (all kept: cell (x, y) is y cw + x) */
     float *dir[3];     /* each cell's mean direction, unit */
     float *pow[4];     /* its light times its solid angle, per channel */
+    float *area;       /* its solid angle */
 } Cells;
 
 static void cells_free(Cells *c)
@@ -57,27 +59,30 @@ static void cells_free(Cells *c)
         sl_free(c->dir[k]);
     for (int k = 0; k < 4; k++)
         sl_free(c->pow[k]);
+    sl_free(c->area);
 }
 
-/* The map reduced to cells; empty cells are left out. A map of fewer
- * texels than cells is first cut into as many pieces of its texels (each
- * keeping its texel's light), so that a coarse map's texel still spreads
- * its light over its whole solid angle. */
-static void reduce(const float *L, int w, int h, int nch, Cells *out)
+/* The map reduced to at most maxw x maxh cells; `all` keeps every cell
+ * in grid order (a dark one at the centre of its solid angle), else only
+ * those with light. A map of fewer texels than cells is first cut into
+ * as many pieces of its texels (each keeping its texel's light), so that
+ * a coarse map's texel still spreads its light over its solid angle. */
+static void reduce(const float *L, int w, int h, int nch, int maxw, int maxh, int all, Cells *out)
 {
-    int fx = (CELLS_W + w - 1) / w, fy = (CELLS_H + h - 1) / h;
+    int fx = (maxw + w - 1) / w, fy = (maxh + h - 1) / h;
     int sw = w * fx, sh = h * fy;
-    int cw = sw < CELLS_W ? sw : CELLS_W, ch = sh < CELLS_H ? sh : CELLS_H;
+    int cw = sw < maxw ? sw : maxw, ch = sh < maxh ? sh : maxh;
     size_t nc = (size_t)cw * (size_t)ch;
     /* per cell: light times solid angle of 4 channels, the light-weighted
-     * direction sum */
-    double *acc = sl_calloc(nc * 7, sizeof *acc);
+     * and the plain direction sums, the solid angle */
+    enum { A = 11 };
+    double *acc = sl_calloc(nc * A, sizeof *acc);
     for (int y = 0; y < sh; y++) {
         double dw = texel_solid_angle(y, sw, sh);
         int cy = (int)((long long)y * ch / sh);
         for (int x = 0; x < sw; x++) {
             int cx = (int)((long long)x * cw / sw);
-            double *a = acc + 7 * ((size_t)cy * (size_t)cw + (size_t)cx), d[3], lum = 0;
+            double *a = acc + A * ((size_t)cy * (size_t)cw + (size_t)cx), d[3], lum = 0;
             envmap_direction((x + 0.5) / sw, (y + 0.5) / sh, d);
             const float *px = L + ((size_t)(y / fy) * (size_t)w + (size_t)(x / fx)) * (size_t)nch;
             for (int c = 0; c < nch; c++) {
@@ -85,29 +90,39 @@ static void reduce(const float *L, int w, int h, int nch, Cells *out)
                 a[c] += v * dw;
                 lum += v;
             }
-            double wgt = lum * dw;
-            for (int k = 0; k < 3; k++)
-                a[4 + k] += wgt * d[k];
+            for (int k = 0; k < 3; k++) {
+                a[4 + k] += lum * dw * d[k];
+                a[7 + k] += dw * d[k];
+            }
+            a[10] += dw;
         }
     }
     memset(out, 0, sizeof *out);
+    out->cw = cw, out->ch = ch;
     for (int k = 0; k < 3; k++)
         out->dir[k] = sl_malloc(nc * sizeof(float));
     for (int k = 0; k < 4; k++)
         out->pow[k] = sl_calloc(nc, sizeof(float));
+    out->area = sl_malloc(nc * sizeof(float));
     for (size_t i = 0; i < nc; i++) {
-        const double *a = acc + 7 * i;
+        const double *a = acc + A * i;
         double any = 0;
         for (int c = 0; c < nch; c++)
             any += a[c];
         double l = sqrt(a[4] * a[4] + a[5] * a[5] + a[6] * a[6]);
-        if (!(any > 0) || !(l > 0))
-            continue;
+        const double *dv = a + 4;
+        if (!(any > 0) || !(l > 0)) {
+            if (!all)
+                continue;
+            dv = a + 7;
+            l = sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
+        }
         int j = out->n++;
         for (int k = 0; k < 3; k++)
-            out->dir[k][j] = (float)(a[4 + k] / l);
+            out->dir[k][j] = (float)(l > 0 ? dv[k] / l : k == 2);
         for (int c = 0; c < nch; c++)
             out->pow[c][j] = (float)a[c];
+        out->area[j] = (float)a[10];
     }
     sl_free(acc);
 }
@@ -169,12 +184,101 @@ static void convolve_irradiance(const Cells *cl, int nch, int tw, int th, float 
     }
 }
 
-Envmap *envmap_build(EnvmapKind kind, const float *L, int w, int h, int nch)
+/* The smooth lobe of a blur: (1 - u)^2 for u = (1 - cos a) / (1 - cos r)
+ * below 1, a the angle from the lobe's axis and r its radius; it falls
+ * to 0 with zero slope at r, so the blurred map changes smoothly as the
+ * direction moves and as cells enter and leave the lobe. */
+static double blur_lobe(double c, double inv)
+{
+    double u = (1 - c) * inv;
+    return u < 1 ? (1 - u) * (1 - u) : 0;
+}
+
+/* The lobe of radius r about n averaged over the cells (grid order),
+ * into out[0..nch-1]: the sum of lobe x light over the sum of lobe x
+ * solid angle, so a constant map stays constant. Only the cell rows and
+ * columns the lobe can reach are visited, a cell to spare on each side
+ * for the cells' mean directions. */
+static void gather(const Cells *cl, int nch, double r, const double n[3], float *out)
+{
+    double cr = cos(r), inv = 1 / (1 - cr), th = acos(n[2] > 1 ? 1 : n[2] < -1 ? -1 : n[2]);
+    double ph = atan2(n[1], n[0]), drow = M_PI / cl->ch, dcol = 2 * M_PI / cl->cw;
+    int j0 = (int)floor((th - r) / drow) - 1, j1 = (int)ceil((th + r) / drow) + 1;
+    j0 = j0 < 0 ? 0 : j0;
+    j1 = j1 > cl->ch - 1 ? cl->ch - 1 : j1;
+    /* the half-width in longitude of a cap of radius r about colatitude th */
+    double half = M_PI;
+    if (th - r - drow > 0 && th + r + drow < M_PI) {
+        double sr = sin(r) / sin(th);
+        half = sr < 1 ? asin(sr) : M_PI;
+    }
+    int ncol = half >= M_PI ? cl->cw : 2 * (int)ceil(half / dcol) + 5;
+    ncol = ncol > cl->cw ? cl->cw : ncol;
+    int c0 = ncol == cl->cw ? 0 : (int)floor((ph - half) / dcol) - 1;
+    double acc[4] = {0, 0, 0, 0}, norm = 0;
+    for (int j = j0; j <= j1; j++)
+        for (int q = 0; q < ncol; q++) {
+            int i = ((c0 + q) % cl->cw + cl->cw) % cl->cw;
+            size_t k = (size_t)j * (size_t)cl->cw + (size_t)i;
+            double c = n[0] * cl->dir[0][k] + n[1] * cl->dir[1][k] + n[2] * cl->dir[2][k];
+            double wgt = blur_lobe(c, inv);
+            if (wgt <= 0)
+                continue;
+            for (int ch = 0; ch < nch; ch++)
+                acc[ch] += wgt * cl->pow[ch][k];
+            norm += wgt * cl->area[k];
+        }
+    if (!(norm > 0)) {
+        /* a lobe narrower than the cells: the cell n lies in */
+        int j = (int)(th / drow), i = (int)((ph < 0 ? ph + 2 * M_PI : ph) / dcol);
+        j = j < 0 ? 0 : j >= cl->ch ? cl->ch - 1 : j;
+        i = i < 0 ? 0 : i >= cl->cw ? cl->cw - 1 : i;
+        size_t k = (size_t)j * (size_t)cl->cw + (size_t)i;
+        for (int ch = 0; ch < nch; ch++)
+            acc[ch] = cl->pow[ch][k];
+        norm = cl->area[k];
+    }
+    for (int ch = 0; ch < nch; ch++)
+        out[ch] = (float)(acc[ch] / norm);
+}
+
+/* The blurred map: a table of spacing r/6 (bilinear interpolation of the
+ * lobe's peak then loses at most ~2%) over cells of about r/4 (the lobe
+ * spans 8 cells across), within the table's and the cells' limits. */
+static Envmap *build_blur(const float *L, int w, int h, int nch, double r)
+{
+    int th = (int)ceil(6 * M_PI / r), ch = (int)ceil(4 * M_PI / r);
+    th = th < 16 ? 16 : th > BLUR_TABLE_H ? BLUR_TABLE_H : th;
+    ch = ch < 16 ? 16 : ch > BLUR_CELLS_H ? BLUR_CELLS_H : ch;
+    Cells cl;
+    reduce(L, w, h, nch, 2 * ch, ch, 1, &cl);
+    Envmap *e = sl_calloc(1, sizeof *e);
+    e->kind = ENVMAP_BLUR;
+    e->w = 2 * th, e->h = th, e->nch = nch;
+    e->px = sl_malloc((size_t)e->w * (size_t)e->h * (size_t)nch * sizeof(float));
+    for (int y = 0; y < e->h; y++)
+        for (int x = 0; x < e->w; x++) {
+            double d[3];
+            envmap_direction((x + 0.5) / e->w, (y + 0.5) / e->h, d);
+            gather(&cl, nch, r, d, e->px + ((size_t)y * (size_t)e->w + (size_t)x) * (size_t)nch);
+        }
+    for (int p = 0; p < 2; p++) {
+        double d[3] = {0, 0, p ? -1 : 1};
+        gather(&cl, nch, r, d, e->pole[p]);
+    }
+    cells_free(&cl);
+    return e;
+}
+
+Envmap *envmap_build(EnvmapKind kind, float width, const float *L, int w, int h, int nch)
 {
     if (!L || w < 1 || h < 1 || w > 65536 || h > 65536 || nch < 1 || nch > 4)
         return NULL;
+    if (kind == ENVMAP_BLUR)
+        return width > 0 && width < 7 ? build_blur(L, w, h, nch, width < 2 * M_PI ? width / 2 : M_PI)
+                                      : NULL;
     Cells cl;
-    reduce(L, w, h, nch, &cl);
+    reduce(L, w, h, nch, CELLS_W, CELLS_H, 0, &cl);
     Envmap *e = sl_calloc(1, sizeof *e);
     e->kind = kind;
     e->w = TABLE_W, e->h = TABLE_H, e->nch = nch;
@@ -188,6 +292,29 @@ Envmap *envmap_build(EnvmapKind kind, const float *L, int w, int h, int nch)
     sl_free(planes);
     cells_free(&cl);
     return e;
+}
+
+float envmap_blur_level(int k)
+{
+    float b = ENVMAP_BLUR_MIN * powf(2.0f, 0.25f * (float)k);
+    return b < 1.0f ? b : 1.0f;
+}
+
+int envmap_blur_bracket(float blur, float *f)
+{
+    if (!(blur > ENVMAP_BLUR_MIN)) {
+        *f = 0.0f;
+        return 0;
+    }
+    int k = (int)floorf(4.0f * log2f(blur / ENVMAP_BLUR_MIN));
+    k = k < 0 ? 0 : k > ENVMAP_BLUR_LEVELS - 2 ? ENVMAP_BLUR_LEVELS - 2 : k;
+    /* in proportion to the lobes' solid angles, 1 - cos(pi b): the blend
+     * spreads as far as the lobe of the blur asked */
+    double a = 1 - cos(M_PI * blur), a0 = 1 - cos(M_PI * envmap_blur_level(k));
+    double a1 = 1 - cos(M_PI * envmap_blur_level(k + 1));
+    double t = (a - a0) / (a1 - a0);
+    *f = t < 0 ? 0.0f : t > 1 ? 1.0f : (float)t;
+    return k;
 }
 
 void envmap_free(Envmap *e)

@@ -23,7 +23,7 @@
 #ifndef RENDER_ENVMAP_H
 #define RENDER_ENVMAP_H
 
-typedef enum { ENVMAP_IRRADIANCE } EnvmapKind;
+typedef enum { ENVMAP_IRRADIANCE, ENVMAP_BLUR } EnvmapKind;
 
 typedef struct {
     EnvmapKind kind;
@@ -34,8 +34,20 @@ typedef struct {
 
 /* The convolved map of the w x h x nch lat-long map L (nch 1 to 4); NULL
  * when the sizes are out of range. Non-finite or negative texels count
- * as 0. */
-Envmap *envmap_build(EnvmapKind kind, const float *L, int w, int h, int nch);
+ * as 0. width: ENVMAP_BLUR's lobe diameter in radians (above 0; 2 pi
+ * and more: the whole sphere); the others ignore it. */
+Envmap *envmap_build(EnvmapKind kind, float width, const float *L, int w, int h, int nch);
+
+/* The blurs a blurred lookup is made of: level k is the blur
+ * ENVMAP_BLUR_MIN 2^(k/4) (a lobe 2 pi times it across: the blur is a
+ * fraction of the map's width), k below ENVMAP_BLUR_LEVELS, the last
+ * level 1 (a lobe over the whole sphere); envmap_blur_bracket gives the
+ * level k below a blur and the weight f of level k + 1 (0 below the
+ * first level), in proportion to the lobes' solid angles. */
+#define ENVMAP_BLUR_MIN 0.02f
+#define ENVMAP_BLUR_LEVELS 24
+float envmap_blur_level(int k);
+int envmap_blur_bracket(float blur, float *f);
 void envmap_free(Envmap *e);
 /* The convolved value along the direction d (need not be unit; zero gives
  * the zenith's) into out[0..nch-1]. */

@@ -19,7 +19,7 @@
  * lat-long environment map is RISpec's (z up, longitude 0 at the left
  * edge: s = atan2(y, x) / 2pi, t = acos(z) / pi) whatever up axis the file
  * declares; environment blur is a fraction of the map (pi * blur radians
- * of filter angle). Scanline files are read as textures too (autotile 64,
+ * of filter angle; render/texture.c blurs environment lookups itself). Scanline files are read as textures too (autotile 64,
  * automip), so an EXR the renderer wrote is a texture as it stands. */
 #ifndef RENDER_OIIO_BRIDGE_H
 #define RENDER_OIIO_BRIDGE_H

@@ -49,12 +49,16 @@ typedef struct {
 } Bridge;
 
 /* A map convolved with a lobe (envmap.h), made at its first lookup for
- * one first channel; NULL map: it could not be, for the reason in err. */
+ * one first channel, or (kind -1) the map's texels as read to be
+ * convolved; NULL map (and px): it could not be, for the reason in err. */
 typedef struct {
     char *name;
     int channel;
-    VmTexLobe lobe;
+    int kind;                /* an EnvmapKind, or -1: px */
+    int level;               /* ENVMAP_BLUR: the blur level */
     Envmap *map;
+    float *px;
+    int w, h, nch;
     char err[320];
 } Convolved;
 
@@ -126,6 +130,7 @@ void tex_system_free(TexSystem *ts)
     SL_BUF_FREE(ts->notes);
     for (int i = 0; i < ts->convs.len; i++) {
         sl_free(ts->convs.data[i].name);
+        sl_free(ts->convs.data[i].px);
         envmap_free(ts->convs.data[i].map);
     }
     SL_BUF_FREE(ts->convs);
@@ -531,48 +536,84 @@ static float *read_latlong(TexThread *tt, TexMap *m, int channel, int nch, int w
     return px;
 }
 
-/* The map convolved with the batch's lobe, or NULL with the reason in
- * err: made at the first lookup that asks (every thread asking for a
- * convolved map meanwhile waits), found in the system's list after. The
- * list's entries move as it grows; the maps they point to do not. */
-static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, char *err,
-                               size_t errlen)
+/* The entry of (map, channel, kind, level) in the system's list; NULL
+ * when there is none. Called with conv_lock held. */
+static Convolved *find_convolved(TexSystem *ts, const char *name, int channel, int kind, int level)
+{
+    for (int i = 0; i < ts->convs.len; i++) {
+        Convolved *c = &ts->convs.data[i];
+        if (c->channel == channel && c->kind == kind && c->level == level && !strcmp(c->name, name))
+            return c;
+    }
+    return NULL;
+}
+
+static Convolved *push_convolved(TexSystem *ts, const char *name, int channel, int kind, int level)
+{
+    Convolved c;
+    memset(&c, 0, sizeof c);
+    c.name = sl_strdup(name);
+    c.channel = channel;
+    c.kind = kind;
+    c.level = level;
+    SL_PUSH(ts->convs, c);
+    return &ts->convs.data[ts->convs.len - 1];
+}
+
+/* The texels of the batch's map and channel as read to be convolved
+ * (conv_lock held): read once, kept for every lobe made of them. */
+static Convolved *map_texels(TexThread *tt, TexMap *m, const VmTexBatch *b)
+{
+    TexSystem *ts = tt->sys;
+    Convolved *c = find_convolved(ts, b->name, b->channel, -1, 0);
+    if (c)
+        return c;
+    float res[2];
+    int nch = m->nchan - b->channel, w = 0, h = 0, filtered = 0;
+    nch = nch > 3 ? 3 : nch;
+    char why[320] = "";
+    float *px = NULL;
+    if (ts->fn.info(ts->ts, tt->pt, m->handle, "resolution", res, 2) != 2 || !(res[0] >= 1) ||
+        !(res[1] >= 1) || nch < 1) {
+        snprintf(why, sizeof why, "the map's resolution or channels are unknown");
+    } else {
+        w = (int)res[0], h = (int)res[1], filtered = w > CONV_READ_W || h > CONV_READ_H;
+        w = w > CONV_READ_W ? CONV_READ_W : w;
+        h = h > CONV_READ_H ? CONV_READ_H : h;
+        px = read_latlong(tt, m, b->channel, nch, w, h, filtered, why, sizeof why);
+    }
+    c = push_convolved(ts, b->name, b->channel, -1, 0);
+    c->px = px, c->w = w, c->h = h, c->nch = nch;
+    if (!px)
+        snprintf(c->err, sizeof c->err, "%.200s: %.110s", b->name, why);
+    return c;
+}
+
+/* The batch's map convolved with lobe `kind` (at blur level `level`), or
+ * NULL with the reason in err: made at the first lookup that asks (every
+ * thread asking for a convolved map meanwhile waits), found in the
+ * system's list after. The list's entries move as it grows; the maps
+ * they point to do not. */
+static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, EnvmapKind kind,
+                               int level, char *err, size_t errlen)
 {
     TexSystem *ts = tt->sys;
     pthread_mutex_lock(&ts->conv_lock);
-    Convolved *cv = NULL;
-    for (int i = 0; i < ts->convs.len && !cv; i++) {
-        Convolved *c = &ts->convs.data[i];
-        if (c->channel == b->channel && c->lobe == b->lobe && !strcmp(c->name, b->name))
-            cv = c;
-    }
+    Convolved *cv = find_convolved(ts, b->name, b->channel, (int)kind, level);
     if (!cv) {
-        Convolved c;
-        memset(&c, 0, sizeof c);
-        c.name = sl_strdup(b->name);
-        c.channel = b->channel;
-        c.lobe = b->lobe;
-        float res[2];
-        int nch = m->nchan - b->channel;
-        nch = nch > 3 ? 3 : nch;
-        if (ts->fn.info(ts->ts, tt->pt, m->handle, "resolution", res, 2) != 2 || !(res[0] >= 1) ||
-            !(res[1] >= 1) || nch < 1) {
-            snprintf(c.err, sizeof c.err, "%s: the map's resolution or channels are unknown",
-                     b->name);
-        } else {
-            int w = (int)res[0], h = (int)res[1], filtered = w > CONV_READ_W || h > CONV_READ_H;
-            w = w > CONV_READ_W ? CONV_READ_W : w;
-            h = h > CONV_READ_H ? CONV_READ_H : h;
-            char why[320] = "";
-            float *px = read_latlong(tt, m, b->channel, nch, w, h, filtered, why, sizeof why);
-            if (!px)
-                snprintf(c.err, sizeof c.err, "%s: %s", b->name, why);
-            else if (!(c.map = envmap_build(ENVMAP_IRRADIANCE, px, w, h, nch)))
-                snprintf(c.err, sizeof c.err, "%s: cannot be convolved", b->name);
-            sl_free(px);
-        }
-        SL_PUSH(ts->convs, c);
-        cv = &ts->convs.data[ts->convs.len - 1];
+        const Convolved *src = map_texels(tt, m, b);
+        float *px = src->px;
+        int w = src->w, h = src->h, nch = src->nch;
+        char why[320];
+        snprintf(why, sizeof why, "%s", src->err);
+        float width = kind == ENVMAP_BLUR ? 2.0f * (float)M_PI * envmap_blur_level(level) : 0.0f;
+        Envmap *e = px ? envmap_build(kind, width, px, w, h, nch) : NULL;
+        cv = push_convolved(ts, b->name, b->channel, (int)kind, level);
+        cv->map = e;
+        if (!px)
+            snprintf(cv->err, sizeof cv->err, "%s", why);
+        else if (!e)
+            snprintf(cv->err, sizeof cv->err, "%s: cannot be convolved", b->name);
     }
     const Envmap *e = cv->map;
     if (!e)
@@ -586,7 +627,7 @@ static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, ch
 static int tex_convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, float *const out[3],
                          char *err, size_t errlen)
 {
-    const Envmap *e = convolved(tt, m, b, err, errlen);
+    const Envmap *e = convolved(tt, m, b, ENVMAP_IRRADIANCE, 0, err, errlen);
     if (!e) {
         fill_lanes(b, out);
         return -1;
@@ -600,6 +641,66 @@ static int tex_convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, float *c
             out[k][i] = k < e->nch ? v[k] : b->fill;
     }
     return 0;
+}
+
+/* The blur of lane i: the mean of its sblur and tblur, within [0, 1]. */
+static float lane_blur(const VmTexBatch *b, int i)
+{
+    float s = b->sblur && isfinite(b->sblur[i]) ? b->sblur[i] : 0.0f;
+    float t = b->tblur && isfinite(b->tblur[i]) ? b->tblur[i] : 0.0f;
+    float v = 0.5f * ((s > 0.0f ? s : 0.0f) + (t > 0.0f ? t : 0.0f));
+    return v > 1.0f ? 1.0f : v;
+}
+
+static int tex_plain(TexThread *tt, TexMap *m, const VmTexBatch *b, const unsigned char *mask,
+                     float *const out[3], char *err, size_t errlen);
+
+/* A blurred environment lookup: the map convolved with the smooth lobe of
+ * the blur (envmap.h: 360 degrees x blur across, the blur a fraction of
+ * the map's width as in PRMan, 1 the whole map), between the two nearest
+ * of its blur levels in proportion; below the first level, between the
+ * unblurred lookup and that level. The result changes continuously with
+ * the blur and the direction. */
+static int tex_blurred(TexThread *tt, TexMap *m, const VmTexBatch *b, float *const out[3],
+                       char *err, size_t errlen)
+{
+    const Envmap *lv[ENVMAP_BLUR_LEVELS] = {0};
+    unsigned char *low = sl_calloc((size_t)b->n, 1);
+    int nlow = 0;
+    for (int i = 0; i < b->n; i++)
+        if (b->mask[i] && lane_blur(b, i) < ENVMAP_BLUR_MIN)
+            low[i] = 1, nlow++;
+    int rc = 0;
+    if (nlow)
+        rc = tex_plain(tt, m, b, low, out, err, errlen);
+    for (int i = 0; i < b->n && rc == 0; i++) {
+        if (!b->mask[i])
+            continue;
+        float bl = lane_blur(b, i), f, v0[4], v1[4];
+        if (!(bl > 0.0f))
+            continue;
+        int k = envmap_blur_bracket(bl, &f);
+        for (int j = 0; j < (low[i] ? 1 : 2) && rc == 0; j++)
+            if (!lv[k + j] && !(lv[k + j] = convolved(tt, m, b, ENVMAP_BLUR, k + j, err, errlen)))
+                rc = -1;
+        if (rc)
+            break;
+        float d[3] = {b->dir[0][i], b->dir[1][i], b->dir[2][i]};
+        envmap_lookup(lv[k], d, v0);
+        if (low[i]) {
+            f = bl / ENVMAP_BLUR_MIN;
+            for (int c = 0; c < b->nchannels; c++)
+                out[c][i] += f * ((c < lv[k]->nch ? v0[c] : b->fill) - out[c][i]);
+            continue;
+        }
+        envmap_lookup(lv[k + 1], d, v1);
+        for (int c = 0; c < b->nchannels; c++)
+            out[c][i] = c < lv[k]->nch ? v0[c] + f * (v1[c] - v0[c]) : b->fill;
+    }
+    sl_free(low);
+    if (rc < 0)
+        fill_lanes(b, out);
+    return rc;
 }
 
 int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *err, size_t errlen)
@@ -622,11 +723,21 @@ int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *er
         return tex_shadow(tt, m, b, out, err, errlen);
     if (b->kind == VM_TEX_ENVIRONMENT && b->lobe != VM_TEX_LOBE_NONE)
         return tex_convolved(tt, m, b, out, err, errlen);
+    if (b->kind == VM_TEX_ENVIRONMENT && (b->sblur || b->tblur))
+        return tex_blurred(tt, m, b, out, err, errlen);
+    return tex_plain(tt, m, b, b->mask, out, err, errlen);
+}
+
+/* The lanes of mask looked up through OIIO's filtered lookup: a texture
+ * with its blur, an environment unblurred (tex_blurred blurs it). */
+static int tex_plain(TexThread *tt, TexMap *m, const VmTexBatch *b, const unsigned char *mask,
+                     float *const out[3], char *err, size_t errlen)
+{
     OiioLookup q;
     memset(&q, 0, sizeof q);
     q.kind = b->kind == VM_TEX_ENVIRONMENT ? OIIO_LOOKUP_ENVIRONMENT : OIIO_LOOKUP_TEXTURE;
     q.n = b->n;
-    q.mask = b->mask;
+    q.mask = mask;
     q.firstchannel = b->channel;
     q.nchannels = b->nchannels;
     int nc = b->kind == VM_TEX_ENVIRONMENT ? 3 : 2;
@@ -635,8 +746,10 @@ int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *er
         q.dx[k] = b->dx[k];
         q.dy[k] = b->dy[k];
     }
-    q.sblur = b->sblur;
-    q.tblur = b->tblur;
+    if (b->kind == VM_TEX_TEXTURE) {
+        q.sblur = b->sblur;
+        q.tblur = b->tblur;
+    }
     q.fill = b->fill;
     q.interp = interp_of(b->filter);
     for (int k = 0; k < b->nchannels && k < 3; k++)

@@ -8,7 +8,7 @@
 # 0.012%, 0.075%, 0.045%). The integrator itself is checked against the
 # closed form of the smooth sky, E(n)/pi = 1 + 2/3 n.z (measured 2.3e-5).
 # The chapter's stand-in, a lookup blurred 30%, is off by more than 5% on
-# the smooth sky (measured 8.7%). The float form reads the map's first
+# the smooth sky (measured 12.2%). The float form reads the map's first
 # channel, and so does a render on two threads as on one.
 . tests/scripts/lib.inc
 expect_checks 8

@@ -4,7 +4,8 @@
  * texel lights like a point light of its power in its own direction (a
  * cell of the reduced map keeps the direction of its light), the
  * table wraps in longitude without a seam, and the lat-long coordinates
- * go both ways. */
+ * go both ways; a blur is the smooth lobe of its stated width about the
+ * lookup direction, normalised, and continuous from level to level. */
 #include <stdint.h>
 #include "check.h"
 #include "../../render/envmap.h"
@@ -39,7 +40,7 @@ static void random_dir(uint32_t *h, float d[3])
 TEST(linear_sky_closed_form)
 {
     float *L = make_map(128, 64, 3, linear_sky);
-    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, L, 128, 64, 3);
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, 0, L, 128, 64, 3);
     CHECK(e && e->nch == 3);
     uint32_t h = 7;
     double worst = 0;
@@ -82,7 +83,7 @@ TEST(sun_is_a_point_light)
 {
     double power;
     float *L = sun_map(&power);
-    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, L, 1024, 512, 1);
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, 0, L, 1024, 512, 1);
     double num = 0, den = 0, sd = 0;
     uint32_t h = 11;
     for (int k = 0; e && k < 20000; k++) {
@@ -112,7 +113,7 @@ TEST(no_seam_in_longitude)
     float *L = make_map(64, 32, 1, linear_sky);
     for (int i = 0; i < 64 * 32; i++)
         L[i] += (float)(i % 64 == 5) * 20;   /* a bright meridian near s = 0 */
-    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, L, 64, 32, 1);
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, 0, L, 64, 32, 1);
     double jump = 0;
     for (int k = 0; e && k < 50; k++) {
         double t = (k + 0.5) / 50, a[3], b[3];
@@ -148,11 +149,11 @@ TEST(coordinates_round_trip)
 TEST(bad_sizes)
 {
     float px[4] = {1, 1, 1, 1};
-    CHECK(envmap_build(ENVMAP_IRRADIANCE, NULL, 1, 1, 1) == NULL);
-    CHECK(envmap_build(ENVMAP_IRRADIANCE, px, 0, 1, 1) == NULL);
-    CHECK(envmap_build(ENVMAP_IRRADIANCE, px, 1, 1, 5) == NULL);
+    CHECK(envmap_build(ENVMAP_IRRADIANCE, 0, NULL, 1, 1, 1) == NULL);
+    CHECK(envmap_build(ENVMAP_IRRADIANCE, 0, px, 0, 1, 1) == NULL);
+    CHECK(envmap_build(ENVMAP_IRRADIANCE, 0, px, 1, 1, 5) == NULL);
     /* a 1 x 1 map of 1: a constant light gives its own value */
-    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, px, 1, 1, 1);
+    Envmap *e = envmap_build(ENVMAP_IRRADIANCE, 0, px, 1, 1, 1);
     float d[3] = {0.3f, 0.1f, -0.9f}, v[4];
     CHECK(e != NULL);
     if (e) {
@@ -162,6 +163,95 @@ TEST(bad_sizes)
     envmap_free(e);
 }
 
+static float one(const double d[3], int c) { return 0.5f + 0.25f * (float)c + 0.0f * (float)d[0]; }
+
+/* A blurred constant map is that constant, for every width and direction
+ * (the lobe is normalised over the cells it covers, the poles too). */
+TEST(blur_keeps_a_constant)
+{
+    float *L = make_map(96, 48, 2, one);
+    for (int k = 4; k < ENVMAP_BLUR_LEVELS; k += 6) {
+        Envmap *e = envmap_build(ENVMAP_BLUR, 2 * (float)M_PI * envmap_blur_level(k), L, 96, 48, 2);
+        CHECK(e != NULL);
+        uint32_t h = 3;
+        double worst = 0;
+        for (int i = 0; e && i < 500; i++) {
+            float d[3], v[4];
+            random_dir(&h, d);
+            if (i < 2)
+                d[0] = d[1] = 0, d[2] = i ? 1.0f : -1.0f;
+            envmap_lookup(e, d, v);
+            worst = fmax(worst, fmax(fabs(v[0] - 0.5), fabs(v[1] - 0.75)));
+        }
+        CHECK_NEAR(worst, 0, 1e-4);
+        envmap_free(e);
+    }
+    sl_free(L);
+}
+
+/* The width: a blur b is a lobe (1 - u)^2, u = (1 - cos a) / (1 - cos r),
+ * of radius r = pi b (its diameter b times the map's width, 360 degrees)
+ * about the lookup direction. A one-texel light blurred by it
+ * is that lobe times the light's power over the lobe's integral,
+ * 2 pi (1 - cos r) / 3: at the light, half way out in every azimuth (the
+ * same on every side: centred on the direction, not on a texel), and
+ * nothing past the radius (beyond the table's interpolation, r / 6). */
+TEST(blur_width_is_the_lobe)
+{
+    double power;
+    float *L = sun_map(&power);
+    double b = 0.1, r = M_PI * b, peak = power * 3 / (2 * M_PI * (1 - cos(r)));
+    Envmap *e = envmap_build(ENVMAP_BLUR, (float)(2 * M_PI * b), L, 1024, 512, 1);
+    CHECK(e != NULL);
+    /* two axes perpendicular to the light */
+    double a1[3] = {-sun_dir[1], sun_dir[0], 0}, a2[3];
+    double l1 = sqrt(a1[0] * a1[0] + a1[1] * a1[1]);
+    for (int k = 0; k < 3; k++)
+        a1[k] /= l1;
+    a2[0] = sun_dir[1] * a1[2] - sun_dir[2] * a1[1];
+    a2[1] = sun_dir[2] * a1[0] - sun_dir[0] * a1[2];
+    a2[2] = sun_dir[0] * a1[1] - sun_dir[1] * a1[0];
+    float v[4], at[3] = {(float)sun_dir[0], (float)sun_dir[1], (float)sun_dir[2]};
+    if (e) {
+        envmap_lookup(e, at, v);
+        CHECK_NEAR(v[0] / peak, 1, 0.03);
+        double u = (1 - cos(0.5 * r)) / (1 - cos(r)), half = peak * (1 - u) * (1 - u);
+        for (int az = 0; az < 8; az++) {
+            double ca = cos(az * M_PI / 4), sa = sin(az * M_PI / 4);
+            for (int far = 0; far < 2; far++) {
+                double a = far ? 1.17 * r : 0.5 * r, d[3];
+                for (int k = 0; k < 3; k++)
+                    d[k] = cos(a) * sun_dir[k] + sin(a) * (ca * a1[k] + sa * a2[k]);
+                float fd[3] = {(float)d[0], (float)d[1], (float)d[2]};
+                envmap_lookup(e, fd, v);
+                if (far)
+                    CHECK(v[0] == 0);
+                else
+                    CHECK_NEAR(v[0] / half, 1, 0.05);
+            }
+        }
+    }
+    envmap_free(e);
+    sl_free(L);
+}
+
+/* Between two levels the weight of the upper one runs from 0 to 1, so a
+ * lookup changes continuously with the blur, the levels included. */
+TEST(blur_levels_are_continuous)
+{
+    float f;
+    CHECK(envmap_blur_bracket(0, &f) == 0 && f == 0);
+    CHECK(envmap_blur_bracket(ENVMAP_BLUR_MIN, &f) == 0 && f == 0);
+    CHECK(envmap_blur_level(ENVMAP_BLUR_LEVELS - 1) == 1);
+    for (int k = 1; k < ENVMAP_BLUR_LEVELS - 1; k++) {
+        float b = envmap_blur_level(k), fb, fa;
+        int kb = envmap_blur_bracket(b * 0.99999f, &fb), ka = envmap_blur_bracket(b * 1.00001f, &fa);
+        CHECK(kb == k - 1 && ka == k && fb > 0.999f && fa < 0.001f);
+    }
+    int k = envmap_blur_bracket(0.3f, &f);
+    CHECK(envmap_blur_level(k) <= 0.3f && envmap_blur_level(k + 1) > 0.3f && f > 0 && f < 1);
+}
+
 int main(void)
 {
     RUN(linear_sky_closed_form);
@@ -169,5 +259,8 @@ int main(void)
     RUN(no_seam_in_longitude);
     RUN(coordinates_round_trip);
     RUN(bad_sizes);
+    RUN(blur_keeps_a_constant);
+    RUN(blur_width_is_the_lobe);
+    RUN(blur_levels_are_continuous);
     return check_total_failed_ ? 1 : 0;
 }
