@@ -1,21 +1,25 @@
 /* envmap.c: lat-long environment maps convolved with a lobe (envmap.h).
  *
- * Made in two steps. The map is first reduced to at most CELLS_W x
- * CELLS_H cells: each cell keeps the light of its texels times their
- * solid angles and the light-weighted mean of their directions, so the
- * cells are point lights that carry the map's whole energy and a sun
- * keeps its direction. Then every direction of the table (the texel
- * centres of a TABLE_W x TABLE_H lat-long grid) sums the lobe over every
- * cell. The loop runs cells outside and the table's directions inside,
- * over structure-of-arrays slabs with no reduction, so the compiler
- * vectorises it: 8192 x 32768 terms take ~0.2 s once per map. A lookup is
- * a bilinear interpolation of the table, wrapping in s and clamped in t. */
+ * Made in two steps. The map is first reduced to cells: each cell keeps
+ * the light of its texels times their solid angles and the light-weighted
+ * mean of their directions, so the cells are point lights that carry the
+ * map's whole energy and a sun keeps its direction. Then every direction
+ * of a lat-long table sums the lobe over the cells. Irradiance (the
+ * clamped cosine) sums over all CELLS_W x CELLS_H cells for a TABLE_W x
+ * TABLE_H table, cells outside and the table's directions inside, over
+ * structure-of-arrays slabs with no reduction, so the compiler vectorises
+ * it: 8192 x 32768 terms take ~0.2 s once per map. A blur or glossy lobe
+ * is narrower: its table and cells are sized from its width, and each
+ * direction gathers only the cells its lobe reaches, normalised by the
+ * lobe's sum over them. A lookup is a bilinear interpolation of the
+ * table, wrapping in s, clamped in t and going to the pole's own value
+ * within half a row of it. */
 #include <math.h>
 #include <string.h>
 #include "envmap.h"
 #include "../base/base.h"
 
-enum { CELLS_W = 256, CELLS_H = 128, TABLE_W = 128, TABLE_H = 64, BLUR_TABLE_H = 512, BLUR_CELLS_H = 512 };
+enum { CELLS_W = 256, CELLS_H = 128, TABLE_W = 128, TABLE_H = 64, LOBE_TABLE_H = 512, LOBE_CELLS_H = 512 };
 
 void envmap_direction(double s, double t, double d[3])
 {
@@ -184,24 +188,55 @@ static void convolve_irradiance(const Cells *cl, int nch, int tw, int th, float 
     }
 }
 
-/* The smooth lobe of a blur: (1 - u)^2 for u = (1 - cos a) / (1 - cos r)
- * below 1, a the angle from the lobe's axis and r its radius; it falls
- * to 0 with zero slope at r, so the blurred map changes smoothly as the
- * direction moves and as cells enter and leave the lobe. */
-static double blur_lobe(double c, double inv)
+/* A lobe about a direction, of the angle a from it through c = cos a:
+ * a blur's (1 - u)^2 for u = (1 - cos a) / (1 - cos r) below 1, r its
+ * radius, which falls to 0 with zero slope at r, so the blurred map
+ * changes smoothly as the direction moves and as cells enter and leave
+ * the lobe; or a glossy reflection's Phong lobe c^n over the hemisphere,
+ * cut where it falls below 1e-3 of its peak (r). */
+typedef struct {
+    int phong;
+    double r, cr, inv;   /* the radius, its cosine, 1 / (1 - cos r) */
+    float n;
+} Lobe;
+
+static double lobe_at(const Lobe *l, double c)
 {
-    double u = (1 - c) * inv;
-    return u < 1 ? (1 - u) * (1 - u) : 0;
+    if (c <= l->cr)
+        return 0;
+    if (l->phong)
+        return l->n > 0 ? expf(l->n * logf((float)c)) : 1;
+    double u = (1 - c) * l->inv;
+    return (1 - u) * (1 - u);
 }
 
-/* The lobe of radius r about n averaged over the cells (grid order),
- * into out[0..nch-1]: the sum of lobe x light over the sum of lobe x
- * solid angle, so a constant map stays constant. Only the cell rows and
+static Lobe blur_lobe(double r)
+{
+    Lobe l = {0, r, cos(r), 1 / (1 - cos(r)), 0};
+    return l;
+}
+
+/* The Phong exponent as wide as a Beckmann distribution of roughness m,
+ * 2 / m^2 - 2 (Walter et al. 2007), and the lobe cut at 1e-3 of its peak
+ * (what lies beyond is below 0.1% of its integral). */
+static Lobe glossy_lobe(double m)
+{
+    double n = 2 / (m * m) - 2;
+    n = n > 0 ? n : 0;
+    double r = n > 0 ? acos(exp(log(1e-3) / n)) : M_PI / 2;
+    r = r < M_PI / 2 ? r : M_PI / 2;
+    Lobe l = {1, r, cos(r), 0, (float)n};
+    return l;
+}
+
+/* The lobe about n averaged over the cells (grid order), into
+ * out[0..nch-1]: the sum of lobe x light over the sum of lobe x solid
+ * angle, so a constant map stays constant. Only the cell rows and
  * columns the lobe can reach are visited, a cell to spare on each side
  * for the cells' mean directions. */
-static void gather(const Cells *cl, int nch, double r, const double n[3], float *out)
+static void gather(const Cells *cl, int nch, const Lobe *lobe, const double n[3], float *out)
 {
-    double cr = cos(r), inv = 1 / (1 - cr), th = acos(n[2] > 1 ? 1 : n[2] < -1 ? -1 : n[2]);
+    double r = lobe->r, th = acos(n[2] > 1 ? 1 : n[2] < -1 ? -1 : n[2]);
     double ph = atan2(n[1], n[0]), drow = M_PI / cl->ch, dcol = 2 * M_PI / cl->cw;
     int j0 = (int)floor((th - r) / drow) - 1, j1 = (int)ceil((th + r) / drow) + 1;
     j0 = j0 < 0 ? 0 : j0;
@@ -221,7 +256,7 @@ static void gather(const Cells *cl, int nch, double r, const double n[3], float 
             int i = ((c0 + q) % cl->cw + cl->cw) % cl->cw;
             size_t k = (size_t)j * (size_t)cl->cw + (size_t)i;
             double c = n[0] * cl->dir[0][k] + n[1] * cl->dir[1][k] + n[2] * cl->dir[2][k];
-            double wgt = blur_lobe(c, inv);
+            double wgt = lobe_at(lobe, c);
             if (wgt <= 0)
                 continue;
             for (int ch = 0; ch < nch; ch++)
@@ -242,29 +277,33 @@ static void gather(const Cells *cl, int nch, double r, const double n[3], float 
         out[ch] = (float)(acc[ch] / norm);
 }
 
-/* The blurred map: a table of spacing r/6 (bilinear interpolation of the
- * lobe's peak then loses at most ~2%) over cells of about r/4 (the lobe
- * spans 8 cells across), within the table's and the cells' limits. */
-static Envmap *build_blur(const float *L, int w, int h, int nch, double r)
+/* The map convolved with a lobe on a th-row table over cells of ch rows
+ * (within the table's and the cells' limits, neither finer than half the
+ * map's texels: finer ones only cost). */
+static Envmap *build_lobe(EnvmapKind kind, const Lobe *lobe, const float *L, int w, int h, int nch,
+                          int th, int ch)
 {
-    int th = (int)ceil(6 * M_PI / r), ch = (int)ceil(4 * M_PI / r);
-    th = th < 16 ? 16 : th > BLUR_TABLE_H ? BLUR_TABLE_H : th;
-    ch = ch < 16 ? 16 : ch > BLUR_CELLS_H ? BLUR_CELLS_H : ch;
+    int chmax = 2 * h < LOBE_CELLS_H ? 2 * h : LOBE_CELLS_H;
+    int thmax = 2 * h < LOBE_TABLE_H ? 2 * h : LOBE_TABLE_H;
+    th = th > thmax ? thmax : th;
+    th = th < 32 ? 32 : th;
+    ch = ch > chmax ? chmax : ch;
+    ch = ch < 32 ? 32 : ch;
     Cells cl;
     reduce(L, w, h, nch, 2 * ch, ch, 1, &cl);
     Envmap *e = sl_calloc(1, sizeof *e);
-    e->kind = ENVMAP_BLUR;
+    e->kind = kind;
     e->w = 2 * th, e->h = th, e->nch = nch;
     e->px = sl_malloc((size_t)e->w * (size_t)e->h * (size_t)nch * sizeof(float));
     for (int y = 0; y < e->h; y++)
         for (int x = 0; x < e->w; x++) {
             double d[3];
             envmap_direction((x + 0.5) / e->w, (y + 0.5) / e->h, d);
-            gather(&cl, nch, r, d, e->px + ((size_t)y * (size_t)e->w + (size_t)x) * (size_t)nch);
+            gather(&cl, nch, lobe, d, e->px + ((size_t)y * (size_t)e->w + (size_t)x) * (size_t)nch);
         }
     for (int p = 0; p < 2; p++) {
         double d[3] = {0, 0, p ? -1 : 1};
-        gather(&cl, nch, r, d, e->pole[p]);
+        gather(&cl, nch, lobe, d, e->pole[p]);
     }
     cells_free(&cl);
     return e;
@@ -274,9 +313,24 @@ Envmap *envmap_build(EnvmapKind kind, float width, const float *L, int w, int h,
 {
     if (!L || w < 1 || h < 1 || w > 65536 || h > 65536 || nch < 1 || nch > 4)
         return NULL;
-    if (kind == ENVMAP_BLUR)
-        return width > 0 && width < 7 ? build_blur(L, w, h, nch, width < 2 * M_PI ? width / 2 : M_PI)
-                                      : NULL;
+    if (kind == ENVMAP_BLUR) {
+        /* a table of spacing r/6 (bilinear interpolation of the lobe's
+         * peak then loses at most ~2%) over cells of about r/4 (the lobe
+         * spans 8 cells across) */
+        if (!(width > 0 && width < 7))
+            return NULL;
+        Lobe l = blur_lobe(width < 2 * M_PI ? width / 2 : M_PI);
+        return build_lobe(kind, &l, L, w, h, nch, (int)ceil(6 * M_PI / l.r), (int)ceil(4 * M_PI / l.r));
+    }
+    if (kind == ENVMAP_GLOSSY) {
+        /* spacing and cells a third of the lobe's half-width, the angle
+         * where it falls to half its peak */
+        if (!(width > 0 && width <= 1))
+            return NULL;
+        Lobe l = glossy_lobe(width);
+        double half = l.n > 0 ? acos(exp(log(0.5) / l.n)) : M_PI / 3;
+        return build_lobe(kind, &l, L, w, h, nch, (int)ceil(3 * M_PI / half), (int)ceil(3 * M_PI / half));
+    }
     Cells cl;
     reduce(L, w, h, nch, CELLS_W, CELLS_H, 0, &cl);
     Envmap *e = sl_calloc(1, sizeof *e);
@@ -294,25 +348,53 @@ Envmap *envmap_build(EnvmapKind kind, float width, const float *L, int w, int h,
     return e;
 }
 
-float envmap_blur_level(int k)
+/* A glossy lobe's normalised peak, n + 1 = 2 / m^2 - 1, at the first
+ * level (m = ENVMAP_LEVEL_MIN) */
+#define GLOSSY_PEAK0 (2.0 / (ENVMAP_LEVEL_MIN * ENVMAP_LEVEL_MIN) - 1)
+
+/* Where v lies among the levels, as a real index. */
+static double level_index(EnvmapKind kind, double v)
 {
-    float b = ENVMAP_BLUR_MIN * powf(2.0f, 0.25f * (float)k);
-    return b < 1.0f ? b : 1.0f;
+    if (kind == ENVMAP_GLOSSY)
+        return 2 * log2(GLOSSY_PEAK0 / (2 / (v * v) - 1));
+    return 4 * log2(v / ENVMAP_LEVEL_MIN);
 }
 
-int envmap_blur_bracket(float blur, float *f)
+float envmap_level(EnvmapKind kind, int k)
 {
-    if (!(blur > ENVMAP_BLUR_MIN)) {
+    double v;
+    if (kind == ENVMAP_GLOSSY) {
+        double peak = GLOSSY_PEAK0 * pow(2, -0.5 * k);
+        v = sqrt(2 / ((peak > 1 ? peak : 1) + 1));
+    } else {
+        v = ENVMAP_LEVEL_MIN * pow(2, 0.25 * k);
+    }
+    return v < 1 ? (float)v : 1.0f;
+}
+
+/* The solid angle a lobe spreads over, up to a constant factor: a
+ * blur's 1 - cos(pi b), a Phong lobe's 2 pi / (n + 1). */
+static double lobe_spread(EnvmapKind kind, double v)
+{
+    if (kind == ENVMAP_GLOSSY)
+        return v * v / (2 - v * v);
+    return 1 - cos(M_PI * v);
+}
+
+int envmap_bracket(EnvmapKind kind, float v, float *f)
+{
+    if (!(v > ENVMAP_LEVEL_MIN)) {
         *f = 0.0f;
         return 0;
     }
-    int k = (int)floorf(4.0f * log2f(blur / ENVMAP_BLUR_MIN));
-    k = k < 0 ? 0 : k > ENVMAP_BLUR_LEVELS - 2 ? ENVMAP_BLUR_LEVELS - 2 : k;
-    /* in proportion to the lobes' solid angles, 1 - cos(pi b): the blend
-     * spreads as far as the lobe of the blur asked */
-    double a = 1 - cos(M_PI * blur), a0 = 1 - cos(M_PI * envmap_blur_level(k));
-    double a1 = 1 - cos(M_PI * envmap_blur_level(k + 1));
-    double t = (a - a0) / (a1 - a0);
+    double x = level_index(kind, v > 1 ? 1 : v);
+    int k = (int)floor(x);
+    k = k < 0 ? 0 : k > ENVMAP_LEVELS - 2 ? ENVMAP_LEVELS - 2 : k;
+    /* in proportion to the lobes' solid angles: the blend spreads as far
+     * as the lobe asked */
+    double a = lobe_spread(kind, v), a0 = lobe_spread(kind, envmap_level(kind, k));
+    double a1 = lobe_spread(kind, envmap_level(kind, k + 1));
+    double t = a1 > a0 ? (a - a0) / (a1 - a0) : 1;
     *f = t < 0 ? 0.0f : t > 1 ? 1.0f : (float)t;
     return k;
 }

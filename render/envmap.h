@@ -19,11 +19,17 @@
  * share within one table cell of its terminator. tests/scripts/
  * irradiance.sh measures it against the sum over every texel on a smooth
  * sky, a 5-degree sun at 50x and at 1000x and a
- * detailed map (relative RMS over the sphere of normals). */
+ * detailed map (relative RMS over the sphere of normals).
+ * ENVMAP_BLUR and ENVMAP_GLOSSY average the map's light over a lobe about
+ * the direction (a blur's smooth (1 - u)^2 of a stated diameter, a glossy
+ * reflection's Phong lobe), on a table whose spacing follows the lobe's
+ * width: tests/unit/test_envmap.c and tests/scripts/envblur.sh,
+ * envglossy.sh measure them against the lobes integrated over every
+ * texel. */
 #ifndef RENDER_ENVMAP_H
 #define RENDER_ENVMAP_H
 
-typedef enum { ENVMAP_IRRADIANCE, ENVMAP_BLUR } EnvmapKind;
+typedef enum { ENVMAP_IRRADIANCE, ENVMAP_BLUR, ENVMAP_GLOSSY } EnvmapKind;
 
 typedef struct {
     EnvmapKind kind;
@@ -35,23 +41,29 @@ typedef struct {
 /* The convolved map of the w x h x nch lat-long map L (nch 1 to 4); NULL
  * when the sizes are out of range. Non-finite or negative texels count
  * as 0. width: ENVMAP_BLUR's lobe diameter in radians (above 0; 2 pi
- * and more: the whole sphere); the others ignore it. */
+ * and more: the whole sphere), ENVMAP_GLOSSY's roughness m (0 to 1: the
+ * lobe cos^n, n = 2 / m^2 - 2, about the direction); ENVMAP_IRRADIANCE
+ * ignores it. A blur and a glossy lobe are normalised: the table holds
+ * the lobe's average of the map's light. */
 Envmap *envmap_build(EnvmapKind kind, float width, const float *L, int w, int h, int nch);
-
-/* The blurs a blurred lookup is made of: level k is the blur
- * ENVMAP_BLUR_MIN 2^(k/4) (a lobe 2 pi times it across: the blur is a
- * fraction of the map's width), k below ENVMAP_BLUR_LEVELS, the last
- * level 1 (a lobe over the whole sphere); envmap_blur_bracket gives the
- * level k below a blur and the weight f of level k + 1 (0 below the
- * first level), in proportion to the lobes' solid angles. */
-#define ENVMAP_BLUR_MIN 0.02f
-#define ENVMAP_BLUR_LEVELS 24
-float envmap_blur_level(int k);
-int envmap_blur_bracket(float blur, float *f);
 void envmap_free(Envmap *e);
 /* The convolved value along the direction d (need not be unit; zero gives
  * the zenith's) into out[0..nch-1]. */
 void envmap_lookup(const Envmap *e, const float d[3], float *out);
+
+/* The blurs (fractions of the map's width: a lobe 2 pi b across) and the
+ * roughnesses a blurred or glossy lookup is made of, level k below
+ * ENVMAP_LEVELS: a blur ENVMAP_LEVEL_MIN 2^(k/4) up to 1 (the whole
+ * sphere), a roughness whose lobe's peak (n + 1) is that of
+ * ENVMAP_LEVEL_MIN over 2^(k/2), up to 1 (the hemisphere, n = 0), so
+ * the lobes of neighbouring levels differ alike in width; envmap_bracket
+ * gives the level k below a blur or roughness v and the weight f of
+ * level k + 1 (0 below the first level), in proportion to the lobes'
+ * solid angles. */
+#define ENVMAP_LEVEL_MIN 0.02f
+#define ENVMAP_LEVELS 26
+float envmap_level(EnvmapKind kind, int k);
+int envmap_bracket(EnvmapKind kind, float v, float *f);
 
 /* The direction of lat-long coordinates (s, t) and back: s in [0, 1). */
 void envmap_direction(double s, double t, double d[3]);

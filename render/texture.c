@@ -6,10 +6,11 @@
  * reason it cannot be read, found once per thread); the lookups, which
  * translate a VmTexBatch into the bridge's OiioLookup (texture and
  * environment directly, shadow as percentage-closer filtering over
- * nearest-texel depth lookups; an environment lookup with a lobe, as
- * "irradiance", reads the map convolved with it (envmap.h), made once per
- * map at its first such lookup under its own mutex and kept by the
- * system); and the file facts of textureinfo.
+ * nearest-texel depth lookups; an environment lookup with a lobe,
+ * "irradiance", a blur or "glossy", reads the map convolved with it
+ * (envmap.h), made once per map and level at its first such lookup under
+ * its own mutex and kept by the system); and the file facts of
+ * textureinfo.
  * Read errors are noted once per file for the whole system: a map stored
  * in scanlines is read through once when first named (OIIO reads a
  * missing strip as black without a word), and the first failed lookup of
@@ -606,7 +607,9 @@ static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, En
         int w = src->w, h = src->h, nch = src->nch;
         char why[320];
         snprintf(why, sizeof why, "%s", src->err);
-        float width = kind == ENVMAP_BLUR ? 2.0f * (float)M_PI * envmap_blur_level(level) : 0.0f;
+        float width = kind == ENVMAP_BLUR     ? 2.0f * (float)M_PI * envmap_level(kind, level)
+                      : kind == ENVMAP_GLOSSY ? envmap_level(kind, level)
+                                              : 0.0f;
         Envmap *e = px ? envmap_build(kind, width, px, w, h, nch) : NULL;
         cv = push_convolved(ts, b->name, b->channel, (int)kind, level);
         cv->map = e;
@@ -643,32 +646,39 @@ static int tex_convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, float *c
     return 0;
 }
 
-/* The blur of lane i: the mean of its sblur and tblur, within [0, 1]. */
-static float lane_blur(const VmTexBatch *b, int i)
+/* The blur of lane i (the mean of its sblur and tblur) or its glossy
+ * roughness, within [0, 1]. */
+static float lane_width(const VmTexBatch *b, EnvmapKind kind, int i)
 {
-    float s = b->sblur && isfinite(b->sblur[i]) ? b->sblur[i] : 0.0f;
-    float t = b->tblur && isfinite(b->tblur[i]) ? b->tblur[i] : 0.0f;
-    float v = 0.5f * ((s > 0.0f ? s : 0.0f) + (t > 0.0f ? t : 0.0f));
-    return v > 1.0f ? 1.0f : v;
+    float v;
+    if (kind == ENVMAP_GLOSSY) {
+        v = b->roughness && isfinite(b->roughness[i]) ? b->roughness[i] : 0.0f;
+    } else {
+        float s = b->sblur && isfinite(b->sblur[i]) ? b->sblur[i] : 0.0f;
+        float t = b->tblur && isfinite(b->tblur[i]) ? b->tblur[i] : 0.0f;
+        v = 0.5f * ((s > 0.0f ? s : 0.0f) + (t > 0.0f ? t : 0.0f));
+    }
+    return v > 1.0f ? 1.0f : v > 0.0f ? v : 0.0f;
 }
 
 static int tex_plain(TexThread *tt, TexMap *m, const VmTexBatch *b, const unsigned char *mask,
                      float *const out[3], char *err, size_t errlen);
 
-/* A blurred environment lookup: the map convolved with the smooth lobe of
- * the blur (envmap.h: 360 degrees x blur across, the blur a fraction of
- * the map's width as in PRMan, 1 the whole map), between the two nearest
- * of its blur levels in proportion; below the first level, between the
- * unblurred lookup and that level. The result changes continuously with
- * the blur and the direction. */
-static int tex_blurred(TexThread *tt, TexMap *m, const VmTexBatch *b, float *const out[3],
-                       char *err, size_t errlen)
+/* A blurred or glossy environment lookup: the map convolved with the
+ * lobe of the lane's blur (envmap.h: 360 degrees x blur across, the blur
+ * a fraction of the map's width as in PRMan, 1 the whole map) or
+ * roughness, between the two nearest of its levels in proportion; below
+ * the first level, between the unblurred lookup and that level. The
+ * result changes continuously with the blur or roughness and the
+ * direction. */
+static int tex_lobed(TexThread *tt, TexMap *m, const VmTexBatch *b, EnvmapKind kind,
+                     float *const out[3], char *err, size_t errlen)
 {
-    const Envmap *lv[ENVMAP_BLUR_LEVELS] = {0};
+    const Envmap *lv[ENVMAP_LEVELS] = {0};
     unsigned char *low = sl_calloc((size_t)b->n, 1);
     int nlow = 0;
     for (int i = 0; i < b->n; i++)
-        if (b->mask[i] && lane_blur(b, i) < ENVMAP_BLUR_MIN)
+        if (b->mask[i] && lane_width(b, kind, i) < ENVMAP_LEVEL_MIN)
             low[i] = 1, nlow++;
     int rc = 0;
     if (nlow)
@@ -676,19 +686,19 @@ static int tex_blurred(TexThread *tt, TexMap *m, const VmTexBatch *b, float *con
     for (int i = 0; i < b->n && rc == 0; i++) {
         if (!b->mask[i])
             continue;
-        float bl = lane_blur(b, i), f, v0[4], v1[4];
+        float bl = lane_width(b, kind, i), f, v0[4], v1[4];
         if (!(bl > 0.0f))
             continue;
-        int k = envmap_blur_bracket(bl, &f);
+        int k = envmap_bracket(kind, bl, &f);
         for (int j = 0; j < (low[i] ? 1 : 2) && rc == 0; j++)
-            if (!lv[k + j] && !(lv[k + j] = convolved(tt, m, b, ENVMAP_BLUR, k + j, err, errlen)))
+            if (!lv[k + j] && !(lv[k + j] = convolved(tt, m, b, kind, k + j, err, errlen)))
                 rc = -1;
         if (rc)
             break;
         float d[3] = {b->dir[0][i], b->dir[1][i], b->dir[2][i]};
         envmap_lookup(lv[k], d, v0);
         if (low[i]) {
-            f = bl / ENVMAP_BLUR_MIN;
+            f = bl / ENVMAP_LEVEL_MIN;
             for (int c = 0; c < b->nchannels; c++)
                 out[c][i] += f * ((c < lv[k]->nch ? v0[c] : b->fill) - out[c][i]);
             continue;
@@ -721,15 +731,17 @@ int tex_lookup(TexThread *tt, const VmTexBatch *b, float *const out[3], char *er
     }
     if (b->kind == VM_TEX_SHADOW)
         return tex_shadow(tt, m, b, out, err, errlen);
-    if (b->kind == VM_TEX_ENVIRONMENT && b->lobe != VM_TEX_LOBE_NONE)
+    if (b->kind == VM_TEX_ENVIRONMENT && b->lobe == VM_TEX_LOBE_IRRADIANCE)
         return tex_convolved(tt, m, b, out, err, errlen);
+    if (b->kind == VM_TEX_ENVIRONMENT && b->lobe == VM_TEX_LOBE_GLOSSY)
+        return tex_lobed(tt, m, b, ENVMAP_GLOSSY, out, err, errlen);
     if (b->kind == VM_TEX_ENVIRONMENT && (b->sblur || b->tblur))
-        return tex_blurred(tt, m, b, out, err, errlen);
+        return tex_lobed(tt, m, b, ENVMAP_BLUR, out, err, errlen);
     return tex_plain(tt, m, b, b->mask, out, err, errlen);
 }
 
 /* The lanes of mask looked up through OIIO's filtered lookup: a texture
- * with its blur, an environment unblurred (tex_blurred blurs it). */
+ * with its blur, an environment unblurred (tex_lobed blurs it). */
 static int tex_plain(TexThread *tt, TexMap *m, const VmTexBatch *b, const unsigned char *mask,
                      float *const out[3], char *err, size_t errlen)
 {

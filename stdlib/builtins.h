@@ -78,8 +78,9 @@ typedef struct {
  * (vm/kernels_texture.c; the ray-traced forms honour a subset). */
 #define SL_TEXTURE_OPTIONS "blur:f sblur:f tblur:f width:f swidth:f twidth:f bias:f fill:f " \
                            "samples:f filter:s(box|gaussian|disk|radial-bspline|closest|point)"
-/* environment() also takes "irradiance", 1: E(N)/pi of the map */
-#define SL_ENVIRONMENT_OPTIONS SL_TEXTURE_OPTIONS " irradiance:f"
+/* environment() also takes "irradiance", 1 (E(N)/pi of the map) and
+ * "glossy", roughness (the map over a glossy lobe) */
+#define SL_ENVIRONMENT_OPTIONS SL_TEXTURE_OPTIONS " irradiance:f glossy:f"
 
 /* The parameters of PRMan's point-based occlusion and indirectdiffuse
  * (over a baked point cloud), which the ray-traced rows accept and ignore;

@@ -18,6 +18,12 @@
  *       L_j max(0, n . w_j) dOmega_j (dOmega_j the texel's exact solid
  *       angle), for n at the texel centres of a W x H lat-long image,
  *       written as the float EXR OUT: a constant map gives that constant
+ *   reportcalc glossy ENV M W H OUT
+ *       the light of ENV averaged over the glossy lobe of roughness M
+ *       about each direction (the texel centres of a W x H lat-long
+ *       image), as environment(map, R, "glossy", M) defines it: sum
+ *       over every texel j of L_j K(R . w_j) dOmega_j over the sum of
+ *       K(R . w_j) dOmega_j, K(c) = c^n for c > 0, n = 2 / M^2 - 2
  *   reportcalc errimage A B SCALE OUT
  *       |A - B| averaged over channels 0-2, times SCALE, as a grey EXR
  *
@@ -200,6 +206,52 @@ static int cmd_irradiance(int argc, char **argv)
     return rc;
 }
 
+static int cmd_glossy(int argc, char **argv)
+{
+    Img e;
+    if (argc < 5 || load(argv[0], &e) < 0)
+        return 1;
+    double m = atof(argv[1]);
+    int w = atoi(argv[2]), h = atoi(argv[3]);
+    if (!(m > 0 && m <= 1) || w < 1 || h < 1 || w > 4096 || h > 4096) {
+        fprintf(stderr, "reportcalc: glossy: bad roughness %s or size %s x %s\n", argv[1], argv[2], argv[3]);
+        sl_free(e.px);
+        return 1;
+    }
+    double n = 2 / (m * m) - 2;
+    size_t ne = (size_t)e.w * e.h;
+    double *dir = sl_malloc(ne * 3 * sizeof *dir), *dw = sl_malloc(ne * sizeof *dw);
+    for (int y = 0; y < e.h; y++)
+        for (int x = 0; x < e.w; x++) {
+            size_t j = (size_t)y * e.w + x;
+            direction((x + 0.5) / e.w, (y + 0.5) / e.h, dir + 3 * j);
+            dw[j] = row_solid_angle(y, e.w, e.h);
+        }
+    float *out = sl_malloc((size_t)w * h * 3 * sizeof *out);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double r[3], acc[3] = {0, 0, 0}, norm = 0;
+            direction((x + 0.5) / w, (y + 0.5) / h, r);
+            for (size_t j = 0; j < ne; j++) {
+                double c = r[0] * dir[3 * j] + r[1] * dir[3 * j + 1] + r[2] * dir[3 * j + 2];
+                if (c <= 0)
+                    continue;
+                double k = (n > 0 ? pow(c, n) : 1) * dw[j];
+                for (int ch = 0; ch < 3; ch++)
+                    acc[ch] += k * chan(&e, j, ch);
+                norm += k;
+            }
+            for (int ch = 0; ch < 3; ch++)
+                out[((size_t)y * w + x) * 3 + ch] = (float)(norm > 0 ? acc[ch] / norm : 0);
+        }
+    int rc = write_exr(argv[4], w, h, 3, out) < 0;
+    sl_free(out);
+    sl_free(dir);
+    sl_free(dw);
+    sl_free(e.px);
+    return rc;
+}
+
 static int cmd_errimage(int argc, char **argv)
 {
     Img a, b;
@@ -229,12 +281,13 @@ int main(int argc, char **argv)
         int (*fn)(int, char **);
     } cmds[] = {{"rmse", cmd_rmse}, {"latlong-rmse", cmd_latlong_rmse},
                 {"latlong-max", cmd_latlong_max},
-                {"irradiance", cmd_irradiance}, {"errimage", cmd_errimage}};
+                {"irradiance", cmd_irradiance}, {"glossy", cmd_glossy},
+                {"errimage", cmd_errimage}};
     for (size_t i = 0; argc > 1 && i < sizeof cmds / sizeof cmds[0]; i++)
         if (strcmp(argv[1], cmds[i].name) == 0)
             return cmds[i].fn(argc - 2, argv + 2);
     fprintf(stderr, "usage: reportcalc rmse A B [C0 C1] | latlong-rmse A B | latlong-max A B"
-                    " | irradiance ENV W H OUT"
+                    " | irradiance ENV W H OUT | glossy ENV M W H OUT"
                     " | errimage A B SCALE OUT\n");
     return 2;
 }

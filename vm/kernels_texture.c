@@ -16,8 +16,10 @@
  * and unreadable maps), "samples" (shadow, default 16; a map lookup is
  * one filtered lookup and ignores it), "bias" (shadow depth bias),
  * "irradiance" (environment: non-zero returns E(R)/pi, the map's diffuse
- * light on a surface of normal R; its first active lane decides). Unknown
- * ones warn once and are ignored.
+ * light on a surface of normal R; its first active lane decides),
+ * "glossy" (environment: the roughness, per lane, of a glossy lobe about
+ * R the map's light is averaged over; the last of the two given wins).
+ * Unknown ones warn once and are ignored.
  *
  * The footprint. A quadrilateral gives it directly: (corner 2 - corner 1
  * + corner 4 - corner 3) / 2 along u and (3 - 1 + 4 - 2) / 2 along v, the
@@ -40,7 +42,7 @@
 #include "kernels_texture.h"
 
 typedef struct {
-    const float *sblur, *tblur, *swidth, *twidth, *bias;
+    const float *sblur, *tblur, *swidth, *twidth, *bias, *roughness;
     float fill;
     VmTexFilter filter;
     int samples;
@@ -152,6 +154,9 @@ static void parse_opts(VmCall *c, int from, TexOpts *o)
             o->samples = s >= 1 ? (s < 256 ? (int)s : 256) : 1;
         } else if (!strcmp(name, "irradiance")) {
             o->lobe = first_value(c, v) != 0.0f ? VM_TEX_LOBE_IRRADIANCE : VM_TEX_LOBE_NONE;
+        } else if (!strcmp(name, "glossy")) {
+            o->lobe = VM_TEX_LOBE_GLOSSY;
+            o->roughness = p;
         } else {
             warnf(c, "unknown optional parameter '%s' (ignored)", name);
         }
@@ -201,6 +206,7 @@ static void run_batch(VmCall *c, VmTexBatch *b, const TexOpts *o)
     b->filter = o->filter;
     b->samples = o->samples;
     b->lobe = b->kind == VM_TEX_ENVIRONMENT ? o->lobe : VM_TEX_LOBE_NONE;
+    b->roughness = o->roughness;
     char err[400] = "";
     int rc = -1;
     if (c->svc && c->svc->texture)

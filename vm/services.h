@@ -76,7 +76,9 @@ typedef struct {
  * environment lookup with lobe VM_TEX_LOBE_IRRADIANCE returns E(dir)/pi,
  * the light of the whole map reflected by a white Lambertian surface of
  * normal dir, in place of the map's light along dir (footprint and blur
- * are then ignored). */
+ * are then ignored); VM_TEX_LOBE_GLOSSY the map's light averaged over
+ * the Phong lobe cos^n about dir as wide as a Beckmann distribution of
+ * roughness[i] (n = 2 / m^2 - 2), normalised. */
 typedef enum { VM_TEX_TEXTURE, VM_TEX_ENVIRONMENT, VM_TEX_SHADOW } VmTexKind;
 typedef enum {
     VM_TEX_FILTER_BOX,          /* bilinear within a MIP level: the default */
@@ -85,7 +87,9 @@ typedef enum {
 } VmTexFilter;
 typedef enum {
     VM_TEX_LOBE_NONE,           /* the map's light along dir */
-    VM_TEX_LOBE_IRRADIANCE      /* E(dir) / pi: "irradiance", 1 */
+    VM_TEX_LOBE_IRRADIANCE,     /* E(dir) / pi: "irradiance", 1 */
+    VM_TEX_LOBE_GLOSSY          /* the map's light averaged over a glossy
+                                   lobe of roughness[i] about dir */
 } VmTexLobe;
 
 typedef struct {
@@ -104,6 +108,7 @@ typedef struct {
     VmTexFilter filter;
     int samples;                /* shadow samples per lane (>= 1) */
     VmTexLobe lobe;             /* VM_TEX_ENVIRONMENT */
+    const float *roughness;     /* VM_TEX_LOBE_GLOSSY, per lane */
 } VmTexBatch;
 
 /* A batch of bake() samples: lane i is kept when mask[i] != 0. */

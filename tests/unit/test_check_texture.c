@@ -160,11 +160,13 @@ TEST(option_values_the_kernels_honour)
     done(&k);
 }
 
-/* "irradiance" is environment()'s alone: texture() and shadow() refuse it. */
+/* "irradiance" and "glossy" are environment()'s alone: texture() and
+ * shadow() refuse them. */
 TEST(irradiance_is_an_environment_option)
 {
     C k;
-    front(&k, "surface s() { Ci = color environment(\"m\", N, \"irradiance\", 1); }");
+    front(&k, "surface s() { Ci = color environment(\"m\", N, \"irradiance\", 1) +"
+              " color environment(\"m\", N, \"glossy\", s); }");
     CHECK(k.ok);
     if (!k.ok)
         printf("%s", k.errs);
@@ -174,6 +176,9 @@ TEST(irradiance_is_an_environment_option)
     done(&k);
     front(&k, "surface s() { Ci = shadow(\"m\", P, \"irradiance\", 1); }");
     CHECK(!k.ok && errs_have(&k, "irradiance"));
+    done(&k);
+    front(&k, "surface s() { Ci = texture(\"m\", s, t, \"glossy\", 0.3); }");
+    CHECK(!k.ok && errs_have(&k, "glossy"));
     done(&k);
 }
 

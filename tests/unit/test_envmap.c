@@ -5,8 +5,10 @@
  * cell of the reduced map keeps the direction of its light), the
  * table wraps in longitude without a seam, and the lat-long coordinates
  * go both ways; a blur is the smooth lobe of its stated width about the
- * lookup direction, normalised, and continuous from level to level. */
+ * lookup direction, normalised, and continuous from level to level; a
+ * glossy lookup is its Phong lobe integrated over every texel. */
 #include <stdint.h>
+#include <stdlib.h>
 #include "check.h"
 #include "../../render/envmap.h"
 #include "../../base/base.h"
@@ -170,8 +172,8 @@ static float one(const double d[3], int c) { return 0.5f + 0.25f * (float)c + 0.
 TEST(blur_keeps_a_constant)
 {
     float *L = make_map(96, 48, 2, one);
-    for (int k = 4; k < ENVMAP_BLUR_LEVELS; k += 6) {
-        Envmap *e = envmap_build(ENVMAP_BLUR, 2 * (float)M_PI * envmap_blur_level(k), L, 96, 48, 2);
+    for (int k = 4; k < ENVMAP_LEVELS; k += 6) {
+        Envmap *e = envmap_build(ENVMAP_BLUR, 2 * (float)M_PI * envmap_level(ENVMAP_BLUR, k), L, 96, 48, 2);
         CHECK(e != NULL);
         uint32_t h = 3;
         double worst = 0;
@@ -236,20 +238,83 @@ TEST(blur_width_is_the_lobe)
 }
 
 /* Between two levels the weight of the upper one runs from 0 to 1, so a
- * lookup changes continuously with the blur, the levels included. */
-TEST(blur_levels_are_continuous)
+ * lookup changes continuously with the blur or roughness, the levels
+ * included; the last level is 1. */
+TEST(levels_are_continuous)
 {
-    float f;
-    CHECK(envmap_blur_bracket(0, &f) == 0 && f == 0);
-    CHECK(envmap_blur_bracket(ENVMAP_BLUR_MIN, &f) == 0 && f == 0);
-    CHECK(envmap_blur_level(ENVMAP_BLUR_LEVELS - 1) == 1);
-    for (int k = 1; k < ENVMAP_BLUR_LEVELS - 1; k++) {
-        float b = envmap_blur_level(k), fb, fa;
-        int kb = envmap_blur_bracket(b * 0.99999f, &fb), ka = envmap_blur_bracket(b * 1.00001f, &fa);
-        CHECK(kb == k - 1 && ka == k && fb > 0.999f && fa < 0.001f);
+    for (int kind = ENVMAP_BLUR; kind <= ENVMAP_GLOSSY; kind++) {
+        float f;
+        CHECK(envmap_bracket(kind, 0, &f) == 0 && f == 0);
+        CHECK(envmap_bracket(kind, ENVMAP_LEVEL_MIN, &f) == 0 && f == 0);
+        CHECK_NEAR(envmap_level(kind, 0), ENVMAP_LEVEL_MIN, 1e-6);
+        CHECK(envmap_level(kind, ENVMAP_LEVELS - 1) == 1);
+        for (int k = 1; envmap_level(kind, k) < 1; k++) {
+            float b = envmap_level(kind, k), fb, fa;
+            int kb = envmap_bracket(kind, b * 0.99999f, &fb), ka = envmap_bracket(kind, b * 1.00001f, &fa);
+            CHECK(kb == k - 1 && ka == k && fb > 0.999f && fa < 0.001f);
+            CHECK(envmap_level(kind, k) > envmap_level(kind, k - 1));
+        }
+        int k = envmap_bracket(kind, 0.3f, &f);
+        CHECK(envmap_level(kind, k) <= 0.3f && envmap_level(kind, k + 1) > 0.3f && f > 0 && f < 1);
+        k = envmap_bracket(kind, 1, &f);
+        CHECK(envmap_level(kind, k + 1) == 1 && f == 1);
     }
-    int k = envmap_blur_bracket(0.3f, &f);
-    CHECK(envmap_blur_level(k) <= 0.3f && envmap_blur_level(k + 1) > 0.3f && f > 0 && f < 1);
+}
+
+/* A sky with structure: L = 1 + z, a checker of 0.5 in 8 x 4 squares, a
+ * bright texel-sized sun. */
+static float busy_sky(const double d[3], int c)
+{
+    double phi = atan2(d[1], d[0]), th = acos(d[2]);
+    int q = (int)floor(phi / (M_PI / 4) + 8) + (int)floor(th / (M_PI / 4));
+    double sun = d[0] * 0.6 + d[1] * 0.0 + d[2] * 0.8 > cos(0.03) ? 300 : 0;
+    return (float)(1 + d[2] + 0.5 * (q & 1) + sun) * (c ? 0.5f : 1.0f);
+}
+
+/* The glossy lobe against the lobe integrated over every texel:
+ * sum of L c^n dOmega over the sum of c^n dOmega, n = 2 / m^2 - 2, over
+ * 100 random directions, at three roughnesses of the levels. */
+TEST(glossy_is_the_integrated_lobe)
+{
+    int w = 256, h = 128;
+    float *L = make_map(w, h, 2, busy_sky);
+    for (int lv = 6; lv < ENVMAP_LEVELS; lv += 8) {
+        double m = envmap_level(ENVMAP_GLOSSY, lv), n = 2 / (m * m) - 2, num = 0, den = 0;
+        Envmap *e = envmap_build(ENVMAP_GLOSSY, (float)m, L, w, h, 2);
+        CHECK(e != NULL);
+        uint32_t hs = 5;
+        for (int i = 0; e && i < 100; i++) {
+            float r[3], v[4];
+            random_dir(&hs, r);
+            envmap_lookup(e, r, v);
+            double acc[2] = {0, 0}, norm = 0;
+            for (int y = 0; y < h; y++) {
+                double dw = (cos(M_PI * y / h) - cos(M_PI * (y + 1) / h)) * 2 * M_PI / w;
+                for (int x = 0; x < w; x++) {
+                    double d[3];
+                    envmap_direction((x + 0.5) / w, (y + 0.5) / h, d);
+                    double c = r[0] * d[0] + r[1] * d[1] + r[2] * d[2];
+                    if (c <= 0)
+                        continue;
+                    double k = pow(c, n) * dw;
+                    for (int ch = 0; ch < 2; ch++)
+                        acc[ch] += k * L[((size_t)y * w + x) * 2 + ch];
+                    norm += k;
+                }
+            }
+            for (int ch = 0; ch < 2; ch++) {
+                double t = acc[ch] / norm;
+                num += (v[ch] - t) * (v[ch] - t);
+                den += t * t;
+            }
+        }
+        CHECK(den > 0);
+        CHECK_NEAR(sqrt(num / den), 0, 0.01);
+        if (getenv("ENVMAP_VERBOSE") || !(sqrt(num / den) < 0.01))
+            printf("  roughness %g: relative RMS %g\n", m, sqrt(num / den));
+        envmap_free(e);
+    }
+    sl_free(L);
 }
 
 int main(void)
@@ -261,6 +326,7 @@ int main(void)
     RUN(bad_sizes);
     RUN(blur_keeps_a_constant);
     RUN(blur_width_is_the_lobe);
-    RUN(blur_levels_are_continuous);
+    RUN(levels_are_continuous);
+    RUN(glossy_is_the_integrated_lobe);
     return check_total_failed_ ? 1 : 0;
 }
