@@ -22,7 +22,10 @@
  *
  * The light shines along the normal, illuminate(Ps + Nn): diffuse(Nf)
  * takes its colour at full weight, intensity * lightcolor * occlusion *
- * environment(bent normal, "blur", envBlur) in environmentSpace. Its
+ * environment(bent normal, "blur", envBlur) in environmentSpace, or with
+ * envIrradiance 1 the map's exact diffuse light along the bent normal,
+ * environment(..., "irradiance", 1) = E/pi, in place of the blurred
+ * lookup that stands in for it (make report measures both). Its
  * output parameters pass the occlusion and the bent normal (current
  * space) to a surface that asks with lightsource() inside illuminance
  * (__ambOcclusion, __bentNormal); __nonspecular = 1 asks renderers that
@@ -33,6 +36,7 @@ light ambenvlight(float intensity = 1;
                   string envMap = "";
                   string environmentSpace = "world";
                   float envBlur = 0.3;
+                  float envIrradiance = 0;
                   string normalMap = "";
                   string ambOcclMap = "";
                   string bentNormalMap = "";
@@ -61,7 +65,10 @@ light ambenvlight(float intensity = 1;
         bent = normalize(Nn + (-1 + 2 * (normal c)));
     }
     color Cenv = 0;
-    if (envMap != "")
+    if (envMap != "" && envIrradiance != 0)
+        Cenv = color environment(envMap, normalize(vtransform(environmentSpace, bent)),
+                                 "irradiance", 1);
+    else if (envMap != "")
         Cenv = color environment(envMap, normalize(vtransform(environmentSpace, bent)),
                                  "blur", envBlur, "filter", "gaussian");
     __ambOcclusion = occ;

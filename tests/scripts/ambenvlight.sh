@@ -9,9 +9,12 @@
 # must not be black (mean above 0.1). Then message passing: a surface
 # reading the light's __ambOcclusion with lightsource() inside illuminance
 # sees the occlusion map the light read, within RMS 0.01, max 0.1 of the
-# surface reading the same map at the same NDC itself.
+# surface reading the same map at the same NDC itself. With envIrradiance
+# 1 the light gives the map's exact diffuse light: on slshade's grid,
+# whose normal map faces -z, under the sky L = 1 + z, E/pi = 1/3 (the
+# 30%-blurred lookup it replaces gives 0.10).
 . tests/scripts/lib.inc
-expect_checks 2
+expect_checks 3
 EX="$ROOT/examples/ambenv"
 cd "$TMP" || exit 1
 cp "$EX/sky.sl" .
@@ -53,3 +56,15 @@ if "$RENDRIB" --searchpath "$TMP" scene.rib 2>err; then
     else fail ambenvlight_matches_surface_form "$(cat out)" "mean $(stat lit.exr mean)"; fi
     "$IMGTOOL" --name ambenvlight_message_passing diff occ.exr occref.exr --rms 0.01 --max 0.1
 else fail ambenvlight_matches_surface_form "$(cat err)"; fail ambenvlight_message_passing; fi
+cat > nz.sl <<'EOF'
+surface nz() { Ci = color(0, 0, -1); Oi = 1; }
+EOF
+cat > linsky.sl <<'EOF'
+surface linsky() { Ci = 1 + cos(PI * t); Oi = 1; }
+EOF
+"$SLC" nz.sl 2>>err && "$SLC" linsky.sl 2>>err && "$SLC" "$ROOT/shaders/ambenvlight.sl" "$ROOT/shaders/matte.sl" 2>>err
+"$ROOT/$BIN/slshade" -g 4 2 -o Ci nz.exr nz.slo && "$ROOT/$BIN/slshade" -g 128 64 -o Ci lin.exr linsky.slo
+v=$("$ROOT/$BIN/slshade" -g 4 2 -p Ci -light ambenvlight.slo -lparam envMap lin.exr -lparam envIrradiance 1 \
+    -lparam normalMap nz.exr -param Ka 0 -param Kd 1 matte.slo 2>>err | awk '{ print $5 }' | sort -u | tr '\n' ' ')
+ok=$(echo "$v" | awk '{ d = $1 - 1 / 3; print (NF == 1 && d < 1e-3 && d > -1e-3) ? 1 : 0 }')
+[ "$ok" = 1 ] && pass ambenvlight_irradiance || fail ambenvlight_irradiance "E/pi $v, expected 1/3" "$(cat err)"
