@@ -8,6 +8,8 @@
  * corners); the evaluation is analytic, including the normal, which stays
  * well defined at the poles where dPdu vanishes. */
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 #include "prim.h"
 
 #define TWO_PI 6.28318530717958647692
@@ -18,7 +20,50 @@ typedef struct {
     double r, thetamax, phimin, phimax;
 } SphereParams;
 
+/* A grid evaluates every point of a row at one v and every column at one
+ * u; the angles' sines and cosines and the parameters' arcsines are kept
+ * per thread, keyed by the bits of what they are made from, so an
+ * evaluation looks up what an earlier one made (the same doubles). */
+#define ANGLE_SLOTS 64
+
+typedef struct {
+    double a, c, s;          /* an angle, its cosine and sine */
+    int used;
+} AngleSlot;
+
+static _Thread_local AngleSlot angle_slots[2][ANGLE_SLOTS];
+
+static void cos_sin(int table, double a, double *c, double *s)
+{
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    AngleSlot *e = &angle_slots[table][(bits ^ bits >> 29 ^ bits >> 41) % ANGLE_SLOTS];
+    if (!e->used || memcmp(&e->a, &a, sizeof a) != 0) {
+        e->a = a;
+        e->c = cos(a);
+        e->s = sin(a);
+        e->used = 1;
+    }
+    *c = e->c;
+    *s = e->s;
+}
+
+static SphereParams sphere_params_of(const Prim *p);
+
 static SphereParams sphere_params(const Prim *p)
+{
+    static _Thread_local struct { float key[4]; int used; SphereParams sp; } last;
+    float key[4] = { p->u.sphere.radius, p->u.sphere.zmin, p->u.sphere.zmax,
+                     p->u.sphere.thetamax };
+    if (!last.used || memcmp(last.key, key, sizeof key) != 0) {
+        memcpy(last.key, key, sizeof key);
+        last.sp = sphere_params_of(p);
+        last.used = 1;
+    }
+    return last.sp;
+}
+
+static SphereParams sphere_params_of(const Prim *p)
 {
     SphereParams sp;
     sp.r = p->u.sphere.radius;
@@ -97,7 +142,9 @@ void prim_sphere_eval(const Prim *p, float u, float v, PrimPoint *out)
     SphereParams sp = sphere_params(p);
     double dphi = sp.phimax - sp.phimin;
     double theta = u * sp.thetamax, phi = sp.phimin + v * dphi;
-    double ct = cos(theta), st = sin(theta), cp = cos(phi), sphi = sin(phi);
+    double ct, st, cp, sphi;
+    cos_sin(0, theta, &ct, &st);
+    cos_sin(1, phi, &cp, &sphi);
     double r = sp.r;
     out->P[0] = (float)(r * ct * cp);
     out->P[1] = (float)(r * st * cp);

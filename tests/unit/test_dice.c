@@ -149,6 +149,37 @@ TEST(sphere_partial_ranges)
     CHECK(isfinite(pt.Ng[0]) && pt.Ng[2] > 0.999f);
 }
 
+TEST(sphere_evaluation_is_the_same_in_any_order)
+{
+    /* the angle terms are looked up from earlier evaluations: spheres of
+     * other parameters, points in another order and both zeros must give
+     * what a fresh evaluation gives */
+    Attributes a = attr_default();
+    Prim s1 = sphere(1.5f, -1.0f, 0.8f, 360.0f, &a), s2 = sphere(0.7f, -0.7f, 0.7f, 250.0f, &a);
+    const Prim *ps[2] = { &s1, &s2 };
+    float us[5] = { 0.0f, -0.0f, 0.25f, 0.6f, 1.0f };
+    PrimPoint first[2][5][5];
+    for (int k = 0; k < 2; k++)
+        for (int j = 0; j < 5; j++)
+            for (int i = 0; i < 5; i++)
+                prim_eval(ps[k], us[i], us[j], &first[k][j][i]);
+    int same = 1;
+    for (int rep = 0; rep < 3; rep++)
+        for (int n = 0; n < 50; n++) {
+            int k = (n * 7 + rep) % 2, j = (n * 3) % 5, i = (n * 11 + rep) % 5;
+            PrimPoint q;
+            prim_eval(ps[k], us[i], us[j], &q);
+            same &= memcmp(&q.P, &first[k][j][i].P, sizeof q.P) == 0 &&
+                    memcmp(&q.dPdu, &first[k][j][i].dPdu, sizeof q.dPdu) == 0 &&
+                    memcmp(&q.dPdv, &first[k][j][i].dPdv, sizeof q.dPdv) == 0 &&
+                    memcmp(&q.N, &first[k][j][i].N, sizeof q.N) == 0;
+        }
+    CHECK(same);
+    /* sin(-0) is -0: the two zeros are different keys */
+    CHECK(signbit(first[0][0][1].dPdu[0]) != signbit(first[0][0][0].dPdu[0]));
+    CHECK(fabsf(first[1][4][4].P[2] - 0.7f) < 1e-6f);
+}
+
 TEST(sphere_bound_is_conservative)
 {
     Attributes a = attr_default();
@@ -556,6 +587,7 @@ int main(void)
     RUN(sphere_points_on_sphere_normals_outward);
     RUN(sphere_object_space_radius);
     RUN(sphere_partial_ranges);
+    RUN(sphere_evaluation_is_the_same_in_any_order);
     RUN(sphere_bound_is_conservative);
     RUN(reverse_orientation_flips_normals);
     RUN(patch_bilinear_and_corner_order);
