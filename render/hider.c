@@ -257,16 +257,25 @@ static inline int inside(float w, const Edge *e)
     return w > 0.0f || (w == 0.0f && e->owns);
 }
 
-/* edge_at and inside on four lanes */
-static inline V4i inside4(const Edge *e, V4f x, V4f y)
+/* edge_at and inside on four lanes, without branches: the sign is a
+ * product by -1 or 1 (exact, as the negation is), ownership a lane mask */
+typedef struct {
+    float ox, oy, dx, dy, sign;
+    V4i owns;
+} Edge4;
+
+static inline Edge4 edge4(const Edge *e)
 {
-    V4f w = e->dx * (y - e->oy) - e->dy * (x - e->ox);
-    if (e->neg)
-        w = -w;
-    V4i in = w > 0.0f;
+    Edge4 v = { e->ox, e->oy, e->dx, e->dy, e->neg ? -1.0f : 1.0f, { 0, 0, 0, 0 } };
     if (e->owns)
-        in |= w == 0.0f;
-    return in;
+        v.owns = ~v.owns;
+    return v;
+}
+
+static inline V4i inside4(const Edge4 *e, V4f x, V4f y)
+{
+    V4f w = (e->dx * (y - e->oy) - e->dy * (x - e->ox)) * e->sign;
+    return (w > 0.0f) | ((w == 0.0f) & e->owns);
 }
 
 /* Plain comparisons: fminf/fmaxf are library calls here. */
@@ -396,14 +405,15 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
         }
     }
     t.ebc = edge_setup(b, c), t.eca = edge_setup(c, a), t.eab = edge_setup(a, b);
+    Edge4 e0 = edge4(&t.ebc), e1 = edge4(&t.eca), e2 = edge4(&t.eab);
     int cnt = (px1 - px0 + 1) * hb->spp;
     for (int py = py0; py <= py1; py++) {
-        /* the row's samples under the bound lie in one run */
+        /* the row's samples under the bound lie in one run; the edges
+         * alone pick the candidates (hide_sample tests the bound too) */
         int base = (py * hb->w + px0) * hb->spp;
         for (int i = 0; i < cnt; i += 4) {
             V4f x = load4(hb->sx + base + i), y = load4(hb->sy + base + i);
-            V4i m = ~((x < xmin) | (x > xmax) | (y < ymin) | (y > ymax));
-            m &= inside4(&t.ebc, x, y) & inside4(&t.eca, x, y) & inside4(&t.eab, x, y);
+            V4i m = inside4(&e0, x, y) & inside4(&e1, x, y) & inside4(&e2, x, y);
             for (unsigned bits = lane_bits(m, cnt - i); bits; bits &= bits - 1)
                 hide_sample(hb, g, &t, base + i + __builtin_ctz(bits));
         }

@@ -11,6 +11,8 @@
 #include "prim.h"
 #include "bezier.h"
 
+typedef double D2 __attribute__((vector_size(16)));
+
 void prim_bernstein(double t, double b[4], double d[4])
 {
     double s = 1 - t;
@@ -24,17 +26,22 @@ void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
     double bu[4], du[4], bv[4], dv[4];
     prim_bernstein(u, bu, du);
     prim_bernstein(v, bv, dv);
-    double P[3] = {0, 0, 0}, Pu[3] = {0, 0, 0}, Pv[3] = {0, 0, 0};
+    /* x and y as the two lanes of one vector, z alone: each term is
+     * (B_i B_j) c, summed in this order */
+    D2 Pxy = {0, 0}, Puxy = {0, 0}, Pvxy = {0, 0};
+    double Pz = 0, Puz = 0, Pvz = 0;
     for (int j = 0; j < 4; j++)
         for (int i = 0; i < 4; i++) {
-            /* each term is (B_i B_j) c, summed in this order */
             double w = bu[i] * bv[j], wu = du[i] * bv[j], wv = bu[i] * dv[j];
             const float *cp = C[j * 4 + i];
-            double c0 = cp[0], c1 = cp[1], c2 = cp[2];
-            P[0] += w * c0, P[1] += w * c1, P[2] += w * c2;
-            Pu[0] += wu * c0, Pu[1] += wu * c1, Pu[2] += wu * c2;
-            Pv[0] += wv * c0, Pv[1] += wv * c1, Pv[2] += wv * c2;
+            D2 cxy = {cp[0], cp[1]};
+            double cz = cp[2];
+            Pxy += w * cxy, Pz += w * cz;
+            Puxy += wu * cxy, Puz += wu * cz;
+            Pvxy += wv * cxy, Pvz += wv * cz;
         }
+    double P[3] = {Pxy[0], Pxy[1], Pz}, Pu[3] = {Puxy[0], Puxy[1], Puz};
+    double Pv[3] = {Pvxy[0], Pvxy[1], Pvz};
     double n[3] = {Pu[1] * Pv[2] - Pu[2] * Pv[1], Pu[2] * Pv[0] - Pu[0] * Pv[2],
                    Pu[0] * Pv[1] - Pu[1] * Pv[0]};
     double l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
