@@ -11,7 +11,9 @@
  * The services: rayhittest goes to trace_closest_from with the grid's ray
  * bias (Attribute "trace" "bias", or the scene's automatic bias) and the
  * grid as the rays' start, so rays from its points leave the surface along
- * its normal and, from its boundary, from just inside it; diag prints
+ * its normal and, from its boundary, from just inside it (rays of the
+ * frame's occlusion records, free_origin, with the scene's bias and no
+ * start); aostore hands out the frame's one store of them; diag prints
  * each (file, line, message) once per render however many grids and
  * threads report it; print writes to stdout under the shared lock. The host
  * pointer is the thread's ShadeHost, so ray counts and trace times are
@@ -25,6 +27,7 @@
 #include "primvar.h"
 #include "texture.h"
 #include "bake.h"
+#include "../vm/aocache.h"
 
 static double now(void)
 {
@@ -42,6 +45,7 @@ void shade_shared_init(ShadeShared *sh)
     sh->out = stdout;
     sh->tex = tex_system_new(NULL);
     sh->bake = bake_set_new();
+    sh->aostore = vm_aostore_new();
 }
 
 static void report_bake(void *ctx, const char *msg)
@@ -57,6 +61,7 @@ int shade_shared_write_bakes(ShadeShared *sh)
 void shade_shared_free(ShadeShared *sh)
 {
     trace_free(sh->lazy_trace);
+    vm_aostore_free(sh->aostore);
     pthread_mutex_destroy(&sh->trace_lock);
     tex_system_free(sh->tex);
     bake_set_free(sh->bake);
@@ -218,7 +223,10 @@ static void svc_rayhittest(void *host, const VmRayBatch *rays, VmRayHits *out)
     }
     double t0 = now();
     uint64_t n = 0;
-    trace_closest_from(h->trace, rays, host_bias(h), host_start(h), out, NULL, &n);
+    if (rays->free_origin)
+        trace_closest_from(h->trace, rays, trace_default_bias(h->trace), NULL, out, NULL, &n);
+    else
+        trace_closest_from(h->trace, rays, host_bias(h), host_start(h), out, NULL, &n);
     h->rays += n;
     h->t_trace += now() - t0;
     for (int i = 0; i < rays->n && out->trans[0]; i++)
@@ -796,10 +804,20 @@ static int svc_bake(void *host, const VmBakeBatch *b, char *err, size_t errlen)
     return bake_add(h->shared->bake, b, err, errlen);
 }
 
+/* The frame's occlusion records, where a ray's hit depends on the ray
+ * alone: not in a scene whose surfaces transmission rays may pass (their
+ * opacity is shaded in batches). */
+static struct VmAoStore *svc_aostore(void *host)
+{
+    ShadeHost *h = host;
+    const TraceScene *ts = host_trace(h);
+    return ts && !trace_has_semi(ts) ? h->shared->aostore : NULL;
+}
+
 static const VmServices services = {
     .rayhittest = svc_rayhittest, .diag = svc_diag, .print = svc_print, .space = svc_space,
     .texture = svc_texture, .textureinfo = svc_textureinfo, .query = svc_query,
-    .trace = svc_trace, .bake = svc_bake};
+    .trace = svc_trace, .bake = svc_bake, .aostore = svc_aostore};
 
 const VmServices *shade_services(void) { return &services; }
 

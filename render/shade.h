@@ -33,6 +33,7 @@ typedef struct {
     double t_lazy_bvh;
     struct TexSystem *tex;   /* texture maps (render/texture.h), shared */
     struct BakeSet *bake;    /* bake() samples of the frame (render/bake.h) */
+    struct VmAoStore *aostore; /* the frame's occlusion records (vm/aocache.h) */
 } ShadeShared;
 
 void shade_shared_init(ShadeShared *sh);

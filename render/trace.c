@@ -56,12 +56,13 @@ struct TraceScene {
     float *prim_tol;         /* per Scene.prims: chord error of its triangles, camera units */
     int nprims;
     uint8_t *pvis;           /* per Scene.prims: the TRACE_SEES_* kinds of ray that see it */
-    int vis_all;             /* every primitive is seen by both kinds */
+    int vis_all;             /* every primitive is seen by trace and transmission rays */
+    int vis_camera;          /* every primitive is seen by rays from the eye */
     uint8_t *psemi;          /* per Scene.prims: transmission rays may pass it */
     int nsemi;
 };
 
-enum { TRACE_SEES_TRACE = 1, TRACE_SEES_TRANSMISSION = 2 };
+enum { TRACE_SEES_TRACE = 1, TRACE_SEES_TRANSMISSION = 2, TRACE_SEES_CAMERA = 4 };
 
 /* Camera to world for one ray: with an affine camera (every RIB camera built
  * from Translate/Rotate/Scale is) three multiply-adds per component in float;
@@ -103,6 +104,7 @@ static void prim_rays(TraceScene *ts, const Scene *scene)
     ts->pvis = sl_malloc((size_t)(n ? n : 1));
     ts->psemi = sl_malloc((size_t)(n ? n : 1));
     ts->vis_all = 1;
+    ts->vis_camera = 1;
     ts->nsemi = 0;
     for (int i = 0; i < n; i++) {
         const Prim *p = &scene->prims.data[i];
@@ -111,7 +113,8 @@ static void prim_rays(TraceScene *ts, const Scene *scene)
         uint8_t v = 0, semi = 0;
         if (at) {
             v = (at->visible_trace ? TRACE_SEES_TRACE : 0) |
-                (at->transmission != TRANSMIT_TRANSPARENT ? TRACE_SEES_TRANSMISSION : 0);
+                (at->transmission != TRANSMIT_TRANSPARENT ? TRACE_SEES_TRANSMISSION : 0) |
+                (at->visible_camera ? TRACE_SEES_CAMERA : 0);
             semi = at->transmission == TRANSMIT_SHADER ||
                    (at->transmission == TRANSMIT_OS &&
                     (at->opacity[0] < 1 || at->opacity[1] < 1 || at->opacity[2] < 1 ||
@@ -119,7 +122,9 @@ static void prim_rays(TraceScene *ts, const Scene *scene)
         }
         ts->pvis[i] = v;
         ts->psemi[i] = semi;
-        ts->vis_all &= v == (TRACE_SEES_TRACE | TRACE_SEES_TRANSMISSION);
+        ts->vis_all &= (v & (TRACE_SEES_TRACE | TRACE_SEES_TRANSMISSION)) ==
+                       (TRACE_SEES_TRACE | TRACE_SEES_TRANSMISSION);
+        ts->vis_camera &= (v & TRACE_SEES_CAMERA) != 0;
         ts->nsemi += semi;
     }
 }
@@ -400,8 +405,9 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
     r->tmax = INFINITY;
     r->own = c.own;
     r->own_tmin = c.own_tmin;
-    r->seen = ts->vis_all ? NULL : ts->pvis;
-    r->want = rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE;
+    r->seen = (rays->camera ? ts->vis_camera : ts->vis_all) ? NULL : ts->pvis;
+    r->want = rays->camera ? TRACE_SEES_CAMERA
+            : rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE;
     return 1;
 }
 

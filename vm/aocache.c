@@ -1,10 +1,33 @@
 /* aocache.c: the interpolating cache of occlusion() and indirectdiffuse()
- * with "maxerror" > 0, over the diced grid being shaded.
+ * with "maxerror" > 0: the frame's records, then the diced grid being
+ * shaded.
  *
- * Each diced block of the grid (vm.h) is cut into cells of at most
- * AOC_CELL x AOC_CELL micropolygons (a grid of the default 256 is one
- * cell). The corners of every cell are traced (vm_hemi_trace, one batch
- * of rays for all the cells of a level). A cell
+ * The frame's records (occlusion of a camera grid, where the host offers a
+ * store: VmServices.aostore). Records stand on square lattices of raster
+ * space, the coarsest of spacing "maxpixeldist" (20 unless given) times
+ * maxerror / 0.4 pixels (as far as Pixie carries a value), each next one
+ * half as fine, down to AOC_MIN_SPACING pixels (none when the coarsest is
+ * finer: a grid's own points then cost less). The record of a lattice
+ * point is the surface the eye's ray through it meets first (among what
+ * the camera sees), its normal turned to the eye, and that point's
+ * occlusion under the call's parameters, its rays along the
+ * low-discrepancy sequence (vm/sampling.h) seeded by the record's key
+ * (the parameters, the lattice and the point), from the hit moved off its
+ * surface: a function of the key alone, so which thread makes it first,
+ * and in what order the buckets come, changes no bit of it. A grid's
+ * point looks up the four records of its lattice cell, coarsest lattice
+ * first, makes those missing (one batch of rays for all of a grid's
+ * missing records) and takes their bilinear blend at its raster position
+ * at the first lattice where it lies within the error bound of all four;
+ * a point outside it by a factor f skips to the lattice about f times
+ * finer (the error taken to shrink with the distance). Records are kept
+ * for the frame, so the next grid finds them made.
+ *
+ * The grid (the points no record serves, and every point where there are
+ * no records). Each diced block of the grid (vm.h) is cut into cells of
+ * at most AOC_CELL x AOC_CELL micropolygons (a grid of the default 256 is
+ * one cell). The corners of every cell are traced (vm_hemi_trace, one
+ * batch of rays for all the cells of a level). A cell
  * whose every active point lies within the error bound of the corners it
  * would be interpolated from takes the bilinear blend of their values;
  * any other cell is cut in four, whose new corners are traced at the next
@@ -17,26 +40,32 @@
  * distance from Pk to the nearest surface its rays meet; infinite when
  * they all miss) when
  *     (0.4 / maxerror) max(|P - Pk| / Rk, sqrt((1 - N.Nk) / (1 - cos 10deg))) < 1
- * and P is within sqrt(2) "maxpixeldist" raster pixels of Pk (20 unless
- * given: the traced points of a cell are at most that many pixels apart;
- * not checked where the host knows no raster space). "maxerror" 0 (the
- * default) leaves the cache out: every point is traced.
+ * and, for the grid's cells, P is within sqrt(2) "maxpixeldist" raster
+ * pixels of Pk (not checked where the host knows no raster space).
+ * "maxerror" 0 (the default) leaves the cache out: every point is traced.
  *
- * A traced point casts its rays along the low-discrepancy sequence of
- * vm/sampling.h, seeded by the point as every sample is, whatever sampler
+ * A traced point of the grid casts its rays along the low-discrepancy
+ * sequence too, seeded by the point as every sample is, whatever sampler
  * the grid has (a few strongly stratified estimates are what an
- * interpolation wants). Which points are traced depends only on the
- * grid's own points, so the result is the same bits on any number of
- * threads. The cache does not reach across grids: every grid traces its
- * own corners. A grid without topology (ray hits) is traced point by
- * point, as it is with "maxerror" 0. */
+ * interpolation wants). Which of the grid's points are traced depends only
+ * on the grid's own points and the records, so the result is the same
+ * bits on any number of threads. A grid without topology (ray hits) is
+ * traced point by point where no record serves, as it is with
+ * "maxerror" 0. The records are not used by indirectdiffuse() (the hits'
+ * shading is batched with whatever the batch holds), by a call whose
+ * lanes ask for different parameters, or off the camera's grids. */
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 #include "aocache.h"
+#include "cone.h"
 #include "kernels_lanes.h"
 
 #define AOC_CELL 32             /* largest cell side, in micropolygons */
 #define AOC_PIXELDIST 20.0f     /* "maxpixeldist" when not given */
+#define AOC_PIXELDIST_MAX 4096.0f
+#define AOC_MIN_SPACING 2.0f    /* the finest lattice of records, in pixels */
+#define AOC_KEYW 9              /* words of a record's key */
 
 /* 1 / (1 - cos 10 degrees): the normal's share of the bound */
 static const float aoc_normal_scale = 65.79f;
@@ -166,11 +195,10 @@ static void aoc_split(const AocCell *e, AocCell *cells, int *m)
         }
 }
 
-/* Raster x, y of every active lane's P into ras (two slabs); 0 when the
- * host knows no raster space. */
-static int aoc_raster(VmCall *c, const float *P, float *ras)
+/* Raster x, y of every active lane's P into ras (two slabs), and the
+ * current-to-raster matrix into m; 0 when the host knows no raster space. */
+static int aoc_raster(VmCall *c, const float *P, float *ras, float m[4][4])
 {
-    float m[4][4];
     if (!c->svc->space || c->svc->space(c->host, "current", "raster", m) != 0)
         return 0;
     int st = c->stride;
@@ -187,69 +215,434 @@ static int aoc_raster(VmCall *c, const float *P, float *ras)
     return 1;
 }
 
-int vm_aocache(VmCall *c, const VmHemi *h, const VmSlab *maxerror, const VmSlab *maxpixeldist,
-               float *const out[3])
+/* ---- the frame's records ---- */
+
+typedef struct {
+    uint32_t key[AOC_KEYW];     /* the parameters (AocParams.w), the lattice
+                                   level and the point's ix, iy */
+    float P[3], N[3];           /* the surface the eye sees there, N to the eye */
+    float v, rinv;              /* its occlusion and inverse validity radius */
+    int ok;                     /* the eye's ray met a surface */
+    int used;                   /* a slot of the store's table */
+    uint32_t lx, ly;            /* a call's own: the point on the lattice it looks at */
+} AocRec;
+
+struct VmAoStore {
+    pthread_mutex_t lock;
+    AocRec *tab;                /* open addressing, cap a power of two */
+    size_t cap, len;
+};
+
+VmAoStore *vm_aostore_new(void)
 {
+    VmAoStore *s = sl_calloc(1, sizeof *s);
+    pthread_mutex_init(&s->lock, NULL);
+    return s;
+}
+
+void vm_aostore_free(VmAoStore *s)
+{
+    if (!s)
+        return;
+    pthread_mutex_destroy(&s->lock);
+    sl_free(s->tab);
+    sl_free(s);
+}
+
+static uint32_t aoc_hash(const uint32_t *k)
+{
+    uint32_t h = 0x9747b28cu;
+    for (int q = 0; q < AOC_KEYW; q++)
+        h = vm_mix32(h ^ (k[q] + 0x9e3779b9u * (uint32_t)(q + 1)));
+    return h;
+}
+
+/* The slot of key k in the table: its record, or the free slot it goes in. */
+static AocRec *aoc_slot(AocRec *tab, size_t cap, const uint32_t *k)
+{
+    size_t i = aoc_hash(k) & (cap - 1);
+    while (tab[i].used && memcmp(tab[i].key, k, sizeof tab[i].key))
+        i = (i + 1) & (cap - 1);
+    return &tab[i];
+}
+
+/* Copy out the records of recs[0..m) that the store holds (found[j] = 1),
+ * under its lock. */
+static void aoc_store_get(VmAoStore *s, AocRec *recs, unsigned char *found, int m)
+{
+    pthread_mutex_lock(&s->lock);
+    for (int j = 0; j < m; j++) {
+        found[j] = 0;
+        if (!s->cap)
+            continue;
+        const AocRec *r = aoc_slot(s->tab, s->cap, recs[j].key);
+        if (r->used) {
+            uint32_t lx = recs[j].lx, ly = recs[j].ly;
+            recs[j] = *r;
+            recs[j].lx = lx, recs[j].ly = ly;
+            found[j] = 1;
+        }
+    }
+    pthread_mutex_unlock(&s->lock);
+}
+
+/* Keep the records of recs[0..m) not found; one another thread made
+ * meanwhile is the same bits. */
+static void aoc_store_put(VmAoStore *s, const AocRec *recs, const unsigned char *found, int m)
+{
+    pthread_mutex_lock(&s->lock);
+    for (int j = 0; j < m; j++) {
+        if (found[j])
+            continue;
+        if (2 * (s->len + 1) > s->cap) {
+            size_t cap = s->cap ? 2 * s->cap : 1024;
+            AocRec *tab = sl_calloc(cap, sizeof *tab);
+            for (size_t i = 0; i < s->cap; i++)
+                if (s->tab[i].used)
+                    *aoc_slot(tab, cap, s->tab[i].key) = s->tab[i];
+            sl_free(s->tab);
+            s->tab = tab;
+            s->cap = cap;
+        }
+        AocRec *r = aoc_slot(s->tab, s->cap, recs[j].key);
+        if (!r->used) {
+            *r = recs[j];
+            r->used = 1;
+            s->len++;
+        }
+    }
+    pthread_mutex_unlock(&s->lock);
+}
+
+/* What a lane asks of the records: the first six words of their keys and
+ * the values they stand for. */
+typedef struct {
+    uint32_t w[6];              /* rays, maxdist, cone, bias, distribution, spacing */
+    int ns, uniform, has_maxdist;
+    float maxdist, ang, bias, spacing;
+} AocParams;
+
+static uint32_t float_bits(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    return b;
+}
+
+static void aoc_params(const VmCall *c, const VmHemi *h, const VmSlab *maxerror,
+                       const VmSlab *maxpixeldist, int i, AocParams *a)
+{
+    memset(a, 0, sizeof *a);
+    a->ns = vm_hemi_samples(c, h, i);
+    a->has_maxdist = h->maxdist != NULL;
+    a->maxdist = h->maxdist ? lane_value(h->maxdist, i) : 1e20f;
+    float ang = h->cone ? lane_value(h->cone, i) : VM_PI_F / 2;
+    a->ang = ang > 0.0f ? (ang < VM_PI_F / 2 ? ang : VM_PI_F / 2) : 0.0f;
+    a->bias = h->bias ? fmax_(lane_value(h->bias, i), 0.0f) : 0.0f;
+    a->uniform = h->uniform_dist;
+    float pd = maxpixeldist ? lane_value(maxpixeldist, i) : AOC_PIXELDIST;
+    pd = pd > 0.0f ? pd : AOC_PIXELDIST;
+    pd = pd < AOC_PIXELDIST_MAX ? pd : AOC_PIXELDIST_MAX;
+    a->spacing = pd * lane_value(maxerror, i) / 0.4f;
+    a->w[0] = (uint32_t)a->ns;
+    a->w[1] = a->has_maxdist ? float_bits(a->maxdist) : 0xffffffffu;
+    a->w[2] = float_bits(a->ang);
+    a->w[3] = float_bits(a->bias);
+    a->w[4] = (uint32_t)a->uniform;
+    a->w[5] = float_bits(a->spacing);
+}
+
+/* The camera-space point at depth z (camera z) of the eye's ray through
+ * raster (x, y), from the current-to-raster matrix m (row vectors). */
+static int aoc_unproject(const float m[4][4], double x, double y, double z, double q[3])
+{
+    double a11 = m[0][0] - x * m[0][3], a12 = m[1][0] - x * m[1][3];
+    double a21 = m[0][1] - y * m[0][3], a22 = m[1][1] - y * m[1][3];
+    double r1 = x * (m[2][3] * z + m[3][3]) - (m[2][0] * z + m[3][0]);
+    double r2 = y * (m[2][3] * z + m[3][3]) - (m[2][1] * z + m[3][1]);
+    double det = a11 * a22 - a12 * a21;
+    if (!(fabs(det) > 1e-300) || !isfinite(det))
+        return 0;
+    q[0] = (r1 * a22 - r2 * a12) / det;
+    q[1] = (a11 * r2 - a21 * r1) / det;
+    q[2] = z;
+    return isfinite(q[0]) && isfinite(q[1]);
+}
+
+/* Make the records recs[j] with found[j] == 0: the eye's rays through
+ * their lattice points, then each hit's occlusion. */
+static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec *recs,
+                     const unsigned char *found, int nr)
+{
+    int k = 0;
+    int *idx = sl_arena_alloc(c->arena, (size_t)nr * sizeof(int));
+    for (int j = 0; j < nr; j++)
+        if (!found[j])
+            idx[k++] = j;
+    if (!k)
+        return;
+    float *buf = sl_arena_alloc(c->arena, 15 * (size_t)k * sizeof(float));
+    float *org[3], *dir[3], *ph[3], *nh[3], *dist = buf + 12 * (size_t)k;
+    float *tmax = buf + 13 * (size_t)k, *acc = buf + 14 * (size_t)k;
+    for (int q = 0; q < 3; q++) {
+        org[q] = buf + (size_t)q * k;
+        dir[q] = buf + (size_t)(3 + q) * k;
+        ph[q] = buf + (size_t)(6 + q) * k;
+        nh[q] = buf + (size_t)(9 + q) * k;
+    }
+    unsigned char *on = sl_arena_alloc(c->arena, (size_t)k);
+    uint32_t *site = sl_arena_alloc(c->arena, (size_t)k * sizeof(uint32_t));
+    for (int j = 0; j < k; j++) {
+        AocRec *r = &recs[idx[j]];
+        r->ok = 0;
+        r->v = r->rinv = 0.0f;
+        float S = a->spacing / (float)(1u << r->key[6]);
+        double x = (double)(int32_t)r->key[7] * S, y = (double)(int32_t)r->key[8] * S;
+        double q0[3], q1[3];
+        on[j] = 0;
+        dist[j] = VM_RAY_MISS;
+        if (!aoc_unproject(m, x, y, 0.0, q0) || !aoc_unproject(m, x, y, 1.0, q1))
+            continue;
+        for (int q = 0; q < 3; q++) {
+            org[q][j] = (float)q0[q];
+            dir[q][j] = (float)(q1[q] - q0[q]);
+        }
+        on[j] = 1;
+    }
+    VmRayBatch eye = {k, on, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]}, 0, 0, 0, 0, NULL,
+                      1, 1};
+    VmRayHits hits = {dist, {ph[0], ph[1], ph[2]}, {nh[0], nh[1], nh[2]}, {NULL, NULL, NULL}};
+    c->svc->rayhittest(c->host, &eye, &hits);
+    for (int j = 0; j < k; j++) {
+        AocRec *r = &recs[idx[j]];
+        float d = 0.0f, l = 0.0f, big = 0.0f;
+        for (int q = 0; q < 3; q++) {
+            d += nh[q][j] * dir[q][j];
+            l += nh[q][j] * nh[q][j];
+            big = fmax_(big, fabsf(ph[q][j]));
+        }
+        l = sqrtf(l);
+        if (!on[j] || !(dist[j] < 1e20f) || !(l > 0.0f) || !isfinite(big)) {
+            on[j] = 0;
+            continue;
+        }
+        for (int q = 0; q < 3; q++) {
+            r->N[q] = (d > 0.0f ? -nh[q][j] : nh[q][j]) / l;
+            r->P[q] = ph[q][j];
+        }
+        r->ok = 1;
+        site[j] = aoc_hash(r->key);
+        acc[j] = 64.0f * FLT_EPSILON * big;      /* off the surface, past its rounding */
+        tmax[j] = a->maxdist;
+    }
+    float smax = sinf(a->ang), lim = a->has_maxdist ? a->maxdist : 1e20f;
+    for (int s = 0; s < a->ns; s++) {
+        for (int j = 0; j < k; j++) {
+            if (!on[j])
+                continue;
+            const AocRec *r = &recs[idx[j]];
+            float u1, u2, ct, dv[3];
+            vm_cone_uv_lds(site[j], 0, s, &u1, &u2);
+            if (a->uniform)
+                ct = 1.0f - u1 * (1.0f - cosf(a->ang));
+            else
+                ct = sqrtf(fmax_(0.0f, 1.0f - u1 * smax * smax));
+            vm_cone_dir(r->N, ct, u2, dv);
+            for (int q = 0; q < 3; q++) {
+                dir[q][j] = dv[q];
+                org[q][j] = r->P[q] + acc[j] * r->N[q] + a->bias * dv[q];
+            }
+            dist[j] = VM_RAY_MISS;
+        }
+        VmRayBatch rays = {k, on, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]}, 0, 0, 0, 1,
+                           a->has_maxdist ? tmax : NULL, 1, 0};
+        c->svc->rayhittest(c->host, &rays, &hits);
+        for (int j = 0; j < k; j++) {
+            if (!on[j])
+                continue;
+            AocRec *r = &recs[idx[j]];
+            if (dist[j] < lim)
+                r->v += 1.0f;
+            if (dist[j] < 1e20f)
+                r->rinv = fmax_(r->rinv, 2.0f / fmax_(dist[j], 1e-6f));
+        }
+    }
+    for (int j = 0; j < k; j++)
+        if (recs[idx[j]].ok)
+            recs[idx[j]].v /= (float)a->ns;
+}
+
+/* The error of point i (at P, unit normal nrm) taking the value of
+ * record r, in units of the bound: below 1 it may; infinite where no
+ * nearness of r would do (no record there, or a normal turned away). */
+static float aoc_rec_error(const AocCtx *x, int i, const AocRec *r)
+{
+    int st = x->st;
+    float me = lane_value(x->maxerror, i);
+    if (!r->ok || !(me > 0.0f) || !isfinite(me))
+        return INFINITY;
+    float d2 = 0.0f, dot = 0.0f;
+    for (int q = 0; q < 3; q++) {
+        float d = x->P[q * st + i] - r->P[q];
+        d2 += d * d;
+        dot += x->nrm[q * st + i] * r->N[q];
+    }
+    if (!(dot > 0.0f))
+        return INFINITY;
+    float e1 = sqrtf(d2) * r->rinv;
+    float e2 = sqrtf(fmax_(0.0f, 1.0f - dot) * aoc_normal_scale);
+    return (0.4f / me) * fmax_(e1, e2);
+}
+
+/* The frame's records for the active lanes of an occlusion call on a
+ * camera grid: each lane they serve gets its value in out[0]; rest[i] is
+ * -1 for every active lane they do not. Returns 0 (rest untouched) when
+ * the records do not apply. */
+static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldist,
+                     const float m[4][4], float *const out[3], int32_t *rest)
+{
+    VmCall *c = x->c;
+    if (h->shade || c->grid->raylevel != 0 || !x->ras || !c->svc->aostore)
+        return 0;
+    int n = c->n, st = x->st, i0 = -1;
+    AocParams a, b;
+    for (int i = 0; i < n; i++) {
+        if (!c->mask[i])
+            continue;
+        if (i0 < 0) {
+            aoc_params(c, h, x->maxerror, maxpixeldist, i, &a);
+            i0 = i;
+            continue;
+        }
+        aoc_params(c, h, x->maxerror, maxpixeldist, i, &b);
+        if (memcmp(a.w, b.w, sizeof a.w))
+            return 0;
+    }
+    if (i0 < 0 || a.ns < 1 || !(a.spacing >= AOC_MIN_SPACING))
+        return 0;
+    VmAoStore *store = c->svc->aostore(c->host);
+    if (!store)
+        return 0;
+    int *pend = sl_arena_alloc(c->arena, (size_t)n * sizeof(int));
+    uint32_t *plev = sl_arena_alloc(c->arena, (size_t)n * sizeof(uint32_t));
+    int np = 0;
+    for (int i = 0; i < n; i++) {
+        if (!c->mask[i])
+            continue;
+        rest[i] = -1;
+        float rx = x->ras[i], ry = x->ras[st + i];
+        float l = x->nrm[i] * x->nrm[i] + x->nrm[st + i] * x->nrm[st + i] +
+                  x->nrm[2 * st + i] * x->nrm[2 * st + i];
+        if (fabsf(rx) < 1e7f && fabsf(ry) < 1e7f && l > 0.0f)
+            plev[np] = 0, pend[np++] = i;
+    }
+    int *corner = sl_arena_alloc(c->arena, 4 * (size_t)n * sizeof(int));
+    int hcap = 16;
+    while (hcap < 8 * np)
+        hcap *= 2;
+    int *slot = sl_arena_alloc(c->arena, (size_t)hcap * sizeof(int));
+    AocRec *recs = sl_arena_alloc(c->arena, 4 * (size_t)n * sizeof(AocRec));
+    unsigned char *found = sl_arena_alloc(c->arena, 4 * (size_t)n);
+    uint32_t top = 0;
+    while (top < 24 && a.spacing / (float)(2u << top) >= AOC_MIN_SPACING)
+        top++;
+    for (uint32_t lev = 0; np > 0 && lev <= top; lev++) {
+        float S = a.spacing / (float)(1u << lev);
+        for (int q = 0; q < hcap; q++)
+            slot[q] = -1;
+        int nr = 0, last = -1;
+        for (int p = 0; p < np; p++) {
+            int i = pend[p];
+            if (plev[p] != lev)
+                continue;
+            int32_t ix = (int32_t)floorf(x->ras[i] / S), iy = (int32_t)floorf(x->ras[st + i] / S);
+            if (last >= 0 && recs[corner[4 * last]].lx == (uint32_t)ix &&
+                recs[corner[4 * last]].ly == (uint32_t)iy) {
+                memcpy(&corner[4 * p], &corner[4 * last], 4 * sizeof(int));
+                continue;                   /* the cell of the point before */
+            }
+            last = p;
+            for (int q = 0; q < 4; q++) {
+                uint32_t kx = (uint32_t)(ix + (q & 1)), ky = (uint32_t)(iy + (q >> 1));
+                uint32_t hh = vm_mix32(kx * 0x9e3779b9u ^ vm_mix32(ky)) & (uint32_t)(hcap - 1);
+                while (slot[hh] >= 0 &&
+                       (recs[slot[hh]].lx != kx || recs[slot[hh]].ly != ky))
+                    hh = (hh + 1) & (uint32_t)(hcap - 1);
+                if (slot[hh] < 0) {
+                    AocRec *r = &recs[nr];
+                    memset(r, 0, sizeof *r);
+                    memcpy(r->key, a.w, sizeof a.w);
+                    uint32_t cl = lev, cx = kx, cy = ky;
+                    while (cl > 0 && !(cx & 1) && !(cy & 1))    /* a coarser lattice's point */
+                        cl--, cx = (uint32_t)((int32_t)cx / 2), cy = (uint32_t)((int32_t)cy / 2);
+                    r->key[6] = cl, r->key[7] = cx, r->key[8] = cy;
+                    r->lx = kx, r->ly = ky;
+                    slot[hh] = nr++;
+                }
+                corner[4 * p + q] = slot[hh];
+            }
+        }
+        aoc_store_get(store, recs, found, nr);
+        aoc_make(c, &a, m, recs, found, nr);
+        aoc_store_put(store, recs, found, nr);
+        int left = 0;
+        for (int p = 0; p < np; p++) {
+            int i = pend[p];
+            if (plev[p] != lev) {
+                pend[left] = i, plev[left++] = plev[p];
+                continue;
+            }
+            float fx = x->ras[i] / S, fy = x->ras[st + i] / S;
+            fx -= floorf(fx), fy -= floorf(fy);
+            float w[4] = {(1.0f - fx) * (1.0f - fy), fx * (1.0f - fy), (1.0f - fx) * fy, fx * fy};
+            float err = 0.0f;
+            for (int q = 0; q < 4; q++)
+                if (w[q] > 0.0f)
+                    err = fmax_(err, aoc_rec_error(x, i, &recs[corner[4 * p + q]]));
+            if (!(err < 1.0f)) {
+                /* the lattice whose cells are small enough, the error
+                 * taken to shrink with the distance */
+                uint32_t skip = isfinite(err) && err >= 4.0f ? (uint32_t)floorf(log2f(err)) : 1;
+                if (lev + skip <= top)
+                    pend[left] = i, plev[left++] = lev + skip;
+                continue;
+            }
+            float v = 0.0f;
+            for (int q = 0; q < 4; q++)
+                if (w[q] > 0.0f)
+                    v += w[q] * recs[corner[4 * p + q]].v;
+            out[0][i] = v;
+            rest[i] = 0;
+        }
+        np = left;
+    }
+    return 1;
+}
+
+/* ---- the grid's own points ---- */
+
+/* The grid's cache over the active lanes of x->c (every lane of a block
+ * then in its cells); 0, touching nothing, for a grid without topology. */
+static int aoc_grid(const AocCtx *x0, const VmHemi *h, float *const out[3])
+{
+    VmCall *c = x0->c;
     const VmBlock *blocks;
     VmBlock one;
     int nb = vm_grid_blocks(c->grid, &blocks, &one), n = c->n, st = c->stride;
     int nc = h->shade ? 3 : 1, cells_max = 0;
-    int on = 0, off = 0, badpd = 0;
-    for (int i = 0; i < n; i++) {
-        if (!c->mask[i])
-            continue;
-        float me = lane_value(maxerror, i);
-        if (me > 0.0f && isfinite(me))
-            on = 1;
-        else
-            off |= me == 0.0f ? 1 : 2;
-        if (maxpixeldist) {
-            float pd = lane_value(maxpixeldist, i);
-            badpd |= !(pd > 0.0f);
-        }
-    }
-    const char *what = h->shade ? "indirectdiffuse" : "occlusion";
-    char msg[160];
-    if (off & 2) {
-        snprintf(msg, sizeof msg, "%s: \"maxerror\" must be a number >= 0; every point is traced",
-                 what);
-        vm_call_warn_once(c, msg);
-    }
-    if (!on || off)
-        return 0;
-    if (badpd) {
-        snprintf(msg, sizeof msg, "%s: \"maxpixeldist\" must be a number > 0; %g is used", what,
-                 (double)AOC_PIXELDIST);
-        vm_call_warn_once(c, msg);
-    }
     for (int b = 0; b < nb; b++) {
         if (blocks[b].nu < 2 || blocks[b].nv < 2 || blocks[b].off + blocks[b].nu * blocks[b].nv > n)
             return 0;
         cells_max += blocks[b].nu * blocks[b].nv;
     }
-    VmHemi hl = *h;
-    hl.lds = 1;
-    h = &hl;
-    const float *P = c->grid->g[GL_P];
-    float *nrm = sl_arena_alloc(c->arena, 3 * (size_t)st * sizeof(float));
     float *rinv = sl_arena_alloc(c->arena, (size_t)st * sizeof(float));
-    float *ras = sl_arena_alloc(c->arena, 2 * (size_t)st * sizeof(float));
     unsigned char *state = sl_arena_alloc(c->arena, (size_t)st);
     unsigned char *sel = sl_arena_alloc(c->arena, (size_t)st);
     AocCell *cur = sl_arena_alloc(c->arena, (size_t)cells_max * sizeof(AocCell));
     AocCell *next = sl_arena_alloc(c->arena, (size_t)cells_max * sizeof(AocCell));
-    for (int i = 0; i < n; i++) {
-        if (!c->mask[i])
-            continue;
-        float a[3] = {lane_value(&c->args[1], i), 0, 0};
-        for (int q = 1; q < 3; q++)
-            a[q] = c->args[1].p[q * c->args[1].cs + (c->args[1].varying ? i : 0)];
-        float l = sqrtf(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-        for (int q = 0; q < 3; q++)
-            nrm[q * st + i] = l > 0.0f && isfinite(l) ? a[q] / l : 0.0f;
-    }
-    AocCtx x = {c, maxerror, maxpixeldist, P, nrm, aoc_raster(c, P, ras) ? ras : NULL,
-                rinv, state, st};
+    AocCtx x = *x0;
+    x.rinv = rinv;
+    x.state = state;
     int m = 0;
     for (int b = 0; b < nb; b++) {
         const VmBlock *k = &blocks[b];
@@ -286,5 +679,76 @@ int vm_aocache(VmCall *c, const VmHemi *h, const VmSlab *maxerror, const VmSlab 
         AocCell *t = cur;
         cur = next, next = t, m = mn;
     }
+    return 1;
+}
+
+int vm_aocache(VmCall *c, const VmHemi *h, const VmSlab *maxerror, const VmSlab *maxpixeldist,
+               float *const out[3])
+{
+    int n = c->n, st = c->stride;
+    int on = 0, off = 0, badpd = 0;
+    for (int i = 0; i < n; i++) {
+        if (!c->mask[i])
+            continue;
+        float me = lane_value(maxerror, i);
+        if (me > 0.0f && isfinite(me))
+            on = 1;
+        else
+            off |= me == 0.0f ? 1 : 2;
+        if (maxpixeldist) {
+            float pd = lane_value(maxpixeldist, i);
+            badpd |= !(pd > 0.0f);
+        }
+    }
+    const char *what = h->shade ? "indirectdiffuse" : "occlusion";
+    char msg[160];
+    if (off & 2) {
+        snprintf(msg, sizeof msg, "%s: \"maxerror\" must be a number >= 0; every point is traced",
+                 what);
+        vm_call_warn_once(c, msg);
+    }
+    if (!on || off)
+        return 0;
+    if (badpd) {
+        snprintf(msg, sizeof msg, "%s: \"maxpixeldist\" must be a number > 0; %g is used", what,
+                 (double)AOC_PIXELDIST);
+        vm_call_warn_once(c, msg);
+    }
+    VmHemi hl = *h;
+    hl.lds = 1;
+    const float *P = c->grid->g[GL_P];
+    float *nrm = sl_arena_alloc(c->arena, 3 * (size_t)st * sizeof(float));
+    float *ras = sl_arena_alloc(c->arena, 2 * (size_t)st * sizeof(float));
+    for (int i = 0; i < n; i++) {
+        if (!c->mask[i])
+            continue;
+        float a[3] = {lane_value(&c->args[1], i), 0, 0};
+        for (int q = 1; q < 3; q++)
+            a[q] = c->args[1].p[q * c->args[1].cs + (c->args[1].varying ? i : 0)];
+        float l = sqrtf(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        for (int q = 0; q < 3; q++)
+            nrm[q * st + i] = l > 0.0f && isfinite(l) ? a[q] / l : 0.0f;
+    }
+    float m[4][4];
+    AocCtx x = {c, maxerror, maxpixeldist, P, nrm, aoc_raster(c, P, ras, m) ? ras : NULL,
+                NULL, NULL, st};
+    int32_t *rest = sl_arena_alloc(c->arena, (size_t)st * sizeof(int32_t));
+    if (!aoc_frame(&x, &hl, maxpixeldist, m, out, rest))
+        return aoc_grid(&x, &hl, out);
+    int left = 0;
+    for (int i = 0; i < n; i++)
+        left |= rest[i] != 0;
+    if (!left)
+        return 1;
+    VmCall sub = *c;
+    sub.mask = rest;
+    sub.all_on = 0;
+    x.c = &sub;
+    if (aoc_grid(&x, &hl, out))
+        return 1;
+    unsigned char *sel = sl_arena_alloc(c->arena, (size_t)st);
+    for (int i = 0; i < n; i++)
+        sel[i] = rest[i] != 0;
+    vm_hemi_trace(c, h, sel, out, NULL);
     return 1;
 }

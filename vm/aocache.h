@@ -1,7 +1,8 @@
 /* aocache.h: the hemisphere sampling of occlusion() and indirectdiffuse()
  * (vm/kernels_gi.c) as the interpolating cache of vm/aocache.c sees it:
  * the parameters of one call, the function that casts a chosen set of its
- * lanes' rays, and the cache that chooses which lanes those are. */
+ * lanes' rays, the cache that chooses which lanes those are, and the
+ * frame's store of occlusion records a host shares between its threads. */
 #ifndef VM_AOCACHE_H
 #define VM_AOCACHE_H
 
@@ -20,6 +21,16 @@ typedef struct {
     const VmSlab *maxdist, *cone, *bias, *samples;
 } VmHemi;
 
+/* The rays lane i of the call casts (0: none). */
+int vm_hemi_samples(const VmCall *c, const VmHemi *h, int i);
+
+/* A frame's occlusion records (vm/aocache.c), for a host to make before its
+ * threads shade and free after they are done; every function is safe to
+ * call from any thread. */
+typedef struct VmAoStore VmAoStore;
+VmAoStore *vm_aostore_new(void);
+void vm_aostore_free(VmAoStore *s);
+
 /* Cast the rays of the lanes sel selects (NULL: the call's mask) and set
  * out[0] (occlusion) or out[0..2] (indirectdiffuse) of each to the mean over
  * its rays, exactly as the uncached call does (with h->lds, from the
@@ -30,13 +41,15 @@ typedef struct {
 void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *const out[3],
                    float *rinv);
 
-/* The call's result through the cache, per diced block of the grid:
- * sparse points traced, the rest interpolated where each point lies
- * within the error bound of the points it is interpolated from
- * ("maxerror" per lane; "maxpixeldist" in raster pixels, NULL: 20) and
- * traced where not (vm/aocache.c). Returns 0 without touching out when
- * the cache does not apply: a grid without topology, or an active lane
- * whose maxerror is not > 0 (warned once when it is not a number >= 0). */
+/* The call's result through the cache (vm/aocache.c): each point
+ * interpolated where it lies within the error bound ("maxerror" per lane;
+ * "maxpixeldist" in raster pixels, NULL: 20) of the points it is
+ * interpolated from, first the frame's records (occlusion of a camera
+ * grid, where the host has a store), then sparse points of the grid's own
+ * diced blocks, and traced where neither serves. Returns 0 without
+ * touching out when the cache does not apply: an active lane whose
+ * maxerror is not > 0 (warned once when it is not a number >= 0), or a
+ * grid without topology and no records. */
 int vm_aocache(VmCall *c, const VmHemi *h, const VmSlab *maxerror, const VmSlab *maxpixeldist,
                float *const out[3]);
 

@@ -15,11 +15,12 @@
  *   PRMan's point-based form ("filename", "microbufres", ...;
  *   SL_POINTBASED_OPTIONS) are accepted and ignored: the rays are cast all
  *   the same, SL_STANDIN_SAMPLES of them where samples is below 1.
- *   ["maxerror", e] with e > 0 interpolates between sparse traced points
- *   of the grid where they are within the error bound e (Pixie's measure:
- *   0.6 is its default) and ["maxpixeldist", d] raster pixels (default 20)
- *   of a point, and traces where not (vm/aocache.c); e = 0, the default,
- *   traces every point, as PRMan's ray-traced occlusion does.
+ *   ["maxerror", e] with e > 0 interpolates between the frame's records
+ *   and sparse traced points of the grid where they are within the error
+ *   bound e (Pixie's measure: 0.6 is its default), ["maxpixeldist", d]
+ *   (default 20) setting how far apart in raster pixels they may be, and
+ *   traces where not (vm/aocache.c); e = 0, the default, traces every
+ *   point, as PRMan's ray-traced occlusion does.
  * float occlusion(map, P, N, samples, ["samples", n], ...)  Aqsis's form
  *   that reads a set of shadow maps is the same ray tracing (the maps are
  *   not read; it warns once), with n rays where "samples" is given.
@@ -105,6 +106,11 @@ static int lane_samples(const VmCall *c, int i, int pointbased, const VmSlab *gi
     if (pointbased && !(s >= 1))
         s = SL_STANDIN_SAMPLES;
     return s >= 1 ? (s < 4096 ? (int)s : 4096) : 0;
+}
+
+int vm_hemi_samples(const VmCall *c, const VmHemi *h, int i)
+{
+    return lane_samples(c, i, h->pointbased, h->samples);
 }
 
 /* The cone sampling of occlusion (shade = 0: the fraction of rays that hit
@@ -270,7 +276,7 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
             shade_rays(c, orgp, dirp, dist, php, php, cip, ci + 3 * st, 1);
         } else {
             VmRayBatch rays = {n, c->bytes, {org, org + st, org + 2 * st},
-                               {dir, dir + st, dir + 2 * st}, c->grid->raylevel, any, 0, 1, tmax};
+                               {dir, dir + st, dir + 2 * st}, c->grid->raylevel, any, 0, 1, tmax, 0, 0};
             VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
                              {tr, tr + st, tr + 2 * st}};
             hit_test_lanes(c, &rays, &res, hl, m);
@@ -345,7 +351,7 @@ static void trace_segments(VmCall *c, float *const org[3], float *dir, float *di
     for (int i = 0; i < n; i++)
         len[i] *= 1.0f - 1e-4f;
     VmRayBatch rays = {n, c->bytes, {org[0], org[1], org[2]}, {dir, dir + st, dir + 2 * st},
-                       c->grid->raylevel, 0, 0, 1, len};
+                       c->grid->raylevel, 0, 0, 1, len, 0, 0};
     VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
                      {tr[0], tr[1], tr[2]}};
     vm_hit_test(c, &rays, &res);
@@ -508,7 +514,7 @@ static void shade_rays(VmCall *c, float *const org[3], float *const dir[3], floa
                        int diffuse)
 {
     VmRayBatch rays = {c->n, c->bytes, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]},
-                       c->grid->raylevel, 0, diffuse, 0, NULL};
+                       c->grid->raylevel, 0, diffuse, 0, NULL, 0, 0};
     VmRayHits res = {dist, {ph[0], ph[1], ph[2]}, {nh[0], nh[1], nh[2]}, {0}};
     for (int i = 0; i < c->n; i++)
         dist[i] = VM_RAY_MISS;
@@ -648,7 +654,7 @@ void k_gather(VmCall *c)
     if (shade ? !can_shade(c, "gather") : !can_trace(c, "gather"))
         return;
     VmRayBatch rays = {n, c->bytes, {oorg[0], oorg[1], oorg[2]}, {odir[0], odir[1], odir[2]},
-                       c->grid->raylevel, 0, cosine, 0, NULL};
+                       c->grid->raylevel, 0, cosine, 0, NULL, 0, 0};
     VmRayHits hits = {dist, {oph[0], oph[1], oph[2]}, {onh[0], onh[1], onh[2]}, {0}};
     if (shade)
         c->svc->trace(c->host, &rays, &hits, oci, ooi);

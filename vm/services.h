@@ -37,6 +37,13 @@ typedef struct {
                                    0: trace rays, which see what is visible to trace */
     const float *tmax;          /* per lane: hits at or beyond this distance do not
                                    count for VmRayHits.trans; NULL: none */
+    int free_origin;            /* 1: the rays do not start on the grid being shaded
+                                   (the frame's occlusion records, vm/aocache.c): no
+                                   start surface, and the scene's own bias, not the
+                                   grid's, so a ray's hit depends on the ray alone */
+    int camera;                 /* 1: rays from the eye, which see what the camera
+                                   sees (Attribute "visibility" "camera"), not what
+                                   trace or transmission rays see */
 } VmRayBatch;
 
 /* Closest-hit results. A miss sets dist > 1e20 (VM_RAY_MISS) and leaves
@@ -176,6 +183,11 @@ typedef struct VmServices {
      * reason" in err (the VM warns at the call site). NULL: nothing is
      * kept, with one warning. */
     int (*bake)(void *host, const VmBakeBatch *b, char *err, size_t errlen);
+    /* The frame's store of occlusion records (vm/aocache.h), shared by every
+     * thread of the frame and made with vm_aostore_new; NULL where the host
+     * has none (each grid's cache then stands alone). The host offers it
+     * only where a ray's hit depends on the ray alone (free_origin rays). */
+    struct VmAoStore *(*aostore)(void *host);
 } VmServices;
 
 enum { VM_QUERY_ATTRIBUTE, VM_QUERY_OPTION };
