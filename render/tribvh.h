@@ -68,9 +68,9 @@ int tribvh_any(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 
 /* tribvh_any for each of rays[0 .. n): out[i] non-zero when ray i hits
  * (its tmax and hit[i] then as tribvh_any sets them). The AVX-512 path
- * traces them sixteen at a time as packets (each node's boxes against all
- * the rays still looking, a ray alone once few are left); the others one
- * by one. */
+ * traces them sixteen at a time as packets (each node's boxes and each
+ * leaf's triangles against all the rays still looking, a ray alone once
+ * few are left); the others one by one. */
 void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 
 /* The watertight test of one triangle, the reference every path matches:

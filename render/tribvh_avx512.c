@@ -1,7 +1,8 @@
 /* tribvh_avx512.c: the traversal of tribvh_body.h with AVX-512 (F and VL)
  * on 256-bit vectors: compares write mask registers directly and the
  * children a ray enters are packed to the front by compresses; any-hit
- * batches go as packets of sixteen rays in 512-bit vectors. Compiled for
+ * batches go as packets of sixteen rays in 512-bit vectors, boxes and
+ * triangles alike. Compiled for
  * AVX-512 whatever the build's flags; tribvh.c calls it only on a
  * processor that has it. Empty elsewhere than x86-64. */
 #include <string.h>
@@ -38,74 +39,215 @@ static inline int pack_hits(unsigned m, V tn, const uint32_t *child, float *tt, 
 #define TRIBVH_FN(name) tribvh_##name##_avx512
 #include "tribvh_body.h"
 
-enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2 };
+enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2, PACKET_LEAF = 4 };
 
-/* Any hit for up to sixteen rays as one packet: each node's children are
- * tested one by one against all the rays still looking (512-bit lanes, the
- * near and far planes those of the packet's direction octant: the
- * single-ray test's numbers), a child pushed with the rays that enter it;
- * a leaf, or a node that at most PACKET_ALONE rays enter, is left to each
- * of those rays alone (traverse_from, the single-ray traversal), as is a
- * ray that does not move along some axis. */
-static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
-                       unsigned char *all_out)
-{
+/* A packet's rays as the packet leaf test reads them, lane by lane: the
+ * watertight test's axes as masks (kz is 0, 1 or 2; kx and ky follow it
+ * round the axes, a choice that changes only the signs of the edge
+ * functions, never a hit or its distance), the origin and the shear along
+ * those axes, and the single-ray set-up of the lanes that have needed it. */
+typedef struct {
+    __mmask16 kz0, kz1;
+    __m512 okx, oky, okz, sx, sy, sz, tmin, tmax, own_tmin;
+    __m512i own;
     TriRay *rays[PACKET];
     uint32_t *hit[PACKET];
     unsigned char *out[PACKET];
-    for (int l = 0; l < m; l++) {
-        rays[l] = &all[idx[l]];
-        hit[l] = &all_hit[idx[l]];
-        out[l] = &all_out[idx[l]];
-    }
     TriRayPre pre[PACKET];
-    float ox[PACKET], oy[PACKET], oz[PACKET], ix[PACKET], iy[PACKET], iz[PACKET];
-    float tn[PACKET], tx[PACKET];
-    unsigned active = 0;
-    for (int l = 0; l < PACKET; l++) {
-        ox[l] = oy[l] = oz[l] = ix[l] = iy[l] = iz[l] = tn[l] = tx[l] = 0;
-        if (l >= m)
-            continue;
-        *out[l] = 0;
-        if (!tribvh_setup(rays[l], &pre[l]))
-            continue;
-        if (pre[l].flat) {      /* not moving along an axis: alone (node_hits_flat) */
-            *out[l] = (unsigned char)traverse_from(tb, &pre[l], rays[l], hit[l], 1, tb->root);
-            continue;
-        }
-        ox[l] = pre[l].org[0];
-        oy[l] = pre[l].org[1];
-        oz[l] = pre[l].org[2];
-        ix[l] = pre[l].inv[0];
-        iy[l] = pre[l].inv[1];
-        iz[l] = pre[l].inv[2];
-        tn[l] = pre[l].tmin;
-        tx[l] = rays[l]->tmax;
-        active |= 1u << l;
+    unsigned have_pre;
+} Packet;
+
+static inline const TriRayPre *lane_pre(Packet *p, int l)
+{
+    if (!(p->have_pre >> l & 1)) {
+        tribvh_setup(p->rays[l], &p->pre[l]);
+        p->have_pre |= 1u << l;
     }
+    return &p->pre[l];
+}
+
+/* Coordinate kz (and kx, ky) of a point, lane by lane. */
+static inline __m512 lane_axis(__mmask16 kz0, __mmask16 kz1, float c0, float c1, float c2)
+{
+    __m512 v = _mm512_set1_ps(c2);
+    v = _mm512_mask_mov_ps(v, kz0, _mm512_set1_ps(c0));
+    return _mm512_mask_mov_ps(v, kz1, _mm512_set1_ps(c1));
+}
+
+/* Leaf ref against the lanes of msk, triangle by triangle in the leaf's
+ * order, each in tribvh_tri_scalar's operations on sixteen rays (a lane
+ * with an edge function exactly zero redone by it): a lane's first
+ * triangle hit is the one leaf_any reports. Returns the lanes that hit. */
+static unsigned leaf_packet(const TriBvh *tb, uint32_t ref, Packet *p, unsigned msk)
+{
+    const TriBvhLeaf *lf = &tb->leaves[(ref & ~TRIBVH_LEAF) >> 3];
+    int count = (int)(ref & 7) + 1;
+    const __mmask16 k0 = p->kz0, k1 = p->kz1;
+    const __m512 zero = _mm512_setzero_ps();
+    unsigned done = 0;
+    for (int j = 0; j < count && msk; j++) {
+        uint32_t prim = lf->prim[j];
+        const float *a = &lf->v[0][0][j], *b = &lf->v[1][0][j], *c = &lf->v[2][0][j];
+        enum { X = 0, Y = TRIBVH_WIDTH, Z = 2 * TRIBVH_WIDTH };
+        __m512 az = _mm512_sub_ps(lane_axis(k0, k1, a[X], a[Y], a[Z]), p->okz);
+        __m512 bz = _mm512_sub_ps(lane_axis(k0, k1, b[X], b[Y], b[Z]), p->okz);
+        __m512 cz = _mm512_sub_ps(lane_axis(k0, k1, c[X], c[Y], c[Z]), p->okz);
+        __m512 ax = _mm512_sub_ps(_mm512_sub_ps(lane_axis(k0, k1, a[Y], a[Z], a[X]), p->okx),
+                                  _mm512_mul_ps(p->sx, az));
+        __m512 ay = _mm512_sub_ps(_mm512_sub_ps(lane_axis(k0, k1, a[Z], a[X], a[Y]), p->oky),
+                                  _mm512_mul_ps(p->sy, az));
+        __m512 bx = _mm512_sub_ps(_mm512_sub_ps(lane_axis(k0, k1, b[Y], b[Z], b[X]), p->okx),
+                                  _mm512_mul_ps(p->sx, bz));
+        __m512 by = _mm512_sub_ps(_mm512_sub_ps(lane_axis(k0, k1, b[Z], b[X], b[Y]), p->oky),
+                                  _mm512_mul_ps(p->sy, bz));
+        __m512 cx = _mm512_sub_ps(_mm512_sub_ps(lane_axis(k0, k1, c[Y], c[Z], c[X]), p->okx),
+                                  _mm512_mul_ps(p->sx, cz));
+        __m512 cy = _mm512_sub_ps(_mm512_sub_ps(lane_axis(k0, k1, c[Z], c[X], c[Y]), p->oky),
+                                  _mm512_mul_ps(p->sy, cz));
+        __m512 u = _mm512_sub_ps(_mm512_mul_ps(cx, by), _mm512_mul_ps(cy, bx));
+        __m512 v = _mm512_sub_ps(_mm512_mul_ps(ax, cy), _mm512_mul_ps(ay, cx));
+        __m512 w = _mm512_sub_ps(_mm512_mul_ps(bx, ay), _mm512_mul_ps(by, ax));
+        unsigned edge = (unsigned)(_mm512_cmp_ps_mask(u, zero, _CMP_EQ_OQ) |
+                                   _mm512_cmp_ps_mask(v, zero, _CMP_EQ_OQ) |
+                                   _mm512_cmp_ps_mask(w, zero, _CMP_EQ_OQ)) & msk;
+        unsigned neg = _mm512_cmp_ps_mask(u, zero, _CMP_LT_OQ) | _mm512_cmp_ps_mask(v, zero, _CMP_LT_OQ) |
+                       _mm512_cmp_ps_mask(w, zero, _CMP_LT_OQ);
+        unsigned pos = _mm512_cmp_ps_mask(u, zero, _CMP_GT_OQ) | _mm512_cmp_ps_mask(v, zero, _CMP_GT_OQ) |
+                       _mm512_cmp_ps_mask(w, zero, _CMP_GT_OQ);
+        unsigned in = msk & ~edge & ~(neg & pos);
+        if (!(in | edge))
+            continue;
+        __m512 det = _mm512_add_ps(_mm512_add_ps(u, v), w);
+        __m512 num = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(u, az), _mm512_mul_ps(v, bz)),
+                                   _mm512_mul_ps(w, cz));
+        __m512 tv = _mm512_div_ps(_mm512_mul_ps(num, p->sz), det);
+        unsigned ok = in & ~(unsigned)_mm512_cmp_ps_mask(det, zero, _CMP_EQ_OQ) &
+                      _mm512_cmp_ps_mask(tv, p->tmin, _CMP_GT_OQ) &
+                      _mm512_cmp_ps_mask(tv, p->tmax, _CMP_LE_OQ);
+        float t[PACKET];
+        _mm512_storeu_ps(t, tv);
+        while (edge) {
+            int l = __builtin_ctz(edge);
+            edge &= edge - 1;
+            float ts = tribvh_lane_scalar(lf, j, lane_pre(p, l), p->rays[l]->tmin, p->rays[l]->tmax);
+            if (ts >= 0) {
+                t[l] = ts;
+                ok |= 1u << l;
+            }
+        }
+        if (!ok)
+            continue;
+        /* the ray's own primitive within own_tmin is passed */
+        ok &= ~(unsigned)(_mm512_cmp_epi32_mask(p->own, _mm512_set1_epi32((int)prim), _MM_CMPINT_EQ) &
+                          _mm512_cmp_ps_mask(_mm512_loadu_ps(t), p->own_tmin, _CMP_LT_OQ));
+        for (unsigned h = ok; h; h &= h - 1) {
+            int l = __builtin_ctz(h);
+            if (p->rays[l]->seen && !(p->rays[l]->seen[prim] & p->rays[l]->want)) {
+                ok &= ~(1u << l);
+                continue;
+            }
+            p->rays[l]->tmax = t[l];
+            *p->hit[l] = lf->idx[j];
+            *p->out[l] = 1;
+        }
+        msk &= ~ok;
+        done |= ok;
+    }
+    return done;
+}
+
+/* Any hit for up to sixteen rays of one direction octant as one packet:
+ * each node's children are tested one by one against all the rays still
+ * looking (512-bit lanes, the near and far planes those of the octant: the
+ * single-ray test's numbers), an inner child pushed with the rays that
+ * enter it, a leaf child tested at once (by the packet leaf test when at
+ * least PACKET_LEAF rays enter it, else by each ray alone); a node that at
+ * most PACKET_ALONE rays enter is left to each of those rays alone
+ * (traverse_from, the single-ray traversal), as is a ray that does not
+ * move along some axis. */
+static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
+                       unsigned char *all_out)
+{
+    Packet p;
+    p.have_pre = 0;
+    float f[11][PACKET];
+    uint32_t own[PACKET];
+    for (int l = 0; l < PACKET; l++) {
+        const TriRay *r = &all[idx[l < m ? l : 0]];
+        p.rays[l] = &all[idx[l < m ? l : 0]];
+        p.hit[l] = &all_hit[idx[l < m ? l : 0]];
+        p.out[l] = &all_out[idx[l < m ? l : 0]];
+        for (int a = 0; a < 3; a++) {
+            f[a][l] = r->org[a];
+            f[3 + a][l] = r->dir[a];
+        }
+        f[6][l] = r->tmin;
+        f[7][l] = r->tmax;
+        f[8][l] = r->own_tmin;
+        own[l] = r->own;
+    }
+    for (int l = 0; l < m; l++)
+        *p.out[l] = 0;
+    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
+    const __m512 inf = _mm512_set1_ps(INFINITY);
+    __m512 o[3], d[3], ad[3];
+    __mmask16 ok = _mm512_cmp_ps_mask(_mm512_loadu_ps(f[6]), _mm512_loadu_ps(f[7]), _CMP_LE_OQ) & lanes;
+    __mmask16 flat = 0;
+    for (int a = 0; a < 3; a++) {
+        o[a] = _mm512_loadu_ps(f[a]);
+        d[a] = _mm512_loadu_ps(f[3 + a]);
+        ad[a] = _mm512_abs_ps(d[a]);
+        ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(o[a]), inf, _CMP_LT_OQ) &
+              _mm512_cmp_ps_mask(ad[a], inf, _CMP_LT_OQ);
+        flat |= _mm512_cmp_ps_mask(ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
+    }
+    /* not moving along an axis: alone (node_hits_flat) */
+    for (unsigned a = ok & flat; a; a &= a - 1) {
+        int l = __builtin_ctz(a);
+        *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, tb->root);
+    }
+    unsigned active = ok & ~flat;
     if (!active)
         return;
     /* one octant (as the batch makes them): each axis's near plane is the
      * same for every ray; rays of several octants go alone */
-    int near[3] = { -1, -1, -1 }, mixed = 0;
-    for (unsigned a = active; a; a &= a - 1) {
-        int l = __builtin_ctz(a);
-        for (int k = 0; k < 3; k++) {
-            if (near[k] < 0)
-                near[k] = pre[l].near[k];
-            mixed |= near[k] != pre[l].near[k];
-        }
+    int near[3];
+    int mixed = 0;
+    for (int a = 0; a < 3; a++) {
+        unsigned negm = _mm512_cmp_ps_mask(d[a], _mm512_setzero_ps(), _CMP_LT_OQ) & active;
+        near[a] = negm != 0;
+        mixed |= negm != 0 && negm != active;
     }
     if (mixed) {
         for (unsigned a = active; a; a &= a - 1) {
             int l = __builtin_ctz(a);
-            *out[l] = (unsigned char)traverse_from(tb, &pre[l], rays[l], hit[l], 1, tb->root);
+            *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, tb->root);
         }
         return;
     }
-    const __m512 Ox = _mm512_loadu_ps(ox), Oy = _mm512_loadu_ps(oy), Oz = _mm512_loadu_ps(oz);
-    const __m512 Ix = _mm512_loadu_ps(ix), Iy = _mm512_loadu_ps(iy), Iz = _mm512_loadu_ps(iz);
-    const __m512 Tn = _mm512_loadu_ps(tn), Tx = _mm512_loadu_ps(tx);
+    __m512 inv[3];
+    for (int a = 0; a < 3; a++)
+        inv[a] = _mm512_div_ps(_mm512_set1_ps(1.0f), d[a]);
+    /* tribvh_setup's axes: kz the largest |d| */
+    __mmask16 xy = _mm512_cmp_ps_mask(ad[0], ad[1], _CMP_GT_OQ);
+    p.kz0 = xy & _mm512_cmp_ps_mask(ad[0], ad[2], _CMP_GT_OQ);
+    p.kz1 = ~xy & _mm512_cmp_ps_mask(ad[1], ad[2], _CMP_GT_OQ);
+    __m512 dkz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[2], p.kz0, d[0]), p.kz1, d[1]);
+    __m512 dkx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[0], p.kz0, d[1]), p.kz1, d[2]);
+    __m512 dky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[1], p.kz0, d[2]), p.kz1, d[0]);
+    p.okz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[2], p.kz0, o[0]), p.kz1, o[1]);
+    p.okx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[0], p.kz0, o[1]), p.kz1, o[2]);
+    p.oky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[1], p.kz0, o[2]), p.kz1, o[0]);
+    p.sz = _mm512_div_ps(_mm512_set1_ps(1.0f), dkz);
+    p.sx = _mm512_mul_ps(dkx, p.sz);
+    p.sy = _mm512_mul_ps(dky, p.sz);
+    p.tmin = _mm512_loadu_ps(f[6]);
+    p.tmax = _mm512_loadu_ps(f[7]);
+    p.own_tmin = _mm512_loadu_ps(f[8]);
+    p.own = _mm512_loadu_si512(own);
+    const __m512 Ox = o[0], Oy = o[1], Oz = o[2];
+    const __m512 Ix = inv[0], Iy = inv[1], Iz = inv[2];
+    const __m512 Tn = _mm512_max_ps(p.tmin, _mm512_setzero_ps()), Tx = p.tmax;
     const __m512 shrink = _mm512_set1_ps(TRIBVH_ENTRY_SHRINK), grow = _mm512_set1_ps(TRIBVH_SLAB_GROW);
     uint32_t st_ref[PACKET_STACK];
     uint16_t st_mask[PACKET_STACK];
@@ -119,22 +261,15 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
         if (!msk)
             continue;
         if (ref & TRIBVH_LEAF) {
-            while (msk) {
-                int l = __builtin_ctz(msk);
-                msk &= msk - 1;
-                if (leaf_any(tb, ref, &pre[l], rays[l], rays[l]->tmin, rays[l]->tmax, hit[l])) {
-                    *out[l] = 1;
-                    active &= ~(1u << l);
-                }
-            }
+            active &= ~leaf_packet(tb, ref, &p, msk);
             continue;
         }
         if (__builtin_popcount(msk) <= PACKET_ALONE) {
             while (msk) {
                 int l = __builtin_ctz(msk);
                 msk &= msk - 1;
-                if (traverse_from(tb, &pre[l], rays[l], hit[l], 1, ref)) {
-                    *out[l] = 1;
+                if (traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, ref)) {
+                    *p.out[l] = 1;
                     active &= ~(1u << l);
                 }
             }
@@ -162,15 +297,22 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
                 st_mask[sp++] = (uint16_t)em;
                 continue;
             }
-            while (em) {        /* leaves at once: a hit ends a ray */
-                int l = __builtin_ctz(em);
-                em &= em - 1;
-                if (leaf_any(tb, ch, &pre[l], rays[l], rays[l]->tmin, rays[l]->tmax, hit[l])) {
-                    *out[l] = 1;
-                    active &= ~(1u << l);
-                    msk &= ~(1u << l);
+            unsigned hit;
+            if (__builtin_popcount(em) >= PACKET_LEAF) {
+                hit = leaf_packet(tb, ch, &p, em);
+            } else {
+                hit = 0;
+                for (unsigned e = em; e; e &= e - 1) {
+                    int l = __builtin_ctz(e);
+                    if (leaf_any(tb, ch, lane_pre(&p, l), p.rays[l], p.rays[l]->tmin,
+                                 p.rays[l]->tmax, p.hit[l])) {
+                        *p.out[l] = 1;
+                        hit |= 1u << l;
+                    }
                 }
             }
+            active &= ~hit;
+            msk &= ~hit;
             if (!msk)
                 break;
         }

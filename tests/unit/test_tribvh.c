@@ -96,6 +96,8 @@ static float brute(const Soup *s, const TriRay *ray, uint32_t *hit)
         float t = tribvh_tri_hit((const float (*)[3])s->tri[i], ray);
         if (t < 0 || (t < ray->own_tmin && s->prim[i] == ray->own))
             continue;
+        if (ray->seen && !(ray->seen[s->prim[i]] & ray->want))
+            continue;
         if (best < 0 || t < best) {
             best = t;
             *hit = (uint32_t)i;
@@ -124,14 +126,16 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
         if (ok && chit) {
             ok = c.tmax == bt && ch == bh && ah < (uint32_t)s->n &&
                  tribvh_tri_hit((const float (*)[3])s->tri[ah], &rays[i]) == a.tmax &&
-                 !(a.tmax < rays[i].own_tmin && s->prim[ah] == rays[i].own);
+                 !(a.tmax < rays[i].own_tmin && s->prim[ah] == rays[i].own) &&
+                 (!rays[i].seen || (rays[i].seen[s->prim[ah]] & rays[i].want));
             ++*nhits;
         }
         if (ok)         /* the batch: the same answer, a real hit */
             ok = (bout[i] != 0) == chit &&
                  (!chit || (bhit[i] < (uint32_t)s->n &&
                             tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == batch[i].tmax &&
-                            !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own)));
+                            !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own) &&
+                            (!rays[i].seen || (rays[i].seen[s->prim[bhit[i]]] & rays[i].want))));
         if (!ok && !bad++)
             printf("  ray %d (%s): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
                    i, tribvh_isa_name(tribvh_isa()), bt >= 0, (double)bt, bh, chit,
@@ -142,6 +146,9 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     sl_free(bout);
     return bad;
 }
+
+/* Per primitive (0 .. 15), the kinds of ray (bits 1 and 2) that see it. */
+static const uint8_t seen_kinds[16] = { 3, 1, 2, 3, 0, 1, 3, 2, 2, 3, 1, 0, 3, 2, 1, 3 };
 
 static void random_ray(Rng *r, TriRay *ray, float extent)
 {
@@ -160,6 +167,10 @@ static void random_ray(Rng *r, TriRay *ray, float extent)
     ray->own_tmin = 0;
     ray->seen = NULL;
     ray->want = 0;
+    if (rng_u32(r) % 3 == 0) {
+        ray->seen = seen_kinds;
+        ray->want = (uint8_t)(1 + rng_u32(r) % 2);
+    }
     if (rng_u32(r) % 4 == 0) {
         ray->own = rng_u32(r) % 16;
         ray->own_tmin = rng_f(r, 0, extent);
@@ -280,8 +291,8 @@ static int mesh(void)
         rays[k].tmax = INFINITY;
         rays[k].own = UINT32_MAX;
         rays[k].own_tmin = 0;
-        rays[k].seen = NULL;
-        rays[k].want = 0;
+        rays[k].seen = k % 8 == 7 ? seen_kinds : NULL;   /* some of a full packet */
+        rays[k].want = k % 8 == 7 ? 2 : 0;
     }
     int hits = 0, bad = trace_all(&s, rays, NR, &hits);
     CHECK(hits > NR * 9 / 10);
