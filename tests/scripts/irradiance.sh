@@ -9,9 +9,13 @@
 # closed form of the smooth sky, E(n)/pi = 1 + 2/3 n.z (measured 2.3e-5).
 # The chapter's stand-in, a lookup blurred 30%, is off by more than 5% on
 # the smooth sky (measured 12.2%). The float form reads the map's first
-# channel, and so does a render on two threads as on one.
+# channel, and so does a render on two threads as on one. A map made from
+# six cube faces by MakeCubeFaceEnvironment has the same exact mode: faces
+# of L = 1 + z^2 (seen through any face, z^2 is a squared face coordinate
+# over |c|^2, so no face's orientation can hide) against the closed form
+# E(n)/pi = 1.25 + n.z^2 / 4, within 1% (measured 0.011%).
 . tests/scripts/lib.inc
-expect_checks 8
+expect_checks 9
 RC="$ROOT/$BIN/reportcalc"
 SLSHADE="$ROOT/$BIN/slshade"
 cd "$TMP" || exit 1
@@ -61,6 +65,34 @@ d=$("$RC" rmse grey3.exr exact3.exr 0 0)
 [ "$d" = 0 ] && pass irradiance_float_form || fail irradiance_float_form "rmse against channel 0: $d" "$(cat err)"
 # rendrib on one thread and on two: the map is convolved once, by
 # whichever thread asks first, and every pixel is the same
+cat > face.sl <<'SL'
+/* cube face k (px nx py ny pz nz) of the sky L = 1 + z^2, 90 degrees */
+surface face(float k = 0)
+{
+    float x = 2 * s - 1, y = 1 - 2 * t;
+    float c = k < 2 ? x : k < 4 ? y : 1;
+    Ci = 1 + c * c / (x * x + y * y + 1);
+    Oi = 1;
+}
+SL
+cat > facetruth.sl <<'SL'
+surface facetruth() { float z = cos(PI * t); Ci = 1.25 + 0.25 * z * z; Oi = 1; }
+SL
+cat > cube.rib <<'RIB'
+MakeCubeFaceEnvironment "c_px.exr" "c_nx.exr" "c_py.exr" "c_ny.exr" "c_pz.exr" "c_nz.exr" "cube.tx" 90 "gaussian" 1 1
+WorldBegin
+WorldEnd
+RIB
+"$SLC" face.sl facetruth.sl 2>>err
+k=0
+for f in px nx py ny pz nz; do
+    "$SLSHADE" -g 64 64 -param k $k -o Ci c_$f.exr face.slo 2>>err; k=$((k + 1))
+done
+r=
+"$RENDRIB" cube.rib 2>>err &&
+    "$SLSHADE" -g 64 32 -param envMap cube.tx -param irr 1 -o Ci cubeexact.exr look.slo 2>>err &&
+    "$SLSHADE" -g 64 32 -o Ci cubetruth.exr facetruth.slo 2>>err && r=$(rel cubeexact.exr cubetruth.exr)
+below "$r" 0.01 && pass irradiance_cube_faces || fail irradiance_cube_faces "relative RMS $r" "$(cat err)"
 cat > irr.rib <<'RIB'
 Display "THREADS.exr" "openexr" "rgba"
 Format 48 32 1
