@@ -55,15 +55,41 @@ typedef struct {
     unsigned char *out[PACKET];
     TriRayPre pre[PACKET];
     unsigned have_pre;
+    int vec;                 /* the lanes below are set */
+    int near[3];
+    float org[3][PACKET], inv[3][PACKET], lsx[PACKET], lsy[PACKET], lsz[PACKET], ltmin[PACKET];
+    int kz[PACKET];
 } Packet;
 
-static inline const TriRayPre *lane_pre(Packet *p, int l)
+/* Lane l's single-ray set-up: tribvh_setup's numbers, taken from the
+ * packet's vectors once they are made (with kx and ky round the axes from
+ * kz, as the packet leaf test takes them). */
+static const TriRayPre *lane_pre(Packet *p, int l)
 {
-    if (!(p->have_pre >> l & 1)) {
-        tribvh_setup(p->rays[l], &p->pre[l]);
-        p->have_pre |= 1u << l;
+    TriRayPre *r = &p->pre[l];
+    if (p->have_pre >> l & 1)
+        return r;
+    p->have_pre |= 1u << l;
+    if (!p->vec) {
+        tribvh_setup(p->rays[l], r);
+        return r;
     }
-    return &p->pre[l];
+    for (int a = 0; a < 3; a++) {
+        r->org[a] = p->org[a][l];
+        r->inv[a] = p->inv[a][l];
+        r->near[a] = p->near[a];
+        r->near_off[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * p->near[a] + a));
+        r->far_off[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * (1 - p->near[a]) + a));
+    }
+    r->flat = 0;
+    r->kz = p->kz[l];
+    r->kx = r->kz == 2 ? 0 : r->kz + 1;
+    r->ky = r->kx == 2 ? 0 : r->kx + 1;
+    r->sx = p->lsx[l];
+    r->sy = p->lsy[l];
+    r->sz = p->lsz[l];
+    r->tmin = p->ltmin[l];
+    return r;
 }
 
 /* Coordinate kz (and kx, ky) of a point, lane by lane. */
@@ -170,6 +196,7 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
 {
     Packet p;
     p.have_pre = 0;
+    p.vec = 0;
     float f[11][PACKET];
     uint32_t own[PACKET];
     for (int l = 0; l < PACKET; l++) {
@@ -245,9 +272,22 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
     p.tmax = _mm512_loadu_ps(f[7]);
     p.own_tmin = _mm512_loadu_ps(f[8]);
     p.own = _mm512_loadu_si512(own);
+    for (int a = 0; a < 3; a++) {
+        p.near[a] = near[a];
+        _mm512_storeu_ps(p.org[a], o[a]);
+        _mm512_storeu_ps(p.inv[a], inv[a]);
+    }
+    _mm512_storeu_ps(p.lsx, p.sx);
+    _mm512_storeu_ps(p.lsy, p.sy);
+    _mm512_storeu_ps(p.lsz, p.sz);
+    _mm512_storeu_ps(p.ltmin, _mm512_max_ps(p.tmin, _mm512_setzero_ps()));
+    _mm512_storeu_si512(p.kz, _mm512_mask_mov_epi32(_mm512_mask_mov_epi32(_mm512_set1_epi32(2), p.kz0,
+                                                                          _mm512_setzero_si512()),
+                                                    p.kz1, _mm512_set1_epi32(1)));
+    p.vec = 1;
     const __m512 Ox = o[0], Oy = o[1], Oz = o[2];
     const __m512 Ix = inv[0], Iy = inv[1], Iz = inv[2];
-    const __m512 Tn = _mm512_max_ps(p.tmin, _mm512_setzero_ps()), Tx = p.tmax;
+    const __m512 Tn = _mm512_loadu_ps(p.ltmin), Tx = p.tmax;
     const __m512 shrink = _mm512_set1_ps(TRIBVH_ENTRY_SHRINK), grow = _mm512_set1_ps(TRIBVH_SLAB_GROW);
     uint32_t st_ref[PACKET_STACK];
     uint16_t st_mask[PACKET_STACK];
