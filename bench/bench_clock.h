@@ -1,6 +1,6 @@
-/* The clock and the median every benchmark under bench/ times its runs with:
- * a monotonic wall clock in seconds, and the median of a set of run times
- * (sorted in place). */
+/* The clocks and the median the benchmarks under bench/ time their runs
+ * with: a monotonic wall clock in seconds, the CPU time of the calling
+ * thread, and the median of a set of run times (sorted in place). */
 #ifndef BENCH_CLOCK_H
 #define BENCH_CLOCK_H
 
@@ -11,6 +11,15 @@ static inline double now(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Seconds of CPU time this thread has used: on a machine shared with other
+ * work a wall clock also counts the time the thread waits for a CPU. */
+static inline double cpu_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 

@@ -21,7 +21,10 @@
  * radians (the ray grazes an edge or a silhouette, where the two triangle
  * tests may round either way); any other disagreement is reported as
  * unexplained and the bench fails. Rates are the medians of RUNS passes,
- * contenders alternating within each pass. Last line:
+ * contenders alternating within each pass, each timed by the CPU time of
+ * the thread (both libraries trace on the calling thread), so that on a
+ * shared machine the time spent waiting for a CPU is not counted; build
+ * times are wall-clock. Last line:
  * `ours/embree ao-anyhit 1 thread: R`, R the smaller over the two scenes of
  * the project's AO rate over the better of Embree's two. `trace_bench N`
  * runs scene N (0 or 1) alone. */
@@ -375,12 +378,12 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     RTCRayHit *batch = sl_malloc((size_t)TILE * TILE * sizeof *batch);
     double r_ours[RUNS], r_e1[RUNS], r_em[RUNS];
     for (int run = 0; run < RUNS; run++) {
-        t0 = now();
+        t0 = cpu_now();
         for (int rep = 0; rep < PRIMARY_REPS; rep++)
             for (int b = 0; b < pr.nbatch; b++)
                 ours_batch(ts, &pr, b, 0, 0, mask, &ph);
-        r_ours[run] = PRIMARY_REPS * pr.n / (now() - t0);
-        t0 = now();
+        r_ours[run] = PRIMARY_REPS * pr.n / (cpu_now() - t0);
+        t0 = cpu_now();
         for (int rep = 0; rep < PRIMARY_REPS; rep++)
             for (int i = 0; i < pr.n; i++) {
                 RTCIntersectContext ctx;
@@ -388,8 +391,8 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
                 embree_rayhit(&pr, i, 0, &erh[i]);
                 rtcIntersect1(sc, &ctx, &erh[i]);
             }
-        r_e1[run] = PRIMARY_REPS * pr.n / (now() - t0);
-        t0 = now();
+        r_e1[run] = PRIMARY_REPS * pr.n / (cpu_now() - t0);
+        t0 = cpu_now();
         for (int rep = 0; rep < PRIMARY_REPS; rep++)
             for (int b = 0; b < pr.nbatch; b++) {
                 int f = pr.first[b], n = pr.first[b + 1] - f;
@@ -400,7 +403,7 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
                 ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
                 rtcIntersect1M(sc, &ctx, batch, (unsigned)n, sizeof *batch);
             }
-        r_em[run] = PRIMARY_REPS * pr.n / (now() - t0);
+        r_em[run] = PRIMARY_REPS * pr.n / (cpu_now() - t0);
     }
     res->ours_prim = median(r_ours, RUNS);
     res->e1_prim = median(r_e1, RUNS);
@@ -483,11 +486,11 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     char *eocc = sl_malloc((size_t)ao.n), *eocc_m = sl_malloc((size_t)ao.n);
     RTCRay *rb = sl_malloc((size_t)TILE * TILE * sizeof *rb);
     for (int run = 0; run < RUNS; run++) {
-        t0 = now();
+        t0 = cpu_now();
         for (int b = 0; b < ao.nbatch; b++)
             ours_batch(ts, &ao, b, bias, 1, amask, &ah);
-        r_ours[run] = ao.n / (now() - t0);
-        t0 = now();
+        r_ours[run] = ao.n / (cpu_now() - t0);
+        t0 = cpu_now();
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         for (int i = 0; i < ao.n; i++) {
@@ -496,8 +499,8 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
             rtcOccluded1(sc, &ctx, &ray);
             eocc[i] = ray.tfar < 0;
         }
-        r_e1[run] = ao.n / (now() - t0);
-        t0 = now();
+        r_e1[run] = ao.n / (cpu_now() - t0);
+        t0 = cpu_now();
         for (int b = 0; b < ao.nbatch; b++) {
             int f = ao.first[b], n = ao.first[b + 1] - f;
             for (int i = 0; i < n; i++)
@@ -506,7 +509,7 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
             for (int i = 0; i < n; i++)
                 eocc_m[f + i] = rb[i].tfar < 0;
         }
-        r_em[run] = ao.n / (now() - t0);
+        r_em[run] = ao.n / (cpu_now() - t0);
     }
     res->ours_ao = median(r_ours, RUNS);
     res->e1_ao = median(r_e1, RUNS);

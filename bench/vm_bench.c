@@ -362,15 +362,6 @@ static void grid_free(Grid *g)
     vm_free(g->ci);
 }
 
-/* Seconds of CPU time this thread has used: on a machine shared with other
- * work a wall clock also counts the time the thread waits for a CPU. */
-static double cpu_now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 /* Seconds per run of fn: a repetition of >= 4 ms of CPU time, the clock
  * read once per batch of >= 0.5 ms of runs (a read of the thread's clock is
  * a system call, as long as a whole native run on a 16-point grid). */
