@@ -433,8 +433,13 @@ static void shadow_rays(VmLights *l, const VmGrid *g, const float *Ps, const flo
     if (!any)
         return;
     float *dir = l->rdir, *org = l->rorg, *ph = l->rph, *tr = l->rtr;
-    VmRayBatch rays = {n, l->rmask, {org, org + st, org + 2 * st}, {dir, dir + st, dir + 2 * st},
-                       g->raylevel, 0, 0, 1, l->rlen};
+    VmRayBatch rays = {.n = n,
+                       .mask = l->rmask,
+                       .org = {org, org + st, org + 2 * st},
+                       .dir = {dir, dir + st, dir + 2 * st},
+                       .raylevel = g->raylevel,
+                       .transmission = 1,
+                       .tmax = l->rlen};
     VmRayHits hits = {l->rdist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
                       {tr, tr + st, tr + 2 * st}};
     l->svc.rayhittest(l->host, &rays, &hits);
