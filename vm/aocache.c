@@ -409,8 +409,12 @@ static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec 
         }
         on[j] = 1;
     }
-    VmRayBatch eye = {k, on, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]}, 0, 0, 0, 0, NULL,
-                      1, 1};
+    VmRayBatch eye = {.n = k,
+                      .mask = on,
+                      .org = {org[0], org[1], org[2]},
+                      .dir = {dir[0], dir[1], dir[2]},
+                      .free_origin = 1,
+                      .camera = 1};
     VmRayHits hits = {dist, {ph[0], ph[1], ph[2]}, {nh[0], nh[1], nh[2]}, {NULL, NULL, NULL}};
     c->svc->rayhittest(c->host, &eye, &hits);
     for (int j = 0; j < k; j++) {
@@ -454,8 +458,13 @@ static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec 
             }
             dist[j] = VM_RAY_MISS;
         }
-        VmRayBatch rays = {k, on, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]}, 0, 0, 0, 1,
-                           a->has_maxdist ? tmax : NULL, 1, 0};
+        VmRayBatch rays = {.n = k,
+                           .mask = on,
+                           .org = {org[0], org[1], org[2]},
+                           .dir = {dir[0], dir[1], dir[2]},
+                           .transmission = 1,
+                           .tmax = a->has_maxdist ? tmax : NULL,
+                           .free_origin = 1};
         c->svc->rayhittest(c->host, &rays, &hits);
         for (int j = 0; j < k; j++) {
             if (!on[j])

@@ -182,8 +182,11 @@ void k_rayhittest(VmCall *c)
         active += c->bytes[i];
     }
     if (active && c->svc && c->svc->rayhittest) {
-        VmRayBatch rays = {n, c->bytes, {0}, {0}, c->grid->raylevel,
-                           (sl_builtins[c->row].flags & BF_ANY_HIT) != 0, 0, 1, NULL, 0, 0};
+        VmRayBatch rays = {.n = n,
+                           .mask = c->bytes,
+                           .raylevel = c->grid->raylevel,
+                           .any_hit = (sl_builtins[c->row].flags & BF_ANY_HIT) != 0,
+                           .transmission = 1};
         VmRayHits hits = {td, {tph, tph + st, tph + 2 * st}, {tnh, tnh + st, tnh + 2 * st}, {0}};
         for (int k = 0; k < 3; k++) {
             rays.org[k] = CMP(c->args[0], k);

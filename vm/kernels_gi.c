@@ -275,8 +275,14 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
         if (shade) {
             shade_rays(c, orgp, dirp, dist, php, php, cip, ci + 3 * st, 1);
         } else {
-            VmRayBatch rays = {n, c->bytes, {org, org + st, org + 2 * st},
-                               {dir, dir + st, dir + 2 * st}, c->grid->raylevel, any, 0, 1, tmax, 0, 0};
+            VmRayBatch rays = {.n = n,
+                               .mask = c->bytes,
+                               .org = {org, org + st, org + 2 * st},
+                               .dir = {dir, dir + st, dir + 2 * st},
+                               .raylevel = c->grid->raylevel,
+                               .any_hit = any,
+                               .transmission = 1,
+                               .tmax = tmax};
             VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
                              {tr, tr + st, tr + 2 * st}};
             hit_test_lanes(c, &rays, &res, hl, m);
@@ -350,8 +356,13 @@ static void trace_segments(VmCall *c, float *const org[3], float *dir, float *di
     int n = c->n, st = c->stride;
     for (int i = 0; i < n; i++)
         len[i] *= 1.0f - 1e-4f;
-    VmRayBatch rays = {n, c->bytes, {org[0], org[1], org[2]}, {dir, dir + st, dir + 2 * st},
-                       c->grid->raylevel, 0, 0, 1, len, 0, 0};
+    VmRayBatch rays = {.n = n,
+                       .mask = c->bytes,
+                       .org = {org[0], org[1], org[2]},
+                       .dir = {dir, dir + st, dir + 2 * st},
+                       .raylevel = c->grid->raylevel,
+                       .transmission = 1,
+                       .tmax = len};
     VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
                      {tr[0], tr[1], tr[2]}};
     vm_hit_test(c, &rays, &res);
@@ -513,8 +524,12 @@ static void shade_rays(VmCall *c, float *const org[3], float *const dir[3], floa
                        float *const ph[3], float *const nh[3], float *const ci[3], float *oi,
                        int diffuse)
 {
-    VmRayBatch rays = {c->n, c->bytes, {org[0], org[1], org[2]}, {dir[0], dir[1], dir[2]},
-                       c->grid->raylevel, 0, diffuse, 0, NULL, 0, 0};
+    VmRayBatch rays = {.n = c->n,
+                       .mask = c->bytes,
+                       .org = {org[0], org[1], org[2]},
+                       .dir = {dir[0], dir[1], dir[2]},
+                       .raylevel = c->grid->raylevel,
+                       .diffuse = diffuse};
     VmRayHits res = {dist, {ph[0], ph[1], ph[2]}, {nh[0], nh[1], nh[2]}, {0}};
     for (int i = 0; i < c->n; i++)
         dist[i] = VM_RAY_MISS;
@@ -653,8 +668,12 @@ void k_gather(VmCall *c)
     }
     if (shade ? !can_shade(c, "gather") : !can_trace(c, "gather"))
         return;
-    VmRayBatch rays = {n, c->bytes, {oorg[0], oorg[1], oorg[2]}, {odir[0], odir[1], odir[2]},
-                       c->grid->raylevel, 0, cosine, 0, NULL, 0, 0};
+    VmRayBatch rays = {.n = n,
+                       .mask = c->bytes,
+                       .org = {oorg[0], oorg[1], oorg[2]},
+                       .dir = {odir[0], odir[1], odir[2]},
+                       .raylevel = c->grid->raylevel,
+                       .diffuse = cosine};
     VmRayHits hits = {dist, {oph[0], oph[1], oph[2]}, {onh[0], onh[1], onh[2]}, {0}};
     if (shade)
         c->svc->trace(c->host, &rays, &hits, oci, ooi);

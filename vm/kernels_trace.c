@@ -105,8 +105,12 @@ static void traced_environment(VmCall *c, int first)
             for (int k = 0; k < 3; k++)
                 dir[k * st + i] = d[k];
         }
-        VmRayBatch rays = {n, c->bytes, {P, P + st, P + 2 * st}, {dir, dir + st, dir + 2 * st},
-                           c->grid->raylevel, !shade, 0, 0, NULL, 0, 0};
+        VmRayBatch rays = {.n = n,
+                           .mask = c->bytes,
+                           .org = {P, P + st, P + 2 * st},
+                           .dir = {dir, dir + st, dir + 2 * st},
+                           .raylevel = c->grid->raylevel,
+                           .any_hit = !shade};
         VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {nh, nh + st, nh + 2 * st},
                          {tr, tr + st, tr + 2 * st}};
         for (int i = 0; i < n; i++)
