@@ -26,7 +26,7 @@ static int bad_args(const char *path, int w, int h, int nchannels, int bits, cha
     return 1;
 }
 
-/* ---- PNG --------------------------------------------------------------- */
+/* ---- the open file ------------------------------------------------------- */
 
 typedef struct {
     char *err;
@@ -40,6 +40,36 @@ typedef struct {
     const char *path;
     int failed;
 } TiffErr;
+
+struct ImageIntOut {
+    int tiff;                  /* 1: TIFF, 0: PNG */
+    int failed;                /* a library call failed: the file is not finished */
+    int w, h, nch, bits, next; /* next: the row the file takes next */
+    size_t rowbytes;
+    unsigned char *row;        /* one row as the library is handed it */
+    char *path;
+    FILE *f;                   /* PNG */
+    png_structp png;
+    png_infop info;
+    PngErr pe;
+    TIFF *tif;                 /* TIFF */
+    TiffErr te;
+};
+
+static void out_free(ImageIntOut *o)
+{
+    if (o->png || o->info)
+        png_destroy_write_struct(&o->png, &o->info);
+    if (o->f)
+        fclose(o->f);
+    if (o->tif)
+        TIFFClose(o->tif);
+    sl_free(o->row);
+    sl_free(o->path);
+    sl_free(o);
+}
+
+/* ---- PNG --------------------------------------------------------------- */
 
 static void png_on_error(png_structp png, png_const_charp msg)
 {
@@ -87,34 +117,6 @@ static void png_row(void *dst, const void *src, int w, int nch, int bits)
                     }
             }
     }
-}
-
-struct ImageIntOut {
-    int tiff;                  /* 1: TIFF, 0: PNG */
-    int failed;                /* a library call failed: the file is not finished */
-    int w, h, nch, bits, next; /* next: the row the file takes next */
-    size_t rowbytes;
-    unsigned char *row;        /* one row as the library is handed it */
-    char *path;
-    FILE *f;                   /* PNG */
-    png_structp png;
-    png_infop info;
-    PngErr pe;
-    TIFF *tif;                 /* TIFF */
-    TiffErr te;
-};
-
-static void out_free(ImageIntOut *o)
-{
-    if (o->png || o->info)
-        png_destroy_write_struct(&o->png, &o->info);
-    if (o->f)
-        fclose(o->f);
-    if (o->tif)
-        TIFFClose(o->tif);
-    sl_free(o->row);
-    sl_free(o->path);
-    sl_free(o);
 }
 
 static int png_open(ImageIntOut *o, char *err, size_t errlen)
