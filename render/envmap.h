@@ -25,7 +25,10 @@
  * reflection's Phong lobe), on a table whose spacing follows the lobe's
  * width: tests/unit/test_envmap.c and tests/scripts/envblur.sh,
  * envglossy.sh measure them against the lobes integrated over every
- * texel. */
+ * texel. The tables are made at a map's first lookup or, stored ahead of
+ * time beside the map by the environment-making requests and mkenv, read
+ * from that file (render/texture.h: why a file of its own, its layout
+ * and its checks). */
 #ifndef RENDER_ENVMAP_H
 #define RENDER_ENVMAP_H
 

@@ -145,6 +145,8 @@ typedef struct {
     int threads;
     size_t film_bytes;             /* the most pixel memory the film held at once */
     int film_band_rows;
+    int env_convolved;             /* environment maps convolved at a first lookup */
+    int env_stored;                /* stored convolved tables read instead (texture.h) */
     int lazy_bvh;                  /* the BVH was built at the first ray (render/reyes.c) */
     size_t lazy_triangles;
 } RenderStats;

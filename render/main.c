@@ -123,6 +123,7 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             "  BVH triangles   %s\n"
             "  threads         %12d\n"
             "  RIB warnings    %12d (all counted; the first %d printed)\n"
+            "  environments    %12d convolved at a first lookup, %d read from stored tables\n"
             "  time (s): parse %.3f  bvh %.3f  dice %.3f  shade %.3f  trace %.3f  texture %.3f"
             "  hide %.3f  filter %.3f  output %.3f  total %.3f\n"
             "  (dice, shade, trace, texture, hide and filter are summed over threads; trace and\n"
@@ -134,7 +135,8 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             st->pixel_samples ? (double)st->shaded_points / (double)st->pixel_samples : 0.0,
             (unsigned long long)st->hidden_pieces,
             (unsigned long long)st->rays, bvh,
-            st->threads, rib_warnings, RIB_MAX_WARNINGS_SHOWN, st->t_parse, st->t_bvh, st->t_dice,
+            st->threads, rib_warnings, RIB_MAX_WARNINGS_SHOWN, st->env_convolved, st->env_stored,
+            st->t_parse, st->t_bvh, st->t_dice,
             st->t_shade, st->t_trace, st->t_texture, st->t_hide, st->t_filter, st->t_output, st->t_total);
 }
 

@@ -50,6 +50,7 @@
 #include "shade.h"
 #include "hider.h"
 #include "meshgrid.h"
+#include "texture.h"
 #include "nurbs.h"
 
 #define MAX_THREADS 64
@@ -1418,6 +1419,8 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     size_t lazy_tris = trace_triangle_count(R.shared.lazy_trace);
     double t_lazy = R.shared.t_lazy_bvh;
     int baked = o->sandbox ? 0 : shade_shared_write_bakes(&R.shared);
+    int env_convolved, env_stored;
+    tex_system_env_counts(R.shared.tex, &env_convolved, &env_stored);
     shade_shared_free(&R.shared);
     if (baked < 0 || sent < 0)
         return -1;
@@ -1425,6 +1428,8 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     if (!stats)
         return 0;
     stats->lazy_bvh = lazy;
+    stats->env_convolved = env_convolved;
+    stats->env_stored = env_stored;
     stats->lazy_triangles = lazy_tris;
     stats->t_bvh += t_lazy;
     stats->grids = st.grids;

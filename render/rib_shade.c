@@ -680,11 +680,38 @@ void req_lightsource(Rib *r, const RibArgs *a, int variant)
     rib_switch_light(r, r->scene->lights.len - 1, 1, 1);
 }
 
+/* The convolved tables an environment request stores beside its map
+ * (texture.h): parameters "irradiance" (default 1), "glossy" and "blur"
+ * (default 0), each 1 to store those tables or 0 not to. -1 after an
+ * error. */
+static int stored_tables(Rib *r, const RibParams *ps, unsigned *store)
+{
+    static const struct {
+        const char *name;
+        unsigned bit;
+    } opts[] = {
+        {"irradiance", TEX_STORE_IRRADIANCE},
+        {"glossy", TEX_STORE_GLOSSY},
+        {"blur", TEX_STORE_BLUR},
+    };
+    for (int i = 0; i < ps->len; i++)
+        for (size_t k = 0; k < sizeof opts / sizeof opts[0]; k++) {
+            float v;
+            if (strcmp(ps->data[i].name, opts[k].name))
+                continue;
+            if (rib_param_floats(r, &ps->data[i], &v, 1) < 0)
+                return -1;
+            *store = v != 0 ? *store | opts[k].bit : *store & ~opts[k].bit;
+        }
+    return 0;
+}
+
 /* MakeTexture "picture" "texture" swrap twrap filter swidth twidth,
  * MakeLatLongEnvironment "picture" "texture" filter swidth twidth,
  * MakeShadow "picture" "texture": a MIP-mapped texture file made through
  * OIIO (the bridge is loaded for it); the filter widths are OIIO's to
- * choose. Paths are relative to the current folder. */
+ * choose. Paths are relative to the current folder. An environment
+ * also stores its convolved tables (stored_tables). */
 void req_maketexture(Rib *r, const RibArgs *a, int variant)
 {
     if (r->scene->opt.sandbox) {
@@ -710,21 +737,25 @@ void req_maketexture(Rib *r, const RibArgs *a, int variant)
             return;
     }
     RibParams ps = {0};
-    if (rib_take_params_ex(r, a, pos, &ps, 1) < 0) {
+    unsigned store = TEX_STORE_IRRADIANCE;
+    if (rib_take_params_ex(r, a, pos, &ps, 1) < 0 ||
+        (latlong && stored_tables(r, &ps, &store) < 0)) {
         SL_BUF_FREE(ps);
         return;
     }
     SL_BUF_FREE(ps);
     TexSystem *ts = tex_system_new(NULL);
     char err[512];
-    if (!ts || tex_make_texture(ts, variant, in, out, filter, swrap, twrap, err, sizeof err) != 0)
+    if (!ts || tex_make_texture(ts, variant, in, out, filter, swrap, twrap, err, sizeof err) != 0 ||
+        (latlong && tex_make_stored(ts, out, store, err, sizeof err) != 0))
         rib_error(r, r->req_line, "'%s': %s", r->req_name, ts ? err : "no texture system");
     tex_system_free(ts);
 }
 
 /* MakeCubeFaceEnvironment px nx py ny pz nz "texture" fov filter swidth
  * twidth: the six faces become one lat-long environment (OIIO reads no
- * cube maps; texture.c resamples them), looked up as MakeLatLongEnvironment's. */
+ * cube maps; texture.c resamples them), looked up as MakeLatLongEnvironment's,
+ * with its stored tables. */
 void req_makecubefaceenvironment(Rib *r, const RibArgs *a, int variant)
 {
     if (r->scene->opt.sandbox) {
@@ -744,13 +775,15 @@ void req_makecubefaceenvironment(Rib *r, const RibArgs *a, int variant)
     if (!filter || rib_take_nums(r, a, &pos, w, 2) < 0)
         return;
     RibParams ps = {0};
-    int bad = rib_take_params_ex(r, a, pos, &ps, 1) < 0;
+    unsigned store = TEX_STORE_IRRADIANCE;
+    int bad = rib_take_params_ex(r, a, pos, &ps, 1) < 0 || stored_tables(r, &ps, &store) < 0;
     SL_BUF_FREE(ps);
     if (bad)
         return;
     TexSystem *ts = tex_system_new(NULL);
     char err[512];
-    if (!ts || tex_make_cube_latlong(ts, faces, out, fov, filter, err, sizeof err) != 0)
+    if (!ts || tex_make_cube_latlong(ts, faces, out, fov, filter, err, sizeof err) != 0 ||
+        tex_make_stored(ts, out, store, err, sizeof err) != 0)
         rib_error(r, r->req_line, "'MakeCubeFaceEnvironment': %s", ts ? err : "no texture system");
     tex_system_free(ts);
 }

@@ -36,6 +36,11 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static void report_tex_warning(void *ctx, const char *msg)
+{
+    warn_once(ctx, VM_DIAG_WARNING, NULL, 0, msg);
+}
+
 void shade_shared_init(ShadeShared *sh)
 {
     memset(sh, 0, sizeof *sh);
@@ -44,6 +49,7 @@ void shade_shared_init(ShadeShared *sh)
     pthread_mutex_init(&sh->trace_lock, NULL);
     sh->out = stdout;
     sh->tex = tex_system_new(NULL);
+    tex_system_set_warn(sh->tex, report_tex_warning, &sh->warn);
     sh->bake = bake_set_new();
     sh->aostore = vm_aostore_new();
 }

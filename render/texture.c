@@ -9,7 +9,8 @@
  * nearest-texel depth lookups; an environment lookup with a lobe,
  * "irradiance", a blur or "glossy", reads the map convolved with it
  * (envmap.h), made once per map and level at its first such lookup under
- * its own mutex and kept by the system); and the file facts of
+ * its own mutex and kept by the system, or read from the tables stored
+ * beside the map, which tex_make_stored writes); and the file facts of
  * textureinfo.
  * Read errors are noted once per file for the whole system: a map stored
  * in scanlines is read through once when first named (OIIO reads a
@@ -60,6 +61,7 @@ typedef struct {
     Envmap *map;
     float *px;
     int w, h, nch;
+    int stored;              /* map read from the stored tables; 2: looked up */
     char err[320];
 } Convolved;
 
@@ -82,6 +84,10 @@ struct TexSystem {
     SL_BUF(FileNote) notes;  /* every map named so far */
     pthread_mutex_t conv_lock; /* held while a convolved map is made */
     SL_BUF(Convolved) convs;
+    int no_stored;           /* making tables: read no stored ones */
+    atomic_int n_convolved, n_stored;
+    void (*warn)(void *ctx, const char *msg);
+    void *warn_ctx;
 };
 
 typedef struct {
@@ -144,6 +150,26 @@ int tex_system_loaded(const TexSystem *ts) { return atomic_load(&ts->state) == 1
 void tex_system_set_shadow_bias(TexSystem *ts, float bias)
 {
     ts->shadow_bias = isfinite(bias) ? bias : 0.0f;
+}
+
+void tex_system_set_warn(TexSystem *ts, void (*warn)(void *ctx, const char *msg), void *ctx)
+{
+    ts->warn = warn;
+    ts->warn_ctx = ctx;
+}
+
+void tex_system_env_counts(TexSystem *ts, int *convolved, int *stored)
+{
+    *convolved = atomic_load(&ts->n_convolved);
+    *stored = atomic_load(&ts->n_stored);
+}
+
+static void tex_warn(TexSystem *ts, const char *msg)
+{
+    if (ts->warn)
+        ts->warn(ts->warn_ctx, msg);
+    else
+        fprintf(stderr, "warning: %s\n", msg);
 }
 
 #define SYM(field, name) BRIDGE_SYM(ts->dl, name, ts->fn.field)
@@ -561,6 +587,149 @@ static Convolved *push_convolved(TexSystem *ts, const char *name, int channel, i
     return &ts->convs.data[ts->convs.len - 1];
 }
 
+/* ---- stored tables ----------------------------------------------------- */
+
+/* The file beside map `name` that holds its stored tables (texture.h). */
+static char *stored_path(const char *name)
+{
+    size_t n = strlen(name) + sizeof TEX_STORED_SUFFIX;
+    char *p = sl_malloc(n);
+    snprintf(p, n, "%s%s", name, TEX_STORED_SUFFIX);
+    return p;
+}
+
+/* FNV-1a over 64-bit words (then the tail's bytes), each step folded down
+ * so every bit of a word reaches the low bits. */
+static uint64_t hash_bytes(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (; n >= 8; n -= 8, b += 8) {
+        uint64_t w;
+        memcpy(&w, b, 8);
+        h = (h ^ w) * 0x100000001b3ull;
+        h ^= h >> 29;
+    }
+    for (; n; n--, b++)
+        h = (h ^ *b) * 0x100000001b3ull;
+    return h;
+}
+
+#define HASH_SEED 0xcbf29ce484222325ull
+
+/* The map file's size and the hash of its bytes; -1 when it cannot be
+ * read. */
+static int map_signature(const char *name, uint64_t sig[2])
+{
+    FILE *f = fopen(name, "rb");
+    if (!f)
+        return -1;
+    enum { CHUNK = 1 << 20 };
+    unsigned char *buf = sl_malloc(CHUNK);
+    uint64_t h = HASH_SEED, size = 0;
+    size_t got;
+    while ((got = fread(buf, 1, CHUNK, f)) > 0) {
+        h = hash_bytes(h, buf, got);
+        size += got;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    sl_free(buf);
+    sig[0] = size, sig[1] = h;
+    return bad ? -1 : 0;
+}
+
+/* A stored table's head: what it holds and its size. */
+typedef struct {
+    uint32_t kind, level, channel, w, h, nch;
+    float pole[2][4];
+} StoredHead;
+
+/* The tables stored beside map `name`, taken into the system's list
+ * (conv_lock held), once per map: a file whose signature is not the
+ * map's is ignored with a warning, and a table that is cut short, out of
+ * range or not what its hash says ends the reading with a warning (the
+ * tables before it are kept; the rest are convolved at their first
+ * lookup). */
+static void stored_load(TexSystem *ts, const char *name)
+{
+    if (ts->no_stored || find_convolved(ts, name, -1, -2, 0))
+        return;
+    push_convolved(ts, name, -1, -2, 0);
+    char *path = stored_path(name);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        sl_free(path);
+        return;
+    }
+    char msg[700], magic[8];
+    uint32_t nrec = 0;
+    uint64_t sig[2], want[2] = {0, 0};
+    const char *bad = NULL;
+    uint32_t at = 0;             /* the table that is bad, from 1; 0: the head */
+    int taken = 0;
+    if (fread(magic, 1, 8, f) != 8 || memcmp(magic, TEX_STORED_MAGIC, 8) != 0 ||
+        fread(&nrec, sizeof nrec, 1, f) != 1 || fread(want, sizeof want, 1, f) != 1)
+        bad = "is not a file of stored tables";
+    else if (map_signature(name, sig) < 0 || sig[0] != want[0] || sig[1] != want[1])
+        bad = "was made for another version of the map (its size or content differ)";
+    for (uint32_t r = 0; r < nrec && !bad; r++) {
+        StoredHead hd;
+        uint64_t hash;
+        if (fread(&hd, sizeof hd, 1, f) != 1) {
+            bad = "is cut short", at = r + 1;
+            break;
+        }
+        if (hd.kind > ENVMAP_GLOSSY || hd.level >= ENVMAP_LEVELS || hd.channel > 64 ||
+            hd.w < 1 || hd.h < 1 || hd.w > 4096 || hd.h > 4096 || hd.nch < 1 || hd.nch > 4) {
+            bad = "is of impossible size", at = r + 1;
+            break;
+        }
+        size_t n = (size_t)hd.w * (size_t)hd.h * (size_t)hd.nch;
+        Envmap *e = sl_calloc(1, sizeof *e);
+        e->kind = (EnvmapKind)hd.kind;
+        e->w = (int)hd.w, e->h = (int)hd.h, e->nch = (int)hd.nch;
+        memcpy(e->pole, hd.pole, sizeof hd.pole);
+        e->px = sl_malloc(n * sizeof(float));
+        if (fread(e->px, sizeof(float), n, f) != n || fread(&hash, sizeof hash, 1, f) != 1) {
+            bad = "is cut short";
+        } else if (hash_bytes(hash_bytes(HASH_SEED, &hd, sizeof hd), e->px, n * sizeof(float)) !=
+                   hash) {
+            bad = "is damaged (its hash differs)";
+        } else {
+            for (size_t i = 0; i < n && !bad; i++)
+                if (!(e->px[i] >= 0.0f && e->px[i] < INFINITY))
+                    bad = "holds a value that is not a light";
+            for (int i = 0; i < 8 && !bad; i++)
+                if (!(hd.pole[i / 4][i % 4] >= 0.0f && hd.pole[i / 4][i % 4] < INFINITY))
+                    bad = "holds a value that is not a light";
+        }
+        if (bad) {
+            at = r + 1;
+            envmap_free(e);
+            break;
+        }
+        if (find_convolved(ts, name, (int)hd.channel, (int)hd.kind, (int)hd.level)) {
+            envmap_free(e);
+            continue;
+        }
+        Convolved *c = push_convolved(ts, name, (int)hd.channel, (int)hd.kind, (int)hd.level);
+        c->map = e;
+        c->stored = 1;
+        taken++;
+    }
+    fclose(f);
+    if (bad && at)
+        snprintf(msg, sizeof msg, "%.300s: stored table %u of %u %s: %s convolved at its first "
+                 "lookup instead", path, (unsigned)at, (unsigned)nrec, bad,
+                 at > 1 ? "it and the tables after it are" : "the map is");
+    else if (bad)
+        snprintf(msg, sizeof msg, "%.300s %s: the map is convolved at its first lookup instead",
+                 path, bad);
+    if (bad)
+        tex_warn(ts, msg);
+    sl_free(path);
+}
+
 /* The texels of the batch's map and channel as read to be convolved
  * (conv_lock held): read once, kept for every lobe made of them. */
 static Convolved *map_texels(TexThread *tt, TexMap *m, const VmTexBatch *b)
@@ -602,6 +771,14 @@ static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, En
     pthread_mutex_lock(&ts->conv_lock);
     Convolved *cv = find_convolved(ts, b->name, b->channel, (int)kind, level);
     if (!cv) {
+        stored_load(ts, b->name);
+        cv = find_convolved(ts, b->name, b->channel, (int)kind, level);
+    }
+    if (cv && cv->stored == 1) {
+        cv->stored = 2;
+        atomic_fetch_add(&ts->n_stored, 1);
+    }
+    if (!cv) {
         const Convolved *src = map_texels(tt, m, b);
         float *px = src->px;
         int w = src->w, h = src->h, nch = src->nch;
@@ -611,6 +788,8 @@ static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, En
                       : kind == ENVMAP_GLOSSY ? envmap_level(kind, level)
                                               : 0.0f;
         Envmap *e = px ? envmap_build(kind, width, px, w, h, nch) : NULL;
+        if (px)
+            atomic_fetch_add(&ts->n_convolved, 1);
         cv = push_convolved(ts, b->name, b->channel, (int)kind, level);
         cv->map = e;
         if (!px)
@@ -623,6 +802,101 @@ static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, En
         snprintf(err, errlen, "%s", cv->err);
     pthread_mutex_unlock(&ts->conv_lock);
     return e;
+}
+
+/* Write the tables of map `name` in the system's list (those of channel 0
+ * made so far) to the file beside it, through a temporary file renamed
+ * into place. */
+static int stored_write(TexSystem *ts, const char *name, char *err, size_t errlen)
+{
+    uint64_t sig[2];
+    if (map_signature(name, sig) < 0) {
+        snprintf(err, errlen, "%s: cannot be read back: %s", name, strerror(errno));
+        return -1;
+    }
+    char *path = stored_path(name);
+    size_t tn = strlen(path) + 8;
+    char *tmp = sl_malloc(tn);
+    snprintf(tmp, tn, "%s.part", path);
+    FILE *f = fopen(tmp, "wb");
+    int rc = f ? 0 : -1;
+    uint32_t nrec = 0;
+    for (int i = 0; i < ts->convs.len; i++) {
+        const Convolved *c = &ts->convs.data[i];
+        nrec += c->kind >= 0 && c->map && !strcmp(c->name, name);
+    }
+    if (f && (fwrite(TEX_STORED_MAGIC, 1, 8, f) != 8 || fwrite(&nrec, sizeof nrec, 1, f) != 1 ||
+              fwrite(sig, sizeof sig, 1, f) != 1))
+        rc = -1;
+    for (int i = 0; i < ts->convs.len && rc == 0; i++) {
+        const Convolved *c = &ts->convs.data[i];
+        if (c->kind < 0 || !c->map || strcmp(c->name, name))
+            continue;
+        const Envmap *e = c->map;
+        StoredHead hd;
+        memset(&hd, 0, sizeof hd);
+        hd.kind = (uint32_t)c->kind, hd.level = (uint32_t)c->level;
+        hd.channel = (uint32_t)c->channel;
+        hd.w = (uint32_t)e->w, hd.h = (uint32_t)e->h, hd.nch = (uint32_t)e->nch;
+        memcpy(hd.pole, e->pole, sizeof hd.pole);
+        size_t n = (size_t)e->w * (size_t)e->h * (size_t)e->nch;
+        uint64_t hash = hash_bytes(hash_bytes(HASH_SEED, &hd, sizeof hd), e->px, n * sizeof(float));
+        if (fwrite(&hd, sizeof hd, 1, f) != 1 || fwrite(e->px, sizeof(float), n, f) != n ||
+            fwrite(&hash, sizeof hash, 1, f) != 1)
+            rc = -1;
+    }
+    if (f && fclose(f) != 0)
+        rc = -1;
+    if (rc == 0 && rename(tmp, path) != 0)
+        rc = -1;
+    if (rc < 0) {
+        snprintf(err, errlen, "%s: cannot be written: %s", path, strerror(errno));
+        unlink(tmp);
+    }
+    sl_free(tmp);
+    sl_free(path);
+    return rc;
+}
+
+int tex_make_stored(TexSystem *ts, const char *name, unsigned what, char *err, size_t errlen)
+{
+    char *path = stored_path(name);
+    int gone = unlink(path) == 0 || errno == ENOENT;
+    sl_free(path);
+    if (!gone) {
+        snprintf(err, errlen, "%s%s: cannot be replaced: %s", name, TEX_STORED_SUFFIX,
+                 strerror(errno));
+        return -1;
+    }
+    if (!what)
+        return 0;
+    ts->no_stored = 1;
+    TexThread *tt = tex_thread_new(ts);
+    TexMap *m = tex_map(tt, name, err, errlen);
+    int rc = m && m->handle && map_channels(tt, m) > 0 ? 0 : -1;
+    if (m && !m->handle)
+        snprintf(err, errlen, "%s", m->err);
+    VmTexBatch b;
+    memset(&b, 0, sizeof b);
+    b.name = name;
+    static const struct {
+        unsigned bit;
+        EnvmapKind kind;
+        int levels;
+    } wanted[] = {
+        {TEX_STORE_IRRADIANCE, ENVMAP_IRRADIANCE, 1},
+        {TEX_STORE_GLOSSY, ENVMAP_GLOSSY, ENVMAP_LEVELS},
+        {TEX_STORE_BLUR, ENVMAP_BLUR, ENVMAP_LEVELS},
+    };
+    for (size_t k = 0; k < sizeof wanted / sizeof wanted[0] && rc == 0; k++)
+        for (int lv = 0; lv < wanted[k].levels && rc == 0 && (what & wanted[k].bit); lv++)
+            if (!convolved(tt, m, &b, wanted[k].kind, lv, err, errlen))
+                rc = -1;
+    if (rc == 0)
+        rc = stored_write(ts, name, err, errlen);
+    tex_thread_free(tt);
+    ts->no_stored = 0;
+    return rc;
 }
 
 /* An environment lookup of a convolved map: one bilinear lookup of its

@@ -54,6 +54,40 @@ int tex_write_image(TexSystem *ts, const char *path, int w, int h, int nchannels
                     const float *pixels, const char *const *chnames, const float *worldtocamera,
                     const float *worldtoscreen, char *err, size_t errlen);
 
+/* Stored tables. An environment lookup with a lobe ("irradiance",
+ * "glossy", a blur) reads the map convolved with it (envmap.h). Made at
+ * the first such lookup, that costs up to 0.25 s a map for irradiance,
+ * 1.5 s for glossy's levels; tex_make_stored makes them ahead of time
+ * (mkenv, MakeLatLongEnvironment and MakeCubeFaceEnvironment call it) and
+ * writes them to the file NAME.envconv beside map NAME, which a lookup
+ * reads in their stead. A file of its own, not subimages of the map: a
+ * TIFF texture (.tx) holds MIP levels or subimages but not both, and
+ * appending to an OpenEXR one would rewrite the map; beside it, the map
+ * stays the file every other tool reads. The file: the 8 bytes
+ * TEX_STORED_MAGIC, the number of tables (uint32), the map file's size
+ * and a hash of its bytes (two uint64, the signature), then per table its
+ * head (kind, blur or glossy level, first channel, width, height and
+ * channels as uint32, the poles' values as 8 floats), its w x h x nch
+ * floats and a hash of head and floats (uint64), all in the host's byte
+ * order. A file whose signature is not the map's (the map was remade or
+ * edited) is ignored with a warning; a table cut short, out of range or
+ * whose hash differs ends the reading with a warning naming the file; in
+ * both cases what is missing is convolved at its first lookup. The tables
+ * are made by the same code, on the same texels read the same way, as the
+ * first-lookup ones: a lookup gives the same bits either way. what: the
+ * TEX_STORE_ bits; 0 only removes a stale file. 0, or -1 with "file:
+ * reason" in err. */
+#define TEX_STORED_SUFFIX ".envconv"
+#define TEX_STORED_MAGIC "SLENVCV1"
+enum { TEX_STORE_IRRADIANCE = 1, TEX_STORE_GLOSSY = 2, TEX_STORE_BLUR = 4 };
+int tex_make_stored(TexSystem *ts, const char *name, unsigned what, char *err, size_t errlen);
+/* How many convolved maps lookups have made, and how many stored tables
+ * they have read instead, so far. */
+void tex_system_env_counts(TexSystem *ts, int *convolved, int *stored);
+/* Where warnings of lookups that still succeed go (a stale or damaged
+ * stored table); NULL: stderr. */
+void tex_system_set_warn(TexSystem *ts, void (*warn)(void *ctx, const char *msg), void *ctx);
+
 /* The rotations (RIB "Rotate angle x y z" before WorldBegin) of the
  * cameras that rendered the six faces, +x -x +y -y +z -z, as RISpec's
  * MakeCubeFaceEnvironment expects them (the RenderMan Companion's). */

@@ -24,6 +24,16 @@
  *                     (float, 90 degrees wide, the map's width / 4 texels
  *                     square), each as the camera of RISpec's
  *                     MakeCubeFaceEnvironment saw it (texture.h)
+ *   --no-irradiance   do not store the map's irradiance table beside it
+ *   --glossy          also store its 26 glossy levels
+ *   --blur            also store its 26 blur levels
+ *
+ * Stored tables. Beside OUT, mkenv writes OUT.envconv, the map convolved
+ * as environment()'s "irradiance" (by default), "glossy" and "blur"
+ * lookups read it (render/texture.h), so that no lookup convolves the map
+ * at render time. The irradiance table costs about 0.25 s here and 100 KB;
+ * the glossy and blur levels cost seconds and megabytes (bench/README.md)
+ * and are stored only when asked.
  *
  * The sphere image. The camera looks at the sphere from afar (an
  * orthographic view: a long lens), and the image is cropped to the
@@ -100,6 +110,7 @@ typedef struct {
 typedef struct {
     const char *out, *cube;
     int size;
+    unsigned store;          /* TEX_STORE_ bits */
     float view[3], up[3];
     double gamma;
     double expand, start, exponent;
@@ -111,6 +122,7 @@ static void usage(void)
 {
     fprintf(stderr, "usage: mkenv [--size W] [--view X Y Z] [--up X Y Z] [--gamma G]\n"
                     "             [--expand MAX [--start LUM] [--exponent E]] [--cube PREFIX]\n"
+                    "             [--no-irradiance] [--glossy] [--blur]\n"
                     "             -o OUT IMAGE[:TIME]...\n");
 }
 
@@ -199,6 +211,7 @@ static int parse_args(int argc, char **argv, MkOptions *o)
     o->expand = 1.0;
     o->start = 0.5;
     o->exponent = 2.0;
+    o->store = TEX_STORE_IRRADIANCE;
     int have_start = 0, have_exponent = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -215,6 +228,12 @@ static int parse_args(int argc, char **argv, MkOptions *o)
                 return 2;
             }
             o->cube = argv[i];
+        } else if (!strcmp(a, "--no-irradiance")) {
+            o->store &= ~(unsigned)TEX_STORE_IRRADIANCE;
+        } else if (!strcmp(a, "--glossy")) {
+            o->store |= TEX_STORE_GLOSSY;
+        } else if (!strcmp(a, "--blur")) {
+            o->store |= TEX_STORE_BLUR;
         } else if (!strcmp(a, "--size")) {
             if (option_number(argc, argv, &i, &v) < 0)
                 return 1;
@@ -518,6 +537,15 @@ static int write_cube(const Oiio *io, const Rgb *im, const MkOptions *o, const f
     return rc;
 }
 
+/* The convolved tables of the map just made, stored beside it. */
+static int store_tables(const char *out, unsigned store, char *err, size_t errlen)
+{
+    TexSystem *ts = tex_system_new(SL_BRIDGE_PATH);
+    int rc = tex_make_stored(ts, out, store, err, errlen);
+    tex_system_free(ts);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     MkOptions o;
@@ -552,7 +580,8 @@ int main(int argc, char **argv)
         char *tmp = sl_malloc(len);
         snprintf(tmp, len, "%s.latlong.tif", o.out);
         if (io.write_image(tmp, W, W / 2, NULL, 3, ll, NULL, NULL, NULL, "tiff", NULL, err, sizeof err) < 0 ||
-            io.make_texture(OIIO_MAKE_LATLONG, tmp, o.out, NULL, NULL, NULL, err, sizeof err) < 0)
+            io.make_texture(OIIO_MAKE_LATLONG, tmp, o.out, NULL, NULL, NULL, err, sizeof err) < 0 ||
+            store_tables(o.out, o.store, err, sizeof err) < 0)
             fprintf(stderr, "mkenv: %s\n", err);
         else if (!o.cube || write_cube(&io, &im, &o, ax, W) == 0)
             rc = 0;
