@@ -706,6 +706,17 @@ static int stored_tables(Rib *r, const RibParams *ps, unsigned *store)
     return 0;
 }
 
+/* The tables of the map `out` just made, stored beside it; when they
+ * cannot be, a warning (the map is fine: it is convolved at its first
+ * lookup). */
+static void store_tables(Rib *r, TexSystem *ts, const char *out, unsigned store)
+{
+    char err[512];
+    if (tex_make_stored(ts, out, store, err, sizeof err) != 0)
+        rib_warning(r, r->req_line, "'%s': %s: the map is convolved at its first lookup instead",
+                    r->req_name, err);
+}
+
 /* MakeTexture "picture" "texture" swrap twrap filter swidth twidth,
  * MakeLatLongEnvironment "picture" "texture" filter swidth twidth,
  * MakeShadow "picture" "texture": a MIP-mapped texture file made through
@@ -746,9 +757,10 @@ void req_maketexture(Rib *r, const RibArgs *a, int variant)
     SL_BUF_FREE(ps);
     TexSystem *ts = tex_system_new(NULL);
     char err[512];
-    if (!ts || tex_make_texture(ts, variant, in, out, filter, swrap, twrap, err, sizeof err) != 0 ||
-        (latlong && tex_make_stored(ts, out, store, err, sizeof err) != 0))
+    if (!ts || tex_make_texture(ts, variant, in, out, filter, swrap, twrap, err, sizeof err) != 0)
         rib_error(r, r->req_line, "'%s': %s", r->req_name, ts ? err : "no texture system");
+    else if (latlong)
+        store_tables(r, ts, out, store);
     tex_system_free(ts);
 }
 
@@ -782,9 +794,10 @@ void req_makecubefaceenvironment(Rib *r, const RibArgs *a, int variant)
         return;
     TexSystem *ts = tex_system_new(NULL);
     char err[512];
-    if (!ts || tex_make_cube_latlong(ts, faces, out, fov, filter, err, sizeof err) != 0 ||
-        tex_make_stored(ts, out, store, err, sizeof err) != 0)
+    if (!ts || tex_make_cube_latlong(ts, faces, out, fov, filter, err, sizeof err) != 0)
         rib_error(r, r->req_line, "'MakeCubeFaceEnvironment': %s", ts ? err : "no texture system");
+    else
+        store_tables(r, ts, out, store);
     tex_system_free(ts);
 }
 

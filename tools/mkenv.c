@@ -580,11 +580,13 @@ int main(int argc, char **argv)
         char *tmp = sl_malloc(len);
         snprintf(tmp, len, "%s.latlong.tif", o.out);
         if (io.write_image(tmp, W, W / 2, NULL, 3, ll, NULL, NULL, NULL, "tiff", NULL, err, sizeof err) < 0 ||
-            io.make_texture(OIIO_MAKE_LATLONG, tmp, o.out, NULL, NULL, NULL, err, sizeof err) < 0 ||
-            store_tables(o.out, o.store, err, sizeof err) < 0)
+            io.make_texture(OIIO_MAKE_LATLONG, tmp, o.out, NULL, NULL, NULL, err, sizeof err) < 0)
             fprintf(stderr, "mkenv: %s\n", err);
         else if (!o.cube || write_cube(&io, &im, &o, ax, W) == 0)
             rc = 0;
+        if (rc == 0 && store_tables(o.out, o.store, err, sizeof err) < 0)
+            fprintf(stderr, "mkenv: warning: %s: the map is convolved at its first lookup instead\n",
+                    err);
         remove(tmp);
         sl_free(tmp);
         sl_free(ll);

@@ -8,9 +8,9 @@
 # made for an earlier version of the map each give a warning naming the
 # file (but the first), are convolved at the first lookup and give the
 # same pixels, none of them NaN. "irradiance" 0 stores nothing and removes
-# a stale file.
+# a stale file; a table that cannot be written is a warning, the map made.
 . tests/scripts/lib.inc
-expect_checks 13
+expect_checks 14
 RC="$ROOT/$BIN/reportcalc"
 SLSHADE="$ROOT/$BIN/slshade"
 MKENV="$ROOT/$BIN/mkenv"
@@ -92,6 +92,13 @@ MakeLatLongEnvironment "sky.exr" "sky.tx" "gaussian" 1 1 "irradiance" [0]
 RIB
 "$RENDRIB" clean.rib 2>>err
 [ ! -e sky.tx.envconv ] && pass stored_off_removes || fail stored_off_removes "sky.tx.envconv still there"
+mkdir blocked.tx.envconv
+cat > blocked.rib <<'RIB'
+MakeLatLongEnvironment "sky.exr" "blocked.tx" "gaussian" 1 1
+RIB
+"$RENDRIB" blocked.rib 2>blocked.err && [ -s blocked.tx ] &&
+    grep -q "warning: 'MakeLatLongEnvironment': blocked.tx.envconv: cannot be replaced" blocked.err &&
+    pass stored_unwritable_warns || fail stored_unwritable_warns "$(cat blocked.err)"
 # MakeCubeFaceEnvironment
 for f in px nx py ny pz nz; do cp ball.exr c_$f.exr; done
 cat > cube.rib <<'RIB'
