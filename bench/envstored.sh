@@ -2,7 +2,7 @@
 # envstored.sh [WIDTH]: what storing an environment map's convolved tables
 # ahead of time (render/texture.h) costs and saves, on the detailed sky of
 # tests/scenes/skies.sl at WIDTH x WIDTH/2 (default 1024). For the
-# irradiance table, the 26 glossy levels and the 26 blur levels: the CPU
+# irradiance table, the 26 glossy levels and the 24 blur levels: the CPU
 # time (user + system, /usr/bin/time) MakeLatLongEnvironment takes with
 # and without storing them and the size of MAP.envconv; then the CPU time
 # of a one-pixel render whose shader makes one lookup, irradiance, glossy

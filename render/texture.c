@@ -50,18 +50,30 @@ typedef struct {
     OiioCheckFileFn check_file;
 } Bridge;
 
+/* A stored table's head (texture.h): what it holds and its size. */
+typedef struct {
+    uint32_t kind, level, channel, w, h, nch;
+    float pole[2][4];
+} StoredHead;
+
 /* A map convolved with a lobe (envmap.h), made at its first lookup for
- * one first channel, or (kind -1) the map's texels as read to be
- * convolved; NULL map (and px): it could not be, for the reason in err. */
+ * one first channel, or found in the file of stored tables and read from
+ * it at its first lookup; or (kind -1) the map's texels as read to be
+ * convolved; NULL map (and px, and not stored): it could not be, for the
+ * reason in err. */
 typedef struct {
     char *name;
     int channel;
-    int kind;                /* an EnvmapKind, or -1: px */
-    int level;               /* ENVMAP_BLUR: the blur level */
+    int kind;                /* an EnvmapKind, -1: px, -2: the stored tables were looked
+                              * for, -3: a stored table that could not be read */
+    int level;               /* ENVMAP_BLUR, ENVMAP_GLOSSY: the level */
     Envmap *map;
     float *px;
     int w, h, nch;
-    int stored;              /* map read from the stored tables; 2: looked up */
+    int stored;              /* 1: in the stored tables, not read yet; 2: read */
+    StoredHead head;         /* stored: its head, its place in the file and its number */
+    long offset;
+    int index, count;
     char err[320];
 } Convolved;
 
@@ -638,18 +650,12 @@ static int map_signature(const char *name, uint64_t sig[2])
     return bad ? -1 : 0;
 }
 
-/* A stored table's head: what it holds and its size. */
-typedef struct {
-    uint32_t kind, level, channel, w, h, nch;
-    float pole[2][4];
-} StoredHead;
-
-/* The tables stored beside map `name`, taken into the system's list
- * (conv_lock held), once per map: a file whose signature is not the
- * map's is ignored with a warning, and a table that is cut short, out of
- * range or not what its hash says ends the reading with a warning (the
- * tables before it are kept; the rest are convolved at their first
- * lookup). */
+/* The tables stored beside map `name` entered in the system's list
+ * (conv_lock held), once per map, each to be read at its first lookup
+ * (stored_read): a file whose signature is not the map's is ignored with a
+ * warning, and a table cut short or out of range ends the list with a
+ * warning (the tables before it are kept; the rest are convolved at their
+ * first lookup). */
 static void stored_load(TexSystem *ts, const char *name)
 {
     if (ts->no_stored || find_convolved(ts, name, -1, -2, 0))
@@ -666,7 +672,8 @@ static void stored_load(TexSystem *ts, const char *name)
     uint64_t sig[2], want[2] = {0, 0};
     const char *bad = NULL;
     uint32_t at = 0;             /* the table that is bad, from 1; 0: the head */
-    int taken = 0;
+    long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+    rewind(f);
     if (fread(magic, 1, 8, f) != 8 || memcmp(magic, TEX_STORED_MAGIC, 8) != 0 ||
         fread(&nrec, sizeof nrec, 1, f) != 1 || fread(want, sizeof want, 1, f) != 1)
         bad = "is not a file of stored tables";
@@ -674,48 +681,29 @@ static void stored_load(TexSystem *ts, const char *name)
         bad = "was made for another version of the map (its size or content differ)";
     for (uint32_t r = 0; r < nrec && !bad; r++) {
         StoredHead hd;
-        uint64_t hash;
+        at = r + 1;
         if (fread(&hd, sizeof hd, 1, f) != 1) {
-            bad = "is cut short", at = r + 1;
+            bad = "is cut short";
             break;
         }
         if (hd.kind > ENVMAP_GLOSSY || hd.level >= ENVMAP_LEVELS || hd.channel > 64 ||
             hd.w < 1 || hd.h < 1 || hd.w > 4096 || hd.h > 4096 || hd.nch < 1 || hd.nch > 4) {
-            bad = "is of impossible size", at = r + 1;
+            bad = "is of impossible size";
             break;
         }
-        size_t n = (size_t)hd.w * (size_t)hd.h * (size_t)hd.nch;
-        Envmap *e = sl_calloc(1, sizeof *e);
-        e->kind = (EnvmapKind)hd.kind;
-        e->w = (int)hd.w, e->h = (int)hd.h, e->nch = (int)hd.nch;
-        memcpy(e->pole, hd.pole, sizeof hd.pole);
-        e->px = sl_malloc(n * sizeof(float));
-        if (fread(e->px, sizeof(float), n, f) != n || fread(&hash, sizeof hash, 1, f) != 1) {
+        long off = ftell(f), n = (long)hd.w * (long)hd.h * (long)hd.nch;
+        long end = off + n * (long)sizeof(float) + (long)sizeof(uint64_t);
+        if (off < 0 || end > size || fseek(f, end, SEEK_SET) != 0) {
             bad = "is cut short";
-        } else if (hash_bytes(hash_bytes(HASH_SEED, &hd, sizeof hd), e->px, n * sizeof(float)) !=
-                   hash) {
-            bad = "is damaged (its hash differs)";
-        } else {
-            for (size_t i = 0; i < n && !bad; i++)
-                if (!(e->px[i] >= 0.0f && e->px[i] < INFINITY))
-                    bad = "holds a value that is not a light";
-            for (int i = 0; i < 8 && !bad; i++)
-                if (!(hd.pole[i / 4][i % 4] >= 0.0f && hd.pole[i / 4][i % 4] < INFINITY))
-                    bad = "holds a value that is not a light";
-        }
-        if (bad) {
-            at = r + 1;
-            envmap_free(e);
             break;
         }
-        if (find_convolved(ts, name, (int)hd.channel, (int)hd.kind, (int)hd.level)) {
-            envmap_free(e);
+        if (find_convolved(ts, name, (int)hd.channel, (int)hd.kind, (int)hd.level))
             continue;
-        }
         Convolved *c = push_convolved(ts, name, (int)hd.channel, (int)hd.kind, (int)hd.level);
-        c->map = e;
         c->stored = 1;
-        taken++;
+        c->head = hd;
+        c->offset = off;
+        c->index = (int)r + 1, c->count = (int)nrec;
     }
     fclose(f);
     if (bad && at)
@@ -728,6 +716,51 @@ static void stored_load(TexSystem *ts, const char *name)
     if (bad)
         tex_warn(ts, msg);
     sl_free(path);
+}
+
+/* Stored table c read from its file (conv_lock held): 0, or -1 with a
+ * warning when it is cut short, is not what its hash says or holds a
+ * value that is no light (then it is convolved instead). */
+static int stored_read(TexSystem *ts, Convolved *c)
+{
+    const StoredHead *hd = &c->head;
+    char *path = stored_path(c->name);
+    size_t n = (size_t)hd->w * (size_t)hd->h * (size_t)hd->nch;
+    Envmap *e = sl_calloc(1, sizeof *e);
+    e->kind = (EnvmapKind)hd->kind;
+    e->w = (int)hd->w, e->h = (int)hd->h, e->nch = (int)hd->nch;
+    memcpy(e->pole, hd->pole, sizeof hd->pole);
+    e->px = sl_malloc(n * sizeof(float));
+    const char *bad = NULL;
+    uint64_t hash;
+    FILE *f = fopen(path, "rb");
+    if (!f || fseek(f, c->offset, SEEK_SET) != 0 || fread(e->px, sizeof(float), n, f) != n ||
+        fread(&hash, sizeof hash, 1, f) != 1)
+        bad = "is cut short";
+    else if (hash_bytes(hash_bytes(HASH_SEED, hd, sizeof *hd), e->px, n * sizeof(float)) != hash)
+        bad = "is damaged (its hash differs)";
+    for (size_t i = 0; i < n + 8 && !bad; i++) {
+        float v = i < n ? e->px[i] : hd->pole[(i - n) / 4][(i - n) % 4];
+        if (!(v >= 0.0f && v < INFINITY))
+            bad = "holds a value that is not a light";
+    }
+    if (f)
+        fclose(f);
+    if (bad) {
+        char msg[700];
+        snprintf(msg, sizeof msg, "%.300s: stored table %d of %d %s: it is convolved at its "
+                 "first lookup instead", path, c->index, c->count, bad);
+        tex_warn(ts, msg);
+        envmap_free(e);
+        c->kind = -3;
+        c->stored = 0;
+    } else {
+        c->map = e;
+        c->stored = 2;
+        atomic_fetch_add(&ts->n_stored, 1);
+    }
+    sl_free(path);
+    return bad ? -1 : 0;
 }
 
 /* The texels of the batch's map and channel as read to be convolved
@@ -774,10 +807,8 @@ static const Envmap *convolved(TexThread *tt, TexMap *m, const VmTexBatch *b, En
         stored_load(ts, b->name);
         cv = find_convolved(ts, b->name, b->channel, (int)kind, level);
     }
-    if (cv && cv->stored == 1) {
-        cv->stored = 2;
-        atomic_fetch_add(&ts->n_stored, 1);
-    }
+    if (cv && cv->stored == 1 && stored_read(ts, cv) < 0)
+        cv = NULL;
     if (!cv) {
         const Convolved *src = map_texels(tt, m, b);
         float *px = src->px;
@@ -882,16 +913,22 @@ int tex_make_stored(TexSystem *ts, const char *name, unsigned what, char *err, s
     static const struct {
         unsigned bit;
         EnvmapKind kind;
-        int levels;
     } wanted[] = {
-        {TEX_STORE_IRRADIANCE, ENVMAP_IRRADIANCE, 1},
-        {TEX_STORE_GLOSSY, ENVMAP_GLOSSY, ENVMAP_LEVELS},
-        {TEX_STORE_BLUR, ENVMAP_BLUR, ENVMAP_LEVELS},
+        {TEX_STORE_IRRADIANCE, ENVMAP_IRRADIANCE},
+        {TEX_STORE_GLOSSY, ENVMAP_GLOSSY},
+        {TEX_STORE_BLUR, ENVMAP_BLUR},
     };
-    for (size_t k = 0; k < sizeof wanted / sizeof wanted[0] && rc == 0; k++)
-        for (int lv = 0; lv < wanted[k].levels && rc == 0 && (what & wanted[k].bit); lv++)
+    for (size_t k = 0; k < sizeof wanted / sizeof wanted[0] && rc == 0; k++) {
+        /* every level a lookup can reach: up to the one above the widest
+         * lobe's */
+        float f;
+        int levels = wanted[k].kind == ENVMAP_IRRADIANCE
+                         ? 1
+                         : envmap_bracket(wanted[k].kind, 1.0f, &f) + 2;
+        for (int lv = 0; lv < levels && rc == 0 && (what & wanted[k].bit); lv++)
             if (!convolved(tt, m, &b, wanted[k].kind, lv, err, errlen))
                 rc = -1;
+    }
     if (rc == 0)
         rc = stored_write(ts, name, err, errlen);
     tex_thread_free(tt);

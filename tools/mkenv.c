@@ -26,7 +26,7 @@
  *                     MakeCubeFaceEnvironment saw it (texture.h)
  *   --no-irradiance   do not store the map's irradiance table beside it
  *   --glossy          also store its 26 glossy levels
- *   --blur            also store its 26 blur levels
+ *   --blur            also store its 24 blur levels
  *
  * Stored tables. Beside OUT, mkenv writes OUT.envconv, the map convolved
  * as environment()'s "irradiance" (by default), "glossy" and "blur"
