@@ -14,10 +14,13 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "../base/base.h"
 
 enum { BLOB_MAX_ITEMS = 1 << 20 };
+
+static void build_bins(Blobby *b);
 
 static void box_add(float bmin[3], float bmax[3], const float p[3])
 {
@@ -180,6 +183,7 @@ int blobby_compile(Blobby *b, int nleaf, const int *code, int ncode, const float
     b->nitems = items.len;
     b->nleaf = leaves;
     b->ops = ops.data;
+    build_bins(b);
     return 0;
 fail:
     SL_BUF_FREE(items);
@@ -191,6 +195,10 @@ void blobby_free(Blobby *b)
 {
     sl_free(b->items);
     sl_free(b->ops);
+    sl_free(b->rest);
+    sl_free(b->bin_start);
+    sl_free(b->steps);
+    sl_free(b->bin_ops);
     memset(b, 0, sizeof *b);
 }
 
@@ -232,58 +240,340 @@ static float leaf_value(const BlobItem *it, const float p[3])
     return kernel(r2);
 }
 
-/* The field with vals as scratch (nitems floats). */
-static float field_eval(const Blobby *b, const float p[3], float *vals, float *leaves)
+/* The value of operator it over the operands o[0 .. count) in vals. */
+static float op_value(const BlobItem *it, const int *o, int count, const float *vals)
+{
+    float v;
+    switch (it->kind) {
+    case BLOB_ADD:
+        v = 0;
+        for (int k = 0; k < count; k++)
+            v += vals[o[k]];
+        return v;
+    case BLOB_MUL:
+        v = 1;
+        for (int k = 0; k < count; k++)
+            v *= vals[o[k]];
+        return v;
+    case BLOB_MAX:
+    case BLOB_MIN:
+        v = vals[o[0]];
+        for (int k = 1; k < count; k++)
+            v = it->kind == BLOB_MAX ? fmaxf(v, vals[o[k]]) : fminf(v, vals[o[k]]);
+        return v;
+    case BLOB_SUB: return vals[o[0]] - vals[o[1]];
+    case BLOB_DIV: return vals[o[1]] != 0 ? vals[o[0]] / vals[o[1]] : 0;
+    case BLOB_NEG: return -vals[o[0]];
+    default: return vals[o[0]];
+    }
+}
+
+static int is_leaf(BlobKind k) { return k >= BLOB_CONSTANT; }
+
+/* Every item in order, with vals as scratch (nitems floats); far (no point)
+ * gives each item's value where no leaf reaches. */
+static float field_every(const Blobby *b, const float *p, float *vals, float *leaves)
 {
     for (int i = 0; i < b->nitems; i++) {
         const BlobItem *it = &b->items[i];
-        const int *o = b->ops + it->first;
         float v;
-        switch (it->kind) {
-        case BLOB_ADD:
-            v = 0;
-            for (int k = 0; k < it->count; k++)
-                v += vals[o[k]];
-            break;
-        case BLOB_MUL:
-            v = 1;
-            for (int k = 0; k < it->count; k++)
-                v *= vals[o[k]];
-            break;
-        case BLOB_MAX:
-        case BLOB_MIN:
-            v = vals[o[0]];
-            for (int k = 1; k < it->count; k++)
-                v = it->kind == BLOB_MAX ? fmaxf(v, vals[o[k]]) : fminf(v, vals[o[k]]);
-            break;
-        case BLOB_SUB: v = vals[o[0]] - vals[o[1]]; break;
-        case BLOB_DIV: v = vals[o[1]] != 0 ? vals[o[0]] / vals[o[1]] : 0; break;
-        case BLOB_NEG: v = -vals[o[0]]; break;
-        case BLOB_IDENTITY: v = vals[o[0]]; break;
-        default:
+        if (!is_leaf(it->kind))
+            v = op_value(it, b->ops + it->first, it->count, vals);
+        else if (p)
             v = leaf_value(it, p);
-            if (leaves)
-                leaves[it->leaf] = v;
-            break;
-        }
+        else
+            v = it->kind == BLOB_CONSTANT ? it->value : 0.0f;
+        if (leaves && is_leaf(it->kind))
+            leaves[it->leaf] = v;
         vals[i] = isfinite(v) ? v : 0.0f;
     }
+    return vals[b->nitems - 1];
+}
+
+static int axis_bin(const Blobby *b, int k, float x)
+{
+    float t = (x - b->bin_lo[k]) * b->bin_inv[k];
+    return !(t >= 0) ? 0 : t >= (float)b->bin_n[k] ? b->bin_n[k] - 1 : (int)t;
+}
+
+static int bin_of(const Blobby *b, const float p[3])
+{
+    return (axis_bin(b, 2, p[2]) * b->bin_n[1] + axis_bin(b, 1, p[1])) * b->bin_n[0] +
+           axis_bin(b, 0, p[0]);
+}
+
+/* The field by the steps of p's bin. vals holds rest but for the steps of
+ * bin *cur, whose values it puts back when the bin changes. */
+static float field_binned(const Blobby *b, const float p[3], float *vals, int *cur, float *leaves)
+{
+    int bin = bin_of(b, p);
+    if (bin != *cur) {
+        if (*cur >= 0)
+            for (int s = b->bin_start[*cur]; s < b->bin_start[*cur + 1]; s++)
+                vals[b->steps[s].item] = b->rest[b->steps[s].item];
+        *cur = bin;
+    }
+    for (int s = b->bin_start[bin]; s < b->bin_start[bin + 1]; s++) {
+        const BlobStep *st = &b->steps[s];
+        const BlobItem *it = &b->items[st->item];
+        float v = is_leaf(it->kind) ? leaf_value(it, p)
+                  : op_value(it, (st->own ? b->bin_ops : b->ops) + st->first, st->count, vals);
+        vals[st->item] = isfinite(v) ? v : 0.0f;
+    }
+    if (leaves)
+        for (int i = 0; i < b->nitems; i++)
+            if (is_leaf(b->items[i].kind))
+                leaves[b->items[i].leaf] = vals[i];
     return vals[b->nitems - 1];
 }
 
 float blobby_field(const Blobby *b, const float p[3], float *leaves)
 {
     float *vals = sl_malloc(sizeof *vals * (size_t)b->nitems);
-    float v = field_eval(b, p, vals, leaves);
+    memcpy(vals, b->rest, sizeof *vals * (size_t)b->nitems);
+    int cur = -1;
+    float v = field_binned(b, p, vals, &cur, leaves);
     sl_free(vals);
     return v;
+}
+
+float blobby_field_every(const Blobby *b, const float p[3], float *leaves)
+{
+    float *vals = sl_malloc(sizeof *vals * (size_t)b->nitems);
+    float v = field_every(b, p, vals, leaves);
+    sl_free(vals);
+    return v;
+}
+
+int blobby_bin_steps(const Blobby *b, const float p[3])
+{
+    int bin = bin_of(b, p);
+    return b->bin_start[bin + 1] - b->bin_start[bin];
+}
+
+typedef struct {
+    int u, pos;
+} BlobUse;
+
+static int cmp_int(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+static int cmp_use(const void *a, const void *b)
+{
+    const BlobUse *x = a, *y = b;
+    return x->u != y->u ? (x->u > y->u) - (x->u < y->u) : (x->pos > y->pos) - (x->pos < y->pos);
+}
+
+static int has_box(const BlobItem *it)
+{
+    return it->kind == BLOB_ELLIPSOID || it->kind == BLOB_SEGMENT;
+}
+
+enum { BLOB_MAX_BIN_AXIS = 256, BLOB_MAX_BIN_LEAVES = 1 << 24 };
+
+/* The lattice of bins: cells about the mean size of a leaf's box, at most
+ * 8 per leaf; one bin when the leaves' boxes would fill too many. */
+static void bin_lattice(Blobby *b, int single)
+{
+    double ext[3] = {0, 0, 0};
+    int nb = 0;
+    for (int i = 0; i < b->nitems; i++)
+        if (has_box(&b->items[i])) {
+            nb++;
+            for (int k = 0; k < 3; k++)
+                ext[k] += b->items[i].bmax[k] - b->items[i].bmin[k];
+        }
+    double prod = 1;
+    for (int k = 0; k < 3; k++) {
+        double len = nb ? b->bmax[k] - b->bmin[k] : 0, mean = nb ? ext[k] / nb : 0;
+        double n = !single && len > 0 && mean > 0 ? ceil(len / mean) : 1;
+        b->bin_n[k] = n > BLOB_MAX_BIN_AXIS ? BLOB_MAX_BIN_AXIS : (int)n;
+        prod *= b->bin_n[k];
+    }
+    double cap = 8.0 * nb + 1;
+    if (prod > cap) {
+        double f = cbrt(cap / prod);
+        for (int k = 0; k < 3; k++)
+            b->bin_n[k] = b->bin_n[k] * f < 1 ? 1 : (int)(b->bin_n[k] * f);
+    }
+    for (int k = 0; k < 3; k++) {
+        float len = nb ? b->bmax[k] - b->bmin[k] : 0;
+        b->bin_lo[k] = nb ? b->bmin[k] : 0;
+        b->bin_inv[k] = len > 0 ? (float)b->bin_n[k] / len : 0;
+    }
+}
+
+/* The leaves whose boxes meet each bin (lists in leaf_start / leaf_of);
+ * -1 when they would be too many. */
+static int bin_leaves(const Blobby *b, int nbin, int **leaf_start, int **leaf_of)
+{
+    int *start = sl_calloc((size_t)nbin + 1, sizeof *start);
+    long total = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        for (int i = 0; i < b->nitems; i++) {
+            const BlobItem *it = &b->items[i];
+            if (!has_box(it))
+                continue;
+            int lo[3], hi[3];
+            for (int k = 0; k < 3; k++) {
+                lo[k] = axis_bin(b, k, it->bmin[k]);
+                hi[k] = axis_bin(b, k, it->bmax[k]);
+            }
+            for (int z = lo[2]; z <= hi[2]; z++)
+                for (int y = lo[1]; y <= hi[1]; y++)
+                    for (int x = lo[0]; x <= hi[0]; x++) {
+                        int bin = (z * b->bin_n[1] + y) * b->bin_n[0] + x;
+                        if (pass == 0) {
+                            start[bin + 1]++;
+                            if (++total > BLOB_MAX_BIN_LEAVES) {
+                                sl_free(start);
+                                return -1;
+                            }
+                        } else {
+                            (*leaf_of)[start[bin]++] = i;
+                        }
+                    }
+        }
+        if (pass == 0) {
+            for (int bin = 0; bin < nbin; bin++)
+                start[bin + 1] += start[bin];
+            *leaf_of = sl_malloc(sizeof **leaf_of * (size_t)(total ? total : 1));
+        }
+    }
+    for (int bin = nbin; bin > 0; bin--)
+        start[bin] = start[bin - 1];
+    start[0] = 0;
+    *leaf_start = start;
+    return 0;
+}
+
+/* rest, and the steps of every bin: the items that depend on a leaf
+ * meeting the bin, in order; a sum keeps, of its operands, those items and
+ * those whose rest is not 0 (adding 0 changes no sum). */
+static void build_bins(Blobby *b)
+{
+    int n = b->nitems;
+    b->rest = sl_malloc(sizeof *b->rest * (size_t)n);
+    field_every(b, NULL, b->rest, NULL);
+    int *leaf_start = NULL, *leaf_of = NULL;
+    bin_lattice(b, 0);
+    int nbin = b->bin_n[0] * b->bin_n[1] * b->bin_n[2];
+    if (bin_leaves(b, nbin, &leaf_start, &leaf_of) < 0) {
+        bin_lattice(b, 1);
+        nbin = 1;
+        bin_leaves(b, nbin, &leaf_start, &leaf_of);
+    }
+    /* the users of each item, and each sum's operands whose rest is not 0 */
+    int *use_start = sl_calloc((size_t)n + 1, sizeof *use_start);
+    int *kept_start = sl_calloc((size_t)n + 1, sizeof *kept_start);
+    for (int i = 0; i < n; i++) {
+        const BlobItem *it = &b->items[i];
+        kept_start[i + 1] = kept_start[i];
+        if (is_leaf(it->kind))
+            continue;
+        for (int k = 0; k < it->count; k++) {
+            use_start[b->ops[it->first + k] + 1]++;
+            kept_start[i + 1] += it->kind == BLOB_ADD && b->rest[b->ops[it->first + k]] != 0;
+        }
+    }
+    for (int i = 0; i < n; i++)
+        use_start[i + 1] += use_start[i];
+    BlobUse *uses = sl_malloc(sizeof *uses * (size_t)(use_start[n] ? use_start[n] : 1));
+    int *kept = sl_malloc(sizeof *kept * (size_t)(kept_start[n] ? kept_start[n] : 1));
+    int *fill = sl_malloc(sizeof *fill * (size_t)n);
+    memcpy(fill, use_start, sizeof *fill * (size_t)n);
+    for (int i = 0; i < n; i++) {
+        const BlobItem *it = &b->items[i];
+        if (is_leaf(it->kind))
+            continue;
+        int kk = kept_start[i];
+        for (int k = 0; k < it->count; k++) {
+            int o = b->ops[it->first + k];
+            uses[fill[o]++] = (BlobUse){.u = i, .pos = k};
+            if (it->kind == BLOB_ADD && b->rest[o] != 0)
+                kept[kk++] = k;
+        }
+    }
+    sl_free(fill);
+    int *mark = sl_malloc(sizeof *mark * (size_t)n);
+    for (int i = 0; i < n; i++)
+        mark[i] = -1;
+    SL_BUF(int) live = {0};
+    SL_BUF(int) pos = {0};
+    SL_BUF(BlobUse) edges = {0};
+    SL_BUF(BlobStep) steps = {0};
+    SL_BUF(int) bops = {0};
+    b->bin_start = sl_malloc(sizeof *b->bin_start * ((size_t)nbin + 1));
+    b->bin_start[0] = 0;
+    for (int bin = 0; bin < nbin; bin++) {
+        live.len = edges.len = 0;
+        for (int j = leaf_start[bin]; j < leaf_start[bin + 1]; j++)
+            if (mark[leaf_of[j]] != bin) {
+                mark[leaf_of[j]] = bin;
+                SL_PUSH(live, leaf_of[j]);
+            }
+        for (int j = 0; j < live.len; j++)
+            for (int e = use_start[live.data[j]]; e < use_start[live.data[j] + 1]; e++) {
+                int u = uses[e].u;
+                if (b->items[u].kind == BLOB_ADD)
+                    SL_PUSH(edges, uses[e]);
+                if (mark[u] != bin) {
+                    mark[u] = bin;
+                    SL_PUSH(live, u);
+                }
+            }
+        if (live.len > 1)
+            qsort(live.data, (size_t)live.len, sizeof *live.data, cmp_int);
+        if (edges.len > 1)
+            qsort(edges.data, (size_t)edges.len, sizeof *edges.data, cmp_use);
+        int e = 0;
+        for (int j = 0; j < live.len; j++) {
+            int i = live.data[j];
+            const BlobItem *it = &b->items[i];
+            BlobStep st = {.item = i, .first = it->first, .count = is_leaf(it->kind) ? 0 : it->count};
+            if (it->kind == BLOB_ADD) {
+                pos.len = 0;
+                while (e < edges.len && edges.data[e].u < i)
+                    e++;
+                for (; e < edges.len && edges.data[e].u == i; e++)
+                    SL_PUSH(pos, edges.data[e].pos);
+                for (int k = kept_start[i]; k < kept_start[i + 1]; k++)
+                    SL_PUSH(pos, kept[k]);
+                if (pos.len > 1)
+                    qsort(pos.data, (size_t)pos.len, sizeof *pos.data, cmp_int);
+                st.own = 1;
+                st.first = bops.len;
+                for (int k = 0; k < pos.len; k++)
+                    if (k == 0 || pos.data[k] != pos.data[k - 1])
+                        SL_PUSH(bops, b->ops[it->first + pos.data[k]]);
+                st.count = bops.len - st.first;
+            }
+            SL_PUSH(steps, st);
+        }
+        b->bin_start[bin + 1] = steps.len;
+    }
+    b->steps = steps.data;
+    b->bin_ops = bops.data;
+    SL_BUF_FREE(live);
+    SL_BUF_FREE(pos);
+    SL_BUF_FREE(edges);
+    sl_free(mark);
+    sl_free(uses);
+    sl_free(kept);
+    sl_free(use_start);
+    sl_free(kept_start);
+    sl_free(leaf_start);
+    sl_free(leaf_of);
 }
 
 typedef struct {
     const Blobby *b;
     float *vals, *leaves;
     float h;                 /* gradient step */
-    int weights;
+    int weights, bin;        /* bin: the one vals holds the steps of */
     SL_BUF(float) P, N, w;
 } Poly;
 
@@ -295,7 +585,8 @@ static void put_vertex(Poly *g, const float p[3], const float fallback[3])
         float a[3] = {p[0], p[1], p[2]}, c[3] = {p[0], p[1], p[2]};
         a[k] += g->h;
         c[k] -= g->h;
-        grad[k] = field_eval(g->b, c, g->vals, NULL) - field_eval(g->b, a, g->vals, NULL);
+        grad[k] = field_binned(g->b, c, g->vals, &g->bin, NULL) -
+                  field_binned(g->b, a, g->vals, &g->bin, NULL);
         n2 += grad[k] * grad[k];
     }
     float inv = n2 > 0 && isfinite(n2) ? 1.0f / sqrtf(n2) : 0.0f;
@@ -304,7 +595,7 @@ static void put_vertex(Poly *g, const float p[3], const float fallback[3])
         SL_PUSH(g->N, inv > 0 ? grad[k] * inv : fallback[k]);
     }
     if (g->weights) {
-        field_eval(g->b, p, g->vals, g->leaves);
+        field_binned(g->b, p, g->vals, &g->bin, g->leaves);
         float sum = 0;
         for (int i = 0; i < g->b->nleaf; i++)
             sum += fmaxf(g->leaves[i], 0.0f);
@@ -420,6 +711,8 @@ void blobby_polygonize(const Blobby *b, int res, int weights, BlobbyMesh *out)
     memset(&g, 0, sizeof g);
     g.b = b;
     g.vals = sl_malloc(sizeof *g.vals * (size_t)b->nitems);
+    memcpy(g.vals, b->rest, sizeof *g.vals * (size_t)b->nitems);
+    g.bin = -1;
     g.leaves = sl_malloc(sizeof *g.leaves * (size_t)(b->nleaf ? b->nleaf : 1));
     g.h = 0.1f * h;
     g.weights = weights;
@@ -430,7 +723,7 @@ void blobby_polygonize(const Blobby *b, int res, int weights, BlobbyMesh *out)
                 pos[i][0] = lo[0] + h * (float)x;
                 pos[i][1] = lo[1] + h * (float)y;
                 pos[i][2] = lo[2] + h * (float)z;
-                d[i] = field_eval(b, pos[i], g.vals, NULL) - BLOBBY_THRESHOLD;
+                d[i] = field_binned(b, pos[i], g.vals, &g.bin, NULL) - BLOBBY_THRESHOLD;
             }
     /* the six tetrahedra of a cell: the paths 000 -> 111 along each order
      * of the axes */

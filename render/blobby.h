@@ -36,6 +36,13 @@ typedef struct {
     float bmin[3], bmax[3];  /* object-space bound of the leaf's support */
 } BlobItem;
 
+/* One item to evaluate in a bin: its operands are ops[first .. first+count)
+ * of the Blobby (own 0) or of the bin (own 1: a sum's operands there that
+ * can be other than 0). */
+typedef struct {
+    int item, first, count, own;
+} BlobStep;
+
 typedef struct {
     BlobItem *items;
     int nitems, nleaf;
@@ -43,6 +50,16 @@ typedef struct {
     int unsupported;         /* repelling planes or plugin fields read as 0 */
     float bmin[3], bmax[3];  /* bound of every leaf with a support */
     int bounded;             /* some leaf has a finite support */
+    /* Bins: a lattice of boxes over the bound. A leaf can be other than 0
+     * only inside its own box, so in a bin only the items that depend on a
+     * leaf whose box meets the bin can differ from their value far from
+     * every leaf (rest); a bin lists those, in order, as steps. */
+    float *rest;
+    int bin_n[3];
+    float bin_lo[3], bin_inv[3];
+    int *bin_start;          /* bin_n[0] * bin_n[1] * bin_n[2] + 1 offsets */
+    BlobStep *steps;
+    int *bin_ops;
 } Blobby;
 
 /* Read the program. 0, or -1 with the reason in err (the item and what is
@@ -52,8 +69,13 @@ int blobby_compile(Blobby *b, int nleaf, const int *code, int ncode, const float
 void blobby_free(Blobby *b);
 
 /* The field at an object-space point; with leaves non-NULL, each leaf's own
- * field there too (nleaf values). */
+ * field there too (nleaf values). blobby_field evaluates the items of the
+ * point's bin; blobby_field_every every item, with the same result. */
 float blobby_field(const Blobby *b, const float p[3], float *leaves);
+float blobby_field_every(const Blobby *b, const float p[3], float *leaves);
+
+/* How many items the field evaluates at p (the steps of its bin). */
+int blobby_bin_steps(const Blobby *b, const float p[3]);
 
 /* The surface as triangles: vertices P (object space) with unit normals N
  * pointing out of the blob (down the field), three vertices a triangle,

@@ -1,7 +1,8 @@
 /* test_blobby.c: RiBlobby's field against its closed form (the leaf kernel
  * (1 - r^2)^3 and the operators), the program's errors, and the mesh of an
  * isolated blob against the sphere it must be: radius 1/2, watertight,
- * volume 4/3 pi r^3, normals outward. */
+ * volume 4/3 pi r^3, normals outward; the field by bins against the field
+ * by every item, and the bins of a large blob holding only nearby leaves. */
 #include <stdlib.h>
 #include "check.h"
 #include "../../render/blobby.h"
@@ -200,6 +201,119 @@ TEST(an_isolated_blob_is_a_watertight_sphere_of_radius_half)
     blobby_free(&b);
 }
 
+static unsigned rng_state = 12345u;
+
+static float rnd(float lo, float hi)
+{
+    rng_state = rng_state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (float)(rng_state >> 8) / 16777216.0f;
+}
+
+/* Leaves spread at random, sheared, under every operator and a constant:
+ * the field of a point's bin is the field of every item, at random points
+ * and on the corners of every leaf's box (the bins' edges). */
+TEST(the_field_by_bins_is_the_field_of_every_item)
+{
+    enum { NL = 300 };
+    static float f[NL * 16 + 1];
+    static int code[2 * NL + 2 + 2 + 151 + 2 + 151 + 40];
+    int n = 0;
+    for (int i = 0; i < NL; i++) {
+        float *m = f + 16 * i;
+        memset(m, 0, sizeof(float) * 16);
+        m[0] = rnd(0.3f, 1.5f);
+        m[5] = rnd(0.3f, 1.5f);
+        m[10] = rnd(0.3f, 1.5f);
+        m[1] = rnd(-0.3f, 0.3f);
+        m[12] = rnd(0, 10);
+        m[13] = rnd(0, 10);
+        m[14] = rnd(0, 10);
+        m[15] = 1;
+        code[n++] = 1001;
+        code[n++] = 16 * i;
+    }
+    f[16 * NL] = -0.1f;
+    code[n++] = 1000;            /* item 300 */
+    code[n++] = 16 * NL;
+    code[n++] = 0;               /* 301: leaves 0..149 and the constant */
+    code[n++] = 151;
+    for (int i = 0; i < 150; i++)
+        code[n++] = i;
+    code[n++] = 300;
+    code[n++] = 0;               /* 302: leaves 150..299 */
+    code[n++] = 150;
+    for (int i = 150; i < 300; i++)
+        code[n++] = i;
+    int tail[] = {1, 2, 301, 302,           /* 303 */
+                  2, 3, 301, 302, 303,      /* 304 */
+                  6, 304,                   /* 305 */
+                  4, 301, 305,              /* 306 */
+                  5, 306, 301,              /* 307 */
+                  3, 2, 307, 306,           /* 308 */
+                  0, 3, 308, 303, 300};     /* 309 */
+    memcpy(code + n, tail, sizeof tail);
+    n += (int)(sizeof tail / sizeof tail[0]);
+    Blobby b;
+    char err[256];
+    CHECK(compile(&b, NL + 1, code, n, f, NL * 16 + 1, err) == 0);
+    if (!b.items)
+        return;
+    CHECK(b.bin_n[0] * b.bin_n[1] * b.bin_n[2] > 1);
+    static float la[NL + 1], lb[NL + 1];
+    int differ = 0, inside = 0;
+    for (int t = 0; t < 20000 + 2 * NL; t++) {
+        float p[3];
+        for (int k = 0; k < 3; k++)
+            p[k] = t < 20000 ? rnd(-1, 11)
+                   : t % 2 ? b.items[(t - 20000) / 2].bmax[k] : b.items[(t - 20000) / 2].bmin[k];
+        float x = blobby_field(&b, p, la), y = blobby_field_every(&b, p, lb);
+        differ += x != y || memcmp(la, lb, sizeof la) != 0;
+        inside += x != blobby_field_every(&b, (float[3]){-50, -50, -50}, NULL);
+    }
+    CHECK(differ == 0);
+    CHECK(inside > 1000);
+    blobby_free(&b);
+}
+
+/* 4000 blobs of radius 1/2 a unit apart under one sum: the bin of each
+ * centre holds its few neighbours and the sum, not the 4001 items (bins
+ * about as wide as a leaf's box, 2, meet the boxes of at most 4 centres
+ * along each axis: 64 leaves and the sum). */
+TEST(a_bin_holds_only_nearby_leaves)
+{
+    enum { NX = 20, NY = 20, NZ = 10, NL = NX * NY * NZ };
+    float *f = malloc(sizeof *f * 16 * NL);
+    int *code = malloc(sizeof *code * (2 * NL + 2 + NL));
+    int n = 0;
+    for (int i = 0; i < NL; i++) {
+        memcpy(f + 16 * i, identity, sizeof identity);
+        f[16 * i + 12] = (float)(i % NX);
+        f[16 * i + 13] = (float)(i / NX % NY);
+        f[16 * i + 14] = (float)(i / (NX * NY));
+        code[n++] = 1001;
+        code[n++] = 16 * i;
+    }
+    code[n++] = 0;
+    code[n++] = NL;
+    for (int i = 0; i < NL; i++)
+        code[n++] = i;
+    Blobby b;
+    char err[256];
+    CHECK(compile(&b, NL, code, n, f, 16 * NL, err) == 0);
+    int most = 0, differ = 0;
+    for (int i = 0; b.items && i < NL; i++) {
+        float p[3] = {f[16 * i + 12] + 0.3f, f[16 * i + 13], f[16 * i + 14] - 0.2f};
+        int s = blobby_bin_steps(&b, p);
+        most = s > most ? s : most;
+        differ += blobby_field(&b, p, NULL) != blobby_field_every(&b, p, NULL);
+    }
+    CHECK(most >= 2 && most <= 65);
+    CHECK(differ == 0);
+    blobby_free(&b);
+    free(f);
+    free(code);
+}
+
 int main(void)
 {
     RUN(leaf_fields_follow_the_kernel);
@@ -207,5 +321,7 @@ int main(void)
     RUN(unsupported_leaves_read_zero);
     RUN(bad_programs_are_refused_with_the_reason);
     RUN(an_isolated_blob_is_a_watertight_sphere_of_radius_half);
+    RUN(the_field_by_bins_is_the_field_of_every_item);
+    RUN(a_bin_holds_only_nearby_leaves);
     CHECK_EXIT();
 }
