@@ -447,6 +447,68 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
     return traced;
 }
 
+/* Lane i's answer to a closest-hit batch: r its traced ray (NULL when the
+ * lane had none), oc, d, lead and moved as ray_prep gave them, hit whether
+ * the ray met triangle tri_hit at distance r->tmax. */
+static void lane_answer(const TraceScene *ts, const VmRayBatch *rays, int i, const TriRay *r,
+                        const float oc[3], const float d[3], float lead, int moved, int hit,
+                        uint32_t tri_hit, VmRayHits *out, TraceHitInfo *info)
+{
+    const float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
+    float t = hit ? r->tmax : 0;
+    if (info) {
+        info->prim[i] = hit ? (int32_t)ts->attr[tri_hit].prim : -1;
+        info->u[i] = info->v[i] = 0.0f;
+        if (hit) {
+            float pw[3];
+            for (int k = 0; k < 3; k++)
+                pw[k] = r->org[k] + t * r->dir[k];
+            hit_uv(ts, tri_hit, pw, &info->u[i], &info->v[i]);
+        }
+    }
+    if (!hit) {
+        out->dist[i] = VM_RAY_MISS;
+        for (int k = 0; k < 3; k++) {
+            out->ph[k][i] = o[k];
+            out->nh[k][i] = 0;
+        }
+        return;
+    }
+    const TraceTri *tri = &ts->tris[tri_hit];
+    float e1[3], e2[3], nw[3], nc[3];
+    for (int k = 0; k < 3; k++) {
+        e1[k] = tri->v[1][k] - tri->v[0][k];
+        e2[k] = tri->v[2][k] - tri->v[0][k];
+    }
+    nw[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    nw[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    nw[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    mat4_normal(&ts->camera_to_world, nw, nc);
+    float un[3];
+    if (!unit_dir(nc, un))
+        un[0] = un[1] = un[2] = 0;
+    float ph[3];
+    for (int k = 0; k < 3; k++)
+        ph[k] = oc[k] + t * d[k];
+    out->dist[i] = t + lead;
+    if (moved) {
+        /* where the unmoved ray meets the plane of the triangle hit, so
+         * a segment aimed at a point of a surface still ends there */
+        float dn = 0, pn = 0;
+        for (int k = 0; k < 3; k++) {
+            dn += d[k] * un[k];
+            pn += (ph[k] - o[k]) * un[k];
+        }
+        float s = pn / dn;
+        if (fabsf(dn) > 1e-3f && isfinite(s))
+            out->dist[i] = s > 0 ? s : 0;
+    }
+    for (int k = 0; k < 3; k++) {       /* ph and nh may be one array */
+        out->ph[k][i] = ph[k];
+        out->nh[k][i] = un[k];
+    }
+}
+
 void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias,
                         const TraceStart *start, VmRayHits *out, TraceHitInfo *info,
                         uint64_t *nrays)
@@ -460,74 +522,36 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
         return;
     }
     uint64_t traced = 0;
-    TraceRayCtx c;
-    c.hit = 0;
-    for (int i = 0; i < rays->n; i++) {
-        if (!rays->mask[i])
-            continue;
-        float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
-        float d[3];
-        int hit = 0;
-        float t = 0, oc[3], lead = 0;
-        int moved = 0;
-        TriRay r;
-        if (ts && ray_prep(ts, rays, i, bias, start, &r, oc, d, &lead, &moved)) {
-            traced++;
-            if (tribvh_closest(&ts->wide, &r, &c.hit)) {
-                hit = 1;
-                t = r.tmax;
+    /* TRACE_BATCH lanes at a time: their rays through tribvh_closest_batch
+     * (packets where the processor has AVX-512), then each lane's answer */
+    TriRay rb[TRACE_BATCH];
+    float ocb[TRACE_BATCH][3], db[TRACE_BATCH][3], leadb[TRACE_BATCH];
+    int movedb[TRACE_BATCH], slot[TRACE_BATCH];
+    uint32_t hitb[TRACE_BATCH];
+    unsigned char foundb[TRACE_BATCH];
+    for (int first = 0; first < rays->n; first += TRACE_BATCH) {
+        int end = rays->n - first < TRACE_BATCH ? rays->n : first + TRACE_BATCH;
+        int k = 0;
+        for (int i = first; i < end; i++) {
+            slot[i - first] = -1;
+            if (rays->mask[i] && ts &&
+                ray_prep(ts, rays, i, bias, start, &rb[k], ocb[k], db[k], &leadb[k], &movedb[k]))
+                slot[i - first] = k++;
+        }
+        traced += (uint64_t)k;
+        if (k)
+            tribvh_closest_batch(&ts->wide, rb, k, hitb, foundb);
+        for (int i = first; i < end; i++) {
+            if (!rays->mask[i])
+                continue;
+            int j = slot[i - first];
+            if (j < 0) {
+                static const float none[3] = { 0, 0, 0 };
+                lane_answer(ts, rays, i, NULL, none, none, 0, 0, 0, 0, out, info);
+            } else {
+                lane_answer(ts, rays, i, &rb[j], ocb[j], db[j], leadb[j], movedb[j], foundb[j], hitb[j],
+                            out, info);
             }
-        }
-        if (info) {
-            info->prim[i] = hit ? (int32_t)ts->attr[c.hit].prim : -1;
-            info->u[i] = info->v[i] = 0.0f;
-            if (hit) {
-                float pw[3];
-                for (int k = 0; k < 3; k++)
-                    pw[k] = r.org[k] + t * r.dir[k];
-                hit_uv(ts, c.hit, pw, &info->u[i], &info->v[i]);
-            }
-        }
-        if (!hit) {
-            out->dist[i] = VM_RAY_MISS;
-            for (int k = 0; k < 3; k++) {
-                out->ph[k][i] = o[k];
-                out->nh[k][i] = 0;
-            }
-            continue;
-        }
-        const TraceTri *tri = &ts->tris[c.hit];
-        float e1[3], e2[3], nw[3], nc[3];
-        for (int k = 0; k < 3; k++) {
-            e1[k] = tri->v[1][k] - tri->v[0][k];
-            e2[k] = tri->v[2][k] - tri->v[0][k];
-        }
-        nw[0] = e1[1] * e2[2] - e1[2] * e2[1];
-        nw[1] = e1[2] * e2[0] - e1[0] * e2[2];
-        nw[2] = e1[0] * e2[1] - e1[1] * e2[0];
-        mat4_normal(&ts->camera_to_world, nw, nc);
-        float un[3];
-        if (!unit_dir(nc, un))
-            un[0] = un[1] = un[2] = 0;
-        float ph[3];
-        for (int k = 0; k < 3; k++)
-            ph[k] = oc[k] + t * d[k];
-        out->dist[i] = t + lead;
-        if (moved) {
-            /* where the unmoved ray meets the plane of the triangle hit, so
-             * a segment aimed at a point of a surface still ends there */
-            float dn = 0, pn = 0;
-            for (int k = 0; k < 3; k++) {
-                dn += d[k] * un[k];
-                pn += (ph[k] - o[k]) * un[k];
-            }
-            float s = pn / dn;
-            if (fabsf(dn) > 1e-3f && isfinite(s))
-                out->dist[i] = s > 0 ? s : 0;
-        }
-        for (int k = 0; k < 3; k++) {       /* ph and nh may be one array */
-            out->ph[k][i] = ph[k];
-            out->nh[k][i] = un[k];
         }
     }
     if (nrays)

@@ -159,12 +159,12 @@ static void *aligned_copy(const void *src, size_t bytes, void **mem)
 }
 
 static const TriBvhFns fns_generic = { tribvh_closest_generic, tribvh_any_generic,
-                                       tribvh_any_batch_generic };
+                                       tribvh_any_batch_generic, tribvh_closest_batch_generic };
 #if defined(__x86_64__)
 static const TriBvhFns fns_avx2 = { tribvh_closest_avx2, tribvh_any_avx2,
-                                       tribvh_any_batch_avx2 };
+                                       tribvh_any_batch_avx2, tribvh_closest_batch_avx2 };
 static const TriBvhFns fns_avx512 = { tribvh_closest_avx512, tribvh_any_avx512,
-                                       tribvh_any_batch_avx512 };
+                                       tribvh_any_batch_avx512, tribvh_closest_batch_avx512 };
 #endif
 
 static int isa_cap = -1;    /* tribvh_set_isa's cap; -1: none */
@@ -268,6 +268,16 @@ int tribvh_closest(const TriBvh *tb, TriRay *ray, uint32_t *hit)
 int tribvh_any(const TriBvh *tb, TriRay *ray, uint32_t *hit)
 {
     return tb->fns ? tb->fns->any(tb, ray, hit) : 0;
+}
+
+void tribvh_closest_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+{
+    if (tb->fns) {
+        tb->fns->closest_batch(tb, rays, n, hit, out);
+        return;
+    }
+    for (int i = 0; i < n; i++)
+        out[i] = 0;
 }
 
 void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)

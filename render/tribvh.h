@@ -73,6 +73,11 @@ int tribvh_any(const TriBvh *tb, TriRay *ray, uint32_t *hit);
  * few are left); the others one by one. */
 void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 
+/* tribvh_closest for each of rays[0 .. n), the same answers (the least
+ * distance and triangle index) as one by one: the AVX-512 path traces them
+ * sixteen at a time as packets, the others one by one. */
+void tribvh_closest_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+
 /* The watertight test of one triangle, the reference every path matches:
  * its distance in (tmin, tmax], or a negative value. */
 float tribvh_tri_hit(const float v[3][3], const TriRay *ray);

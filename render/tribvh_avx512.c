@@ -45,7 +45,9 @@ enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2, PACKET_LEAF = 4 };
  * watertight test's axes as masks (kz is 0, 1 or 2; kx and ky follow it
  * round the axes, a choice that changes only the signs of the edge
  * functions, never a hit or its distance), the origin and the shear along
- * those axes, and the single-ray set-up of the lanes that have needed it. */
+ * those axes, and the single-ray set-up of the lanes that have needed it;
+ * for closest hits each lane's nearest hit so far (tx, best: distance and
+ * triangle index, the lanes of found). */
 typedef struct {
     __mmask16 kz0, kz1;
     __m512 okx, oky, okz, sx, sy, sz, tmin, tmax, own_tmin;
@@ -59,6 +61,9 @@ typedef struct {
     int near[3];
     float org[3][PACKET], inv[3][PACKET], lsx[PACKET], lsy[PACKET], lsz[PACKET], ltmin[PACKET];
     int kz[PACKET];
+    float tx[PACKET];
+    uint32_t best[PACKET];
+    unsigned found;
 } Packet;
 
 /* Lane l's single-ray set-up: tribvh_setup's numbers, taken from the
@@ -102,9 +107,12 @@ static inline __m512 lane_axis(__mmask16 kz0, __mmask16 kz1, float c0, float c1,
 
 /* Leaf ref against the lanes of msk, triangle by triangle in the leaf's
  * order, each in tribvh_tri_scalar's operations on sixteen rays (a lane
- * with an edge function exactly zero redone by it): a lane's first
- * triangle hit is the one leaf_any reports. Returns the lanes that hit. */
-static unsigned leaf_packet(const TriBvh *tb, uint32_t ref, Packet *p, unsigned msk)
+ * with an edge function exactly zero redone by it). Any hit: a lane's
+ * first triangle hit is the one leaf_any reports; returns the lanes that
+ * hit. Closest hit: a lane keeps the least (distance, index) of its hits
+ * and what it had (tx, best), as the single-ray traversal does. */
+__attribute__((always_inline))
+static inline unsigned leaf_packet_k(const TriBvh *tb, uint32_t ref, Packet *p, unsigned msk, const int any)
 {
     const TriBvhLeaf *lf = &tb->leaves[(ref & ~TRIBVH_LEAF) >> 3];
     int count = (int)(ref & 7) + 1;
@@ -147,15 +155,17 @@ static unsigned leaf_packet(const TriBvh *tb, uint32_t ref, Packet *p, unsigned 
         __m512 num = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(u, az), _mm512_mul_ps(v, bz)),
                                    _mm512_mul_ps(w, cz));
         __m512 tv = _mm512_div_ps(_mm512_mul_ps(num, p->sz), det);
+        const __m512 range = any ? p->tmax : _mm512_loadu_ps(p->tx);
         unsigned ok = in & ~(unsigned)_mm512_cmp_ps_mask(det, zero, _CMP_EQ_OQ) &
                       _mm512_cmp_ps_mask(tv, p->tmin, _CMP_GT_OQ) &
-                      _mm512_cmp_ps_mask(tv, p->tmax, _CMP_LE_OQ);
+                      _mm512_cmp_ps_mask(tv, range, _CMP_LE_OQ);
         float t[PACKET];
         _mm512_storeu_ps(t, tv);
         while (edge) {
             int l = __builtin_ctz(edge);
             edge &= edge - 1;
-            float ts = tribvh_lane_scalar(lf, j, lane_pre(p, l), p->rays[l]->tmin, p->rays[l]->tmax);
+            float ts = tribvh_lane_scalar(lf, j, lane_pre(p, l), p->rays[l]->tmin,
+                                          any ? p->rays[l]->tmax : p->tx[l]);
             if (ts >= 0) {
                 t[l] = ts;
                 ok |= 1u << l;
@@ -172,14 +182,51 @@ static unsigned leaf_packet(const TriBvh *tb, uint32_t ref, Packet *p, unsigned 
                 ok &= ~(1u << l);
                 continue;
             }
-            p->rays[l]->tmax = t[l];
-            *p->hit[l] = lf->idx[j];
-            *p->out[l] = 1;
+            if (any) {
+                p->rays[l]->tmax = t[l];
+                *p->hit[l] = lf->idx[j];
+                *p->out[l] = 1;
+            }
+        }
+        if (!any) {
+            __m512 tt = _mm512_loadu_ps(t);
+            __m512i bi = _mm512_loadu_si512(p->best), ji = _mm512_set1_epi32((int)lf->idx[j]);
+            __mmask16 better = (__mmask16)ok & (_mm512_cmp_ps_mask(tt, range, _CMP_LT_OQ) |
+                                                (_mm512_cmp_ps_mask(tt, range, _CMP_EQ_OQ) &
+                                                 _mm512_cmp_epu32_mask(ji, bi, _MM_CMPINT_LT)));
+            _mm512_mask_storeu_ps(p->tx, better, tt);
+            _mm512_mask_storeu_epi32(p->best, better, ji);
+            p->found |= better;
+            continue;
         }
         msk &= ~ok;
         done |= ok;
     }
     return done;
+}
+
+static unsigned leaf_packet(const TriBvh *tb, uint32_t ref, Packet *p, unsigned msk)
+{
+    return leaf_packet_k(tb, ref, p, msk, 1);
+}
+
+static void leaf_packet_closest(const TriBvh *tb, uint32_t ref, Packet *p, unsigned msk)
+{
+    leaf_packet_k(tb, ref, p, msk, 0);
+}
+
+/* Lane l's closest hit through the subtree under ref alone, against its
+ * nearest hit so far. */
+static void lane_closest(const TriBvh *tb, Packet *p, int l, uint32_t ref)
+{
+    TriRay *ray = p->rays[l];
+    ray->tmax = p->tx[l];
+    uint32_t h;
+    if (traverse_from(tb, lane_pre(p, l), ray, &h, 0, ref, p->best[l])) {
+        p->tx[l] = ray->tmax;
+        p->best[l] = h;
+        p->found |= 1u << l;
+    }
 }
 
 /* Any hit for up to sixteen rays of one direction octant as one packet:
@@ -190,13 +237,18 @@ static unsigned leaf_packet(const TriBvh *tb, uint32_t ref, Packet *p, unsigned 
  * least PACKET_LEAF rays enter it, else by each ray alone); a node that at
  * most PACKET_ALONE rays enter is left to each of those rays alone
  * (traverse_from, the single-ray traversal), as is a ray that does not
- * move along some axis. */
-static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
-                       unsigned char *all_out)
+ * move along some axis. Closest hits the same way, except that every child
+ * entered is pushed (leaves too), nearest on top by the least entry
+ * distance of its rays, a popped entry's rays that have found a hit nearer
+ * than it dropped, and each ray keeps its nearest hit until the end. */
+__attribute__((always_inline))
+static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
+                                unsigned char *all_out, const int any)
 {
     Packet p;
     p.have_pre = 0;
     p.vec = 0;
+    p.found = 0;
     float f[11][PACKET];
     uint32_t own[PACKET];
     for (int l = 0; l < PACKET; l++) {
@@ -231,7 +283,8 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
     /* not moving along an axis: alone (node_hits_flat) */
     for (unsigned a = ok & flat; a; a &= a - 1) {
         int l = __builtin_ctz(a);
-        *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, tb->root);
+        *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], any, tb->root,
+                                                 UINT32_MAX);
     }
     unsigned active = ok & ~flat;
     if (!active)
@@ -248,7 +301,8 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
     if (mixed) {
         for (unsigned a = active; a; a &= a - 1) {
             int l = __builtin_ctz(a);
-            *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, tb->root);
+            *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], any, tb->root,
+                                                 UINT32_MAX);
         }
         return;
     }
@@ -270,6 +324,8 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
     p.sy = _mm512_mul_ps(dky, p.sz);
     p.tmin = _mm512_loadu_ps(f[6]);
     p.tmax = _mm512_loadu_ps(f[7]);
+    _mm512_storeu_ps(p.tx, p.tmax);
+    _mm512_storeu_si512(p.best, _mm512_set1_epi32(-1));
     p.own_tmin = _mm512_loadu_ps(f[8]);
     p.own = _mm512_loadu_si512(own);
     for (int a = 0; a < 3; a++) {
@@ -287,34 +343,49 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
     p.vec = 1;
     const __m512 Ox = o[0], Oy = o[1], Oz = o[2];
     const __m512 Ix = inv[0], Iy = inv[1], Iz = inv[2];
-    const __m512 Tn = _mm512_loadu_ps(p.ltmin), Tx = p.tmax;
+    const __m512 Tn = _mm512_loadu_ps(p.ltmin);
     const __m512 shrink = _mm512_set1_ps(TRIBVH_ENTRY_SHRINK), grow = _mm512_set1_ps(TRIBVH_SLAB_GROW);
     uint32_t st_ref[PACKET_STACK];
     uint16_t st_mask[PACKET_STACK];
+    float st_t[PACKET_STACK];
     int sp = 0;
     st_ref[sp] = tb->root;
+    st_t[sp] = 0;
     st_mask[sp++] = (uint16_t)active;
     while (sp > 0 && active) {
         sp--;
         uint32_t ref = st_ref[sp];
         unsigned msk = st_mask[sp] & active;
+        if (!any)
+            msk &= _mm512_cmp_ps_mask(_mm512_set1_ps(st_t[sp]), _mm512_loadu_ps(p.tx), _CMP_LE_OQ);
         if (!msk)
             continue;
-        if (ref & TRIBVH_LEAF) {
+        if (!any && (ref & TRIBVH_LEAF) && __builtin_popcount(msk) >= PACKET_LEAF) {
+            leaf_packet_closest(tb, ref, &p, msk);
+            continue;
+        }
+        if (any && (ref & TRIBVH_LEAF)) {
             active &= ~leaf_packet(tb, ref, &p, msk);
             continue;
         }
-        if (__builtin_popcount(msk) <= PACKET_ALONE) {
+        if (__builtin_popcount(msk) <= PACKET_ALONE || (ref & TRIBVH_LEAF)) {
             while (msk) {
                 int l = __builtin_ctz(msk);
                 msk &= msk - 1;
-                if (traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, ref)) {
+                if (!any) {
+                    lane_closest(tb, &p, l, ref);
+                } else if (traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, ref, UINT32_MAX)) {
                     *p.out[l] = 1;
                     active &= ~(1u << l);
                 }
             }
             continue;
         }
+        const __m512 Tx = any ? p.tmax : _mm512_loadu_ps(p.tx);
+        float ck[TRIBVH_WIDTH];
+        uint32_t cr[TRIBVH_WIDTH];
+        unsigned cm[TRIBVH_WIDTH];
+        int nc = 0;
         const TriBvhNode *nd = &tb->nodes[ref];
         for (int c = 0; c < TRIBVH_WIDTH; c++) {
             if (nd->b[0][0][c] == INFINITY && nd->b[1][0][c] == -INFINITY)
@@ -327,11 +398,26 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
             __m512 fz = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(nd->b[1 - near[2]][2][c]), Oz), Iz);
             __m512 e0 = _mm512_max_ps(_mm512_max_ps(_mm512_max_ps(nx, ny), nz), Tn);
             __m512 e1 = _mm512_min_ps(_mm512_mul_ps(_mm512_min_ps(_mm512_min_ps(fx, fy), fz), grow), Tx);
-            unsigned em = _mm512_mask_cmp_ps_mask((__mmask16)msk, _mm512_mul_ps(e0, shrink), e1,
-                                                  _CMP_LE_OQ);
+            __m512 e0s = _mm512_mul_ps(e0, shrink);
+            unsigned em = _mm512_mask_cmp_ps_mask((__mmask16)msk, e0s, e1, _CMP_LE_OQ);
             if (!em)
                 continue;
             uint32_t ch = nd->child[c];
+            if (!any) {
+                /* far to near, the nearest pushed last */
+                float key = _mm512_mask_reduce_min_ps((__mmask16)em, e0s);
+                int j = nc++;
+                while (j > 0 && ck[j - 1] < key) {
+                    ck[j] = ck[j - 1];
+                    cr[j] = cr[j - 1];
+                    cm[j] = cm[j - 1];
+                    j--;
+                }
+                ck[j] = key;
+                cr[j] = ch;
+                cm[j] = em;
+                continue;
+            }
             if (!(ch & TRIBVH_LEAF)) {
                 st_ref[sp] = ch;
                 st_mask[sp++] = (uint16_t)em;
@@ -356,12 +442,38 @@ static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
             if (!msk)
                 break;
         }
+        for (int j = 0; j < nc; j++) {
+            st_ref[sp] = cr[j];
+            st_t[sp] = ck[j];
+            st_mask[sp++] = (uint16_t)cm[j];
+        }
     }
+    if (!any)
+        for (unsigned fd = p.found; fd; fd &= fd - 1) {
+            int l = __builtin_ctz(fd);
+            p.rays[l]->tmax = p.tx[l];
+            *p.hit[l] = p.best[l];
+            *p.out[l] = 1;
+        }
+}
+
+static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
+                       unsigned char *all_out)
+{
+    trace_packet(tb, all, idx, m, all_hit, all_out, 1);
+}
+
+static void closest_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
+                           unsigned char *all_out)
+{
+    trace_packet(tb, all, idx, m, all_hit, all_out, 0);
 }
 
 /* The rays in packets of one direction octant each, so that a packet's
  * rays cross the boxes the same way round. */
-void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+static void trace_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                        void (*packet)(const TriBvh *, TriRay *, const int *, int, uint32_t *,
+                                       unsigned char *))
 {
     if (tb->ntris == 0) {
         for (int i = 0; i < n; i++)
@@ -387,7 +499,17 @@ void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hi
             idx[count[oct[i]]++] = first + i;
         for (int o = 0; o < 8; o++)
             for (int p = start[o]; p < count[o]; p += PACKET)
-                any_packet(tb, rays, idx + p, count[o] - p < PACKET ? count[o] - p : PACKET, hit, out);
+                packet(tb, rays, idx + p, count[o] - p < PACKET ? count[o] - p : PACKET, hit, out);
     }
+}
+
+void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+{
+    trace_batch(tb, rays, n, hit, out, any_packet);
+}
+
+void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+{
+    trace_batch(tb, rays, n, hit, out, closest_packet);
 }
 #endif

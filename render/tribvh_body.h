@@ -130,10 +130,12 @@ static inline int leaf_any(const TriBvh *tb, uint32_t ref, const TriRayPre *r, T
     return 0;
 }
 
-/* The ray (set up in r) through the subtree under start. */
+/* The ray (set up in r) through the subtree under start; a closest hit
+ * must beat (ray->tmax, best0): a hit at exactly tmax counts when its
+ * index is below best0. */
 __attribute__((always_inline))
 static inline int traverse_from(const TriBvh *tb, const TriRayPre *pre, TriRay *ray, uint32_t *hit,
-                                const int any, uint32_t start)
+                                const int any, uint32_t start, uint32_t best0)
 {
     const TriRayPre r = *pre;
     V o[3], inv[3];
@@ -144,7 +146,7 @@ static inline int traverse_from(const TriBvh *tb, const TriRayPre *pre, TriRay *
     V tminv = v_set1(r.tmin);
     const float ttmin = ray->tmin;
     float tmax = ray->tmax;
-    uint32_t best = UINT32_MAX;
+    uint32_t best = best0;
     int found = 0;
     uint32_t stack[TRIBVH_STACK];
     float stack_t[TRIBVH_STACK];
@@ -251,7 +253,7 @@ static inline int traverse(const TriBvh *tb, TriRay *ray, uint32_t *hit, const i
     TriRayPre r;
     if (!tribvh_setup(ray, &r))
         return 0;
-    return traverse_from(tb, &r, ray, hit, any, tb->root);
+    return traverse_from(tb, &r, ray, hit, any, tb->root, UINT32_MAX);
 }
 
 int TRIBVH_FN(closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
@@ -264,9 +266,10 @@ int TRIBVH_FN(any)(const TriBvh *tb, TriRay *ray, uint32_t *hit)
     return traverse(tb, ray, hit, 1);
 }
 
-/* Any hit for each of rays[0 .. n), one ray after another. */
-static inline void any_each(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+/* Any or closest hit for each of rays[0 .. n), one ray after another. */
+static inline void trace_each(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                              const int any)
 {
     for (int i = 0; i < n; i++)
-        out[i] = (unsigned char)traverse(tb, &rays[i], &hit[i], 1);
+        out[i] = (unsigned char)traverse(tb, &rays[i], &hit[i], any);
 }

@@ -76,5 +76,10 @@ static inline int pack_hits(unsigned m, V tn, const uint32_t *child, float *tt, 
 
 void TRIBVH_FN(any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
 {
-    any_each(tb, rays, n, hit, out);
+    trace_each(tb, rays, n, hit, out, 1);
+}
+
+void TRIBVH_FN(closest_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+{
+    trace_each(tb, rays, n, hit, out, 0);
 }

@@ -34,6 +34,7 @@ struct TriBvhFns {
     int (*closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
     int (*any)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
     void (*any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+    void (*closest_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 };
 
 /* Box slabs are widened by this factor so that rounding in the slab test
@@ -143,11 +144,14 @@ static inline float tribvh_lane_scalar(const TriBvhLeaf *lf, int l, const TriRay
 int tribvh_closest_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 void tribvh_any_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+void tribvh_closest_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 void tribvh_any_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+void tribvh_closest_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 
 #endif

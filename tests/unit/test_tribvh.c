@@ -114,8 +114,13 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     TriRay *batch = sl_malloc((size_t)nrays * sizeof *batch);
     uint32_t *bhit = sl_malloc((size_t)nrays * sizeof *bhit);
     unsigned char *bout = sl_malloc((size_t)nrays);
+    TriRay *cbatch = sl_malloc((size_t)nrays * sizeof *cbatch);
+    uint32_t *cbhit = sl_malloc((size_t)nrays * sizeof *cbhit);
+    unsigned char *cbout = sl_malloc((size_t)nrays);
     memcpy(batch, rays, (size_t)nrays * sizeof *batch);
+    memcpy(cbatch, rays, (size_t)nrays * sizeof *cbatch);
     tribvh_any_batch(&s->wide, batch, nrays, bhit, bout);
+    tribvh_closest_batch(&s->wide, cbatch, nrays, cbhit, cbout);
     for (int i = 0; i < nrays; i++) {
         uint32_t bh = UINT32_MAX, ch = UINT32_MAX, ah = UINT32_MAX;
         float bt = brute(s, &rays[i], &bh);
@@ -136,6 +141,8 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
                             tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == batch[i].tmax &&
                             !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own) &&
                             (!rays[i].seen || (rays[i].seen[s->prim[bhit[i]]] & rays[i].want))));
+        if (ok)         /* the closest batch: the very same hit */
+            ok = (cbout[i] != 0) == chit && (!chit || (cbatch[i].tmax == bt && cbhit[i] == bh));
         if (!ok && !bad++)
             printf("  ray %d (%s): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
                    i, tribvh_isa_name(tribvh_isa()), bt >= 0, (double)bt, bh, chit,
@@ -144,6 +151,9 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     sl_free(batch);
     sl_free(bhit);
     sl_free(bout);
+    sl_free(cbatch);
+    sl_free(cbhit);
+    sl_free(cbout);
     return bad;
 }
 
