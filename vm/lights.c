@@ -7,14 +7,15 @@
  * origin) is the requested positions, and again when a request asks at
  * other positions (or normals); vm_lights_reset marks every slot stale.
  * A light whose result at a point depends on that point alone (it takes
- * no derivatives, reads no map and traces no ray) keeps the position and
- * normal each point last ran at, and runs again only for the points of a
- * request that are active and were not run there: gathered into a grid
- * without topology whose blocks keep each point's random() identity, and
- * its results scattered back. A volume shader marching along its rays
- * then runs its lights once per step for the rays still marching, not for
- * the whole grid. Slabs grow with the largest grid seen and are reused,
- * so a thread allocates once. */
+ * no derivatives, reads no map and traces no ray) keeps the position (and,
+ * when it reads Ns, the normal) each point last ran at, and runs again only
+ * for the points of a request that are active and were not run there:
+ * gathered into a grid without topology whose blocks keep each point's
+ * random() identity, and its results scattered back. A volume shader
+ * marching along its rays then runs its lights once per step for the rays
+ * still marching, not for the whole grid. Ns is worked out only for a
+ * light that reads it. Slabs grow with the largest grid seen and are
+ * reused, so a thread allocates once. */
 #include <math.h>
 #include <string.h>
 #include "../stdlib/builtins.h"
@@ -40,7 +41,15 @@ typedef struct {
     float *keyP, *keyN;         /* 3 * cap floats each: the Ps and Ns it ran at */
     unsigned char *valid;       /* cap bytes: the points whose results are those
                                    of a run at keyP and keyN (state 1) */
+    int all_valid;              /* every point's valid byte is 1 */
 } Slot;
+
+/* What a light's shader fixes, worked out when it is bound. */
+typedef struct {
+    uint32_t reads;             /* vm_shader_globals of its shader */
+    int per_point;              /* its result at a point depends on that point alone */
+    VmLightKind kind;
+} LightFacts;
 
 struct VmLights {
     VmExec *exec;
@@ -56,6 +65,7 @@ struct VmLights {
     const char **category;      /* per light: its __category, "" for none */
     VmGrid grid;                /* the grid evaluate runs a light on (its other globals NULL) */
     unsigned char *skip;        /* per light: VM_LIGHT_NONDIFFUSE | VM_LIGHT_NONSPECULAR */
+    LightFacts *facts;          /* per light */
     /* a run on some points: cap entries each, 3 * cap floats per triple */
     int *idx;                   /* the gathered points' lanes, ascending */
     VmBlock *blocks;
@@ -138,6 +148,7 @@ void vm_lights_free(VmLights *l)
     sl_free(l->defs);
     sl_free(l->category);
     sl_free(l->skip);
+    sl_free(l->facts);
     vm_exec_free(l->exec);
     sl_free(l);
 }
@@ -150,6 +161,7 @@ void vm_lights_bind(VmLights *l, const VmLightDef *defs, int n)
         l->slots = sl_realloc(l->slots, (size_t)n * sizeof *l->slots);
         l->category = sl_realloc(l->category, (size_t)n * sizeof *l->category);
         l->skip = sl_realloc(l->skip, (size_t)n);
+        l->facts = sl_realloc(l->facts, (size_t)n * sizeof *l->facts);
         memset(l->slots + old, 0, (size_t)(n - old) * sizeof *l->slots);
         l->cap_defs = n;
         free_slabs(l);          /* the next grid allocates every slot anew */
@@ -163,6 +175,14 @@ void vm_lights_bind(VmLights *l, const VmLightDef *defs, int n)
         vm_instance_float(defs[i].inst, "__nondiffuse", &nd);
         vm_instance_float(defs[i].inst, "__nonspecular", &ns);
         l->skip[i] = (nd != 0 ? VM_LIGHT_NONDIFFUSE : 0) | (ns != 0 ? VM_LIGHT_NONSPECULAR : 0);
+        const VmShader *sh = vm_instance_shader(defs[i].inst);
+        const SloShader *slo = vm_shader_slo(sh);
+        l->facts[i].reads = vm_shader_globals(sh);
+        /* no derivatives (which read the neighbours), no map lookups (whose
+         * filter widths are derivatives) and no rays (whose cones are) */
+        l->facts[i].per_point =
+            !(slo->needs_services & (SL_NEED_DERIVS | SL_NEED_TEXTURE | SL_NEED_TRACE));
+        l->facts[i].kind = slo->needs_services & SL_NEED_EMITS ? VM_LIGHT_SOLID : VM_LIGHT_AMBIENT;
     }
     l->n = n;
     vm_lights_reset(l);
@@ -337,6 +357,10 @@ static void normals_from(const float *restrict ax_, const float *restrict ay_,
     });
 }
 
+/* Whether light i reads Ns: only then is Ns worked out for it and part of
+ * what makes a request the same as the last. */
+static int reads_Ns(const VmLights *l, int i) { return (l->facts[i].reads & GL_BIT(GL_Ns)) != 0; }
+
 static void normals_lit(VmLights *l, const VmGrid *sg, const float *const nrm[3])
 {
     size_t st = (size_t)sg->stride;
@@ -463,7 +487,7 @@ static int run_light(VmLights *l, int i, const VmGrid *sg, const VmGrid *shape, 
 {
     const VmLightDef *d = &l->defs[i];
     int n = shape->n, st = shape->stride;
-    uint32_t reads = vm_shader_globals(vm_instance_shader(d->inst));
+    uint32_t reads = l->facts[i].reads;
     int wantP = (reads & GL_BIT(GL_P)) != 0, wantN = (reads & GL_BIT(GL_N)) != 0;
     for (int k = 0; k < 3; k++) {
         float o = d->sample ? d->sample_P[k] : d->shader_to_current[3][k];
@@ -520,11 +544,12 @@ static void derived(Slot *s, int n, int st)
 static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos[3])
 {
     Slot *s = &l->slots[i];
-    int st = sg->stride, n = sg->n;
+    int st = sg->stride, n = sg->n, readsN = reads_Ns(l, i);
     for (int k = 0; k < 3; k++) {
         memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
         memcpy(s->keyP + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
-        memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
+        if (readsN)
+            memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
     }
     eye(l, sg);
     int rc = run_light(l, i, sg, sg, l->Ps, l->Ns, l->E, l->I, s->L, s->Cl, s->Ol, s->lit);
@@ -532,6 +557,7 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
     if (rc == 0)
         save_outputs(l, s, &l->defs[i], NULL, 0, st);
     memset(s->valid, 1, (size_t)n);
+    s->all_valid = 1;
     derived(s, n, st);
     return rc;
 }
@@ -579,14 +605,15 @@ static void scatter(const float *restrict from, float *restrict to, const int *r
 static int evaluate_points(VmLights *l, int i, const VmGrid *sg, const float *const pos[3], int m)
 {
     Slot *s = &l->slots[i];
-    int st = sg->stride, n = sg->n, cst = vm_pad(m);
+    int st = sg->stride, n = sg->n, cst = vm_pad(m), readsN = reads_Ns(l, i);
     const int *idx = l->idx;
     for (int k = 0; k < 3; k++) {
         memcpy(l->Ps + (size_t)k * st, pos[k], (size_t)n * sizeof(float));
         for (int j = 0; j < m; j++) {
             size_t at = (size_t)k * st + idx[j];
             s->keyP[at] = pos[k][idx[j]];
-            s->keyN[at] = l->Ns[at];
+            if (readsN)
+                s->keyN[at] = l->Ns[at];
         }
     }
     eye(l, sg);
@@ -623,7 +650,7 @@ static int same_request(const VmLights *l, int i, const VmGrid *sg, const float 
 {
     const Slot *s = &l->slots[i];
     size_t st = (size_t)sg->stride, bytes = (size_t)sg->n * sizeof(float);
-    int readsN = (vm_shader_globals(vm_instance_shader(l->defs[i].inst)) & GL_BIT(GL_Ns)) != 0;
+    int readsN = reads_Ns(l, i);
     for (int k = 0; k < 3; k++) {
         if (memcmp(s->keyP + k * st, pos[k], bytes) != 0)
             return 0;
@@ -635,14 +662,20 @@ static int same_request(const VmLights *l, int i, const VmGrid *sg, const float 
 
 /* The points of a request (its active lanes, every lane for mask NULL)
  * that light i has no result for at their position and normal, into
- * l->idx; how many. */
+ * l->idx; how many. A stale slot runs every point of the request, and one
+ * whose every point ran at these positions and normals none: neither
+ * needs the lane by lane comparison. */
 static int points_to_run(VmLights *l, int i, const VmGrid *sg, const float *const pos[3],
                          const int32_t *mask)
 {
     const Slot *s = &l->slots[i];
     size_t st = (size_t)sg->stride;
-    int readsN = (vm_shader_globals(vm_instance_shader(l->defs[i].inst)) & GL_BIT(GL_Ns)) != 0;
+    int readsN = reads_Ns(l, i);
     int m = 0;
+    if (s->state == 1 && s->all_valid && same_request(l, i, sg, pos))
+        return 0;
+    if (s->state == 0 && !mask)
+        return sg->n;
     for (int j = 0; j < sg->n; j++) {
         if (mask && !mask[j])
             continue;
@@ -658,21 +691,11 @@ static int points_to_run(VmLights *l, int i, const VmGrid *sg, const float *cons
     return m;
 }
 
-/* Whether light i's result at a point depends on that point alone: no
- * derivatives (which read the neighbours), no map lookups (whose filter
- * widths are derivatives) and no rays (whose cones are). */
-static int per_point(const VmLights *l, int i)
-{
-    const SloShader *slo = vm_shader_slo(vm_instance_shader(l->defs[i].inst));
-    return !(slo->needs_services & (SL_NEED_DERIVS | SL_NEED_TEXTURE | SL_NEED_TRACE));
-}
-
 VmLightKind vm_lights_kind(const VmLights *l, int i)
 {
     if (!l || i < 0 || i >= l->n)
         return VM_LIGHT_NONE;
-    const SloShader *slo = vm_shader_slo(vm_instance_shader(l->defs[i].inst));
-    return slo->needs_services & SL_NEED_EMITS ? VM_LIGHT_SOLID : VM_LIGHT_AMBIENT;
+    return l->facts[i].kind;
 }
 
 int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
@@ -685,16 +708,19 @@ int vm_lights_get(VmLights *l, int i, const char *category, const VmGrid *grid,
         return 0;
     ensure_cap(l, grid->stride);
     Slot *s = &l->slots[i];
-    normals_lit(l, grid, nrm);
-    if (!per_point(l, i)) {
+    if (reads_Ns(l, i))
+        normals_lit(l, grid, nrm);
+    if (!l->facts[i].per_point) {
         if (s->state != 0 && !same_request(l, i, grid, pos))
             s->state = 0;
         if (s->state == 0)
             evaluate(l, i, grid, pos);
     } else if (s->state >= 0) {
-        if (s->state == 0)
-            memset(s->valid, 0, (size_t)grid->n);
         int m = points_to_run(l, i, grid, pos, mask);
+        if (s->state == 0 && m < grid->n) {
+            memset(s->valid, 0, (size_t)grid->n);
+            s->all_valid = 0;
+        }
         if (m == grid->n)
             evaluate(l, i, grid, pos);
         else if (m > 0)
