@@ -6,7 +6,10 @@
  * store is a bitwise blend that gcc vectorises at -O2 without if-conversion.
  * VM_FOR splits a loop into blocks of VM_LANES (an inner loop of a known
  * trip count, which the vectoriser's cheap cost model accepts even for
- * reductions and stores of a broadcast value) and a short scalar tail. */
+ * reductions and stores of a broadcast value) and a short scalar tail. The
+ * vectorised block is unrolled: at SSE width a block is four vector
+ * operations in a row, without the counter and branch of a loop of four,
+ * which on a grid of 16 points is a third of a simple op's kernel. */
 #ifndef VM_KERNELS_H
 #define VM_KERNELS_H
 
@@ -19,6 +22,7 @@
     do {                                                                      \
         int vm_n_ = (n), vm_n16_ = vm_n_ & ~(VM_LANES - 1);                   \
         for (int vm_b_ = 0; vm_b_ < vm_n16_; vm_b_ += VM_LANES)               \
+            _Pragma("GCC unroll 4")                                           \
             for (int vm_j_ = 0; vm_j_ < VM_LANES; vm_j_++) {                  \
                 const int i = vm_b_ + vm_j_;                                  \
                 __VA_ARGS__;                                                  \
