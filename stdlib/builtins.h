@@ -64,6 +64,9 @@ enum {
                                never read takes the BF_ANY_HIT row of its
                                signature (slc/uv_hit.c) */
     BF_ANY_HIT = 1u << 22, /* asks the host for any hit, not the nearest */
+    BF_UNIFORM_ARGS = 1u << 23, /* the kernel takes its uniform arguments as
+                               they are (one value, varying 0) in a call over
+                               the grid too, instead of broadcast into slabs */
 };
 
 typedef struct {

@@ -70,7 +70,8 @@ typedef SL_BUF(char) VmText;
 /* A builtin call as a kernel sees it. A wide call (varying result or
  * arguments, a void call that is not BF_PURE, or a BF_VARYING builtin)
  * runs over the grid's n lanes under the exec mask, every non-string argument given as a varying
- * slab (the VM broadcasts uniform ones); a uniform call runs once, n = 1,
+ * slab (the VM broadcasts uniform ones, except to a BF_UNIFORM_ARGS kernel,
+ * which reads a uniform argument's one value); a uniform call runs once, n = 1,
  * all_on = 1. A kernel writes its result and output arguments only in
  * lanes whose mask is on. In a wide call the mask and every slab are
  * VM_ALIGN-aligned (the kernels' vector loops rely on it). */

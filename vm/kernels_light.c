@@ -168,15 +168,76 @@ illuminate_lanes(const float *restrict px_, const float *restrict py_, const flo
     });
 }
 
+/* k_illuminate's lanes when the light's position, axis and angle are
+ * uniform (a point light's, a spot light's): the cone's facts once, and
+ * no cone test at all when it takes every direction. */
+__attribute__((noinline)) static void
+illuminate_from(const float *restrict px_, const float *restrict py_, const float *restrict pz_,
+                float fx, float fy, float fz, float xx, float xy, float xz, int all, float cosa,
+                float *restrict lx_, float *restrict ly_, float *restrict lz_, float *restrict res_,
+                const int32_t *restrict m_, int n)
+{
+    const float *px = VM_ALIGNED(px_), *py = VM_ALIGNED(py_), *pz = VM_ALIGNED(pz_);
+    float *lx = VM_ALIGNED(lx_), *ly = VM_ALIGNED(ly_), *lz = VM_ALIGNED(lz_);
+    float *res = VM_ALIGNED(res_);
+    const int32_t *m = VM_ALIGNED(m_);
+    if (all) {
+        VM_FOR(i, n, {
+            int32_t on = m[i];
+            lx[i] = vm_blend(lx[i], px[i] - fx, on);
+            ly[i] = vm_blend(ly[i], py[i] - fy, on);
+            lz[i] = vm_blend(lz[i], pz[i] - fz, on);
+            res[i] = vm_blend(res[i], 1.0f, on);
+        });
+        return;
+    }
+    float ax2 = xx * xx + xy * xy + xz * xz;
+    VM_FOR(i, n, {
+        float x = px[i] - fx, y = py[i] - fy, z = pz[i] - fz;
+        float d = x * xx + y * xy + z * xz;
+        float la = sqrtf((x * x + y * y + z * z) * ax2);
+        int32_t on = m[i];
+        lx[i] = vm_blend(lx[i], x, on);
+        ly[i] = vm_blend(ly[i], y, on);
+        lz[i] = vm_blend(lz[i], z, on);
+        res[i] = vm_blend(res[i], vm_blend(0.0f, 1.0f, vm_lane(d >= cosa * la)), on);
+    });
+}
+
+/* Component k of argument a at every lane: its slab, or the one value of
+ * a uniform argument (BF_UNIFORM_ARGS) broadcast into dst. */
+static const float *lanes_of(const VmCall *c, const VmSlab *a, int k, float *dst)
+{
+    if (a->varying)
+        return CMP(*a, k);
+    float v = a->p[k];
+    for (int i = 0; i < c->n; i++)
+        dst[i] = v;
+    return dst;
+}
+
 void k_illuminate(VmCall *c)
 {
     VmSlab *a = c->args;
     float *restrict res = c->res.p;
-    const float *restrict ang = a[3].p;
-    const float *restrict px = CMP(a[0], 0), *restrict py = CMP(a[0], 1), *restrict pz = CMP(a[0], 2);
-    const float *restrict fx = CMP(a[1], 0), *restrict fy = CMP(a[1], 1), *restrict fz = CMP(a[1], 2);
-    const float *restrict xx = CMP(a[2], 0), *restrict xy = CMP(a[2], 1), *restrict xz = CMP(a[2], 2);
     float *restrict lx = CMP(a[4], 0), *restrict ly = CMP(a[4], 1), *restrict lz = CMP(a[4], 2);
+    if (a[0].varying && !a[1].varying && !a[2].varying && !a[3].varying) {
+        const float *f = a[1].p, *x = a[2].p, ang = a[3].p[0];
+        int all = !(ang < 3.14159265f) || (x[0] == 0.0f && x[1] == 0.0f && x[2] == 0.0f);
+        illuminate_from(CMP(a[0], 0), CMP(a[0], 1), CMP(a[0], 2), f[0], f[1], f[2], x[0], x[1],
+                        x[2], all, all ? 1.0f : cosf(ang), lx, ly, lz, res, c->mask, c->n);
+        mark_lit(c, res, 1);
+        return;
+    }
+    float *sc = c->scratch;
+    size_t st = (size_t)c->stride;
+    const float *restrict ang = lanes_of(c, &a[3], 0, sc);
+    const float *restrict px = lanes_of(c, &a[0], 0, sc + st), *restrict py = lanes_of(c, &a[0], 1, sc + 2 * st),
+                          *restrict pz = lanes_of(c, &a[0], 2, sc + 3 * st);
+    const float *restrict fx = lanes_of(c, &a[1], 0, sc + 4 * st), *restrict fy = lanes_of(c, &a[1], 1, sc + 5 * st),
+                          *restrict fz = lanes_of(c, &a[1], 2, sc + 6 * st);
+    const float *restrict xx = lanes_of(c, &a[2], 0, sc + 7 * st), *restrict xy = lanes_of(c, &a[2], 1, sc + 8 * st),
+                          *restrict xz = lanes_of(c, &a[2], 2, sc + 9 * st);
     float cos1 = same_cos(ang, c->n);
     if (isnan(cos1)) {
         KLOOP(c, i, {

@@ -64,12 +64,13 @@ void vm_free(void *p)
  * kernel, whether the call runs over the grid (wide: a varying result or
  * argument, a void call that is not pure, an always-varying builtin),
  * whether it is given strings that vary per point (split) and then once
- * per point (per_point), whether it traces rays, and whether any string
- * goes in or out (strs). */
+ * per point (per_point), whether it traces rays, whether any string
+ * goes in or out (strs), and whether the kernel takes uniform arguments
+ * unbroadcast (uargs, BF_UNIFORM_ARGS). */
 typedef struct {
     VmKernel kernel;
     int row;
-    unsigned char wide, split, per_point, trace, strs;
+    unsigned char wide, split, per_point, trace, strs, uargs;
 } VmSite;
 
 struct VmShader {
@@ -183,6 +184,7 @@ static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nar
     }
     cs->per_point = (flags & BF_PRINT) || res_str;
     cs->trace = (flags & BF_TRACE) != 0;
+    cs->uargs = (flags & BF_UNIFORM_ARGS) != 0;
 }
 
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
@@ -986,7 +988,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
             a->s = r->rs[g];
             a->cs = 1;
             a->varying = 0;
-        } else if (wide) {
+        } else if (wide && !(cs->uargs && !sh->varying[g])) {
             a->p = vview(r, g, bc);
             if (a->p == bc)
                 bc += (size_t)a->ncomp * r->stride;
