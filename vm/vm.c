@@ -75,6 +75,7 @@ typedef struct {
 
 struct VmShader {
     SloShader *slo;
+    uint64_t serial;          /* this load's number, unique in the process */
     VmKernel *kernels;        /* per import */
     unsigned char *varying;   /* per register: 1 when varying */
     unsigned char *floats;    /* per register: floats per lane (0 for strings) */
@@ -202,8 +203,10 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
     if (!v)
         return NULL;
 
+    static uint64_t loads;
     VmShader *s = sl_calloc(1, sizeof *s);
     s->slo = v;
+    s->serial = __atomic_add_fetch(&loads, 1, __ATOMIC_RELAXED);
     s->kernels = sl_calloc(v->nimports, sizeof *s->kernels);
     for (uint32_t i = 0; i < v->nimports; i++)
         s->kernels[i] = vm_kernels[v->import_rows[i]];
@@ -527,6 +530,9 @@ struct VmExec {
     SlArena arena;            /* per grid, reset by vm_run */
     float *block;             /* a run's registers, scratch and register tables */
     size_t block_cap;         /* floats in block; it grows with the largest run */
+    uint64_t bound;           /* the serial of the shader whose local registers the
+                                 block's table points at (0: none), at stride: */
+    int bound_stride;
     VmStats stats;
     uint64_t limit;
     const char *limit_hint;   /* how the host raises the limit, for the error */
@@ -1339,6 +1345,21 @@ done:
 /* Zeroed, VM_ALIGN-aligned arena memory for slabs. */
 static void *arena_slab(SlArena *a, size_t bytes) { return sl_arena_alloc_aligned(a, bytes, VM_ALIGN); }
 
+/* Whether the host's slab of global gl is given but not VM_ALIGN-aligned
+ * (reported). */
+static int misaligned(const Run *r, int gl)
+{
+    const float *p = r->grid->g[gl];
+    if (!p || (uintptr_t)p % VM_ALIGN == 0)
+        return 0;
+    char msg[96];
+    snprintf(msg, sizeof msg, "grid slab of global '%s' is not %d-byte aligned",
+             sl_global_name((SlGlobal)gl), VM_ALIGN);
+    if (r->e->svc.diag)
+        r->e->svc.diag(r->e->host, VM_DIAG_ERROR, NULL, 0, msg);
+    return 1;
+}
+
 /* Binds registers to storage for this grid: globals to the host's slabs
  * (a zeroed slab for one the host left NULL; a uniform register bound to a
  * global reads the first point), the rest into the exec's block, which
@@ -1346,8 +1367,11 @@ static void *arena_slab(SlArena *a, size_t bytes) { return sl_arena_alloc_aligne
  * cleared: the varying registers (a lane a shader never assigns reads 0)
  * and the call sites' counters; the uniform registers come from the
  * instance's image, and the scratch, the exec mask and the register
- * tables are written before they are read. */
-static void bind_registers(Run *r, const VmInstance *inst)
+ * tables are written before they are read. The table's entries for the
+ * registers in the block stay from the last run when it was of the same
+ * shader at the same stride. -1 (reported) when a slab of a global the
+ * shader reads is not VM_ALIGN-aligned. */
+static int bind_registers(Run *r, const VmInstance *inst)
 {
     const VmShader *sh = r->sh;
     const SloShader *slo = r->slo;
@@ -1367,6 +1391,7 @@ static void bind_registers(Run *r, const VmInstance *inst)
         vm_free(e->block);
         e->block = vm_alloc_floats(total);
         e->block_cap = total;
+        e->bound = 0;
     }
     float *vblock = e->block;
     float *ublock = vblock + nv, *q = ublock + nu;
@@ -1389,13 +1414,19 @@ static void bind_registers(Run *r, const VmInstance *inst)
     float *zero_slab[GL_COUNT];   /* valid where the bit of made is set */
     uint32_t made = 0;
     memcpy(r->rs, sh->simage, slo->nregs * sizeof *r->rs);
-    for (uint32_t k = 0; k < sh->nvlocal; k++)
-        r->rp[sh->vlocal[k]] = vblock + sh->offset[sh->vlocal[k]] * st;
-    for (uint32_t k = 0; k < sh->nulocal; k++)
-        r->rp[sh->ulocal[k]] = ublock + sh->offset[sh->ulocal[k]];
+    if (e->bound != sh->serial || e->bound_stride != r->stride) {
+        for (uint32_t k = 0; k < sh->nvlocal; k++)
+            r->rp[sh->vlocal[k]] = vblock + sh->offset[sh->vlocal[k]] * st;
+        for (uint32_t k = 0; k < sh->nulocal; k++)
+            r->rp[sh->ulocal[k]] = ublock + sh->offset[sh->ulocal[k]];
+        e->bound = sh->serial;
+        e->bound_stride = r->stride;
+    }
     for (uint32_t k = 0; k < sh->nvglob; k++) {
         uint32_t g = sh->vglob[k];
         int gl = slo->regs[g].global;
+        if (misaligned(r, gl))
+            return -1;
         float *p = gl == GL_ncomps ? NULL : r->grid->g[gl];
         if (!p) {
             if (!(made & GL_BIT(gl))) {
@@ -1412,6 +1443,8 @@ static void bind_registers(Run *r, const VmInstance *inst)
     for (uint32_t k = 0; k < sh->nuglob; k++) {
         uint32_t g = sh->uglob[k];
         int gl = slo->regs[g].global;
+        if (misaligned(r, gl))
+            return -1;
         if (gl == GL_ncomps)
             r->rp[g][0] = 3.0f;     /* colours have 3 components, whatever the host */
         else if (r->grid->g[gl])
@@ -1424,6 +1457,7 @@ static void bind_registers(Run *r, const VmInstance *inst)
     }
     for (uint32_t k = 0; k < sh->nvstrs; k++)
         r->rsv[sh->vstrs[k]] = sl_arena_alloc(a, st * sizeof **r->rsv);
+    return 0;
 }
 
 static void set_param(Run *r, const SloParam *p, const VmOverride *ov)
@@ -1557,23 +1591,14 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
             e->svc.diag(e->host, VM_DIAG_ERROR, NULL, 0, "grid stride is not vm_pad(n)");
         return -1;
     }
-    for (uint32_t k = 0; k < sh->nvglob + sh->nuglob; k++) {
-        uint32_t g = k < sh->nvglob ? sh->vglob[k] : sh->uglob[k - sh->nvglob];
-        int gl = slo->regs[g].global;
-        if (grid->g[gl] && (uintptr_t)grid->g[gl] % VM_ALIGN) {
-            char msg[96];
-            snprintf(msg, sizeof msg, "grid slab of global '%s' is not %d-byte aligned",
-                     sl_global_name((SlGlobal)gl), VM_ALIGN);
-            if (e->svc.diag)
-                e->svc.diag(e->host, VM_DIAG_ERROR, NULL, 0, msg);
-            return -1;
-        }
+    sl_arena_reset(&e->arena);
+    if (bind_registers(&r, inst) != 0) {
+        e->run_inst = NULL;     /* the block no longer holds the last run's registers */
+        return -1;
     }
     e->stats.points += (uint64_t)r.n;
     if (e->lights)
         vm_lights_reset(e->lights);
-    sl_arena_reset(&e->arena);
-    bind_registers(&r, inst);
     e->run_inst = inst;
     e->run_rp = r.rp;
     e->run_rs = r.rs;

@@ -1036,6 +1036,80 @@ TEST(block_reuse_reads_zero)
     env_close(&v);
 }
 
+/* A run keeps the register table the last run on its exec built when it
+ * runs the same shader at the same stride: two shaders in turn on one
+ * exec, one of them again on a grid of another stride, and a shader loaded
+ * after another was freed (it may get the freed one's address), each
+ * computes what it should. */
+static VmShader *kept_shader(int which)
+{
+    Asm a;
+    asm_init(&a, which ? "second" : "first");
+    uint32_t P = asm_global(&a, GL_P), Nn = asm_global(&a, GL_N), Ci = asm_global(&a, GL_Ci);
+    uint32_t X = which ? ASM_VT(&a, "x") : 0;   /* the registers below lie elsewhere */
+    uint32_t K = asm_constf(&a, -1.5f), U = ASM_UT(&a, "u");
+    uint32_t D = ASM_VT(&a, "d"), E = ASM_VT(&a, "e");
+    if (which) {
+        asm_op(&a, OP_MOV_T, 2, X, P);
+        asm_op(&a, OP_MOV_T, 2, E, Nn);
+        asm_op(&a, OP_MOV_T, 2, D, P);
+        asm_op(&a, OP_SUB_T, 3, Ci, E, D);
+    } else {
+        asm_op(&a, OP_PROMOTE, 2, U, K);
+        asm_op(&a, OP_MUL_T, 3, D, P, U);
+        asm_op(&a, OP_ADD_T, 3, Ci, D, Nn);
+    }
+    asm_op(&a, OP_END, 0);
+    char err[256];
+    VmShader *s = asm_load(&a, err, sizeof err);
+    if (!s)
+        printf("  load failed: %s\n", err);
+    return s;
+}
+
+static void check_kept(Env *v, VmShader *s, int which)
+{
+    VmInstance *inst = vm_instance_new(s);
+    CHECK(vm_run(v->e, inst, &v->g) == 0);
+    vm_instance_free(inst);
+    for (int i = 0; i < v->g.n; i++)
+        for (int c = 0; c < 3; c++) {
+            float p = G(v, GL_P, c)[i], nn = G(v, GL_N, c)[i];
+            float want = which ? nn - p : p * -1.5f + nn;
+            if (G(v, GL_Ci, c)[i] != want && !check_failed_++)
+                printf("  shader %d stride %d lane %d comp %d: %g, expected %g\n", which,
+                       v->g.stride, i, c, G(v, GL_Ci, c)[i], want);
+        }
+}
+
+TEST(register_table_kept_per_shader)
+{
+    Env v;
+    env_open(&v);
+    VmShader *first = kept_shader(0), *second = kept_shader(1);
+    CHECK(first && second);
+    if (first && second) {
+        check_kept(&v, first, 0);
+        check_kept(&v, second, 1);
+        check_kept(&v, first, 0);
+        v.g.n = v.g.stride = 16;
+        check_kept(&v, first, 0);
+        v.g.n = N;
+        v.g.stride = vm_pad(N);
+        check_kept(&v, first, 0);
+        vm_shader_free(first);
+        first = NULL;
+        VmShader *again = kept_shader(1);
+        CHECK(again != NULL);
+        if (again)
+            check_kept(&v, again, 1);
+        vm_shader_free(again);
+    }
+    vm_shader_free(first);
+    vm_shader_free(second);
+    env_close(&v);
+}
+
 TEST(random_programs)
 {
     Env v;
@@ -1201,6 +1275,7 @@ int main(void)
     RUN(bad_grids);
     RUN(whole_triple_passes);
     RUN(block_reuse_reads_zero);
+    RUN(register_table_kept_per_shader);
     RUN(random_programs);
     RUN(random_seed_survives_code_layout);
     RUN(load_errors);
