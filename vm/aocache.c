@@ -15,13 +15,27 @@
  * (the parameters, the lattice and the point), from the hit moved off its
  * surface: a function of the key alone, so which thread makes it first,
  * and in what order the buckets come, changes no bit of it. A grid's
- * point looks up the four records of its lattice cell, coarsest lattice
- * first, makes those missing (one batch of rays for all of a grid's
- * missing records) and takes their bilinear blend at its raster position
- * at the first lattice where it lies within the error bound of all four;
- * a point outside it by a factor f skips to the lattice about f times
- * finer (the error taken to shrink with the distance). Records are kept
- * for the frame, so the next grid finds them made.
+ * point looks up the 4 x 4 records around its lattice cell, coarsest
+ * lattice first, makes those missing (one batch of rays for all of a
+ * grid's missing records) and takes their bicubic (Catmull-Rom) blend at
+ * its raster position at the first lattice where it lies within Ward's
+ * bound of all sixteen, each record's radius the harmonic mean of its
+ * rays' hit distances (Ward's own), and the records' estimate of the
+ * blend's error is below AOC_VALUE_TOL maxerror (0.006 at 0.6): the
+ * largest cubic term a cell can hold, from the third differences of the
+ * records' rows and columns, or a quarter of the step from the bilinear
+ * blend of the four corners, whichever is larger. Where the records' own
+ * noise (half the difference of the means of the first and last half of
+ * their rays, RMS over the sixteen) is larger, half of it is the bound
+ * instead, since finer lattices would not lower it, and where the step
+ * from the bilinear blend is within that noise the bilinear blend is
+ * taken (it carries less of the records' noise). Where one of the sixteen
+ * is missing or outside the bound, the four corners serve bilinearly
+ * within the tighter bound below (the radius half the nearest hit). A
+ * point outside by a factor f skips to the lattice about f times finer
+ * (the error taken to shrink with the distance; as its square for the
+ * records' estimate). Records are kept for the frame, so the next grid
+ * finds them made.
  *
  * The grid (the points no record serves, and every point where there are
  * no records). Each diced block of the grid (vm.h) is cut into cells of
@@ -66,6 +80,10 @@
 #define AOC_PIXELDIST_MAX 4096.0f
 #define AOC_MIN_SPACING 2.0f    /* the finest lattice of records, in pixels */
 #define AOC_KEYW 9              /* words of a record's key */
+#define AOC_VALUE_TOL 0.01f     /* the records' estimated error allowed, per maxerror */
+#define AOC_CUBIC_TERM 0.01604f /* max over [0, 1] of |t (t - 1) (2t - 1)| / 6 */
+#define AOC_STEP_SHARE 0.25f    /* of the step from the bilinear blend, in the estimate */
+#define AOC_NOISE_SHARE 0.5f    /* of the records' noise: the error refining cannot lower */
 
 /* 1 / (1 - cos 10 degrees): the normal's share of the bound */
 static const float aoc_normal_scale = 65.79f;
@@ -222,6 +240,10 @@ typedef struct {
                                    level and the point's ix, iy */
     float P[3], N[3];           /* the surface the eye sees there, N to the eye */
     float v, rinv;              /* its occlusion and inverse validity radius */
+    float rinvh;                /* the mean over its rays of 1 / hit distance (0 for a
+                                   miss): the inverse of Ward's harmonic-mean radius */
+    float dev;                  /* half the difference of the means of the first and
+                                   the last half of its rays: the scale of its noise */
     int ok;                     /* the eye's ray met a surface */
     int used;                   /* a slot of the store's table */
     uint32_t lx, ly;            /* a call's own: the point on the lattice it looks at */
@@ -395,7 +417,7 @@ static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec 
     for (int j = 0; j < k; j++) {
         AocRec *r = &recs[idx[j]];
         r->ok = 0;
-        r->v = r->rinv = 0.0f;
+        r->v = r->rinv = r->rinvh = r->dev = 0.0f;
         float S = a->spacing / (float)(1u << r->key[6]);
         double x = (double)(int32_t)r->key[7] * S, y = (double)(int32_t)r->key[8] * S;
         double q0[3], q1[3];
@@ -470,21 +492,31 @@ static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec 
             if (!on[j])
                 continue;
             AocRec *r = &recs[idx[j]];
-            if (dist[j] < lim)
+            if (dist[j] < lim) {
                 r->v += 1.0f;
-            if (dist[j] < 1e20f)
+                r->dev += 2 * s < a->ns ? 1.0f : -1.0f;
+            }
+            if (dist[j] < 1e20f) {
                 r->rinv = fmax_(r->rinv, 2.0f / fmax_(dist[j], 1e-6f));
+                r->rinvh += 1.0f / fmax_(dist[j], 1e-6f);
+            }
         }
     }
     for (int j = 0; j < k; j++)
-        if (recs[idx[j]].ok)
-            recs[idx[j]].v /= (float)a->ns;
+        if (recs[idx[j]].ok) {
+            AocRec *r = &recs[idx[j]];
+            float late = 0.5f * (r->v - r->dev), early = r->v - late;
+            int ne = (a->ns + 1) / 2, nl = a->ns / 2;
+            r->dev = nl > 0 ? 0.5f * fabsf(early / (float)ne - late / (float)nl) : 0.0f;
+            r->v /= (float)a->ns;
+            r->rinvh /= (float)a->ns;
+        }
 }
 
 /* The error of point i (at P, unit normal nrm) taking the value of
  * record r, in units of the bound: below 1 it may; infinite where no
  * nearness of r would do (no record there, or a normal turned away). */
-static float aoc_rec_error(const AocCtx *x, int i, const AocRec *r)
+static float aoc_rec_error(const AocCtx *x, int i, const AocRec *r, float rinv)
 {
     int st = x->st;
     float me = lane_value(x->maxerror, i);
@@ -498,9 +530,66 @@ static float aoc_rec_error(const AocCtx *x, int i, const AocRec *r)
     }
     if (!(dot > 0.0f))
         return INFINITY;
-    float e1 = sqrtf(d2) * r->rinv;
+    float e1 = sqrtf(d2) * rinv;
     float e2 = sqrtf(fmax_(0.0f, 1.0f - dot) * aoc_normal_scale);
     return (0.4f / me) * fmax_(e1, e2);
+}
+
+/* Catmull-Rom's weights of the four records of a row at t in [0, 1) of
+ * the cell between the middle two. */
+static void aoc_cr(float t, float w[4])
+{
+    float t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
+    w[1] = 0.5f * (3.0f * t3 - 5.0f * t2 + 2.0f);
+    w[2] = 0.5f * (-3.0f * t3 + 4.0f * t2 + t);
+    w[3] = 0.5f * (t3 - t2);
+}
+
+/* The bicubic value at (fx, fy) of the cell of lane i from its 4 x 4
+ * records recs[k[0..16)] (row by row): 1 with *v where every record is
+ * within Ward's bound of the point, its radius the harmonic mean of its
+ * hits, and the records' estimate of the interpolation's error is below
+ * AOC_VALUE_TOL maxerror. Otherwise 0 with *skip the lattices to go finer
+ * (0: the bicubic does not apply, the corners may serve bilinearly). */
+static int aoc_cubic(const AocCtx *x, int i, const AocRec *recs, const int *k, float fx,
+                     float fy, float *v, uint32_t *skip)
+{
+    float val[16], dev2 = 0.0f;
+    for (int q = 0; q < 16; q++) {
+        const AocRec *r = &recs[k[q]];
+        if (!(aoc_rec_error(x, i, r, r->rinvh) < 1.0f)) {
+            *skip = 0;
+            return 0;
+        }
+        val[q] = r->v;
+        dev2 += r->dev * r->dev;
+    }
+    float noise = sqrtf(dev2 / 16.0f);
+    float wx[4], wy[4], d3x = 0.0f, d3y = 0.0f, cub = 0.0f;
+    aoc_cr(fx, wx);
+    aoc_cr(fy, wy);
+    for (int b = 0; b < 4; b++)
+        for (int a = 0; a < 4; a++)
+            cub += wx[a] * wy[b] * val[4 * b + a];
+    for (int r = 0; r < 4; r++) {
+        const float *row = &val[4 * r];
+        d3x = fmax_(d3x, fabsf(row[3] - 3.0f * row[2] + 3.0f * row[1] - row[0]));
+        d3y = fmax_(d3y, fabsf(val[12 + r] - 3.0f * val[8 + r] + 3.0f * val[4 + r] - val[r]));
+    }
+    float lin = (1.0f - fx) * (1.0f - fy) * val[5] + fx * (1.0f - fy) * val[6] +
+                (1.0f - fx) * fy * val[9] + fx * fy * val[10];
+    /* the largest cubic term of a cell, max |t (t - 1) (2t - 1)| / 6 times
+     * the third differences, and a share of the step from the bilinear
+     * blend (what a quartic term leaves where the cubic one vanishes) */
+    float est = fmax_(AOC_CUBIC_TERM * (d3x + d3y), AOC_STEP_SHARE * fabsf(cub - lin));
+    float tol = fmax_(AOC_VALUE_TOL * lane_value(x->maxerror, i), AOC_NOISE_SHARE * noise);
+    if (!(est < tol)) {
+        *skip = est >= 16.0f * tol ? (uint32_t)floorf(0.5f * log2f(est / tol)) : 1;
+        return 0;
+    }
+    *v = fabsf(cub - lin) < noise ? lin : clamp01(cub);
+    return 1;
 }
 
 /* The frame's records for the active lanes of an occlusion call on a
@@ -545,38 +634,53 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
         if (fabsf(rx) < 1e7f && fabsf(ry) < 1e7f && l > 0.0f)
             plev[np] = 0, pend[np++] = i;
     }
-    int *corner = sl_arena_alloc(c->arena, 4 * (size_t)n * sizeof(int));
-    int hcap = 16;
-    while (hcap < 8 * np)
-        hcap *= 2;
-    int *slot = sl_arena_alloc(c->arena, (size_t)hcap * sizeof(int));
-    AocRec *recs = sl_arena_alloc(c->arena, 4 * (size_t)n * sizeof(AocRec));
-    unsigned char *found = sl_arena_alloc(c->arena, 4 * (size_t)n);
+    int *pcell = sl_arena_alloc(c->arena, (size_t)n * sizeof(int));
+    int32_t *cellx = sl_arena_alloc(c->arena, 2 * (size_t)n * sizeof(int32_t)), *celly = cellx + n;
+    int ccap = 16;
+    while (ccap < 2 * np)
+        ccap *= 2;
+    int *cslot = sl_arena_alloc(c->arena, (size_t)ccap * sizeof(int));
     uint32_t top = 0;
     while (top < 24 && a.spacing / (float)(2u << top) >= AOC_MIN_SPACING)
         top++;
     for (uint32_t lev = 0; np > 0 && lev <= top; lev++) {
         float S = a.spacing / (float)(1u << lev);
-        for (int q = 0; q < hcap; q++)
-            slot[q] = -1;
-        int nr = 0, last = -1;
+        for (int q = 0; q < ccap; q++)
+            cslot[q] = -1;
+        int ncell = 0;
         for (int p = 0; p < np; p++) {
-            int i = pend[p];
             if (plev[p] != lev)
                 continue;
+            int i = pend[p];
             int32_t ix = (int32_t)floorf(x->ras[i] / S), iy = (int32_t)floorf(x->ras[st + i] / S);
-            if (last >= 0 && recs[corner[4 * last]].lx == (uint32_t)ix &&
-                recs[corner[4 * last]].ly == (uint32_t)iy) {
-                memcpy(&corner[4 * p], &corner[4 * last], 4 * sizeof(int));
-                continue;                   /* the cell of the point before */
-            }
-            last = p;
-            for (int q = 0; q < 4; q++) {
-                uint32_t kx = (uint32_t)(ix + (q & 1)), ky = (uint32_t)(iy + (q >> 1));
-                uint32_t hh = vm_mix32(kx * 0x9e3779b9u ^ vm_mix32(ky)) & (uint32_t)(hcap - 1);
-                while (slot[hh] >= 0 &&
-                       (recs[slot[hh]].lx != kx || recs[slot[hh]].ly != ky))
-                    hh = (hh + 1) & (uint32_t)(hcap - 1);
+            uint32_t hh = vm_mix32((uint32_t)ix * 0x9e3779b9u ^ vm_mix32((uint32_t)iy)) &
+                          (uint32_t)(ccap - 1);
+            while (cslot[hh] >= 0 && (cellx[cslot[hh]] != ix || celly[cslot[hh]] != iy))
+                hh = (hh + 1) & (uint32_t)(ccap - 1);
+            if (cslot[hh] < 0)
+                cellx[ncell] = ix, celly[ncell] = iy, cslot[hh] = ncell++;
+            pcell[p] = cslot[hh];
+        }
+        if (!ncell)
+            continue;
+        /* each cell's 4 x 4 records, (ix - 1, iy - 1) to (ix + 2, iy + 2) */
+        int rcap = 16;
+        while (rcap < 32 * ncell)
+            rcap *= 2;
+        int *slot = sl_arena_alloc(c->arena, (size_t)rcap * sizeof(int));
+        int *crec = sl_arena_alloc(c->arena, 16 * (size_t)ncell * sizeof(int));
+        AocRec *recs = sl_arena_alloc(c->arena, 16 * (size_t)ncell * sizeof(AocRec));
+        unsigned char *found = sl_arena_alloc(c->arena, 16 * (size_t)ncell);
+        for (int q = 0; q < rcap; q++)
+            slot[q] = -1;
+        int nr = 0;
+        for (int cc = 0; cc < ncell; cc++)
+            for (int q = 0; q < 16; q++) {
+                uint32_t kx = (uint32_t)(cellx[cc] + (q & 3) - 1);
+                uint32_t ky = (uint32_t)(celly[cc] + (q >> 2) - 1);
+                uint32_t hh = vm_mix32(kx * 0x9e3779b9u ^ vm_mix32(ky)) & (uint32_t)(rcap - 1);
+                while (slot[hh] >= 0 && (recs[slot[hh]].lx != kx || recs[slot[hh]].ly != ky))
+                    hh = (hh + 1) & (uint32_t)(rcap - 1);
                 if (slot[hh] < 0) {
                     AocRec *r = &recs[nr];
                     memset(r, 0, sizeof *r);
@@ -588,9 +692,8 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
                     r->lx = kx, r->ly = ky;
                     slot[hh] = nr++;
                 }
-                corner[4 * p + q] = slot[hh];
+                crec[16 * cc + q] = slot[hh];
             }
-        }
         aoc_store_get(store, recs, found, nr);
         aoc_make(c, &a, m, recs, found, nr);
         aoc_store_put(store, recs, found, nr);
@@ -601,27 +704,43 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
                 pend[left] = i, plev[left++] = plev[p];
                 continue;
             }
+            const int *k = &crec[16 * pcell[p]];
             float fx = x->ras[i] / S, fy = x->ras[st + i] / S;
             fx -= floorf(fx), fy -= floorf(fy);
-            float w[4] = {(1.0f - fx) * (1.0f - fy), fx * (1.0f - fy), (1.0f - fx) * fy, fx * fy};
-            float err = 0.0f;
-            for (int q = 0; q < 4; q++)
-                if (w[q] > 0.0f)
-                    err = fmax_(err, aoc_rec_error(x, i, &recs[corner[4 * p + q]]));
-            if (!(err < 1.0f)) {
-                /* the lattice whose cells are small enough, the error
-                 * taken to shrink with the distance */
-                uint32_t skip = isfinite(err) && err >= 4.0f ? (uint32_t)floorf(log2f(err)) : 1;
-                if (lev + skip <= top)
-                    pend[left] = i, plev[left++] = lev + skip;
+            float v;
+            uint32_t skip = 1;
+            if (aoc_cubic(x, i, recs, k, fx, fy, &v, &skip)) {
+                out[0][i] = v;
+                rest[i] = 0;
                 continue;
             }
-            float v = 0.0f;
-            for (int q = 0; q < 4; q++)
-                if (w[q] > 0.0f)
-                    v += w[q] * recs[corner[4 * p + q]].v;
-            out[0][i] = v;
-            rest[i] = 0;
+            if (skip == 0) {
+                /* the four corners alone, bilinearly, within Ward's bound
+                 * of each, the validity radius half the nearest hit */
+                static const int inner[4] = {5, 6, 9, 10};
+                float w[4] = {(1.0f - fx) * (1.0f - fy), fx * (1.0f - fy), (1.0f - fx) * fy,
+                              fx * fy};
+                float err = 0.0f;
+                for (int q = 0; q < 4; q++)
+                    if (w[q] > 0.0f) {
+                        const AocRec *r = &recs[k[inner[q]]];
+                        err = fmax_(err, aoc_rec_error(x, i, r, r->rinv));
+                    }
+                if (err < 1.0f) {
+                    v = 0.0f;
+                    for (int q = 0; q < 4; q++)
+                        if (w[q] > 0.0f)
+                            v += w[q] * recs[k[inner[q]]].v;
+                    out[0][i] = v;
+                    rest[i] = 0;
+                    continue;
+                }
+                /* the lattice whose cells are small enough, the error
+                 * taken to shrink with the distance */
+                skip = isfinite(err) && err >= 4.0f ? (uint32_t)floorf(log2f(err)) : 1;
+            }
+            if (lev + skip <= top)
+                pend[left] = i, plev[left++] = lev + skip;
         }
         np = left;
     }

@@ -46,7 +46,11 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
  * "maxpixeldist" in raster pixels, NULL: 20) of the points it is
  * interpolated from, first the frame's records (occlusion of a camera
  * grid, where the host has a store), then sparse points of the grid's own
- * diced blocks, and traced where neither serves. Returns 0 without
+ * diced blocks, and traced where neither serves. "maxerror" is Ward's
+ * (and Pixie's) a, the relative error the split-sphere model lets a value
+ * carry over distance and turn of the normal; for the frame's records it
+ * also bounds the error the records estimate for their bicubic blend at
+ * maxerror / 100 in occlusion (or half their own noise, where larger). Returns 0 without
  * touching out when the cache does not apply: an active lane whose
  * maxerror is not > 0 (warned once when it is not a number >= 0), or a
  * grid without topology and no records. */
