@@ -546,49 +546,86 @@ static void aoc_cr(float t, float w[4])
     w[3] = 0.5f * (t3 - t2);
 }
 
-/* The bicubic value at (fx, fy) of the cell of lane i from its 4 x 4
- * records recs[k[0..16)] (row by row): 1 with *v where every record is
- * within Ward's bound of the point, its radius the harmonic mean of its
- * hits, and the records' estimate of the interpolation's error is below
- * AOC_VALUE_TOL maxerror. Otherwise 0 with *skip the lattices to go finer
- * (0: the bicubic does not apply, the corners may serve bilinearly). */
-static int aoc_cubic(const AocCtx *x, int i, const AocRec *recs, const int *k, float fx,
-                     float fy, float *v, uint32_t *skip)
+/* What the bicubic blend of a cell asks of its 4 x 4 records (row by
+ * row), gathered once for all the cell's points. */
+typedef struct {
+    float P[3][16], N[3][16], rh[16], val[16];
+    float noise;                /* the RMS of the records' dev */
+    float cubic;                /* the largest cubic term the cell can hold */
+    int ok;                     /* every record's eye ray met a surface */
+} AocStencil;
+
+static void aoc_stencil(const AocRec *recs, const int *k, AocStencil *s)
 {
-    float val[16], dev2 = 0.0f;
+    float dev2 = 0.0f, d3x = 0.0f, d3y = 0.0f;
+    s->ok = 1;
     for (int q = 0; q < 16; q++) {
         const AocRec *r = &recs[k[q]];
-        if (!(aoc_rec_error(x, i, r, r->rinvh) < 1.0f)) {
-            *skip = 0;
-            return 0;
-        }
-        val[q] = r->v;
+        s->ok &= r->ok;
+        for (int c = 0; c < 3; c++)
+            s->P[c][q] = r->P[c], s->N[c][q] = r->N[c];
+        s->rh[q] = r->rinvh;
+        s->val[q] = r->v;
         dev2 += r->dev * r->dev;
     }
-    float noise = sqrtf(dev2 / 16.0f);
-    float wx[4], wy[4], d3x = 0.0f, d3y = 0.0f, cub = 0.0f;
-    aoc_cr(fx, wx);
-    aoc_cr(fy, wy);
-    for (int b = 0; b < 4; b++)
-        for (int a = 0; a < 4; a++)
-            cub += wx[a] * wy[b] * val[4 * b + a];
+    s->noise = sqrtf(dev2 / 16.0f);
+    const float *val = s->val;
     for (int r = 0; r < 4; r++) {
         const float *row = &val[4 * r];
         d3x = fmax_(d3x, fabsf(row[3] - 3.0f * row[2] + 3.0f * row[1] - row[0]));
         d3y = fmax_(d3y, fabsf(val[12 + r] - 3.0f * val[8 + r] + 3.0f * val[4 + r] - val[r]));
     }
+    /* max |t (t - 1) (2t - 1)| / 6 times the third differences */
+    s->cubic = AOC_CUBIC_TERM * (d3x + d3y);
+}
+
+/* The bicubic value at (fx, fy) of the cell of lane i from its stencil:
+ * 1 with *v where the point is within Ward's bound of every record, its
+ * radius the harmonic mean of its hits, and the records' estimate of the
+ * interpolation's error is below AOC_VALUE_TOL maxerror. Otherwise 0 with
+ * *skip the lattices to go finer (0: the bicubic does not apply, the
+ * corners may serve bilinearly). */
+static int aoc_cubic(const AocCtx *x, int i, const AocStencil *s, float fx, float fy, float *v,
+                     uint32_t *skip)
+{
+    int st = x->st;
+    float me = lane_value(x->maxerror, i), s2 = (0.4f / me) * (0.4f / me);
+    float P[3] = {x->P[i], x->P[st + i], x->P[2 * st + i]};
+    float N[3] = {x->nrm[i], x->nrm[st + i], x->nrm[2 * st + i]};
+    int bad = !s->ok;
+    for (int q = 0; q < 16; q++) {
+        float d2 = 0.0f, dot = 0.0f;
+        for (int c = 0; c < 3; c++) {
+            float d = P[c] - s->P[c][q];
+            d2 += d * d;
+            dot += N[c] * s->N[c][q];
+        }
+        /* aoc_rec_error below 1, squared */
+        bad |= !(dot > 0.0f) | !(s2 * d2 * s->rh[q] * s->rh[q] < 1.0f) |
+               !(s2 * (1.0f - dot) * aoc_normal_scale < 1.0f);
+    }
+    if (bad) {
+        *skip = 0;
+        return 0;
+    }
+    const float *val = s->val;
+    float wx[4], wy[4], cub = 0.0f;
+    aoc_cr(fx, wx);
+    aoc_cr(fy, wy);
+    for (int b = 0; b < 4; b++)
+        for (int a = 0; a < 4; a++)
+            cub += wx[a] * wy[b] * val[4 * b + a];
     float lin = (1.0f - fx) * (1.0f - fy) * val[5] + fx * (1.0f - fy) * val[6] +
                 (1.0f - fx) * fy * val[9] + fx * fy * val[10];
-    /* the largest cubic term of a cell, max |t (t - 1) (2t - 1)| / 6 times
-     * the third differences, and a share of the step from the bilinear
-     * blend (what a quartic term leaves where the cubic one vanishes) */
-    float est = fmax_(AOC_CUBIC_TERM * (d3x + d3y), AOC_STEP_SHARE * fabsf(cub - lin));
-    float tol = fmax_(AOC_VALUE_TOL * lane_value(x->maxerror, i), AOC_NOISE_SHARE * noise);
+    /* with a share of the step from the bilinear blend (what a quartic
+     * term leaves where the cubic one vanishes) */
+    float est = fmax_(s->cubic, AOC_STEP_SHARE * fabsf(cub - lin));
+    float tol = fmax_(AOC_VALUE_TOL * me, AOC_NOISE_SHARE * s->noise);
     if (!(est < tol)) {
         *skip = est >= 16.0f * tol ? (uint32_t)floorf(0.5f * log2f(est / tol)) : 1;
         return 0;
     }
-    *v = fabsf(cub - lin) < noise ? lin : clamp01(cub);
+    *v = fabsf(cub - lin) < s->noise ? lin : clamp01(cub);
     return 1;
 }
 
@@ -603,6 +640,11 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
     if (h->shade || c->grid->raylevel != 0 || !x->ras || !c->svc->aostore)
         return 0;
     int n = c->n, st = x->st, i0 = -1;
+    const VmSlab *lanewise[6] = {h->samples ? h->samples : &c->args[2], h->maxdist, h->cone,
+                                 h->bias, x->maxerror, maxpixeldist};
+    int uniform = 1;
+    for (int q = 0; q < 6; q++)
+        uniform &= !lanewise[q] || !lanewise[q]->varying;
     AocParams a, b;
     for (int i = 0; i < n; i++) {
         if (!c->mask[i])
@@ -610,6 +652,8 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
         if (i0 < 0) {
             aoc_params(c, h, x->maxerror, maxpixeldist, i, &a);
             i0 = i;
+            if (uniform)
+                break;              /* every lane asks the same */
             continue;
         }
         aoc_params(c, h, x->maxerror, maxpixeldist, i, &b);
@@ -697,6 +741,9 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
         aoc_store_get(store, recs, found, nr);
         aoc_make(c, &a, m, recs, found, nr);
         aoc_store_put(store, recs, found, nr);
+        AocStencil *sten = sl_arena_alloc(c->arena, (size_t)ncell * sizeof(AocStencil));
+        for (int cc = 0; cc < ncell; cc++)
+            aoc_stencil(recs, &crec[16 * cc], &sten[cc]);
         int left = 0;
         for (int p = 0; p < np; p++) {
             int i = pend[p];
@@ -709,7 +756,7 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
             fx -= floorf(fx), fy -= floorf(fy);
             float v;
             uint32_t skip = 1;
-            if (aoc_cubic(x, i, recs, k, fx, fy, &v, &skip)) {
+            if (aoc_cubic(x, i, &sten[pcell[p]], fx, fy, &v, &skip)) {
                 out[0][i] = v;
                 rest[i] = 0;
                 continue;
