@@ -4,7 +4,7 @@
 # point. Its error against the closed form, as the RMS over the image
 # (pixels that share traced points are not independent, so the per-pixel
 # sigma test of ao_accuracy.sh does not apply): at most 0.008 at
-# "maxerror" 0.3 (measured 0.0040; every point traced, 0.0095), and the
+# "maxerror" 0.3 (measured 0.0048; every point traced, 0.0095), and the
 # mean error within half that. "maxerror" 0 traces every point to the
 # same bits as a call without it, and so does a value that is not >= 0,
 # with a warning; the cache gives the same bits on 1 and 2 threads.
