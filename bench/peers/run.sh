@@ -15,7 +15,10 @@
 # build_pixie.sh and build_aqsis.sh) and sources, PIXIE_SRC (a git repository
 # of Pixie) or AQSIS_SRC and PARTIO_SRC, they are built first into
 # $PEERS_PREFIX (default build/peers). A peer that is absent is left out.
-# RENDRIB and SLC name another build of the project to measure. RUNS
+# RENDRIB and SLC name another build of the project to measure; BASE_RENDRIB
+# and BASE_SLC name one more, run in turn with the others as the peer
+# "base" (its column's ratio is ours over it: a change's before and after,
+# side by side under the same load). RUNS
 # (default 3), THREADS (default "1 2") and SCENES (default all) narrow
 # a run. Aqsis has no threads (it runs on one in every row) and no ray
 # tracing (its ao and occlusion rows say "norays").
@@ -41,6 +44,7 @@ if [ -z "${AQSIS_HOME:-}" ] && [ -n "${AQSIS_SRC:-}" ] && [ -n "${PARTIO_SRC:-}"
     [ -x "$AQSIS_HOME/bin/aqsis" ] || sh "$PEER_SCRIPTS/build_aqsis.sh" "$AQSIS_SRC" "$PARTIO_SRC" "$AQSIS_HOME" "$PEERS_PREFIX/aqsis-src"
 fi
 PEERS=""
+[ -n "${BASE_RENDRIB:-}" ] && [ -x "$BASE_RENDRIB" ] && [ -x "${BASE_SLC:-}" ] && PEERS="base"
 [ -n "${PIXIE_HOME:-}" ] && [ -x "$PIXIE_HOME/bin/rndr" ] && PEERS="$PEERS pixie"
 [ -n "${AQSIS_HOME:-}" ] && [ -x "$AQSIS_HOME/bin/aqsis" ] && PEERS="$PEERS aqsis"
 [ -n "$PEERS" ] || echo "warning: no peer renderer (set PIXIE_HOME / AQSIS_HOME, or PEER_SCRIPTS with sources)" >&2
@@ -52,6 +56,7 @@ if [ -n "${KEEP:-}" ]; then echo "images and shaders kept in $WORK"; else trap '
 compile() { # renderer source.sl -> 0 when compiled
     case $1 in
     ours) "$SLC" -o "$WORK/ours/$(basename "$2" .sl).slo" "$2" ;;
+    base) "$BASE_SLC" -o "$WORK/base/$(basename "$2" .sl).slo" "$2" ;;
     pixie) (cd "$WORK/pixie" && PIXIEHOME=$PIXIE_HOME "$PIXIE_HOME/bin/sdrc" "$2") ;;
     aqsis) (cd "$WORK/aqsis" && "$AQSIS_HOME/bin/aqsl" "$2") ;;
     esac
@@ -83,6 +88,7 @@ run_one() { # renderer scene threads -> "cpu wall rss_kib" or "fail"
     case $who:$scene in aqsis:ao | aqsis:occlusion) echo norays; return ;; esac
     case $1 in
     ours) set -- "$OURS" -t "$3" "$2.rib" ;;
+    base) set -- "$BASE_RENDRIB" -t "$3" "$2.rib" ;;
     pixie) set -- env PIXIEHOME="$PIXIE_HOME" "$PIXIE_HOME/bin/rndr" -t:"$3" "$2.rib" ;;
     aqsis) set -- "$AQSIS_HOME/bin/aqsis" "$2.rib" ;;
     esac
