@@ -214,7 +214,7 @@ static const struct { const char *name; uint16_t code; } tiff_compressions[] = {
 
 static int tiff_open(ImageIntOut *o, const char *compression, char *err, size_t errlen)
 {
-    uint16_t comp = COMPRESSION_ADOBE_DEFLATE;
+    uint16_t comp = COMPRESSION_LZW;
     if (compression) {
         size_t k = 0, n = sizeof tiff_compressions / sizeof tiff_compressions[0];
         while (k < n && strcmp(compression, tiff_compressions[k].name) != 0)

@@ -1,7 +1,7 @@
 /* test_image_int.c: the libpng/libtiff writers of render/image_int.h hold
  * the samples and layout that OpenImageIO's writers (through the bridge)
  * make of the same data: for 1 to 4 channels, 8 and 16 bits, every TIFF
- * compression, each file is decoded raw with libpng or libtiff and compared
+ * compression (none named: LZW), each file is decoded raw with libpng or libtiff and compared
  * sample for sample and tag for tag with the bridge's file; every pair of
  * 8-bit colour and alpha is covered, so the PNG's unpremultiplication is
  * exact. A file written a few rows at a time is the same file. Errors name
@@ -173,14 +173,15 @@ TEST(same_files_as_the_bridge)
                 mine = tmp_path("mine.tif");
                 theirs = tmp_path("theirs.tif");
                 CHECK(image_tiff_write(mine, W, H, nch, src, bits, comps[k], err, sizeof err) == 0);
-                CHECK(write_image(theirs, W, H, NULL, nch, src, bits, NULL, comps[k], err,
-                                  sizeof err) == 0);
+                CHECK(write_image(theirs, W, H, NULL, nch, src, bits, NULL,
+                                  comps[k] ? comps[k] : "lzw", err, sizeof err) == 0);
                 TiffTags t1, t2;
                 size_t n1 = 0, n2 = 0;
                 a = read_tiff(mine, &t1, &n1);
                 b = read_tiff(theirs, &t2, &n2);
                 CHECK(a && b && n1 == n && n2 == n && memcmp(a, b, n) == 0);
                 CHECK(memcmp(&t1, &t2, sizeof t1) == 0);
+                CHECK(comps[k] || t1.comp == COMPRESSION_LZW);
                 if (memcmp(&t1, &t2, sizeof t1) != 0)
                     printf("  tags differ: %d channels, %d bits, compression %s\n", nch, bits,
                            comps[k] ? comps[k] : "default");
