@@ -42,9 +42,9 @@ int grid_piece_extent(const PrimPiece *pc, const Camera *cam, float *lu, float *
         float v = lerp_exact(pc->v0, pc->v1, j, LATTICE - 1);
         for (int i = 0; i < LATTICE; i++) {
             float u = lerp_exact(pc->u0, pc->u1, i, LATTICE - 1);
-            PrimPoint pt;
-            prim_eval(pc->prim, u, v, &pt);
-            mat4_point(&pc->prim->obj_to_camera, pt.P, pos[j][i]);
+            float Po[3];
+            prim_eval_P(pc->prim, u, v, Po);
+            mat4_point(&pc->prim->obj_to_camera, Po, pos[j][i]);
             float r[3];
             cam_raster(cam, pos[j][i], r);
             if (!(pos[j][i][2] >= cam->near_clip) || !(pos[j][i][2] > 0.0f) ||
@@ -191,10 +191,10 @@ typedef struct {
 
 static void line_point(const EdgeWalk *w, float x, float P[3], float R[3])
 {
-    PrimPoint pt;
+    float Po[3];
     const EdgeLine *e = w->e;
-    prim_eval(w->p, e->dir == 0 ? x : e->c, e->dir == 0 ? e->c : x, &pt);
-    mat4_point(&w->p->obj_to_camera, pt.P, P);
+    prim_eval_P(w->p, e->dir == 0 ? x : e->c, e->dir == 0 ? e->c : x, Po);
+    mat4_point(&w->p->obj_to_camera, Po, P);
     cam_raster(w->cam, P, R);
 }
 

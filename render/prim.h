@@ -128,6 +128,24 @@ static inline void prim_eval(const Prim *p, float u, float v, PrimPoint *out)
     }
 }
 
+/* prim_eval's object-space P alone, the same bits: what the dicing-rate
+ * lattice, the edge walks and the split direction read. The bicubic and
+ * bilinear patches have cheaper paths (no derivatives, no normal); the
+ * others evaluate the whole point. */
+void prim_bicubic_eval_P(const Prim *p, float u, float v, float P[3]);
+void prim_patch_eval_P(const Prim *p, float u, float v, float P[3]);
+static inline void prim_eval_P(const Prim *p, float u, float v, float P[3])
+{
+    switch (p->type) {
+    case PRIM_BICUBIC: prim_bicubic_eval_P(p, u, v, P); return;
+    case PRIM_PATCH: prim_patch_eval_P(p, u, v, P); return;
+    default: break;
+    }
+    PrimPoint pt;
+    prim_eval(p, u, v, &pt);
+    P[0] = pt.P[0], P[1] = pt.P[1], P[2] = pt.P[2];
+}
+
 /* Halve the piece in u (dir 0) or v (dir 1); the children share the split
  * value exactly, so together they cover the parent's range with no gap. */
 static inline void prim_split(const PrimPiece *pc, int dir, PrimPiece out[2])

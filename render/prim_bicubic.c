@@ -70,6 +70,26 @@ void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
     }
 }
 
+/* prim_bicubic_eval's P alone, by the same operations in the same order
+ * (the same bits): a third of its products, no normal. */
+void prim_bicubic_eval_P(const Prim *p, float u, float v, float P[3])
+{
+    const float (*C)[3] = p->u.bicubic.P;
+    double bu[4], du[4], bv[4], dv[4];
+    prim_bernstein(u, bu, du);
+    prim_bernstein(v, bv, dv);
+    D2 Pxy = {0, 0};
+    double Pz = 0;
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++) {
+            double w = bu[i] * bv[j];
+            const float *cp = C[j * 4 + i];
+            D2 cxy = {cp[0], cp[1]};
+            Pxy += w * cxy, Pz += w * (double)cp[2];
+        }
+    P[0] = (float)Pxy[0], P[1] = (float)Pxy[1], P[2] = (float)Pz;
+}
+
 void prim_bicubic_bound(const PrimPiece *pc, float bmin[3], float bmax[3])
 {
     const float (*C)[3] = pc->prim->u.bicubic.P;

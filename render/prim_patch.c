@@ -99,6 +99,11 @@ void prim_patch_eval(const Prim *p, float u, float v, PrimPoint *out)
     out->t = ta + v * (tb - ta);
 }
 
+void prim_patch_eval_P(const Prim *p, float u, float v, float P[3])
+{
+    bilerp3(p->u.patch.P, u, v, P);
+}
+
 int prim_vertex_color(const Prim *p, float u, float v, float Cs[3], float Os[3])
 {
     if (p->type != PRIM_PATCH)

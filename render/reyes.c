@@ -358,11 +358,10 @@ static int depth_split_dir(const PrimPiece *pc)
     float z[L][L];
     for (int j = 0; j < L; j++)
         for (int i = 0; i < L; i++) {
-            PrimPoint pt;
-            float c[3];
-            prim_eval(pc->prim, pc->u0 + (float)i / (L - 1) * (pc->u1 - pc->u0),
-                      pc->v0 + (float)j / (L - 1) * (pc->v1 - pc->v0), &pt);
-            mat4_point(&pc->prim->obj_to_camera, pt.P, c);
+            float Po[3], c[3];
+            prim_eval_P(pc->prim, pc->u0 + (float)i / (L - 1) * (pc->u1 - pc->u0),
+                        pc->v0 + (float)j / (L - 1) * (pc->v1 - pc->v0), Po);
+            mat4_point(&pc->prim->obj_to_camera, Po, c);
             z[j][i] = c[2];
         }
     float du = 0.0f, dv = 0.0f;

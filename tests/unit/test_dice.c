@@ -180,6 +180,55 @@ TEST(sphere_evaluation_is_the_same_in_any_order)
     CHECK(fabsf(first[1][4][4].P[2] - 0.7f) < 1e-6f);
 }
 
+TEST(patch_point_alone_is_the_same)
+{
+    /* prim_eval_P's own path for a bicubic patch gives prim_eval's P bit
+     * for bit, at the corners, the edges and inside, on a curved patch */
+    Attributes a = attr_default();
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_BICUBIC;
+    p.attr = &a;
+    set_xform(&p, mat4_identity());
+    for (int k = 0; k < 16; k++) {
+        p.u.bicubic.P[k][0] = (float)(k % 4) * 0.37f - 0.1f * (float)(k / 4);
+        p.u.bicubic.P[k][1] = (float)(k / 4) * 0.29f + 0.05f * (float)(k % 3);
+        p.u.bicubic.P[k][2] = 0.3f * sinf((float)k) + 1.7f;
+    }
+    int same = 1, n = 0;
+    for (int j = 0; j <= 16; j++)
+        for (int i = 0; i <= 16; i++) {
+            float u = (float)i / 16.0f, v = (float)j / 16.0f * 0.9f + 0.013f * (float)(i % 2);
+            PrimPoint full;
+            float P[3];
+            prim_eval(&p, u, v, &full);
+            prim_eval_P(&p, u, v, P);
+            same &= memcmp(P, full.P, sizeof P) == 0;
+            n++;
+        }
+    CHECK(same && n == 289);
+    /* and the bilinear patch's, on a twisted one */
+    Prim q;
+    memset(&q, 0, sizeof q);
+    q.type = PRIM_PATCH;
+    q.attr = &a;
+    set_xform(&q, mat4_identity());
+    const float corners[4][3] = { { -1.1f, -0.9f, 2.0f }, { 1.3f, -1.0f, 2.6f },
+                                  { -0.8f, 1.2f, 2.9f }, { 1.0f, 0.7f, 1.7f } };
+    memcpy(q.u.patch.P, corners, sizeof corners);
+    same = 1;
+    for (int j = 0; j <= 16; j++)
+        for (int i = 0; i <= 16; i++) {
+            float u = (float)i / 16.0f, v = (float)j / 16.0f * 0.9f + 0.013f * (float)(i % 2);
+            PrimPoint full;
+            float P[3];
+            prim_eval(&q, u, v, &full);
+            prim_eval_P(&q, u, v, P);
+            same &= memcmp(P, full.P, sizeof P) == 0;
+        }
+    CHECK(same);
+}
+
 TEST(sphere_bound_is_conservative)
 {
     Attributes a = attr_default();
@@ -600,5 +649,6 @@ int main(void)
     RUN(dicing_rate_follows_shading_rate);
     RUN(ground_plane_from_above_faces_camera);
     RUN(camera_projection);
+    RUN(patch_point_alone_is_the_same);
     CHECK_EXIT();
 }
