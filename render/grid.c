@@ -118,6 +118,14 @@ float *grid_slab(SlArena *a, int stride, int k)
     return sl_arena_alloc_aligned(a, (size_t)stride * (size_t)k * sizeof(float), VM_ALIGN);
 }
 
+float *grid_slab_filled(SlArena *a, int stride, int n, int k)
+{
+    float *s = sl_arena_alloc_raw(a, (size_t)stride * (size_t)k * sizeof(float), VM_ALIGN);
+    for (int r = 0; r < k; r++)
+        memset(s + (size_t)r * stride + n, 0, (size_t)(stride - n) * sizeof(float));
+    return s;
+}
+
 static float det3(const Mat4 *m)
 {
     const float (*a)[4] = m->m;
@@ -329,14 +337,20 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
     g->seed = grid_hash(p->id, grid_hash(float_bits(pc->u0), float_bits(pc->u1), 0x75u),
                         grid_hash(float_bits(pc->v0), float_bits(pc->v1), 0x76u));
     int S = g->stride;
-    grid_alloc_globals(g, a, (need & GRID_DICED) | GRID_ALWAYS);
+    /* every point of every global below is written */
+    uint32_t mask = (need & GRID_DICED) | GRID_ALWAYS;
+    for (int q = 0; q < GL_COUNT; q++)
+        if (mask & GL_BIT(q))
+            g->slab[q] = grid_slab_filled(a, S, g->n,
+                                          sl_kind_floats(sl_type_kind(sl_global_type(q))));
     float *gP = g->slab[GL_P], *gN = g->slab[GL_N], *gNg = g->slab[GL_Ng], *gI = g->slab[GL_I];
     float *gE = g->slab[GL_E], *gPu = g->slab[GL_dPdu], *gPv = g->slab[GL_dPdv];
     float *gu = g->slab[GL_u], *gv = g->slab[GL_v], *gs = g->slab[GL_s], *gt = g->slab[GL_t];
     float *gdu = g->slab[GL_du], *gdv = g->slab[GL_dv];
 
     /* Parameters of every point, and the boundary points' fixed positions. */
-    float *pu = grid_slab(a, S, 2), *pv = pu + S, *fixed = grid_slab(a, S, 3);
+    float *pu = grid_slab_filled(a, S, g->n, 2), *pv = pu + S;
+    float *fixed = grid_slab_filled(a, S, g->n, 3);   /* read only where has_fixed */
     g->uv = pu;
     g->trimmed = nurbs_trimmed(p) ? p : NULL;
     unsigned char *has_fixed = sl_arena_alloc(a, (size_t)g->n);
@@ -457,7 +471,7 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
 void grid_project(Grid *g, SlArena *a, const Camera *cam)
 {
     int S = g->stride;
-    g->raster = grid_slab(a, S, 3);
+    g->raster = grid_slab_filled(a, S, g->n, 3);
     g->rmin[0] = g->rmin[1] = INFINITY;
     g->rmax[0] = g->rmax[1] = -INFINITY;
     g->all_front = 1;

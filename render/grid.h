@@ -111,5 +111,8 @@ uint32_t grid_hash_ab(uint32_t a, uint32_t b);
 uint32_t grid_hash_c(uint32_t ab, uint32_t c);
 /* k zeroed slabs of `stride` floats, VM_ALIGN-aligned, from the arena. */
 float *grid_slab(SlArena *a, int stride, int k);
+/* The same for a caller that writes points 0 .. n-1 of every row before
+ * anything reads them: only the padding past n is zeroed. */
+float *grid_slab_filled(SlArena *a, int stride, int n, int k);
 
 #endif

@@ -990,10 +990,11 @@ static void fill_colors(Grid *g, const Attributes *at, SlArena *a)
     static const float one[3] = {1.0f, 1.0f, 1.0f};
     const float *cs = at ? at->color : one, *os = at ? at->opacity : one;
     int S = g->stride;
+    /* a slab made here is written at every point below */
     if (!g->slab[GL_Cs])
-        g->slab[GL_Cs] = grid_slab(a, S, 3);
+        g->slab[GL_Cs] = (g->own_color & 1) ? grid_slab(a, S, 3) : grid_slab_filled(a, S, g->n, 3);
     if (!g->slab[GL_Os])
-        g->slab[GL_Os] = grid_slab(a, S, 3);
+        g->slab[GL_Os] = (g->own_color & 2) ? grid_slab(a, S, 3) : grid_slab_filled(a, S, g->n, 3);
     for (int c = 0; c < 3; c++)
         for (int k = 0; k < g->n; k++) {
             if (!(g->own_color & 1))

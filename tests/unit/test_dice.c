@@ -229,6 +229,23 @@ TEST(patch_point_alone_is_the_same)
     CHECK(same);
 }
 
+TEST(filled_slab_zeroes_its_padding)
+{
+    /* memory reused from a reset arena holds old bytes: a filled slab's
+     * points are the caller's to write, its padding past n is zero */
+    SlArena a = {0};
+    float *old = grid_slab(&a, 32, 3);
+    memset(old, 0xff, 32 * 3 * sizeof(float));
+    sl_arena_reset(&a);
+    float *s = grid_slab_filled(&a, 32, 21, 3);
+    int zero = 1;
+    for (int r = 0; r < 3; r++)
+        for (int k = 21; k < 32; k++)
+            zero &= s[r * 32 + k] == 0.0f;
+    CHECK(zero);
+    sl_arena_free(&a);
+}
+
 TEST(sphere_bound_is_conservative)
 {
     Attributes a = attr_default();
@@ -650,5 +667,6 @@ int main(void)
     RUN(ground_plane_from_above_faces_camera);
     RUN(camera_projection);
     RUN(patch_point_alone_is_the_same);
+    RUN(filled_slab_zeroes_its_padding);
     CHECK_EXIT();
 }
