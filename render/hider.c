@@ -34,9 +34,9 @@
 #define OPAQUE_MIN 0.999999f
 
 /* Four samples at a time: the tests that reject most candidates (a
- * triangle's bound and edges, a filter's reach) are done on four lanes
- * with the same float operations as the one-sample code, and the lanes
- * that pass go on one by one, in order, through it. */
+ * triangle's edges, a filter's reach) are done on four lanes, and the
+ * lanes that pass go on one by one, in order, with the values the lanes
+ * computed (a triangle's edge functions are its barycentric weights). */
 typedef float V4f __attribute__((vector_size(16)));
 typedef int32_t V4i __attribute__((vector_size(16)));
 
@@ -225,9 +225,10 @@ void hider_resolve(const HiderBuf *hb, int si, float rgba[4])
 }
 
 /* The edge function of p -> q, exactly antisymmetric in (p, q): set up once
- * a triangle with its endpoints in canonical order, then at each sample the
- * same operations as the one-line form
- *   (q0 - p0) (sy - p1) - (q1 - p1) (sx - p0), negated when p, q were swapped. */
+ * a triangle with its endpoints in canonical order o, t, it is
+ *   (t0 - o0) (sy - o1) - (t1 - o1) (sx - o0), negated when p, q were swapped;
+ * a sample is inside the edge where it is positive, or zero and the
+ * triangle owns the edge. */
 typedef struct {
     float ox, oy, dx, dy;
     int neg;    /* the endpoints were swapped */
@@ -246,19 +247,8 @@ static inline Edge edge_setup(const float p[2], const float q[2])
     return e;
 }
 
-static inline float edge_at(const Edge *e, float sx, float sy)
-{
-    float w = e->dx * (sy - e->oy) - e->dy * (sx - e->ox);
-    return e->neg ? -w : w;
-}
-
-static inline int inside(float w, const Edge *e)
-{
-    return w > 0.0f || (w == 0.0f && e->owns);
-}
-
-/* edge_at and inside on four lanes, without branches: the sign is a
- * product by -1 or 1 (exact, as the negation is), ownership a lane mask */
+/* The edge function and the inside test on four lanes, without branches:
+ * the negation is a product by -1 (exact), ownership a lane mask */
 typedef struct {
     float ox, oy, dx, dy, sign;
     V4i owns;
@@ -272,10 +262,11 @@ static inline Edge4 edge4(const Edge *e)
     return v;
 }
 
-static inline V4i inside4(const Edge4 *e, V4f x, V4f y)
+/* The lanes inside the edge, and its values w there. */
+static inline V4i inside4(const Edge4 *e, V4f x, V4f y, V4f *w)
 {
-    V4f w = (e->dx * (y - e->oy) - e->dy * (x - e->ox)) * e->sign;
-    return (w > 0.0f) | ((w == 0.0f) & e->owns);
+    *w = (e->dx * (y - e->oy) - e->dy * (x - e->ox)) * e->sign;
+    return (*w > 0.0f) | ((*w == 0.0f) & e->owns);
 }
 
 /* Plain comparisons: fminf/fmaxf are library calls here. */
@@ -310,17 +301,16 @@ typedef struct {
     int trim, matte;
 } Tri;
 
-/* Sample `si` against the triangle: with trim set, it is kept only where
- * the grid's trim keeps its (u, v), interpolated as depth is. */
-static inline void hide_sample(HiderBuf *hb, const Grid *g, const Tri *t, int si)
+/* Sample `si`, inside the triangle's three edges by their values w0, w1,
+ * w2 there, against the rest of the triangle: with trim set, it is kept
+ * only where the grid's trim keeps its (u, v), interpolated as depth is. */
+static inline void hide_sample(HiderBuf *hb, const Grid *g, const Tri *t, int si, float w0,
+                               float w1, float w2)
 {
     int S = g->stride;
     const HiderSample *s = &hb->samples[si];
     float x = s->x, y = s->y;
     if (x < t->xmin || x > t->xmax || y < t->ymin || y > t->ymax)
-        return;
-    float w0 = edge_at(&t->ebc, x, y), w1 = edge_at(&t->eca, x, y), w2 = edge_at(&t->eab, x, y);
-    if (!inside(w0, &t->ebc) || !inside(w1, &t->eca) || !inside(w2, &t->eab))
         return;
     float sum = w0 + w1 + w2;
     if (!(sum > 0.0f))
@@ -396,26 +386,34 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
     int py1 = fy1 >= (float)hb->h ? hb->h - 1 : (int)fy1;
     t.xmin = xmin, t.xmax = xmax, t.ymin = ymin, t.ymax = ymax;
 
-    const float *Z = R + 2 * S;
-    for (int v = 0; v < 3; v++) {
-        t.zv[v] = Z[idx[v]];
-        for (int k = 0; k < 3; k++) {
-            t.cv[v][k] = g->slab[GL_Ci][k * S + idx[v]];
-            t.ov[v][k] = g->slab[GL_Oi][k * S + idx[v]];
-        }
-    }
     t.ebc = edge_setup(b, c), t.eca = edge_setup(c, a), t.eab = edge_setup(a, b);
     Edge4 e0 = edge4(&t.ebc), e1 = edge4(&t.eca), e2 = edge4(&t.eab);
-    int cnt = (px1 - px0 + 1) * hb->spp;
+    int cnt = (px1 - px0 + 1) * hb->spp, loaded = 0;
     for (int py = py0; py <= py1; py++) {
         /* the row's samples under the bound lie in one run; the edges
          * alone pick the candidates (hide_sample tests the bound too) */
         int base = (py * hb->w + px0) * hb->spp;
         for (int i = 0; i < cnt; i += 4) {
-            V4f x = load4(hb->sx + base + i), y = load4(hb->sy + base + i);
-            V4i m = inside4(&e0, x, y) & inside4(&e1, x, y) & inside4(&e2, x, y);
-            for (unsigned bits = lane_bits(m, cnt - i); bits; bits &= bits - 1)
-                hide_sample(hb, g, &t, base + i + __builtin_ctz(bits));
+            V4f x = load4(hb->sx + base + i), y = load4(hb->sy + base + i), w0, w1, w2;
+            V4i m = inside4(&e0, x, y, &w0) & inside4(&e1, x, y, &w1) & inside4(&e2, x, y, &w2);
+            unsigned bits = lane_bits(m, cnt - i);
+            if (bits && !loaded) {
+                /* the corners' depth, colour and opacity, once a sample
+                 * is inside */
+                const float *Z = R + 2 * S;
+                for (int v = 0; v < 3; v++) {
+                    t.zv[v] = Z[idx[v]];
+                    for (int k = 0; k < 3; k++) {
+                        t.cv[v][k] = g->slab[GL_Ci][k * S + idx[v]];
+                        t.ov[v][k] = g->slab[GL_Oi][k * S + idx[v]];
+                    }
+                }
+                loaded = 1;
+            }
+            for (; bits; bits &= bits - 1) {
+                int l = __builtin_ctz(bits);
+                hide_sample(hb, g, &t, base + i + l, w0[l], w1[l], w2[l]);
+            }
         }
     }
 }
