@@ -196,6 +196,13 @@ void hider_add_matte(HiderBuf *hb, int si, float z, const float c[3], const floa
 void hider_resolve(const HiderBuf *hb, int si, float rgba[4])
 {
     const HiderSample *s = &hb->samples[si];
+    if (s->head < 0 && s->z < INFINITY && !s->matte) {
+        /* one opaque fragment: what the loops below make of it (0 + 1 c,
+         * so a -0 channel is +0; alpha 1 - 0) */
+        rgba[0] = 0.0f + s->c[0], rgba[1] = 0.0f + s->c[1], rgba[2] = 0.0f + s->c[2];
+        rgba[3] = 1.0f;
+        return;
+    }
     /* A: the coverage of what is not matte (only summed when a matte
      * fragment is present; otherwise alpha is 1 - T as it always was) */
     float T[3] = { 1.0f, 1.0f, 1.0f }, C[3] = { 0.0f, 0.0f, 0.0f }, A[3] = { 0.0f, 0.0f, 0.0f };

@@ -198,6 +198,28 @@ TEST(transparent_alone_gives_partial_alpha)
     sl_arena_free(&a);
 }
 
+TEST(opaque_alone_resolves_to_its_colour)
+{
+    /* one opaque fragment: its colour (a -0 channel as +0) and alpha 1;
+     * a matte one: 0 and alpha 0; none: 0 */
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 3, 1, 1, 1, 1e-4f, 1e30f);
+    float c[3] = { 0.3f, -0.0f, 0.7f }, one[3] = { 1, 1, 1 };
+    hider_add(&hb, 0, 2.0f, c, one);
+    hider_add_matte(&hb, 1, 2.0f, c, one, 1);
+    float rgba[3][4];
+    for (int i = 0; i < 3; i++)
+        hider_resolve(&hb, i, rgba[i]);
+    CHECK(rgba[0][0] == 0.3f && rgba[0][2] == 0.7f && rgba[0][3] == 1.0f);
+    CHECK(rgba[0][1] == 0.0f && !signbit(rgba[0][1]));
+    CHECK(rgba[1][0] == 0.0f && rgba[1][1] == 0.0f && rgba[1][2] == 0.0f && rgba[1][3] == 0.0f);
+    CHECK(rgba[2][0] == 0.0f && rgba[2][3] == 0.0f);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
 TEST(dropped_fragments_are_reused)
 {
     SlArena a = { 0 };
@@ -371,5 +393,6 @@ int main(void)
     RUN(filter_weights);
     RUN(filter_nonneg_column_holds);
     RUN(gaussian_filter_normalises);
+    RUN(opaque_alone_resolves_to_its_colour);
     CHECK_EXIT();
 }
