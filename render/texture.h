@@ -56,8 +56,9 @@ int tex_write_image(TexSystem *ts, const char *path, int w, int h, int nchannels
 
 /* Stored tables. An environment lookup with a lobe ("irradiance",
  * "glossy", a blur) reads the map convolved with it (envmap.h). Made at
- * the first such lookup, that costs up to 0.25 s a map for irradiance,
- * 1.5 s for glossy's levels; tex_make_stored makes them ahead of time
+ * the first such lookup, that costs 0.46 s of CPU for irradiance on a
+ * 1024 x 512 map, 14 s for the narrowest glossy levels (bench/README.md);
+ * tex_make_stored makes them ahead of time
  * (mkenv, MakeLatLongEnvironment and MakeCubeFaceEnvironment call it) and
  * writes them to the file NAME.envconv beside map NAME, which a lookup
  * reads in their stead. A file of its own, not subimages of the map: a

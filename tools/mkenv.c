@@ -31,7 +31,7 @@
  * Stored tables. Beside OUT, mkenv writes OUT.envconv, the map convolved
  * as environment()'s "irradiance" (by default), "glossy" and "blur"
  * lookups read it (render/texture.h), so that no lookup convolves the map
- * at render time. The irradiance table costs about 0.25 s here and 100 KB;
+ * at render time. The irradiance table costs about 0.5 s here and 100 KB;
  * the glossy and blur levels cost seconds and megabytes (bench/README.md)
  * and are stored only when asked.
  *
