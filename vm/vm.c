@@ -21,7 +21,9 @@
  * on (r->all_on, recomputed by every mask op).
  * Ops on triples run the float loop once per component. Less common ops
  * with uniform sources and a varying destination first broadcast the
- * uniform source into scratch. */
+ * uniform source into scratch. The helpers between the dispatch and a
+ * kernel (mov_f, run_binary, run_unary, vview) are inlined into it: on a
+ * grid of 16 points their calls cost as much as the kernel's work. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -677,7 +679,8 @@ static void fill_v_masked(float *restrict d_, float u, const int32_t *restrict m
 /* d := s for one float component, honouring storage and the mask. A
  * masked op runs over the blocks holding active lanes only: the others
  * would keep every value (a varying loop's last rays). */
-static void mov_f(const Run *r, float *d, int dv, const float *s, int sv)
+static inline __attribute__((always_inline)) void
+mov_f(const Run *r, float *d, int dv, const float *s, int sv)
 {
     int lo = r->lo, len = r->hi - r->lo;
     if (!dv)
@@ -779,8 +782,9 @@ static const BinaryOp binary_ops[FN_COUNT] = {
 #undef OPS_ROW_2
 #undef OPS_ROW_1
 
-static void run_binary(const Run *r, const BinaryOp *f, float *d, int dv, const float *b, int bv,
-                       const float *c, int cv)
+static inline __attribute__((always_inline)) void
+run_binary(const Run *r, const BinaryOp *f, float *d, int dv, const float *b, int bv, const float *c,
+           int cv)
 {
     int n = r->n, lo = r->lo, len = r->hi - r->lo;
     const int32_t *m = r->exec + lo;
@@ -814,7 +818,8 @@ static const UnaryOp unary_ops[FN_COUNT] = {
 #undef OPS_ROW_2
 #undef OPS_ROW_1
 
-static void run_unary(const Run *r, const UnaryOp *f, float *d, int dv, const float *b, int bv)
+static inline __attribute__((always_inline)) void
+run_unary(const Run *r, const UnaryOp *f, float *d, int dv, const float *b, int bv)
 {
     int lo = r->lo, len = r->hi - r->lo;
     if (!dv) {
@@ -829,7 +834,8 @@ static void run_unary(const Run *r, const UnaryOp *f, float *d, int dv, const fl
 
 /* Varying view of register g (component stride r->stride): its own
  * storage, or its uniform value broadcast into dst. */
-static float *vview(const Run *r, uint32_t g, float *dst)
+static inline __attribute__((always_inline)) float *
+vview(const Run *r, uint32_t g, float *dst)
 {
     if (r->sh->varying[g])
         return r->rp[g];
@@ -1105,7 +1111,8 @@ static void active_span(Run *r)
         r->hi = n;
 }
 
-/* A mask op: the new mask lane by lane, counted in the same pass. */
+/* A mask op: the new mask lane by lane, counted in the same pass, and the
+ * work of the instructions that follow (step) from the count. */
 #define MASK_OP(...)                                                          \
     do {                                                                      \
         int32_t *restrict m = r->exec;                                        \
@@ -1113,6 +1120,7 @@ static void active_span(Run *r)
         VM_FOR(i, r->n, __VA_ARGS__; c_ += m[i] & 1);                         \
         r->active = c_;                                                       \
         r->all_on = c_ == r->n;                                               \
+        step = 1u + ((unsigned)c_ >> 4);                                      \
         active_span(r);                                                       \
     } while (0)
 
@@ -1127,6 +1135,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
 #define RV(k) vary[o[k]]
 #define RC(k, c) comp(r, o[k], c)
     uint64_t insns = r->insns, work = r->work;   /* kept in registers, stored on the way out */
+    unsigned step = 1u + ((unsigned)r->active >> 4);   /* an instruction's work; mask ops change it */
     for (;;) {
         if (pc == stop)
             break;
@@ -1136,7 +1145,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             return runaway(r, pc);
         }
         insns++;
-        work += 1u + ((unsigned)r->active >> 4);
+        work += step;
         uint32_t w = code[pc];
         const uint32_t *o = code + pc + 1;
         uint32_t next = pc + 1 + VM_INSN_N(w);
@@ -1313,6 +1322,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         VM_CASE(OP_MASK_CLEAR)
             memset(r->exec, 0, (size_t)r->n * sizeof *r->exec);
             r->active = 0;
+            step = 1u;
             r->all_on = r->n == 0;
             r->lo = r->hi = 0;
             VM_NEXT();
