@@ -23,7 +23,9 @@
  * with uniform sources and a varying destination first broadcast the
  * uniform source into scratch. The helpers between the dispatch and a
  * kernel (mov_f, run_binary, run_unary, vview) are inlined into it: on a
- * grid of 16 points their calls cost as much as the kernel's work. */
+ * grid of 16 points their calls cost as much as the kernel's work. The
+ * loader turns the mask ops that only lead into an `end` into a jump to
+ * it (skip_dead_tails). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -190,6 +192,60 @@ static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nar
     cs->uargs = (flags & BF_UNIFORM_ARGS) != 0;
 }
 
+/* Whether the instruction at pc only leads into an `end`: after a run
+ * nobody reads the exec mask or a register that is neither a global nor a
+ * parameter, so a mask op that sets only exec, or a mask.get into such a
+ * register, right before an `end` has no effect anyone sees (an if's mask
+ * restored at the close of the body, as every illuminate's is). */
+static int dead_before_end(const SloShader *v, const unsigned char *kept, uint32_t pc)
+{
+    uint32_t w = v->code[pc];
+    VmOpcode op = (VmOpcode)VM_INSN_OP(w);
+    if (op == OP_NOP)
+        return 1;
+    if (op == OP_MASK_GET)
+        return !kept[v->code[pc + 1]];
+    if (!(vm_ops[op].flags & OPF_EXEC))
+        return 0;
+    for (uint32_t k = 0; k < VM_INSN_N(w); k++)
+        if (vm_operand_access(op, k) & VM_OPND_WRITE)
+            return 0;
+    return 1;
+}
+
+/* The straight runs of such instructions before each `end` of the body
+ * are skipped: the first of a run with one operand word becomes a jump to
+ * the `end` (the rest stay as they were, for a jump that lands among
+ * them). The loader's code stays valid .slo code. */
+static void skip_dead_tails(SloShader *v)
+{
+    unsigned char *kept = sl_calloc(v->nregs + 1, 1);
+    for (uint32_t g = 0; g < v->nregs; g++)
+        kept[g] = v->regs[g].global >= 0;
+    for (uint32_t i = 0; i < v->nparams; i++)
+        for (uint32_t e = 0; e < (v->params[i].arraylen ? v->params[i].arraylen : 1); e++)
+            if (v->params[i].reg + e < v->nregs)
+                kept[v->params[i].reg + e] = 1;
+    uint32_t *start = sl_malloc((v->ncode + 1) * sizeof *start), ninsn = 0;
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc]))
+        start[ninsn++] = pc;
+    for (uint32_t j = 0; j < ninsn; j++) {
+        if (VM_INSN_OP(v->code[start[j]]) != OP_END)
+            continue;
+        uint32_t first = j;
+        while (first > 0 && start[first - 1] >= v->body_pc && dead_before_end(v, kept, start[first - 1]))
+            first--;
+        for (uint32_t q = first; q < j; q++)
+            if (VM_INSN_N(v->code[start[q]]) == 1) {
+                v->code[start[q]] = VM_INSN(OP_JMP, 1);
+                v->code[start[q] + 1] = start[j];
+                break;
+            }
+    }
+    sl_free(start);
+    sl_free(kept);
+}
+
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
 {
     /* Re-validate through the serialised form so hand-built and compiled
@@ -230,6 +286,7 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         }
     }
     layout_images(s);
+    skip_dead_tails(v);
     s->site = sl_calloc(v->ncode, sizeof *s->site);
     s->stream = sl_calloc(v->ncode, sizeof *s->stream);
     s->sites = sl_calloc(v->ncode / 3 + 1, sizeof *s->sites);   /* a call is >= 3 words */

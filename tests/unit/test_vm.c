@@ -1110,6 +1110,48 @@ TEST(register_table_kept_per_shader)
     env_close(&v);
 }
 
+/* Mask ops right before the end, which set only the exec mask or copy it
+ * into a temporary, are skipped (nobody sees them after the run): one
+ * instruction fewer runs and the result is the same; a mask.get into a
+ * global before the end still runs. */
+TEST(dead_mask_tail_skipped)
+{
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "tail");
+    uint32_t P = asm_global(&a, GL_P), Ci = asm_global(&a, GL_Ci), M = asm_global(&a, GL_v);
+    uint32_t T = ASM_VF(&a, "t");
+    asm_op(&a, OP_MASK_GET, 1, T);
+    asm_op(&a, OP_MASK_SET, 1, M);
+    asm_op(&a, OP_MOV_T, 2, Ci, P);
+    asm_op(&a, OP_MASK_SET, 1, T);
+    asm_op(&a, OP_MASK_OR, 1, M);
+    asm_op(&a, OP_END, 0);
+    uint64_t before = vm_exec_stats(v.e).insns;
+    CHECK(run(&v, &a) == 0);
+    CHECK(vm_exec_stats(v.e).insns - before == 5);
+    for (int i = 0; i < N; i++)
+        for (int c = 0; c < 3; c++) {
+            float want = v.g.g[GL_v][i] != 0.0f ? G(&v, GL_P, c)[i] : SENTINEL;
+            if (G(&v, GL_Ci, c)[i] != want && !check_failed_++)
+                printf("  lane %d comp %d: %g, expected %g\n", i, c, G(&v, GL_Ci, c)[i], want);
+        }
+    Asm b;
+    asm_init(&b, "kept");
+    uint32_t U = asm_global(&b, GL_u), M2 = asm_global(&b, GL_v);
+    asm_op(&b, OP_MASK_SET, 1, M2);
+    asm_op(&b, OP_MASK_GET, 1, U);
+    asm_op(&b, OP_END, 0);
+    before = vm_exec_stats(v.e).insns;
+    CHECK(run(&v, &b) == 0);
+    CHECK(vm_exec_stats(v.e).insns - before == 3);
+    for (int i = 0; i < N; i++)
+        if (G(&v, GL_u, 0)[i] != (v.g.g[GL_v][i] != 0.0f ? 1.0f : 0.0f) && !check_failed_++)
+            printf("  u at lane %d: %g\n", i, G(&v, GL_u, 0)[i]);
+    env_close(&v);
+}
+
 TEST(random_programs)
 {
     Env v;
@@ -1276,6 +1318,7 @@ int main(void)
     RUN(whole_triple_passes);
     RUN(block_reuse_reads_zero);
     RUN(register_table_kept_per_shader);
+    RUN(dead_mask_tail_skipped);
     RUN(random_programs);
     RUN(random_seed_survives_code_layout);
     RUN(load_errors);
