@@ -58,6 +58,21 @@ static inline unsigned lane_bits(V4i m, int lanes)
     return lanes >= 4 ? b : b & ((1u << lanes) - 1u);
 }
 
+/* v, which lies in [p, p + 1] and may have rounded onto either edge (far
+ * from the origin a float's step exceeds the jitter's), moved inside the
+ * open interval: the filter's reach is open at both ends, so a sample on a
+ * pixel's edge belonged to no pixel, and a box 1 1 frame at one sample a
+ * pixel had a hole there. */
+static inline float inside_pixel(float v, int p)
+{
+    float lo = (float)p, hi = (float)p + 1.0f;
+    if (v <= lo)
+        return nextafterf(lo, hi);
+    if (v >= hi)
+        return nextafterf(hi, lo);
+    return v;
+}
+
 /* hider_sample_pos with the pixel's part of the hash, grid_hash_ab(px, py) */
 static void sample_pos(uint32_t ab, int px, int py, int k, int xs, int ys, float *x, float *y)
 {
@@ -66,8 +81,8 @@ static void sample_pos(uint32_t ab, int px, int py, int k, int xs, int ys, float
     uint32_t h2 = grid_hash_c(ab, 2u * (uint32_t)k + 1u);
     float r1 = ((float)(h1 >> 8) + 0.5f) * (1.0f / 16777216.0f);
     float r2 = ((float)(h2 >> 8) + 0.5f) * (1.0f / 16777216.0f);
-    *x = (float)px + ((float)i + r1) / (float)xs;
-    *y = (float)py + ((float)j + r2) / (float)ys;
+    *x = inside_pixel((float)px + ((float)i + r1) / (float)xs, px);
+    *y = inside_pixel((float)py + ((float)j + r2) / (float)ys, py);
 }
 
 void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)

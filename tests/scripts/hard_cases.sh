@@ -1,6 +1,6 @@
 # The listing's hard cases, rendered through rendrib.
 . tests/scripts/lib.inc
-expect_checks 12
+expect_checks 13
 
 # A flat unoccluded plane gets accessibility exactly 1: no self-hits.
 if render flat_plane.rib; then
@@ -8,6 +8,14 @@ if render flat_plane.rib; then
     if [ "$mn" = 1 ] && [ "$mx" = 1 ] && [ "$nf" = 0 ]; then pass flat_plane_exactly_one
     else fail flat_plane_exactly_one "min $mn max $mx nonfinite $nf (want exactly 1)"; fi
 else fail flat_plane_exactly_one "render failed: $(cat "$TMP/err")"; fi
+
+# A frame-filling plane at one sample a pixel through a one-pixel box: no
+# pixel may miss its sample (one lying on its pixel's edge once made a hole).
+if render pinhole_plane.rib; then
+    mn=$(stat pinhole_plane.exr min); nf=$(stat pinhole_plane.exr nonfinite)
+    if [ "$mn" = 1 ] && [ "$nf" = 0 ]; then pass box_one_sample_no_pinhole
+    else fail box_one_sample_no_pinhole "min $mn nonfinite $nf (want every channel of every pixel 1)"; fi
+else fail box_one_sample_no_pinhole "render failed: $(cat "$TMP/err")"; fi
 
 # N parallel to up: rotate about a null axis returns Q, one warning naming
 # the shader file and the line of the rotate call, no NaN.

@@ -304,6 +304,24 @@ TEST(samples_deterministic_and_stratified)
     sl_arena_free(&a);
 }
 
+TEST(samples_lie_inside_their_pixel)
+{
+    /* far from the origin px + jitter can round onto the pixel's edge,
+     * where the filter's open reach counts it for no pixel; every sample
+     * must lie strictly inside its own pixel */
+    int outside = 0;
+    for (int py = 0; py < 64; py++)
+        for (int px = 0; px < 4096; px++) {
+            float x, y;
+            hider_sample_pos(px, py * 61, 0, 1, 1, &x, &y);
+            outside += !(x > (float)px && x < (float)px + 1.0f);
+            outside += !(y > (float)(py * 61) && y < (float)(py * 61) + 1.0f);
+            hider_sample_pos(px, py * 61, 3, 2, 2, &x, &y);
+            outside += !(x > (float)px && x < (float)px + 1.0f);
+        }
+    CHECK(outside == 0);
+}
+
 TEST(hash_split_is_the_same_hash)
 {
     /* the hider hashes a pixel's (x, y) once for all its samples */
@@ -389,6 +407,7 @@ int main(void)
     RUN(sides_one_culls_back_faces);
     RUN(near_and_far_clipping);
     RUN(samples_deterministic_and_stratified);
+    RUN(samples_lie_inside_their_pixel);
     RUN(hash_split_is_the_same_hash);
     RUN(filter_weights);
     RUN(filter_nonneg_column_holds);
