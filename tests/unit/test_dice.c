@@ -180,6 +180,23 @@ TEST(sphere_evaluation_is_the_same_in_any_order)
     CHECK(fabsf(first[1][4][4].P[2] - 0.7f) < 1e-6f);
 }
 
+/* Of 17 x 17 points of prim p, at the corners, the edges and inside, how
+ * many prim_eval_P gives with prim_eval's P bit for bit. */
+static int points_alone_match(const Prim *p)
+{
+    int same = 0;
+    for (int j = 0; j <= 16; j++)
+        for (int i = 0; i <= 16; i++) {
+            float u = (float)i / 16.0f, v = (float)j / 16.0f * 0.9f + 0.013f * (float)(i % 2);
+            PrimPoint full;
+            float P[3];
+            prim_eval(p, u, v, &full);
+            prim_eval_P(p, u, v, P);
+            same += memcmp(P, full.P, sizeof P) == 0;
+        }
+    return same;
+}
+
 TEST(patch_point_alone_is_the_same)
 {
     /* prim_eval_P's own path for a bicubic patch gives prim_eval's P bit
@@ -195,18 +212,7 @@ TEST(patch_point_alone_is_the_same)
         p.u.bicubic.P[k][1] = (float)(k / 4) * 0.29f + 0.05f * (float)(k % 3);
         p.u.bicubic.P[k][2] = 0.3f * sinf((float)k) + 1.7f;
     }
-    int same = 1, n = 0;
-    for (int j = 0; j <= 16; j++)
-        for (int i = 0; i <= 16; i++) {
-            float u = (float)i / 16.0f, v = (float)j / 16.0f * 0.9f + 0.013f * (float)(i % 2);
-            PrimPoint full;
-            float P[3];
-            prim_eval(&p, u, v, &full);
-            prim_eval_P(&p, u, v, P);
-            same &= memcmp(P, full.P, sizeof P) == 0;
-            n++;
-        }
-    CHECK(same && n == 289);
+    CHECK(points_alone_match(&p) == 289);
     /* and the bilinear patch's, on a twisted one */
     Prim q;
     memset(&q, 0, sizeof q);
@@ -216,17 +222,7 @@ TEST(patch_point_alone_is_the_same)
     const float corners[4][3] = { { -1.1f, -0.9f, 2.0f }, { 1.3f, -1.0f, 2.6f },
                                   { -0.8f, 1.2f, 2.9f }, { 1.0f, 0.7f, 1.7f } };
     memcpy(q.u.patch.P, corners, sizeof corners);
-    same = 1;
-    for (int j = 0; j <= 16; j++)
-        for (int i = 0; i <= 16; i++) {
-            float u = (float)i / 16.0f, v = (float)j / 16.0f * 0.9f + 0.013f * (float)(i % 2);
-            PrimPoint full;
-            float P[3];
-            prim_eval(&q, u, v, &full);
-            prim_eval_P(&q, u, v, P);
-            same &= memcmp(P, full.P, sizeof P) == 0;
-        }
-    CHECK(same);
+    CHECK(points_alone_match(&q) == 289);
 }
 
 TEST(filled_slab_zeroes_its_padding)
