@@ -274,9 +274,14 @@ bench-bvh: $(BUILD)/bench/bvh_bench
 bench-vm: $(BUILD)/bench/vm_bench
 	$(BUILD)/bench/vm_bench
 
-bench-ao: all
+# The timer of the scripts that time whole renderer processes.
+$(BUILD)/bench/cputime: bench/cputime.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_ALL) -o $@ $<
+
+bench-ao: all $(BUILD)/bench/cputime
 	sh bench/ao_convergence.sh 1
-	sh bench/ao_cache.sh
+	CPUTIME=$(BUILD)/bench/cputime sh bench/ao_cache.sh
 
 bench-cull: all
 	sh bench/cull_bench.sh
@@ -294,8 +299,8 @@ bench-tess: $(BUILD)/bench/tess_bench
 # rendrib against Pixie and Aqsis on the scenes of bench/peers/: installed
 # peers from PIXIE_HOME and AQSIS_HOME, or built first from PIXIE_SRC,
 # AQSIS_SRC and PARTIO_SRC with the scripts in PEER_SCRIPTS.
-bench-peers: all
-	sh bench/peers/run.sh
+bench-peers: all $(BUILD)/bench/cputime
+	CPUTIME=$(BUILD)/bench/cputime sh bench/peers/run.sh
 
 # The ray service against Embree 3, which only this benchmark uses: Debian's
 # libembree-dev, installed here (as root) when it is missing.

@@ -5,10 +5,12 @@
 # ground, orthographic top view; a ground point's accessibility is
 # 1 - r^2 h / d^3) at RES x RES pixels, one thread. For each renderer,
 # each ray count and each maxerror it prints the CPU time (user + system,
-# the best of RUNS runs, one where every point is traced), the rays cast
-# (ours) and the mean and RMS error of the image against the closed form,
-# then the CPU time of the same
-# frame under a shader that casts no ray (each renderer's fixed cost). The
+# to the microsecond by bench/cputime.c: the median of RUNS runs, or of
+# more where a frame takes under 0.3 s, bench/timing.inc; one run where
+# every point is traced and the frame takes longer), ours and Pixie's runs
+# alternating, the rays cast (ours) and the mean and RMS error of the
+# image against the closed form, then the CPU time of the same frame under
+# a shader that casts no ray (each renderer's fixed cost). The
 # last lines compare, for every point Pixie reaches, the fastest of ours
 # whose RMS error is no larger: `ours/pixie at equal rmse: R` per point and
 # `ours/pixie worst ratio at equal rmse: R`. With gnuplot it writes the
@@ -48,28 +50,51 @@ scene() {
     sed -e "s/^  Surface .*/  $1/" -e "s/^Format 48 48 1/Format $RES $RES 1/" \
         -e "s/^Display .*/$3/" "$ROOT/tests/scenes/ao_sphere.rib" > "$2"
 }
-# best CMD...: the least user + system CPU seconds of RUNS runs of CMD (one
-# run where every point is traced: $e is 0)
-best() {
-    b=""
-    k=$RUNS
-    [ "$e" = 0 ] && k=1
-    for r in $(seq "$k"); do
-        /usr/bin/time -o "$tmp/time" -f "%U %S" "$@" >/dev/null 2>"$tmp/stderr" || {
-            cat "$tmp/stderr" >&2; exit 1; }
-        t=$(awk '{ printf "%.3f", $1 + $2 }' "$tmp/time")
-        b=$(echo "$t ${b:-$t}" | awk '{ print ($1 < $2) ? $1 : $2 }')
+. "$ROOT/bench/timing.inc"
+timing_setup "$tmp"
+# run_ours RIB, run_pixie RIB: one timed run, its CPU seconds appended to
+# $tmp/ours.runs or $tmp/pixie.runs
+run_ours() {
+    (cd "$tmp" && timed "$tmp/time" "$ROOT/bin/rendrib" -t 1 --searchpath "$tmp" "$1") \
+        >/dev/null 2>"$tmp/stderr" || { cat "$tmp/stderr" >&2; exit 1; }
+    cut -d' ' -f1 "$tmp/time" >> "$tmp/ours.runs"
+}
+run_pixie() {
+    (cd "$tmp/px" && timed "$tmp/time" rndr -t:1 "$1") >/dev/null 2>"$tmp/stderr" || {
+        cat "$tmp/stderr" >&2; exit 1; }
+    cut -d' ' -f1 "$tmp/time" >> "$tmp/pixie.runs"
+}
+# pair OURS-RIB [PIXIE-RIB]: ours and Pixie in turn (Pixie when given), as
+# many rounds as nruns gives for the shorter frame of the first (one when
+# every point is traced, $e is 0, and both take longer than SHORT_CPU);
+# the medians, ours then Pixie's, into $t_ours and $t_pixie
+pair() {
+    : > "$tmp/ours.runs"; : > "$tmp/pixie.runs"
+    run_ours "$1"
+    [ -z "${2:-}" ] || run_pixie "$2"
+    fast=$(cat "$tmp/ours.runs" "$tmp/pixie.runs" |
+        awk '$1 > 0 && (m == "" || $1 < m) { m = $1 } END { print m + 0 }')
+    k=$(nruns "$fast")
+    if [ "$e" = 0 ] && awk -v t="$fast" -v s="$SHORT_CPU" 'BEGIN { exit !(t >= s) }'; then k=1; fi
+    r=1
+    while [ "$r" -lt "$k" ]; do
+        run_ours "$1"
+        [ -z "${2:-}" ] || run_pixie "$2"
+        r=$((r + 1))
     done
-    echo "$b"
+    runs=$k
+    t_ours=$(median < "$tmp/ours.runs" | awk '{ printf "%.4f", $1 }')
+    t_pixie=$(median < "$tmp/pixie.runs" | awk '$1 != "fail" { printf "%.4f", $1 }')
 }
 errors() {
     "$IMGTOOL" aosphere "$1" 1 1.5 3 256 |
         sed -n 's/.*mean error \([-0-9.]*\).*rms error \([0-9.]*\).*/\1 \2/p'
 }
 
-echo "occlusion cache, ${RES}x${RES}, 1 thread, CPU seconds best of $RUNS" \
+echo "occlusion cache, ${RES}x${RES}, 1 thread, CPU seconds: median of $RUNS runs, more under $SHORT_CPU s" \
+     "(about $REPEAT_CPU s a renderer, at most $MAX_RUNS: column runs)" \
      "($(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), load $(cut -d' ' -f1 /proc/loadavg))"
-printf '%-6s %7s %8s %8s %10s %10s %9s\n' who samples maxerror cpu_s rays mean_err rms_err
+printf '%-6s %7s %8s %8s %4s %10s %10s %9s\n' who samples maxerror cpu_s runs rays mean_err rms_err
 : > "$tmp/ours" ; : > "$tmp/pixie"
 DISP='Display "ao.exr" "openexr" "rgba" "string exrpixeltype" "float"'
 scene 'Surface "flat"' "$tmp/flat.rib" "$DISP"
@@ -88,32 +113,37 @@ pscene() {
     scene "$1" "$2" "$PDISP"
     sed -i 's/^    Attribute "visibility" "camera" \[0\]/    Attribute "visibility" "camera" [0]\n    Attribute "visibility" "diffuse" [1]\n    Attribute "visibility" "transmission" [1]/' "$2"
 }
-floor_ours=$(cd "$tmp" && best "$ROOT/bin/rendrib" -t 1 --searchpath "$tmp" flat.rib)
-floor_pixie=""
+e=flat
 if [ -n "$PIXIE" ]; then
     pscene 'Surface "flat"' "$tmp/px/flat.rib"
-    floor_pixie=$(cd "$tmp/px" && best rndr -t:1 flat.rib)
+    pair flat.rib flat.rib
+else
+    pair flat.rib
 fi
+floor_ours=$t_ours floor_pixie=$t_pixie floor_runs=$runs
 # ours and Pixie alternate, configuration by configuration, so a change in
 # the machine's load falls on both
 for n in $SAMPLES; do
     for e in 0 $ERRORS; do
         scene "Surface \"aocache\" \"samples\" [$n] \"maxerror\" [$e]" "$tmp/s.rib" "$DISP"
-        t=$(cd "$tmp" && best "$ROOT/bin/rendrib" -t 1 --searchpath "$tmp" s.rib)
+        if [ -n "$PIXIE" ]; then
+            pscene "Surface \"aocache\" \"samples\" [$n] \"maxerror\" [$e]" "$tmp/px/s.rib"
+            pair s.rib s.rib
+        else
+            pair s.rib
+        fi
         (cd "$tmp" && "$ROOT/bin/rendrib" -t 1 --stats --searchpath "$tmp" s.rib 2>"$tmp/stats")
         rays=$(awk '/rays cast/ { print $3 }' "$tmp/stats")
         set -- $(errors "$tmp/ao.exr")
-        printf '%-6s %7d %8s %8s %10s %10s %9s\n' ours "$n" "$e" "$t" "$rays" "$1" "$2"
-        echo "$n $e $t $2" >> "$tmp/ours"
+        printf '%-6s %7d %8s %8s %4s %10s %10s %9s\n' ours "$n" "$e" "$t_ours" "$runs" "$rays" "$1" "$2"
+        echo "$n $e $t_ours $2" >> "$tmp/ours"
         [ -n "$PIXIE" ] || continue
-        pscene "Surface \"aocache\" \"samples\" [$n] \"maxerror\" [$e]" "$tmp/px/s.rib"
-        t=$(cd "$tmp/px" && best rndr -t:1 s.rib)
         set -- $(errors "$tmp/px/ao.tif")
-        printf '%-6s %7d %8s %8s %10s %10s %9s\n' pixie "$n" "$e" "$t" - "$1" "$2"
-        echo "$n $e $t $2" >> "$tmp/pixie"
+        printf '%-6s %7d %8s %8s %4s %10s %10s %9s\n' pixie "$n" "$e" "$t_pixie" "$runs" - "$1" "$2"
+        echo "$n $e $t_pixie $2" >> "$tmp/pixie"
     done
 done
-echo "fixed cost (no rays): ours $floor_ours s${floor_pixie:+, pixie $floor_pixie s}"
+echo "fixed cost (no rays): ours $floor_ours s${floor_pixie:+, pixie $floor_pixie s} ($floor_runs runs)"
 if [ -s "$tmp/pixie" ]; then
     # for each of Pixie's cached points, our fastest with no larger error
     awk -v fo="$floor_ours" -v fp="$floor_pixie" '
@@ -122,7 +152,7 @@ if [ -s "$tmp/pixie" ]; then
             b = -1
             for (i = 1; i <= n; i++) if (oe[i] <= $4 && (b < 0 || ot[i] < ot[b])) b = i
             if (b < 0) { printf "pixie %d rays maxerror %s rms %s in %s s: none of ours is as accurate\n", $1, $2, $4, $3; worst = 1e9; next }
-            r = (ot[b] > 0.01 ? ot[b] : 0.01) / ($3 > 0.01 ? $3 : 0.01); ra = (ot[b] - fo) / ($3 - fp > 0.001 ? $3 - fp : 0.001)
+            r = (ot[b] > 0.001 ? ot[b] : 0.001) / ($3 > 0.001 ? $3 : 0.001); ra = (ot[b] - fo) / ($3 - fp > 0.001 ? $3 - fp : 0.001)
             printf "ours/pixie at equal rmse: %.2f (above each fixed cost %.2f): pixie %d rays maxerror %s rms %s in %s s, ours rms %s in %s s\n", r, ra, $1, $2, $4, $3, oe[b], ot[b]
             if (r > worst) worst = r
         }

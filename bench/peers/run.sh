@@ -3,10 +3,12 @@
 # the scenes of bench/peers/, each renderer with the shaders its own
 # compiler makes of the same sources (the project's shaders/ and
 # bench/peers/shaders/). For every scene and thread count the renderers run
-# in turn, RUNS times (A B C A B C ...), each run timed as a whole process
-# by /usr/bin/time; the medians give per scene the CPU time (user + system)
-# and wall ratios, ours over the peer's, and the peak RSS of each. The last
-# lines are the worst CPU ratios at 1 thread:
+# in turn (A B C A B C ...), RUNS times, or more where one of the frames
+# takes under 0.3 CPU seconds (bench/timing.inc: about 2 CPU seconds a renderer, at
+# most 41 runs), each run timed as a whole process by bench/cputime.c (its
+# CPU time, user + system, to the microsecond); the medians give per scene
+# the CPU time and wall ratios, ours over the peer's, and the peak RSS of
+# each. The last lines are the worst CPU ratios at 1 thread:
 #   ours/pixie worst ratio: R
 #   ours/aqsis worst ratio: R
 #
@@ -33,7 +35,6 @@ PEERS_PREFIX=${PEERS_PREFIX:-$TOP/build/peers}
 STANDARD="plastic matte metal marble wood brick screen ambientlight distantlight pointlight spotlight"
 
 [ -x "$OURS" ] && [ -x "$SLC" ] || { echo "error: run make first (no $OURS)" >&2; exit 1; }
-[ -x /usr/bin/time ] || { echo "error: bench-peers needs /usr/bin/time (Debian package time)" >&2; exit 1; }
 
 if [ -z "${PIXIE_HOME:-}" ] && [ -n "${PIXIE_SRC:-}" ] && [ -n "${PEER_SCRIPTS:-}" ]; then
     PIXIE_HOME=$PEERS_PREFIX/pixie
@@ -51,6 +52,8 @@ PEERS=""
 
 WORK=$(mktemp -d /tmp/bench_peers_XXXXXX)
 if [ -n "${KEEP:-}" ]; then echo "images and shaders kept in $WORK"; else trap 'rm -rf "$WORK"' EXIT INT TERM; fi
+. "$TOP/bench/timing.inc"
+timing_setup "$WORK"
 
 # One folder a renderer: the scenes, and the shaders its compiler made.
 compile() { # renderer source.sl -> 0 when compiled
@@ -93,28 +96,28 @@ run_one() { # renderer scene threads -> "cpu wall rss_kib" or "fail"
     aqsis) set -- "$AQSIS_HOME/bin/aqsis" "$2.rib" ;;
     esac
     rm -f "$dir/$scene"*.tif
-    if (cd "$dir" && /usr/bin/time -f "%U %S %e %M" -o "$WORK/time" "$@" >"$WORK/out" 2>&1) &&
+    if (cd "$dir" && timed "$WORK/time" "$@" >"$WORK/out" 2>&1) &&
         ls "$dir/$scene"*.tif >/dev/null 2>&1; then
-        awk '{ printf "%.3f %.3f %d\n", $1 + $2, $3, $4 }' "$WORK/time"
+        awk '{ printf "%.4f %.4f %d\n", $1, $2, $3 }' "$WORK/time"
     else
         echo "note: $who failed on $scene.rib: $(tail -n 2 "$WORK/out" | tr '\n' ' ')" >&2
         echo fail
     fi
 }
 
-median() { sort -n | awk '{ v[NR] = $1 } END { if (NR == 0) print "fail"; else print v[int((NR + 1) / 2)] }'; }
-
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), $(nproc) CPUs, load $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "runs per figure: $RUNS (medians); cpu = user + system seconds; ratio = ours / peer"
-printf '%-10s %3s %8s %7s' scene thr "ours cpu" "MiB"
+echo "runs per figure: $RUNS, more under $SHORT_CPU s (about $REPEAT_CPU s a renderer, at most $MAX_RUNS: column runs; medians); cpu = user + system seconds; ratio = ours / peer"
+printf '%-10s %3s %4s %8s %7s' scene thr runs "ours cpu" "MiB"
 for p in $PEERS; do printf ' | %-6s %7s %7s %9s %7s' "$p" cpu MiB "cpu ratio" wall; done
 echo
 : >"$WORK/worst"
 for scene in $SCENES; do
     for t in $THREADS; do
         for r in ours $PEERS; do : >"$WORK/$r.runs"; done
-        i=0
-        while [ "$i" -lt "$RUNS" ]; do
+        for r in ours $PEERS; do run_one "$r" "$scene" "$t" >>"$WORK/$r.runs"; done
+        n=$(nruns "$(cat "$WORK"/*.runs | awk '$1 + 0 > 0 && (m == "" || $1 + 0 < m) { m = $1 + 0 } END { print m + 0 }')")
+        i=1
+        while [ "$i" -lt "$n" ]; do
             for r in ours $PEERS; do run_one "$r" "$scene" "$t" >>"$WORK/$r.runs"; done
             i=$((i + 1))
         done
@@ -130,7 +133,7 @@ for scene in $SCENES; do
             fi
         done
         read -r oc ow om <"$WORK/ours.med"
-        printf '%-10s %3s %8s %7s' "$scene" "$t" "$oc" "$(echo "$om" | awk '$1 != "fail" { printf "%.1f", $1 / 1024 } $1 == "fail" { print "fail" }')"
+        printf '%-10s %3s %4s %8s %7s' "$scene" "$t" "$n" "$oc" "$(echo "$om" | awk '$1 != "fail" { printf "%.1f", $1 / 1024 } $1 == "fail" { print "fail" }')"
         for p in $PEERS; do
             read -r pc pw pm <"$WORK/$p.med"
             if [ "$pc" = fail ] || [ "$pc" = norays ] || [ "$oc" = fail ]; then
