@@ -304,74 +304,78 @@ static float max3(float a, float b, float c)
     return m > c ? m : c;
 }
 
-/* floorf(x), without the library call floorf is at -O2 on x86-64 without
- * SSE4.1: a float of magnitude 2^23 or more is an integer already. */
-static float floor_exact(float x)
-{
-    if (!(x > -8388608.0f && x < 8388608.0f))
-        return floorf(x);
-    float t = (float)(int)x;
-    return t > x ? t - 1.0f : t;
-}
-
-/* One triangle, set up for its samples. */
+/* One triangle, set up for its samples: its corners' indices in the grid
+ * (in counter-clockwise order) and its raster bound. */
 typedef struct {
-    Edge ebc, eca, eab;
     float xmin, xmax, ymin, ymax;
     int idx[3];
-    float zv[3], cv[3][3], ov[3][3];
     int trim, matte;
 } Tri;
 
+/* The corner values v[idx[0..2]] interpolated at barycentric (l1, l2):
+ * a + l1 (b - a) + l2 (c - a), exact where the corners agree. */
+static inline float tri_lerp(const float *v, const int *idx, float l1, float l2)
+{
+    float a = v[idx[0]];
+    return a + l1 * (v[idx[1]] - a) + l2 * (v[idx[2]] - a);
+}
+
 /* Sample `si`, inside the triangle's three edges by their values w0, w1,
  * w2 there, against the rest of the triangle: with trim set, it is kept
- * only where the grid's trim keeps its (u, v), interpolated as depth is. */
+ * only where the grid's trim keeps its (u, v), interpolated as depth is.
+ * Depth, colour and opacity come from the grid's corners at the hit. */
 static inline void hide_sample(HiderBuf *hb, const Grid *g, const Tri *t, int si, float w0,
                                float w1, float w2)
 {
     int S = g->stride;
-    const HiderSample *s = &hb->samples[si];
-    float x = s->x, y = s->y;
+    float x = hb->sx[si], y = hb->sy[si];
     if (x < t->xmin || x > t->xmax || y < t->ymin || y > t->ymax)
         return;
     float sum = w0 + w1 + w2;
     if (!(sum > 0.0f))
         return;
-    /* a + l1 (b - a) + l2 (c - a): exact where the corners agree */
     float l1 = w1 / sum, l2 = w2 / sum;
     const int *idx = t->idx;
     if (t->trim) {
-        const float *U = g->uv, *V = g->uv + S;
-        float u = U[idx[0]] + l1 * (U[idx[1]] - U[idx[0]]) + l2 * (U[idx[2]] - U[idx[0]]);
-        float v = V[idx[0]] + l1 * (V[idx[1]] - V[idx[0]]) + l2 * (V[idx[2]] - V[idx[0]]);
+        float u = tri_lerp(g->uv, idx, l1, l2), v = tri_lerp(g->uv + S, idx, l1, l2);
         if (!nurbs_trim_keep(g->trimmed, u, v))
             return;
     }
-    const float *zv = t->zv;
-    float z = zv[0] + l1 * (zv[1] - zv[0]) + l2 * (zv[2] - zv[0]);
+    float z = tri_lerp(g->raster + 2 * S, idx, l1, l2);
     if (!(z >= hb->near_clip && z <= hb->far_clip))
         return;
-    if (z > s->z) {
+    if (z > hb->samples[si].z) {
         /* behind the nearest opaque fragment: counted as
          * hider_add_matte counts it, colour not needed (at an
          * equal depth the output variables below still follow) */
         hb->samples_hit++;
         return;
     }
-    float col[3], op[3];
-    for (int q = 0; q < 3; q++) {
-        col[q] = t->cv[0][q] + l1 * (t->cv[1][q] - t->cv[0][q]) + l2 * (t->cv[2][q] - t->cv[0][q]);
-        op[q] = t->ov[0][q] + l1 * (t->ov[1][q] - t->ov[0][q]) + l2 * (t->ov[2][q] - t->ov[0][q]);
-    }
+    const float *Ci = g->slab[GL_Ci], *Oi = g->slab[GL_Oi];
+    float col[3] = { tri_lerp(Ci, idx, l1, l2), tri_lerp(Ci + S, idx, l1, l2),
+                     tri_lerp(Ci + 2 * S, idx, l1, l2) };
+    float op[3] = { tri_lerp(Oi, idx, l1, l2), tri_lerp(Oi + S, idx, l1, l2),
+                    tri_lerp(Oi + 2 * S, idx, l1, l2) };
     hider_add_matte(hb, si, z, col, op, t->matte);
     if (hb->aov && g->aov && hb->samples[si].z == z) {
         /* this fragment is now the sample's nearest opaque one */
         float *d = hb->aov + (size_t)si * (size_t)hb->naov * 3;
-        for (int q = 0; q < 3 * hb->naov; q++) {
-            const float *av = g->aov + (size_t)q * S;
-            d[q] = av[idx[0]] + l1 * (av[idx[1]] - av[idx[0]]) + l2 * (av[idx[2]] - av[idx[0]]);
-        }
+        for (int q = 0; q < 3 * hb->naov; q++)
+            d[q] = tri_lerp(g->aov + (size_t)q * S, idx, l1, l2);
     }
+}
+
+/* floor(x) clamped to [lo, hi], for x not below lo - 1 and not above
+ * hi + 1 in the caller's use (the bound already meets the buffer): exact,
+ * without floorf. */
+static inline int floor_clamp(float x, int lo, int hi)
+{
+    if (!(x >= (float)lo))
+        return lo;
+    if (x >= (float)hi + 1.0f)
+        return hi;
+    int t = (int)x;
+    return (float)t > x ? t - 1 : t;
 }
 
 static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, int sides,
@@ -399,18 +403,20 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
     }
     float xmin = min3(a[0], b[0], c[0]), xmax = max3(a[0], b[0], c[0]);
     float ymin = min3(a[1], b[1], c[1]), ymax = max3(a[1], b[1], c[1]);
-    float fx0 = floor_exact(xmin) - (float)hb->x0, fx1 = floor_exact(xmax) - (float)hb->x0;
-    float fy0 = floor_exact(ymin) - (float)hb->y0, fy1 = floor_exact(ymax) - (float)hb->y0;
-    if (fx1 < 0.0f || fy1 < 0.0f || fx0 >= (float)hb->w || fy0 >= (float)hb->h)
+    /* the bound's pixels (a finite area has finite corners): none when
+     * floor(xmax) < x0 or floor(xmin) >= x0 + w, that is, when xmax < x0
+     * or xmin >= x0 + w */
+    int X1 = hb->x0 + hb->w - 1, Y1 = hb->y0 + hb->h - 1;
+    if (xmax < (float)hb->x0 || ymax < (float)hb->y0 || xmin >= (float)X1 + 1.0f ||
+        ymin >= (float)Y1 + 1.0f)
         return;
-    int px0 = fx0 < 0.0f ? 0 : (int)fx0, py0 = fy0 < 0.0f ? 0 : (int)fy0;
-    int px1 = fx1 >= (float)hb->w ? hb->w - 1 : (int)fx1;
-    int py1 = fy1 >= (float)hb->h ? hb->h - 1 : (int)fy1;
+    int px0 = floor_clamp(xmin, hb->x0, X1) - hb->x0, px1 = floor_clamp(xmax, hb->x0, X1) - hb->x0;
+    int py0 = floor_clamp(ymin, hb->y0, Y1) - hb->y0, py1 = floor_clamp(ymax, hb->y0, Y1) - hb->y0;
     t.xmin = xmin, t.xmax = xmax, t.ymin = ymin, t.ymax = ymax;
 
-    t.ebc = edge_setup(b, c), t.eca = edge_setup(c, a), t.eab = edge_setup(a, b);
-    Edge4 e0 = edge4(&t.ebc), e1 = edge4(&t.eca), e2 = edge4(&t.eab);
-    int cnt = (px1 - px0 + 1) * hb->spp, loaded = 0;
+    Edge ebc = edge_setup(b, c), eca = edge_setup(c, a), eab = edge_setup(a, b);
+    Edge4 e0 = edge4(&ebc), e1 = edge4(&eca), e2 = edge4(&eab);
+    int cnt = (px1 - px0 + 1) * hb->spp;
     for (int py = py0; py <= py1; py++) {
         /* the row's samples under the bound lie in one run; the edges
          * alone pick the candidates (hide_sample tests the bound too) */
@@ -418,21 +424,7 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
         for (int i = 0; i < cnt; i += 4) {
             V4f x = load4(hb->sx + base + i), y = load4(hb->sy + base + i), w0, w1, w2;
             V4i m = inside4(&e0, x, y, &w0) & inside4(&e1, x, y, &w1) & inside4(&e2, x, y, &w2);
-            unsigned bits = lane_bits(m, cnt - i);
-            if (bits && !loaded) {
-                /* the corners' depth, colour and opacity, once a sample
-                 * is inside */
-                const float *Z = R + 2 * S;
-                for (int v = 0; v < 3; v++) {
-                    t.zv[v] = Z[idx[v]];
-                    for (int k = 0; k < 3; k++) {
-                        t.cv[v][k] = g->slab[GL_Ci][k * S + idx[v]];
-                        t.ov[v][k] = g->slab[GL_Oi][k * S + idx[v]];
-                    }
-                }
-                loaded = 1;
-            }
-            for (; bits; bits &= bits - 1) {
+            for (unsigned bits = lane_bits(m, cnt - i); bits; bits &= bits - 1) {
                 int l = __builtin_ctz(bits);
                 hide_sample(hb, g, &t, base + i + l, w0[l], w1[l], w2[l]);
             }
@@ -444,11 +436,24 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
 static void hide_lattice(HiderBuf *hb, const Grid *g, int off, int nu, int nv, int sides)
 {
     int S = g->stride;
-    const float *Z = g->raster + 2 * S;
+    const float *X = g->raster, *Y = g->raster + S, *Z = g->raster + 2 * S;
     float nearc = hb->near_clip, farc = hb->far_clip;
+    /* hide_triangle's test of the bound against the buffer, on the
+     * micropolygon's bound: a micropolygon outside it has both triangles
+     * outside (most of a grid lies outside most buckets it touches) */
+    float bx0 = (float)hb->x0, by0 = (float)hb->y0;
+    float bx1 = (float)(hb->x0 + hb->w), by1 = (float)(hb->y0 + hb->h);
     for (int j = 0; j + 1 < nv; j++)
         for (int i = 0; i + 1 < nu; i++) {
             int k00 = off + j * nu + i, k10 = k00 + 1, k01 = k00 + nu, k11 = k01 + 1;
+            float x00 = X[k00], x10 = X[k10], x01 = X[k01], x11 = X[k11];
+            if ((x00 < bx0 && x10 < bx0 && x01 < bx0 && x11 < bx0) ||
+                (x00 >= bx1 && x10 >= bx1 && x01 >= bx1 && x11 >= bx1))
+                continue;
+            float y00 = Y[k00], y10 = Y[k10], y01 = Y[k01], y11 = Y[k11];
+            if ((y00 < by0 && y10 < by0 && y01 < by0 && y11 < by0) ||
+                (y00 >= by1 && y10 >= by1 && y01 >= by1 && y11 >= by1))
+                continue;
             float z00 = Z[k00], z10 = Z[k10], z01 = Z[k01], z11 = Z[k11];
             if (!(z00 >= nearc && z10 >= nearc && z01 >= nearc && z11 >= nearc))
                 continue;

@@ -394,6 +394,72 @@ TEST(gaussian_filter_normalises)
     sl_arena_free(&a);
 }
 
+/* An n x n lattice of points over [x0, x0 + span]^2 (raster), warped so its
+ * micropolygons are skewed and some fold, with depth and colour varying. */
+static Grid lattice(SlArena *a, int n, float x0, float span)
+{
+    Grid g;
+    memset(&g, 0, sizeof g);
+    g.nu = g.nv = n;
+    g.n = n * n;
+    g.stride = vm_pad(g.n);
+    g.facing = 1.0f;
+    int S = g.stride;
+    g.raster = sl_arena_alloc_aligned(a, (size_t)S * 3 * sizeof(float), VM_ALIGN);
+    g.slab[GL_Ci] = sl_arena_alloc_aligned(a, (size_t)S * 3 * sizeof(float), VM_ALIGN);
+    g.slab[GL_Oi] = sl_arena_alloc_aligned(a, (size_t)S * 3 * sizeof(float), VM_ALIGN);
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            int k = j * n + i;
+            float u = (float)i / (float)(n - 1), v = (float)j / (float)(n - 1);
+            g.raster[k] = x0 + span * (u + 0.07f * sinf(9.0f * v + 3.0f * u));
+            g.raster[S + k] = x0 + span * (v + 0.09f * cosf(7.0f * u - 2.0f * v));
+            g.raster[2 * S + k] = 1.0f + u + 0.5f * v;
+            for (int q = 0; q < 3; q++) {
+                g.slab[GL_Ci][q * S + k] = 0.25f * (float)q + u * v;
+                g.slab[GL_Oi][q * S + k] = 1.0f;
+            }
+        }
+    return g;
+}
+
+TEST(buckets_hit_as_one_buffer)
+{
+    /* one grid across a 12 x 12 buffer from (-2, -2) and across the nine
+     * 4 x 4 buffers tiling it: every sample of a small buffer gets what
+     * the same sample of the large one got (sample positions depend only
+     * on the pixel), so no micropolygon is lost at a buffer's edges */
+    SlArena a = { 0 };
+    Grid g = lattice(&a, 13, -4.0f, 16.0f);
+    HiderBuf big;
+    memset(&big, 0, sizeof big);
+    hider_begin(&big, &a, -2, -2, 12, 12, 2, 2, 1e-4f, 1e30f);
+    hider_grid(&big, &g, 2);
+    int hit = 0, differ = 0;
+    for (int by = 0; by < 3; by++)
+        for (int bx = 0; bx < 3; bx++) {
+            HiderBuf hb;
+            memset(&hb, 0, sizeof hb);
+            hider_begin(&hb, &a, -2 + 4 * bx, -2 + 4 * by, 4, 4, 2, 2, 1e-4f, 1e30f);
+            hider_grid(&hb, &g, 2);
+            for (int y = 0; y < 4; y++)
+                for (int x = 0; x < 4; x++)
+                    for (int k = 0; k < 4; k++) {
+                        const HiderSample *s = &hb.samples[(y * 4 + x) * 4 + k];
+                        const HiderSample *t =
+                            &big.samples[((4 * by + y) * 12 + 4 * bx + x) * 4 + k];
+                        hit += s->z < INFINITY;
+                        differ += memcmp(&s->z, &t->z, sizeof s->z) != 0 ||
+                                  memcmp(s->c, t->c, sizeof s->c) != 0;
+                    }
+            hider_free(&hb);
+        }
+    CHECK(hit > 12 * 12 * 4 / 2);
+    CHECK(differ == 0);
+    hider_free(&big);
+    sl_arena_free(&a);
+}
+
 int main(void)
 {
     RUN(opaque_quad_coverage);
@@ -413,5 +479,6 @@ int main(void)
     RUN(filter_nonneg_column_holds);
     RUN(gaussian_filter_normalises);
     RUN(opaque_alone_resolves_to_its_colour);
+    RUN(buckets_hit_as_one_buffer);
     CHECK_EXIT();
 }
