@@ -144,26 +144,6 @@ static void unit_or(float n[3], const float fallback[3])
     }
 }
 
-static uint32_t hash_round(uint32_t h, uint32_t x)
-{
-    h ^= x * 0xcc9e2d51u;
-    h = (h << 15) | (h >> 17);
-    h *= 0x1b873593u;
-    h ^= h >> 16;
-    h *= 0x85ebca6bu;
-    h ^= h >> 13;
-    h *= 0xc2b2ae35u;
-    h ^= h >> 16;
-    return h;
-}
-
-uint32_t grid_hash_ab(uint32_t a, uint32_t b)
-{
-    return hash_round(hash_round(0x9e3779b9u, a), b);
-}
-
-uint32_t grid_hash_c(uint32_t ab, uint32_t c) { return hash_round(ab, c); }
-
 uint32_t grid_hash(uint32_t a, uint32_t b, uint32_t c) { return grid_hash_c(grid_hash_ab(a, b), c); }
 
 static uint32_t float_bits(float f)

@@ -107,8 +107,23 @@ void grid_alloc_globals(Grid *g, SlArena *a, uint32_t mask);
 /* A hash of three words; grid_hash_c(grid_hash_ab(a, b), c) is the same
  * value, for hashing many c under one (a, b). */
 uint32_t grid_hash(uint32_t a, uint32_t b, uint32_t c);
-uint32_t grid_hash_ab(uint32_t a, uint32_t b);
-uint32_t grid_hash_c(uint32_t ab, uint32_t c);
+static inline uint32_t grid_hash_round(uint32_t h, uint32_t x)
+{
+    h ^= x * 0xcc9e2d51u;
+    h = (h << 15) | (h >> 17);
+    h *= 0x1b873593u;
+    h ^= h >> 16;
+    h *= 0x85ebca6bu;
+    h ^= h >> 13;
+    h *= 0xc2b2ae35u;
+    h ^= h >> 16;
+    return h;
+}
+static inline uint32_t grid_hash_ab(uint32_t a, uint32_t b)
+{
+    return grid_hash_round(grid_hash_round(0x9e3779b9u, a), b);
+}
+static inline uint32_t grid_hash_c(uint32_t ab, uint32_t c) { return grid_hash_round(ab, c); }
 /* k zeroed slabs of `stride` floats, VM_ALIGN-aligned, from the arena. */
 float *grid_slab(SlArena *a, int stride, int k);
 /* The same for a caller that writes points 0 .. n-1 of every row before

@@ -73,21 +73,32 @@ static inline float inside_pixel(float v, int p)
     return v;
 }
 
-/* hider_sample_pos with the pixel's part of the hash, grid_hash_ab(px, py) */
-static void sample_pos(uint32_t ab, int px, int py, int k, int xs, int ys, float *x, float *y)
+/* 1 / n when n is a power of two, where t / n is t * (1 / n) (the same
+ * correctly rounded quotient); 0 otherwise */
+static float pow2_recip(int n)
+{
+    return n > 0 && (n & (n - 1)) == 0 ? 1.0f / (float)n : 0.0f;
+}
+
+/* hider_sample_pos with the pixel's part of the hash, grid_hash_ab(px, py),
+ * and pow2_recip of xs and ys */
+static inline void sample_pos(uint32_t ab, int px, int py, int k, int xs, int ys, float rxs,
+                              float rys, float *x, float *y)
 {
     int i = k % xs, j = k / xs;
     uint32_t h1 = grid_hash_c(ab, 2u * (uint32_t)k);
     uint32_t h2 = grid_hash_c(ab, 2u * (uint32_t)k + 1u);
     float r1 = ((float)(h1 >> 8) + 0.5f) * (1.0f / 16777216.0f);
     float r2 = ((float)(h2 >> 8) + 0.5f) * (1.0f / 16777216.0f);
-    *x = inside_pixel((float)px + ((float)i + r1) / (float)xs, px);
-    *y = inside_pixel((float)py + ((float)j + r2) / (float)ys, py);
+    float fx = (float)i + r1, fy = (float)j + r2;
+    *x = inside_pixel((float)px + (rxs > 0.0f ? fx * rxs : fx / (float)xs), px);
+    *y = inside_pixel((float)py + (rys > 0.0f ? fy * rys : fy / (float)ys), py);
 }
 
 void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)
 {
-    sample_pos(grid_hash_ab((uint32_t)px, (uint32_t)py), px, py, k, xs, ys, x, y);
+    sample_pos(grid_hash_ab((uint32_t)px, (uint32_t)py), px, py, k, xs, ys, pow2_recip(xs),
+               pow2_recip(ys), x, y);
 }
 
 void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs, int ys,
@@ -105,13 +116,14 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
     hb->sy = hb->sx + n + HIDER_PAD;
     for (int k = 0; k < HIDER_PAD; k++)
         hb->sx[n + k] = hb->sy[n + k] = 0.0f;
+    float rxs = pow2_recip(hb->xs), rys = pow2_recip(hb->ys);
     for (int py = 0; py < h; py++)
         for (int px = 0; px < w; px++) {
             uint32_t ab = grid_hash_ab((uint32_t)(x0 + px), (uint32_t)(y0 + py));
             for (int k = 0; k < hb->spp; k++) {
                 size_t i = ((size_t)py * w + px) * hb->spp + k;
                 HiderSample *s = &hb->samples[i];
-                sample_pos(ab, x0 + px, y0 + py, k, hb->xs, hb->ys, &s->x, &s->y);
+                sample_pos(ab, x0 + px, y0 + py, k, hb->xs, hb->ys, rxs, rys, &s->x, &s->y);
                 hb->sx[i] = s->x;
                 hb->sy[i] = s->y;
                 s->z = INFINITY;
@@ -510,6 +522,12 @@ uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float 
     int m = filter_margin(width);
     int gauss = f == FILTER_GAUSSIAN, skip_empty = filter_nonneg(f);
     float hx = 0.5f * width[0], hy = 0.5f * width[1];
+    /* filter_gaussian_in's dx / hx as dx * (1 / hx) when both half widths
+     * are powers of two (the default 2 x 2 filter's are 1): the same
+     * correctly rounded quotient, without the divisions */
+    int ex, ey, gauss2 = gauss && hx > 0.0f && hy > 0.0f && frexpf(hx, &ex) == 0.5f &&
+                         frexpf(hy, &ey) == 0.5f;
+    float rhx = gauss2 ? 1.0f / hx : 0.0f, rhy = gauss2 ? 1.0f / hy : 0.0f;
     uint64_t bad = 0;
     for (int py = py0; py < py1; py++)
         for (int px = px0; px < px1; px++) {
@@ -543,8 +561,10 @@ uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float 
                     V4i in = (dx < hx) & (dx > -hx) & (dy < hy) & (dy > -hy);
                     for (unsigned bits = lane_bits(in, cnt - i); bits; bits &= bits - 1) {
                         int l = __builtin_ctz(bits), si = base + i + l;
-                        float w = gauss ? filter_gaussian_in(dx[l], dy[l], hx, hy)
-                                        : filter_weight(f, width[0], width[1], dx[l], dy[l]);
+                        float x = dx[l] * rhx, y = dy[l] * rhy;
+                        float w = gauss2  ? expf(-2.0f * (x * x + y * y))
+                                  : gauss ? filter_gaussian_in(dx[l], dy[l], hx, hy)
+                                          : filter_weight(f, width[0], width[1], dx[l], dy[l]);
                         if (w == 0.0f)
                             continue;
                         const float *c = rgba + 4 * (size_t)si;
