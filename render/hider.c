@@ -33,6 +33,16 @@
 
 #define OPAQUE_MIN 0.999999f
 
+/* The hottest functions are compiled twice on x86-64, for the baseline and
+ * for AVX2 (the same four-lane operations in three-operand form, fewer
+ * register copies; no fused multiply-add, so the same bits), and the
+ * loader picks one for the processor. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HIDER_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define HIDER_CLONES
+#endif
+
 /* Four samples at a time: the tests that reject most candidates (a
  * triangle's edges, a filter's reach) are done on four lanes, and the
  * lanes that pass go on one by one, in order, with the values the lanes
@@ -336,8 +346,9 @@ static inline float tri_lerp(const float *v, const int *idx, float l1, float l2)
  * w2 there, against the rest of the triangle: with trim set, it is kept
  * only where the grid's trim keeps its (u, v), interpolated as depth is.
  * Depth, colour and opacity come from the grid's corners at the hit. */
-static inline void hide_sample(HiderBuf *hb, const Grid *g, const Tri *t, int si, float w0,
-                               float w1, float w2)
+__attribute__((always_inline)) static inline void hide_sample(HiderBuf *hb, const Grid *g,
+                                                              const Tri *t, int si, float w0,
+                                                              float w1, float w2)
 {
     int S = g->stride;
     float x = hb->sx[si], y = hb->sy[si];
@@ -390,6 +401,7 @@ static inline int floor_clamp(float x, int lo, int hi)
     return (float)t > x ? t - 1 : t;
 }
 
+HIDER_CLONES
 static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, int sides,
                           int trim)
 {
@@ -498,6 +510,7 @@ void hider_grid(HiderBuf *hb, const Grid *g, int sides)
         hide_lattice(hb, g, g->blocks[b].off, g->blocks[b].nu, g->blocks[b].nv, sides);
 }
 
+HIDER_CLONES
 uint64_t hider_filter(const HiderBuf *hb, SlArena *a, FilterType f, const float width[2],
                       int px0, int py0, int px1, int py1, Film *film)
 {
