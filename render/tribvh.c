@@ -1,12 +1,16 @@
 /* tribvh.c: building the eight-wide BVH of tribvh.h from a binary one, and
  * choosing the traversal build the processor runs.
  *
- * The collapse starts from a binary node's two children and, while there
- * are fewer than eight, opens the child of largest surface area that is
- * still an interior node of more than eight triangles, putting its two
- * children in its place (the surface area heuristic's rule for which boxes
- * are worth a test). A child of at most eight triangles becomes one leaf:
- * the binary subtree's triangles are one contiguous run of the leaf order.
+ * Every binary subtree of at most eight triangles becomes one leaf (its
+ * triangles are one contiguous run of the leaf order). Above the leaves
+ * the collapse chooses which binary nodes become wide nodes by the
+ * surface area heuristic: for each binary node and each number of slots
+ * (1 to 8) a wide node above it may give its subtree, the least summed
+ * area of the wide nodes the subtree then makes, found bottom up over
+ * every way of sharing the slots between its two children; a node keeps
+ * the cut that its eight slots make cheapest. So a node takes grandchildren
+ * and deeper descendants where that saves a visit, whatever their level,
+ * and its slots are seldom left empty.
  * A binary leaf of more than eight (only with BvhOptions.max_leaf above 8)
  * becomes a node of leaves that share its box. */
 #include "tribvh.h"
@@ -16,15 +20,64 @@
 #include <string.h>
 #include "../base/base.h"
 
+/* Per binary node of more than eight triangles: f[k] the least summed
+ * area of the wide nodes its subtree makes given k + 1 slots of the wide
+ * node above it (the subtree's own node among them when k is 0), and
+ * split[k] how many of those slots the left child takes when it opens
+ * (0: it stays one slot, a wide node of its own). */
+typedef struct {
+    float f[TRIBVH_WIDTH];
+    uint8_t split[TRIBVH_WIDTH];
+} Plan;
+
 typedef struct {
     const Bvh *bvh;
     const float (*tri)[3][3];
     const uint32_t *prim;
     uint32_t *count, *first;    /* per binary node: triangles under it, the first of them */
+    Plan *plan;
     SL_BUF(TriBvhNode) nodes;
     SL_BUF(TriBvhLeaf) leaves;
     int bad;
 } Collapse;
+
+static float half_area(const BvhNode *n)
+{
+    float dx = n->b[1][0] - n->b[0][0], dy = n->b[1][1] - n->b[0][1], dz = n->b[1][2] - n->b[0][2];
+    float a = dx * dy + dy * dz + dz * dx;
+    return a > 0 && isfinite(a) ? a : 0;
+}
+
+/* Binary node ni becomes a leaf: at most eight triangles, or a binary
+ * leaf (wide_leaf's node of leaves when it holds more). */
+static int is_leaf(const Collapse *c, uint32_t ni)
+{
+    return c->count[ni] <= TRIBVH_WIDTH || c->bvh->nodes[ni].count;
+}
+
+/* The least cost of ni's subtree in k slots (k >= 1): a leaf costs
+ * nothing here, whatever the slots. */
+static float cost_in(const Collapse *c, uint32_t ni, int k)
+{
+    return is_leaf(c, ni) ? 0.0f : c->plan[ni].f[k - 1];
+}
+
+/* The least cost of the children of interior node ni in k slots (k >= 2),
+ * and the left child's share. */
+static float share(const Collapse *c, uint32_t ni, int k, int *left)
+{
+    uint32_t l = c->bvh->nodes[ni].index;
+    float best = INFINITY;
+    *left = 1;
+    for (int j = 1; j < k; j++) {
+        float v = cost_in(c, l, j) + cost_in(c, l + 1, k - j);
+        if (v < best) {
+            best = v;
+            *left = j;
+        }
+    }
+    return best;
+}
 
 static void subtree_counts(Collapse *c, uint32_t ni)
 {
@@ -40,10 +93,27 @@ static void subtree_counts(Collapse *c, uint32_t ni)
     c->first[ni] = c->first[n->index];
 }
 
-static float half_area(const BvhNode *n)
+/* The plan of ni's subtree, children first: the surface area heuristic
+ * over every way of cutting the binary tree above the leaves into wide
+ * nodes (a node's cost its area: the chance a ray visits it), which leaves
+ * the fewest, largest boxes to visit. */
+static void plan_node(Collapse *c, uint32_t ni)
 {
-    float dx = n->b[1][0] - n->b[0][0], dy = n->b[1][1] - n->b[0][1], dz = n->b[1][2] - n->b[0][2];
-    return dx * dy + dy * dz + dz * dx;
+    if (is_leaf(c, ni))
+        return;
+    uint32_t l = c->bvh->nodes[ni].index;
+    plan_node(c, l);
+    plan_node(c, l + 1);
+    Plan *p = &c->plan[ni];
+    int j;
+    float one = half_area(&c->bvh->nodes[ni]) + share(c, ni, TRIBVH_WIDTH, &j);
+    p->f[0] = one;
+    p->split[0] = 0;
+    for (int k = 1; k < TRIBVH_WIDTH; k++) {
+        float open = share(c, ni, k + 1, &j);
+        p->f[k] = open < one ? open : one;
+        p->split[k] = open < one ? (uint8_t)j : 0;
+    }
 }
 
 static uint32_t make_leaf(Collapse *c, uint32_t first, uint32_t count)
@@ -98,6 +168,20 @@ static uint32_t wide_leaf(Collapse *c, const BvhNode *box, uint32_t first, uint3
     return (uint32_t)(c->nodes.len - 1);
 }
 
+/* The binary nodes that fill the k slots given to ni, as its plan cuts
+ * them, in the binary tree's left-to-right order. */
+static int slots(const Collapse *c, uint32_t ni, int k, uint32_t *out)
+{
+    int j = is_leaf(c, ni) ? 0 : c->plan[ni].split[k - 1];
+    if (!j) {
+        out[0] = ni;
+        return 1;
+    }
+    uint32_t l = c->bvh->nodes[ni].index;
+    int m = slots(c, l, j, out);
+    return m + slots(c, l + 1, k - j, out + m);
+}
+
 /* The child reference for binary node ni. */
 static uint32_t collapse(Collapse *c, uint32_t ni)
 {
@@ -106,27 +190,11 @@ static uint32_t collapse(Collapse *c, uint32_t ni)
         return make_leaf(c, c->first[ni], c->count[ni]);
     if (bn->count)
         return wide_leaf(c, bn, bn->index, bn->count);
-    uint32_t kids[TRIBVH_WIDTH] = { bn->index, bn->index + 1 };
-    int nk = 2;
-    while (nk < TRIBVH_WIDTH) {
-        int open = -1;
-        float best = -1;
-        for (int i = 0; i < nk; i++) {
-            const BvhNode *k = &c->bvh->nodes[kids[i]];
-            if (k->count || c->count[kids[i]] <= TRIBVH_WIDTH)
-                continue;
-            float a = half_area(k);
-            if (!(a <= best)) {
-                best = a;
-                open = i;
-            }
-        }
-        if (open < 0)
-            break;
-        uint32_t o = kids[open];
-        kids[open] = c->bvh->nodes[o].index;
-        kids[nk++] = c->bvh->nodes[o].index + 1;
-    }
+    uint32_t kids[TRIBVH_WIDTH];
+    int j;
+    share(c, ni, TRIBVH_WIDTH, &j);
+    int nk = slots(c, bn->index, j, kids);
+    nk += slots(c, bn->index + 1, TRIBVH_WIDTH - j, kids + nk);
     /* the node's slot first, its children after: refer to it by index,
      * since the array moves as it grows */
     TriBvhNode blank;
@@ -234,10 +302,13 @@ int tribvh_build(TriBvh *tb, const Bvh *bvh, const float (*tri)[3][3], const uin
     c.prim = prim;
     c.count = sl_malloc((size_t)bvh->nnodes * sizeof *c.count);
     c.first = sl_malloc((size_t)bvh->nnodes * sizeof *c.first);
+    c.plan = sl_malloc((size_t)bvh->nnodes * sizeof *c.plan);
     subtree_counts(&c, 0);
+    plan_node(&c, 0);
     tb->root = collapse(&c, 0);
     sl_free(c.count);
     sl_free(c.first);
+    sl_free(c.plan);
     tb->nodes = aligned_copy(c.nodes.data, (size_t)c.nodes.len * sizeof *c.nodes.data, &tb->node_mem);
     tb->leaves = aligned_copy(c.leaves.data, (size_t)c.leaves.len * sizeof *c.leaves.data,
                               &tb->leaf_mem);

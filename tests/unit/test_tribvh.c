@@ -318,6 +318,39 @@ TEST(mesh_edges_and_vertices_on_every_path)
     CHECK(each_isa(mesh) >= 1);
 }
 
+/* The collapse's surface area heuristic on a regular mesh, where binary
+ * subtrees of sixteen triangles split into two leaves of eight: opening
+ * the largest child while a node has room leaves most wide nodes with two
+ * children (2.75 a node on average here), the heuristic fills them (7.96).
+ * Children per node counts every leaf and node but the root once. */
+TEST(collapse_fills_wide_nodes)
+{
+    enum { M = 64 };
+    int n = 2 * M * M;
+    float (*tri)[3][3] = sl_malloc((size_t)n * sizeof *tri);
+    uint32_t *prim = sl_calloc((size_t)n, sizeof *prim);
+    for (int j = 0, t = 0; j < M; j++)
+        for (int i = 0; i < M; i++)
+            for (int h = 0; h < 2; h++, t++) {
+                static const int c[2][3][2] = { { { 0, 0 }, { 1, 0 }, { 1, 1 } },
+                                                { { 0, 0 }, { 1, 1 }, { 0, 1 } } };
+                for (int k = 0; k < 3; k++) {
+                    float x = (float)(i + c[h][k][0]), z = (float)(j + c[h][k][1]);
+                    tri[t][k][0] = x;
+                    tri[t][k][1] = 0.3f * sinf(0.4f * x) * cosf(0.3f * z);
+                    tri[t][k][2] = z;
+                }
+            }
+    Soup s;
+    CHECK(soup_build(&s, (const float (*)[3][3])tri, prim, n, 0) == 0);
+    double per_node = (double)(s.wide.nnodes - 1 + s.wide.nleaves) / s.wide.nnodes;
+    printf("  %d nodes, %d leaves: %.2f children a node\n", s.wide.nnodes, s.wide.nleaves, per_node);
+    CHECK(per_node > 6.0);
+    soup_free(&s);
+    sl_free(tri);
+    sl_free(prim);
+}
+
 static int degenerate(void)
 {
     int bad = 0;
@@ -358,6 +391,7 @@ int main(void)
 {
     RUN(soups_match_brute_force_on_every_path);
     RUN(mesh_edges_and_vertices_on_every_path);
+    RUN(collapse_fills_wide_nodes);
     RUN(empty_single_and_bad_rays_on_every_path);
     CHECK_EXIT();
 }
