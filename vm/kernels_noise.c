@@ -10,10 +10,10 @@
  * Gradients: 1-d, a slope in [-1, 1]; 2-d, one of 8 unit directions at 45
  * degree steps; 3-d, one of the 12 cube-edge directions (+-1, +-1, 0);
  * 4-d, one of the 32 directions with one zero and three +-1 components.
- * The signed value is scaled by a per-dimension factor that maps its
- * extremes to about +-0.98, then mapped
- * to [0, 1] as 0.5 + 0.5 n and clamped there: the mean is 0.5 and the
- * value is exactly 0.5 at every lattice point. Each component of a triple
+ * The signed value is scaled by a per-dimension factor that gives it the
+ * spread of the classic RenderMan noise (below), then mapped to [0, 1] as
+ * 0.5 + 0.5 n and clamped there: the mean is 0.5 and the value is exactly
+ * 0.5 at every lattice point. Each component of a triple
  * result is a separate noise (the hash seed differs per component).
  *
  * pnoise(x..., period...) wraps each lattice coordinate modulo its period
@@ -80,13 +80,20 @@ static inline float lerp_(float a, float b, float t) { return a + (b - a) * t; }
 
 /* ---- gradient noise, signed, about [-1, 1] ------------------------------- */
 
-/* The extremes of the raw values are 0.5 (1-d) and sqrt(1/2) (2-d) in
- * theory, and observed over 2x10^6 samples 0.99 (3-d) and 1.20 (4-d); the
- * scales map them to about 0.98 (a rarer 4-d extreme clamps). */
-#define NOISE_SCALE1 1.97f
-#define NOISE_SCALE2 1.39f
-#define NOISE_SCALE3 0.98f
-#define NOISE_SCALE4 0.81f
+/* The scales give each dimension the spread of the noise other RenderMan
+ * renderers make (Pixie's and Aqsis's agree within 0.008 in every
+ * dimension; Aqsis's scales were fitted to PRMan's): the standard
+ * deviation of the [0, 1] value over many points is 0.117 (1-d), 0.123
+ * (2-d), 0.127 (3-d) and 0.129 (4-d), and the mean of |2 noise - 1| 0.175,
+ * 0.200, 0.207 and 0.209 (test_kernels_noise.c has the peers' figures).
+ * The extremes of the raw values are 0.5 (1-d) and sqrt(1/2) (2-d) in
+ * theory, and observed over 2x10^6 samples 0.99 (3-d) and 1.20 (4-d), so
+ * the scaled ones are about 0.83, 0.81, 0.93 and 1.06 (a rare 4-d extreme
+ * clamps). */
+#define NOISE_SCALE1 1.66f
+#define NOISE_SCALE2 1.147f
+#define NOISE_SCALE3 0.94f
+#define NOISE_SCALE4 0.88f
 
 static const float grad2[8][2] = {
     {1.0f, 0.0f}, {0.70710678f, 0.70710678f}, {0.0f, 1.0f}, {-0.70710678f, 0.70710678f},

@@ -54,22 +54,22 @@ TEST(pinned_values)
     KArg a[2];
     a[0] = KF(0.3f);
     kc_run("noise f(f)", a, 1, r);
-    CHECK(r[0] == 0.491789997f);
+    CHECK(r[0] == 0.493081927f);
     a[0] = KF(1.7f);
     a[1] = KF(-2.25f);
     kc_run("noise f(ff)", a, 2, r);
-    CHECK(r[0] == 0.46439594f);
+    CHECK(r[0] == 0.470620245f);
     a[0] = KT(0.5f, 1.25f, -3.75f);
     kc_run("noise f(p)", a, 1, r);
-    CHECK(r[0] == 0.2387501f);
+    CHECK(r[0] == 0.249413371f);
     kc_run("noise c(p)", a, 1, r);
-    CHECK(r[0] == 0.2387501f && r[1] == 0.618523479f && r[2] == 0.535850108f);
+    CHECK(r[0] == 0.249413371f && r[1] == 0.613685787f && r[2] == 0.534386873f);
     a[1] = KF(0.8f);
     kc_run("noise f(pf)", a, 2, r);
-    CHECK(r[0] == 0.61932689f);
+    CHECK(r[0] == 0.629639089f);
     a[1] = KT(4, 4, 4);
     kc_run("pnoise f(pp)", a, 2, r);
-    CHECK(r[0] == 0.767590284f);
+    CHECK(r[0] == 0.75666821f);
     kc_run("cellnoise f(p)", a, 1, r);
     CHECK(r[0] == 0.196413517f);
     a[0] = KF(2.5f);
@@ -96,7 +96,7 @@ TEST(range_and_mean)
                 hi = fmax(hi, r[c]);
             }
         }
-        if (fabs(sum / (n * nc) - 0.5) > 0.02 || hi - lo < 0.6) {
+        if (fabs(sum / (n * nc) - 0.5) > 0.02 || hi - lo < 0.5) {
             if (!check_failed_++)
                 printf("  %s: mean %g, range [%g, %g]\n", noise_rows[k], sum / (n * nc), lo, hi);
         }
@@ -111,6 +111,47 @@ TEST(range_and_mean)
             sum += r[0];
         }
         CHECK_NEAR(sum / 4000, 0.5, 0.02);
+    }
+}
+
+/* The spread of each dimension's noise against the classic RenderMan noise
+ * as Pixie 2.2 and Aqsis 1.8 make it: the standard deviation of the [0, 1]
+ * value, and the mean of |2 noise - 1| (the signed use, as in turbulence),
+ * over 1024 x 1024 point samples of a plane cutting thousands of lattice
+ * cells (one sample a pixel, constant shading). The peers' figures:
+ *            std Pixie  std Aqsis  |2n-1| Pixie  |2n-1| Aqsis
+ *   1-d      0.1127     0.1207     0.171         0.181
+ *   2-d      0.1236     0.1221     0.202         0.199
+ *   3-d      0.1266     0.1263     0.207         0.206
+ *   4-d      0.1284     0.1295     0.209         0.210
+ * Ours over 40000 uniform random points of [-3000, 3000]^d must be within 0.006 of the
+ * peers' mean std and 0.012 of their mean |2n-1|, with mean 0.5 +- 0.005
+ * and every value in [0, 1]. */
+TEST(spread_matches_peers)
+{
+    static const struct { const char *key; double sd, absdev; } dims[] = {
+        {"noise f(f)", 0.1167, 0.176}, {"noise f(ff)", 0.1229, 0.2005},
+        {"noise f(p)", 0.1265, 0.2065}, {"noise f(pf)", 0.1290, 0.2095},
+        {"noise c(ff)", 0.1229, 0.2005}, {"pnoise f(ffff)", 0.1229, 0.2005},
+    };
+    for (size_t k = 0; k < sizeof dims / sizeof *dims; k++) {
+        double sum = 0, sq = 0, dev = 0;
+        int n = 40000, inside = 1;
+        for (int s = 0; s < n; s++) {
+            float x[4], p[4] = {64, 64, 64, 64}, r[3];
+            for (int j = 0; j < 4; j++)
+                x[j] = frand(-3000, 3000);
+            noise_at(dims[k].key, x, p, r);
+            inside &= r[0] >= 0.0f && r[0] <= 1.0f;
+            sum += r[0];
+            sq += (double)r[0] * r[0];
+            dev += fabs(2.0 * r[0] - 1.0);
+        }
+        double mean = sum / n, sd = sqrt(sq / n - mean * mean);
+        CHECK(inside);
+        CHECK_NEAR(mean, 0.5, 0.005);
+        CHECK_NEAR(sd, dims[k].sd, 0.006);
+        CHECK_NEAR(dev / n, dims[k].absdev, 0.012);
     }
 }
 
@@ -267,6 +308,7 @@ int main(void)
 {
     RUN(pinned_values);
     RUN(range_and_mean);
+    RUN(spread_matches_peers);
     RUN(half_at_lattice_points_and_continuous);
     RUN(pnoise_is_periodic);
     RUN(cellnoise_constant_per_cell);

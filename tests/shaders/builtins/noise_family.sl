@@ -1,6 +1,6 @@
 // noise, pnoise, cellnoise: pinned values, float and colour results.
-// expect: 0.374872 0.223532 0.48637
-// expect: 0.48637 0.397529 0.47212
+// expect: 0.394562 0.271864 0.486926
+// expect: 0.486926 0.401712 0.473258
 // expect: 0.859858 0.859858 1
 // expect: 0.5 1
 surface noise_family()
