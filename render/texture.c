@@ -11,7 +11,9 @@
  * (envmap.h), made once per map and level at its first such lookup under
  * its own mutex and kept by the system, or read from the tables stored
  * beside the map, which tex_make_stored writes); and the file facts of
- * textureinfo.
+ * textureinfo. A map of PRMan's txmake, which OIIO does not read, is
+ * decoded (texture_prman.h) and made an ordinary texture at its first
+ * naming, which every lookup of it then reads.
  * Read errors are noted once per file for the whole system: a map stored
  * in scanlines is read through once when first named (OIIO reads a
  * missing strip as black without a word), and the first failed lookup of
@@ -22,6 +24,7 @@
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 #include "texture.h"
@@ -29,6 +32,7 @@
 #include "oiio_bridge.h"
 #include "scene.h"
 #include "envmap.h"
+#include "texture_prman.h"
 #include "../base/base.h"
 
 #ifndef SL_BRIDGE_PATH
@@ -77,6 +81,14 @@ typedef struct {
     char err[320];
 } Convolved;
 
+/* A map of PRMan's txmake (texture_prman.h) made an OIIO texture: the
+ * file it became, or (path NULL) why it could not be. */
+typedef struct {
+    char *name;
+    char *path;
+    char err[320];
+} PrmanMap;
+
 /* What is known of a file's readability: "" fine, else the reason. */
 typedef struct {
     char *name;
@@ -96,6 +108,9 @@ struct TexSystem {
     SL_BUF(FileNote) notes;  /* every map named so far */
     pthread_mutex_t conv_lock; /* held while a convolved map is made */
     SL_BUF(Convolved) convs;
+    pthread_mutex_t prman_lock; /* held while a txmake map is made a texture */
+    SL_BUF(PrmanMap) prman;
+    char prman_dir[300];     /* where those textures are, "" until the first */
     int no_stored;           /* making tables: read no stored ones */
     atomic_int n_convolved, n_stored;
     void (*warn)(void *ctx, const char *msg);
@@ -128,6 +143,7 @@ TexSystem *tex_system_new(const char *bridge_path)
     pthread_mutex_init(&ts->lock, NULL);
     pthread_mutex_init(&ts->notes_lock, NULL);
     pthread_mutex_init(&ts->conv_lock, NULL);
+    pthread_mutex_init(&ts->prman_lock, NULL);
     ts->bridge_path = sl_strdup(bridge_path ? bridge_path : SL_BRIDGE_PATH);
     ts->shadow_bias = 0.01f;
     return ts;
@@ -144,6 +160,16 @@ void tex_system_free(TexSystem *ts)
     pthread_mutex_destroy(&ts->lock);
     pthread_mutex_destroy(&ts->notes_lock);
     pthread_mutex_destroy(&ts->conv_lock);
+    pthread_mutex_destroy(&ts->prman_lock);
+    for (int i = 0; i < ts->prman.len; i++) {
+        if (ts->prman.data[i].path)
+            unlink(ts->prman.data[i].path);
+        sl_free(ts->prman.data[i].name);
+        sl_free(ts->prman.data[i].path);
+    }
+    SL_BUF_FREE(ts->prman);
+    if (ts->prman_dir[0])
+        rmdir(ts->prman_dir);
     for (int i = 0; i < ts->notes.len; i++)
         sl_free(ts->notes.data[i].name);
     SL_BUF_FREE(ts->notes);
@@ -250,6 +276,82 @@ static void tex_note(TexSystem *ts, const char *name, const char *failure, char 
     pthread_mutex_unlock(&ts->notes_lock);
 }
 
+/* ---- maps of PRMan's txmake -------------------------------------------- */
+
+/* Numbers the textures made of txmake maps across every system of the
+ * process: OIIO's one cache knows a file by its name, so a name is never
+ * used twice. */
+static atomic_int prman_serial;
+
+/* Map `name` (a txmake file) as an OIIO texture: its finest readable level
+ * (texture_prman.c) written as a float image and made a tiled MIP-mapped
+ * texture, with its wrap modes (and a shadow map's matrices), by the same
+ * make_texture MakeTexture and MakeShadow use. So each lookup of it
+ * (filters, MIP levels, wraps, shadow()'s depth comparison) is the one
+ * every other map gets, rather than a second lookup path. Made once per
+ * system, in a folder of its own under TMPDIR removed with it. The path,
+ * or -1 with the reason in err. */
+static int prman_texture(TexSystem *ts, const char *name, char *path, size_t pathlen, char *err,
+                         size_t errlen)
+{
+    pthread_mutex_lock(&ts->prman_lock);
+    PrmanMap *p = NULL;
+    for (int i = 0; i < ts->prman.len && !p; i++)
+        if (strcmp(ts->prman.data[i].name, name) == 0)
+            p = &ts->prman.data[i];
+    if (!p) {
+        PrmanMap e = {.name = sl_strdup(name)};
+        TxmImage im;
+        char why[320], src[400], out[400];
+        const char *tmp = getenv("TMPDIR");
+        int serial = atomic_fetch_add(&prman_serial, 1);
+        if (!ts->prman_dir[0]) {
+            snprintf(ts->prman_dir, sizeof ts->prman_dir, "%s/slprmanXXXXXX", tmp && *tmp ? tmp : "/tmp");
+            if (!mkdtemp(ts->prman_dir))
+                ts->prman_dir[0] = 0;
+        }
+        snprintf(src, sizeof src, "%s/%d.tif", ts->prman_dir, serial);
+        snprintf(out, sizeof out, "%s/%d.tx", ts->prman_dir, serial);
+        static const char *const z[1] = {"Z"};
+        if (!ts->prman_dir[0]) {
+            snprintf(e.err, sizeof e.err, "'%.200s': no temporary folder to make it a texture "
+                     "in: %.60s", name, strerror(errno));
+        } else if (txm_read(name, &im, why, sizeof why) < 0) {
+            snprintf(e.err, sizeof e.err, "'%.100s' is a map of PRMan's txmake this reader "
+                     "cannot read (%.90s): make it from its source image with MakeTexture or "
+                     "maketx", name, why);
+        } else {
+            if (im.skipped[0]) {
+                char msg[600];
+                snprintf(msg, sizeof msg, "'%s': its %d x %d level is read in place of its finest, "
+                         "%d x %d, which has %s", name, im.w, im.h, im.full_w, im.full_h,
+                         im.skipped);
+                tex_warn(ts, msg);
+            }
+            if (ts->fn.write_image(src, im.w, im.h, NULL, im.nch, im.px, im.shadow ? z : NULL,
+                                   im.shadow ? im.w2c : NULL, im.shadow ? im.w2s : NULL, NULL,
+                                   NULL, why, sizeof why) < 0 ||
+                ts->fn.make_texture(im.shadow ? OIIO_MAKE_SHADOW : OIIO_MAKE_TEXTURE, src, out,
+                                    NULL, im.swrap, im.twrap, why, sizeof why) < 0)
+                snprintf(e.err, sizeof e.err, "'%.120s': the texture made of it could not be "
+                         "written: %.150s", name, why);
+            else
+                e.path = sl_strdup(out);
+            unlink(src);
+            txm_free(&im);
+        }
+        SL_PUSH(ts->prman, e);
+        p = &ts->prman.data[ts->prman.len - 1];
+    }
+    int rc = p->path ? 0 : -1;
+    if (p->path)
+        snprintf(path, pathlen, "%s", p->path);
+    else
+        snprintf(err, errlen, "%s", p->err);
+    pthread_mutex_unlock(&ts->prman_lock);
+    return rc;
+}
+
 /* ---- per thread -------------------------------------------------------- */
 
 TexThread *tex_thread_new(TexSystem *ts)
@@ -295,11 +397,17 @@ static TexMap *tex_map(TexThread *tt, const char *name, char *err, size_t errlen
         /* said the same way by every thread (OIIO words its second report
          * of a file it could not open differently), so it warns once */
         snprintf(m.err, sizeof m.err, "%s: %s", name, strerror(errno));
+    } else if (txm_is_prman(name)) {
+        char path[400], why[256];
+        if (prman_texture(ts, name, path, sizeof path, m.err, sizeof m.err) == 0 &&
+            !(m.handle = ts->fn.handle(ts->ts, tt->pt, path, why, sizeof why)))
+            snprintf(m.err, sizeof m.err, "'%.120s': the texture made of it cannot be read: %.150s",
+                     name, why);
     } else {
         char why[256];
         m.handle = ts->fn.handle(ts->ts, tt->pt, name, why, sizeof why);
-        /* the file is there but no format OIIO knows: PRMan's txmake
-         * writes such files */
+        /* the file is there but no format OIIO knows: other renderers'
+         * own formats */
         if (!m.handle) {
             snprintf(m.err, sizeof m.err, "'%s' cannot be read by OpenImageIO (a texture made "
                      "by PRMan's txmake?): make it from its source image with MakeTexture or "
