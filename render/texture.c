@@ -286,9 +286,10 @@ static atomic_int prman_serial;
 /* Map `name` (a txmake file) as an OIIO texture: its finest readable level
  * (texture_prman.c) written as a float image and made a tiled MIP-mapped
  * texture, with its wrap modes (and a shadow map's matrices), by the same
- * make_texture MakeTexture and MakeShadow use. So each lookup of it
- * (filters, MIP levels, wraps, shadow()'s depth comparison) is the one
- * every other map gets, rather than a second lookup path. Made once per
+ * make_texture MakeTexture, MakeShadow and MakeLatLongEnvironment use. So
+ * each lookup of it (filters, MIP levels, wraps, environment directions,
+ * shadow()'s depth comparison) is the one every other map gets, rather
+ * than a second lookup path. Made once per
  * system, in a folder of its own under TMPDIR removed with it. The path,
  * or -1 with the reason in err. */
 static int prman_texture(TexSystem *ts, const char *name, char *path, size_t pathlen, char *err,
@@ -331,8 +332,10 @@ static int prman_texture(TexSystem *ts, const char *name, char *path, size_t pat
             if (ts->fn.write_image(src, im.w, im.h, NULL, im.nch, im.px, im.shadow ? z : NULL,
                                    im.shadow ? im.w2c : NULL, im.shadow ? im.w2s : NULL, NULL,
                                    NULL, why, sizeof why) < 0 ||
-                ts->fn.make_texture(im.shadow ? OIIO_MAKE_SHADOW : OIIO_MAKE_TEXTURE, src, out,
-                                    NULL, im.swrap, im.twrap, why, sizeof why) < 0)
+                ts->fn.make_texture(im.shadow    ? OIIO_MAKE_SHADOW
+                                    : im.latlong ? OIIO_MAKE_LATLONG
+                                                 : OIIO_MAKE_TEXTURE,
+                                    src, out, NULL, im.swrap, im.twrap, why, sizeof why) < 0)
                 snprintf(e.err, sizeof e.err, "'%.120s': the texture made of it could not be "
                          "written: %.150s", name, why);
             else

@@ -64,7 +64,7 @@ static float float_of(uint32_t bits)
 
 static const char *wrap_name(int code)
 {
-    return code == 2 ? "periodic" : code == 3 ? "clamp" : "black";
+    return code == 2 ? "clamp" : code == 3 ? "periodic" : "black";
 }
 
 int txm_is_prman(const char *path)
@@ -132,6 +132,7 @@ static int parse_head(Head *h, TxmImage *im, char *err, size_t errlen)
     im->full_w = 1 << h->lw, im->full_h = 1 << h->lh;
     im->nch = h->nch;
     im->shadow = h->kind == 2;
+    im->latlong = h->kind == 3;
     if (im->shadow) {
         uint32_t at;
         if (h->nch != 1 || h->bpt != 4) {

@@ -8,11 +8,12 @@
  * big-endian.
  *   0x00 u16 0xface, 0x02 u16 version: 2 (tiles stored raw) or 3 (tiles
  *        encoded one by one)
- *   0x08 u8  kind: 1 or 3 a texture, 2 a shadow map
+ *   0x08 u8  kind: 1 a texture, 2 a shadow map, 3 a lat-long environment
  *   0x0c u8  log2 of the coarsest level's width, 0x0d of the finest's;
  *   0x0e, 0x0f the same of the heights (the width halves with the height
  *        from level to level, so both differ by one number d = 0x0d - 0x0f)
- *   0x10 u8  s wrap, 0x11 t wrap: 1 black, 2 periodic, 3 clamp
+ *   0x10 u8  s wrap, 0x11 t wrap: 1 black, 2 clamp, 3 periodic (a
+ *        lat-long map's are 3 and 2)
  *   0x12 u8  channels; 0x14 + c u8 channel c's texel type: 1 an unsigned
  *        byte (value / 255), 4 a 32-bit float
  *   0x40 u32 (shadow maps) where 32 floats lie: the matrices world to
@@ -54,6 +55,7 @@ typedef struct {
     int full_w, full_h;       /* the finest level's size */
     float *px;                /* w * h * nch, rows from the top, channels interleaved */
     int shadow;               /* a depth map with the two matrices */
+    int latlong;              /* a lat-long environment map */
     float w2s[16], w2c[16];
     const char *swrap, *twrap; /* "black", "periodic" or "clamp" */
     char skipped[200];        /* why the finer levels were not read ("" when none were skipped) */

@@ -3,8 +3,8 @@
  * written here, by a small writer following that layout, from known
  * texels: a 128 x 64 RGB byte map whose two tiles per channel use every
  * encoding the reader knows (zlib-packed differences, raw, runs, one
- * value), in either byte order; a version-2 (raw) map; a float shadow
- * map with identity matrices; a map whose finest level is encoded in a
+ * value), in either byte order; a version-2 (raw) map; a lat-long
+ * environment map; a float shadow map with identity matrices; a map whose finest level is encoded in a
  * way not known, with a readable level below it; and damaged ones. A
  * closest-texel lookup at texel centres gives each texel back exactly;
  * bilinear lookups anywhere give what OIIO gives for the same texels
@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <zlib.h>
 #include "check.h"
+#include "../../render/oiio_bridge.h"
 #include "../../render/texture.h"
 #include "../../render/texture_prman.h"
 #include "../../base/base.h"
@@ -232,6 +233,12 @@ static void shadow_map(Buf *b)
     level3(b, 0, 5, 1, 4, depth_bits, (const int[]){ENC_RUNS, ENC_ZDIFF});
 }
 
+/* A 32 x 16 lat-long environment map (kind 3, s periodic, t clamped). */
+static uint32_t env_texel(int c, int x, int y)
+{
+    return c == 0 ? (uint32_t)x * 8 : c == 1 ? (uint32_t)y * 16 : (uint32_t)((x + y) & 1) * 255;
+}
+
 static int write_maps(TexSystem *ts)
 {
     Buf b;
@@ -257,7 +264,7 @@ static int write_maps(TexSystem *ts)
 
     /* version 2: one 64 x 64 level of raw bytes */
     memset(&b, 0, sizeof b);
-    head(&b, 2, 1, 6, 6, 6, 1, 1, 2, 2);
+    head(&b, 2, 1, 6, 6, 6, 1, 1, 3, 2);
     put32(&b, 0x48, (uint32_t)b.n);
     for (int y = 0; y < 64; y++)
         for (int x = 0; x < 64; x++)
@@ -276,6 +283,25 @@ static int write_maps(TexSystem *ts)
     shadow_map(&b);
     rc |= save(&b, "shadow.shd", b.n);
     sl_free(b.d);
+
+    memset(&b, 0, sizeof b);
+    head(&b, 3, 3, 5, 4, 4, 3, 1, 3, 2);
+    for (int c = 0; c < 3; c++)
+        level3(&b, c, 4, 1, 1, env_texel, (const int[]){ENC_ZDIFF});
+    rc |= save(&b, "env.tx", b.n);
+    sl_free(b.d);
+    float env[32 * 16 * 3];
+    for (int y = 0; y < 16; y++)
+        for (int x = 0; x < 32; x++)
+            for (int c = 0; c < 3; c++)
+                env[(y * 32 + x) * 3 + c] = (float)env_texel(c, x, y) / 255.0f;
+    if (tex_write_image(ts, path_of("env.tif"), 32, 16, 3, env, NULL, NULL, NULL, err,
+                        sizeof err) < 0 ||
+        tex_make_texture(ts, OIIO_MAKE_LATLONG, path_of("env.tif"), path_of("env_ref.tx"), NULL,
+                         "periodic", "clamp", err, sizeof err) < 0) {
+        printf("  %s\n", err);
+        return -1;
+    }
 
     /* the RGB map's texels as a float TIFF, for OIIO to read */
     float px[128 * 64 * 3];
@@ -372,13 +398,19 @@ TEST(version_2_raw_map_and_wraps)
     CHECK(look(path_of("v2.tx"), N, s, t, 1, VM_TEX_FILTER_CLOSEST, out, err, sizeof err) == 0);
     for (int k = 0; k < N; k++)
         CHECK_NEAR(out[k], (float)v2_texel(0, (k * 13) % 64, k) / 255.0f, 1e-6);
-    /* its wrap code 2 is periodic: one map further on, the same texel */
+    /* its s wrap, code 3, is periodic: one map further on, the same texel;
+     * its t wrap, code 2, clamps: below the map, its last row */
     for (int k = 0; k < N; k++)
-        s[k] += 1.0f, t[k] -= 2.0f;
+        s[k] += 1.0f;
     float again[N];
     CHECK(look(path_of("v2.tx"), N, s, t, 1, VM_TEX_FILTER_CLOSEST, again, err, sizeof err) == 0);
     for (int k = 0; k < N; k++)
         CHECK_NEAR(again[k], out[k], 1e-6);
+    for (int k = 0; k < N; k++)
+        s[k] -= 1.0f, t[k] = 1.5f;
+    CHECK(look(path_of("v2.tx"), N, s, t, 1, VM_TEX_FILTER_CLOSEST, again, err, sizeof err) == 0);
+    for (int k = 0; k < N; k++)
+        CHECK_NEAR(again[k], (float)v2_texel(0, (k * 13) % 64, 63) / 255.0f, 1e-6);
     /* and code 1 black: off rgb.tx the lookup is 0 */
     float off[3], so[1] = {1.5f}, to[1] = {0.5f};
     CHECK(look(path_of("rgb.tx"), 1, so, to, 3, VM_TEX_FILTER_CLOSEST, off, err, sizeof err) == 0);
@@ -402,6 +434,43 @@ TEST(coarser_level_when_finest_unknown)
     float v[2];
     CHECK(tex_info(tt_, path_of("coarser.tx"), "resolution", v, 2) == 2);
     CHECK_NEAR(v[0], 64, 0);
+}
+
+/* A lat-long map looks up as MakeLatLongEnvironment's of the same texels:
+ * directions all round, across the seam and near the poles. */
+TEST(latlong_environment)
+{
+    enum { N = 96 };
+    float d[3 * N], a[3 * N], r[3 * N];
+    for (int k = 0; k < N; k++) {
+        float phi = 6.2831853f * (float)k / N, z = -0.98f + 1.96f * (float)((k * 7) % N) / N;
+        float rho = sqrtf(1.0f - z * z);
+        d[k] = rho * cosf(phi), d[N + k] = rho * sinf(phi), d[2 * N + k] = z;
+    }
+    unsigned char mask[N];
+    memset(mask, 1, sizeof mask);
+    const char *names[2] = {path_of("env.tx"), path_of("env_ref.tx")};
+    float *outs[2] = {a, r};
+    for (int m = 0; m < 2; m++) {
+        VmTexBatch b = {.kind = VM_TEX_ENVIRONMENT, .name = names[m], .n = N, .mask = mask,
+                        .nchannels = 3, .dir = {d, d + N, d + 2 * N}, .fill = -7.0f,
+                        .samples = 1};
+        float *o[3] = {outs[m], outs[m] + N, outs[m] + 2 * N};
+        char err[400] = "";
+        CHECK(tex_lookup(tt_, &b, o, err, sizeof err) == 0);
+    }
+    int differ = 0, coloured = 0;
+    for (int k = 0; k < 3 * N; k++) {
+        differ += !(fabsf(a[k] - r[k]) <= 1e-6f);
+        coloured += a[k] > 0.05f;
+    }
+    CHECK(differ == 0);
+    CHECK(coloured > N);
+    /* and says what it is, as the texture and the shadow map do */
+    float type[1];
+    CHECK(tex_info(tt_, path_of("env.tx"), "type", type, 1) == 1 && type[0] == 1);
+    CHECK(tex_info(tt_, path_of("rgb.tx"), "type", type, 1) == 1 && type[0] == 0);
+    CHECK(tex_info(tt_, path_of("shadow.shd"), "type", type, 1) == 1 && type[0] == 2);
 }
 
 /* The identity matrices: screen x, y = world x, y; depth = world z. */
@@ -524,13 +593,15 @@ int main(void)
     RUN(same_as_oiio_reading_a_tiff);
     RUN(version_2_raw_map_and_wraps);
     RUN(coarser_level_when_finest_unknown);
+    RUN(latlong_environment);
     RUN(shadow_map_depths);
     RUN(damaged_maps_fill_and_say_why);
     RUN(every_truncation_and_flip_is_safe);
     tex_thread_free(tt_);
     tex_system_free(sys_);
     const char *names[] = {"rgb.tx", "rgb_be.tx", "cut_tiles.tx", "cut_head.tx", "garbled.tx",
-                           "version9.tx", "v2.tx", "coarser.tx", "shadow.shd", "rgb.tif"};
+                           "version9.tx", "v2.tx", "coarser.tx", "shadow.shd", "rgb.tif",
+                           "env.tx", "env.tif", "env_ref.tx"};
     for (size_t i = 0; i < sizeof names / sizeof *names; i++)
         unlink(path_of(names[i]));
     rmdir(dir_);
