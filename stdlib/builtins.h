@@ -67,6 +67,10 @@ enum {
     BF_UNIFORM_ARGS = 1u << 23, /* the kernel takes its uniform arguments as
                                they are (one value, varying 0) in a call over
                                the grid too, instead of broadcast into slabs */
+    BF_READS_EYE = 1u << 24, /* reads the grid's E and I, which no register of
+                                the call names (rayinfo's "origin" and
+                                "direction"): the VM adds both to the globals
+                                a shader reads (vm_shader_globals) */
 };
 
 typedef struct {

@@ -391,12 +391,19 @@ static void toward_light(const float *restrict lx_, const float *restrict ly_,
 
 /* The light's E and I = Ps - E: the surface grid's E (the eye, a point of
  * an orthographic camera's image plane, the origin of the ray that found a
- * hit), or P - I where the grid has I and P but no E, else the origin. */
+ * hit), or P - I where the grid has I and P but no E, else the origin.
+ * Made only for a light that reads either (reads_eye); the others' runs
+ * see neither. */
 static void sub_lanes(const float *restrict a_, const float *restrict b_, float *restrict d_, int n)
 {
     const float *a = VM_ALIGNED(a_), *b = VM_ALIGNED(b_);
     float *d = VM_ALIGNED(d_);
     VM_FOR(j, n, d[j] = a[j] - b[j]);
+}
+
+static int reads_eye(const VmLights *l, int i)
+{
+    return (l->facts[i].reads & (GL_BIT(GL_E) | GL_BIT(GL_I))) != 0;
 }
 
 static void eye(VmLights *l, const VmGrid *sg)
@@ -480,8 +487,9 @@ static void shadow_rays(VmLights *l, const VmGrid *g, const float *Ps, const flo
 }
 
 /* Run light i on a grid of n points and stride st whose slabs are Ps, Ns,
- * E, I (given) and L, Cl, Ol, lit (zeroed here), the rest of the grid's
- * shape from g0; P and N are the light's origin and axis. */
+ * E, I (given; NULL for a light that reads neither) and L, Cl, Ol, lit
+ * (zeroed here), the rest of the grid's shape from g0; P and N are the
+ * light's origin and axis. */
 static int run_light(VmLights *l, int i, const VmGrid *sg, const VmGrid *shape, float *Ps, float *Ns,
                      float *E, float *I, float *L, float *Cl, float *Ol, unsigned char *lit)
 {
@@ -551,8 +559,11 @@ static int evaluate(VmLights *l, int i, const VmGrid *sg, const float *const pos
         if (readsN)
             memcpy(s->keyN + (size_t)k * st, l->Ns + (size_t)k * st, (size_t)n * sizeof(float));
     }
-    eye(l, sg);
-    int rc = run_light(l, i, sg, sg, l->Ps, l->Ns, l->E, l->I, s->L, s->Cl, s->Ol, s->lit);
+    int eyed = reads_eye(l, i);
+    if (eyed)
+        eye(l, sg);
+    int rc = run_light(l, i, sg, sg, l->Ps, l->Ns, eyed ? l->E : NULL, eyed ? l->I : NULL, s->L, s->Cl,
+                       s->Ol, s->lit);
     s->state = rc == 0 ? 1 : -1;
     if (rc == 0)
         save_outputs(l, s, &l->defs[i], NULL, 0, st);
@@ -616,17 +627,21 @@ static int evaluate_points(VmLights *l, int i, const VmGrid *sg, const float *co
                 s->keyN[at] = l->Ns[at];
         }
     }
-    eye(l, sg);
+    int eyed = reads_eye(l, i);
     gather(l->Ps, l->cPs, idx, m, st, cst);
     gather(l->Ns, l->cNs, idx, m, st, cst);
-    gather(l->E, l->cE, idx, m, st, cst);
-    gather(l->I, l->cI, idx, m, st, cst);
+    if (eyed) {
+        eye(l, sg);
+        gather(l->E, l->cE, idx, m, st, cst);
+        gather(l->I, l->cI, idx, m, st, cst);
+    }
     VmGrid shape = {0};
     shape.n = m;
     shape.stride = cst;
     shape.blocks = l->blocks;
     shape.nblocks = gather_blocks(l, sg, m);
-    int rc = run_light(l, i, sg, &shape, l->cPs, l->cNs, l->cE, l->cI, l->cL, l->cCl, l->cOl, l->clit);
+    int rc = run_light(l, i, sg, &shape, l->cPs, l->cNs, eyed ? l->cE : NULL, eyed ? l->cI : NULL,
+                       l->cL, l->cCl, l->cOl, l->clit);
     if (rc != 0) {
         s->state = -1;
         return rc;

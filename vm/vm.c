@@ -93,6 +93,7 @@ struct VmShader {
                                * change of code layout that keeps those calls
                                * in order, so images stay put across compilers */
     VmSite *sites;            /* per call site: what its call does that the code fixes */
+    uint32_t globals;         /* the globals its calls read unnamed (BF_READS_EYE) */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
     uint32_t max_args;        /* arguments of the call that passes most */
     /* what every run binds the same way, worked out once: */
@@ -303,6 +304,8 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         site_facts(s, cs, v->code + pc + 1, (int)VM_INSN_N(v->code[pc]) - 2);
         if (sl_builtins[row].flags & (BF_VARYING | BF_RANDOM))
             s->stream[pc] = nstreams++;
+        if (sl_builtins[row].flags & BF_READS_EYE)
+            s->globals |= GL_BIT(GL_E) | GL_BIT(GL_I);
         uint32_t comps = 0;
         for (uint32_t i = 2; i < VM_INSN_N(v->code[pc]); i++)
             comps += s->floats[v->code[pc + 1 + i]];
@@ -351,7 +354,7 @@ const SloShader *vm_shader_slo(const VmShader *s) { return s->slo; }
 
 uint32_t vm_shader_globals(const VmShader *s)
 {
-    uint32_t m = s->slo->needs_globals, svc = s->slo->needs_services;
+    uint32_t m = s->globals | s->slo->needs_globals, svc = s->slo->needs_services;
     if (svc & SL_NEED_DERIVS)       /* the spacing, and calculatenormal's orientation */
         m |= GL_BIT(GL_du) | GL_BIT(GL_dv) | GL_BIT(GL_Ng) | GL_BIT(GL_dPdu) | GL_BIT(GL_dPdv);
     if (svc & SL_NEED_TEXTURE)      /* texture(map) at the default coordinates */

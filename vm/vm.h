@@ -138,9 +138,9 @@ void vm_shader_free(VmShader *s);
 const SloShader *vm_shader_slo(const VmShader *s);
 /* The globals (GL_BIT of each) a run of s may read from its grid: the
  * .slo's needs mask and those its builtins read without naming them
- * (derivatives: du, dv, Ng, dPdu, dPdv; texture: s, t; rays and lights: P).
- * rayinfo's "origin" and "direction" read E and I, which every host is
- * expected to give. A host may leave the others NULL. */
+ * (derivatives: du, dv, Ng, dPdu, dPdv; texture: s, t; rays and lights: P;
+ * the BF_READS_EYE rows, rayinfo's "origin" and "direction": E and I). A
+ * host may leave the others NULL. */
 uint32_t vm_shader_globals(const VmShader *s);
 
 /* 1 when a run of s leaves Oi as the host gave it (Os) or sets it to Os
