@@ -117,6 +117,12 @@ $(BUILD)/%.o: %.c $(FLAGS_STAMP) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS_ALL) $(EXR_CFLAGS) -MMD -MP -c $< -o $@
 
+# gcc turns the VM's lane copies and fills into calls of memcpy and memset,
+# which cost more than the copy on a grid of 16 points.
+ifeq ($(filter clang%,$(notdir $(CC))),)
+$(BUILD)/vm/vm.o: CFLAGS_ALL += -fno-tree-loop-distribute-patterns
+endif
+
 # clang ignores `#pragma GCC target`: the files of one instruction set say it
 # on its command line (make fuzz builds with clang).
 ifneq ($(filter clang%,$(notdir $(CC))),)

@@ -403,7 +403,18 @@ struct VmInstance {
     VmOverride *ov;           /* per parameter */
     float *uimage;            /* the shader's image with the uniform overrides */
     unsigned char *inimage;   /* per parameter: its value is in uimage */
+    uint32_t first_run;       /* the first parameter not in uimage (nparams: none) */
 };
+
+/* A run on a grid without primitive variables starts binding parameters
+ * at the first one whose value is not in the image. */
+static void find_first_run(VmInstance *inst)
+{
+    uint32_t i = 0, n = inst->shader->slo->nparams;
+    while (i < n && inst->inimage[i])
+        i++;
+    inst->first_run = i;
+}
 
 const char *vm_instance_string(const VmInstance *inst, const char *name)
 {
@@ -456,6 +467,7 @@ VmInstance *vm_instance_new(const VmShader *s)
     memcpy(inst->uimage, s->uimage, (s->ufloats + 1) * sizeof *inst->uimage);
     inst->inimage = sl_malloc(s->slo->nparams + 1);
     memcpy(inst->inimage, s->pfolded, s->slo->nparams + 1);
+    find_first_run(inst);
     return inst;
 }
 
@@ -507,6 +519,7 @@ int vm_instance_set(VmInstance *inst, const char *name, SlType type, const float
     const VmShader *sh = inst->shader;
     int uniform = want != SLK_STRING && !sh->varying[p->reg];
     inst->inimage[i] = (unsigned char)uniform;
+    find_first_run(inst);
     if (uniform)
         for (int e = 0; e < elems; e++)
             memcpy(inst->uimage + sh->offset[p->reg + (uint32_t)e], o->v + e * per,
@@ -1492,12 +1505,12 @@ static int bind_registers(Run *r, const VmInstance *inst)
         e->bound = sh->serial;
         e->bound_stride = r->stride;
     }
+    uintptr_t addr = 0;       /* the host's slabs' addresses or'ed: one alignment test */
     for (uint32_t k = 0; k < sh->nvglob; k++) {
         uint32_t g = sh->vglob[k];
         int gl = slo->regs[g].global;
-        if (misaligned(r, gl))
-            return -1;
         float *p = gl == GL_ncomps ? NULL : r->grid->g[gl];
+        addr |= (uintptr_t)p;
         if (!p) {
             if (!(made & GL_BIT(gl))) {
                 made |= GL_BIT(gl);
@@ -1513,13 +1526,20 @@ static int bind_registers(Run *r, const VmInstance *inst)
     for (uint32_t k = 0; k < sh->nuglob; k++) {
         uint32_t g = sh->uglob[k];
         int gl = slo->regs[g].global;
-        if (misaligned(r, gl))
-            return -1;
+        addr |= (uintptr_t)r->grid->g[gl];
         if (gl == GL_ncomps)
             r->rp[g][0] = 3.0f;     /* colours have 3 components, whatever the host */
         else if (r->grid->g[gl])
             for (int c = 0; c < sh->floats[g]; c++)
                 r->rp[g][c] = r->grid->g[gl][c * st];
+    }
+    if (addr % VM_ALIGN) {
+        for (uint32_t k = 0; k < sh->nvglob; k++)
+            if (misaligned(r, slo->regs[sh->vglob[k]].global))
+                return -1;
+        for (uint32_t k = 0; k < sh->nuglob; k++)
+            if (misaligned(r, slo->regs[sh->uglob[k]].global))
+                return -1;
     }
     for (uint32_t k = 0; k < sh->nvconst; k++) {
         uint32_t g = sh->vconst[k];
@@ -1675,7 +1695,7 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     e->run_rsv = r.rsv;
     e->run_stride = r.stride;
     int rc = 0;
-    for (uint32_t i = 0; i < slo->nparams && rc == 0; i++) {
+    for (uint32_t i = grid->nprimvars ? 0 : inst->first_run; i < slo->nparams && rc == 0; i++) {
         const SloParam *p = &slo->params[i];
         const VmPrimvar *pv = grid->nprimvars ? find_primvar(&r, p) : NULL;
         if (pv) {
