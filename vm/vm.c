@@ -25,7 +25,9 @@
  * kernel (mov_f, run_binary, run_unary, vview) are inlined into it: on a
  * grid of 16 points their calls cost as much as the kernel's work. The
  * loader turns the mask ops that only lead into an `end` into a jump to
- * it (skip_dead_tails). */
+ * it (skip_dead_tails), and decodes every instruction once (VmDecoded:
+ * the opcode, the next pc, which operands vary, the kernel row), so a run
+ * does not decode them again. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,6 +79,19 @@ typedef struct {
     unsigned char wide, split, per_point, trace, strs, uargs;
 } VmSite;
 
+/* An instruction as the loader decodes it once, at its pc: its opcode, the
+ * pc after it, whether each of its first eight register operands varies
+ * (bit k for operand k), and for an op with a scalar function the
+ * function's kernel row (a BinaryOp or UnaryOp). The dispatch loop reads
+ * these instead of decoding the instruction word and looking up each
+ * operand's storage on every run. */
+typedef struct {
+    const void *fns;
+    uint32_t next;
+    uint16_t op;
+    uint8_t vary;
+} VmDecoded;
+
 struct VmShader {
     SloShader *slo;
     uint64_t serial;          /* this load's number, unique in the process */
@@ -93,6 +108,7 @@ struct VmShader {
                                * change of code layout that keeps those calls
                                * in order, so images stay put across compilers */
     VmSite *sites;            /* per call site: what its call does that the code fixes */
+    VmDecoded *dec;           /* per pc of an instruction */
     uint32_t globals;         /* the globals its calls read unnamed (BF_READS_EYE) */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
     uint32_t max_args;        /* arguments of the call that passes most */
@@ -247,6 +263,8 @@ static void skip_dead_tails(SloShader *v)
     sl_free(kept);
 }
 
+static void decode(VmShader *s);
+
 VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
 {
     /* Re-validate through the serialised form so hand-built and compiled
@@ -312,6 +330,7 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         if (comps > s->bcast_comps)
             s->bcast_comps = comps;
     }
+    decode(s);
     return s;
 }
 
@@ -338,6 +357,7 @@ void vm_shader_free(VmShader *s)
     sl_free(s->site);
     sl_free(s->stream);
     sl_free(s->sites);
+    sl_free(s->dec);
     sl_free(s->vlocal);
     sl_free(s->ulocal);
     sl_free(s->vglob);
@@ -891,6 +911,27 @@ static const UnaryOp unary_ops[FN_COUNT] = {
 #undef OPS_ROW_2
 #undef OPS_ROW_1
 
+static void decode(VmShader *s)
+{
+    const SloShader *v = s->slo;
+    s->dec = sl_calloc(v->ncode + 1, sizeof *s->dec);
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
+        VmDecoded *d = &s->dec[pc];
+        VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
+        const char *fmt = vm_opcode_format(op);
+        d->op = (uint16_t)op;
+        d->next = pc + 1 + VM_INSN_N(v->code[pc]);
+        for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]) && k < 8 && fmt[k] && fmt[k] != '*'; k++) {
+            uint32_t g = v->code[pc + 1 + k];
+            if (fmt[k] == 'R' && g < v->nregs && s->varying[g])
+                d->vary |= (uint8_t)(1u << k);
+        }
+        VmFn fn = vm_ops[op].fn;
+        if (fn != FN_NONE)
+            d->fns = binary_ops[fn].uuu ? (const void *)&binary_ops[fn] : (const void *)&unary_ops[fn];
+    }
+}
+
 static inline __attribute__((always_inline)) void
 run_unary(const Run *r, const UnaryOp *f, float *d, int dv, const float *b, int bv)
 {
@@ -1137,7 +1178,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 
 /* ---- the dispatch loop ------------------------------------------------ */
 
-#define VM_DISPATCH(w) switch (VM_INSN_OP(w))
+#define VM_DISPATCH(op) switch (op)
 #define VM_CASE(op) case op:
 #define VM_NEXT() break
 
@@ -1201,11 +1242,11 @@ static void active_span(Run *r)
 static int run_code(Run *r, uint32_t pc, uint32_t stop)
 {
     const uint32_t *code = r->slo->code;
-    const unsigned char *vary = r->sh->varying;
+    const VmDecoded *dec = r->sh->dec;
     float **rp = r->rp;
     const uint64_t limit = r->e->limit;
 #define RP(k) rp[o[k]]
-#define RV(k) vary[o[k]]
+#define RV(k) ((di->vary >> (k)) & 1)
 #define RC(k, c) comp(r, o[k], c)
     uint64_t insns = r->insns, work = r->work;   /* kept in registers, stored on the way out */
     unsigned step = 1u + ((unsigned)r->active >> 4);   /* an instruction's work; mask ops change it */
@@ -1219,10 +1260,10 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         }
         insns++;
         work += step;
-        uint32_t w = code[pc];
+        const VmDecoded *di = &dec[pc];
         const uint32_t *o = code + pc + 1;
-        uint32_t next = pc + 1 + VM_INSN_N(w);
-        VM_DISPATCH(w) {
+        uint32_t next = di->next;
+        VM_DISPATCH(di->op) {
         VM_CASE(OP_NOP)
             VM_NEXT();
         VM_CASE(OP_MOV_F)
@@ -1274,18 +1315,17 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         VM_CASE(OP_NE_F)
         VM_CASE(OP_AND)
         VM_CASE(OP_OR)
-            run_binary(r, &binary_ops[vm_ops[VM_INSN_OP(w)].fn], RP(0), RV(0), RP(1), RV(1), RP(2),
-                       RV(2));
+            run_binary(r, di->fns, RP(0), RV(0), RP(1), RV(1), RP(2), RV(2));
             VM_NEXT();
         VM_CASE(OP_NEG_F)
         VM_CASE(OP_NOT)
-            run_unary(r, &unary_ops[vm_ops[VM_INSN_OP(w)].fn], RP(0), RV(0), RP(1), RV(1));
+            run_unary(r, di->fns, RP(0), RV(0), RP(1), RV(1));
             VM_NEXT();
         VM_CASE(OP_ADD_T)
         VM_CASE(OP_SUB_T)
         VM_CASE(OP_MUL_T)
         VM_CASE(OP_DIV_T) {
-            const BinaryOp *f = &binary_ops[vm_ops[VM_INSN_OP(w)].fn];
+            const BinaryOp *f = di->fns;
             if (WHOLE_TRIPLES(RV(0) && RV(1) && RV(2)))
                 f->vvv(RP(0), RP(1), RP(2), 3 * r->n);
             else
@@ -1295,7 +1335,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         }
         VM_CASE(OP_MUL_TF)
         VM_CASE(OP_DIV_TF) {
-            const BinaryOp *f = &binary_ops[vm_ops[VM_INSN_OP(w)].fn];
+            const BinaryOp *f = di->fns;
             if (WHOLE_TRIPLES(RV(0) && RV(1) && !RV(2)))
                 f->vvu(RP(0), RP(1), RP(2)[0], 3 * r->n);
             else
@@ -1304,7 +1344,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             VM_NEXT();
         }
         VM_CASE(OP_NEG_T) {
-            const UnaryOp *f = &unary_ops[vm_ops[VM_INSN_OP(w)].fn];
+            const UnaryOp *f = di->fns;
             if (WHOLE_TRIPLES(RV(0) && RV(1)))
                 f->vv(RP(0), RP(1), 3 * r->n);
             else
@@ -1326,7 +1366,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             VM_NEXT();
         VM_CASE(OP_EQ_S)
         VM_CASE(OP_NE_S) {
-            int want = VM_INSN_OP(w) == OP_EQ_S;
+            int want = di->op == OP_EQ_S;
             if (r->sh->varying[o[1]] || r->sh->varying[o[2]]) {
                 float *d = RP(0);
                 for (int i = 0; i < r->n; i++)
@@ -1404,7 +1444,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             VM_NEXT();
         VM_CASE(OP_CALL)
             r->work = work;
-            op_call(r, pc, o, (int)VM_INSN_N(w));
+            op_call(r, pc, o, (int)(di->next - pc - 1));
             work = r->work;
             VM_NEXT();
         VM_CASE(OP_END)
