@@ -118,7 +118,8 @@ $(BUILD)/%.o: %.c $(FLAGS_STAMP) | $(DEPS_STAMP)
 	$(CC) $(CFLAGS_ALL) $(EXR_CFLAGS) -MMD -MP -c $< -o $@
 
 # gcc turns the VM's lane copies and fills into calls of memcpy and memset,
-# which cost more than the copy on a grid of 16 points.
+# which cost more than the copy on a grid of 16 points (copy_v calls
+# memcpy itself for long copies).
 ifeq ($(filter clang%,$(notdir $(CC))),)
 $(BUILD)/vm/vm.o: CFLAGS_ALL += -fno-tree-loop-distribute-patterns
 endif

@@ -744,8 +744,14 @@ static inline float *comp(const Run *r, uint32_t g, int k) { return r->rp[g] + k
 
 /* ---- op families ------------------------------------------------------ */
 
+/* Long copies go to memcpy, whose wider moves win beyond a few hundred
+ * lanes; short ones are inlined (a call costs more than 16 lanes' copy). */
 static void copy_v(float *restrict d_, const float *restrict s_, int n)
 {
+    if (n > 256) {
+        memcpy(d_, s_, (size_t)n * sizeof(float));
+        return;
+    }
     float *d = VM_ALIGNED(d_);
     const float *s = VM_ALIGNED(s_);
     VM_FOR(i, n, d[i] = s[i]);
