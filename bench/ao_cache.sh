@@ -17,8 +17,11 @@
 # plot (RMS error against CPU time) to $OUT/ao_cache.png.
 #
 # Pixie is run when PIXIEHOME names its install (bin/rndr, bin/sdrc: see
-# the peers' build recipes); otherwise only our side is printed. Run from
-# the top of the tree after `make`: sh bench/ao_cache.sh [RES] [RUNS]
+# the peers' build recipes); otherwise only our side is printed. RENDRIB
+# and SLC name another build to measure; BASE_RENDRIB names one more, run
+# in turn with the others and printed as "base" (a change's before and
+# after under the same load). Run from the top of the tree after `make`:
+# sh bench/ao_cache.sh [RES] [RUNS]
 set -e
 RES=${1:-256}
 RUNS=${2:-3}
@@ -28,6 +31,8 @@ mkdir -p "$OUT"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 IMGTOOL="$ROOT/build/testtools/imgtool"
+RENDRIB=${RENDRIB:-$ROOT/bin/rendrib}
+SLC=${SLC:-$ROOT/bin/slc}
 SAMPLES=${SAMPLES:-"16 64 256 1024"}
 ERRORS=${ERRORS:-"0.6 0.3 0.1 0.03"}
 
@@ -42,8 +47,10 @@ SL
 cat > "$tmp/flat.sl" <<'SL'
 surface flat() { Ci = 1; Oi = 1; }
 SL
-"$ROOT/bin/slc" -o "$tmp/aocache.slo" "$tmp/aocache.sl"
-"$ROOT/bin/slc" -o "$tmp/flat.slo" "$tmp/flat.sl"
+"$SLC" -o "$tmp/aocache.slo" "$tmp/aocache.sl"
+"$SLC" -o "$tmp/flat.slo" "$tmp/flat.sl"
+mkdir -p "$tmp/base"
+cp "$tmp/aocache.slo" "$tmp/flat.slo" "$tmp/base/"
 
 # scene SURFACE-LINE FILE DISPLAY-LINE: the closed-form scene at RES
 scene() {
@@ -52,38 +59,48 @@ scene() {
 }
 . "$ROOT/bench/timing.inc"
 timing_setup "$tmp"
-# run_ours RIB, run_pixie RIB: one timed run, its CPU seconds appended to
-# $tmp/ours.runs or $tmp/pixie.runs
+# run_ours RIB, run_base RIB, run_pixie RIB: one timed run, its CPU
+# seconds appended to $tmp/ours.runs, base.runs or pixie.runs
 run_ours() {
-    (cd "$tmp" && timed "$tmp/time" "$ROOT/bin/rendrib" -t 1 --searchpath "$tmp" "$1") \
+    (cd "$tmp" && timed "$tmp/time" "$RENDRIB" -t 1 --searchpath "$tmp" "$1") \
         >/dev/null 2>"$tmp/stderr" || { cat "$tmp/stderr" >&2; exit 1; }
     cut -d' ' -f1 "$tmp/time" >> "$tmp/ours.runs"
+}
+run_base() {
+    [ -n "${BASE_RENDRIB:-}" ] || return 0
+    cp "$tmp/$1" "$tmp/base/$1"
+    (cd "$tmp/base" && timed "$tmp/time" "$BASE_RENDRIB" -t 1 --searchpath "$tmp/base" "$1") \
+        >/dev/null 2>"$tmp/stderr" || { cat "$tmp/stderr" >&2; exit 1; }
+    cut -d' ' -f1 "$tmp/time" >> "$tmp/base.runs"
 }
 run_pixie() {
     (cd "$tmp/px" && timed "$tmp/time" rndr -t:1 "$1") >/dev/null 2>"$tmp/stderr" || {
         cat "$tmp/stderr" >&2; exit 1; }
     cut -d' ' -f1 "$tmp/time" >> "$tmp/pixie.runs"
 }
-# pair OURS-RIB [PIXIE-RIB]: ours and Pixie in turn (Pixie when given), as
-# many rounds as nruns gives for the shorter frame of the first (one when
-# every point is traced, $e is 0, and both take longer than SHORT_CPU);
-# the medians, ours then Pixie's, into $t_ours and $t_pixie
+# pair OURS-RIB [PIXIE-RIB]: ours, the base build and Pixie in turn (each
+# when given), as many rounds as nruns gives for the shortest frame of the
+# first (one when every point is traced, $e is 0, and all take longer than
+# SHORT_CPU); the medians into $t_ours, $t_base and $t_pixie
 pair() {
-    : > "$tmp/ours.runs"; : > "$tmp/pixie.runs"
+    : > "$tmp/ours.runs"; : > "$tmp/base.runs"; : > "$tmp/pixie.runs"
     run_ours "$1"
+    run_base "$1"
     [ -z "${2:-}" ] || run_pixie "$2"
-    fast=$(cat "$tmp/ours.runs" "$tmp/pixie.runs" |
+    fast=$(cat "$tmp/ours.runs" "$tmp/base.runs" "$tmp/pixie.runs" |
         awk '$1 > 0 && (m == "" || $1 < m) { m = $1 } END { print m + 0 }')
     k=$(nruns "$fast")
     if [ "$e" = 0 ] && awk -v t="$fast" -v s="$SHORT_CPU" 'BEGIN { exit !(t >= s) }'; then k=1; fi
     r=1
     while [ "$r" -lt "$k" ]; do
         run_ours "$1"
+        run_base "$1"
         [ -z "${2:-}" ] || run_pixie "$2"
         r=$((r + 1))
     done
     runs=$k
     t_ours=$(median < "$tmp/ours.runs" | awk '{ printf "%.4f", $1 }')
+    t_base=$(median < "$tmp/base.runs" | awk '$1 != "fail" { printf "%.4f", $1 }')
     t_pixie=$(median < "$tmp/pixie.runs" | awk '$1 != "fail" { printf "%.4f", $1 }')
 }
 errors() {
@@ -120,7 +137,7 @@ if [ -n "$PIXIE" ]; then
 else
     pair flat.rib
 fi
-floor_ours=$t_ours floor_pixie=$t_pixie floor_runs=$runs
+floor_ours=$t_ours floor_base=$t_base floor_pixie=$t_pixie floor_runs=$runs
 # ours and Pixie alternate, configuration by configuration, so a change in
 # the machine's load falls on both
 for n in $SAMPLES; do
@@ -132,18 +149,24 @@ for n in $SAMPLES; do
         else
             pair s.rib
         fi
-        (cd "$tmp" && "$ROOT/bin/rendrib" -t 1 --stats --searchpath "$tmp" s.rib 2>"$tmp/stats")
+        (cd "$tmp" && "$RENDRIB" -t 1 --stats --searchpath "$tmp" s.rib 2>"$tmp/stats")
         rays=$(awk '/rays cast/ { print $3 }' "$tmp/stats")
         set -- $(errors "$tmp/ao.exr")
         printf '%-6s %7d %8s %8s %4s %10s %10s %9s\n' ours "$n" "$e" "$t_ours" "$runs" "$rays" "$1" "$2"
         echo "$n $e $t_ours $2" >> "$tmp/ours"
+        if [ -n "${BASE_RENDRIB:-}" ]; then
+            (cd "$tmp/base" && "$BASE_RENDRIB" -t 1 --stats --searchpath "$tmp/base" s.rib 2>"$tmp/stats")
+            rays=$(awk '/rays cast/ { print $3 }' "$tmp/stats")
+            set -- $(errors "$tmp/base/ao.exr")
+            printf '%-6s %7d %8s %8s %4s %10s %10s %9s\n' base "$n" "$e" "$t_base" "$runs" "$rays" "$1" "$2"
+        fi
         [ -n "$PIXIE" ] || continue
         set -- $(errors "$tmp/px/ao.tif")
         printf '%-6s %7d %8s %8s %4s %10s %10s %9s\n' pixie "$n" "$e" "$t_pixie" "$runs" - "$1" "$2"
         echo "$n $e $t_pixie $2" >> "$tmp/pixie"
     done
 done
-echo "fixed cost (no rays): ours $floor_ours s${floor_pixie:+, pixie $floor_pixie s} ($floor_runs runs)"
+echo "fixed cost (no rays): ours $floor_ours s${floor_base:+, base $floor_base s}${floor_pixie:+, pixie $floor_pixie s} ($floor_runs runs)"
 if [ -s "$tmp/pixie" ]; then
     # for each of Pixie's cached points, our fastest with no larger error
     awk -v fo="$floor_ours" -v fp="$floor_pixie" '

@@ -35,7 +35,11 @@
  * point outside by a factor f skips to the lattice about f times finer
  * (the error taken to shrink with the distance; as its square for the
  * records' estimate). Records are kept for the frame, so the next grid
- * finds them made.
+ * finds them made. Where the box about a cell's points and the spread of
+ * their normals put every one of them within Ward's bound of all sixteen
+ * records (the points' own test on the box's farthest coordinates, and a
+ * lower bound of their normals' dot products), the cell's points skip the
+ * test one by one: the same answers, once a cell instead of once a point.
  *
  * The grid (the points no record serves, and every point where there are
  * no records). Each diced block of the grid (vm.h) is cut into cells of
@@ -213,6 +217,58 @@ static void aoc_split(const AocCell *e, AocCell *cells, int *m)
         }
 }
 
+/* The unit vectors of lanes 0..n of a0, a1, a2 into o0, o1, o2 (0 where
+ * a lane has no direction, and in the lanes off the mask). */
+static void aoc_unit_lanes(const float *restrict a0, const float *restrict a1,
+                           const float *restrict a2, const int32_t *restrict mask, int n,
+                           float *restrict o0, float *restrict o1, float *restrict o2)
+{
+    VM_FOR(i, n, {
+        float x = a0[i], y = a1[i], z = a2[i];
+        float l = sqrtf(x * x + y * y + z * z);
+        int32_t ok = vm_lane((l > 0.0f) & (l <= FLT_MAX)) & mask[i];
+        float r = vm_blend(1.0f, l, ok);
+        o0[i] = vm_blend(0.0f, x / r, ok);
+        o1[i] = vm_blend(0.0f, y / r, ok);
+        o2[i] = vm_blend(0.0f, z / r, ok);
+    });
+}
+
+/* The unit vector of the triple slab A into the three slabs of out,
+ * stride st, in each active lane of n. */
+static void aoc_unit(const VmSlab *A, const int32_t *mask, int n, float *out, int st)
+{
+    const float *a0 = A->p, *a1 = A->p + A->cs, *a2 = A->p + 2 * (size_t)A->cs;
+    if (A->varying) {
+        aoc_unit_lanes(a0, a1, a2, mask, n, out, out + st, out + 2 * (size_t)st);
+        return;
+    }
+    float l = sqrtf(a0[0] * a0[0] + a1[0] * a1[0] + a2[0] * a2[0]);
+    int ok = l > 0.0f && l <= FLT_MAX;
+    float u0 = ok ? a0[0] / l : 0.0f, u1 = ok ? a1[0] / l : 0.0f, u2 = ok ? a2[0] / l : 0.0f;
+    for (int i = 0; i < n; i++)
+        out[i] = u0, out[st + i] = u1, out[2 * st + i] = u2;
+}
+
+/* Raster x, y of lanes 0..n of p0, p1, p2 into rx, ry by matrix m. */
+static void aoc_raster_lanes(const float *restrict p0, const float *restrict p1,
+                             const float *restrict p2, const float m[4][4], int n,
+                             float *restrict rx, float *restrict ry)
+{
+    float m00 = m[0][0], m10 = m[1][0], m20 = m[2][0], m30 = m[3][0];
+    float m01 = m[0][1], m11 = m[1][1], m21 = m[2][1], m31 = m[3][1];
+    float m03 = m[0][3], m13 = m[1][3], m23 = m[2][3], m33 = m[3][3];
+    VM_FOR(i, n, {
+        float x = p0[i], y = p1[i], z = p2[i];
+        float r0 = x * m00 + y * m10 + z * m20 + m30;
+        float r1 = x * m01 + y * m11 + z * m21 + m31;
+        float r3 = x * m03 + y * m13 + z * m23 + m33;
+        float w = vm_blend(1.0f, r3, vm_lane(r3 != 0.0f));
+        rx[i] = r0 / w;
+        ry[i] = r1 / w;
+    });
+}
+
 /* Raster x, y of every active lane's P into ras (two slabs), and the
  * current-to-raster matrix into m; 0 when the host knows no raster space. */
 static int aoc_raster(VmCall *c, const float *P, float *ras, float m[4][4])
@@ -220,16 +276,7 @@ static int aoc_raster(VmCall *c, const float *P, float *ras, float m[4][4])
     if (!c->svc->space || c->svc->space(c->host, "current", "raster", m) != 0)
         return 0;
     int st = c->stride;
-    for (int i = 0; i < c->n; i++) {
-        if (!c->mask[i])
-            continue;
-        float p[3] = {P[i], P[st + i], P[2 * st + i]}, r[4];
-        for (int q = 0; q < 4; q++)
-            r[q] = p[0] * m[0][q] + p[1] * m[1][q] + p[2] * m[2][q] + m[3][q];
-        float w = r[3] != 0.0f ? r[3] : 1.0f;
-        ras[i] = r[0] / w;
-        ras[st + i] = r[1] / w;
-    }
+    aoc_raster_lanes(P, P + st, P + 2 * (size_t)st, (const float(*)[4])m, c->n, ras, ras + st);
     return 1;
 }
 
@@ -372,6 +419,14 @@ static void aoc_params(const VmCall *c, const VmHemi *h, const VmSlab *maxerror,
     a->w[3] = float_bits(a->bias);
     a->w[4] = (uint32_t)a->uniform;
     a->w[5] = float_bits(a->spacing);
+}
+
+/* Whether every lane of p[0..n) on the mask holds the bits of v. */
+static int aoc_lanes_hold(const float *restrict p, const int32_t *restrict mask, int n, float v)
+{
+    uint32_t ref = float_bits(v), d = 0;
+    VM_FOR(i, n, { d |= (float_bits(p[i]) ^ ref) & (uint32_t)mask[i]; });
+    return d == 0;
 }
 
 /* The camera-space point at depth z (camera z) of the eye's ray through
@@ -537,7 +592,7 @@ static float aoc_rec_error(const AocCtx *x, int i, const AocRec *r, float rinv)
 
 /* Catmull-Rom's weights of the four records of a row at t in [0, 1) of
  * the cell between the middle two. */
-static void aoc_cr(float t, float w[4])
+static inline __attribute__((always_inline)) void aoc_cr(float t, float w[4])
 {
     float t2 = t * t, t3 = t2 * t;
     w[0] = 0.5f * (-t3 + 2.0f * t2 - t);
@@ -553,7 +608,67 @@ typedef struct {
     float noise;                /* the RMS of the records' dev */
     float cubic;                /* the largest cubic term the cell can hold */
     int ok;                     /* every record's eye ray met a surface */
+    int all;                    /* every point of the cell is within Ward's bound of
+                                   every record (aoc_span_within) */
 } AocStencil;
+
+/* The points of a cell at a level: the box about their P, the spread of
+ * their normals about the first one's, and the least maxerror. Every
+ * figure is finite: a point goes to the records only with a finite raster
+ * position and a unit normal, and a call only with a finite maxerror. */
+typedef struct {
+    float lo[3], hi[3];
+    float n0[3], e2;            /* the first point's normal, the largest |N - n0|^2 */
+    float me;
+    int n;                      /* points */
+} AocSpan;
+
+static void aoc_span_add(AocSpan *b, const AocCtx *x, int i)
+{
+    int st = x->st;
+    float p0 = x->P[i], p1 = x->P[st + i], p2 = x->P[2 * st + i];
+    float n0 = x->nrm[i], n1 = x->nrm[st + i], n2 = x->nrm[2 * st + i];
+    float me = lane_value(x->maxerror, i);
+    if (b->n++ == 0) {
+        b->lo[0] = b->hi[0] = p0, b->lo[1] = b->hi[1] = p1, b->lo[2] = b->hi[2] = p2;
+        b->n0[0] = n0, b->n0[1] = n1, b->n0[2] = n2;
+        b->e2 = 0.0f, b->me = me;
+        return;
+    }
+    b->lo[0] = fmin_(b->lo[0], p0), b->hi[0] = fmax_(b->hi[0], p0);
+    b->lo[1] = fmin_(b->lo[1], p1), b->hi[1] = fmax_(b->hi[1], p1);
+    b->lo[2] = fmin_(b->lo[2], p2), b->hi[2] = fmax_(b->hi[2], p2);
+    float d0 = n0 - b->n0[0], d1 = n1 - b->n0[1], d2 = n2 - b->n0[2];
+    b->e2 = fmax_(b->e2, d0 * d0 + d1 * d1 + d2 * d2);
+    b->me = fmin_(b->me, me);
+}
+
+/* Whether every point of span b passes aoc_cubic's test against every
+ * record of s, so that the test need not run point by point. The
+ * distance part is the test's own arithmetic on the box's farthest
+ * coordinates and the largest (0.4 / maxerror)^2, which rounding keeps at
+ * least the point's; the normal part bounds N.Nk below by n0.Nk less
+ * |N - n0| |Nk|, less a margin well past the rounding of either dot. */
+static int aoc_span_within(const AocSpan *b, const AocStencil *s)
+{
+    if (!s->ok || b->n <= 0 || !(b->me > 0.0f))
+        return 0;
+    float s2 = (0.4f / b->me) * (0.4f / b->me), e = sqrtf(b->e2);
+    for (int q = 0; q < 16; q++) {
+        float d[3], dot = 0.0f, nl = 0.0f;
+        for (int c = 0; c < 3; c++) {
+            d[c] = fmax_(b->hi[c] - s->P[c][q], s->P[c][q] - b->lo[c]);
+            dot += b->n0[c] * s->N[c][q];
+            nl += s->N[c][q] * s->N[c][q];
+        }
+        float d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        dot -= e * sqrtf(nl) + 1e-5f;
+        if (!(dot > 0.0f) || !(s2 * d2 * s->rh[q] * s->rh[q] < 1.0f) ||
+            !(s2 * (1.0f - dot) * aoc_normal_scale < 1.0f))
+            return 0;
+    }
+    return 1;
+}
 
 static void aoc_stencil(const AocRec *recs, const int *k, AocStencil *s)
 {
@@ -589,20 +704,21 @@ static int aoc_cubic(const AocCtx *x, int i, const AocStencil *s, float fx, floa
                      uint32_t *skip)
 {
     int st = x->st;
-    float me = lane_value(x->maxerror, i), s2 = (0.4f / me) * (0.4f / me);
-    float P[3] = {x->P[i], x->P[st + i], x->P[2 * st + i]};
-    float N[3] = {x->nrm[i], x->nrm[st + i], x->nrm[2 * st + i]};
+    float me = lane_value(x->maxerror, i);
     int bad = !s->ok;
-    for (int q = 0; q < 16; q++) {
-        float d2 = 0.0f, dot = 0.0f;
-        for (int c = 0; c < 3; c++) {
-            float d = P[c] - s->P[c][q];
-            d2 += d * d;
-            dot += N[c] * s->N[c][q];
+    if (!s->all) {
+        float s2 = (0.4f / me) * (0.4f / me);
+        float P[3] = {x->P[i], x->P[st + i], x->P[2 * st + i]};
+        float N[3] = {x->nrm[i], x->nrm[st + i], x->nrm[2 * st + i]};
+        /* aoc_rec_error below 1, squared, for the sixteen at once (a loop
+         * the vectoriser takes) */
+        for (int q = 0; q < 16; q++) {
+            float dx = P[0] - s->P[0][q], dy = P[1] - s->P[1][q], dz = P[2] - s->P[2][q];
+            float d2 = dx * dx + dy * dy + dz * dz;
+            float dot = N[0] * s->N[0][q] + N[1] * s->N[1][q] + N[2] * s->N[2][q];
+            bad |= !(dot > 0.0f) | !(s2 * d2 * s->rh[q] * s->rh[q] < 1.0f) |
+                   !(s2 * (1.0f - dot) * aoc_normal_scale < 1.0f);
         }
-        /* aoc_rec_error below 1, squared */
-        bad |= !(dot > 0.0f) | !(s2 * d2 * s->rh[q] * s->rh[q] < 1.0f) |
-               !(s2 * (1.0f - dot) * aoc_normal_scale < 1.0f);
     }
     if (bad) {
         *skip = 0;
@@ -642,31 +758,51 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
     int n = c->n, st = x->st, i0 = -1;
     const VmSlab *lanewise[6] = {h->samples ? h->samples : &c->args[2], h->maxdist, h->cone,
                                  h->bias, x->maxerror, maxpixeldist};
-    int uniform = 1;
+    const VmSlab *vary[6];
+    int nvary = 0;
     for (int q = 0; q < 6; q++)
-        uniform &= !lanewise[q] || !lanewise[q]->varying;
+        if (lanewise[q] && lanewise[q]->varying)
+            vary[nvary++] = lanewise[q];
+    /* a lane whose varying arguments hold the bits of the last lane
+     * checked asks what that one does; most calls' lanes all hold the
+     * first active lane's */
+    for (int i = 0; i < n && nvary > 0; i++)
+        if (c->mask[i]) {
+            int q = 0;
+            while (q < nvary && aoc_lanes_hold(vary[q]->p, c->mask, n, vary[q]->p[i]))
+                q++;
+            if (q == nvary)
+                nvary = 0;
+            break;
+        }
     AocParams a, b;
-    for (int i = 0; i < n; i++) {
+    for (int i = 0, last = -1; i < n; i++) {
         if (!c->mask[i])
             continue;
         if (i0 < 0) {
             aoc_params(c, h, x->maxerror, maxpixeldist, i, &a);
-            i0 = i;
-            if (uniform)
+            i0 = last = i;
+            if (!nvary)
                 break;              /* every lane asks the same */
             continue;
         }
+        int same = 1;
+        for (int q = 0; q < nvary; q++)
+            same &= float_bits(vary[q]->p[i]) == float_bits(vary[q]->p[last]);
+        if (same)
+            continue;
         aoc_params(c, h, x->maxerror, maxpixeldist, i, &b);
         if (memcmp(a.w, b.w, sizeof a.w))
             return 0;
+        last = i;
     }
     if (i0 < 0 || a.ns < 1 || !(a.spacing >= AOC_MIN_SPACING))
         return 0;
     VmAoStore *store = c->svc->aostore(c->host);
     if (!store)
         return 0;
-    int *pend = sl_arena_alloc(c->arena, (size_t)n * sizeof(int));
-    uint32_t *plev = sl_arena_alloc(c->arena, (size_t)n * sizeof(uint32_t));
+    int *pend = sl_arena_alloc_raw(c->arena, (size_t)n * sizeof(int), sizeof(int));
+    uint32_t *plev = sl_arena_alloc_raw(c->arena, (size_t)n * sizeof(uint32_t), sizeof(uint32_t));
     int np = 0;
     for (int i = 0; i < n; i++) {
         if (!c->mask[i])
@@ -678,8 +814,14 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
         if (fabsf(rx) < 1e7f && fabsf(ry) < 1e7f && l > 0.0f)
             plev[np] = 0, pend[np++] = i;
     }
-    int *pcell = sl_arena_alloc(c->arena, (size_t)n * sizeof(int));
-    int32_t *cellx = sl_arena_alloc(c->arena, 2 * (size_t)n * sizeof(int32_t)), *celly = cellx + n;
+    /* a pending point's cell at the level, and its place in the cell (its
+     * raster position over the lattice's spacing, less the cell's corner) */
+    int *pcell = sl_arena_alloc_raw(c->arena, (size_t)n * sizeof(int), sizeof(int));
+    float *pfx = sl_arena_alloc_raw(c->arena, 2 * (size_t)n * sizeof(float), sizeof(float));
+    float *pfy = pfx + n;
+    AocSpan *span = sl_arena_alloc_raw(c->arena, (size_t)n * sizeof(AocSpan), sizeof(float));
+    int32_t *cellx = sl_arena_alloc_raw(c->arena, 2 * (size_t)n * sizeof(int32_t), sizeof(int32_t));
+    int32_t *celly = cellx + n;
     int ccap = 16;
     while (ccap < 2 * np)
         ccap *= 2;
@@ -691,19 +833,31 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
         float S = a.spacing / (float)(1u << lev);
         for (int q = 0; q < ccap; q++)
             cslot[q] = -1;
-        int ncell = 0;
+        int ncell = 0, prev = -1;
         for (int p = 0; p < np; p++) {
             if (plev[p] != lev)
                 continue;
             int i = pend[p];
-            int32_t ix = (int32_t)floorf(x->ras[i] / S), iy = (int32_t)floorf(x->ras[st + i] / S);
-            uint32_t hh = vm_mix32((uint32_t)ix * 0x9e3779b9u ^ vm_mix32((uint32_t)iy)) &
-                          (uint32_t)(ccap - 1);
-            while (cslot[hh] >= 0 && (cellx[cslot[hh]] != ix || celly[cslot[hh]] != iy))
-                hh = (hh + 1) & (uint32_t)(ccap - 1);
-            if (cslot[hh] < 0)
-                cellx[ncell] = ix, celly[ncell] = iy, cslot[hh] = ncell++;
-            pcell[p] = cslot[hh];
+            /* floor by truncation: |q| < 1e7 / AOC_MIN_SPACING, so every
+             * integer on the way is exact in a float */
+            float qx = x->ras[i] / S, qy = x->ras[st + i] / S;
+            int32_t ix = (int32_t)qx, iy = (int32_t)qy;
+            ix -= qx < (float)ix, iy -= qy < (float)iy;
+            pfx[p] = qx - (float)ix, pfy[p] = qy - (float)iy;
+            if (prev < 0 || cellx[prev] != ix || celly[prev] != iy) {
+                /* not the last point's cell (neighbours mostly share one) */
+                uint32_t hh = vm_mix32((uint32_t)ix * 0x9e3779b9u ^ vm_mix32((uint32_t)iy)) &
+                              (uint32_t)(ccap - 1);
+                while (cslot[hh] >= 0 && (cellx[cslot[hh]] != ix || celly[cslot[hh]] != iy))
+                    hh = (hh + 1) & (uint32_t)(ccap - 1);
+                if (cslot[hh] < 0) {
+                    cellx[ncell] = ix, celly[ncell] = iy, span[ncell].n = 0;
+                    cslot[hh] = ncell++;
+                }
+                prev = cslot[hh];
+            }
+            pcell[p] = prev;
+            aoc_span_add(&span[prev], x, i);
         }
         if (!ncell)
             continue;
@@ -742,8 +896,10 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
         aoc_make(c, &a, m, recs, found, nr);
         aoc_store_put(store, recs, found, nr);
         AocStencil *sten = sl_arena_alloc(c->arena, (size_t)ncell * sizeof(AocStencil));
-        for (int cc = 0; cc < ncell; cc++)
+        for (int cc = 0; cc < ncell; cc++) {
             aoc_stencil(recs, &crec[16 * cc], &sten[cc]);
+            sten[cc].all = aoc_span_within(&span[cc], &sten[cc]);
+        }
         int left = 0;
         for (int p = 0; p < np; p++) {
             int i = pend[p];
@@ -752,8 +908,7 @@ static int aoc_frame(const AocCtx *x, const VmHemi *h, const VmSlab *maxpixeldis
                 continue;
             }
             const int *k = &crec[16 * pcell[p]];
-            float fx = x->ras[i] / S, fy = x->ras[st + i] / S;
-            fx -= floorf(fx), fy -= floorf(fy);
+            float fx = pfx[p], fy = pfy[p];
             float v;
             uint32_t skip = 1;
             if (aoc_cubic(x, i, &sten[pcell[p]], fx, fy, &v, &skip)) {
@@ -894,16 +1049,7 @@ int vm_aocache(VmCall *c, const VmHemi *h, const VmSlab *maxerror, const VmSlab 
     const float *P = c->grid->g[GL_P];
     float *nrm = sl_arena_alloc(c->arena, 3 * (size_t)st * sizeof(float));
     float *ras = sl_arena_alloc(c->arena, 2 * (size_t)st * sizeof(float));
-    for (int i = 0; i < n; i++) {
-        if (!c->mask[i])
-            continue;
-        float a[3] = {lane_value(&c->args[1], i), 0, 0};
-        for (int q = 1; q < 3; q++)
-            a[q] = c->args[1].p[q * c->args[1].cs + (c->args[1].varying ? i : 0)];
-        float l = sqrtf(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-        for (int q = 0; q < 3; q++)
-            nrm[q * st + i] = l > 0.0f && isfinite(l) ? a[q] / l : 0.0f;
-    }
+    aoc_unit(&c->args[1], c->mask, n, nrm, st);
     float m[4][4];
     AocCtx x = {c, maxerror, maxpixeldist, P, nrm, aoc_raster(c, P, ras, m) ? ras : NULL,
                 NULL, NULL, st};

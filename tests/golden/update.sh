@@ -1,6 +1,7 @@
 #!/bin/sh
 # make golden-update [NAME=golden_ao]: re-render the golden references, or
-# only the one named (golden_ao, golden_ao_bent, golden_lights, golden_gi),
+# only the one named (golden_ao, golden_ao_bent, golden_lights, golden_gi,
+# golden_aocache),
 # and print for each how far it moved from the old reference (RMS and
 # largest difference over RGBA, for the commit message). Run it only on
 # purpose, after checking the new images, and say why in the commit.
@@ -8,7 +9,7 @@
 ROOT=$(pwd)
 DIR=${GOLDEN_DIR:-$ROOT/tests/golden}
 IMGTOOL="$ROOT/$BUILD/testtools/imgtool"
-ALL="golden_ao golden_ao_bent golden_lights golden_gi"
+ALL="golden_ao golden_ao_bent golden_lights golden_gi golden_aocache"
 names=${NAME:-$ALL}
 for n in $names; do
     case " $ALL " in *" $n "*) ;; *)
@@ -27,6 +28,10 @@ case " $names " in *" golden_lights "*) render golden_lights ;; esac
 case " $names " in *" golden_gi "*)
     (cd "$tmp" && "$ROOT/$BIN/slc" "$ROOT/examples/gi/mirror.sl" "$ROOT/examples/gi/bounce.sl") || exit 1
     render golden_gi --searchpath "$tmp" ;;
+esac
+case " $names " in *" golden_aocache "*)
+    (cd "$tmp" && "$ROOT/$BIN/slc" "$ROOT/tests/scenes/aocache.sl") || exit 1
+    render golden_aocache --searchpath "$tmp" ;;
 esac
 for n in $names; do
     if [ -f "$DIR/$n.exr" ]; then

@@ -16,8 +16,13 @@
 # noise bounds the refining: with 16 rays at 0.6, under 20,000 rays (2,873;
 # refining on the third differences of noise alone cast 205,771) at RMS
 # error at most 0.035 (0.0272; every point traced 0.0376).
+# On curved surfaces (tests/scenes/golden_aocache.rib: a sphere, a torus
+# and a cylinder over the ground, 16 rays, maxerror 0.3), where some cells'
+# points are all within Ward's bound of their records and others not, the
+# image is the golden reference's bits (tests/golden/golden_aocache.exr),
+# on 1 and 2 threads.
 . tests/scripts/lib.inc
-expect_checks 11
+expect_checks 13
 cat > "$TMP/aoc.sl" <<'SL'
 surface aocache(float samples = 64; float maxerror = 0)
 {
@@ -74,3 +79,14 @@ check_rays noisy 16 0.035 20000
 if run cubic2 0.6 2 32 1024 && cmp -s "$TMP/cubic2.exr" "$TMP/cubic.exr"; then
     pass occlusion_records_bicubic_threads_identical
 else fail occlusion_records_bicubic_threads_identical "1 and 2 threads differ with 1024 rays"; fi
+(cd "$TMP" && "$SLC" "$SCENES/aocache.sl" 2>"$TMP/g.err") || echo "  aocache.sl: $(cat "$TMP/g.err")"
+if (cd "$TMP" && mkdir g1 g2 && cd g1 && "$RENDRIB" -t 1 --searchpath "$TMP" "$SCENES/golden_aocache.rib" 2>"$TMP/g.err" &&
+    cd ../g2 && "$RENDRIB" -t 2 --searchpath "$TMP" "$SCENES/golden_aocache.rib" 2>"$TMP/g.err"); then
+    "$IMGTOOL" diff "$TMP/g1/golden_aocache.exr" "$ROOT/tests/golden/golden_aocache.exr" --rms 0 --max 0 \
+        --name occlusion_cache_golden
+    "$IMGTOOL" diff "$TMP/g2/golden_aocache.exr" "$TMP/g1/golden_aocache.exr" --rms 0 --max 0 \
+        --name occlusion_cache_golden_threads_identical
+else
+    fail occlusion_cache_golden "render failed: $(cat "$TMP/g.err")"
+    fail occlusion_cache_golden_threads_identical "render failed"
+fi
