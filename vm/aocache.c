@@ -88,6 +88,8 @@
 #define AOC_CUBIC_TERM 0.01604f /* max over [0, 1] of |t (t - 1) (2t - 1)| / 6 */
 #define AOC_STEP_SHARE 0.25f    /* of the step from the bilinear blend, in the estimate */
 #define AOC_NOISE_SHARE 0.5f    /* of the records' noise: the error refining cannot lower */
+#define AOC_RAY_BATCH 4096      /* rays a batch of the records' samples holds at most (but one
+                                   sample of every record) */
 
 /* 1 / (1 - cos 10 degrees): the normal's share of the bound */
 static const float aoc_normal_scale = 65.79f;
@@ -458,9 +460,9 @@ static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec 
             idx[k++] = j;
     if (!k)
         return;
-    float *buf = sl_arena_alloc(c->arena, 15 * (size_t)k * sizeof(float));
+    float *buf = sl_arena_alloc(c->arena, 14 * (size_t)k * sizeof(float));
     float *org[3], *dir[3], *ph[3], *nh[3], *dist = buf + 12 * (size_t)k;
-    float *tmax = buf + 13 * (size_t)k, *acc = buf + 14 * (size_t)k;
+    float *acc = buf + 13 * (size_t)k;
     for (int q = 0; q < 3; q++) {
         org[q] = buf + (size_t)q * k;
         dir[q] = buf + (size_t)(3 + q) * k;
@@ -514,48 +516,69 @@ static void aoc_make(VmCall *c, const AocParams *a, const float m[4][4], AocRec 
         r->ok = 1;
         site[j] = aoc_hash(r->key);
         acc[j] = 64.0f * FLT_EPSILON * big;      /* off the surface, past its rounding */
-        tmax[j] = a->maxdist;
     }
+    /* the records' rays, sample by sample, in batches of as many samples
+     * as make about AOC_RAY_BATCH rays */
     float smax = sinf(a->ang), lim = a->has_maxdist ? a->maxdist : 1e20f;
-    for (int s = 0; s < a->ns; s++) {
-        for (int j = 0; j < k; j++) {
-            if (!on[j])
-                continue;
-            const AocRec *r = &recs[idx[j]];
-            float u1, u2, ct, dv[3];
-            vm_cone_uv_lds(site[j], 0, s, &u1, &u2);
-            if (a->uniform)
-                ct = 1.0f - u1 * (1.0f - cosf(a->ang));
-            else
-                ct = sqrtf(fmax_(0.0f, 1.0f - u1 * smax * smax));
-            vm_cone_dir(r->N, ct, u2, dv);
-            for (int q = 0; q < 3; q++) {
-                dir[q][j] = dv[q];
-                org[q][j] = r->P[q] + acc[j] * r->N[q] + a->bias * dv[q];
+    int g = AOC_RAY_BATCH / k > 1 ? AOC_RAY_BATCH / k : 1;
+    g = g < a->ns ? g : a->ns;
+    size_t nb = (size_t)g * (size_t)k;
+    float *rb = sl_arena_alloc_raw(c->arena, 14 * nb * sizeof(float), 64);
+    float *ro[3], *rd[3], *rp[3], *rn[3], *rdist = rb + 12 * nb, *rtmax = rb + 13 * nb;
+    for (int q = 0; q < 3; q++) {
+        ro[q] = rb + (size_t)q * nb;
+        rd[q] = rb + (size_t)(3 + q) * nb;
+        rp[q] = rb + (size_t)(6 + q) * nb;
+        rn[q] = rb + (size_t)(9 + q) * nb;
+    }
+    unsigned char *ron = sl_arena_alloc_raw(c->arena, nb, 1);
+    for (size_t t = 0; t < nb; t++)
+        ron[t] = on[t % (size_t)k], rtmax[t] = a->maxdist;
+    VmRayHits rhits = {rdist, {rp[0], rp[1], rp[2]}, {rn[0], rn[1], rn[2]}, {NULL, NULL, NULL}};
+    for (int s0 = 0; s0 < a->ns; s0 += g) {
+        int gs = a->ns - s0 < g ? a->ns - s0 : g;
+        for (int s = s0; s < s0 + gs; s++)
+            for (int j = 0; j < k; j++) {
+                if (!on[j])
+                    continue;
+                const AocRec *r = &recs[idx[j]];
+                size_t t = (size_t)(s - s0) * (size_t)k + (size_t)j;
+                float u1, u2, ct, dv[3];
+                vm_cone_uv_lds(site[j], 0, s, &u1, &u2);
+                if (a->uniform)
+                    ct = 1.0f - u1 * (1.0f - cosf(a->ang));
+                else
+                    ct = sqrtf(fmax_(0.0f, 1.0f - u1 * smax * smax));
+                vm_cone_dir(r->N, ct, u2, dv);
+                for (int q = 0; q < 3; q++) {
+                    rd[q][t] = dv[q];
+                    ro[q][t] = r->P[q] + acc[j] * r->N[q] + a->bias * dv[q];
+                }
+                rdist[t] = VM_RAY_MISS;
             }
-            dist[j] = VM_RAY_MISS;
-        }
-        VmRayBatch rays = {.n = k,
-                           .mask = on,
-                           .org = {org[0], org[1], org[2]},
-                           .dir = {dir[0], dir[1], dir[2]},
+        VmRayBatch rays = {.n = gs * k,
+                           .mask = ron,
+                           .org = {ro[0], ro[1], ro[2]},
+                           .dir = {rd[0], rd[1], rd[2]},
                            .transmission = 1,
-                           .tmax = a->has_maxdist ? tmax : NULL,
+                           .tmax = a->has_maxdist ? rtmax : NULL,
                            .free_origin = 1};
-        c->svc->rayhittest(c->host, &rays, &hits);
-        for (int j = 0; j < k; j++) {
-            if (!on[j])
-                continue;
-            AocRec *r = &recs[idx[j]];
-            if (dist[j] < lim) {
-                r->v += 1.0f;
-                r->dev += 2 * s < a->ns ? 1.0f : -1.0f;
+        c->svc->rayhittest(c->host, &rays, &rhits);
+        for (int s = s0; s < s0 + gs; s++)
+            for (int j = 0; j < k; j++) {
+                if (!on[j])
+                    continue;
+                AocRec *r = &recs[idx[j]];
+                float dj = rdist[(size_t)(s - s0) * (size_t)k + (size_t)j];
+                if (dj < lim) {
+                    r->v += 1.0f;
+                    r->dev += 2 * s < a->ns ? 1.0f : -1.0f;
+                }
+                if (dj < 1e20f) {
+                    r->rinv = fmax_(r->rinv, 2.0f / fmax_(dj, 1e-6f));
+                    r->rinvh += 1.0f / fmax_(dj, 1e-6f);
+                }
             }
-            if (dist[j] < 1e20f) {
-                r->rinv = fmax_(r->rinv, 2.0f / fmax_(dist[j], 1e-6f));
-                r->rinvh += 1.0f / fmax_(dist[j], 1e-6f);
-            }
-        }
     }
     for (int j = 0; j < k; j++)
         if (recs[idx[j]].ok) {
