@@ -25,9 +25,10 @@
  * kernel (mov_f, run_binary, run_unary, vview) are inlined into it: on a
  * grid of 16 points their calls cost as much as the kernel's work. The
  * loader turns the mask ops that only lead into an `end` into a jump to
- * it (skip_dead_tails), and decodes every instruction once (VmDecoded:
- * the opcode, the next pc, which operands vary, the kernel row), so a run
- * does not decode them again. */
+ * it (skip_dead_tails), decodes every instruction once (VmDecoded: the
+ * opcode, its operand words, the next pc, which operands vary, the kernel
+ * row), so a run does not decode them again, and runs the three mask ops
+ * at each end of a varying `if`'s arm as one instruction (fuse_masks). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -79,14 +80,16 @@ typedef struct {
     unsigned char wide, split, per_point, trace, strs, uargs;
 } VmSite;
 
-/* An instruction as the loader decodes it once, at its pc: its opcode, the
- * pc after it, whether each of its first eight register operands varies
- * (bit k for operand k), and for an op with a scalar function the
- * function's kernel row (a BinaryOp or UnaryOp). The dispatch loop reads
+/* An instruction as the loader decodes it once, at its pc: its opcode (or
+ * a fused one, fuse_masks), where its operand words are, the pc after it,
+ * whether each of its first eight register operands varies (bit k for
+ * operand k), and for an op with a scalar function the function's kernel
+ * row (a BinaryOp or UnaryOp). The dispatch loop reads
  * these instead of decoding the instruction word and looking up each
  * operand's storage on every run. */
 typedef struct {
     const void *fns;
+    const uint32_t *o;
     uint32_t next;
     uint16_t op;
     uint8_t vary;
@@ -917,6 +920,46 @@ static const UnaryOp unary_ops[FN_COUNT] = {
 #undef OPS_ROW_2
 #undef OPS_ROW_1
 
+/* The mask sequences slc emits around the body of a varying `if` (see
+ * slc/emit.c), each run as one instruction in one pass over the lanes:
+ *   OPX_IF     mask.get A; mask.and C; jmp.none L
+ *   OPX_ELSE   mask.get T; mask.setandnot S, C; jmp.none L
+ *   OPX_ENDIF  mask.get T; mask.setandnot S, C; mask.or T
+ * The first instruction's record takes the fused op and the pc after the
+ * third; the records of the other two stay, so a jump that lands on one of
+ * them runs the code as written. Fused only when every register is varying
+ * and the one written is none of those read (a lane's result then depends
+ * on that lane alone, as in the sequence). */
+enum { OPX_IF = OP_COUNT, OPX_ELSE, OPX_ENDIF };
+
+static void fuse_masks(VmShader *s)
+{
+    const SloShader *v = s->slo;
+    const uint32_t *code = v->code;
+    for (uint32_t pc = 0; pc < v->ncode; pc = s->dec[pc].next) {
+        VmDecoded *d = &s->dec[pc];
+        uint32_t p1 = d->next, p2 = p1 < v->ncode ? s->dec[p1].next : v->ncode;
+        if (d->op != OP_MASK_GET || !(d->vary & 1) || p2 >= v->ncode)
+            continue;
+        uint32_t a = code[pc + 1];
+        int op1 = s->dec[p1].op, op2 = s->dec[p2].op;
+        if (op1 == OP_MASK_AND && op2 == OP_JMP_NONE && (s->dec[p1].vary & 1) && code[p1 + 1] != a) {
+            d->op = OPX_IF;
+        } else if (op1 == OP_MASK_SETANDNOT && (s->dec[p1].vary & 3) == 3 && code[p1 + 1] != a &&
+                   code[p1 + 2] != a) {
+            if (op2 == OP_JMP_NONE)
+                d->op = OPX_ELSE;
+            else if (op2 == OP_MASK_OR && code[p2 + 1] == a)
+                d->op = OPX_ENDIF;
+            else
+                continue;
+        } else {
+            continue;
+        }
+        d->next = s->dec[p2].next;
+    }
+}
+
 static void decode(VmShader *s)
 {
     const SloShader *v = s->slo;
@@ -926,6 +969,7 @@ static void decode(VmShader *s)
         VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
         const char *fmt = vm_opcode_format(op);
         d->op = (uint16_t)op;
+        d->o = v->code + pc + 1;
         d->next = pc + 1 + VM_INSN_N(v->code[pc]);
         for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]) && k < 8 && fmt[k] && fmt[k] != '*'; k++) {
             uint32_t g = v->code[pc + 1 + k];
@@ -936,6 +980,7 @@ static void decode(VmShader *s)
         if (fn != FN_NONE)
             d->fns = binary_ops[fn].uuu ? (const void *)&binary_ops[fn] : (const void *)&unary_ops[fn];
     }
+    fuse_masks(s);
 }
 
 static inline __attribute__((always_inline)) void
@@ -1244,30 +1289,55 @@ static void active_span(Run *r)
         active_span(r);                                                       \
     } while (0)
 
-/* Runs from pc until `stop` is reached or an `end` executes. */
-static int run_code(Run *r, uint32_t pc, uint32_t stop)
+/* The lanes of OPX_IF: d := exec; exec &= (a != 0); the lanes left on. */
+static int mask_if_lanes(float *restrict d, int32_t *restrict m, const float *restrict a, int n)
 {
-    const uint32_t *code = r->slo->code;
+    int c = 0;
+    VM_FOR(i, n, int32_t old = m[i]; int32_t e = old & vm_lane(a[i] != 0.0f);
+           d[i] = (float)(old & 1); m[i] = e; c += e & 1);
+    return c;
+}
+
+/* The lanes of OPX_ELSE (keep 0) and OPX_ENDIF (keep -1): d := exec;
+ * exec := (a != 0 && b == 0) | (exec & keep); the lanes of the first part
+ * (returned) and of the new exec (*on). */
+static int mask_else_lanes(float *restrict d, int32_t *restrict m, const float *restrict a,
+                           const float *restrict b, int32_t keep, int n, int *on)
+{
+    int c1 = 0, c2 = 0;
+    VM_FOR(i, n, int32_t old = m[i]; int32_t e = vm_lane(a[i] != 0.0f) & vm_lane(b[i] == 0.0f);
+           int32_t f = e | (old & keep); d[i] = (float)(old & 1); m[i] = f; c1 += e & 1; c2 += f & 1);
+    *on = c2;
+    return c1;
+}
+
+/* Runs from pc until `stop` is reached (bounded: a parameter's default)
+ * or an `end` executes. The budget left, room = limit - work, counts down
+ * in a register; the body's runs (not bounded) test no stop. */
+static inline __attribute__((always_inline)) int
+run_code_at(Run *r, uint32_t pc, uint32_t stop, const int bounded)
+{
     const VmDecoded *dec = r->sh->dec;
     float **rp = r->rp;
-    const uint64_t limit = r->e->limit;
+    const int64_t limit = r->e->limit < (uint64_t)INT64_MAX ? (int64_t)r->e->limit : INT64_MAX;
 #define RP(k) rp[o[k]]
 #define RV(k) ((di->vary >> (k)) & 1)
-#define RC(k, c) comp(r, o[k], c)
-    uint64_t insns = r->insns, work = r->work;   /* kept in registers, stored on the way out */
+#define RC(k, c) (rp[o[k]] + (c) * (RV(k) ? r->stride : 1))
+    uint64_t insns = r->insns;   /* kept in registers, stored on the way out */
+    int64_t room = limit - (int64_t)r->work;
     unsigned step = 1u + ((unsigned)r->active >> 4);   /* an instruction's work; mask ops change it */
     for (;;) {
-        if (pc == stop)
+        if (bounded && pc == stop)
             break;
-        if (work >= limit) {
+        if (room <= 0) {
             r->insns = insns;
-            r->work = work;
+            r->work = (uint64_t)(limit - room);
             return runaway(r, pc);
         }
         insns++;
-        work += step;
+        room -= step;
         const VmDecoded *di = &dec[pc];
-        const uint32_t *o = code + pc + 1;
+        const uint32_t *o = di->o;
         uint32_t next = di->next;
         VM_DISPATCH(di->op) {
         VM_CASE(OP_NOP)
@@ -1407,6 +1477,31 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             VM_FOR(i, r->n, d[i] = (float)(m[i] & 1));
             VM_NEXT();
         }
+        VM_CASE(OPX_IF)
+        VM_CASE(OPX_ELSE)
+        VM_CASE(OPX_ENDIF) {
+            float *restrict d = RP(0);
+            int32_t *restrict m = r->exec;
+            if (room <= (int64_t)step) {   /* the runaway stop falls inside: one at a time */
+                VM_FOR(i, r->n, d[i] = (float)(m[i] & 1));
+                next = pc + 2;
+                VM_NEXT();
+            }
+            int c1, c2;
+            if (di->op == OPX_IF)
+                c1 = c2 = mask_if_lanes(d, m, rp[o[2]], r->n);
+            else
+                c1 = mask_else_lanes(d, m, rp[o[2]], rp[o[3]], di->op == OPX_ENDIF ? -1 : 0, r->n, &c2);
+            insns += 2;
+            room -= step + 1u + ((unsigned)c1 >> 4);
+            r->active = c2;
+            r->all_on = c2 == r->n;
+            step = 1u + ((unsigned)c2 >> 4);
+            active_span(r);
+            if (di->op != OPX_ENDIF && c2 == 0)
+                next = o[di->op == OPX_IF ? 4 : 5];
+            VM_NEXT();
+        }
         VM_CASE(OP_MASK_SET) {
             const float *restrict a = RP(0);
             MASK_OP(m[i] = vm_lane(a[i] != 0.0f));
@@ -1449,9 +1544,9 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             memset(RP(0), 0, (size_t)r->n * sizeof(float));
             VM_NEXT();
         VM_CASE(OP_CALL)
-            r->work = work;
+            r->work = (uint64_t)(limit - room);
             op_call(r, pc, o, (int)(di->next - pc - 1));
-            work = r->work;
+            room = limit - (int64_t)r->work;
             VM_NEXT();
         VM_CASE(OP_END)
             goto done;
@@ -1462,12 +1557,15 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
     }
 done:
     r->insns = insns;
-    r->work = work;
+    r->work = (uint64_t)(limit - room);
     return 0;
 #undef RP
 #undef RV
 #undef RC
 }
+
+static int run_code(Run *r, uint32_t pc, uint32_t stop) { return run_code_at(r, pc, stop, 1); }
+static int run_body(Run *r, uint32_t pc) { return run_code_at(r, pc, 0, 0); }
 
 /* ---- vm_run ----------------------------------------------------------- */
 
@@ -1757,7 +1855,7 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     }
     if (rc == 0) {
         exec_all_on(&r);
-        rc = run_code(&r, slo->body_pc, UINT32_MAX);
+        rc = run_body(&r, slo->body_pc);
     }
     e->stats.insns += r.insns;
     if (rc != 0)

@@ -1152,6 +1152,110 @@ TEST(dead_mask_tail_skipped)
     env_close(&v);
 }
 
+/* The mask sequences of a varying if that the loader fuses into one
+ * instruction (slc/emit.c's forms, under the mask v): the then and else
+ * arms, the close without an else, a jump that lands inside a sequence
+ * (its second instruction runs as written), and a runaway stop that falls
+ * on the second or third instruction of one (counted as if unfused). */
+TEST(fused_mask_sequences)
+{
+    for (int form = 0; form < 2; form++) {
+        Env v;
+        env_open(&v);
+        Asm a;
+        asm_init(&a, "fused");
+        uint32_t S = asm_global(&a, GL_s), U = asm_global(&a, GL_u), M = asm_global(&a, GL_v);
+        uint32_t Ci = asm_global(&a, GL_Ci);
+        uint32_t half = asm_constf(&a, 0.5f), one = asm_constf(&a, 1), two = asm_constf(&a, 2);
+        uint32_t three = asm_constf(&a, 3);
+        uint32_t saved = ASM_VF(&a, "saved"), t = ASM_VF(&a, "t"), c = ASM_VF(&a, "c");
+        asm_op(&a, OP_MASK_SET, 1, M);
+        asm_op(&a, OP_GT_F, 3, c, S, half);
+        asm_op(&a, OP_MASK_GET, 1, saved);
+        asm_op(&a, OP_MASK_AND, 1, c);
+        uint32_t j1 = asm_op(&a, OP_JMP_NONE, 1, 0);
+        asm_op(&a, OP_MOV_F, 2, U, one);
+        asm_patch(&a, j1, 0, asm_pc(&a));
+        asm_op(&a, OP_MASK_GET, 1, t);
+        asm_op(&a, OP_MASK_SETANDNOT, 2, saved, c);
+        if (form == 0) {
+            uint32_t j2 = asm_op(&a, OP_JMP_NONE, 1, 0);
+            asm_op(&a, OP_MOV_F, 2, U, two);
+            asm_patch(&a, j2, 0, asm_pc(&a));
+        }
+        asm_op(&a, OP_MASK_OR, 1, t);
+        asm_op(&a, OP_PROMOTE, 2, Ci, three);
+        asm_op(&a, OP_END, 0);
+        float sv[N];
+        memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+        uint64_t before = vm_exec_stats(v.e).insns;
+        CHECK(run(&v, &a) == 0);
+        int on = 0, hi = 0;
+        for (int i = 0; i < N; i++) {
+            on += lane_on(&v, 1, i);
+            hi += lane_on(&v, 1, i) && sv[i] > 0.5f;
+        }
+        CHECK(on > hi && hi > 0);   /* both arms run */
+        CHECK(vm_exec_stats(v.e).insns - before == (form == 0 ? 13u : 11u));
+        for (int i = 0; i < N; i++) {
+            float want = !lane_on(&v, 1, i) ? SENTINEL : sv[i] > 0.5f ? 1.0f : form == 0 ? 2.0f : SENTINEL;
+            CHECK(G(&v, GL_u, 0)[i] == want);
+            CHECK(G(&v, GL_Ci, 1)[i] == (lane_on(&v, 1, i) ? 3.0f : SENTINEL));
+        }
+        env_close(&v);
+    }
+
+    Env v;
+    env_open(&v);
+    Asm a;
+    asm_init(&a, "into");
+    uint32_t S = asm_global(&a, GL_s), U = asm_global(&a, GL_u), T = asm_global(&a, GL_t);
+    uint32_t half = asm_constf(&a, 0.5f), one = asm_constf(&a, 1);
+    uint32_t saved = ASM_VF(&a, "saved"), c = ASM_VF(&a, "c");
+    asm_op(&a, OP_GT_F, 3, c, S, half);
+    asm_op(&a, OP_MASK_GET, 1, saved);
+    uint32_t j = asm_op(&a, OP_JMP, 1, 0);
+    asm_op(&a, OP_MASK_GET, 1, T);
+    asm_patch(&a, j, 0, asm_pc(&a));
+    asm_op(&a, OP_MASK_AND, 1, c);
+    uint32_t j1 = asm_op(&a, OP_JMP_NONE, 1, 0);
+    asm_op(&a, OP_MOV_F, 2, U, one);
+    asm_patch(&a, j1, 0, asm_pc(&a));
+    asm_op(&a, OP_MASK_SET, 1, saved);
+    asm_op(&a, OP_END, 0);
+    float sv[N], tv[N];
+    memcpy(sv, G(&v, GL_s, 0), sizeof sv);
+    memcpy(tv, G(&v, GL_t, 0), sizeof tv);
+    CHECK(run(&v, &a) == 0);
+    for (int i = 0; i < N; i++) {
+        CHECK(G(&v, GL_t, 0)[i] == tv[i]);   /* the jump passed over the mask.get */
+        CHECK(G(&v, GL_u, 0)[i] == (sv[i] > 0.5f ? 1.0f : SENTINEL));
+    }
+    env_close(&v);
+
+    /* every lane stays on, so each instruction costs 1 + N/16 of the budget
+     * and the stop comes after ceil(limit / cost) instructions */
+    uint64_t per = 1u + (unsigned)N / 16u;
+    for (uint64_t limit = 1; limit <= 8 * per; limit++) {
+        env_open(&v);
+        vm_exec_set_insn_limit(v.e, limit);
+        asm_init(&a, "spin");
+        uint32_t Sg = asm_global(&a, GL_s), low = asm_constf(&a, -100);
+        uint32_t sv2 = ASM_VF(&a, "saved"), c2 = ASM_VF(&a, "c");
+        uint32_t head = asm_pc(&a);
+        asm_op(&a, OP_GT_F, 3, c2, Sg, low);
+        asm_op(&a, OP_MASK_GET, 1, sv2);
+        asm_op(&a, OP_MASK_AND, 1, c2);
+        asm_op(&a, OP_JMP_NONE, 1, head);
+        asm_op(&a, OP_MASK_SET, 1, sv2);
+        asm_op(&a, OP_JMP, 1, head);
+        asm_op(&a, OP_END, 0);
+        CHECK(run(&v, &a) == -1);
+        CHECK(vm_exec_stats(v.e).insns == (limit + per - 1) / per);
+        env_close(&v);
+    }
+}
+
 TEST(random_programs)
 {
     Env v;
@@ -1319,6 +1423,7 @@ int main(void)
     RUN(block_reuse_reads_zero);
     RUN(register_table_kept_per_shader);
     RUN(dead_mask_tail_skipped);
+    RUN(fused_mask_sequences);
     RUN(random_programs);
     RUN(random_seed_survives_code_layout);
     RUN(load_errors);
