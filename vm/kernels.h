@@ -102,7 +102,7 @@ typedef struct VmCall {
                                 the kernel points res.s at it */
 } VmCall;
 
-#define VM_KERNEL_SCRATCH 10
+#define VM_KERNEL_SCRATCH 16
 
 typedef void (*VmKernel)(VmCall *c);
 

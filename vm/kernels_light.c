@@ -412,6 +412,29 @@ static float specular_scale(const VmCall *c)
     return 8.0f;
 }
 
+/* Triple argument a as a varying slab: itself, or its one value
+ * (BF_UNIFORM_ARGS) broadcast into the three slabs at d. */
+static VmSlab varying_triple(const VmCall *c, const VmSlab *a, float *d)
+{
+    if (a->varying)
+        return *a;
+    VmSlab v = {.p = d, .cs = c->stride, .varying = 1, .ncomp = 3};
+    for (int k = 0; k < 3; k++)
+        lanes_of(c, a, k, d + (size_t)k * c->stride);
+    return v;
+}
+
+/* specular's exponent scale / roughness, phong's size, at one lane. */
+static float exponent(int model, float scale, float e)
+{
+    if (model == M_SPECULAR)
+        return e > 0.0f ? scale / e : INFINITY;
+    return e;
+}
+
+/* specular and phong take their uniform arguments as they are
+ * (BF_UNIFORM_ARGS): a uniform exponent is worked out once, not lane by
+ * lane, and a uniform N or V is broadcast here. */
 static void light_sum(VmCall *c, int model)
 {
     float *r[3] = {CMP(c->res, 0), CMP(c->res, 1), CMP(c->res, 2)};
@@ -423,15 +446,20 @@ static void light_sum(VmCall *c, int model)
     float *nn = c->scratch + 3 * (size_t)st, *vv = c->scratch + 6 * (size_t)st;
     float *w = c->scratch + 9 * (size_t)st;
     VmSlab P = grid_P(c);
-    unit(c, &c->args[0], nn);
-    if (model != M_DIFFUSE)
-        unit(c, &c->args[1], vv);
+    VmSlab N = varying_triple(c, &c->args[0], c->scratch + 10 * (size_t)st);
+    unit(c, &N, nn);
+    if (model != M_DIFFUSE) {
+        VmSlab V = varying_triple(c, &c->args[1], c->scratch + 13 * (size_t)st);
+        unit(c, &V, vv);
+    }
     float scale = model == M_SPECULAR ? specular_scale(c) : 1.0f;
     int skip = model == M_DIFFUSE ? VM_LIGHT_NONDIFFUSE : VM_LIGHT_NONSPECULAR;
+    int one_ex = model != M_DIFFUSE && !c->args[2].varying;
+    float ex1 = one_ex ? exponent(model, scale, c->args[2].p[0]) : 0.0f;
     for (int l = 0; l < nl; l++) {
         if (vm_lights_skips(c->lights, l, skip))
             continue;
-        VmLightResult lr = fetch(c, l, "", &P, &c->args[0], VM_LIGHT_SOLID);
+        VmLightResult lr = fetch(c, l, "", &P, &N, VM_LIGHT_SOLID);
         if (lr.kind != VM_LIGHT_SOLID)
             continue;
         base_lanes[model](lr.Ln[0], lr.Ln[1], lr.Ln[2], nn, nn + st, nn + 2 * st, vv, vv + st, vv + 2 * st,
@@ -441,10 +469,7 @@ static void light_sum(VmCall *c, int model)
             for (int i = 0; i < n; i++) {
                 if (w[i] < 0.0f || w[i] >= 1.0f)
                     continue;
-                float e = ex[i];
-                if (model == M_SPECULAR)
-                    e = e > 0.0f ? scale / e : INFINITY;
-                float p = powf(w[i], e);
+                float p = powf(w[i], one_ex ? ex1 : exponent(model, scale, ex[i]));
                 w[i] = isfinite(p) ? p : 0.0f;
             }
         }
