@@ -8,10 +8,43 @@
  * camera space through its corners. The normal is dPdu x dPdv, with the
  * diagonals' cross product where that vanishes (a collapsed edge). */
 #include <math.h>
+#include <string.h>
 #include "prim.h"
 #include "bezier.h"
 
-typedef double D2 __attribute__((vector_size(16)));
+/* A point's three coordinates as lanes of one vector of four doubles:
+ * each lane takes the same products and sums as a scalar would, so the
+ * bits do not depend on the build. The evaluations are also compiled for
+ * AVX2 (a term's product and sum on one register where the baseline
+ * uses two) and picked at load, as the hider's hottest functions are
+ * (hider.c). */
+typedef double V4d __attribute__((vector_size(32)));
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define BICUBIC_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define BICUBIC_CLONES
+#endif
+
+/* The control points as floats in one run with a float after the last,
+ * so each point's x, y, z and one more are read and widened to four
+ * doubles at once (the fourth lane is never used). */
+typedef struct {
+    float f[16 * 3 + 1];
+} CtlRun;
+
+static inline void ctl_run(const float (*C)[3], CtlRun *r)
+{
+    memcpy(r->f, C, 16 * 3 * sizeof(float));
+    r->f[16 * 3] = 0.0f;
+}
+
+static inline void ctl_point(const CtlRun *r, int k, V4d *c)
+{
+    float q[4];
+    memcpy(q, r->f + 3 * k, sizeof q);
+    *c = (V4d){q[0], q[1], q[2], q[3]};
+}
 
 void prim_bernstein(double t, double b[4], double d[4])
 {
@@ -20,28 +53,29 @@ void prim_bernstein(double t, double b[4], double d[4])
     d[0] = -3 * s * s, d[1] = 3 * s * s - 6 * t * s, d[2] = 6 * t * s - 3 * t * t, d[3] = 3 * t * t;
 }
 
+BICUBIC_CLONES
 void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
 {
     const float (*C)[3] = p->u.bicubic.P;
     double bu[4], du[4], bv[4], dv[4];
     prim_bernstein(u, bu, du);
     prim_bernstein(v, bv, dv);
-    /* x and y as the two lanes of one vector, z alone: each term is
-     * (B_i B_j) c, summed in this order */
-    D2 Pxy = {0, 0}, Puxy = {0, 0}, Pvxy = {0, 0};
-    double Pz = 0, Puz = 0, Pvz = 0;
+    CtlRun cr;
+    ctl_run(C, &cr);
+    /* x, y and z as three lanes of one vector: each term is (B_i B_j) c,
+     * summed in this order */
+    V4d Ps = {0, 0, 0, 0}, Pus = {0, 0, 0, 0}, Pvs = {0, 0, 0, 0};
     for (int j = 0; j < 4; j++)
         for (int i = 0; i < 4; i++) {
             double w = bu[i] * bv[j], wu = du[i] * bv[j], wv = bu[i] * dv[j];
-            const float *cp = C[j * 4 + i];
-            D2 cxy = {cp[0], cp[1]};
-            double cz = cp[2];
-            Pxy += w * cxy, Pz += w * cz;
-            Puxy += wu * cxy, Puz += wu * cz;
-            Pvxy += wv * cxy, Pvz += wv * cz;
+            V4d c;
+            ctl_point(&cr, j * 4 + i, &c);
+            Ps += w * c;
+            Pus += wu * c;
+            Pvs += wv * c;
         }
-    double P[3] = {Pxy[0], Pxy[1], Pz}, Pu[3] = {Puxy[0], Puxy[1], Puz};
-    double Pv[3] = {Pvxy[0], Pvxy[1], Pvz};
+    double P[3] = {Ps[0], Ps[1], Ps[2]}, Pu[3] = {Pus[0], Pus[1], Pus[2]};
+    double Pv[3] = {Pvs[0], Pvs[1], Pvs[2]};
     double n[3] = {Pu[1] * Pv[2] - Pu[2] * Pv[1], Pu[2] * Pv[0] - Pu[0] * Pv[2],
                    Pu[0] * Pv[1] - Pu[1] * Pv[0]};
     double l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -72,22 +106,24 @@ void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
 
 /* prim_bicubic_eval's P alone, by the same operations in the same order
  * (the same bits): a third of its products, no normal. */
+BICUBIC_CLONES
 void prim_bicubic_eval_P(const Prim *p, float u, float v, float P[3])
 {
     const float (*C)[3] = p->u.bicubic.P;
     double bu[4], du[4], bv[4], dv[4];
     prim_bernstein(u, bu, du);
     prim_bernstein(v, bv, dv);
-    D2 Pxy = {0, 0};
-    double Pz = 0;
+    CtlRun cr;
+    ctl_run(C, &cr);
+    V4d Ps = {0, 0, 0, 0};
     for (int j = 0; j < 4; j++)
         for (int i = 0; i < 4; i++) {
             double w = bu[i] * bv[j];
-            const float *cp = C[j * 4 + i];
-            D2 cxy = {cp[0], cp[1]};
-            Pxy += w * cxy, Pz += w * (double)cp[2];
+            V4d c;
+            ctl_point(&cr, j * 4 + i, &c);
+            Ps += w * c;
         }
-    P[0] = (float)Pxy[0], P[1] = (float)Pxy[1], P[2] = (float)Pz;
+    P[0] = (float)Ps[0], P[1] = (float)Ps[1], P[2] = (float)Ps[2];
 }
 
 void prim_bicubic_bound(const PrimPiece *pc, float bmin[3], float bmax[3])

@@ -225,6 +225,54 @@ TEST(patch_point_alone_is_the_same)
     CHECK(points_alone_match(&q) == 289);
 }
 
+static int same_bits(float a, double b)
+{
+    float f = (float)b;
+    return memcmp(&a, &f, sizeof a) == 0;
+}
+
+TEST(patch_point_is_the_scalar_sum)
+{
+    /* a bicubic point and its derivatives are the sums of (B_i(u) B_j(v)) c
+     * over j, then i, in double, each coordinate as a scalar loop makes it,
+     * bit for bit, whatever lanes the build sums them in (a lane mixed up
+     * with another, or a control point read from the wrong place, shows) */
+    Attributes a = attr_default();
+    Prim p;
+    memset(&p, 0, sizeof p);
+    p.type = PRIM_BICUBIC;
+    p.attr = &a;
+    set_xform(&p, mat4_identity());
+    for (int k = 0; k < 16; k++)
+        for (int c = 0; c < 3; c++)
+            p.u.bicubic.P[k][c] = sinf((float)(3 * k + c)) * powf(10.0f, (float)((k + c) % 7) - 3.0f);
+    int same = 0, n = 0;
+    for (int j = 0; j <= 12; j++)
+        for (int i = 0; i <= 12; i++) {
+            float u = (float)i / 12.0f, v = (float)j / 12.0f * 0.97f + 0.011f * (float)(i % 3);
+            double bu[4], du[4], bv[4], dv[4], P[3] = { 0 }, Pu[3] = { 0 }, Pv[3] = { 0 };
+            prim_bernstein(u, bu, du);
+            prim_bernstein(v, bv, dv);
+            for (int c = 0; c < 3; c++)
+                for (int jj = 0; jj < 4; jj++)
+                    for (int ii = 0; ii < 4; ii++) {
+                        double x = p.u.bicubic.P[jj * 4 + ii][c];
+                        P[c] += (bu[ii] * bv[jj]) * x;
+                        Pu[c] += (du[ii] * bv[jj]) * x;
+                        Pv[c] += (bu[ii] * dv[jj]) * x;
+                    }
+            PrimPoint q;
+            float Po[3];
+            prim_eval(&p, u, v, &q);
+            prim_eval_P(&p, u, v, Po);
+            for (int c = 0; c < 3; c++, n += 4)
+                same += same_bits(q.P[c], P[c]) + same_bits(q.dPdu[c], Pu[c]) +
+                        same_bits(q.dPdv[c], Pv[c]) + same_bits(Po[c], P[c]);
+        }
+    CHECK(n == 13 * 13 * 12);
+    CHECK(same == n);
+}
+
 TEST(filled_slab_zeroes_its_padding)
 {
     /* memory reused from a reset arena holds old bytes: a filled slab's
@@ -663,6 +711,7 @@ int main(void)
     RUN(ground_plane_from_above_faces_camera);
     RUN(camera_projection);
     RUN(patch_point_alone_is_the_same);
+    RUN(patch_point_is_the_scalar_sum);
     RUN(filled_slab_zeroes_its_padding);
     CHECK_EXIT();
 }
