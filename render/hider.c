@@ -292,17 +292,20 @@ static inline Edge edge_setup(const float p[2], const float q[2])
 }
 
 /* The edge function and the inside test on four lanes, without branches:
- * the negation is a product by -1 (exact), ownership a lane mask */
+ * the negation is a product by -1 (exact), ownership a lane mask. The
+ * constants are spread over the lanes once a triangle. */
 typedef struct {
-    float ox, oy, dx, dy, sign;
+    V4f ox, oy, dx, dy, sign;
     V4i owns;
 } Edge4;
 
 static inline Edge4 edge4(const Edge *e)
 {
-    Edge4 v = { e->ox, e->oy, e->dx, e->dy, e->neg ? -1.0f : 1.0f, { 0, 0, 0, 0 } };
-    if (e->owns)
-        v.owns = ~v.owns;
+    float sg = e->neg ? -1.0f : 1.0f;
+    int32_t ow = e->owns ? -1 : 0;
+    Edge4 v = { { e->ox, e->ox, e->ox, e->ox }, { e->oy, e->oy, e->oy, e->oy },
+                { e->dx, e->dx, e->dx, e->dx }, { e->dy, e->dy, e->dy, e->dy },
+                { sg, sg, sg, sg },                 { ow, ow, ow, ow } };
     return v;
 }
 
