@@ -382,7 +382,20 @@ __attribute__((always_inline)) static inline void hide_sample(HiderBuf *hb, cons
                      tri_lerp(Ci + 2 * S, idx, l1, l2) };
     float op[3] = { tri_lerp(Oi, idx, l1, l2), tri_lerp(Oi + S, idx, l1, l2),
                     tri_lerp(Oi + 2 * S, idx, l1, l2) };
-    hider_add_matte(hb, si, z, col, op, t->matte);
+    HiderSample *s = &hb->samples[si];
+    if (op[0] >= OPAQUE_MIN && op[1] >= OPAQUE_MIN && op[2] >= OPAQUE_MIN && z < s->z &&
+        s->head < 0) {
+        /* what hider_add_matte does with an opaque fragment nearer than
+         * the sample's and no transparent list to cut */
+        hb->samples_hit++;
+        s->z = z;
+        s->matte = t->matte;
+        s->order = hb->order;
+        memcpy(s->c, col, sizeof s->c);
+        s->count = 0;
+    } else {
+        hider_add_matte(hb, si, z, col, op, t->matte);
+    }
     if (hb->aov && g->aov && hb->samples[si].z == z) {
         /* this fragment is now the sample's nearest opaque one */
         float *d = hb->aov + (size_t)si * (size_t)hb->naov * 3;

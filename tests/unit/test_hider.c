@@ -151,6 +151,43 @@ TEST(z_test_independent_of_order)
     }
 }
 
+TEST(opaque_grid_keeps_its_order_and_matte)
+{
+    /* an opaque micropolygon drawn into empty samples records its grid's
+     * place in the scene's order (of two at one depth the earlier grid
+     * wins, whichever comes first) and whether it is a Matte object's */
+    for (int first = 0; first < 2; first++) {
+        SlArena a = { 0 };
+        HiderBuf hb;
+        memset(&hb, 0, sizeof hb);
+        hider_begin(&hb, &a, 0, 0, 4, 4, 2, 2, 1e-4f, 1e30f);
+        Grid early = quad(&a, 0.5f, 0.5f, 3.5f, 3.5f, 2.0f, blue, 1.0f);
+        Grid late = quad(&a, 0.5f, 0.5f, 3.5f, 3.5f, 2.0f, red, 1.0f);
+        for (int k = 0; k < 2; k++) {
+            int e = k == first;
+            hb.order = e ? 3 : 5;
+            hider_grid(&hb, e ? &early : &late, 2);
+        }
+        int si = (1 * 4 + 1) * 4;
+        CHECK(hb.samples[si].c[2] == 1.0f && hb.samples[si].c[0] == 0.0f);
+        CHECK(hb.samples[si].order == 3);
+        hider_free(&hb);
+        sl_arena_free(&a);
+    }
+    SlArena a = { 0 };
+    HiderBuf hb;
+    memset(&hb, 0, sizeof hb);
+    hider_begin(&hb, &a, 0, 0, 4, 4, 2, 2, 1e-4f, 1e30f);
+    Grid m = quad(&a, 0.5f, 0.5f, 3.5f, 3.5f, 2.0f, red, 1.0f);
+    hider_grid(&hb, &m, 2 | HIDER_MATTE);
+    float rgba[4];
+    hider_resolve(&hb, (1 * 4 + 1) * 4, rgba);
+    CHECK(hb.samples[(1 * 4 + 1) * 4].matte == 1);
+    CHECK(rgba[0] == 0.0f && rgba[3] == 0.0f);
+    hider_free(&hb);
+    sl_arena_free(&a);
+}
+
 TEST(transparent_over_opaque_composites)
 {
     for (int order = 0; order < 2; order++) {
@@ -467,6 +504,7 @@ int main(void)
     RUN(shared_edges_hit_once);
     RUN(sample_on_shared_edge_hit_once);
     RUN(z_test_independent_of_order);
+    RUN(opaque_grid_keeps_its_order_and_matte);
     RUN(transparent_over_opaque_composites);
     RUN(transparent_alone_gives_partial_alpha);
     RUN(dropped_fragments_are_reused);
