@@ -43,10 +43,11 @@
 #define HIDER_CLONES
 #endif
 
-/* Four samples at a time: the tests that reject most candidates (a
- * triangle's edges, a filter's reach) are done on four lanes, and the
- * lanes that pass go on one by one, in order, with the values the lanes
- * computed (a triangle's edge functions are its barycentric weights). */
+/* Several samples at a time: the tests that reject most candidates (a
+ * triangle's edges on eight lanes, a filter's reach on four) are done on
+ * vectors, and the lanes that pass go on one by one, in order, with the
+ * values the lanes computed (a triangle's edge functions are its
+ * barycentric weights). */
 typedef float V4f __attribute__((vector_size(16)));
 typedef int32_t V4i __attribute__((vector_size(16)));
 
@@ -291,29 +292,45 @@ static inline Edge edge_setup(const float p[2], const float q[2])
     return e;
 }
 
-/* The edge function and the inside test on four lanes, without branches:
- * the negation is a product by -1 (exact), ownership a lane mask. The
- * constants are spread over the lanes once a triangle. */
-typedef struct {
-    V4f ox, oy, dx, dy, sign;
-    V4i owns;
-} Edge4;
+/* The edge function and the inside test on eight lanes (two pixels of
+ * four samples; the baseline build does each as two halves of four, with
+ * the same bits), without branches: the negation is a product by -1
+ * (exact), ownership a lane mask. The constants are spread over the lanes
+ * once a triangle. Eight-lane values go by pointer: passed by value they
+ * would have another calling convention in each build. */
+typedef float V8f __attribute__((vector_size(32)));
+typedef int32_t V8i __attribute__((vector_size(32)));
 
-static inline Edge4 edge4(const Edge *e)
+typedef struct {
+    V8f ox, oy, dx, dy, sign;
+    V8i owns;
+} Edge8;
+
+static inline void edge8(const Edge *e, Edge8 *v)
 {
     float sg = e->neg ? -1.0f : 1.0f;
     int32_t ow = e->owns ? -1 : 0;
-    Edge4 v = { { e->ox, e->ox, e->ox, e->ox }, { e->oy, e->oy, e->oy, e->oy },
-                { e->dx, e->dx, e->dx, e->dx }, { e->dy, e->dy, e->dy, e->dy },
-                { sg, sg, sg, sg },                 { ow, ow, ow, ow } };
-    return v;
+    for (int l = 0; l < 8; l++) {
+        v->ox[l] = e->ox, v->oy[l] = e->oy, v->dx[l] = e->dx, v->dy[l] = e->dy;
+        v->sign[l] = sg, v->owns[l] = ow;
+    }
 }
 
-/* The lanes inside the edge, and its values w there. */
-static inline V4i inside4(const Edge4 *e, V4f x, V4f y, V4f *w)
+/* The lanes inside the edge, and its values w there, and'ed into m. */
+static inline void inside8(const Edge8 *e, const V8f *x, const V8f *y, V8f *w, V8i *m)
 {
-    *w = (e->dx * (y - e->oy) - e->dy * (x - e->ox)) * e->sign;
-    return (*w > 0.0f) | ((*w == 0.0f) & e->owns);
+    *w = (e->dx * (*y - e->oy) - e->dy * (*x - e->ox)) * e->sign;
+    *m &= (*w > 0.0f) | ((*w == 0.0f) & e->owns);
+}
+
+/* Bit l set where lane l of m is set, for the lanes below `lanes`. */
+static inline unsigned lane_bits8(const V8i *m, int lanes)
+{
+    V4i lo, hi;
+    memcpy(&lo, m, sizeof lo);
+    memcpy(&hi, (const char *)m + sizeof lo, sizeof hi);
+    unsigned b = lane_bits(lo, 4) | lane_bits(hi, 4) << 4;
+    return lanes >= 8 ? b : b & ((1u << lanes) - 1u);
 }
 
 /* Plain comparisons: fminf/fmaxf are library calls here. */
@@ -455,16 +472,22 @@ static void hide_triangle(HiderBuf *hb, const Grid *g, int ia, int ib, int ic, i
     t.xmin = xmin, t.xmax = xmax, t.ymin = ymin, t.ymax = ymax;
 
     Edge ebc = edge_setup(b, c), eca = edge_setup(c, a), eab = edge_setup(a, b);
-    Edge4 e0 = edge4(&ebc), e1 = edge4(&eca), e2 = edge4(&eab);
+    Edge8 e0, e1, e2;
+    edge8(&ebc, &e0), edge8(&eca, &e1), edge8(&eab, &e2);
     int cnt = (px1 - px0 + 1) * hb->spp;
     for (int py = py0; py <= py1; py++) {
         /* the row's samples under the bound lie in one run; the edges
          * alone pick the candidates (hide_sample tests the bound too) */
         int base = (py * hb->w + px0) * hb->spp;
-        for (int i = 0; i < cnt; i += 4) {
-            V4f x = load4(hb->sx + base + i), y = load4(hb->sy + base + i), w0, w1, w2;
-            V4i m = inside4(&e0, x, y, &w0) & inside4(&e1, x, y, &w1) & inside4(&e2, x, y, &w2);
-            for (unsigned bits = lane_bits(m, cnt - i); bits; bits &= bits - 1) {
+        for (int i = 0; i < cnt; i += 8) {
+            V8f x, y, w0, w1, w2;
+            memcpy(&x, hb->sx + base + i, sizeof x);
+            memcpy(&y, hb->sy + base + i, sizeof y);
+            V8i m = { -1, -1, -1, -1, -1, -1, -1, -1 };
+            inside8(&e0, &x, &y, &w0, &m);
+            inside8(&e1, &x, &y, &w1, &m);
+            inside8(&e2, &x, &y, &w2, &m);
+            for (unsigned bits = lane_bits8(&m, cnt - i); bits; bits &= bits - 1) {
                 int l = __builtin_ctz(bits);
                 hide_sample(hb, g, &t, base + i + l, w0[l], w1[l], w2[l]);
             }

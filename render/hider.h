@@ -24,7 +24,7 @@
 /* Longest transparent list per sample; beyond it the two farthest
  * fragments are composited into one. */
 #define HIDER_MAX_FRAGS 16
-#define HIDER_PAD 4
+#define HIDER_PAD 8
 
 typedef struct {
     float z;

@@ -130,6 +130,34 @@ TEST(sample_on_shared_edge_hit_once)
     }
 }
 
+TEST(rows_end_where_their_pixels_do)
+{
+    /* the samples are tested eight at a time along a row's run: with one
+     * to three samples a pixel, a run of a row's pixels ends inside a
+     * group of eight, whose last lanes are the next row's first samples;
+     * a transparent quad across every column and down to y = 3.5 gives
+     * each sample above that line one layer, none two, and the others none */
+    for (int xs = 1; xs <= 3; xs++) {
+        SlArena a = { 0 };
+        HiderBuf hb;
+        memset(&hb, 0, sizeof hb);
+        hider_begin(&hb, &a, 0, 0, 5, 5, xs, 1, 1e-4f, 1e30f);
+        float c[3] = { 0.5f, 0.5f, 0.5f };
+        Grid g = quad(&a, -0.5f, -0.5f, 5.5f, 3.5f, 1.0f, c, 0.5f);
+        hider_grid(&hb, &g, 2);
+        int right = 0, in = 0;
+        for (int i = 0; i < 5 * 5 * xs; i++) {
+            const HiderSample *sm = &hb.samples[i];
+            in += sm->y < 3.5f;
+            right += sm->count == (sm->y < 3.5f ? 1 : 0);
+        }
+        CHECK(in > 5 * 3 * xs);
+        CHECK(right == 5 * 5 * xs);
+        hider_free(&hb);
+        sl_arena_free(&a);
+    }
+}
+
 TEST(z_test_independent_of_order)
 {
     for (int order = 0; order < 2; order++) {
@@ -503,6 +531,7 @@ int main(void)
     RUN(edge_alpha_is_area_fraction);
     RUN(shared_edges_hit_once);
     RUN(sample_on_shared_edge_hit_once);
+    RUN(rows_end_where_their_pixels_do);
     RUN(z_test_independent_of_order);
     RUN(opaque_grid_keeps_its_order_and_matte);
     RUN(transparent_over_opaque_composites);
