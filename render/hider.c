@@ -112,6 +112,51 @@ void hider_sample_pos(int px, int py, int k, int xs, int ys, float *x, float *y)
                pow2_recip(ys), x, y);
 }
 
+/* grid_hash_round on four lanes */
+typedef uint32_t V4u __attribute__((vector_size(16)));
+
+static inline V4u hash_round4(V4u h, V4u x)
+{
+    h ^= x * 0xcc9e2d51u;
+    h = (h << 15) | (h >> 17);
+    h *= 0x1b873593u;
+    h ^= h >> 16;
+    h *= 0x85ebca6bu;
+    h ^= h >> 13;
+    h *= 0xc2b2ae35u;
+    h ^= h >> 16;
+    return h;
+}
+
+/* inside_pixel on four lanes, given nextafterf(lo, hi) and nextafterf(hi, lo) */
+static inline V4f inside_pixel4(V4f v, float lo, float hi, float lo_in, float hi_in)
+{
+    V4i below = v <= lo, above = v >= hi;
+    V4i vi = (V4i)v, loi = (V4i)(V4f){ lo_in, lo_in, lo_in, lo_in };
+    V4i hii = (V4i)(V4f){ hi_in, hi_in, hi_in, hi_in };
+    return (V4f)((below & loi) | (~below & ((above & hii) | (~above & vi))));
+}
+
+/* Samples k .. k + 3 of pixel (px, py) (hash ab of the pixel, fi and fj
+ * the strata of each k, in[0..3] inside_pixel's nextafterf of the pixel's
+ * x edges and y edges), as sample_pos places them one at a time: the same
+ * operations on each lane. */
+__attribute__((always_inline)) static inline void
+sample_pos4(uint32_t ab, int px, int py, int k, const float *fi, const float *fj, int xs, int ys,
+            float rxs, float rys, const float in[4], V4f *x, V4f *y)
+{
+    V4u kk = { (uint32_t)k, (uint32_t)k + 1u, (uint32_t)k + 2u, (uint32_t)k + 3u };
+    V4u abv = { ab, ab, ab, ab };
+    V4u h1 = hash_round4(abv, 2u * kk), h2 = hash_round4(abv, 2u * kk + 1u);
+    V4f r1 = (__builtin_convertvector((V4i)(h1 >> 8), V4f) + 0.5f) * (1.0f / 16777216.0f);
+    V4f r2 = (__builtin_convertvector((V4i)(h2 >> 8), V4f) + 0.5f) * (1.0f / 16777216.0f);
+    V4f fx = load4(fi + k) + r1, fy = load4(fj + k) + r2;
+    float lx = (float)px, hx = (float)px + 1.0f, ly = (float)py, hy = (float)py + 1.0f;
+    *x = inside_pixel4(lx + (rxs > 0.0f ? fx * rxs : fx / (float)xs), lx, hx, in[0], in[1]);
+    *y = inside_pixel4(ly + (rys > 0.0f ? fy * rys : fy / (float)ys), ly, hy, in[2], in[3]);
+}
+
+HIDER_CLONES
 void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs, int ys,
                  float near_clip, float far_clip)
 {
@@ -128,21 +173,47 @@ void hider_begin(HiderBuf *hb, SlArena *a, int x0, int y0, int w, int h, int xs,
     for (int k = 0; k < HIDER_PAD; k++)
         hb->sx[n + k] = hb->sy[n + k] = 0.0f;
     float rxs = pow2_recip(hb->xs), rys = pow2_recip(hb->ys);
+    /* each sample's stratum (i, j) as floats, for four lanes at a time
+     * (three more past the last) */
+    int spp = hb->spp;
+    float *fi = sl_arena_alloc_raw(a, 2 * ((size_t)spp + 3) * sizeof(float), 16);
+    float *fj = fi + spp + 3;
+    for (int k = 0; k < spp + 3; k++) {
+        fi[k] = (float)(k % hb->xs);
+        fj[k] = (float)(k / hb->xs);
+    }
+    /* inside_pixel's nextafterf of each column's and each row's edges */
+    float *xin = sl_arena_alloc_raw(a, 2 * ((size_t)w + (size_t)h) * sizeof(float), 16);
+    float *yin = xin + 2 * w;
+    for (int px = 0; px < w; px++) {
+        float lo = (float)(x0 + px), hi = (float)(x0 + px) + 1.0f;
+        xin[2 * px] = nextafterf(lo, hi), xin[2 * px + 1] = nextafterf(hi, lo);
+    }
+    for (int py = 0; py < h; py++) {
+        float lo = (float)(y0 + py), hi = (float)(y0 + py) + 1.0f;
+        yin[2 * py] = nextafterf(lo, hi), yin[2 * py + 1] = nextafterf(hi, lo);
+    }
     for (int py = 0; py < h; py++)
         for (int px = 0; px < w; px++) {
             uint32_t ab = grid_hash_ab((uint32_t)(x0 + px), (uint32_t)(y0 + py));
-            for (int k = 0; k < hb->spp; k++) {
-                size_t i = ((size_t)py * w + px) * hb->spp + k;
-                HiderSample *s = &hb->samples[i];
-                sample_pos(ab, x0 + px, y0 + py, k, hb->xs, hb->ys, rxs, rys, &s->x, &s->y);
-                hb->sx[i] = s->x;
-                hb->sy[i] = s->y;
-                s->z = INFINITY;
-                s->c[0] = s->c[1] = s->c[2] = 0.0f;
-                s->head = -1;
-                s->count = 0;
-                s->matte = 0;
-                s->order = 0;
+            size_t i0 = ((size_t)py * w + px) * spp;
+            float in[4] = { xin[2 * px], xin[2 * px + 1], yin[2 * py], yin[2 * py + 1] };
+            for (int k = 0; k < spp; k += 4) {
+                V4f x, y;
+                sample_pos4(ab, x0 + px, y0 + py, k, fi, fj, hb->xs, hb->ys, rxs, rys, in, &x,
+                            &y);
+                for (int l = 0; l < 4 && k + l < spp; l++) {
+                    size_t i = i0 + (size_t)(k + l);
+                    HiderSample *s = &hb->samples[i];
+                    s->x = hb->sx[i] = x[l];
+                    s->y = hb->sy[i] = y[l];
+                    s->z = INFINITY;
+                    s->c[0] = s->c[1] = s->c[2] = 0.0f;
+                    s->head = -1;
+                    s->count = 0;
+                    s->matte = 0;
+                    s->order = 0;
+                }
             }
         }
     hb->frags.len = 0;

@@ -369,6 +369,40 @@ TEST(samples_deterministic_and_stratified)
     sl_arena_free(&a);
 }
 
+TEST(buffer_samples_are_sample_pos)
+{
+    /* hider_begin places four samples at a time; each is where
+     * hider_sample_pos puts it, bit for bit, for strata that are powers of
+     * two and not, a count that is not a multiple of four, and a buffer
+     * across the origin and far from it */
+    static const int strata[][2] = { { 1, 1 }, { 2, 2 }, { 3, 3 }, { 4, 1 }, { 3, 2 }, { 5, 4 } };
+    static const int origin[][2] = { { -3, -2 }, { 40000, 123 } };
+    int same = 0, n = 0;
+    for (int q = 0; q < 6; q++)
+        for (int o = 0; o < 2; o++) {
+            SlArena a = { 0 };
+            HiderBuf hb;
+            memset(&hb, 0, sizeof hb);
+            int xs = strata[q][0], ys = strata[q][1], x0 = origin[o][0], y0 = origin[o][1];
+            hider_begin(&hb, &a, x0, y0, 5, 4, xs, ys, 1e-4f, 1e30f);
+            for (int py = 0; py < 4; py++)
+                for (int px = 0; px < 5; px++)
+                    for (int k = 0; k < xs * ys; k++, n++) {
+                        float x, y;
+                        hider_sample_pos(x0 + px, y0 + py, k, xs, ys, &x, &y);
+                        int i = (py * 5 + px) * xs * ys + k;
+                        const HiderSample *sm = &hb.samples[i];
+                        same += memcmp(&sm->x, &x, sizeof x) == 0 &&
+                                memcmp(&sm->y, &y, sizeof y) == 0 && hb.sx[i] == x &&
+                                hb.sy[i] == y && sm->z == INFINITY && sm->head < 0;
+                    }
+            hider_free(&hb);
+            sl_arena_free(&a);
+        }
+    CHECK(n == 2 * 20 * (1 + 4 + 9 + 4 + 6 + 20));
+    CHECK(same == n);
+}
+
 TEST(samples_lie_inside_their_pixel)
 {
     /* far from the origin px + jitter can round onto the pixel's edge,
@@ -541,6 +575,7 @@ int main(void)
     RUN(near_and_far_clipping);
     RUN(samples_deterministic_and_stratified);
     RUN(samples_lie_inside_their_pixel);
+    RUN(buffer_samples_are_sample_pos);
     RUN(hash_split_is_the_same_hash);
     RUN(filter_weights);
     RUN(filter_nonneg_column_holds);
