@@ -46,20 +46,26 @@ static inline void ctl_point(const CtlRun *r, int k, V4d *c)
     *c = (V4d){q[0], q[1], q[2], q[3]};
 }
 
-void prim_bernstein(double t, double b[4], double d[4])
+/* The Bernstein cubics at t, and (with d) their derivatives; inlined in
+ * the evaluations below, exported for the curves. */
+static inline void bernstein(double t, double b[4], double d[4])
 {
     double s = 1 - t;
     b[0] = s * s * s, b[1] = 3 * t * s * s, b[2] = 3 * t * t * s, b[3] = t * t * t;
+    if (!d)
+        return;
     d[0] = -3 * s * s, d[1] = 3 * s * s - 6 * t * s, d[2] = 6 * t * s - 3 * t * t, d[3] = 3 * t * t;
 }
+
+void prim_bernstein(double t, double b[4], double d[4]) { bernstein(t, b, d); }
 
 BICUBIC_CLONES
 void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
 {
     const float (*C)[3] = p->u.bicubic.P;
     double bu[4], du[4], bv[4], dv[4];
-    prim_bernstein(u, bu, du);
-    prim_bernstein(v, bv, dv);
+    bernstein(u, bu, du);
+    bernstein(v, bv, dv);
     CtlRun cr;
     ctl_run(C, &cr);
     /* x, y and z as three lanes of one vector: each term is (B_i B_j) c,
@@ -110,9 +116,9 @@ BICUBIC_CLONES
 void prim_bicubic_eval_P(const Prim *p, float u, float v, float P[3])
 {
     const float (*C)[3] = p->u.bicubic.P;
-    double bu[4], du[4], bv[4], dv[4];
-    prim_bernstein(u, bu, du);
-    prim_bernstein(v, bv, dv);
+    double bu[4], bv[4];
+    bernstein(u, bu, NULL);
+    bernstein(v, bv, NULL);
     CtlRun cr;
     ctl_run(C, &cr);
     V4d Ps = {0, 0, 0, 0};
