@@ -31,9 +31,12 @@
  * kernels_deriv.c computes them. Without topology (a batch of ray hits)
  * the footprint is zero: a point lookup, blur only.
  *
- * Directions and points arrive in current space and are looked up in
- * "world" space (services->space; without it current is taken as world),
- * where environment maps are made. A map that cannot be read warns once
+ * An environment direction is used as given: the map is indexed by its
+ * components, so a shader turns R into the space the map was made in
+ * first (vtransform("world", R)), as PRMan and BMRT shaders do. A shadow
+ * point arrives in current space and is looked up in "world" space
+ * (services->space; without it current is taken as world), where the
+ * map's matrices lead. A map that cannot be read warns once
  * per call site (the host names the file) and gives the fill value;
  * every result is finite, whatever the inputs. */
 #include <stdarg.h>
@@ -312,9 +315,10 @@ static void to_world(VmCall *c, float m[4][4])
     }
 }
 
-/* Directions (environment) or points (shadow) and their footprint into
- * nine scratch slabs, in world space: dir 0-2, dx 3-5, dy 6-8. Returns the
- * number of coordinate arguments (1 or 4), or 0 when malformed. */
+/* Directions (environment, as given) or points (shadow, turned into world
+ * space) and their footprint into nine scratch slabs: dir 0-2, dx 3-5,
+ * dy 6-8. Returns the number of coordinate arguments (1 or 4), or 0 when
+ * malformed. */
 static int world_coords(VmCall *c, int first, int points, float *const dir[3], float *const dx[3],
                         float *const dy[3])
 {
@@ -322,8 +326,9 @@ static int world_coords(VmCall *c, int first, int points, float *const dir[3], f
     if (nco != 1 && nco < 4)
         return 0;
     nco = nco >= 4 ? 4 : 1;
-    float m[4][4];
-    to_world(c, m);
+    float m[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+    if (points)
+        to_world(c, m);
     if (nco == 1) {
         for (int k = 0; k < 3; k++) {
             const float *x = lanes_of(c, &c->args[first], k);

@@ -43,7 +43,7 @@ EOF
 cat > mirror.sl <<'EOF'
 surface mirror(string map = "")
 {
-    Ci = color environment(map, reflect(normalize(I), normalize(N)));
+    Ci = color environment(map, vtransform("world", reflect(normalize(I), normalize(N))));
     Oi = 1;
 }
 EOF

@@ -12,7 +12,7 @@ EOF
 cat > "$TMP/envlook.sl" <<'EOF'
 surface envlook(string map = ""; vector dir = vector(0, 0, 1))
 {
-    float e = environment(map, dir);
+    float e = environment(map, vtransform("world", dir));
     Ci = e;
 }
 EOF
@@ -98,8 +98,9 @@ if "$SLSHADE" -g 4 1 -param a "$TMP/qa.exr" -param b "$TMP/qb.exr" -o Ci "$TMP/p
 else fail texture_varying_map_name "$(cat "$TMP/err")"; fi
 
 # rendrib: the camera is turned; "dir", given in world space at the Surface
-# call, reaches the shader in current space, and only a lookup turned back
-# into world space finds texel (5, 2).
+# call, reaches the shader in current space, and only the shader's
+# vtransform back into world space (the lookup takes it as given) finds
+# texel (5, 2).
 cat > "$TMP/env.rib" <<RIB
 Format 4 4 1
 Display "envr.exr" "openexr" "rgb"

@@ -474,15 +474,15 @@ TEST(latlong_directions)
     CHECK_NEAR(r1[0], 0, 1e-4);   /* channel 1: the row */
 }
 
-/* Directions arrive in current space and are looked up in world space. */
-TEST(environment_in_world_space)
+/* A direction indexes the map as given: the shader turns it into the
+ * map's space, so a current space that is not world space changes nothing
+ * (turned again, the texel would be the one of (-y, x, z)). */
+TEST(environment_direction_as_given)
 {
     float w[3], r[3];
     texel_dir(5, 2, 16, 8, w);
-    /* the host's current -> world turns (x, y, z) into (-y, x, z): the
-     * current direction (y, -x, z) is world w */
     host_.rotate = 1;
-    WArg a[] = {WS(path_of("env.exr")), WF(0), WV(w[1], -w[0], w[2])};
+    WArg a[] = {WS(path_of("env.exr")), WF(0), WV(w[0], w[1], w[2])};
     wide(&host_, "environment c(sf*)", 1, 0, 0, a, 3, r, NULL);
     host_.rotate = 0;
     CHECK_NEAR(r[0], 5, 1e-3);
@@ -657,7 +657,7 @@ int main(void)
     RUN(no_texture_service_fills);
     RUN(bad_inputs_stay_finite);
     RUN(latlong_directions);
-    RUN(environment_in_world_space);
+    RUN(environment_direction_as_given);
     RUN(reflection_is_traced);
     RUN(environment_four_directions);
     RUN(shadow_depth_comparison);
