@@ -24,8 +24,12 @@
 # copies of its images and maps (so nothing shipped beside it is written
 # over; a corpus file written anyway is listed), the folders its Display
 # names made, with compiled shaders searched in the .sl files of its folder,
-# then of the folders above it, then its collection, then the standard shaders (another renderer's plastic
-# or arealight is not the one the scene had), then the whole corpus.  The
+# then of the folders above it, then the standard shaders, then its
+# collection, then the whole corpus: a renderer resolves a standard name
+# to its own copy, so neither another renderer's plastic or arealight nor a
+# copy elsewhere in the collection (the RenderMan Companion's pointlight,
+# which sits at the camera where the standard one sits at the light's
+# origin) is the one the scene had.  The
 # scenes of its folder that write a file it names and the folder lacks (a
 # shadow or environment pass) render first, in the same folder.  A scene
 # renders with all its own shaders when rendrib exits 0, writes an image (a
@@ -284,7 +288,7 @@ render_one() {
         [ -d "$OUT/pool/dir/$(key "$up")" ] && SP="$SP$OUT/pool/dir/$(key "$up"):"
         up=${up%/*}
     done
-    SP="$SP$OUT/pool/coll/$c:$STDSHADERS:$OUT/pool/all"
+    SP="$SP$STDSHADERS:$OUT/pool/coll/$c:$OUT/pool/all"
     local p pt
     while IFS= read -r p; do
         if [ "$(head -c 2 "$p" | od -An -tx1 | tr -d ' ')" = 1f8b ]; then pt="gzip -dc"; else pt=cat; fi

@@ -4,6 +4,8 @@
 # one naming a standard shader whose broken source sits beside it,
 # a scene using the standard matte (which a light named matte in another
 # collection must not shadow) and a request rendrib does not know, a scene
+# lit by the standard pointlight (which another folder's pointlight in the
+# same collection must not shadow), a scene
 # whose only image is a depth file of no image extension (it rendered), and
 # an archive; scenes that render nowhere as stored (a shader no .sl
 # defines, an archive only another collection holds) and a template; a scene whose
@@ -17,7 +19,7 @@
 # animation, which may take a limit for each ten frames) and one that
 # writes into the corpus.
 . tests/scripts/lib.inc
-expect_checks 14
+expect_checks 15
 C="$TMP/corpus/coll/a"
 mkdir -p "$C"
 cat >"$C/good.sl" <<'EOF'
@@ -46,6 +48,9 @@ mkdir -p "$TMP/corpus/coll2"
 printf 'light matte() { }\n' >"$TMP/corpus/coll2/matte.sl"
 printf 'Sphere 1 -1 1 360\n' >"$TMP/corpus/coll2/elsewhere.dat"
 printf 'Sphere 1 -1 1 360\n' >"$C/piece.rib"
+mkdir -p "$TMP/corpus/coll/b"
+printf 'light pointlight(float intensity = 1) { illuminate(point "camera" (0,0,0)) Cl = color(intensity, 0, 0); }\n' >"$TMP/corpus/coll/b/pointlight.sl"
+sed 's/^Surface "good"/LightSource "pointlight" 1 "from" [0 0 0] "intensity" 20\nSurface "matte"/; s/scene.tif/lit.tif/' "$C/scene.rib" >"$C/lit.rib"
 printf 'shipped' >"$C/scene.tif"
 sed 's/"good"/"nowhere_shader"/; s/scene.tif/absent.tif/' "$C/scene.rib" >"$C/absent.rib"
 sed 's/^Surface .*/ReadArchive "elsewhere.dat"/; s/scene.tif/noarch.tif/' "$C/scene.rib" >"$C/noarch.rib"
@@ -63,7 +68,7 @@ sed 's/^Display .*/Display "pass.z" "zfile" "z"/' "$C/scene.rib" >"$C/pass.rib"
 run_compat() { NICE=0 STDSHADERS="$ROOT/$BUILD/shaders" SLC="$SLC" RENDRIB=${FAKE:-$RENDRIB} bash tools/compat.sh -j 1 -t ${LIMIT:-30} -o "$TMP/out" "${CORPUS:-$TMP/corpus}" >"$TMP/sum" 2>"$TMP/err"; }
 run_compat
 LOG="$TMP/out/compat.log"
-if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 2/4 compiled, scenes 8/13 rendered with all their own shaders; 8/10 of the scenes whose files are all present" ]
+if [ "$(tail -n 1 "$TMP/sum")" = "compat: shaders 3/5 compiled, scenes 9/14 rendered with all their own shaders; 9/11 of the scenes whose files are all present" ]
 then pass compat_summary_line; else fail compat_summary_line "$(cat "$TMP/sum" "$TMP/err")"; fi
 # -S sums up the same results again without rendering; -R -f renders one
 # scene again and keeps the others' results
@@ -107,6 +112,11 @@ if [ "$(grep -c . "$TMP/out/rmse.txt")" = 4 ] && grep -q "^0.0000	1	$C/same.rib	
    grep -q "^unreadable	-	$C/scene.rib	" "$TMP/out/rmse.txt" && [ -s "$TMP/out/rmse/coll%a%same.rib.png" ] &&
    grep -q "^rmse: 2 pairs compared (median 0.0000, 2 under 0.05; 2 unreadable)" "$TMP/sum"
 then pass compat_rmse_per_scene; else fail compat_rmse_per_scene "$(cat "$TMP/sum" "$TMP/out/rmse.txt")"; fi
+
+# a standard name resolves to the standard shader before the collection's
+lit=$("$IMGTOOL" pixel "$TMP/out/scenes/coll%a%lit.rib/lit.tif" 4 4 2>&1)
+if grep -q "^ok	$C/lit.rib	" "$LOG" && echo "$lit" | awk '{ exit !($1 > 0.05 && $2 > 0.5 * $1) }'
+then pass compat_standard_before_collection; else fail compat_standard_before_collection "pixel (r g b a): $lit" "$(grep lit "$LOG")"; fi
 
 if grep -q "rendered but skipping unknown requests (objects may be missing): 1" "$TMP/sum" &&
    grep -q "^$C/std.rib	FooRequest$" "$LOG"
