@@ -7,10 +7,12 @@
  * terrain of triangle patches (about 1M). A raster of primary rays finds the
  * shading points. The points are grouped in 16 x 16 tiles of the raster, as
  * the renderer's grids are, and each tile casts its AO rays in the VM's
- * order: one batch per sample, one ray per point of the tile (a
- * cosine-distributed direction about the point's normal, a fixed seed).
- * The project traces each batch through trace_closest_from as an any-hit
- * batch, as occlusion() does; Embree traces the same rays (the same unit
+ * order (vm/kernels_gi.c): batches of as many samples as make at most
+ * VM_RAY_BATCH_MAX rays, sample by sample and within a sample one ray per
+ * point of the tile (a cosine-distributed direction about the point's
+ * normal, a fixed seed), each ray naming its point. The project traces
+ * each batch through trace_closest_from as an any-hit batch, as
+ * occlusion() does; Embree traces the same rays (the same unit
  * direction and biased origin to the bit) with rtcOccluded1 one by one and
  * with rtcOccluded1M per batch. The closest-hit primary rays go through
  * trace_closest_info tile by tile against rtcIntersect1 and rtcIntersect1M.
@@ -161,6 +163,7 @@ static void unit(const float d[3], float out[3])
 typedef struct {
     int n;                   /* rays */
     float *org[3], *dir[3];  /* as handed to the ray service */
+    int *point;              /* per ray: its shading point in the tile; NULL: none */
     int nbatch;
     int *first;              /* batch b is rays first[b] .. first[b + 1] - 1 */
 } Rays;
@@ -172,6 +175,7 @@ static void rays_alloc(Rays *r, int n, int nbatch)
         r->org[k] = sl_malloc((size_t)(n ? n : 1) * sizeof(float));
         r->dir[k] = sl_malloc((size_t)(n ? n : 1) * sizeof(float));
     }
+    r->point = NULL;
     r->nbatch = 0;
     r->first = sl_malloc((size_t)(nbatch + 1) * sizeof(int));
     r->first[0] = 0;
@@ -184,6 +188,7 @@ static void rays_free(Rays *r)
         sl_free(r->dir[k]);
     }
     sl_free(r->first);
+    sl_free(r->point);
 }
 
 /* The raster's camera rays, tile by tile. */
@@ -241,7 +246,8 @@ static uint64_t ours_batch(const TraceScene *ts, const Rays *r, int b, float bia
 {
     int f = r->first[b], n = r->first[b + 1] - f;
     VmRayBatch rb = { .n = n, .mask = mask, .org = { r->org[0] + f, r->org[1] + f, r->org[2] + f },
-                      .dir = { r->dir[0] + f, r->dir[1] + f, r->dir[2] + f }, .any_hit = any };
+                      .dir = { r->dir[0] + f, r->dir[1] + f, r->dir[2] + f }, .any_hit = any,
+                      .point = r->point ? r->point + f : NULL };
     VmRayHits rh = { .dist = h->dist + f, .ph = { h->ph[0] + f, h->ph[1] + f, h->ph[2] + f },
                      .nh = { h->nh[0] + f, h->nh[1] + f, h->nh[2] + f } };
     uint64_t traced = 0;
@@ -449,9 +455,12 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     tile_first[pr.nbatch] = npts;
     Rays ao;
     rays_alloc(&ao, npts * AO_SAMPLES, pr.nbatch * AO_SAMPLES);
+    ao.point = sl_malloc((size_t)npts * AO_SAMPLES * sizeof(int));
     for (int b = 0; b < pr.nbatch; b++) {
-        if (tile_first[b] == tile_first[b + 1])
+        int tp = tile_first[b + 1] - tile_first[b];
+        if (tp == 0)
             continue;
+        int spb = VM_RAY_BATCH_MAX / tp < AO_SAMPLES ? VM_RAY_BATCH_MAX / tp : AO_SAMPLES;
         for (int smp = 0; smp < AO_SAMPLES; smp++) {
             for (int p = tile_first[b]; p < tile_first[b + 1]; p++) {
                 const float *n = nrm[p];
@@ -474,17 +483,19 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
                     ao.org[k][i] = pos[p][k];
                     ao.dir[k][i] = a * t[k] + c * bt[k] + z * n[k];
                 }
+                ao.point[i] = p - tile_first[b];
             }
-            ao.first[++ao.nbatch] = ao.n;
+            if ((smp + 1) % spb == 0 || smp + 1 == AO_SAMPLES)
+                ao.first[++ao.nbatch] = ao.n;
         }
     }
     res->nao = ao.n;
     Hits ah;
     hits_alloc(&ah, ao.n);
-    unsigned char *amask = sl_malloc((size_t)TILE * TILE);
-    memset(amask, 1, (size_t)TILE * TILE);
+    unsigned char *amask = sl_malloc((size_t)TILE * TILE * AO_SAMPLES);
+    memset(amask, 1, (size_t)TILE * TILE * AO_SAMPLES);
     char *eocc = sl_malloc((size_t)ao.n), *eocc_m = sl_malloc((size_t)ao.n);
-    RTCRay *rb = sl_malloc((size_t)TILE * TILE * sizeof *rb);
+    RTCRay *rb = sl_malloc((size_t)TILE * TILE * AO_SAMPLES * sizeof *rb);
     for (int run = 0; run < RUNS; run++) {
         t0 = cpu_now();
         for (int b = 0; b < ao.nbatch; b++)

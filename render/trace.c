@@ -322,13 +322,13 @@ static float coord_eps(const TraceScene *ts, float m)
     return 32.0f * FLT_EPSILON * (w > 1e-6f ? w : 1e-6f);
 }
 
-/* For a ray of lane i leaving the start surface (its origin is P[i]): the
+/* For a ray leaving point i of the start surface (its origin is P[i]): the
  * origin moved off the surface and into its face, in oc. Returns 0 when
  * the ray does not start on the surface. */
 static int start_origin(const TraceScene *ts, const TraceStart *st, int i, const float o[3],
                         const float d[3], float oc[3], TraceRayCtx *c)
 {
-    if (!st || i >= st->n || o[0] != st->P[0][i] || o[1] != st->P[1][i] || o[2] != st->P[2][i])
+    if (!st || i < 0 || i >= st->n || o[0] != st->P[0][i] || o[1] != st->P[1][i] || o[2] != st->P[2][i])
         return 0;
     float n[3] = { st->nrm[0][i], st->nrm[1][i], st->nrm[2][i] }, un[3];
     if (!unit_dir(n, un))
@@ -386,7 +386,7 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
     c.own = UINT32_MAX;
     c.own_tmin = 0;
     *lead = bias;
-    *moved = start && start_origin(ts, start, i, o, d, oc, &c);
+    *moved = start && start_origin(ts, start, rays->point ? rays->point[i] : i, o, d, oc, &c);
     if (*moved) {
         *lead = 0;
         for (int k = 0; k < 3; k++)
@@ -418,6 +418,33 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
  * of an any-hit batch reads. */
 enum { TRACE_BATCH = 256 };
 
+/* The active lanes of a batch whose lanes name their shading points, the
+ * lanes of each point together in the order of the points (in lane order
+ * within a point, those naming none last), into order; returns how many. */
+static int lanes_by_point(const VmRayBatch *rays, int *order)
+{
+    int maxp = -1;
+    for (int i = 0; i < rays->n; i++)
+        if (rays->mask[i] && rays->point[i] > maxp)
+            maxp = rays->point[i];
+    int *count = sl_calloc((size_t)maxp + 3, sizeof(int));
+    int m = 0;
+#define LANE_KEY(i) (rays->point[i] >= 0 ? rays->point[i] : maxp + 1)
+    for (int i = 0; i < rays->n; i++)
+        if (rays->mask[i]) {
+            count[LANE_KEY(i) + 1]++;
+            m++;
+        }
+    for (int p = 0; p <= maxp + 1; p++)
+        count[p + 1] += count[p];
+    for (int i = 0; i < rays->n; i++)
+        if (rays->mask[i])
+            order[count[LANE_KEY(i)]++] = i;
+#undef LANE_KEY
+    sl_free(count);
+    return m;
+}
+
 static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
                                 const TraceStart *start, VmRayHits *out)
 {
@@ -427,9 +454,15 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
     int lane[TRACE_BATCH];
     uint32_t hit[TRACE_BATCH];
     unsigned char found[TRACE_BATCH];
-    for (int i = 0; i < rays->n;) {
+    int *order = NULL, m = rays->n;
+    if (rays->point) {
+        order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
+        m = lanes_by_point(rays, order);
+    }
+    for (int q = 0; q < m;) {
         int k = 0;
-        for (; i < rays->n && k < TRACE_BATCH; i++) {
+        for (; q < m && k < TRACE_BATCH; q++) {
+            int i = order ? order[q] : q;
             if (!rays->mask[i])
                 continue;
             float oc[3], d[3];
@@ -444,6 +477,7 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
         for (int j = 0; j < k; j++)
             out->dist[lane[j]] = found[j] ? r[j].tmax + lead[j] : VM_RAY_MISS;
     }
+    sl_free(order);
     return traced;
 }
 

@@ -51,9 +51,10 @@ typedef struct {
 void trace_closest_info(const TraceScene *ts, const VmRayBatch *rays, float bias,
                         VmRayHits *out, TraceHitInfo *info, uint64_t *nrays);
 
-/* The surface the batch's rays start on, lane by lane: the points of the
- * grid being shaded. A ray whose origin is exactly P[i] of its lane i
- * (i < n) starts on the surface: it leaves from P[i] moved off the surface
+/* The surface the batch's rays start on: the points of the grid being
+ * shaded. A ray whose origin is exactly P[i] of its point i (the lane's
+ * VmRayBatch.point, or the lane itself; 0 <= i < n) starts on the surface:
+ * it leaves from P[i] moved off the surface
  * along nrm[i], to the side the ray goes by side[i] (the shading normal the
  * shader casts its rays about, so a ray leaving a convex surface at a
  * grazing angle is not started inside it; nrm[i] without side), by the

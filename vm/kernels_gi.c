@@ -174,23 +174,99 @@ typedef struct {
     float a[3], ang, smax, b;
 } HemiLane;
 
-/* The closest-hit batch of vm_hit_test for the lanes of idx only. */
-static void hit_test_lanes(VmCall *c, const VmRayBatch *rays, VmRayHits *res, const HemiLane *hl,
-                           int m)
+/* Sample s's direction of lane e. */
+static void hemi_dir(VmCall *c, const VmHemi *h, const HemiLane *e, int s, float d[3])
 {
-    for (int j = 0; j < m; j++)
-        if (rays->mask[hl[j].lane])
-            res->trans[0][hl[j].lane] = -1.0f;
-    c->svc->rayhittest(c->host, rays, res);
-    for (int j = 0; j < m; j++) {
-        int i = hl[j].lane;
-        if (rays->mask[i] && !(res->trans[0][i] >= 0.0f)) {
-            float lim = rays->tmax ? rays->tmax[i] : 1e20f;
-            float t = res->dist[i] < lim ? 0.0f : 1.0f;
-            for (int k = 0; k < 3; k++)
-                res->trans[k][i] = t;
+    float u1, u2, ct;
+    if (h->lds && s < 0x10000)
+        vm_cone_uv_lds(e->site, e->pt, s, &u1, &u2);
+    else
+        vm_cone_uv_call(c, e->site, e->pt, s, e->ns, &u1, &u2);
+    if (h->uniform_dist)
+        ct = 1.0f - u1 * (1.0f - cosf(e->ang));            /* uniform in solid angle */
+    else
+        ct = sqrtf(fmax_(0.0f, 1.0f - u1 * e->smax * e->smax)); /* cosine-weighted */
+    vm_cone_dir(e->a, ct, u2, d);
+}
+
+/* The hit tests of vm_hemi_trace (occlusion: no shading) for the m lanes of hl: as
+ * many samples of every lane in one batch as make at most VM_RAY_BATCH_MAX
+ * rays (sample by sample, lane by lane within a sample; each ray names
+ * its lane as its point, so the host can trace a point's rays together).
+ * Each lane sums its samples in sample order, as one batch a sample
+ * would. */
+static void hemi_hit_batches(VmCall *c, const HemiLane *hl, int m, int nmax, const VmHemi *h,
+                             int any, float *const out[3], float *rinv)
+{
+    if (m == 0 || nmax == 0)
+        return;
+    const float *P = c->grid->g[GL_P];
+    int st = c->stride;
+    int per = VM_RAY_BATCH_MAX / m > 1 ? VM_RAY_BATCH_MAX / m : 1;
+    per = per < nmax ? per : nmax;
+    size_t nb = (size_t)per * (size_t)m;
+    float *fb = sl_malloc(14 * nb * sizeof(float));
+    float *org[3], *dir[3], *ph[3], *tr[3], *dist = fb + 12 * nb, *tmax = h->maxdist ? fb + 13 * nb : NULL;
+    for (int k = 0; k < 3; k++) {
+        org[k] = fb + (size_t)k * nb;
+        dir[k] = fb + (size_t)(3 + k) * nb;
+        ph[k] = fb + (size_t)(6 + k) * nb;
+        tr[k] = fb + (size_t)(9 + k) * nb;
+    }
+    unsigned char *on = sl_malloc(nb);
+    int *point = sl_malloc(nb * sizeof(int));
+    for (int s0 = 0; s0 < nmax; s0 += per) {
+        int gs = nmax - s0 < per ? nmax - s0 : per;
+        size_t t = 0;
+        for (int s = s0; s < s0 + gs; s++)
+            for (int j = 0; j < m; j++, t++) {
+                const HemiLane *e = &hl[j];
+                int i = e->lane;
+                on[t] = 0;
+                point[t] = i;
+                if (s >= e->ns)
+                    continue;
+                float d[3];
+                hemi_dir(c, h, e, s, d);
+                for (int k = 0; k < 3; k++) {
+                    dir[k][t] = d[k];
+                    org[k][t] = P[k * st + i] + e->b * d[k];
+                }
+                if (tmax)
+                    tmax[t] = value_at(h->maxdist, 0, i);
+                dist[t] = VM_RAY_MISS;
+                tr[0][t] = -1.0f;
+                on[t] = 1;
+            }
+        VmRayBatch rays = {.n = (int)t,
+                           .mask = on,
+                           .org = {org[0], org[1], org[2]},
+                           .dir = {dir[0], dir[1], dir[2]},
+                           .raylevel = c->grid->raylevel,
+                           .any_hit = any,
+                           .transmission = 1,
+                           .tmax = tmax,
+                           .point = point};
+        VmRayHits res = {dist, {ph[0], ph[1], ph[2]}, {ph[0], ph[1], ph[2]}, {tr[0], tr[1], tr[2]}};
+        c->svc->rayhittest(c->host, &rays, &res);
+        for (size_t q = 0; q < t; q++) {
+            if (!on[q])
+                continue;
+            int i = point[q];
+            if (!(tr[0][q] >= 0.0f)) {
+                float lim = tmax ? tmax[q] : 1e20f;
+                float v = dist[q] < lim ? 0.0f : 1.0f;
+                for (int k = 0; k < 3; k++)
+                    tr[k][q] = v;
+            }
+            out[0][i] += 1.0f - (tr[0][q] + tr[1][q] + tr[2][q]) / 3.0f;
+            if (rinv && dist[q] < 1e20f)
+                rinv[i] = fmax_(rinv[i], 2.0f / fmax_(dist[q], 1e-6f));
         }
     }
+    sl_free(fb);
+    sl_free(on);
+    sl_free(point);
 }
 
 void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *const out[3],
@@ -198,7 +274,6 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
 {
     int n = c->n, st = c->stride, shade = h->shade, nc = shade ? 3 : 1, pointbased = h->pointbased;
     const VmSlab *maxdist = h->maxdist, *cone = h->cone, *bias = h->bias, *samples = h->samples;
-    int uniform_dist = h->uniform_dist;
 #define LANE_ON(i) (sel ? sel[i] != 0 : c->mask[i] != 0)
     int nmax = 0, m = 0;
     HemiLane *hl = sl_arena_alloc(c->arena, (size_t)n * sizeof *hl);
@@ -240,31 +315,21 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
     float *php[3] = {ph, ph + st, ph + 2 * st};
     float *ci = shade ? sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float)) : NULL;
     float *cip[3] = {ci, ci ? ci + st : NULL, ci ? ci + 2 * st : NULL};
-    float *tr = shade ? NULL : sl_arena_alloc(c->arena, 4 * (size_t)st * sizeof(float));
-    float *tmax = tr && maxdist ? tr + 3 * st : NULL;
-    for (int i = 0; i < n && tmax; i++)
-        tmax[i] = LANE_ON(i) ? value_at(maxdist, 0, i) : 0.0f;
     int any = !shade && !rinv;
     for (int i = 0; i < n && maxdist; i++)
         if (LANE_ON(i) && value_at(maxdist, 0, i) < 1e20f)
             any = 0;
-    for (int s = 0; s < nmax; s++) {
+    if (!shade)
+        hemi_hit_batches(c, hl, m, nmax, h, any, out, rinv);
+    for (int s = 0; s < nmax && shade; s++) {
         for (int j = 0; j < m; j++) {
             const HemiLane *e = &hl[j];
             int i = e->lane;
             c->bytes[i] = 0;
             if (s >= e->ns)
                 continue;
-            float u1, u2, ct, d[3];
-            if (h->lds && s < 0x10000)
-                vm_cone_uv_lds(e->site, e->pt, s, &u1, &u2);
-            else
-                vm_cone_uv_call(c, e->site, e->pt, s, e->ns, &u1, &u2);
-            if (uniform_dist)
-                ct = 1.0f - u1 * (1.0f - cosf(e->ang));            /* uniform in solid angle */
-            else
-                ct = sqrtf(fmax_(0.0f, 1.0f - u1 * e->smax * e->smax)); /* cosine-weighted */
-            vm_cone_dir(e->a, ct, u2, d);
+            float d[3];
+            hemi_dir(c, h, e, s, d);
             for (int k = 0; k < 3; k++) {
                 dir[k * st + i] = d[k];
                 org[k * st + i] = P[k * st + i] + e->b * d[k];
@@ -272,34 +337,13 @@ void vm_hemi_trace(VmCall *c, const VmHemi *h, const unsigned char *sel, float *
             dist[i] = VM_RAY_MISS;
             c->bytes[i] = 1;
         }
-        if (shade) {
-            shade_rays(c, orgp, dirp, dist, php, php, cip, ci + 3 * st, 1);
-        } else {
-            VmRayBatch rays = {.n = n,
-                               .mask = c->bytes,
-                               .org = {org, org + st, org + 2 * st},
-                               .dir = {dir, dir + st, dir + 2 * st},
-                               .raylevel = c->grid->raylevel,
-                               .any_hit = any,
-                               .transmission = 1,
-                               .tmax = tmax};
-            VmRayHits res = {dist, {ph, ph + st, ph + 2 * st}, {ph, ph + st, ph + 2 * st},
-                             {tr, tr + st, tr + 2 * st}};
-            hit_test_lanes(c, &rays, &res, hl, m);
-            for (int j = 0; j < m; j++) {
-                int i = hl[j].lane;
-                if (c->bytes[i])
-                    out[0][i] += 1.0f - (tr[i] + tr[st + i] + tr[2 * st + i]) / 3.0f;
-            }
-        }
+        shade_rays(c, orgp, dirp, dist, php, php, cip, ci + 3 * st, 1);
         if (rinv)
             for (int j = 0; j < m; j++) {
                 int i = hl[j].lane;
                 if (c->bytes[i] && dist[i] < 1e20f)
                     rinv[i] = fmax_(rinv[i], 2.0f / fmax_(dist[i], 1e-6f));
             }
-        if (!shade)
-            continue;
         for (int j = 0; j < m; j++) {
             int i = hl[j].lane;
             if (c->bytes[i] && dist[i] < (maxdist ? value_at(maxdist, 0, i) : 1e20f))

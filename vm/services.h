@@ -17,6 +17,10 @@
 
 typedef enum { VM_DIAG_WARNING, VM_DIAG_ERROR } VmDiagLevel;
 
+/* The most rays occlusion() hands the host in one batch: as many samples
+ * of every point of a grid as fit, each ray naming its point. */
+enum { VM_RAY_BATCH_MAX = 16384 };
+
 /* A batch of rays in current space. */
 typedef struct {
     int n;                      /* lanes */
@@ -44,6 +48,11 @@ typedef struct {
     int camera;                 /* 1: rays from the eye, which see what the camera
                                    sees (Attribute "visibility" "camera"), not what
                                    trace or transmission rays see */
+    const int *point;           /* per lane: the point of the grid being shaded that
+                                   the ray leaves (a batch may hold several samples
+                                   of each point): the host finds the ray's start
+                                   surface there and may trace a point's rays
+                                   together; -1: none; NULL: lane i leaves point i */
 } VmRayBatch;
 
 /* Closest-hit results. A miss sets dist > 1e20 (VM_RAY_MISS) and leaves

@@ -596,6 +596,53 @@ TEST(start_on_shared_edge)
     scene_free(&s);
 }
 
+/* The rays of several samples in one batch, each lane naming the grid
+ * point it leaves (VmRayBatch.point): a lane past the start's points
+ * starts on the surface at its named point, as the lane of that point
+ * does, in an any-hit batch (traced point by point) and a closest-hit one
+ * alike; a lane naming no point is traced as trace_closest traces it. */
+TEST(start_by_point)
+{
+    Scene s;
+    scene_init(&s);
+    add_ground(&s, &visible);
+    const float wall[4][3] = { { 0, 0, -1 }, { 0, 2, -1 }, { 0, 0, 1 }, { 0, 2, 1 } };
+    add_patch(&s, &visible, identity(), wall);
+    TraceScene *ts = build(&s);
+    const float h = 0.70710678f;
+    Batch b;
+    batch_init(&b);
+    /* point 0: on the shared edge, into the wall; point 1: the same
+     * place, away from it; then both again in the other order, and the
+     * first ray naming no point */
+    batch_add(&b, 0, 0, 0, -h, h, 0);
+    batch_add(&b, 0, 0, 0.5f, h, h, 0);
+    batch_add(&b, 0, 0, 0.5f, h, h, 0);
+    batch_add(&b, 0, 0, 0, -h, h, 0);
+    batch_add(&b, 0, 0, 0, -h, h, 0);
+    const int point[5] = { 0, 1, 1, 0, -1 };
+    float P[3][MAXN] = { { 0 } }, N[3][MAXN] = { { 0 } }, in[3][MAXN] = { { 0 } };
+    P[2][1] = 0.5f;
+    for (int i = 0; i < 2; i++) {
+        N[1][i] = 1;
+        in[0][i] = 0.01f;
+    }
+    TraceStart st = { 2, { P[0], P[1], P[2] }, { N[0], N[1], N[2] }, { in[0], in[1], in[2] },
+                      { NULL, NULL, NULL }, NULL, 0 };
+    for (int any = 0; any < 2; any++) {
+        VmRayBatch rays = { .n = b.n, .mask = b.mask, .org = { b.org[0], b.org[1], b.org[2] },
+                            .dir = { b.dir[0], b.dir[1], b.dir[2] }, .any_hit = any, .point = point };
+        VmRayHits hits = { b.dist, { b.ph[0], b.ph[1], b.ph[2] }, { b.nh[0], b.nh[1], b.nh[2] }, { 0 } };
+        trace_closest_from(ts, &rays, 1e-3f, &st, &hits, NULL, NULL);
+        CHECK(b.dist[0] < 0.05f);
+        CHECK(b.dist[3] == b.dist[0]);
+        CHECK(b.dist[1] == VM_RAY_MISS && b.dist[2] == VM_RAY_MISS);
+        CHECK(b.dist[4] == VM_RAY_MISS);
+    }
+    trace_free(ts);
+    scene_free(&s);
+}
+
 int main(void)
 {
     RUN(sphere_hit_at_distance);
@@ -612,5 +659,6 @@ int main(void)
     RUN(planar_patches_are_not_cut);
     RUN(empty_and_singular);
     RUN(start_on_shared_edge);
+    RUN(start_by_point);
     CHECK_EXIT();
 }
