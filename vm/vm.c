@@ -78,7 +78,13 @@ typedef struct {
     VmKernel kernel;
     int row;
     unsigned char wide, split, per_point, trace, strs, uargs;
+    const unsigned char *pass;   /* per argument: how it is passed (ARG_*) | floats << 2 */
 } VmSite;
+
+/* How a call passes an argument, fixed by the code: a string; its own
+ * slab (varying, or a uniform one to a call of one lane or a kernel that
+ * takes it as it is); a uniform value broadcast into slabs. */
+enum { ARG_STRING, ARG_VARYING, ARG_UNIFORM, ARG_BROADCAST };
 
 /* An instruction as the loader decodes it once, at its pc: its opcode (or
  * a fused one, fuse_masks), where its operand words are, the pc after it,
@@ -111,6 +117,7 @@ struct VmShader {
                                * change of code layout that keeps those calls
                                * in order, so images stay put across compilers */
     VmSite *sites;            /* per call site: what its call does that the code fixes */
+    unsigned char *pass;      /* the sites' VmSite.pass, one after another */
     VmDecoded *dec;           /* per pc of an instruction */
     uint32_t globals;         /* the globals its calls read unnamed (BF_READS_EYE) */
     uint32_t bcast_comps;     /* broadcast scratch needed by the widest instruction */
@@ -190,7 +197,8 @@ static void layout_images(VmShader *s)
     }
 }
 
-static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs)
+static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs,
+                       unsigned char *pass)
 {
     uint32_t res = o[1];
     int row = s->slo->import_rows[o[0]];
@@ -210,6 +218,15 @@ static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nar
     cs->per_point = (flags & BF_PRINT) || res_str;
     cs->trace = (flags & BF_TRACE) != 0;
     cs->uargs = (flags & BF_UNIFORM_ARGS) != 0;
+    for (int i = 0; i < nargs; i++) {
+        uint32_t g = o[2 + i];
+        int how = s->floats[g] == 0                               ? ARG_STRING
+                  : !cs->wide || (cs->uargs && !s->varying[g]) ? ARG_UNIFORM
+                  : s->varying[g]                                 ? ARG_VARYING
+                                                                  : ARG_BROADCAST;
+        pass[i] = (unsigned char)(how | s->floats[g] << 2);
+    }
+    cs->pass = pass;
 }
 
 /* Whether the instruction at pc only leads into an `end`: after a run
@@ -312,6 +329,8 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
     s->site = sl_calloc(v->ncode, sizeof *s->site);
     s->stream = sl_calloc(v->ncode, sizeof *s->stream);
     s->sites = sl_calloc(v->ncode / 3 + 1, sizeof *s->sites);   /* a call is >= 3 words */
+    s->pass = sl_calloc(v->ncode + 1, 1);   /* an argument is >= 1 word */
+    uint32_t npass = 0;
     uint32_t nstreams = 0;
     s->bcast_comps = 6;
     for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
@@ -322,7 +341,8 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         if (VM_INSN_N(v->code[pc]) - 2 > s->max_args)
             s->max_args = VM_INSN_N(v->code[pc]) - 2;
         int row = v->import_rows[v->code[pc + 1]];
-        site_facts(s, cs, v->code + pc + 1, (int)VM_INSN_N(v->code[pc]) - 2);
+        site_facts(s, cs, v->code + pc + 1, (int)VM_INSN_N(v->code[pc]) - 2, s->pass + npass);
+        npass += VM_INSN_N(v->code[pc]) - 2;
         if (sl_builtins[row].flags & (BF_VARYING | BF_RANDOM))
             s->stream[pc] = nstreams++;
         if (sl_builtins[row].flags & BF_READS_EYE)
@@ -360,6 +380,7 @@ void vm_shader_free(VmShader *s)
     sl_free(s->site);
     sl_free(s->stream);
     sl_free(s->sites);
+    sl_free(s->pass);
     sl_free(s->dec);
     sl_free(s->vlocal);
     sl_free(s->ulocal);
@@ -1158,23 +1179,25 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
     for (int i = 0; i < nargs; i++) {
         uint32_t g = o[2 + i];
         VmSlab *a = &args[i];
-        a->ncomp = sh->floats[g];
+        unsigned how = cs->pass[i] & 3u, nf = cs->pass[i] >> 2;
+        a->ncomp = (int)nf;
         a->s = NULL;
-        if (a->ncomp == 0) {
-            a->p = NULL;
-            a->s = r->rs[g];
-            a->cs = 1;
-            a->varying = 0;
-        } else if (wide && !(cs->uargs && !sh->varying[g])) {
-            a->p = vview(r, g, bc);
-            if (a->p == bc)
-                bc += (size_t)a->ncomp * r->stride;
+        a->p = r->rp[g];
+        a->cs = 1;
+        a->varying = 0;
+        if (how == ARG_VARYING) {
             a->cs = r->stride;
             a->varying = 1;
-        } else {
-            a->p = r->rp[g];
-            a->cs = 1;
-            a->varying = 0;
+        } else if (how == ARG_BROADCAST) {
+            for (unsigned k = 0; k < nf; k++)
+                fill_v(bc + (size_t)k * r->stride, r->rp[g][k], r->n);
+            a->p = bc;
+            bc += (size_t)nf * r->stride;
+            a->cs = r->stride;
+            a->varying = 1;
+        } else if (how == ARG_STRING) {
+            a->p = NULL;
+            a->s = r->rs[g];
         }
     }
     VmCall c;                 /* every field assigned: no block clear per call */
