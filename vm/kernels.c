@@ -58,8 +58,8 @@ static void parse_row_sigs(void)
 
 int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, uint32_t u0)
 {
-    float *o[8] = {0};
-    const float *in[16] = {0};
+    float *o[8];
+    const float *in[16];
     int no = 0, ni = 0;
     if (!__atomic_load_n(&row_sigs_ready, __ATOMIC_ACQUIRE))
         pthread_once(&row_sigs_once, parse_row_sigs);
@@ -73,6 +73,10 @@ int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, 
             else if (!sig->is_output[a] && ni < 16)
                 in[ni++] = CMP(c->args[a], k);
         }
+    for (int k = no; k < 8; k++)
+        o[k] = NULL;
+    for (int k = ni; k < 16; k++)
+        in[k] = NULL;
     LaneFn f = c->stride == 1 ? one : c->all_on ? on : masked;
     return f(o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7], in[0], in[1], in[2], in[3], in[4],
              in[5], in[6], in[7], in[8], in[9], in[10], in[11], in[12], in[13], in[14], in[15],

@@ -26,8 +26,8 @@
  * grid of 16 points their calls cost as much as the kernel's work. The
  * loader turns the mask ops that only lead into an `end` into a jump to
  * it (skip_dead_tails), decodes every instruction once (VmDecoded: the
- * opcode, its operand words, the next pc, which operands vary, the kernel
- * row), so a run does not decode them again, and runs the three mask ops
+ * opcode, the next pc, which operands vary, the kernel row), so a run
+ * does not decode them again, and runs the three mask ops
  * at each end of a varying `if`'s arm as one instruction (fuse_masks). */
 #include <math.h>
 #include <stdio.h>
@@ -87,7 +87,7 @@ typedef struct {
 enum { ARG_STRING, ARG_VARYING, ARG_UNIFORM, ARG_BROADCAST };
 
 /* An instruction as the loader decodes it once, at its pc: its opcode (or
- * a fused one, fuse_masks), where its operand words are, the pc after it,
+ * a fused one, fuse_masks), the pc after it,
  * whether each of its first eight register operands varies (bit k for
  * operand k), and for an op with a scalar function the function's kernel
  * row (a BinaryOp or UnaryOp). The dispatch loop reads
@@ -95,7 +95,6 @@ enum { ARG_STRING, ARG_VARYING, ARG_UNIFORM, ARG_BROADCAST };
  * operand's storage on every run. */
 typedef struct {
     const void *fns;
-    const uint32_t *o;
     uint32_t next;
     uint16_t op;
     uint8_t vary;
@@ -990,7 +989,6 @@ static void decode(VmShader *s)
         VmOpcode op = (VmOpcode)VM_INSN_OP(v->code[pc]);
         const char *fmt = vm_opcode_format(op);
         d->op = (uint16_t)op;
-        d->o = v->code + pc + 1;
         d->next = pc + 1 + VM_INSN_N(v->code[pc]);
         for (uint32_t k = 0; k < VM_INSN_N(v->code[pc]) && k < 8 && fmt[k] && fmt[k] != '*'; k++) {
             uint32_t g = v->code[pc + 1 + k];
@@ -1334,12 +1332,11 @@ static int mask_else_lanes(float *restrict d, int32_t *restrict m, const float *
     return c1;
 }
 
-/* Runs from pc until `stop` is reached (bounded: a parameter's default)
- * or an `end` executes. The budget left, room = limit - work, counts down
- * in a register; the body's runs (not bounded) test no stop. */
-static inline __attribute__((always_inline)) int
-run_code_at(Run *r, uint32_t pc, uint32_t stop, const int bounded)
+/* Runs from pc until `stop` is reached or an `end` executes. The budget
+ * left, room = limit - work, counts down in a register. */
+static int run_code(Run *r, uint32_t pc, uint32_t stop)
 {
+    const uint32_t *code = r->slo->code;
     const VmDecoded *dec = r->sh->dec;
     float **rp = r->rp;
     const int64_t limit = r->e->limit < (uint64_t)INT64_MAX ? (int64_t)r->e->limit : INT64_MAX;
@@ -1350,7 +1347,7 @@ run_code_at(Run *r, uint32_t pc, uint32_t stop, const int bounded)
     int64_t room = limit - (int64_t)r->work;
     unsigned step = 1u + ((unsigned)r->active >> 4);   /* an instruction's work; mask ops change it */
     for (;;) {
-        if (bounded && pc == stop)
+        if (pc == stop)
             break;
         if (room <= 0) {
             r->insns = insns;
@@ -1360,7 +1357,7 @@ run_code_at(Run *r, uint32_t pc, uint32_t stop, const int bounded)
         insns++;
         room -= step;
         const VmDecoded *di = &dec[pc];
-        const uint32_t *o = di->o;
+        const uint32_t *o = code + pc + 1;
         uint32_t next = di->next;
         VM_DISPATCH(di->op) {
         VM_CASE(OP_NOP)
@@ -1587,8 +1584,6 @@ done:
 #undef RC
 }
 
-static int run_code(Run *r, uint32_t pc, uint32_t stop) { return run_code_at(r, pc, stop, 1); }
-static int run_body(Run *r, uint32_t pc) { return run_code_at(r, pc, 0, 0); }
 
 /* ---- vm_run ----------------------------------------------------------- */
 
@@ -1878,7 +1873,7 @@ int vm_run(VmExec *e, const VmInstance *inst, VmGrid *grid)
     }
     if (rc == 0) {
         exec_all_on(&r);
-        rc = run_body(&r, slo->body_pc);
+        rc = run_code(&r, slo->body_pc, UINT32_MAX);
     }
     e->stats.insns += r.insns;
     if (rc != 0)
