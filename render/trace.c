@@ -416,7 +416,7 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
  * processor has AVX-512), and each ray gets only its distance: no hit
  * point, normal or plane distance, nor a miss's Ph and Nh, which no caller
  * of an any-hit batch reads. */
-enum { TRACE_BATCH = 256 };
+enum { TRACE_BATCH = 1024 };
 
 /* The active lanes of a batch whose lanes name their shading points, the
  * lanes of each point together in the order of the points (in lane order

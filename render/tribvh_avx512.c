@@ -480,7 +480,7 @@ static void trace_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, un
             out[i] = 0;
         return;
     }
-    enum { CHUNK = 256 };
+    enum { CHUNK = 1024 };
     int idx[CHUNK];
     for (int first = 0; first < n; first += CHUNK) {
         int m = n - first < CHUNK ? n - first : CHUNK;
