@@ -125,6 +125,7 @@ int film_stream_end(Film *f);
  * (so with 2 threads they can add up to twice the elapsed time). */
 typedef struct {
     uint64_t grids, micropolygons, shaded_points, samples_hit;
+    uint64_t diced_points;         /* grid points diced, shaded or then found hidden */
     uint64_t rays;                 /* rays cast by shaders */
     uint64_t prims_split, prims_culled;
     uint64_t hidden_pieces;        /* pieces and diced grids culled unshaded behind

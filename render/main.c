@@ -116,6 +116,7 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
     fprintf(stderr,
             "  micropolygons   %12llu\n"
             "  shaded points   %12llu\n"
+            "  diced points    %12llu (shaded, or found hidden after dicing)\n"
             "  points per grid %12.1f\n"
             "  shaded points per pixel sample %.3f\n"
             "  hidden culled   %12llu (pieces and grids not shaded: behind what was drawn)\n"
@@ -131,6 +132,7 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
             "   is elapsed time)\n",
             (unsigned long long)st->micropolygons,
             (unsigned long long)st->shaded_points,
+            (unsigned long long)st->diced_points,
             st->grids ? (double)st->shaded_points / (double)st->grids : 0.0,
             st->pixel_samples ? (double)st->shaded_points / (double)st->pixel_samples : 0.0,
             (unsigned long long)st->hidden_pieces,

@@ -69,12 +69,23 @@ typedef struct CachedGrid {
     struct CachedGrid *next;
 } CachedGrid;
 
+/* A piece a bucket found hidden before dicing while other buckets' regions
+ * reach it too: the grids those buckets cache from it do not wait for this
+ * one (see cache_cull_piece). */
+typedef struct CulledPiece {
+    int prim, bucket;
+    float u0, u1, v0, v1;
+    struct CulledPiece *next;
+} CulledPiece;
+
 #define CACHE_SLOTS 4096
+#define CULLED_SLOTS 1024
 
 typedef struct {
     pthread_mutex_t lock;
     pthread_cond_t ready;
     CachedGrid *slot[CACHE_SLOTS];
+    CulledPiece *culled[CULLED_SLOTS];   /* by prim */
 } GridCache;
 
 typedef struct {
@@ -417,6 +428,14 @@ static int bucket_refs(const Reyes *R, const Grid *g)
     return n;
 }
 
+/* Whether bucket b is one of bucket_refs's buckets for a raster bound. */
+static int bucket_counted(const Reyes *R, int b, const float rmin[2], const float rmax[2])
+{
+    float reg[4];
+    bucket_region(R, b, reg, NULL);
+    return overlaps(rmin, rmax, reg);
+}
+
 /* ---- hidden surfaces ----------------------------------------------------
  *
  * A piece or grid is culled before shading when everything it could draw in
@@ -427,9 +446,11 @@ static int bucket_refs(const Reyes *R, const Grid *g)
  * grid would leave every sample as it is: the image is the same bits with
  * culling on or off. Bounds: each micropolygon of a diced grid, on its
  * own raster rectangle and the least depth of its corners (lattice_hidden);
- * a piece's conservative camera bound, one pixel wider, and only for a
- * piece no other bucket's region reaches (another bucket may shade and
- * cache its grids for this one).
+ * a piece's conservative camera bound, one pixel wider. Other buckets whose
+ * regions reach a piece culled so may still dice it and cache its grids,
+ * counting this bucket among those that will sample them: the bucket's
+ * claim on those grids is given up when it culls the piece
+ * (cache_cull_piece).
  * The depth interpolated over a micropolygon can round below its corners'
  * by a few units in the last place, hence the margin. Only primitives
  * without displacement (their bound holds) whose shaders write nothing
@@ -526,8 +547,9 @@ static int grid_hidden(const HiderBuf *hb, const Grid *g)
     return 1;
 }
 
-/* A piece (camera bound bmin, bmax) that only bucket b's region reaches,
- * hidden there. */
+/* Whether a piece (camera bound bmin, bmax) is hidden in bucket b: 0 if
+ * not, 1 if only bucket b's region reaches it, 2 if other buckets' regions
+ * reach it too (they may dice it and cache its grids for b). */
 static int piece_hidden(const Reyes *R, const HiderBuf *hb, int b, const float bmin[3],
                         const float bmax[3])
 {
@@ -542,15 +564,17 @@ static int piece_hidden(const Reyes *R, const HiderBuf *hb, int b, const float b
     int bx1 = bucket_of(r1[0] + (float)m + 2.0f, R->bs, R->nbx);
     int by0 = bucket_of(r0[1] - (float)m - 2.0f, R->bs, R->nby);
     int by1 = bucket_of(r1[1] + (float)m + 2.0f, R->bs, R->nby);
-    for (int by = by0; by <= by1; by++)
-        for (int bx = bx0; bx <= bx1; bx++) {
+    int shared = 0;
+    for (int by = by0; by <= by1 && !shared; by++)
+        for (int bx = bx0; bx <= bx1 && !shared; bx++) {
             float reg[4];
             int k = by * R->nbx + bx;
             bucket_region(R, k, reg, NULL);
-            if (k != b && overlaps(r0, r1, reg))
-                return 0;
+            shared = k != b && overlaps(r0, r1, reg);
         }
-    return hidden_behind(hb, r0[0], r0[1], r1[0], r1[1], bmin[2]);
+    if (!hidden_behind(hb, r0[0], r0[1], r1[0], r1[1], bmin[2]))
+        return 0;
+    return shared ? 2 : 1;
 }
 
 /* ---- front to back -----------------------------------------------------
@@ -701,6 +725,48 @@ static void cache_unlink_free(GridCache *c, CachedGrid *e)
     sl_free(e);
 }
 
+static int range_within(const CulledPiece *r, float u0, float u1, float v0, float v1)
+{
+    return u0 >= r->u0 && u1 <= r->u1 && v0 >= r->v0 && v1 <= r->v1;
+}
+
+/* Bucket b found piece pc of prim pi hidden and will not dice it, while
+ * other buckets' regions reach it too. The grids cut from it that counted b
+ * among the buckets that will sample them (bucket_refs) no longer wait for
+ * b: those cached already give up b's claim now, and those cached later
+ * leave b out (cache_refs). Under the lock. */
+static void cache_cull_piece(const Reyes *R, GridCache *c, int pi, const PrimPiece *pc, int b)
+{
+    CulledPiece *r = sl_malloc(sizeof *r);
+    *r = (CulledPiece){ .prim = pi, .bucket = b, .u0 = pc->u0, .u1 = pc->u1, .v0 = pc->v0,
+                        .v1 = pc->v1 };
+    r->next = c->culled[(unsigned)pi % CULLED_SLOTS];
+    c->culled[(unsigned)pi % CULLED_SLOTS] = r;
+    for (int i = 0; i < CACHE_SLOTS; i++)
+        for (CachedGrid *e = c->slot[i], *next; e; e = next) {
+            next = e->next;
+            if (e->prim != pi || e->nfaces != 1 || !range_within(r, e->u0, e->u1, e->v0, e->v1) ||
+                !bucket_counted(R, b, e->g.rmin, e->g.rmax))
+                continue;
+            if (--e->refs <= 0 && (e->ready || e->culled))
+                cache_unlink_free(c, e);
+        }
+}
+
+/* bucket_refs less the buckets that culled a piece the grid of prim pi
+ * (one face) was cut from. Under the lock. */
+static int cache_refs(const Reyes *R, const GridCache *c, int pi, int nfaces, const Grid *g)
+{
+    int n = bucket_refs(R, g);
+    if (nfaces != 1)
+        return n;
+    for (const CulledPiece *r = c->culled[(unsigned)pi % CULLED_SLOTS]; r; r = r->next)
+        if (r->prim == pi && range_within(r, g->u0, g->u1, g->v0, g->v1) &&
+            bucket_counted(R, r->bucket, g->rmin, g->rmax))
+            n--;
+    return n;
+}
+
 static void cache_release(GridCache *c, CachedGrid *e)
 {
     pthread_mutex_lock(&c->lock);
@@ -772,6 +838,7 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
     const Prim *p = &R->scene->prims.data[pi];
     shade_displace(&w->host, g, p, &w->grid_arena);
     grid_project(g, &w->grid_arena, &R->cam);
+    w->st.diced_points += (uint64_t)g->n;
     double t1 = now();
     w->st.t_dice += t1 - t0;
     if (!overlaps(g->rmin, g->rmax, reg)) {
@@ -798,7 +865,7 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
         }
         return;
     } else {
-        refs = bucket_refs(R, g);
+        refs = cache_refs(R, cache, pi, nfaces, g);
     }
     if (refs > 1) {
         e = sl_calloc(1, sizeof *e);
@@ -855,7 +922,10 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
         e->g.uv = nuv ? d + slab * (3 + naov) + nbf : NULL;
         e->g.trimmed = g->trimmed;
         e->ready = 1;
-        pthread_cond_broadcast(&cache->ready);
+        if (e->refs <= 0)
+            cache_unlink_free(cache, e);   /* the buckets it waited for culled its piece */
+        else
+            pthread_cond_broadcast(&cache->ready);
         pthread_mutex_unlock(&cache->lock);
     }
     double t3 = now();
@@ -1024,7 +1094,14 @@ static void render_piece(Worker *w, const PrimPiece *start, uint32_t key0, int a
             w->st.t_dice += now() - t0;
             continue;
         }
-        if (cull && piece_hidden(w->R, &w->hb, w->bucket, bmin, bmax)) {
+        int hidden = cull ? piece_hidden(w->R, &w->hb, w->bucket, bmin, bmax) : 0;
+        if (hidden == 2) {
+            GridCache *c = &w->R->cache;
+            pthread_mutex_lock(&c->lock);
+            cache_cull_piece(w->R, c, (int)(p - w->R->scene->prims.data), &pc, w->bucket);
+            pthread_mutex_unlock(&c->lock);
+        }
+        if (hidden) {
             w->st.hidden_pieces++;
             w->st.t_dice += now() - t0;
             continue;
@@ -1218,6 +1295,7 @@ static void add_stats(RenderStats *to, const Worker *w)
     to->grids += s->grids;
     to->micropolygons += s->micropolygons;
     to->shaded_points += s->shaded_points;
+    to->diced_points += s->diced_points;
     to->samples_hit += w->hb.samples_hit;
     to->rays += w->host.rays;
     to->prims_split += s->prims_split;
@@ -1401,6 +1479,12 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     for (int i = 0; i < CACHE_SLOTS; i++)
         while (R.cache.slot[i])
             cache_unlink_free(&R.cache, R.cache.slot[i]);
+    for (int i = 0; i < CULLED_SLOTS; i++)
+        while (R.cache.culled[i]) {
+            CulledPiece *r = R.cache.culled[i];
+            R.cache.culled[i] = r->next;
+            sl_free(r);
+        }
     pthread_mutex_destroy(&R.cache.lock);
     pthread_cond_destroy(&R.cache.ready);
     sl_free(ws);
@@ -1434,6 +1518,7 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     stats->grids = st.grids;
     stats->micropolygons = st.micropolygons;
     stats->shaded_points = st.shaded_points;
+    stats->diced_points = st.diced_points;
     stats->samples_hit = st.samples_hit;
     stats->rays = st.rays;
     stats->prims_split = st.prims_split;
