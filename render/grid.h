@@ -107,16 +107,22 @@ void grid_alloc_globals(Grid *g, SlArena *a, uint32_t mask);
 /* A hash of three words; grid_hash_c(grid_hash_ab(a, b), c) is the same
  * value, for hashing many c under one (a, b). */
 uint32_t grid_hash(uint32_t a, uint32_t b, uint32_t c);
+/* One round of the hash: mixes word x into h. A macro, so that the
+ * hider's four-lane form (vectors of uint32_t) runs the same operations. */
+#define GRID_HASH_ROUND(h, x)                                                                      \
+    do {                                                                                           \
+        (h) ^= (x) * 0xcc9e2d51u;                                                                  \
+        (h) = ((h) << 15) | ((h) >> 17);                                                           \
+        (h) *= 0x1b873593u;                                                                        \
+        (h) ^= (h) >> 16;                                                                          \
+        (h) *= 0x85ebca6bu;                                                                        \
+        (h) ^= (h) >> 13;                                                                          \
+        (h) *= 0xc2b2ae35u;                                                                        \
+        (h) ^= (h) >> 16;                                                                          \
+    } while (0)
 static inline uint32_t grid_hash_round(uint32_t h, uint32_t x)
 {
-    h ^= x * 0xcc9e2d51u;
-    h = (h << 15) | (h >> 17);
-    h *= 0x1b873593u;
-    h ^= h >> 16;
-    h *= 0x85ebca6bu;
-    h ^= h >> 13;
-    h *= 0xc2b2ae35u;
-    h ^= h >> 16;
+    GRID_HASH_ROUND(h, x);
     return h;
 }
 static inline uint32_t grid_hash_ab(uint32_t a, uint32_t b)

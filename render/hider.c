@@ -117,14 +117,7 @@ typedef uint32_t V4u __attribute__((vector_size(16)));
 
 static inline V4u hash_round4(V4u h, V4u x)
 {
-    h ^= x * 0xcc9e2d51u;
-    h = (h << 15) | (h >> 17);
-    h *= 0x1b873593u;
-    h ^= h >> 16;
-    h *= 0x85ebca6bu;
-    h ^= h >> 13;
-    h *= 0xc2b2ae35u;
-    h ^= h >> 16;
+    GRID_HASH_ROUND(h, x);
     return h;
 }
 

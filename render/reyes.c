@@ -410,6 +410,15 @@ static int overlaps(const float rmin[2], const float rmax[2], const float reg[4]
            !(rmin[0] > reg[2]) && !(rmax[1] < reg[1]) && !(rmin[1] > reg[3]);
 }
 
+/* Whether bucket b's region overlaps a raster bound: b is one of
+ * bucket_refs's buckets for it. */
+static int bucket_counted(const Reyes *R, int b, const float rmin[2], const float rmax[2])
+{
+    float reg[4];
+    bucket_region(R, b, reg, NULL);
+    return overlaps(rmin, rmax, reg);
+}
+
 /* Buckets whose regions the grid's raster bound overlaps: exactly those
  * whose split loops will reach it and sample it. */
 static int bucket_refs(const Reyes *R, const Grid *g)
@@ -420,20 +429,9 @@ static int bucket_refs(const Reyes *R, const Grid *g)
     int by0 = bucket_of(g->rmin[1] - (float)m - 2.0f, R->bs, R->nby);
     int by1 = bucket_of(g->rmax[1] + (float)m + 2.0f, R->bs, R->nby);
     for (int by = by0; by <= by1; by++)
-        for (int bx = bx0; bx <= bx1; bx++) {
-            float reg[4];
-            bucket_region(R, by * R->nbx + bx, reg, NULL);
-            n += overlaps(g->rmin, g->rmax, reg);
-        }
+        for (int bx = bx0; bx <= bx1; bx++)
+            n += bucket_counted(R, by * R->nbx + bx, g->rmin, g->rmax);
     return n;
-}
-
-/* Whether bucket b is one of bucket_refs's buckets for a raster bound. */
-static int bucket_counted(const Reyes *R, int b, const float rmin[2], const float rmax[2])
-{
-    float reg[4];
-    bucket_region(R, b, reg, NULL);
-    return overlaps(rmin, rmax, reg);
 }
 
 /* ---- hidden surfaces ----------------------------------------------------

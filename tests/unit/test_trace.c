@@ -552,6 +552,16 @@ TEST(empty_and_singular)
     scene_free(&s);
 }
 
+/* The ground, and a wall standing on it along x = 0 (z from -1 to 1). */
+static TraceScene *build_floor_wall(Scene *s)
+{
+    scene_init(s);
+    add_ground(s, &visible);
+    const float wall[4][3] = { { 0, 0, -1 }, { 0, 2, -1 }, { 0, 0, 1 }, { 0, 2, 1 } };
+    add_patch(s, &visible, identity(), wall);
+    return build(s);
+}
+
 /* A ray from the edge where a floor meets a wall, cast from the floor into
  * the wall: traced with the floor as its start (trace_closest_from) it
  * leaves from just above the floor and just beside the wall, and hits the
@@ -562,11 +572,7 @@ TEST(empty_and_singular)
 TEST(start_on_shared_edge)
 {
     Scene s;
-    scene_init(&s);
-    add_ground(&s, &visible);
-    const float wall[4][3] = { { 0, 0, -1 }, { 0, 2, -1 }, { 0, 0, 1 }, { 0, 2, 1 } };
-    add_patch(&s, &visible, identity(), wall);
-    TraceScene *ts = build(&s);
+    TraceScene *ts = build_floor_wall(&s);
     const float h = 0.70710678f;
     Batch b;
     batch_init(&b);
@@ -604,11 +610,7 @@ TEST(start_on_shared_edge)
 TEST(start_by_point)
 {
     Scene s;
-    scene_init(&s);
-    add_ground(&s, &visible);
-    const float wall[4][3] = { { 0, 0, -1 }, { 0, 2, -1 }, { 0, 0, 1 }, { 0, 2, 1 } };
-    add_patch(&s, &visible, identity(), wall);
-    TraceScene *ts = build(&s);
+    TraceScene *ts = build_floor_wall(&s);
     const float h = 0.70710678f;
     Batch b;
     batch_init(&b);
