@@ -145,6 +145,9 @@ typedef struct {
     uint64_t diced_other;          /* grids of further sets */
     int threads;
     size_t film_bytes;             /* the most pixel memory the film held at once */
+    size_t cache_peak_bytes;       /* the most shaded-grid data kept for other buckets */
+    int cache_peak_grids;          /* the most grids kept for other buckets at once */
+    int cache_left;                /* grids still kept when the last bucket finished */
     int film_band_rows;
     int env_convolved;             /* environment maps convolved at a first lookup */
     int env_stored;                /* stored convolved tables read instead (texture.h) */

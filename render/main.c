@@ -113,6 +113,9 @@ static void print_stats(const Rendrib *rr, const RenderStats *st, int have_bvh,
                 (unsigned long long)st->diced_other);
     fprintf(stderr, "  film held       %12zu bytes at most (bands of %d rows)\n", st->film_bytes,
             st->film_band_rows);
+    fprintf(stderr, "  grid cache      %12zu bytes at most (%d grids shared between buckets; "
+            "%d still kept at the frame's end)\n", st->cache_peak_bytes, st->cache_peak_grids,
+            st->cache_left);
     fprintf(stderr,
             "  micropolygons   %12llu\n"
             "  shaded points   %12llu\n"

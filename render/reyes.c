@@ -66,6 +66,7 @@ typedef struct CachedGrid {
     int refs;                /* buckets that will still sample it */
     Grid g;                  /* nu, nv, n, stride, facing, rmin, rmax, raster, Ci, Oi */
     float *data;
+    size_t bytes;            /* of data */
     struct CachedGrid *next;
 } CachedGrid;
 
@@ -86,6 +87,8 @@ typedef struct {
     pthread_cond_t ready;
     CachedGrid *slot[CACHE_SLOTS];
     CulledPiece *culled[CULLED_SLOTS];   /* by prim */
+    size_t bytes, peak_bytes;            /* shaded grids' data held, now and at most */
+    int grids, peak_grids;
 } GridCache;
 
 typedef struct {
@@ -410,17 +413,26 @@ static int overlaps(const float rmin[2], const float rmax[2], const float reg[4]
            !(rmin[0] > reg[2]) && !(rmax[1] < reg[1]) && !(rmin[1] > reg[3]);
 }
 
-/* Whether bucket b's region overlaps a raster bound: b is one of
- * bucket_refs's buckets for it. */
+/* Whether a bucket's pixels pix[4] meet the crop window. */
+static int bucket_shown(const Reyes *R, const int pix[4])
+{
+    return !(pix[2] <= R->crop[0] || pix[0] > R->crop[2] || pix[3] <= R->crop[1] ||
+             pix[1] > R->crop[3]);
+}
+
+/* Whether bucket b will sample a grid of this raster bound: b is one of
+ * bucket_refs's buckets for it. A bucket outside the crop window samples
+ * nothing (render_bucket returns at once), so it holds no claim. */
 static int bucket_counted(const Reyes *R, int b, const float rmin[2], const float rmax[2])
 {
     float reg[4];
-    bucket_region(R, b, reg, NULL);
-    return overlaps(rmin, rmax, reg);
+    int pix[4];
+    bucket_region(R, b, reg, pix);
+    return bucket_shown(R, pix) && overlaps(rmin, rmax, reg);
 }
 
-/* Buckets whose regions the grid's raster bound overlaps: exactly those
- * whose split loops will reach it and sample it. */
+/* Buckets in the crop window whose regions the grid's raster bound
+ * overlaps: exactly those whose split loops will reach it and sample it. */
 static int bucket_refs(const Reyes *R, const Grid *g)
 {
     int m = R->margin, n = 0;
@@ -719,6 +731,8 @@ static void cache_unlink_free(GridCache *c, CachedGrid *e)
     while (*link != e)
         link = &(*link)->next;
     *link = e->next;
+    c->bytes -= e->bytes;
+    c->grids--;
     sl_free(e->data);
     sl_free(e);
 }
@@ -880,6 +894,8 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
         unsigned slot = cache_slot(pi, nfaces, pc);
         e->next = cache->slot[slot];
         cache->slot[slot] = e;
+        if (++cache->grids > cache->peak_grids)
+            cache->peak_grids = cache->grids;
     }
     pthread_mutex_unlock(&cache->lock);
     if (hidden) {
@@ -912,6 +928,10 @@ static void finish_grid(Worker *w, Grid *g, int pi, int nfaces, const PrimPiece 
             memcpy(d + slab * (3 + naov) + nbf, g->uv, nuv * sizeof(float));
         pthread_mutex_lock(&cache->lock);
         e->data = d;
+        e->bytes = (slab * (3 + naov) + nbf + nuv) * sizeof(float);
+        cache->bytes += e->bytes;
+        if (cache->bytes > cache->peak_bytes)
+            cache->peak_bytes = cache->bytes;
         e->g.raster = d;
         e->g.slab[GL_Ci] = d + slab;
         e->g.slab[GL_Oi] = d + 2 * slab;
@@ -1192,13 +1212,6 @@ static void render_group(Worker *w, int gi, const float reg[4])
     }
 }
 
-/* Whether a bucket's pixels pix[4] meet the crop window. */
-static int bucket_shown(const Reyes *R, const int pix[4])
-{
-    return !(pix[2] <= R->crop[0] || pix[0] > R->crop[2] || pix[3] <= R->crop[1] ||
-             pix[1] > R->crop[3]);
-}
-
 static void render_bucket(Worker *w, int b)
 {
     Reyes *R = w->R;
@@ -1474,6 +1487,9 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
                  (unsigned long long)st.nonfinite_pixels);
         warn_once(&R.shared.warn, VM_DIAG_WARNING, NULL, 0, msg);
     }
+    st.cache_peak_bytes = R.cache.peak_bytes;
+    st.cache_peak_grids = R.cache.peak_grids;
+    st.cache_left = R.cache.grids;
     for (int i = 0; i < CACHE_SLOTS; i++)
         while (R.cache.slot[i])
             cache_unlink_free(&R.cache, R.cache.slot[i]);
@@ -1536,5 +1552,8 @@ int reyes_render(const Scene *scene, const TraceScene *trace, Film *film, Render
     stats->ndiced = st.ndiced;
     stats->diced_other = st.diced_other;
     stats->threads = started;
+    stats->cache_peak_bytes = st.cache_peak_bytes;
+    stats->cache_peak_grids = st.cache_peak_grids;
+    stats->cache_left = st.cache_left;
     return 0;
 }
