@@ -130,15 +130,17 @@ static inline void prim_eval(const Prim *p, float u, float v, PrimPoint *out)
 
 /* prim_eval's object-space P alone, the same bits: what the dicing-rate
  * lattice, the edge walks and the split direction read. The bicubic and
- * bilinear patches have cheaper paths (no derivatives, no normal); the
- * others evaluate the whole point. */
+ * bilinear patches and the sphere have cheaper paths (no derivatives, no
+ * normal); the others evaluate the whole point. */
 void prim_bicubic_eval_P(const Prim *p, float u, float v, float P[3]);
 void prim_patch_eval_P(const Prim *p, float u, float v, float P[3]);
+void prim_sphere_eval_P(const Prim *p, float u, float v, float P[3]);
 static inline void prim_eval_P(const Prim *p, float u, float v, float P[3])
 {
     switch (p->type) {
     case PRIM_BICUBIC: prim_bicubic_eval_P(p, u, v, P); return;
     case PRIM_PATCH: prim_patch_eval_P(p, u, v, P); return;
+    case PRIM_SPHERE: prim_sphere_eval_P(p, u, v, P); return;
     default: break;
     }
     PrimPoint pt;

@@ -24,7 +24,7 @@ typedef struct {
  * u; the angles' sines and cosines and the parameters' arcsines are kept
  * per thread, keyed by the bits of what they are made from, so an
  * evaluation looks up what an earlier one made (the same doubles). */
-#define ANGLE_SLOTS 64
+#define ANGLE_SLOTS 256
 
 typedef struct {
     double a, c, s;          /* an angle, its cosine and sine */
@@ -33,34 +33,47 @@ typedef struct {
 
 static _Thread_local AngleSlot angle_slots[2][ANGLE_SLOTS];
 
-static void cos_sin(int table, double a, double *c, double *s)
+static void angle_fill(AngleSlot *e, double a)
+{
+    e->a = a;
+    e->c = cos(a);
+    e->s = sin(a);
+    e->used = 1;
+}
+
+static inline void cos_sin(int table, double a, double *c, double *s)
 {
     uint64_t bits;
     memcpy(&bits, &a, sizeof bits);
     AngleSlot *e = &angle_slots[table][(bits ^ bits >> 29 ^ bits >> 41) % ANGLE_SLOTS];
-    if (!e->used || memcmp(&e->a, &a, sizeof a) != 0) {
-        e->a = a;
-        e->c = cos(a);
-        e->s = sin(a);
-        e->used = 1;
-    }
+    if (!e->used || memcmp(&e->a, &a, sizeof a) != 0)
+        angle_fill(e, a);
     *c = e->c;
     *s = e->s;
 }
 
 static SphereParams sphere_params_of(const Prim *p);
 
-static SphereParams sphere_params(const Prim *p)
+static _Thread_local struct {
+    float key[4];
+    int used;
+    SphereParams sp;
+} last_params;
+
+static void sphere_params_fill(const Prim *p, const float key[4])
 {
-    static _Thread_local struct { float key[4]; int used; SphereParams sp; } last;
+    memcpy(last_params.key, key, sizeof last_params.key);
+    last_params.sp = sphere_params_of(p);
+    last_params.used = 1;
+}
+
+static inline const SphereParams *sphere_params(const Prim *p)
+{
     float key[4] = { p->u.sphere.radius, p->u.sphere.zmin, p->u.sphere.zmax,
                      p->u.sphere.thetamax };
-    if (!last.used || memcmp(last.key, key, sizeof key) != 0) {
-        memcpy(last.key, key, sizeof key);
-        last.sp = sphere_params_of(p);
-        last.used = 1;
-    }
-    return last.sp;
+    if (!last_params.used || memcmp(last_params.key, key, sizeof key) != 0)
+        sphere_params_fill(p, key);
+    return &last_params.sp;
 }
 
 static SphereParams sphere_params_of(const Prim *p)
@@ -99,7 +112,7 @@ static void interval_mul(double a0, double a1, double b0, double b1, double *lo,
 
 void prim_sphere_bound(const PrimPiece *pc, float bmin[3], float bmax[3])
 {
-    SphereParams sp = sphere_params(pc->prim);
+    SphereParams sp = *sphere_params(pc->prim);
     double t0 = pc->u0 * sp.thetamax, t1 = pc->u1 * sp.thetamax;
     double p0 = sp.phimin + pc->v0 * (sp.phimax - sp.phimin);
     double p1 = sp.phimin + pc->v1 * (sp.phimax - sp.phimin);
@@ -137,9 +150,21 @@ void prim_sphere_bound(const PrimPiece *pc, float bmin[3], float bmax[3])
     }
 }
 
+void prim_sphere_eval_P(const Prim *p, float u, float v, float P[3])
+{
+    SphereParams sp = *sphere_params(p);
+    double theta = u * sp.thetamax, phi = sp.phimin + v * (sp.phimax - sp.phimin);
+    double ct, st, cp, sphi;
+    cos_sin(0, theta, &ct, &st);
+    cos_sin(1, phi, &cp, &sphi);
+    P[0] = (float)(sp.r * ct * cp);
+    P[1] = (float)(sp.r * st * cp);
+    P[2] = (float)(sp.r * sphi);
+}
+
 void prim_sphere_eval(const Prim *p, float u, float v, PrimPoint *out)
 {
-    SphereParams sp = sphere_params(p);
+    SphereParams sp = *sphere_params(p);
     double dphi = sp.phimax - sp.phimin;
     double theta = u * sp.thetamax, phi = sp.phimin + v * dphi;
     double ct, st, cp, sphi;

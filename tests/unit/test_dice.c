@@ -223,6 +223,10 @@ TEST(patch_point_alone_is_the_same)
                                   { -0.8f, 1.2f, 2.9f }, { 1.0f, 0.7f, 1.7f } };
     memcpy(q.u.patch.P, corners, sizeof corners);
     CHECK(points_alone_match(&q) == 289);
+    /* and the sphere's, on a partial one (its P alone from the same angle
+     * terms as the whole point, wherever they were looked up) */
+    Prim s = sphere(1.3f, -0.6f, 1.1f, 290.0f, &a);
+    CHECK(points_alone_match(&s) == 289);
 }
 
 static int same_bits(float a, double b)
