@@ -20,6 +20,9 @@
  * (its rays would hit the surface it sits under). */
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include "grid.h"
 #include "nurbs.h"
 #include "primvar.h"
@@ -141,6 +144,42 @@ static void unit_or(float n[3], const float fallback[3])
         n[0] /= l, n[1] /= l, n[2] /= l;
     } else {
         n[0] = fallback[0], n[1] = fallback[1], n[2] = fallback[2];
+    }
+}
+
+typedef float V4f __attribute__((vector_size(16)));
+typedef int32_t V4i __attribute__((vector_size(16)));
+
+/* unit_or(n, (0, 0, -1)) times flip on points [0, n) of a triple slab,
+ * four at a time: the same float operations lane by lane (a square root
+ * and a division are correctly rounded whether on one lane or four). */
+static void unit_normals(float *s, int S, int n, float flip)
+{
+    int k = 0;
+#if defined(__SSE2__)
+    const V4f zero = { 0, 0, 0, 0 }, inf = { INFINITY, INFINITY, INFINITY, INFINITY };
+    const V4f fz = { -1.0f, -1.0f, -1.0f, -1.0f };
+    for (; k + 4 <= n; k += 4) {
+        V4f x, y, z;
+        memcpy(&x, s + k, sizeof x);
+        memcpy(&y, s + S + k, sizeof y);
+        memcpy(&z, s + 2 * S + k, sizeof z);
+        V4f l = (V4f)_mm_sqrt_ps((__m128)(x * x + y * y + z * z));
+        V4i ok = (l > zero) & (l < inf);
+        x = (V4f)(((V4i)(x / l) & ok) | ((V4i)zero & ~ok)) * flip;
+        y = (V4f)(((V4i)(y / l) & ok) | ((V4i)zero & ~ok)) * flip;
+        z = (V4f)(((V4i)(z / l) & ok) | ((V4i)fz & ~ok)) * flip;
+        memcpy(s + k, &x, sizeof x);
+        memcpy(s + S + k, &y, sizeof y);
+        memcpy(s + 2 * S + k, &z, sizeof z);
+    }
+#endif
+    static const float zdir[3] = { 0.0f, 0.0f, -1.0f };
+    for (; k < n; k++) {
+        float v[3] = { s[k], s[S + k], s[2 * S + k] };
+        unit_or(v, zdir);
+        for (int c = 0; c < 3; c++)
+            s[c * S + k] = v[c] * flip;
     }
 }
 
@@ -377,6 +416,10 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
     int persp = cam->proj == PROJ_PERSPECTIVE;
     float du = (pc->u1 - pc->u0) / (float)nu, dv = (pc->v1 - pc->v0) / (float)nv;
     static const float zdir[3] = { 0.0f, 0.0f, -1.0f };
+    /* without the prim's own normals, N is Ng: made unit after the loop,
+     * a slab at a time */
+    int defer_unit = !user_N && (gNg || gN);
+    float *gNd = gNg ? gNg : gN;
     for (int k = 0; k < g->n; k++) {
         float u = pu[k], v = pv[k];
         PrimPoint pt;
@@ -401,7 +444,11 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
             for (int c = 0; c < 3; c++)
                 gPv[c * S + k] = Pv[c];
         }
-        if (gNg || gN) {
+        if (defer_unit) {
+            mat4_normal(&p->camera_to_obj, pt.Ng, Ng);
+            for (int c = 0; c < 3; c++)
+                gNd[c * S + k] = Ng[c];
+        } else if (gNg || gN) {
             mat4_normal(&p->camera_to_obj, pt.Ng, Ng);
             unit_or(Ng, zdir);
             for (int c = 0; c < 3; c++)
@@ -444,6 +491,11 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
             gdu[k] = du;
         if (gdv)
             gdv[k] = dv;
+    }
+    if (defer_unit) {
+        unit_normals(gNd, S, g->n, flip);
+        for (int c = 0; gNg && gN && c < 3; c++)
+            memcpy(gN + c * S, gNg + c * S, (size_t)g->n * sizeof *gN);
     }
     primvar_grid(g, a, p, pu, pv, NULL);
 }

@@ -424,6 +424,70 @@ TEST(degenerate_triangle_patch_finite_normals)
     sl_arena_free(&ar);
 }
 
+/* The unit normal dicing gives a point: its camera-space normal over its
+ * length, in float, or (0, 0, -1) when that length is 0 or not finite,
+ * times the orientation's sign. */
+static void unit_normal_of(const Prim *p, float u, float v, float flip, float out[3])
+{
+    PrimPoint pt;
+    prim_eval(p, u, v, &pt);
+    float n[3];
+    mat4_normal(&p->camera_to_obj, pt.Ng, n);
+    float l = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    int ok = l > 0.0f && isfinite(l);
+    for (int c = 0; c < 3; c++)
+        out[c] = (ok ? n[c] / l : c == 2 ? -1.0f : 0.0f) * flip;
+}
+
+/* Of the points of a diced grid, how many have N and Ng equal to
+ * unit_normal_of bit for bit (and its padding lanes 0). */
+static int grid_normals_match(const Prim *p, int nu, int nv, float flip)
+{
+    Camera cam = camera(32, 32, 60.0f);
+    SlArena ar = { 0 };
+    Grid g;
+    PrimPiece pc = { p, 0.1f, 0.85f, 0.2f, 0.7f, 0 };
+    grid_dice(&g, &ar, &pc, nu, nv, &cam, NULL, GRID_DICED);
+    int same = 0;
+    for (int k = 0; k < g.n; k++) {
+        float want[3], N[3], Ng[3];
+        unit_normal_of(p, g.uv[k], g.uv[g.stride + k], flip, want);
+        at(&g, g.slab[GL_N], k, N);
+        at(&g, g.slab[GL_Ng], k, Ng);
+        same += memcmp(N, want, sizeof N) == 0 && memcmp(Ng, want, sizeof Ng) == 0;
+    }
+    for (int k = g.n; k < g.stride; k++)
+        for (int c = 0; c < 3; c++)
+            same -= g.slab[GL_N][c * g.stride + k] != 0.0f || g.slab[GL_Ng][c * g.stride + k] != 0.0f;
+    sl_arena_free(&ar);
+    return same;
+}
+
+TEST(grid_normals_are_each_points_own)
+{
+    /* the normals are made unit a slab at a time, several points at once:
+     * each is what its point alone makes, on grids whose point counts
+     * leave a tail (7 x 5, 4 x 4), under a scaling and rotating transform,
+     * inside out, and where the normal's length is 0 or not finite */
+    Attributes a = attr_default();
+    Prim s = sphere(1.3f, -1.0f, 1.2f, 300.0f, &a);
+    Mat4 m = mat4_identity();
+    m.m[0][0] = 0.8f, m.m[0][1] = 0.6f, m.m[1][0] = -0.9f, m.m[1][1] = 1.2f;
+    m.m[2][2] = 1.7f, m.m[3][2] = 6.0f;
+    set_xform(&s, m);
+    CHECK(grid_normals_match(&s, 6, 4, 1.0f) == 35);
+    CHECK(grid_normals_match(&s, 3, 3, 1.0f) == 16);
+    Attributes in = a;
+    in.orientation_inside = 1;
+    s.attr = &in;
+    CHECK(grid_normals_match(&s, 6, 4, -1.0f) == 35);
+    s.attr = &a;
+    memset(&s.camera_to_obj, 0, sizeof s.camera_to_obj);
+    CHECK(grid_normals_match(&s, 6, 4, 1.0f) == 35);
+    s.camera_to_obj.m[0][0] = INFINITY;
+    CHECK(grid_normals_match(&s, 6, 4, 1.0f) == 35);
+}
+
 TEST(split_children_cover_parent)
 {
     Attributes a = attr_default();
@@ -707,6 +771,7 @@ int main(void)
     RUN(patch_bilinear_and_corner_order);
     RUN(patch_user_normals_interpolate);
     RUN(degenerate_triangle_patch_finite_normals);
+    RUN(grid_normals_are_each_points_own);
     RUN(split_children_cover_parent);
     RUN(stitched_edges_meet);
     RUN(grid_parametric_values);
