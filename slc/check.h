@@ -67,6 +67,7 @@ Node *check_cond(Checker *k, Node *n);
 int check_same_signature(const Func *a, const Func *b);
 int check_find_funcs(Checker *k, const char *name, Func **out, int max);
 Func *check_choose_func(const Node *n, Func *const *cands, int nc, SlType want);
+int check_call_follows_want(Checker *k, const Node *n);
 void check_describe_args(const Node *args, char *buf, size_t len);
 Node *check_user_call(Checker *k, Node *n, Func *f);
 Node *check_builtin_call(Checker *k, Node *n, SlType want, Node *channel);

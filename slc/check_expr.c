@@ -874,6 +874,57 @@ static Node *check_assign(Checker *k, Node *n)
     return n;
 }
 
+static int scaling(AstOp op)
+{
+    return op == AOP_MUL || op == AOP_DIV;
+}
+
+/* Whether the type of n may follow the type its context wants: a call that
+ * resolves by it, or a product, quotient, negation or '?:' holding one. */
+static int follows_want(Checker *k, const Node *n)
+{
+    switch (n->kind) {
+    case ND_CALL:
+        return check_call_follows_want(k, n);
+    case ND_UNARY:
+        return n->op != AOP_NOT && follows_want(k, n->a);
+    case ND_BINARY:
+        return scaling(n->op) && (follows_want(k, n->a) || follows_want(k, n->b));
+    case ND_COND:
+        return follows_want(k, n->b) || follows_want(k, n->c);
+    default:
+        return 0;
+    }
+}
+
+/* The operands of a binary operator. One whose type may follow the wanted
+ * type is given the operator's wanted triple only when the operator is
+ * '*' or '/' and the other operand is a float, so that the result is of
+ * that operand's type: `c += environment(m, D) * w` reads the colour map
+ * (PRMan's picture of IDtooledsteel), `P += N * noise(P)` keeps the float
+ * noise, and so do an offset such as `1 - plankvary/2 + plankvary *
+ * noise(x)` (PRMan's DWParquetTile varies its planks in brightness, not
+ * hue) and `1 - shadow(m, Ps)`. The other operand is checked first; when
+ * both or neither may follow, neither is given it. */
+static void check_operands(Checker *k, Node *n, SlType want)
+{
+    int fa = 0, fb = 0;
+    if (is_triple(want) && scaling(n->op)) {
+        fa = follows_want(k, n->a);
+        fb = follows_want(k, n->b);
+    }
+    if (fa && !fb) {
+        n->b = check_expr(k, n->b, SLT_VOID);
+        n->a = check_expr(k, n->a, n->b->type == SLT_FLOAT ? want : SLT_VOID);
+    } else if (fb && !fa) {
+        n->a = check_expr(k, n->a, SLT_VOID);
+        n->b = check_expr(k, n->b, n->a->type == SLT_FLOAT ? want : SLT_VOID);
+    } else {
+        n->a = check_expr(k, n->a, SLT_VOID);
+        n->b = check_expr(k, n->b, SLT_VOID);
+    }
+}
+
 /* Check n; returns the node that replaces it (conversions may wrap it). */
 Node *check_expr(Checker *k, Node *n, SlType want)
 {
@@ -939,8 +990,7 @@ Node *check_expr(Checker *k, Node *n, SlType want)
         }
         break;
     case ND_BINARY:
-        n->a = check_expr(k, n->a, SLT_VOID);
-        n->b = check_expr(k, n->b, SLT_VOID);
+        check_operands(k, n, want);
         meet_tuples(n, n->a, n->b);
         n->type = binary_type(k, n);
         n->tuple = n->tuple && is_triple(n->type);

@@ -72,6 +72,31 @@ Func *check_choose_func(const Node *n, Func *const *cands, int nc, SlType want)
     return best;
 }
 
+/* Whether the call n may resolve by the type its context wants: the
+ * functions, or else the callable builtin rows, of its name return more
+ * than one type (noise, texture, environment). Nothing is checked. */
+int check_call_follows_want(Checker *k, const Node *n)
+{
+    Func *cands[32];
+    int nc = check_find_funcs(k, n->str, cands, 32);
+    for (int c = 1; c < nc; c++)
+        if (cands[c]->ret != cands[0]->ret)
+            return 1;
+    if (nc)
+        return 0;
+    int first = -1;
+    SlSignature sig;
+    for (int row = sl_builtin_next(n->str, 0); row >= 0; row = sl_builtin_next(n->str, row + 1)) {
+        if ((sl_builtins[row].flags & BF_INTERNAL) || sl_builtin_signature(row, &sig) != 0)
+            continue;
+        if (first < 0)
+            first = (int)sig.ret;
+        else if ((int)sig.ret != first)
+            return 1;
+    }
+    return 0;
+}
+
 void check_describe_args(const Node *args, char *buf, size_t len)
 {
     size_t at = 0;

@@ -6,10 +6,13 @@
 # space is not world space), the world direction -z turned to world by
 # the shader finds the -z face (cyan), and the current-space vector
 # (0, 0, -1) passed as it stands finds it too; turned into world space
-# (again) by the lookup, both would find +x (red). shadow() still takes a
-# point in current space.
+# (again) by the lookup, both would find +x (red). A lookup inside
+# arithmetic with a float, added into a colour (`ev += environment(m, D) *
+# w`, Ivan DeWolf's tooledsteel), reads the colour form: cyan, not the
+# map's first channel in grey. shadow() still takes a point in current
+# space.
 . tests/scripts/lib.inc
-expect_checks 3
+expect_checks 4
 cd "$TMP" || exit 1
 cat > flat.sl <<'EOF'
 surface flat(color c = 1) { Ci = c; Oi = 1; }
@@ -26,7 +29,16 @@ surface envdir(string map = ""; float world = 1)
     Oi = 1;
 }
 EOF
-"$SLC" flat.sl envdir.sl 2>err || fail envspace_compile "$(cat err)"
+cat > envsum.sl <<'EOF'
+surface envsum(string map = "")
+{
+    color ev = 0;
+    ev += environment(map, vtransform("world", vector "world" (0, 0, -1)), "width", 0) * 0.5;
+    Ci = 2 * ev;
+    Oi = 1;
+}
+EOF
+"$SLC" flat.sl envdir.sl envsum.sl 2>err || fail envspace_compile "$(cat err)"
 i=0
 for c in "1 0 0" "0 1 0" "0 0 1" "1 1 0" "1 0 1" "0 1 1"; do
     i=$((i + 1))
@@ -64,9 +76,19 @@ Surface "envdir" "string map" "cube.tx" "float world" 0
 Sphere 10 -10 10 360
 WorldEnd
 FrameEnd
+FrameBegin 3
+Display "sum.exr" "file" "rgb"
+Format 4 4 1
+Projection "orthographic"
+Rotate 90 0 1 0
+WorldBegin
+Surface "envsum" "string map" "cube.tx"
+Sphere 10 -10 10 360
+WorldEnd
+FrameEnd
 EOF
 "$RENDRIB" look.rib 2>>err || fail envspace_render "$(cat err)"
-for f in world given; do
+for f in world given sum; do
     px=$("$IMGTOOL" pixel "$f.exr" 2 2 | awk '{printf "%.2f %.2f %.2f", $1, $2, $3}')
     if [ "$px" = "0.00 1.00 1.00" ]; then pass "envspace_$f"
     else fail "envspace_$f" "the -z face is cyan (0 1 1); got $px" "$(cat err)"; fi
