@@ -23,6 +23,7 @@
 #include "trace.h"
 
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -396,8 +397,10 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
             oc[k] = o[k] + bias * d[k];
     }
     if (ts->identity) {
-        memcpy(r->org, oc, sizeof r->org);
-        memcpy(r->dir, d, sizeof r->dir);
+        for (int k = 0; k < 3; k++) {
+            r->org[k] = oc[k];
+            r->dir[k] = d[k];
+        }
     } else {
         to_world(ts, oc, d, r->org, r->dir);
     }
@@ -415,7 +418,10 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
  * TRACE_BATCH rays at a time (tribvh_any_batch: packets where the
  * processor has AVX-512), and each ray gets only its distance: no hit
  * point, normal or plane distance, nor a miss's Ph and Nh, which no caller
- * of an any-hit batch reads. */
+ * of an any-hit batch reads. Its rays come point by point, and what their
+ * start depends on that is the point's alone (its unit normal, offset,
+ * step into the face, both origins and its chord error) is worked out once
+ * for each run of rays of one point (StartPoint), not once a ray. */
 enum { TRACE_BATCH = 1024 };
 
 /* The active lanes of a batch whose lanes name their shading points, the
@@ -445,6 +451,122 @@ static int lanes_by_point(const VmRayBatch *rays, int *order)
     return m;
 }
 
+/* What start_origin works out from a point alone, kept while a batch's
+ * rays come point after point: whether the point starts its rays (ok), its
+ * position, unit normal un, the origin and its step from P for a ray
+ * leaving by either side (org[0], step[0]: along +un; [1]: along -un),
+ * twice its primitive's chord error (own: UINT32_MAX when none) and the
+ * dot product of its side normal with un (has_side: there is one). */
+typedef struct {
+    int point;               /* the point held; INT_MIN: none yet */
+    int ok;
+    float P[3], un[3], side[3], sn;
+    float org[2][3], step[2][3];
+    uint32_t own;
+    float own_tol2;
+    int has_side;
+} StartPoint;
+
+/* start_origin's per-point numbers for point i into sp (the same
+ * operations in the same order). */
+static void start_point(const TraceScene *ts, const TraceStart *st, int i, StartPoint *sp)
+{
+    sp->point = i;
+    sp->ok = 0;
+    if (!st || i < 0 || i >= st->n)
+        return;
+    const float o[3] = { st->P[0][i], st->P[1][i], st->P[2][i] };
+    float n[3] = { st->nrm[0][i], st->nrm[1][i], st->nrm[2][i] };
+    if (!unit_dir(n, sp->un))
+        return;
+    float m = fabsf(o[0]) > fabsf(o[1]) ? fabsf(o[0]) : fabsf(o[1]);
+    m = fabsf(o[2]) > m ? fabsf(o[2]) : m;
+    float eps = coord_eps(ts, m);
+    float off = st->offset > eps ? st->offset : eps;
+    if (!isfinite(off))
+        return;
+    int own = st->prim ? st->prim[i] : -1;
+    sp->own = UINT32_MAX;
+    sp->own_tol2 = 0;
+    if (own >= 0 && own < ts->nprims && ts->prim_tol[own] > 0) {
+        sp->own = (uint32_t)own;
+        sp->own_tol2 = 2 * ts->prim_tol[own];
+    }
+    sp->has_side = st->side[0] != NULL;
+    if (sp->has_side) {
+        for (int k = 0; k < 3; k++)
+            sp->side[k] = st->side[k][i];
+        sp->sn = sp->side[0] * sp->un[0] + sp->side[1] * sp->un[1] + sp->side[2] * sp->un[2];
+    }
+    float w[3] = { 0, 0, 0 };
+    if (st->in[0]) {
+        for (int k = 0; k < 3; k++)
+            w[k] = st->in[k][i];
+        float l = sqrtf(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        if (!isfinite(l))
+            w[0] = w[1] = w[2] = 0;
+        else if (l > 0 && l < 4 * eps)
+            for (int k = 0; k < 3; k++)
+                w[k] *= 4 * eps / l;
+    }
+    for (int s = 0; s < 2; s++) {
+        float side = s ? -off : off;
+        for (int k = 0; k < 3; k++) {
+            sp->org[s][k] = o[k] + side * sp->un[k] + w[k];
+            sp->step[s][k] = sp->org[s][k] - o[k];
+        }
+    }
+    memcpy(sp->P, o, sizeof sp->P);
+    sp->ok = 1;
+}
+
+/* ray_prep for an any-hit lane whose ray has unit direction d and origin o
+ * (both finite), leaving point sp when sp is not NULL: the same numbers,
+ * with what depends on the point alone taken from sp. */
+__attribute__((always_inline))
+static inline void any_prep(const TraceScene *ts, const StartPoint *sp, const float o[3],
+                            const float d[3], float bias, TriRay *r, float *lead)
+{
+    float oc[3];
+    const int direct = ts->identity;
+    float *out_org = direct ? r->org : oc;
+    r->own = UINT32_MAX;
+    r->own_tmin = 0;
+    if (sp && sp->ok && o[0] == sp->P[0] && o[1] == sp->P[1] && o[2] == sp->P[2]) {
+        float dn = sp->un[0] * d[0] + sp->un[1] * d[1] + sp->un[2] * d[2];
+        if (sp->own != UINT32_MAX) {
+            float cosine = fabsf(dn) > TRACE_OWN_MIN_COS ? fabsf(dn) : TRACE_OWN_MIN_COS;
+            r->own = sp->own;
+            r->own_tmin = sp->own_tol2 / cosine;
+        }
+        if (sp->has_side) {
+            float sd = sp->side[0] * d[0] + sp->side[1] * d[1] + sp->side[2] * d[2];
+            if (sp->sn != 0 && sd != 0)
+                dn = (sp->sn < 0) == (sd < 0) ? 1.0f : -1.0f;
+        }
+        int s = dn < 0;
+        float l = 0;
+        for (int k = 0; k < 3; k++) {
+            out_org[k] = sp->org[s][k];
+            l += sp->step[s][k] * d[k];
+        }
+        *lead = l;
+    } else {
+        for (int k = 0; k < 3; k++)
+            out_org[k] = o[k] + bias * d[k];
+        *lead = bias;
+    }
+    /* element by element: a copy as wider words would wait on these
+     * float stores */
+    if (direct)
+        for (int k = 0; k < 3; k++)
+            r->dir[k] = d[k];
+    else
+        to_world(ts, oc, d, r->org, r->dir);
+    r->tmin = 0;
+    r->tmax = INFINITY;
+}
+
 static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
                                 const TraceStart *start, VmRayHits *out)
 {
@@ -459,18 +581,32 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
         order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
         m = lanes_by_point(rays, order);
     }
+    const uint8_t *seen = (rays->camera ? ts->vis_camera : ts->vis_all) ? NULL : ts->pvis;
+    const uint8_t want = rays->camera ? TRACE_SEES_CAMERA
+                       : rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE;
+    StartPoint sp = { .point = INT_MIN };
     for (int q = 0; q < m;) {
         int k = 0;
         for (; q < m && k < TRACE_BATCH; q++) {
             int i = order ? order[q] : q;
             if (!rays->mask[i])
                 continue;
-            float oc[3], d[3];
-            int moved;
-            if (ray_prep(ts, rays, i, bias, start, &r[k], oc, d, &lead[k], &moved))
-                lane[k++] = i;
-            else
+            const float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
+            float d[3];
+            if (!unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) ||
+                !isfinite(o[0]) || !isfinite(o[1]) || !isfinite(o[2])) {
                 out->dist[i] = VM_RAY_MISS;
+                continue;
+            }
+            if (start) {
+                int p = rays->point ? rays->point[i] : i;
+                if (p != sp.point)
+                    start_point(ts, start, p, &sp);
+            }
+            any_prep(ts, start ? &sp : NULL, o, d, bias, &r[k], &lead[k]);
+            r[k].seen = seen;
+            r[k].want = want;
+            lane[k++] = i;
         }
         traced += (uint64_t)k;
         tribvh_any_batch(&ts->wide, r, k, hit, found);

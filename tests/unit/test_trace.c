@@ -645,6 +645,95 @@ TEST(start_by_point)
     scene_free(&s);
 }
 
+/* The any-hit path works out a start point's numbers once for its run of
+ * rays: a batch of several samples of each of several points on a sphere
+ * over a ground (the sphere's own chords passed, rays leaving by the side
+ * of N, a step into the face), with a lane away from its point's P, one
+ * naming no point, one naming a point past the surface's and one masked
+ * off, gives every lane the distance to the bit that it gets traced
+ * alone, and hits where the closest-hit path hits. */
+TEST(start_points_batched)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
+    add_sphere(&s, &visible, translation(1.6f, -0.4f, 5), 0.6f, -0.6f, 0.6f, 360);
+    const float G[4][3] = { { -10, -1, -10 }, { 10, -1, -10 }, { -10, -1, 20 }, { 10, -1, 20 } };
+    add_patch(&s, &visible, identity(), G);
+    TraceScene *ts = build(&s);
+    enum { PTS = 8, SMP = 6 };
+    float P[3][MAXN] = { { 0 } }, N[3][MAXN] = { { 0 } }, Ns[3][MAXN] = { { 0 } }, in[3][MAXN] = { { 0 } };
+    int prim[MAXN];
+    for (int i = 0; i < PTS; i++) {
+        float th = 0.5f + 0.35f * (float)i, ph = 0.9f * (float)i;
+        float n[3] = { sinf(th) * cosf(ph), sinf(th) * sinf(ph), cosf(th) };
+        for (int k = 0; k < 3; k++) {
+            P[k][i] = n[k];
+            N[k][i] = 2 * n[k];
+            Ns[k][i] = n[k] + 0.01f * (float)(k - 1);
+        }
+        P[2][i] += 5;
+        in[0][i] = i % 2 ? 1e-3f : 0;
+        prim[i] = 0;
+    }
+    Batch b;
+    batch_init(&b);
+    int point[MAXN];
+    uint64_t seed = 11;
+    for (int smp = 0; smp < SMP; smp++)
+        for (int i = 0; i < PTS; i++) {
+            float d[3];
+            for (int k = 0; k < 3; k++) {
+                seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+                d[k] = (float)((seed >> 40) & 0xffff) / 32768.0f - 1;
+            }
+            float dn = d[0] * N[0][i] + d[1] * N[1][i] + d[2] * N[2][i];
+            if (dn < 0)
+                for (int k = 0; k < 3; k++)
+                    d[k] -= dn * N[k][i];
+            point[batch_add(&b, P[0][i], P[1][i], P[2][i], d[0], d[1], d[2])] = i;
+        }
+    int off_p = batch_add(&b, P[0][3] + 0.01f, P[1][3], P[2][3], N[0][3], N[1][3], N[2][3]);
+    point[off_p] = 3;
+    point[batch_add(&b, P[0][2], P[1][2], P[2][2], -N[0][2], -N[1][2], -N[2][2])] = -1;
+    point[batch_add(&b, P[0][5], P[1][5], P[2][5], 1, 0, 0)] = PTS + 3;
+    int masked = batch_add(&b, P[0][1], P[1][1], P[2][1], 0, 1, 0);
+    point[masked] = 1;
+    b.mask[masked] = 0;
+    TraceStart st = { PTS, { P[0], P[1], P[2] }, { N[0], N[1], N[2] }, { in[0], in[1], in[2] },
+                      { Ns[0], Ns[1], Ns[2] }, prim, 1e-4f };
+    VmRayBatch rays = { .n = b.n, .mask = b.mask, .org = { b.org[0], b.org[1], b.org[2] },
+                        .dir = { b.dir[0], b.dir[1], b.dir[2] }, .any_hit = 1, .point = point };
+    VmRayHits hits = { b.dist, { b.ph[0], b.ph[1], b.ph[2] }, { b.nh[0], b.nh[1], b.nh[2] }, { 0 } };
+    uint64_t traced = 0;
+    trace_closest_from(ts, &rays, 1e-3f, &st, &hits, NULL, &traced);
+    CHECK(traced == (uint64_t)b.n - 1);
+    CHECK(b.dist[masked] == -7);
+    int same = 1, agree = 1, nhit = 0;
+    for (int i = 0; i < b.n; i++) {
+        if (!b.mask[i])
+            continue;
+        float dist = -7, ph[3], nh[3];
+        VmRayBatch one = { .n = 1, .mask = &b.mask[i], .org = { &b.org[0][i], &b.org[1][i], &b.org[2][i] },
+                           .dir = { &b.dir[0][i], &b.dir[1][i], &b.dir[2][i] }, .any_hit = 1,
+                           .point = &point[i] };
+        VmRayHits oh = { &dist, { &ph[0], &ph[1], &ph[2] }, { &nh[0], &nh[1], &nh[2] }, { 0 } };
+        trace_closest_from(ts, &one, 1e-3f, &st, &oh, NULL, NULL);
+        same &= memcmp(&dist, &b.dist[i], sizeof dist) == 0;
+        int32_t hp;
+        float hu, hv;
+        TraceHitInfo info = { &hp, &hu, &hv };
+        trace_closest_from(ts, &one, 1e-3f, &st, &oh, &info, NULL);
+        agree &= (dist != VM_RAY_MISS) == (b.dist[i] != VM_RAY_MISS);
+        nhit += b.dist[i] != VM_RAY_MISS;
+    }
+    CHECK(same);
+    CHECK(agree);
+    CHECK(nhit > 4 && nhit < b.n - 8);
+    trace_free(ts);
+    scene_free(&s);
+}
+
 int main(void)
 {
     RUN(sphere_hit_at_distance);
@@ -662,5 +751,6 @@ int main(void)
     RUN(empty_and_singular);
     RUN(start_on_shared_edge);
     RUN(start_by_point);
+    RUN(start_points_batched);
     CHECK_EXIT();
 }
