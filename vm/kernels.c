@@ -213,3 +213,9 @@ const VmKernel vm_kernels[] = {
 #undef B
 };
 const int vm_kernel_count = (int)(sizeof vm_kernels / sizeof vm_kernels[0]);
+
+const VmLanes *const vm_kernel_lanes[] = {
+#define B(name, sig, kernel, ...) &kernel##_lanes_set,
+#include "../stdlib/builtins.def"
+#undef B
+};

@@ -110,6 +110,26 @@ typedef void (*VmKernel)(VmCall *c);
 extern const VmKernel vm_kernels[];
 extern const int vm_kernel_count;
 
+/* A kernel written as one lane body (KERNEL in kernels_lanes.h) is three
+ * lane functions behind its VmKernel: all lanes on, masked, and one
+ * unaligned lane for a uniform call. Each takes the components of the
+ * result and then of the output arguments (o0..o7), those of the input
+ * arguments in order (i0..i15), NULL beyond the call's, then the mask, the
+ * lane count and two constants, here 0. The VM calls them itself, without
+ * a VmCall, from a plan of each call site's slots made at load. */
+typedef int32_t (*VmLaneFn)(float *, float *, float *, float *, float *, float *, float *,
+                            float *, const float *, const float *, const float *,
+                            const float *, const float *, const float *, const float *,
+                            const float *, const float *, const float *, const float *,
+                            const float *, const float *, const float *, const float *,
+                            const float *, const int32_t *, int, float, uint32_t);
+typedef struct {
+    VmLaneFn on, masked, one;
+} VmLanes;
+
+/* Per row: its kernel's lane functions, NULL for a kernel written out. */
+extern const VmLanes *const vm_kernel_lanes[];
+
 /* The change of x between neighbouring points of the grid along u (axis
  * 0) or v, at every active lane, each block of the grid on its own
  * (vm.h): the central difference between active neighbours, one-sided at

@@ -22,7 +22,11 @@
 #include "../stdlib/builtins.h"
 #include "kernels.h"
 
-#define B(name, sig, kernel, ...) void kernel(VmCall *c);
+/* A KERNEL kernel defines kernel_lanes_set too; for the others the weak
+ * reference stays NULL, which is how vm_kernel_lanes tells them apart. */
+#define B(name, sig, kernel, ...)                                             \
+    void kernel(VmCall *c);                                                   \
+    extern const VmLanes kernel##_lanes_set __attribute__((weak));
 #include "../stdlib/builtins.def"
 #undef B
 
@@ -120,6 +124,7 @@ typedef int32_t (*LaneFn)(LANE_PARAMS);
 
 #define KERNEL(name, ...)                                                     \
     KERNEL_LANES(name, __VA_ARGS__)                                           \
+    const VmLanes name##_lanes_set = {name##_lanes_on, name##_lanes, name##_lanes_one}; \
     void name(VmCall *c) { RUN_LANES(c, name, 0.0f, 0); }
 
 /* Splits the call's slabs into output and input components and runs the

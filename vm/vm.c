@@ -79,6 +79,15 @@ typedef struct {
     int row;
     unsigned char wide, split, per_point, trace, strs, uargs;
     const unsigned char *pass;   /* per argument: how it is passed (ARG_*) | floats << 2 */
+    /* A kernel of one lane body with no string in or out: its lane
+     * functions (else NULL) and the plan of their slots, which
+     * vm_run_lanes would work out from the row's signature on every call:
+     * slot j takes component comp[j] of operand src[j] (0 the result, 1 + i
+     * argument i); slots 0..7 are the outputs o0..o7 (nout of them), slots
+     * 8..23 the inputs i0..i15 (nin). */
+    const VmLanes *lanes;
+    unsigned char nout, nin;
+    unsigned char src[24], comp[24];
 } VmSite;
 
 /* How a call passes an argument, fixed by the code: a string; its own
@@ -196,6 +205,33 @@ static void layout_images(VmShader *s)
     }
 }
 
+/* cs->lanes and its slot plan, in vm_run_lanes' order: the result's
+ * components, then each argument the row declares, an output's to the
+ * outputs, an input's to the inputs (at most 8 and 16). */
+enum { VM_PLAN_ARGS = 16 };   /* the most arguments a call with a plan passes */
+
+static void lane_plan(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs)
+{
+    const VmLanes *ln = vm_kernel_lanes[cs->row];
+    SlSignature sig;
+    if (!ln || cs->split || cs->strs || nargs > VM_PLAN_ARGS || sl_builtin_signature(cs->row, &sig) != 0)
+        return;
+    int no = 0, ni = 0;
+    uint32_t res = o[1];
+    for (int k = 0; res != VM_NO_REG && k < s->floats[res] && no < 8; k++)
+        cs->src[no] = 0, cs->comp[no++] = (unsigned char)k;
+    for (int a = 0; a < nargs && a < sig.nargs; a++)
+        for (int k = 0; k < s->floats[o[2 + a]]; k++) {
+            if (sig.is_output[a] && no < 8)
+                cs->src[no] = (unsigned char)(1 + a), cs->comp[no++] = (unsigned char)k;
+            else if (!sig.is_output[a] && ni < 16)
+                cs->src[8 + ni] = (unsigned char)(1 + a), cs->comp[8 + ni++] = (unsigned char)k;
+        }
+    cs->nout = (unsigned char)no;
+    cs->nin = (unsigned char)ni;
+    cs->lanes = ln;
+}
+
 static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs,
                        unsigned char *pass)
 {
@@ -226,6 +262,7 @@ static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nar
         pass[i] = (unsigned char)(how | s->floats[g] << 2);
     }
     cs->pass = pass;
+    lane_plan(s, cs, o, nargs);
 }
 
 /* Whether the instruction at pc only leads into an `end`: after a run
@@ -1159,6 +1196,45 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
     }
 }
 
+/* A call of a kernel of one lane body (cs->lanes): its lane function
+ * called directly with the slots of the site's plan, what vm_run_lanes
+ * does after the kernel's VmCall is made, with the same slabs. */
+static inline __attribute__((always_inline)) void
+call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site)
+{
+    float *base[1 + VM_PLAN_ARGS];
+    int cst[1 + VM_PLAN_ARGS];
+    int wide = cs->wide;
+    float *bc = r->bcast;
+    if (o[1] != VM_NO_REG) {
+        base[0] = r->rp[o[1]];
+        cst[0] = cstride(r, o[1]);
+    }
+    for (int i = 0; i < nargs; i++) {
+        uint32_t g = o[2 + i];
+        unsigned how = cs->pass[i] & 3u, nf = cs->pass[i] >> 2;
+        base[1 + i] = r->rp[g];
+        cst[1 + i] = how == ARG_VARYING ? r->stride : 1;
+        if (how == ARG_BROADCAST) {
+            for (unsigned k = 0; k < nf; k++)
+                fill_v(bc + (size_t)k * r->stride, r->rp[g][k], r->n);
+            base[1 + i] = bc;
+            cst[1 + i] = r->stride;
+            bc += (size_t)nf * r->stride;
+        }
+    }
+    float *s[24] = {0};
+    for (int j = 0; j < cs->nout; j++)
+        s[j] = base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]];
+    for (int j = 8; j < 8 + cs->nin; j++)
+        s[j] = base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]];
+    r->site_count[site]++;
+    VmLaneFn f = !wide ? cs->lanes->one : r->all_on ? cs->lanes->on : cs->lanes->masked;
+    f(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
+      s[14], s[15], s[16], s[17], s[18], s[19], s[20], s[21], s[22], s[23],
+      wide ? r->exec : &one_lane_on, wide ? r->n : 1, 0.0f, 0);
+}
+
 static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 {
     const VmShader *sh = r->sh;
@@ -1172,6 +1248,10 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
     /* a traced ray costs the runaway budget about what 16 lane-instructions do */
     if (cs->trace)
         r->work += 16u * (unsigned)r->active;
+    if (cs->lanes) {
+        call_lanes(r, cs, o, nargs, site);
+        return;
+    }
     VmSlab *args = r->args;
     float *bc = r->bcast;
     for (int i = 0; i < nargs; i++) {

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include "check.h"
 #include "vm_asm.h"
+#include "../../vm/kernels.h"
 
 #define N 37
 #define SENTINEL 777.0f
@@ -1397,6 +1398,148 @@ TEST(random_seed_survives_code_layout)
     }
 }
 
+/* ---- lane plans -------------------------------------------------------- */
+
+/* A call of a kernel of one lane body goes to its lane function from the
+ * site's plan made at load: every such row, with varying arguments, a
+ * uniform first argument (broadcast) and only uniform ones (a call of one
+ * lane), all lanes on and under a mask, leaves in its result and output
+ * arguments the bits its kernel leaves when called with a VmCall over the
+ * same slabs. */
+static void plan_case(int row, const SlSignature *sig, int form, int masked, int *covered)
+{
+    static const SlGlobal fin[] = {GL_s, GL_t, GL_du}, tin[] = {GL_P, GL_N, GL_I};
+    static const SlGlobal fout[] = {GL_u, GL_dv}, tout[] = {GL_Ci, GL_Oi};
+    int nf_in = 0, nt_in = 0, nf_out = 0, nt_out = 0;
+    SlGlobal gl[17];          /* operand 0 the result, 1 + i argument i */
+    int isout[17] = {1}, nf[17];
+    int nops = 1 + sig->nargs;
+    for (int k = 0; k < nops; k++) {
+        SlType t = k == 0 ? sig->ret : sig->args[k - 1];
+        nf[k] = t == SLT_VOID ? 0 : sl_kind_floats(sl_type_kind(t));
+        if (k > 0)
+            isout[k] = sig->is_output[k - 1];
+        if ((nf[k] != 1 && nf[k] != 3 && !(k == 0 && nf[k] == 0)) ||
+            (nf[k] == 1 && (isout[k] ? nf_out == 2 : nf_in == 3)) ||
+            (nf[k] == 3 && (isout[k] ? nt_out == 2 : nt_in == 3)))
+            return;
+        if (nf[k])
+            gl[k] = nf[k] == 1 ? (isout[k] ? fout[nf_out++] : fin[nf_in++])
+                               : (isout[k] ? tout[nt_out++] : tin[nt_in++]);
+    }
+    if (form == 2 && (nf_out + nt_out > (nf[0] != 0) || nf[0] == 0 ||
+                      !(sl_builtins[row].flags & BF_PURE)))
+        return;
+    Env v;
+    env_open(&v);
+    int st = v.g.stride;
+    Asm a;
+    asm_init(&a, "plan");
+    char key[64];
+    sl_builtin_key(row, key, sizeof key);
+    uint32_t imp = asm_import(&a, key), ops[17];
+    const float uf = 0.7f, ut[3] = {0.3f, -0.5f, 0.8f};
+    int first_in = 0;
+    for (int k = 1; k < nops && !first_in; k++)
+        if (!isout[k])
+            first_in = k;
+    for (int k = 0; k < nops; k++) {
+        int uni = !isout[k] && (form == 2 || (form == 1 && k == first_in));
+        if (k == 0 && form == 2)
+            ops[k] = nf[0] == 1 ? ASM_UF(&a, "r") : ASM_UT(&a, "r");
+        else if (k == 0 && nf[0] == 0)
+            ops[k] = VM_NO_REG;
+        else if (uni)
+            ops[k] = nf[k] == 1 ? asm_constf(&a, uf) : asm_constt(&a, ut[0], ut[1], ut[2]);
+        else
+            ops[k] = asm_global(&a, gl[k]);
+    }
+    if (masked)
+        asm_op(&a, OP_MASK_SET, 1, asm_global(&a, GL_v));
+    uint32_t pc = asm_pc(&a);
+    SL_PUSH(a.code, VM_INSN(OP_CALL, 1 + nops));
+    SL_PUSH(a.code, imp);
+    for (int k = 0; k < nops; k++)
+        SL_PUSH(a.code, ops[k]);
+    (void)pc;
+    if (form == 2)
+        asm_op(&a, nf[0] == 1 ? OP_MOV_F : OP_MOV_T, 2, asm_global(&a, gl[0]), ops[0]);
+    asm_op(&a, OP_END, 0);
+    /* the reference: the kernel through a VmCall over copies of the slabs */
+    float *copy[17], *one[17];
+    VmSlab slabs[16], res;
+    for (int k = 0; k < nops; k++) {
+        copy[k] = one[k] = NULL;
+        if (!nf[k])
+            continue;
+        copy[k] = vm_alloc_floats((size_t)nf[k] * st);
+        int uni = !isout[k] && (form == 2 || (form == 1 && k == first_in));
+        for (int c = 0; c < nf[k]; c++)
+            for (int i = 0; i < st; i++)
+                copy[k][c * st + i] = uni ? (nf[k] == 1 ? uf : ut[c]) : G(&v, gl[k], c)[i];
+        one[k] = vm_alloc_floats(16);
+        for (int c = 0; c < nf[k]; c++)
+            one[k][c] = uni ? (nf[k] == 1 ? uf : ut[c]) : 0.0f;
+        VmSlab sl = {form == 2 ? one[k] : copy[k], form == 2 ? 1 : st, form != 2, nf[k], NULL};
+        if (k == 0)
+            res = sl;
+        else
+            slabs[k - 1] = sl;
+    }
+    if (!nf[0])
+        res = (VmSlab){NULL, 0, 0, 0, NULL};
+    int32_t *mask = (int32_t *)vm_alloc_floats((size_t)st);
+    for (int i = 0; i < st; i++)
+        mask[i] = i < N && lane_on(&v, masked, i) ? -1 : 0;
+    static const int32_t on1 = -1;
+    float *scratch = vm_alloc_floats((size_t)VM_KERNEL_SCRATCH * st);
+    int warned = 0;
+    VmCall c = {.n = form == 2 ? 1 : N, .stride = form == 2 ? 1 : st,
+                .mask = form == 2 ? &on1 : mask, .all_on = form == 2 || !masked, .res = res,
+                .args = slabs, .nargs = sig->nargs, .row = row, .warned = &warned, .grid = &v.g,
+                .svc = &v.svc, .host = &v, .scratch = scratch};
+    vm_kernels[row](&c);
+    CHECK(run(&v, &a) == 0);
+    for (int k = 0; k < nops; k++) {
+        if (!nf[k] || !isout[k])
+            continue;
+        for (int cc = 0; cc < nf[k]; cc++)
+            for (int i = 0; i < N; i++) {
+                float want = form == 2 ? (lane_on(&v, masked, i) ? one[k][cc] : copy[k][cc * st + i])
+                                       : copy[k][cc * st + i];
+                float got = G(&v, gl[k], cc)[i];
+                if (memcmp(&want, &got, sizeof got) != 0 && !check_failed_++)
+                    printf("  %s form %d masked %d operand %d comp %d lane %d: %g, expected %g\n",
+                           key, form, masked, k, cc, i, got, want);
+            }
+    }
+    ++*covered;
+    for (int k = 0; k < nops; k++) {
+        vm_free(copy[k]);
+        vm_free(one[k]);
+    }
+    vm_free(mask);
+    vm_free(scratch);
+    env_close(&v);
+}
+
+TEST(lane_plans)
+{
+    int covered = 0, rows = 0;
+    for (int row = 0; row < vm_kernel_count; row++) {
+        SlSignature sig;
+        if (!vm_kernel_lanes[row] || sl_builtin_signature(row, &sig) != 0 || sig.variadic)
+            continue;
+        rows++;
+        for (int form = 0; form < 3; form++)
+            for (int masked = 0; masked < 2; masked++)
+                plan_case(row, &sig, form, masked, &covered);
+    }
+    CHECK(rows >= 60);
+    CHECK(covered >= 4 * rows);
+    CHECK(!vm_kernel_lanes[sl_builtin_find_key("diffuse c(n)")]);
+}
+
 int main(void)
 {
     long before = sl_alloc_count();
@@ -1427,6 +1570,7 @@ int main(void)
     RUN(random_programs);
     RUN(random_seed_survives_code_layout);
     RUN(load_errors);
+    RUN(lane_plans);
     if (sl_alloc_count() != before) {
         printf("FAIL no_leaks (%ld allocations left)\n", sl_alloc_count() - before);
         return 1;
