@@ -1330,9 +1330,17 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 
 /* ---- the dispatch loop ------------------------------------------------ */
 
-#define VM_DISPATCH(op) switch (op)
-#define VM_CASE(op) case op:
-#define VM_NEXT() break
+/* Threaded dispatch: each op's body ends in its own jump to the next op's
+ * (VM_NEXT fetches and jumps), so the processor predicts each of those
+ * jumps from the op it follows rather than all from one switch. */
+#define VM_DISPATCH(op) goto *vm_labels_[op];
+#define VM_CASE(op) L_##op:
+#define VM_NEXT()                                                             \
+    do {                                                                      \
+        pc = next;                                                            \
+        VM_FETCH();                                                           \
+        goto *vm_labels_[di->op];                                             \
+    } while (0)
 
 static int runaway(Run *r, uint32_t pc)
 {
@@ -1423,22 +1431,34 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
 #define RP(k) rp[o[k]]
 #define RV(k) ((di->vary >> (k)) & 1)
 #define RC(k, c) (rp[o[k]] + (c) * (RV(k) ? r->stride : 1))
+    static const void *const vm_labels_[] = {
+#define X(e, ...) [e] = &&L_##e,
+        VM_OPCODE_LIST(X)
+#undef X
+        [OPX_IF] = &&L_OPX_IF,
+        [OPX_ELSE] = &&L_OPX_ELSE,
+        [OPX_ENDIF] = &&L_OPX_ENDIF,
+    };
     uint64_t insns = r->insns;   /* kept in registers, stored on the way out */
     int64_t room = limit - (int64_t)r->work;
     unsigned step = 1u + ((unsigned)r->active >> 4);   /* an instruction's work; mask ops change it */
-    for (;;) {
-        if (pc == stop)
-            break;
-        if (room <= 0) {
-            r->insns = insns;
-            r->work = (uint64_t)(limit - room);
-            return runaway(r, pc);
-        }
-        insns++;
-        room -= step;
-        const VmDecoded *di = &dec[pc];
-        const uint32_t *o = code + pc + 1;
-        uint32_t next = di->next;
+    const VmDecoded *di;
+    const uint32_t *o;
+    uint32_t next;
+#define VM_FETCH()                                                            \
+    do {                                                                      \
+        if (pc == stop)                                                       \
+            goto done;                                                        \
+        if (room <= 0)                                                        \
+            goto stopped;                                                     \
+        insns++;                                                              \
+        room -= step;                                                         \
+        di = &dec[pc];                                                        \
+        o = code + pc + 1;                                                    \
+        next = di->next;                                                      \
+    } while (0)
+    {
+        VM_FETCH();
         VM_DISPATCH(di->op) {
         VM_CASE(OP_NOP)
             VM_NEXT();
@@ -1650,15 +1670,17 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             VM_NEXT();
         VM_CASE(OP_END)
             goto done;
-        default:
-            goto done;
         }
-        pc = next;
     }
+stopped:
+    r->insns = insns;
+    r->work = (uint64_t)(limit - room);
+    return runaway(r, pc);
 done:
     r->insns = insns;
     r->work = (uint64_t)(limit - room);
     return 0;
+#undef VM_FETCH
 #undef RP
 #undef RV
 #undef RC
