@@ -1223,11 +1223,14 @@ call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site
             bc += (size_t)nf * r->stride;
         }
     }
-    float *s[24] = {0};
-    for (int j = 0; j < cs->nout; j++)
-        s[j] = base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]];
-    for (int j = 8; j < 8 + cs->nin; j++)
-        s[j] = base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]];
+    /* slot by slot: a block clear of the table (rep stos) stalls the loads
+     * of the call's arguments that follow it */
+    float *s[24];
+    for (int j = 0; j < 8; j++)
+        s[j] = j < cs->nout ? base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]] : NULL;
+    for (int j = 8; j < 24; j++)
+        s[j] = j < 8 + cs->nin ? base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]]
+                               : NULL;
     r->site_count[site]++;
     VmLaneFn f = !wide ? cs->lanes->one : r->all_on ? cs->lanes->on : cs->lanes->masked;
     f(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
