@@ -57,15 +57,15 @@ static inline float lane_len(float x, float y, float z) { return sqrtf(x * x + y
 void k_lightcount(VmCall *c) { c->res.p[0] = (float)vm_lights_count(c->lights); }
 
 /* Light idx at pos with the normal nrm (NULL for none) for the call's
- * active lanes, or kind NONE; a light of another kind than `want` is not
- * run. */
-static VmLightResult fetch(VmCall *c, int idx, const char *category, const VmSlab *pos,
-                           const VmSlab *nrm, VmLightKind want)
+ * active lanes into *lr, or kind NONE; a light of another kind than `want`
+ * is not run. The result is written in place: a copy of the record read
+ * back with wider loads than vm_lights_get's stores waits for them. */
+static void fetch(VmCall *c, int idx, const char *category, const VmSlab *pos, const VmSlab *nrm,
+                  VmLightKind want, VmLightResult *lr)
 {
-    VmLightResult lr;
     if (vm_lights_kind(c->lights, idx) != want) {
-        lr.kind = VM_LIGHT_NONE;
-        return lr;
+        lr->kind = VM_LIGHT_NONE;
+        return;
     }
     const int32_t *mask = c->all_on || c->n != c->grid->n ? NULL : c->mask;
     const float *p[3] = {CMP(*pos, 0), CMP(*pos, 1), CMP(*pos, 2)};
@@ -73,9 +73,8 @@ static VmLightResult fetch(VmCall *c, int idx, const char *category, const VmSla
     if (nrm)
         for (int k = 0; k < 3; k++)
             nv[k] = CMP(*nrm, k);
-    if (!c->lights || vm_lights_get(c->lights, idx, category, c->grid, p, nrm ? nv : NULL, mask, &lr) != 0)
-        lr.kind = VM_LIGHT_NONE;
-    return lr;
+    if (!c->lights || vm_lights_get(c->lights, idx, category, c->grid, p, nrm ? nv : NULL, mask, lr) != 0)
+        lr->kind = VM_LIGHT_NONE;
 }
 
 void k_illuminance(VmCall *c)
@@ -84,7 +83,8 @@ void k_illuminance(VmCall *c)
     float *res = c->res.p;
     float idxf = a[0].p[0];
     int idx = isfinite(idxf) ? (int)idxf : -1;
-    VmLightResult lr = fetch(c, idx, a[1].s, &a[2], &a[3], VM_LIGHT_SOLID);
+    VmLightResult lr;
+    fetch(c, idx, a[1].s, &a[2], &a[3], VM_LIGHT_SOLID, &lr);
     vm_lights_set_current(c->lights, idx);
     if (lr.kind != VM_LIGHT_SOLID) {
         KLOOP(c, i, { PUT(res, i, 0.0f); });
@@ -286,7 +286,8 @@ void k_ambient(VmCall *c)
     KLOOP(c, i, { PUT(r[0], i, 0.0f); PUT(r[1], i, 0.0f); PUT(r[2], i, 0.0f); });
     VmSlab P = grid_P(c);
     for (int l = 0; l < vm_lights_count(c->lights); l++) {
-        VmLightResult lr = fetch(c, l, "", &P, NULL, VM_LIGHT_AMBIENT);
+        VmLightResult lr;
+        fetch(c, l, "", &P, NULL, VM_LIGHT_AMBIENT, &lr);
         if (lr.kind != VM_LIGHT_AMBIENT)
             continue;
         for (int k = 0; k < 3; k++) {
@@ -459,7 +460,8 @@ static void light_sum(VmCall *c, int model)
     for (int l = 0; l < nl; l++) {
         if (vm_lights_skips(c->lights, l, skip))
             continue;
-        VmLightResult lr = fetch(c, l, "", &P, &N, VM_LIGHT_SOLID);
+        VmLightResult lr;
+        fetch(c, l, "", &P, &N, VM_LIGHT_SOLID, &lr);
         if (lr.kind != VM_LIGHT_SOLID)
             continue;
         base_lanes[model](lr.Ln[0], lr.Ln[1], lr.Ln[2], nn, nn + st, nn + 2 * st, vv, vv + st, vv + 2 * st,
