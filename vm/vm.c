@@ -83,8 +83,8 @@ typedef struct {
      * functions (else NULL) and the plan of their slots, which
      * vm_run_lanes would work out from the row's signature on every call:
      * slot j takes component comp[j] of operand src[j] (0 the result, 1 + i
-     * argument i); slots 0..7 are the outputs o0..o7 (nout of them), slots
-     * 8..23 the inputs i0..i15 (nin). */
+     * argument i, VM_PLAN_NONE none: a NULL slot); slots 0..7 are the
+     * outputs o0..o7 (nout of them), slots 8..23 the inputs i0..i15 (nin). */
     const VmLanes *lanes;
     unsigned char nout, nin;
     unsigned char src[24], comp[24];
@@ -208,7 +208,7 @@ static void layout_images(VmShader *s)
 /* cs->lanes and its slot plan, in vm_run_lanes' order: the result's
  * components, then each argument the row declares, an output's to the
  * outputs, an input's to the inputs (at most 8 and 16). */
-enum { VM_PLAN_ARGS = 16 };   /* the most arguments a call with a plan passes */
+enum { VM_PLAN_ARGS = 16, VM_PLAN_NONE = VM_PLAN_ARGS + 1 };   /* the most arguments a call with a plan passes */
 
 static void lane_plan(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs)
 {
@@ -218,6 +218,8 @@ static void lane_plan(const VmShader *s, VmSite *cs, const uint32_t *o, int narg
         return;
     int no = 0, ni = 0;
     uint32_t res = o[1];
+    memset(cs->src, VM_PLAN_NONE, sizeof cs->src);
+    memset(cs->comp, 0, sizeof cs->comp);
     for (int k = 0; res != VM_NO_REG && k < s->floats[res] && no < 8; k++)
         cs->src[no] = 0, cs->comp[no++] = (unsigned char)k;
     for (int a = 0; a < nargs && a < sig.nargs; a++)
@@ -1202,35 +1204,39 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
 static inline __attribute__((always_inline)) void
 call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site)
 {
-    float *base[1 + VM_PLAN_ARGS];
-    int cst[1 + VM_PLAN_ARGS];
+    /* each operand's address and component stride in bytes, as integers
+     * (the none operand is 0 + 0) */
+    uintptr_t base[VM_PLAN_NONE + 1];
+    size_t cst[VM_PLAN_NONE + 1];
+    size_t vst = (size_t)r->stride * sizeof(float);
     int wide = cs->wide;
     float *bc = r->bcast;
+    base[VM_PLAN_NONE] = 0;
+    cst[VM_PLAN_NONE] = 0;
     if (o[1] != VM_NO_REG) {
-        base[0] = r->rp[o[1]];
-        cst[0] = cstride(r, o[1]);
+        base[0] = (uintptr_t)r->rp[o[1]];
+        cst[0] = r->sh->varying[o[1]] ? vst : sizeof(float);
     }
     for (int i = 0; i < nargs; i++) {
         uint32_t g = o[2 + i];
         unsigned how = cs->pass[i] & 3u, nf = cs->pass[i] >> 2;
-        base[1 + i] = r->rp[g];
-        cst[1 + i] = how == ARG_VARYING ? r->stride : 1;
+        base[1 + i] = (uintptr_t)r->rp[g];
+        cst[1 + i] = how == ARG_VARYING ? vst : sizeof(float);
         if (how == ARG_BROADCAST) {
             for (unsigned k = 0; k < nf; k++)
                 fill_v(bc + (size_t)k * r->stride, r->rp[g][k], r->n);
-            base[1 + i] = bc;
-            cst[1 + i] = r->stride;
+            base[1 + i] = (uintptr_t)bc;
+            cst[1 + i] = vst;
             bc += (size_t)nf * r->stride;
         }
     }
-    /* slot by slot: a block clear of the table (rep stos) stalls the loads
-     * of the call's arguments that follow it */
+    /* every slot, unrolled and without a branch; not cleared as a block
+     * first (gcc makes that a rep stos, which the loads of the call's
+     * arguments after it wait for) */
     float *s[24];
-    for (int j = 0; j < 8; j++)
-        s[j] = j < cs->nout ? base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]] : NULL;
-    for (int j = 8; j < 24; j++)
-        s[j] = j < 8 + cs->nin ? base[cs->src[j]] + (size_t)cs->comp[j] * (size_t)cst[cs->src[j]]
-                               : NULL;
+    _Pragma("GCC unroll 24")
+    for (int j = 0; j < 24; j++)
+        s[j] = (float *)(base[cs->src[j]] + cs->comp[j] * cst[cs->src[j]]);
     r->site_count[site]++;
     VmLaneFn f = !wide ? cs->lanes->one : r->all_on ? cs->lanes->on : cs->lanes->masked;
     f(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
