@@ -1339,9 +1339,10 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
 
 /* ---- the dispatch loop ------------------------------------------------ */
 
-/* Threaded dispatch: each op's body ends in its own jump to the next op's
- * (VM_NEXT fetches and jumps), so the processor predicts each of those
- * jumps from the op it follows rather than all from one switch. */
+/* Threaded dispatch: each op's body ends in a fetch of the next op and a
+ * jump to its code (VM_NEXT), with no loop test between them. gcc merges
+ * most of those tails into a few shared jumps (run_code has 5 indirect
+ * jumps; -fno-crossjumping keeps 36 and measured no faster). */
 #define VM_DISPATCH(op) goto *vm_labels_[op];
 #define VM_CASE(op) L_##op:
 #define VM_NEXT()                                                             \
