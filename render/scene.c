@@ -185,6 +185,13 @@ void mat4_point(const Mat4 *m, const float p[3], float out[3])
     for (int j = 0; j < 4; j++)
         r[j] = (double)p[0] * m->m[0][j] + (double)p[1] * m->m[1][j] +
                (double)p[2] * m->m[2][j] + m->m[3][j];
+    /* w is 1 exactly under an affine transform, where r * (1 / 1) is r:
+     * the division is skipped, not its result */
+    if (r[3] == 1.0) {
+        for (int j = 0; j < 3; j++)
+            out[j] = (float)r[j];
+        return;
+    }
     double w = r[3] != 0.0 ? 1.0 / r[3] : 1.0;
     for (int j = 0; j < 3; j++)
         out[j] = (float)(r[j] * w);

@@ -488,6 +488,33 @@ TEST(grid_normals_are_each_points_own)
     CHECK(grid_normals_match(&s, 6, 4, 1.0f) == 35);
 }
 
+TEST(mat4_point_is_the_projective_formula)
+{
+    /* mat4_point skips the division where w is 1 exactly (an affine
+     * transform): every point is still r times (1 / w) in double, rounded
+     * to float, bit for bit, under affine and projective matrices */
+    Mat4 aff = mat4_identity(), proj = mat4_identity();
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 3; j++)
+            aff.m[i][j] = proj.m[i][j] = 0.37f * (float)(i + 1) - 0.21f * (float)(j * j) + 0.1f;
+    proj.m[2][3] = 1.0f, proj.m[3][3] = 0.0f;
+    const Mat4 *ms[2] = { &aff, &proj };
+    int same = 0;
+    for (int k = 0; k < 2; k++)
+        for (int n = 0; n < 64; n++) {
+            float p[3] = { 0.3f * (float)(n % 7) - 1.1f, 1e3f * sinf((float)n), 0.05f * (float)n };
+            double r[4];
+            for (int j = 0; j < 4; j++)
+                r[j] = (double)p[0] * ms[k]->m[0][j] + (double)p[1] * ms[k]->m[1][j] +
+                       (double)p[2] * ms[k]->m[2][j] + ms[k]->m[3][j];
+            double w = r[3] != 0.0 ? 1.0 / r[3] : 1.0;
+            float want[3] = { (float)(r[0] * w), (float)(r[1] * w), (float)(r[2] * w) }, got[3];
+            mat4_point(ms[k], p, got);
+            same += memcmp(got, want, sizeof got) == 0;
+        }
+    CHECK(same == 128);
+}
+
 TEST(split_children_cover_parent)
 {
     Attributes a = attr_default();
@@ -772,6 +799,7 @@ int main(void)
     RUN(patch_user_normals_interpolate);
     RUN(degenerate_triangle_patch_finite_normals);
     RUN(grid_normals_are_each_points_own);
+    RUN(mat4_point_is_the_projective_formula);
     RUN(split_children_cover_parent);
     RUN(stitched_edges_meet);
     RUN(grid_parametric_values);
