@@ -89,7 +89,7 @@ BIN_DIR    = $(if $(filter build,$(BUILD)),bin,$(BUILD)/bin)
 # programs that include include/ri.h (README, "The RenderMan C API").
 LIBRI      = $(if $(filter build,$(BUILD)),lib,$(BUILD)/lib)/libri.a
 LIBRI_SO   = $(LIBRI:.a=.so)
-LIBRI_LIBS = $(EXR_LIBS) -lmicrohttpd -lm -lpthread -ldl
+LIBRI_LIBS = $(EXR_LIBS) -lm -lpthread -ldl
 SLC        = $(BIN_DIR)/slc
 RENDRIB    = $(BIN_DIR)/rendrib
 SLTELL     = $(BIN_DIR)/sltell
@@ -161,7 +161,7 @@ $(SLTELL): $(call obj,tools/sltell.c) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 
 $(RENDRIB): $(call obj,render/main.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 	@mkdir -p $(@D)
-	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) -lmicrohttpd $(LDLIBS_ALL)
+	$(CC) $(SAN) -o $@ $^ $(EXR_LIBS) $(LDLIBS_ALL)
 
 $(BIN_DIR)/%: $(call obj,tools/%.c) $(LIB_RENDER) $(LIB_VM) $(LIB_STDLIB) $(LIB_BASE)
 	@mkdir -p $(@D)

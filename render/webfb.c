@@ -8,8 +8,14 @@
  * list. A stream's reader blocks on the condition variable until there is
  * more to send, sending a comment line every few seconds to keep the
  * connection alive; stopping wakes every reader to end its stream. /done
- * blocks the same way until a page has the frame's final image. */
+ * blocks the same way until a page has the frame's final image.
+ *
+ * libmicrohttpd is loaded when the first framebuffer display starts, not
+ * with the program: it and the TLS libraries it needs took about 5 ms of
+ * every run's start to map and relocate, whether or not a frame was
+ * served (a 400 x 300 frame renders in about 130 ms). */
 #include <arpa/inet.h>
+#include <dlfcn.h>
 #include <errno.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
@@ -21,6 +27,44 @@
 #include <time.h>
 #include "../base/base.h"
 #include "webfb.h"
+
+/* The library's file name: its ABI has kept this soname since 0.9.x. */
+#define MHD_SONAME "libmicrohttpd.so.12"
+
+#define MHD_FUNCS(X)                                                                  \
+    X(MHD_start_daemon) X(MHD_stop_daemon) X(MHD_get_daemon_info)                     \
+    X(MHD_create_response_from_buffer) X(MHD_create_response_from_callback)           \
+    X(MHD_add_response_header) X(MHD_queue_response) X(MHD_destroy_response)
+
+static struct {
+#define MHD_FIELD(f) __typeof__(f) *f;
+    MHD_FUNCS(MHD_FIELD)
+#undef MHD_FIELD
+} mhd;
+static pthread_once_t mhd_once = PTHREAD_ONCE_INIT;
+static char mhd_error[256];   /* why it could not be loaded; "" once loaded */
+
+static void mhd_load(void)
+{
+    void *h = dlopen(MHD_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        const char *why = dlerror();
+        snprintf(mhd_error, sizeof mhd_error, "cannot load %s: %s", MHD_SONAME,
+                 why ? why : "not found");
+        return;
+    }
+#define MHD_SYM(f)                                                                    \
+    {                                                                                 \
+        void *sym = dlsym(h, #f);                                                     \
+        if (!sym) {                                                                   \
+            snprintf(mhd_error, sizeof mhd_error, "%s has no %s", MHD_SONAME, #f);    \
+            return;                                                                   \
+        }                                                                             \
+        memcpy(&mhd.f, &sym, sizeof sym);                                             \
+    }
+    MHD_FUNCS(MHD_SYM)
+#undef MHD_SYM
+}
 
 typedef SL_BUF(char) Text;
 
@@ -211,12 +255,13 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
     unsigned status = MHD_HTTP_OK;
     if (strcmp(method, "GET") != 0) {
         static const char msg[] = "only GET\n";
-        r = MHD_create_response_from_buffer(sizeof msg - 1, (void *)msg, MHD_RESPMEM_PERSISTENT);
+        r = mhd.MHD_create_response_from_buffer(sizeof msg - 1, (void *)msg,
+                                                MHD_RESPMEM_PERSISTENT);
         status = MHD_HTTP_METHOD_NOT_ALLOWED;
     } else if (strcmp(url, "/") == 0) {
-        r = MHD_create_response_from_buffer(strlen(webfb_page), (void *)webfb_page,
+        r = mhd.MHD_create_response_from_buffer(strlen(webfb_page), (void *)webfb_page,
                                             MHD_RESPMEM_PERSISTENT);
-        MHD_add_response_header(r, "Content-Type", "text/html; charset=utf-8");
+        mhd.MHD_add_response_header(r, "Content-Type", "text/html; charset=utf-8");
     } else if (strcmp(url, "/events") == 0) {
         Stream *s = sl_calloc(1, sizeof *s);
         s->w = w;
@@ -225,23 +270,25 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
         w->pages++;
         pthread_cond_broadcast(&w->changed);
         pthread_mutex_unlock(&w->lock);
-        r = MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 64 * 1024, stream_read, s,
+        r = mhd.MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 64 * 1024, stream_read, s,
                                               stream_free);
-        MHD_add_response_header(r, "Content-Type", "text/event-stream");
-        MHD_add_response_header(r, "Cache-Control", "no-cache");
+        mhd.MHD_add_response_header(r, "Content-Type", "text/event-stream");
+        mhd.MHD_add_response_header(r, "Cache-Control", "no-cache");
     } else if (strcmp(url, "/done") == 0) {
-        r = MHD_create_response_from_callback(sizeof done_image - 1, 1024, done_read, w, NULL);
-        MHD_add_response_header(r, "Content-Type", "image/svg+xml");
-        MHD_add_response_header(r, "Cache-Control", "no-cache");
+        r = mhd.MHD_create_response_from_callback(sizeof done_image - 1, 1024, done_read, w,
+                                                  NULL);
+        mhd.MHD_add_response_header(r, "Content-Type", "image/svg+xml");
+        mhd.MHD_add_response_header(r, "Cache-Control", "no-cache");
     } else {
         static const char msg[] = "not found\n";
-        r = MHD_create_response_from_buffer(sizeof msg - 1, (void *)msg, MHD_RESPMEM_PERSISTENT);
+        r = mhd.MHD_create_response_from_buffer(sizeof msg - 1, (void *)msg,
+                                                MHD_RESPMEM_PERSISTENT);
         status = MHD_HTTP_NOT_FOUND;
     }
     if (!r)
         return MHD_NO;
-    enum MHD_Result ok = MHD_queue_response(c, status, r);
-    MHD_destroy_response(r);
+    enum MHD_Result ok = mhd.MHD_queue_response(c, status, r);
+    mhd.MHD_destroy_response(r);
     return ok;
 }
 
@@ -249,6 +296,11 @@ WebFb *webfb_start(int port, char *err, size_t errlen)
 {
     if (port < 0 || port > 65535) {
         snprintf(err, errlen, "port %d is not one from 0 to 65535", port);
+        return NULL;
+    }
+    pthread_once(&mhd_once, mhd_load);
+    if (mhd_error[0]) {
+        snprintf(err, errlen, "%s", mhd_error);
         return NULL;
     }
     WebFb *w = sl_calloc(1, sizeof *w);
@@ -260,9 +312,10 @@ WebFb *webfb_start(int port, char *err, size_t errlen)
     addr.sin_family = AF_INET;
     addr.sin_port = htons((uint16_t)port);
     addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    w->daemon = MHD_start_daemon(MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD,
-                                 (uint16_t)port, NULL, NULL, answer, w, MHD_OPTION_SOCK_ADDR, &addr,
-                                 MHD_OPTION_END);
+    w->daemon = mhd.MHD_start_daemon(MHD_USE_THREAD_PER_CONNECTION |
+                                         MHD_USE_INTERNAL_POLLING_THREAD,
+                                     (uint16_t)port, NULL, NULL, answer, w, MHD_OPTION_SOCK_ADDR,
+                                     &addr, MHD_OPTION_END);
     if (!w->daemon) {
         snprintf(err, errlen, "cannot serve on 127.0.0.1:%d: %s", port,
                  errno ? strerror(errno) : "libmicrohttpd refused");
@@ -271,7 +324,8 @@ WebFb *webfb_start(int port, char *err, size_t errlen)
         sl_free(w);
         return NULL;
     }
-    const union MHD_DaemonInfo *info = MHD_get_daemon_info(w->daemon, MHD_DAEMON_INFO_BIND_PORT);
+    const union MHD_DaemonInfo *info =
+        mhd.MHD_get_daemon_info(w->daemon, MHD_DAEMON_INFO_BIND_PORT);
     w->port = info ? info->port : port;
     return w;
 }
@@ -391,7 +445,7 @@ void webfb_stop(WebFb *w)
     w->stopping = 1;
     pthread_cond_broadcast(&w->changed);
     pthread_mutex_unlock(&w->lock);
-    MHD_stop_daemon(w->daemon);
+    mhd.MHD_stop_daemon(w->daemon);
     clear_events(w);
     SL_BUF_FREE(w->events);
     SL_BUF_FREE(w->final);

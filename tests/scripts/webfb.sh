@@ -5,9 +5,13 @@
 # over black), and the value the page shows for a pixel is the EXR's. The
 # URL is printed on start, the server listens on localhost only, "time per
 # bucket" tints the buckets, and the display's file is still written (for
-# batch runs) without the warning that there is no viewer.
+# batch runs) without the warning that there is no viewer. rendrib loads
+# libmicrohttpd only when a framebuffer display starts, not with itself.
 . tests/scripts/lib.inc
-expect_checks 7
+expect_checks 8
+libs=$(ldd "$RENDRIB" 2>&1)
+echo "$libs" | grep -q 'libc\.so' && ! echo "$libs" | grep -q libmicrohttpd &&
+    pass webfb_library_loaded_on_demand || fail webfb_library_loaded_on_demand "$libs"
 CHROMIUM=$(command -v chromium || command -v chromium-browser)
 cat >"$TMP/busy.sl" <<'SL'
 surface busy() { float x = s; uniform float i; for (i = 0; i < 40; i += 1) x += sin(x + i);
