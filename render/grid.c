@@ -150,6 +150,29 @@ static void unit_or(float n[3], const float fallback[3])
 typedef float V4f __attribute__((vector_size(16)));
 typedef int32_t V4i __attribute__((vector_size(16)));
 
+/* Points [0, n) of a triple slab taken to r_j = x a[j][0] + y a[j][1] +
+ * z a[j][2] (mat4_vector's and mat4_normal's sums, in their order), four
+ * points at a time. */
+static void slab_linear(float *s, int S, int n, const float a[3][3])
+{
+    int k = 0;
+    for (; k + 4 <= n; k += 4) {
+        V4f x, y, z, r[3];
+        memcpy(&x, s + k, sizeof x);
+        memcpy(&y, s + S + k, sizeof y);
+        memcpy(&z, s + 2 * S + k, sizeof z);
+        for (int j = 0; j < 3; j++)
+            r[j] = x * a[j][0] + y * a[j][1] + z * a[j][2];
+        for (int j = 0; j < 3; j++)
+            memcpy(s + j * S + k, &r[j], sizeof r[j]);
+    }
+    for (; k < n; k++) {
+        float x = s[k], y = s[S + k], z = s[2 * S + k];
+        for (int j = 0; j < 3; j++)
+            s[j * S + k] = x * a[j][0] + y * a[j][1] + z * a[j][2];
+    }
+}
+
 /* unit_or(n, (0, 0, -1)) times flip on points [0, n) of a triple slab,
  * four at a time: the same float operations lane by lane (a square root
  * and a division are correctly rounded whether on one lane or four). */
@@ -424,7 +447,7 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
         float u = pu[k], v = pv[k];
         PrimPoint pt;
         prim_eval(p, u, v, &pt);
-        float P[3], Pu[3], Pv[3], Ng[3], N[3];
+        float P[3], Ng[3], N[3];
         mat4_point(&p->obj_to_camera, pt.P, P);
         if (edges) {
             if (!g->Phide)
@@ -434,20 +457,13 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
         }
         for (int c = 0; c < 3; c++)
             gP[c * S + k] = P[c];
-        if (gPu) {
-            mat4_vector(&p->obj_to_camera, pt.dPdu, Pu);
-            for (int c = 0; c < 3; c++)
-                gPu[c * S + k] = Pu[c];
-        }
-        if (gPv) {
-            mat4_vector(&p->obj_to_camera, pt.dPdv, Pv);
-            for (int c = 0; c < 3; c++)
-                gPv[c * S + k] = Pv[c];
-        }
+        for (int c = 0; gPu && c < 3; c++)
+            gPu[c * S + k] = pt.dPdu[c];
+        for (int c = 0; gPv && c < 3; c++)
+            gPv[c * S + k] = pt.dPdv[c];
         if (defer_unit) {
-            mat4_normal(&p->camera_to_obj, pt.Ng, Ng);
             for (int c = 0; c < 3; c++)
-                gNd[c * S + k] = Ng[c];
+                gNd[c * S + k] = pt.Ng[c];
         } else if (gNg || gN) {
             mat4_normal(&p->camera_to_obj, pt.Ng, Ng);
             unit_or(Ng, zdir);
@@ -492,7 +508,19 @@ void grid_dice(Grid *g, SlArena *a, const PrimPiece *pc, int nu, int nv, const C
         if (gdv)
             gdv[k] = dv;
     }
+    /* the derivatives and the normal were left in object space */
+    float vec[3][3], nrm[3][3];
+    for (int j = 0; j < 3; j++)
+        for (int i = 0; i < 3; i++) {
+            vec[j][i] = p->obj_to_camera.m[i][j];
+            nrm[j][i] = p->camera_to_obj.m[j][i];
+        }
+    if (gPu)
+        slab_linear(gPu, S, g->n, vec);
+    if (gPv)
+        slab_linear(gPv, S, g->n, vec);
     if (defer_unit) {
+        slab_linear(gNd, S, g->n, nrm);
         unit_normals(gNd, S, g->n, flip);
         for (int c = 0; gNg && gN && c < 3; c++)
             memcpy(gN + c * S, gNg + c * S, (size_t)g->n * sizeof *gN);

@@ -440,7 +440,8 @@ static void unit_normal_of(const Prim *p, float u, float v, float flip, float ou
 }
 
 /* Of the points of a diced grid, how many have N and Ng equal to
- * unit_normal_of bit for bit (and its padding lanes 0). */
+ * unit_normal_of and dPdu and dPdv to mat4_vector of the point's own, bit
+ * for bit (and its padding lanes 0). */
 static int grid_normals_match(const Prim *p, int nu, int nv, float flip)
 {
     Camera cam = camera(32, 32, 60.0f);
@@ -454,19 +455,30 @@ static int grid_normals_match(const Prim *p, int nu, int nv, float flip)
         unit_normal_of(p, g.uv[k], g.uv[g.stride + k], flip, want);
         at(&g, g.slab[GL_N], k, N);
         at(&g, g.slab[GL_Ng], k, Ng);
-        same += memcmp(N, want, sizeof N) == 0 && memcmp(Ng, want, sizeof Ng) == 0;
+        PrimPoint pt;
+        prim_eval(p, g.uv[k], g.uv[g.stride + k], &pt);
+        float du[3], dv[3], Pu[3], Pv[3];
+        mat4_vector(&p->obj_to_camera, pt.dPdu, du);
+        mat4_vector(&p->obj_to_camera, pt.dPdv, dv);
+        at(&g, g.slab[GL_dPdu], k, Pu);
+        at(&g, g.slab[GL_dPdv], k, Pv);
+        same += memcmp(N, want, sizeof N) == 0 && memcmp(Ng, want, sizeof Ng) == 0 &&
+                memcmp(Pu, du, sizeof Pu) == 0 && memcmp(Pv, dv, sizeof Pv) == 0;
     }
+    const int slabs[4] = { GL_N, GL_Ng, GL_dPdu, GL_dPdv };
     for (int k = g.n; k < g.stride; k++)
-        for (int c = 0; c < 3; c++)
-            same -= g.slab[GL_N][c * g.stride + k] != 0.0f || g.slab[GL_Ng][c * g.stride + k] != 0.0f;
+        for (int q = 0; q < 4; q++)
+            for (int c = 0; c < 3; c++)
+                same -= g.slab[slabs[q]][c * g.stride + k] != 0.0f;
     sl_arena_free(&ar);
     return same;
 }
 
 TEST(grid_normals_are_each_points_own)
 {
-    /* the normals are made unit a slab at a time, several points at once:
-     * each is what its point alone makes, on grids whose point counts
+    /* the normals and derivatives are transformed and the normals made
+     * unit a slab at a time, several points at once: each is what its
+     * point alone makes, on grids whose point counts
      * leave a tail (7 x 5, 4 x 4), under a scaling and rotating transform,
      * inside out, and where the normal's length is 0 or not finite */
     Attributes a = attr_default();
