@@ -326,6 +326,7 @@ static int embree_edge_case(RTCScene sc, const RTCRay *ray, const TessTri *tris,
 typedef struct {
     const char *name;
     double ours_ao, e1_ao, em_ao, ours_prim, e1_prim, em_prim;
+    double ours_aoc_point, ours_aoc_lane;  /* AO rays as closest-hit batches */
     double build_ours, build_embree;
     long ntris, nao, nprim, occluded;
     long ao_differ, ao_edge, prim_differ, prim_edge;
@@ -525,6 +526,40 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     res->ours_ao = median(r_ours, RUNS);
     res->e1_ao = median(r_e1, RUNS);
     res->em_ao = median(r_em, RUNS);
+    /* the same rays as closest-hit batches, as occlusion() with "maxdist"
+     * hands them over: naming their points (which the service then takes
+     * point by point) and, for comparison, not */
+    Rays lane_order = ao;
+    lane_order.point = NULL;
+    Hits ch;
+    hits_alloc(&ch, ao.n);
+    for (int run = 0; run < RUNS; run++) {
+        for (int by_point = 1; by_point >= 0; by_point--) {
+            const Rays *r = by_point ? &ao : &lane_order;
+            t0 = cpu_now();
+            for (int b = 0; b < r->nbatch; b++) {
+                int f = r->first[b], n = r->first[b + 1] - f;
+                VmRayBatch rb2 = { .n = n, .mask = amask,
+                                   .org = { r->org[0] + f, r->org[1] + f, r->org[2] + f },
+                                   .dir = { r->dir[0] + f, r->dir[1] + f, r->dir[2] + f },
+                                   .point = r->point ? r->point + f : NULL };
+                VmRayHits rh = { .dist = ch.dist + f, .ph = { ch.ph[0] + f, ch.ph[1] + f, ch.ph[2] + f },
+                                 .nh = { ch.nh[0] + f, ch.nh[1] + f, ch.nh[2] + f } };
+                trace_closest_from(ts, &rb2, bias, NULL, &rh, NULL, NULL);
+            }
+            (by_point ? r_ours : r_e1)[run] = ao.n / (cpu_now() - t0);
+            for (int i = 0; i < ao.n; i++)
+                if ((ch.dist[i] < 1e20f) != eocc[i]) {
+                    res->ao_differ++;
+                    RTCRay q;
+                    embree_ray(&ao, i, bias, &q);
+                    res->ao_edge += embree_edge_case(sc, &q, tb.data, 0);
+                }
+        }
+    }
+    res->ours_aoc_point = median(r_ours, RUNS);
+    res->ours_aoc_lane = median(r_e1, RUNS);
+    hits_free(&ch);
     for (int i = 0; i < ao.n; i++) {
         int oh = ah.dist[i] < 1e20f;
         res->occluded += oh;
@@ -563,6 +598,8 @@ static void report(const Result *r)
     printf("  ao any-hit (%ld rays, %.1f%% occluded): ours %.2f  rtcOccluded1 %.2f  "
            "rtcOccluded1M %.2f M rays/s\n", r->nao, 100.0 * (double)r->occluded / (double)r->nao,
            r->ours_ao / 1e6, r->e1_ao / 1e6, r->em_ao / 1e6);
+    printf("  ao as closest-hit (occlusion() with maxdist): ours %.2f by point, %.2f in lane order "
+           "M rays/s\n", r->ours_aoc_point / 1e6, r->ours_aoc_lane / 1e6);
     printf("  primary closest-hit (%ld rays): ours %.2f  rtcIntersect1 %.2f  rtcIntersect1M %.2f M rays/s\n",
            r->nprim, r->ours_prim / 1e6, r->e1_prim / 1e6, r->em_prim / 1e6);
     printf("  answers: ao %ld differ (%ld at edges), primary %ld differ (%ld at edges)\n",

@@ -692,29 +692,38 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
         return;
     }
     uint64_t traced = 0;
-    /* TRACE_BATCH lanes at a time: their rays through tribvh_closest_batch
-     * (packets where the processor has AVX-512), then each lane's answer */
+    /* TRACE_BATCH lanes at a time (point by point where the lanes name
+     * their points, as the any-hit path takes them: a closest hit is the
+     * same in any order): their rays through tribvh_closest_batch (packets
+     * where the processor has AVX-512), then each lane's answer */
     TriRay rb[TRACE_BATCH];
     float ocb[TRACE_BATCH][3], db[TRACE_BATCH][3], leadb[TRACE_BATCH];
     int movedb[TRACE_BATCH], slot[TRACE_BATCH];
     uint32_t hitb[TRACE_BATCH];
     unsigned char foundb[TRACE_BATCH];
-    for (int first = 0; first < rays->n; first += TRACE_BATCH) {
-        int end = rays->n - first < TRACE_BATCH ? rays->n : first + TRACE_BATCH;
+    int *order = NULL, m = rays->n;
+    if (ts && rays->point) {
+        order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
+        m = lanes_by_point(rays, order);
+    }
+    for (int first = 0; first < m; first += TRACE_BATCH) {
+        int end = m - first < TRACE_BATCH ? m : first + TRACE_BATCH;
         int k = 0;
-        for (int i = first; i < end; i++) {
-            slot[i - first] = -1;
+        for (int q = first; q < end; q++) {
+            int i = order ? order[q] : q;
+            slot[q - first] = -1;
             if (rays->mask[i] && ts &&
                 ray_prep(ts, rays, i, bias, start, &rb[k], ocb[k], db[k], &leadb[k], &movedb[k]))
-                slot[i - first] = k++;
+                slot[q - first] = k++;
         }
         traced += (uint64_t)k;
         if (k)
             tribvh_closest_batch(&ts->wide, rb, k, hitb, foundb);
-        for (int i = first; i < end; i++) {
+        for (int q = first; q < end; q++) {
+            int i = order ? order[q] : q;
             if (!rays->mask[i])
                 continue;
-            int j = slot[i - first];
+            int j = slot[q - first];
             if (j < 0) {
                 static const float none[3] = { 0, 0, 0 };
                 lane_answer(ts, rays, i, NULL, none, none, 0, 0, 0, 0, out, info);
@@ -724,6 +733,7 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
             }
         }
     }
+    sl_free(order);
     if (nrays)
         *nrays += traced;
 }

@@ -651,7 +651,9 @@ TEST(start_by_point)
  * of N, a step into the face), with a lane away from its point's P, one
  * naming no point, one naming a point past the surface's and one masked
  * off, gives every lane the distance to the bit that it gets traced
- * alone, and hits where the closest-hit path hits. */
+ * alone, and hits where the closest-hit path hits; that path, which
+ * takes the lanes point by point as well, gives each lane the distance,
+ * Ph, Nh, primitive and (u, v) it gives the lane alone. */
 TEST(start_points_batched)
 {
     Scene s;
@@ -709,6 +711,15 @@ TEST(start_points_batched)
     trace_closest_from(ts, &rays, 1e-3f, &st, &hits, NULL, &traced);
     CHECK(traced == (uint64_t)b.n - 1);
     CHECK(b.dist[masked] == -7);
+    /* the closest-hit path takes the lanes point by point too */
+    float cd[MAXN], cph[3][MAXN], cnh[3][MAXN], cu[MAXN], cv[MAXN];
+    int32_t cp[MAXN];
+    VmRayBatch crays = rays;
+    crays.any_hit = 0;
+    VmRayHits chits = { cd, { cph[0], cph[1], cph[2] }, { cnh[0], cnh[1], cnh[2] }, { 0 } };
+    TraceHitInfo cinfo = { cp, cu, cv };
+    trace_closest_from(ts, &crays, 1e-3f, &st, &chits, &cinfo, NULL);
+    int csame = 1;
     int same = 1, agree = 1, nhit = 0;
     for (int i = 0; i < b.n; i++) {
         if (!b.mask[i])
@@ -723,11 +734,18 @@ TEST(start_points_batched)
         int32_t hp;
         float hu, hv;
         TraceHitInfo info = { &hp, &hu, &hv };
+        one.any_hit = 0;
         trace_closest_from(ts, &one, 1e-3f, &st, &oh, &info, NULL);
         agree &= (dist != VM_RAY_MISS) == (b.dist[i] != VM_RAY_MISS);
+        csame &= memcmp(&dist, &cd[i], sizeof dist) == 0 && hp == cp[i] &&
+                 memcmp(&hu, &cu[i], sizeof hu) == 0 && memcmp(&hv, &cv[i], sizeof hv) == 0;
+        for (int k = 0; k < 3; k++)
+            csame &= memcmp(&ph[k], &cph[k][i], sizeof(float)) == 0 &&
+                     memcmp(&nh[k], &cnh[k][i], sizeof(float)) == 0;
         nhit += b.dist[i] != VM_RAY_MISS;
     }
     CHECK(same);
+    CHECK(csame);
     CHECK(agree);
     CHECK(nhit > 4 && nhit < b.n - 8);
     trace_free(ts);
