@@ -23,7 +23,7 @@ enum { CELLS_W = 256, CELLS_H = 128, TABLE_W = 128, TABLE_H = 64, LOBE_TABLE_H =
 
 void envmap_direction(double s, double t, double d[3])
 {
-    double phi = 2 * M_PI * s, theta = M_PI * t;
+    double phi = 2 * M_PI * s - M_PI, theta = M_PI * t;
     d[0] = sin(theta) * cos(phi);
     d[1] = sin(theta) * sin(phi);
     d[2] = cos(theta);
@@ -38,8 +38,8 @@ void envmap_st(const float d[3], float *s, float *t)
     }
     float z = d[2] / l;
     z = z > 1.0f ? 1.0f : z < -1.0f ? -1.0f : z;
-    float a = atan2f(d[1], d[0]) * (float)(0.5 / M_PI);
-    *s = a < 0.0f ? a + 1.0f : a >= 1.0f ? 0.0f : a;
+    float a = atan2f(d[1], d[0]) * (float)(0.5 / M_PI) + 0.5f;
+    *s = a < 0.0f ? a + 1.0f : a >= 1.0f ? a - 1.0f : a;
     *t = acosf(z) * (float)(1.0 / M_PI);
 }
 
@@ -237,7 +237,7 @@ static Lobe glossy_lobe(double m)
 static void gather(const Cells *cl, int nch, const Lobe *lobe, const double n[3], float *out)
 {
     double r = lobe->r, th = acos(n[2] > 1 ? 1 : n[2] < -1 ? -1 : n[2]);
-    double ph = atan2(n[1], n[0]), drow = M_PI / cl->ch, dcol = 2 * M_PI / cl->cw;
+    double ph = atan2(n[1], n[0]) + M_PI, drow = M_PI / cl->ch, dcol = 2 * M_PI / cl->cw;
     int j0 = (int)floor((th - r) / drow) - 1, j1 = (int)ceil((th + r) / drow) + 1;
     j0 = j0 < 0 ? 0 : j0;
     j1 = j1 > cl->ch - 1 ? cl->ch - 1 : j1;

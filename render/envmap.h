@@ -68,7 +68,12 @@ void envmap_lookup(const Envmap *e, const float d[3], float *out);
 float envmap_level(EnvmapKind kind, int k);
 int envmap_bracket(EnvmapKind kind, float v, float *f);
 
-/* The direction of lat-long coordinates (s, t) and back: s in [0, 1). */
+/* The direction of lat-long coordinates (s, t) and back: s in [0, 1).
+ * t = 0 is +z, t = 1 is -z; s = 0.5 is +x, s = 0.75 is +y and the left
+ * and right edges are -x: s = (atan2(y, x) + pi) / 2 pi, the layout in
+ * which PRMan's, Pixie's and Aqsis's lat-long maps are read. RISpec's text
+ * ("longitude 0 at the left", at +x) is half a turn from them; the maps
+ * people bring were made for the renderers (README.md, environment maps). */
 void envmap_direction(double s, double t, double d[3]);
 void envmap_st(const float d[3], float *s, float *t);
 

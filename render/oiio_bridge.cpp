@@ -613,10 +613,10 @@ extern "C" int oiio_tex_lookup(void *tsv, void *thread, void *handle, const Oiio
             if (q->kind == OIIO_LOOKUP_ENVIRONMENT) {
                 float x = tame(q->coord[0][i], 1e6f), y = tame(q->coord[1][i], 1e6f),
                       z = tame(q->coord[2][i], 1e6f);
-                // Ours: s = atan2(y, x)/2pi, t = acos(z)/pi. OIIO's z-up map is
-                // turned 180 degrees about z; its y-up map takes (y, z, -x).
+                // Ours (render/envmap.h): s = (atan2(y, x) + pi)/2pi, t =
+                // acos(z)/pi, OIIO's z-up layout; its y-up map takes (-y, z, x).
                 auto conv = [yup](float a, float b, float c) {
-                    return yup ? OIIO::V3fParam(b, c, -a) : OIIO::V3fParam(-a, -b, c);
+                    return yup ? OIIO::V3fParam(-b, c, a) : OIIO::V3fParam(a, b, c);
                 };
                 opt.sblur *= (float)M_PI;
                 opt.tblur *= (float)M_PI;

@@ -661,7 +661,7 @@ static float *read_latlong(TexThread *tt, TexMap *m, int channel, int nch, int w
     for (int y = 0; y < h && rc == 0; y++) {
         double th = M_PI * (y + 0.5) / h;
         for (int x = 0; x < w; x++) {
-            double ph = 2 * M_PI * (x + 0.5) / w;
+            double ph = 2 * M_PI * (x + 0.5) / w - M_PI;   /* envmap_direction's */
             float *c[9];
             for (int k = 0; k < 9; k++)
                 c[k] = sl + (size_t)k * (size_t)w + (size_t)x;
@@ -1312,7 +1312,7 @@ int tex_make_cube_latlong(TexSystem *ts, const char *const faces[6], const char 
     float *ll = sl_malloc((size_t)W * (size_t)H * (size_t)nch * sizeof(float));
     for (int j = 0; j < H; j++)
         for (int i = 0; i < W; i++) {
-            float phi = 2.0f * (float)M_PI * ((float)i + 0.5f) / (float)W;
+            float phi = 2.0f * (float)M_PI * ((float)i + 0.5f) / (float)W - (float)M_PI;
             float th = (float)M_PI * ((float)j + 0.5f) / (float)H;
             float d[3] = {sinf(th) * cosf(phi), sinf(th) * sinf(phi), cosf(th)}, c[3], best[3] = {0};
             int bf = 0;

@@ -79,7 +79,7 @@ int tex_write_image(TexSystem *ts, const char *path, int w, int h, int nchannels
  * TEX_STORE_ bits; 0 only removes a stale file. 0, or -1 with "file:
  * reason" in err. */
 #define TEX_STORED_SUFFIX ".envconv"
-#define TEX_STORED_MAGIC "SLENVCV1"
+#define TEX_STORED_MAGIC "SLENVCV2"
 enum { TEX_STORE_IRRADIANCE = 1, TEX_STORE_GLOSSY = 2, TEX_STORE_BLUR = 4 };
 int tex_make_stored(TexSystem *ts, const char *name, unsigned what, char *err, size_t errlen);
 /* How many convolved maps lookups have made, and how many stored tables

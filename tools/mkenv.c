@@ -49,12 +49,13 @@
  * the map's +y.
  *
  * The map. Texel (i, j) of a W x W/2 map, row 0 at the top, holds the
- * direction of longitude phi = 2 pi (i + .5) / W from +x towards +y and
- * colatitude theta = pi (j + .5) / (W/2) from +z: (sin theta cos phi,
- * sin theta sin phi, cos theta), RISpec's MakeLatLongEnvironment layout,
- * which is what environment() looks up in "world" space. With the default
- * view the hidden direction (+x) lies on the map's left and right edges at
- * mid height and the direction towards the camera at its centre. Each
+ * direction of longitude phi = 2 pi (i + .5) / W - pi from +x towards +y
+ * and colatitude theta = pi (j + .5) / (W/2) from +z: (sin theta cos phi,
+ * sin theta sin phi, cos theta), the layout environment() reads
+ * (render/envmap.h: +x at the centre, as PRMan, Pixie and Aqsis read
+ * lat-long maps). With the default view the hidden direction (+x) lies at
+ * the map's centre and the direction towards the camera on its left and
+ * right edges at mid height. Each
  * texel averages 2 x 2 directions across it, each sampled bilinearly from
  * the sphere image.
  *
@@ -485,7 +486,8 @@ static float *unwrap(const Rgb *im, const MkOptions *o, const float ax[3][3], in
             float acc[3] = {0, 0, 0};
             for (int sy = 0; sy < 2; sy++)
                 for (int sx = 0; sx < 2; sx++) {
-                    float phi = 2.0f * (float)M_PI * ((float)i + 0.25f + 0.5f * (float)sx) / (float)W;
+                    float phi = 2.0f * (float)M_PI * ((float)i + 0.25f + 0.5f * (float)sx) / (float)W -
+                                (float)M_PI;
                     float th = (float)M_PI * ((float)j + 0.25f + 0.5f * (float)sy) / (float)H;
                     float d[3] = {sinf(th) * cosf(phi), sinf(th) * sinf(phi), cosf(th)}, c[3];
                     sphere_lookup(im, ax, d, c);

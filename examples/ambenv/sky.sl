@@ -3,7 +3,7 @@
  * sky brightening to the horizon, a warm sun, brown ground. */
 surface sky(float sunTheta = 0.7; float sunPhi = 1.0;)
 {
-    float phi = 2 * PI * s, theta = PI * t;
+    float phi = 2 * PI * s - PI, theta = PI * t;
     vector d = vector(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
     vector sun = vector(sin(sunTheta) * cos(sunPhi), sin(sunTheta) * sin(sunPhi), cos(sunTheta));
     float up = zcomp(d);

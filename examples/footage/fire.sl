@@ -6,7 +6,7 @@
  * sky) per frame, the "running footage" of the chapter's Figure 5.16. */
 surface fire(float flame = 1; float fireDir = 0; float spread = 1;)
 {
-    float phi = 2 * PI * s, theta = PI * t;
+    float phi = 2 * PI * s - PI, theta = PI * t;
     vector d = vector(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
     vector f = vector(cos(fireDir), sin(fireDir), 0.15);
     float up = zcomp(d);

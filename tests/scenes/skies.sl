@@ -13,7 +13,7 @@
  *         wall of windows on one side. */
 surface skies(float kind = 0;)
 {
-    float phi = 2 * PI * s, theta = PI * t;
+    float phi = 2 * PI * s - PI, theta = PI * t;
     vector d = vector(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
     float z = zcomp(d);
     vector sun = vector(sin(0.87) * cos(0.6), sin(0.87) * sin(0.6), cos(0.87));

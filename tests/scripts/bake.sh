@@ -188,7 +188,7 @@ EOF
 cat > xramp.sl <<'EOF'
 surface xramp()
 {
-    float phi = 2 * PI * s, th = PI * t;
+    float phi = 2 * PI * s - PI, th = PI * t;
     Ci = color(0.5 + 0.5 * sin(th) * cos(phi), 0.5, 0.5);
 }
 EOF

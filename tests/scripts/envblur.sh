@@ -16,7 +16,7 @@ SLSHADE="$ROOT/$BIN/slshade"
 cd "$TMP" || exit 1
 cat > eqspot.sl <<'SL'
 surface eqspot(float k = 0;) {
-    float phi = 2 * PI * s, theta = PI * t;
+    float phi = 2 * PI * s - PI, theta = PI * t;
     vector d = vector(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
     Ci = k > 0 ? k : (d . vector(1, 0, 0) > cos(radians(1.5)) ? 1000 : 0);
     Oi = 1;

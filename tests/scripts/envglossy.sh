@@ -19,9 +19,9 @@ cat > gl.sl <<'SL'
  * at the direction of texel (4, 3) of an 8 x 8 grid; plain 1: no lobe. */
 surface gl(string envMap = ""; float m = 0.3; float vary = 0; float plain = 0;)
 {
-    float phi = 2 * PI * s, theta = PI * t, r = m;
+    float phi = 2 * PI * s - PI, theta = PI * t, r = m;
     if (vary != 0) {
-        phi = 2 * PI * 4.5 / 8;
+        phi = 2 * PI * 4.5 / 8 - PI;
         theta = PI * 3.5 / 8;
         r = 0.05 + 0.9 * s;
     }

@@ -24,7 +24,7 @@ cat > look.sl <<'SL'
  * directions of a lat-long grid's texel centres. */
 surface look(string envMap = ""; float blur = 0; float irr = 0; float grey = 0;)
 {
-    float phi = 2 * PI * s, theta = PI * t;
+    float phi = 2 * PI * s - PI, theta = PI * t;
     vector d = vector(sin(theta) * cos(phi), sin(theta) * sin(phi), cos(theta));
     if (grey != 0)
         Ci = float environment(envMap, d, "irradiance", 1);

@@ -22,7 +22,7 @@ cat > envsrc.sl <<'EOF'
  * angle of +x whose cosine is hidecos */
 surface envsrc(float hidecos = 2)
 {
-    float phi = 2 * PI * s, th = PI * t;
+    float phi = 2 * PI * s - PI, th = PI * t;
     float x = sin(th) * cos(phi), y = sin(th) * sin(phi), z = cos(th);
     Ci = color(1 + x, 1 + y, 1 + z) * (0.75 + 0.25 * (3 * x * x * y - y * y * y));
     if (x > hidecos)
@@ -33,7 +33,7 @@ cat > envback.sl <<'EOF'
 /* a map looked up along the directions envsrc computes */
 surface envback(string map = ""; float hidecos = 2; float width = 1)
 {
-    float phi = 2 * PI * s, th = PI * t;
+    float phi = 2 * PI * s - PI, th = PI * t;
     vector d = vector(sin(th) * cos(phi), sin(th) * sin(phi), cos(th));
     Ci = color environment(map, d, "width", width);
     if (xcomp(d) > hidecos)
@@ -59,7 +59,7 @@ cat > expand.sl <<'EOF'
 surface expand(string map = ""; float expandDynRange = 4; float dynRangeStartLum = 0.5;
                float dynRangeExponent = 2)
 {
-    float phi = 2 * PI * s, th = PI * t;
+    float phi = 2 * PI * s - PI, th = PI * t;
     vector d = vector(sin(th) * cos(phi), sin(th) * sin(phi), cos(th));
     color Cenv = color environment(map, d, "width", 0);
     float lum = 0.3*comp(Cenv,0)+0.59*comp(Cenv,1)+0.11*comp(Cenv,2);

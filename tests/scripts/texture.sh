@@ -34,8 +34,8 @@ EOF
 for s in stgrad envlook plain texlook checker texplane; do "$SLC" -o "$TMP/$s.slo" "$TMP/$s.sl" || fail "compile_$s"; done
 "$SLSHADE" -g 16 8 -o Ci "$TMP/env.exr" "$TMP/stgrad.slo" >/dev/null
 
-# The direction of texel (5, 2): longitude 2pi 5.5/16 from +x, colatitude pi 2.5/8.
-dir=$(awk 'BEGIN { pi = atan2(0, -1); p = 2 * pi * 5.5 / 16; t = pi * 2.5 / 8;
+# The direction of texel (5, 2): longitude 2pi 5.5/16 - pi from +x (envmap.h), colatitude pi 2.5/8.
+dir=$(awk 'BEGIN { pi = atan2(0, -1); p = 2 * pi * 5.5 / 16 - pi; t = pi * 2.5 / 8;
                printf "%.7f %.7f %.7f", sin(t) * cos(p), sin(t) * sin(p), cos(t) }')
 near() { [ -n "$1" ] && awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; exit !(d < 1e-3 && d > -1e-3) }'; }
 

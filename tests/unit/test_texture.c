@@ -437,10 +437,12 @@ TEST(bad_inputs_stay_finite)
 /* ---- environment ------------------------------------------------------- */
 
 /* The direction of lat-long texel (i, j) of a W x H map: longitude
- * 2pi (i + .5)/W from +x towards +y, colatitude pi (j + .5)/H from +z. */
+ * 2pi (i + .5)/W - pi from +x towards +y (the edges are -x, the middle
+ * +x, as PRMan, Pixie and Aqsis read such maps), colatitude
+ * pi (j + .5)/H from +z. */
 static void texel_dir(int i, int j, int W, int H, float d[3])
 {
-    double phi = 2 * M_PI * (i + 0.5) / W, th = M_PI * (j + 0.5) / H;
+    double phi = 2 * M_PI * (i + 0.5) / W - M_PI, th = M_PI * (j + 0.5) / H;
     d[0] = (float)(sin(th) * cos(phi)), d[1] = (float)(sin(th) * sin(phi)), d[2] = (float)cos(th);
 }
 
@@ -462,10 +464,15 @@ TEST(latlong_directions)
         CHECK_NEAR(r[k], k % 16, polar ? 2.5 : 1e-3);
         CHECK_NEAR(r[N + k], k / 16, 1e-3);
     }
-    /* +x just above the equator towards +y is column 0 (left edge); +z is row 0 */
+    /* +x just above the equator towards +y is column 8 (the middle), -x
+     * towards -y column 0 (the left edge); +z is row 0 */
     float x[1], r1[3];
     WArg b[] = {WS(path_of("env.exr")), WF(0), WV(1, 0.05f, 0.2f), WS("filter"), WS("closest")};
     wide(&host_, "environment c(sf*)", 1, 0, 0, b, 5, r1, NULL);
+    CHECK_NEAR(r1[0], 8, 1e-4);
+    CHECK_NEAR(r1[1], 3, 1e-4);
+    WArg bx[] = {WS(path_of("env.exr")), WF(0), WV(-1, -0.05f, 0.2f), WS("filter"), WS("closest")};
+    wide(&host_, "environment c(sf*)", 1, 0, 0, bx, 5, r1, NULL);
     CHECK_NEAR(r1[0], 0, 1e-4);
     CHECK_NEAR(r1[1], 3, 1e-4);
     (void)x;
@@ -613,7 +620,7 @@ TEST(make_texture_round_trip)
     CHECK(strstr(err, "nosuch.exr") != NULL);
 }
 
-/* MakeLatLongEnvironment's conversion keeps RISpec's layout, in either
+/* MakeLatLongEnvironment's conversion keeps the layout texel_dir reads, in either
  * output format (a maketx'd EXR declares its up axis; TIFF does not). */
 TEST(make_latlong_keeps_convention)
 {
