@@ -323,6 +323,23 @@ static float coord_eps(const TraceScene *ts, float m)
     return 32.0f * FLT_EPSILON * (w > 1e-6f ? w : 1e-6f);
 }
 
+
+/* Start i's step inward (st->in), at least 4 eps long where it is not
+ * zero; zero where it is absent or not finite. */
+static void start_inward(const TraceStart *st, int i, float eps, float w[3])
+{
+    w[0] = w[1] = w[2] = 0;
+    if (!st->in[0])
+        return;
+    for (int k = 0; k < 3; k++)
+        w[k] = st->in[k][i];
+    float l = sqrtf(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (!isfinite(l))
+        w[0] = w[1] = w[2] = 0;
+    else if (l > 0 && l < 4 * eps)
+        for (int k = 0; k < 3; k++)
+            w[k] *= 4 * eps / l;
+}
 /* For a ray leaving point i of the start surface (its origin is P[i]): the
  * origin moved off the surface and into its face, in oc. Returns 0 when
  * the ray does not start on the surface. */
@@ -354,17 +371,8 @@ static int start_origin(const TraceScene *ts, const TraceStart *st, int i, const
             dn = (sn < 0) == (sd < 0) ? 1.0f : -1.0f;
     }
     float side = dn < 0 ? -off : off;
-    float w[3] = { 0, 0, 0 };
-    if (st->in[0]) {
-        for (int k = 0; k < 3; k++)
-            w[k] = st->in[k][i];
-        float l = sqrtf(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-        if (!isfinite(l))
-            w[0] = w[1] = w[2] = 0;
-        else if (l > 0 && l < 4 * eps)
-            for (int k = 0; k < 3; k++)
-                w[k] *= 4 * eps / l;
-    }
+    float w[3];
+    start_inward(st, i, eps, w);
     for (int k = 0; k < 3; k++)
         oc[k] = o[k] + side * un[k] + w[k];
     return 1;
@@ -498,17 +506,8 @@ static void start_point(const TraceScene *ts, const TraceStart *st, int i, Start
             sp->side[k] = st->side[k][i];
         sp->sn = sp->side[0] * sp->un[0] + sp->side[1] * sp->un[1] + sp->side[2] * sp->un[2];
     }
-    float w[3] = { 0, 0, 0 };
-    if (st->in[0]) {
-        for (int k = 0; k < 3; k++)
-            w[k] = st->in[k][i];
-        float l = sqrtf(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-        if (!isfinite(l))
-            w[0] = w[1] = w[2] = 0;
-        else if (l > 0 && l < 4 * eps)
-            for (int k = 0; k < 3; k++)
-                w[k] *= 4 * eps / l;
-    }
+    float w[3];
+    start_inward(st, i, eps, w);
     for (int s = 0; s < 2; s++) {
         float side = s ? -off : off;
         for (int k = 0; k < 3; k++) {
