@@ -21,7 +21,9 @@
  *               diffuse() and specular()); the native code inlines both
  *               lights into one loop
  *
- * The last line reads "vm/native worst ratio at 256: R"; `vm_bench NAME`
+ * The last lines read "vm/native worst ratio at 16: R" (the smallest grid,
+ * where each run's fixed cost weighs most) and "vm/native worst ratio at
+ * 256: R"; `vm_bench NAME`
  * runs one case, `vm_bench NAME POINTS` one size of it, and `vm_bench NAME
  * POINTS vm` (or `native`) times only that side, for a profiler. */
 #include <math.h>
@@ -451,7 +453,7 @@ int main(int argc, char **argv)
     static const int sizes[] = {16, 64, 256, 1024, 4096};
     const char *srcs[] = {src_dynrange, src_marble, src_bentdecode, src_plastic};
     VmServices svc = {.diag = host_diag, .space = host_space};
-    double worst256 = 0;
+    double worst256 = 0, worst16 = 0;
     int side = argc > 3 ? (!strcmp(argv[3], "vm") ? 1 : !strcmp(argv[3], "native") ? 2 : 0) : 0;
     printf("%-11s %6s %12s %12s %7s %10s\n", "shader", "points", "vm ns/pt", "native ns/pt",
            "ratio", "max |diff|");
@@ -517,6 +519,8 @@ int main(int argc, char **argv)
                    tn * 1e9 / g.n, ratio, diff);
             if (g.n == 256 && ratio > worst256)
                 worst256 = ratio;
+            if (g.n == 16 && ratio > worst16)
+                worst16 = ratio;
             grid_free(&g);
             if (!(diff <= 1e-3f)) {  /* a ratio of two different computations means nothing */
                 fprintf(stderr, "vm_bench: %s: the VM and the native code disagree by %g\n",
@@ -532,6 +536,7 @@ int main(int argc, char **argv)
         vm_instance_free(inst);
         vm_shader_free(sh);
     }
+    printf("vm/native worst ratio at 16: %.2f\n", worst16);
     printf("vm/native worst ratio at 256: %.2f\n", worst256);
     return 0;
 }

@@ -58,29 +58,26 @@ static void parse_row_sigs(void)
 
 int32_t vm_run_lanes(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, float k0, uint32_t u0)
 {
-    float *o[8];
-    const float *in[16];
+    float *s[24];             /* o0..o7, then i0..i15 */
     int no = 0, ni = 0;
     if (!__atomic_load_n(&row_sigs_ready, __ATOMIC_ACQUIRE))
         pthread_once(&row_sigs_once, parse_row_sigs);
     const SlSignature *sig = &row_sigs[c->row];
     for (int k = 0; k < c->res.ncomp && no < 8; k++)
-        o[no++] = CMP(c->res, k);
+        s[no++] = CMP(c->res, k);
     for (int a = 0; a < c->nargs && a < sig->nargs; a++)
         for (int k = 0; k < c->args[a].ncomp; k++) {
             if (sig->is_output[a] && no < 8)
-                o[no++] = CMP(c->args[a], k);
+                s[no++] = CMP(c->args[a], k);
             else if (!sig->is_output[a] && ni < 16)
-                in[ni++] = CMP(c->args[a], k);
+                s[8 + ni++] = (float *)CMP(c->args[a], k);
         }
     for (int k = no; k < 8; k++)
-        o[k] = NULL;
-    for (int k = ni; k < 16; k++)
-        in[k] = NULL;
+        s[k] = NULL;
+    for (int k = 8 + ni; k < 24; k++)
+        s[k] = NULL;
     LaneFn f = c->stride == 1 ? one : c->all_on ? on : masked;
-    return f(o[0], o[1], o[2], o[3], o[4], o[5], o[6], o[7], in[0], in[1], in[2], in[3], in[4],
-             in[5], in[6], in[7], in[8], in[9], in[10], in[11], in[12], in[13], in[14], in[15],
-             c->mask, c->n, k0, u0);
+    return f(s, c->mask, c->n, k0, u0);
 }
 
 /* ---- random ---------------------------------------------------------- */

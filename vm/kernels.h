@@ -112,17 +112,13 @@ extern const int vm_kernel_count;
 
 /* A kernel written as one lane body (KERNEL in kernels_lanes.h) is three
  * lane functions behind its VmKernel: all lanes on, masked, and one
- * unaligned lane for a uniform call. Each takes the components of the
- * result and then of the output arguments (o0..o7), those of the input
- * arguments in order (i0..i15), NULL beyond the call's, then the mask, the
- * lane count and two constants, here 0. The VM calls them itself, without
- * a VmCall, from a plan of each call site's slots made at load. */
-typedef int32_t (*VmLaneFn)(float *, float *, float *, float *, float *, float *, float *,
-                            float *, const float *, const float *, const float *,
-                            const float *, const float *, const float *, const float *,
-                            const float *, const float *, const float *, const float *,
-                            const float *, const float *, const float *, const float *,
-                            const float *, const int32_t *, int, float, uint32_t);
+ * unaligned lane for a uniform call. Each takes an array of 24 slots: the
+ * components of the result and then of the output arguments (slots 0..7),
+ * those of the input arguments in order (8..23); a lane function reads
+ * only the slots of its row's signature. Then the mask, the lane count and
+ * two constants, here 0. The VM calls them itself, without a VmCall, from
+ * a plan of each call site's slots made at load. */
+typedef int32_t (*VmLaneFn)(float *const *slots, const int32_t *mask, int n, float k0, uint32_t u0);
 typedef struct {
     VmLaneFn on, masked, one;
 } VmLanes;

@@ -9,8 +9,13 @@
  * KERNEL generates three lane functions from the body: an unmasked one for
  * a call with all lanes on, a masked twin whose stores (PUT) blend under
  * the lane mask, and a plain one for a uniform call (one lane, unaligned).
- * The lane functions take every slab as a restrict, 64-byte aligned
- * parameter, which is what lets gcc's vectoriser take the loops at -O2.
+ * A lane function takes its slabs as an array of 24 slots (o0..o7, then
+ * i0..i15) and passes them on to the body, an always-inlined function that
+ * takes every slab as a restrict, 64-byte aligned parameter, which is what
+ * lets gcc's vectoriser take the loops at -O2 (the restrict of an inlined
+ * parameter survives the inlining). A body loads only the slots it uses,
+ * so a caller sets only those, and a call passes five arguments in
+ * registers instead of twenty-eight, most of them on the stack.
  * Two per-call constants reach the body: k0 (float) and u0 (uint32), which
  * a kernel written with KERNEL_LANES sets from its string arguments or its
  * signature before it calls vm_run_lanes. */
@@ -19,6 +24,9 @@
 
 #include <float.h>
 #include <math.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include "../stdlib/builtins.h"
 #include "kernels.h"
 
@@ -36,8 +44,26 @@
 #define PUT(d, i, v) ((d)[i] = vm_blend((d)[i], (v), on_))
 /* A store that evaluates v only in active lanes: for libm calls (powf,
  * cosf, ...), which the vectoriser cannot take anyway, so skipping the
- * masked-off lanes is pure gain. */
+ * masked-off lanes is pure gain. A kernel of such a body is written with
+ * KERNEL_ON, whose masked lane function visits the active lanes only. */
 #define PUT_ON(d, i, v) do { if (on_) (d)[i] = (v); } while (0)
+
+/* Bit k set where lane k of m (n <= 64 lanes) is on. */
+static inline uint64_t vm_lane_bits(const int32_t *m, int n)
+{
+    uint64_t bits = 0;
+    int i = 0;
+#ifdef __SSE2__
+    const __m128i zero = _mm_setzero_si128();
+    for (; i + 4 <= n; i += 4) {
+        __m128i off = _mm_cmpeq_epi32(_mm_loadu_si128((const __m128i *)(m + i)), zero);
+        bits |= (uint64_t)(~_mm_movemask_ps(_mm_castsi128_ps(off)) & 15) << i;
+    }
+#endif
+    for (; i < n; i++)
+        bits |= (uint64_t)(m[i] != 0) << i;
+    return bits;
+}
 
 /* A 32-bit avalanche mixer (two multiply-xorshift rounds): random() and
  * the noise family hash with it. */
@@ -68,10 +94,17 @@ static inline float fmax_(float a, float b) { return a > b ? a : b; }
         const float *restrict i14_, const float *restrict i15_,               \
         const int32_t *restrict m_, int n, float k0, uint32_t u0
 
-/* The parameters of LANE_PARAMS passed on to another lane function. */
-#define LANE_ARGS                                                             \
-    o0_, o1_, o2_, o3_, o4_, o5_, o6_, o7_, i0_, i1_, i2_, i3_, i4_, i5_, i6_, i7_, i8_, i9_, \
-        i10_, i11_, i12_, i13_, i14_, i15_, m_, n, k0, u0
+/* A lane function's parameters: the slots, the mask, the lane count and
+ * the two constants; SLOT_ARGS passes them on to another lane function. */
+#define SLOT_PARAMS                                                           \
+    float *const *restrict s_, const int32_t *restrict m_, int n, float k0, uint32_t u0
+#define SLOT_ARGS s_, m_, n, k0, u0
+
+/* The slots as a body's parameters (LANE_PARAMS). */
+#define SLOTS_AS_LANES                                                        \
+    s_[0], s_[1], s_[2], s_[3], s_[4], s_[5], s_[6], s_[7], s_[8], s_[9], s_[10], s_[11],  \
+        s_[12], s_[13], s_[14], s_[15], s_[16], s_[17], s_[18], s_[19], s_[20], s_[21], \
+        s_[22], s_[23], m_, n, k0, u0
 
 #define LANE_SLABS(AL)                                                        \
     float *o0 = AL(o0_), *o1 = AL(o1_), *o2 = AL(o2_), *o3 = AL(o3_);         \
@@ -88,26 +121,48 @@ static inline float fmax_(float a, float b) { return a > b ? a : b; }
 
 #define AS_IS(p) (p)
 
-typedef int32_t (*LaneFn)(LANE_PARAMS);
+typedef int32_t (*LaneFn)(SLOT_PARAMS);
 
-/* The body may OR lane flags into acc_ (returned to the kernel). */
-#define KERNEL_LANES(name, ...)                                               \
-    static int32_t name##_lanes(LANE_PARAMS)                                  \
+/* The body may OR lane flags into acc_ (returned to the kernel). The
+ * masked body runs every lane and blends (MASKED_DENSE), or, for a body of
+ * PUT_ON stores, visits the active lanes alone (MASKED_SPARSE): a branch
+ * on a mask of scattered lanes would be mispredicted about once every
+ * other lane, which costs more than the libm call it skips. */
+#define VM_BODY static inline __attribute__((always_inline)) int32_t
+#define MASKED_DENSE(name, ...)                                               \
+    VM_BODY name##_body(LANE_PARAMS)                                          \
     {                                                                         \
         LANE_SLABS(VM_ALIGNED);                                               \
         const int32_t *m = VM_ALIGNED(m_);                                    \
         int32_t acc_ = 0;                                                     \
         VM_FOR(i, n, const int32_t on_ = m[i]; __VA_ARGS__);                  \
         return acc_;                                                          \
-    }                                                                         \
-    static int32_t name##_lanes_on(LANE_PARAMS)                               \
+    }
+#define MASKED_SPARSE(name, ...)                                              \
+    VM_BODY name##_body(LANE_PARAMS)                                          \
+    {                                                                         \
+        LANE_SLABS(AS_IS);                                                    \
+        int32_t acc_ = 0;                                                     \
+        for (int b_ = 0; b_ < n; b_ += 64) {                                  \
+            uint64_t bits_ = vm_lane_bits(m_ + b_, n - b_ < 64 ? n - b_ : 64); \
+            while (bits_) {                                                   \
+                const int i = b_ + __builtin_ctzll(bits_);                    \
+                const int32_t on_ = -1;                                       \
+                bits_ &= bits_ - 1;                                           \
+                __VA_ARGS__;                                                  \
+            }                                                                 \
+        }                                                                     \
+        return acc_;                                                          \
+    }
+#define LANES_REST(name, ...)                                                 \
+    VM_BODY name##_body_on(LANE_PARAMS)                                       \
     {                                                                         \
         LANE_SLABS(VM_ALIGNED);                                               \
         int32_t acc_ = 0;                                                     \
         VM_FOR(i, n, const int32_t on_ = -1; __VA_ARGS__);                    \
         return acc_;                                                          \
     }                                                                         \
-    static int32_t name##_lanes_one(LANE_PARAMS)                              \
+    VM_BODY name##_body_one(LANE_PARAMS)                                      \
     {                                                                         \
         LANE_SLABS(AS_IS);                                                    \
         int32_t acc_ = 0;                                                     \
@@ -116,7 +171,11 @@ typedef int32_t (*LaneFn)(LANE_PARAMS);
             __VA_ARGS__;                                                      \
         }                                                                     \
         return acc_;                                                          \
-    }
+    }                                                                         \
+    static int32_t name##_lanes(SLOT_PARAMS) { return name##_body(SLOTS_AS_LANES); }        \
+    static int32_t name##_lanes_on(SLOT_PARAMS) { return name##_body_on(SLOTS_AS_LANES); }  \
+    static int32_t name##_lanes_one(SLOT_PARAMS) { return name##_body_one(SLOTS_AS_LANES); }
+#define KERNEL_LANES(name, ...) MASKED_DENSE(name, __VA_ARGS__) LANES_REST(name, __VA_ARGS__)
 
 /* Runs the lane functions of name with the constants k0, u0. */
 #define RUN_LANES(c, name, k0, u0)                                            \
@@ -124,6 +183,12 @@ typedef int32_t (*LaneFn)(LANE_PARAMS);
 
 #define KERNEL(name, ...)                                                     \
     KERNEL_LANES(name, __VA_ARGS__)                                           \
+    const VmLanes name##_lanes_set = {name##_lanes_on, name##_lanes, name##_lanes_one}; \
+    void name(VmCall *c) { RUN_LANES(c, name, 0.0f, 0); }
+
+/* KERNEL for a body of PUT_ON stores (MASKED_SPARSE). */
+#define KERNEL_ON(name, ...)                                                  \
+    MASKED_SPARSE(name, __VA_ARGS__) LANES_REST(name, __VA_ARGS__)            \
     const VmLanes name##_lanes_set = {name##_lanes_on, name##_lanes, name##_lanes_one}; \
     void name(VmCall *c) { RUN_LANES(c, name, 0.0f, 0); }
 

@@ -39,14 +39,24 @@
 
 /* ---- elementary functions --------------------------------------------- */
 
-static inline float safe_pow(float x, float y)
+/* The cases of the table above, taken only where powf's own result is not
+ * finite: every one of them makes powf return NaN or an infinity (a
+ * negative finite base to a fractional power is NaN, -inf to one is +inf,
+ * 0 to a negative power is an infinity), so a finite result is the answer
+ * as it is, and the common case costs one test. */
+static float pow_special(float x, float y, float r)
 {
     if (x < 0.0f && y != floorf(y))
         return 0.0f;
     if (x == 0.0f && y < 0.0f)
         return 0.0f;
-    float r = powf(x, y);
     return isnan(r) ? r : fmin_(fmax_(r, -FLT_MAX), FLT_MAX);
+}
+
+static inline float safe_pow(float x, float y)
+{
+    float r = powf(x, y);
+    return __builtin_expect(fabsf(r) <= FLT_MAX, 1) ? r : pow_special(x, y, r);
 }
 
 static inline float clamp11(float x) { return x < -1.0f ? -1.0f : x > 1.0f ? 1.0f : x; }
@@ -93,19 +103,19 @@ static inline float safe_mod(float a, float b)
 static inline float sign_(float x) { return isnan(x) ? x : (float)((x > 0.0f) - (x < 0.0f)); }
 
 KERNEL(k_sqrt, PUT(o0, i, safe_sqrt(i0[i])))
-KERNEL(k_cos, PUT_ON(o0, i, safe_cos(i0[i])))
-KERNEL(k_sin, PUT_ON(o0, i, safe_sin(i0[i])))
-KERNEL(k_acos, PUT_ON(o0, i, safe_acos(i0[i])))
-KERNEL(k_pow, PUT_ON(o0, i, safe_pow(i0[i], i1[i])))
-KERNEL(k_tan, PUT_ON(o0, i, safe_tan(i0[i])))
-KERNEL(k_asin, PUT_ON(o0, i, safe_asin(i0[i])))
-KERNEL(k_atan, PUT_ON(o0, i, atanf(i0[i])))
-KERNEL(k_atan2, PUT_ON(o0, i, atan2f(i0[i], i1[i])))
+KERNEL_ON(k_cos, PUT_ON(o0, i, safe_cos(i0[i])))
+KERNEL_ON(k_sin, PUT_ON(o0, i, safe_sin(i0[i])))
+KERNEL_ON(k_acos, PUT_ON(o0, i, safe_acos(i0[i])))
+KERNEL_ON(k_pow, PUT_ON(o0, i, safe_pow(i0[i], i1[i])))
+KERNEL_ON(k_tan, PUT_ON(o0, i, safe_tan(i0[i])))
+KERNEL_ON(k_asin, PUT_ON(o0, i, safe_asin(i0[i])))
+KERNEL_ON(k_atan, PUT_ON(o0, i, atanf(i0[i])))
+KERNEL_ON(k_atan2, PUT_ON(o0, i, atan2f(i0[i], i1[i])))
 KERNEL(k_radians, PUT(o0, i, i0[i] * (float)(M_PI / 180.0)))
 KERNEL(k_degrees, PUT(o0, i, i0[i] * (float)(180.0 / M_PI)))
-KERNEL(k_exp, PUT_ON(o0, i, safe_exp(i0[i])))
-KERNEL(k_log, PUT_ON(o0, i, safe_log(i0[i])))
-KERNEL(k_logb, PUT_ON(o0, i, safe_logb(i0[i], i1[i])))
+KERNEL_ON(k_exp, PUT_ON(o0, i, safe_exp(i0[i])))
+KERNEL_ON(k_log, PUT_ON(o0, i, safe_log(i0[i])))
+KERNEL_ON(k_logb, PUT_ON(o0, i, safe_logb(i0[i], i1[i])))
 KERNEL(k_inversesqrt, PUT(o0, i, safe_invsqrt(i0[i])))
 KERNEL(k_abs, PUT(o0, i, fabsf(i0[i])))
 KERNEL(k_sign, PUT(o0, i, sign_(i0[i])))

@@ -395,22 +395,22 @@ static void run_noise(VmCall *c, LaneFn on, LaneFn masked, LaneFn one, uint32_t 
 NOISE_KERNEL(k_noise1, noise1, 1)
 NOISE_KERNEL(k_noise2, noise2, 1)
 
-static int32_t noise3w_lanes_on(LANE_PARAMS)
+static int32_t noise3w_lanes_on(SLOT_PARAMS)
 {
 #ifdef NOISE_AVX2
     if (__builtin_cpu_supports("avx2"))
-        return noise3_avx2(o0_, i0_, i1_, i2_, NULL, n, u0);
+        return noise3_avx2(s_[0], s_[8], s_[9], s_[10], NULL, n, u0);
 #endif
-    return noise3_lanes_on(LANE_ARGS);
+    return noise3_lanes_on(SLOT_ARGS);
 }
 
-static int32_t noise3w_lanes(LANE_PARAMS)
+static int32_t noise3w_lanes(SLOT_PARAMS)
 {
 #ifdef NOISE_AVX2
     if (__builtin_cpu_supports("avx2"))
-        return noise3_avx2(o0_, i0_, i1_, i2_, m_, n, u0);
+        return noise3_avx2(s_[0], s_[8], s_[9], s_[10], m_, n, u0);
 #endif
-    return noise3_lanes(LANE_ARGS);
+    return noise3_lanes(SLOT_ARGS);
 }
 
 void k_noise3(VmCall *c) { run_noise(c, noise3w_lanes_on, noise3w_lanes, noise3_lanes_one, 1); }

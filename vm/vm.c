@@ -74,6 +74,8 @@ void vm_free(void *p)
  * per point (per_point), whether it traces rays, whether any string
  * goes in or out (strs), and whether the kernel takes uniform arguments
  * unbroadcast (uargs, BF_UNIFORM_ARGS). */
+enum { VM_PLAN_BCAST = 8 };   /* the most broadcast arguments a call with a plan has */
+
 typedef struct {
     VmKernel kernel;
     int row;
@@ -82,12 +84,20 @@ typedef struct {
     /* A kernel of one lane body with no string in or out: its lane
      * functions (else NULL) and the plan of their slots, which
      * vm_run_lanes would work out from the row's signature on every call:
-     * slot j takes component comp[j] of operand src[j] (0 the result, 1 + i
-     * argument i, VM_PLAN_NONE none: a NULL slot); slots 0..7 are the
-     * outputs o0..o7 (nout of them), slots 8..23 the inputs i0..i15 (nin). */
+     * for k < nslot, slot slot[k] is component comp[k] of register reg[k],
+     * a whole slab apart when vary[k] (a varying operand of a call over the
+     * grid), one float apart otherwise; the uniform arguments broadcast
+     * into the run's scratch (nbcast of them: register breg[b], bfloats[b]
+     * components) are read from there, component comp[k] of bcast slab
+     * bslab[k]. Slots 0..7 are the outputs o0..o7, slots 8..23 the inputs
+     * i0..i15; a slot of none is never read. */
     const VmLanes *lanes;
-    unsigned char nout, nin;
-    unsigned char src[24], comp[24];
+    unsigned char nslot, nbcast;
+    unsigned char slot[24], comp[24], vary[24];
+    signed char bslab[24];
+    uint32_t reg[24];
+    uint32_t breg[VM_PLAN_BCAST];
+    unsigned char bfloats[VM_PLAN_BCAST];
 } VmSite;
 
 /* How a call passes an argument, fixed by the code: a string; its own
@@ -96,18 +106,29 @@ typedef struct {
 enum { ARG_STRING, ARG_VARYING, ARG_UNIFORM, ARG_BROADCAST };
 
 /* An instruction as the loader decodes it once, at its pc: its opcode (or
- * a fused one, fuse_masks), the pc after it,
- * whether each of its first eight register operands varies (bit k for
- * operand k), and for an op with a scalar function the function's kernel
- * row (a BinaryOp or UnaryOp). The dispatch loop reads
- * these instead of decoding the instruction word and looking up each
- * operand's storage on every run. */
-typedef struct {
-    const void *fns;
+ * a fused one, fuse_masks), the pc after it and that pc's record (nextp),
+ * its operand words (o), a jump's target record, whether each of its first
+ * eight register operands varies (bit k for operand k), and for an op with
+ * a scalar function the function's kernel row (a BinaryOp or UnaryOp). The
+ * dispatch loop reads these instead of decoding the instruction word and
+ * looking up each operand's storage on every run, and it walks from record
+ * to record by pointer: the chain from one instruction to the next is two
+ * loads, with no pc to keep (gcc keeps the loop's pc and counters in
+ * memory when the handlers' calls leave too few registers, and a counter
+ * updated in memory at every instruction chains the instructions through
+ * store-to-load forwarding). */
+typedef struct VmDecoded VmDecoded;
+struct VmDecoded {
+    union {
+        const void *fns;
+        const VmDecoded *jump;   /* jmp, jmp.if, jmp.ifnot, jmp.none, OPX_IF, OPX_ELSE */
+    };
+    const VmDecoded *nextp;
+    const uint32_t *o;
     uint32_t next;
     uint16_t op;
     uint8_t vary;
-} VmDecoded;
+};
 
 struct VmShader {
     SloShader *slo;
@@ -208,7 +229,7 @@ static void layout_images(VmShader *s)
 /* cs->lanes and its slot plan, in vm_run_lanes' order: the result's
  * components, then each argument the row declares, an output's to the
  * outputs, an input's to the inputs (at most 8 and 16). */
-enum { VM_PLAN_ARGS = 16, VM_PLAN_NONE = VM_PLAN_ARGS + 1 };   /* the most arguments a call with a plan passes */
+enum { VM_PLAN_ARGS = 16 };   /* the most arguments a call with a plan passes */
 
 static void lane_plan(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs)
 {
@@ -216,21 +237,39 @@ static void lane_plan(const VmShader *s, VmSite *cs, const uint32_t *o, int narg
     SlSignature sig;
     if (!ln || cs->split || cs->strs || nargs > VM_PLAN_ARGS || sl_builtin_signature(cs->row, &sig) != 0)
         return;
-    int no = 0, ni = 0;
+    int no = 0, ni = 0, ns = 0, nb = 0, bslab = 0;
     uint32_t res = o[1];
-    memset(cs->src, VM_PLAN_NONE, sizeof cs->src);
-    memset(cs->comp, 0, sizeof cs->comp);
-    for (int k = 0; res != VM_NO_REG && k < s->floats[res] && no < 8; k++)
-        cs->src[no] = 0, cs->comp[no++] = (unsigned char)k;
-    for (int a = 0; a < nargs && a < sig.nargs; a++)
-        for (int k = 0; k < s->floats[o[2 + a]]; k++) {
-            if (sig.is_output[a] && no < 8)
-                cs->src[no] = (unsigned char)(1 + a), cs->comp[no++] = (unsigned char)k;
-            else if (!sig.is_output[a] && ni < 16)
-                cs->src[8 + ni] = (unsigned char)(1 + a), cs->comp[8 + ni++] = (unsigned char)k;
+    for (int k = 0; res != VM_NO_REG && k < s->floats[res] && no < 8; k++, ns++) {
+        cs->slot[ns] = (unsigned char)no++;
+        cs->reg[ns] = res;
+        cs->comp[ns] = (unsigned char)k;
+        cs->vary[ns] = s->varying[res] && cs->wide;
+        cs->bslab[ns] = -1;
+    }
+    for (int a = 0; a < nargs && a < sig.nargs; a++) {
+        uint32_t g = o[2 + a];
+        unsigned how = cs->pass[a] & 3u;
+        int first = bslab;
+        if (how == ARG_BROADCAST) {
+            if (nb == VM_PLAN_BCAST)
+                return;         /* no plan: the general path */
+            cs->breg[nb] = g;
+            cs->bfloats[nb++] = s->floats[g];
+            bslab += s->floats[g];
         }
-    cs->nout = (unsigned char)no;
-    cs->nin = (unsigned char)ni;
+        for (int k = 0; k < s->floats[g]; k++) {
+            int j = sig.is_output[a] ? (no < 8 ? no++ : -1) : (ni < 16 ? 8 + ni++ : -1);
+            if (j < 0)
+                continue;
+            cs->slot[ns] = (unsigned char)j;
+            cs->reg[ns] = g;
+            cs->comp[ns] = (unsigned char)k;
+            cs->vary[ns] = how == ARG_VARYING;
+            cs->bslab[ns++] = (signed char)(how == ARG_BROADCAST ? first + k : -1);
+        }
+    }
+    cs->nslot = (unsigned char)ns;
+    cs->nbcast = (unsigned char)nb;
     cs->lanes = ln;
 }
 
@@ -1039,6 +1078,20 @@ static void decode(VmShader *s)
             d->fns = binary_ops[fn].uuu ? (const void *)&binary_ops[fn] : (const void *)&unary_ops[fn];
     }
     fuse_masks(s);
+    /* the walk's pointers, after fusing (which changes next); every record
+     * that begins an instruction, the middles of fused sequences too (a jump
+     * may land there). Targets were checked when the code was loaded. */
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc])) {
+        VmDecoded *d = &s->dec[pc];
+        const uint32_t *o = v->code + pc + 1;
+        d->o = o;
+        d->nextp = &s->dec[d->next];
+        int t = d->op == OP_JMP || d->op == OP_JMP_NONE ? 0
+                : d->op == OP_JMP_IF || d->op == OP_JMP_IFNOT ? 1
+                : d->op == OPX_IF ? 4 : d->op == OPX_ELSE ? 5 : -1;
+        if (t >= 0)
+            d->jump = &s->dec[o[t]];
+    }
 }
 
 static inline __attribute__((always_inline)) void
@@ -1204,44 +1257,23 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
 static inline __attribute__((always_inline)) void
 call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site)
 {
-    /* each operand's address and component stride in bytes, as integers
-     * (the none operand is 0 + 0) */
-    uintptr_t base[VM_PLAN_NONE + 1];
-    size_t cst[VM_PLAN_NONE + 1];
-    size_t vst = (size_t)r->stride * sizeof(float);
+    float **rp = r->rp;
+    size_t st = (size_t)r->stride;
     int wide = cs->wide;
-    float *bc = r->bcast;
-    base[VM_PLAN_NONE] = 0;
-    cst[VM_PLAN_NONE] = 0;
-    if (o[1] != VM_NO_REG) {
-        base[0] = (uintptr_t)r->rp[o[1]];
-        cst[0] = r->sh->varying[o[1]] ? vst : sizeof(float);
-    }
-    for (int i = 0; i < nargs; i++) {
-        uint32_t g = o[2 + i];
-        unsigned how = cs->pass[i] & 3u, nf = cs->pass[i] >> 2;
-        base[1 + i] = (uintptr_t)r->rp[g];
-        cst[1 + i] = how == ARG_VARYING ? vst : sizeof(float);
-        if (how == ARG_BROADCAST) {
-            for (unsigned k = 0; k < nf; k++)
-                fill_v(bc + (size_t)k * r->stride, r->rp[g][k], r->n);
-            base[1 + i] = (uintptr_t)bc;
-            cst[1 + i] = vst;
-            bc += (size_t)nf * r->stride;
-        }
-    }
-    /* every slot, unrolled and without a branch; not cleared as a block
-     * first (gcc makes that a rep stos, which the loads of the call's
-     * arguments after it wait for) */
+    float *bc = r->bcast;     /* the plan's broadcast slabs, one after another */
+    for (int b = 0; b < cs->nbcast; b++)
+        for (unsigned k = 0; k < cs->bfloats[b]; k++, bc += st)
+            fill_v(bc, rp[cs->breg[b]][k], r->n);
+    /* only the slots the lane function reads (the plan's); the others are
+     * never loaded */
     float *s[24];
-    _Pragma("GCC unroll 24")
-    for (int j = 0; j < 24; j++)
-        s[j] = (float *)(base[cs->src[j]] + cs->comp[j] * cst[cs->src[j]]);
+    for (int k = 0; k < cs->nslot; k++) {
+        float *p = rp[cs->reg[k]] + (size_t)cs->comp[k] * (cs->vary[k] ? st : 1);
+        s[cs->slot[k]] = cs->bslab[k] < 0 ? p : r->bcast + (size_t)cs->bslab[k] * st;
+    }
     r->site_count[site]++;
     VmLaneFn f = !wide ? cs->lanes->one : r->all_on ? cs->lanes->on : cs->lanes->masked;
-    f(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
-      s[14], s[15], s[16], s[17], s[18], s[19], s[20], s[21], s[22], s[23],
-      wide ? r->exec : &one_lane_on, wide ? r->n : 1, 0.0f, 0);
+    f(s, wide ? r->exec : &one_lane_on, wide ? r->n : 1, 0.0f, 0);
 }
 
 static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
@@ -1345,12 +1377,13 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
  * jumps; -fno-crossjumping keeps 36 and measured no faster). */
 #define VM_DISPATCH(op) goto *vm_labels_[op];
 #define VM_CASE(op) L_##op:
-#define VM_NEXT()                                                             \
+#define VM_GOTO(target)                                                       \
     do {                                                                      \
-        pc = next;                                                            \
+        di = (target);                                                        \
         VM_FETCH();                                                           \
         goto *vm_labels_[di->op];                                             \
     } while (0)
+#define VM_NEXT() VM_GOTO(di->nextp)
 
 static int runaway(Run *r, uint32_t pc)
 {
@@ -1381,8 +1414,9 @@ static void active_span(Run *r)
 {
     const int32_t *m = r->exec;
     int n = r->n, lo = 0, hi = n;
-    if (r->active == 0) {
-        r->lo = r->hi = 0;
+    if (r->active == 0 || r->active == n) {   /* none, or all (the end of an if) */
+        r->lo = 0;
+        r->hi = r->active ? n : 0;
         return;
     }
     while (lo < n && !m[lo])
@@ -1430,14 +1464,19 @@ static int mask_else_lanes(float *restrict d, int32_t *restrict m, const float *
     return c1;
 }
 
-/* Runs from pc until `stop` is reached or an `end` executes. The budget
- * left, room = limit - work, counts down in a register. */
+/* Runs from pc until `stop` is reached (a parameter's default) or an
+ * `end` executes. The budget left, room = limit - work, counts down
+ * in a register. What the loop keeps across the handlers' calls is the
+ * run, its register table, the record, room, the count and the step: the
+ * six registers a call leaves alone on x86-64 and AArch64 alike hold them
+ * all; the operands (o) are read again through the record and the limit
+ * from the exec wherever a call came between. */
+#define VM_LIMIT() (r->e->limit < (uint64_t)INT64_MAX ? (int64_t)r->e->limit : INT64_MAX)
 static int run_code(Run *r, uint32_t pc, uint32_t stop)
 {
-    const uint32_t *code = r->slo->code;
-    const VmDecoded *dec = r->sh->dec;
+    const VmDecoded *stopd = stop < r->slo->ncode ? &r->sh->dec[stop] : NULL;
     float **rp = r->rp;
-    const int64_t limit = r->e->limit < (uint64_t)INT64_MAX ? (int64_t)r->e->limit : INT64_MAX;
+#define o (di->o)
 #define RP(k) rp[o[k]]
 #define RV(k) ((di->vary >> (k)) & 1)
 #define RC(k, c) (rp[o[k]] + (c) * (RV(k) ? r->stride : 1))
@@ -1450,22 +1489,17 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         [OPX_ENDIF] = &&L_OPX_ENDIF,
     };
     uint64_t insns = r->insns;   /* kept in registers, stored on the way out */
-    int64_t room = limit - (int64_t)r->work;
+    int64_t room = VM_LIMIT() - (int64_t)r->work;
     unsigned step = 1u + ((unsigned)r->active >> 4);   /* an instruction's work; mask ops change it */
-    const VmDecoded *di;
-    const uint32_t *o;
-    uint32_t next;
+    const VmDecoded *di = &r->sh->dec[pc];
 #define VM_FETCH()                                                            \
     do {                                                                      \
-        if (pc == stop)                                                       \
+        if (di == stopd)                                                      \
             goto done;                                                        \
         if (room <= 0)                                                        \
             goto stopped;                                                     \
         insns++;                                                              \
         room -= step;                                                         \
-        di = &dec[pc];                                                        \
-        o = code + pc + 1;                                                    \
-        next = di->next;                                                      \
     } while (0)
     {
         VM_FETCH();
@@ -1587,20 +1621,13 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             VM_NEXT();
         }
         VM_CASE(OP_JMP)
-            next = o[0];
-            VM_NEXT();
+            VM_GOTO(di->jump);
         VM_CASE(OP_JMP_IF)
-            if (RP(0)[0] != 0.0f)
-                next = o[1];
-            VM_NEXT();
+            VM_GOTO(RP(0)[0] != 0.0f ? di->jump : di->nextp);
         VM_CASE(OP_JMP_IFNOT)
-            if (RP(0)[0] == 0.0f)
-                next = o[1];
-            VM_NEXT();
+            VM_GOTO(RP(0)[0] == 0.0f ? di->jump : di->nextp);
         VM_CASE(OP_JMP_NONE)
-            if (r->active == 0)
-                next = o[0];
-            VM_NEXT();
+            VM_GOTO(r->active == 0 ? di->jump : di->nextp);
         VM_CASE(OP_MASK_GET) {
             float *restrict d = RP(0);
             const int32_t *restrict m = r->exec;
@@ -1614,8 +1641,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             int32_t *restrict m = r->exec;
             if (room <= (int64_t)step) {   /* the runaway stop falls inside: one at a time */
                 VM_FOR(i, r->n, d[i] = (float)(m[i] & 1));
-                next = pc + 2;
-                VM_NEXT();
+                VM_GOTO(di + 2);   /* the record of the sequence's second op */
             }
             int c1, c2;
             if (di->op == OPX_IF)
@@ -1628,9 +1654,7 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             r->all_on = c2 == r->n;
             step = 1u + ((unsigned)c2 >> 4);
             active_span(r);
-            if (di->op != OPX_ENDIF && c2 == 0)
-                next = o[di->op == OPX_IF ? 4 : 5];
-            VM_NEXT();
+            VM_GOTO(di->op != OPX_ENDIF && c2 == 0 ? di->jump : di->nextp);
         }
         VM_CASE(OP_MASK_SET) {
             const float *restrict a = RP(0);
@@ -1674,9 +1698,9 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
             memset(RP(0), 0, (size_t)r->n * sizeof(float));
             VM_NEXT();
         VM_CASE(OP_CALL)
-            r->work = (uint64_t)(limit - room);
-            op_call(r, pc, o, (int)(di->next - pc - 1));
-            room = limit - (int64_t)r->work;
+            r->work = (uint64_t)(VM_LIMIT() - room);
+            op_call(r, (uint32_t)(di - r->sh->dec), o, (int)(di->next - (uint32_t)(di - r->sh->dec) - 1));
+            room = VM_LIMIT() - (int64_t)r->work;
             VM_NEXT();
         VM_CASE(OP_END)
             goto done;
@@ -1684,17 +1708,19 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
     }
 stopped:
     r->insns = insns;
-    r->work = (uint64_t)(limit - room);
-    return runaway(r, pc);
+    r->work = (uint64_t)(VM_LIMIT() - room);
+    return runaway(r, (uint32_t)(di - r->sh->dec));
 done:
     r->insns = insns;
-    r->work = (uint64_t)(limit - room);
+    r->work = (uint64_t)(VM_LIMIT() - room);
     return 0;
 #undef VM_FETCH
 #undef RP
 #undef RV
 #undef RC
+#undef o
 }
+
 
 
 /* ---- vm_run ----------------------------------------------------------- */

@@ -6,6 +6,8 @@
  * kernels' agreement with a reference over random inputs and masks is
  * test_kernels_diff.c. */
 #include <float.h>
+#include <stdio.h>
+#include <string.h>
 #include "check.h"
 #include "kcall.h"
 
@@ -33,6 +35,37 @@ TEST(pow_exp_saturate)
     CHECK(isfinite(e) && e > 3e38f);
     CHECK(kc_f("exp f(f)", 1, -INFINITY, 0, 0) == 0.0f);
     CHECK(kc_f("exp f(f)", 1, 0.0f, 0, 0) == 1.0f);
+}
+
+/* The table's pow, written out case by case: what the kernel must give for
+ * every pair of fragile values (the kernel tests only powf's result first,
+ * so this checks that no case slips through a finite result). */
+static float pow_by_the_table(float x, float y)
+{
+    if (x < 0.0f && y != floorf(y))
+        return 0.0f;
+    if (x == 0.0f && y < 0.0f)
+        return 0.0f;
+    float r = powf(x, y);
+    return isnan(r) ? r : r < -FLT_MAX ? -FLT_MAX : r > FLT_MAX ? FLT_MAX : r;
+}
+
+TEST(pow_fragile_pairs_follow_the_table)
+{
+    static const float v[] = {-INFINITY, -FLT_MAX, -10.0f, -2.0f, -1.0f, -0.5f, -0.0f, 0.0f,
+                              FLT_TRUE_MIN, 0.5f, 1.0f, 2.0f, 3.0f, 101.0f, FLT_MAX, INFINITY, NAN};
+    const int n = (int)(sizeof v / sizeof *v);
+    int bad = 0;
+    for (int a = 0; a < n; a++)
+        for (int b = 0; b < n; b++) {
+            float got = kc_f("pow f(ff)", 2, v[a], v[b], 0), want = pow_by_the_table(v[a], v[b]);
+            if (isnan(want) ? !isnan(got) : memcmp(&got, &want, sizeof got) != 0) {
+                if (bad++ < 5)
+                    fprintf(stderr, "pow(%g, %g) = %g, the table gives %g\n", (double)v[a],
+                            (double)v[b], (double)got, (double)want);
+            }
+        }
+    CHECK(bad == 0);
 }
 
 TEST(roots_and_inverse_trig_clamp)
@@ -181,6 +214,7 @@ int main(void)
 {
     RUN(log_of_zero_is_finite);
     RUN(pow_exp_saturate);
+    RUN(pow_fragile_pairs_follow_the_table);
     RUN(roots_and_inverse_trig_clamp);
     RUN(mod_and_rounding);
     RUN(steps_at_their_edges);
