@@ -162,6 +162,9 @@ struct VmShader {
                                  parameter defaults that are one move of a constant */
     const char **simage;      /* nregs: the string registers' constants */
     unsigned char *pfolded;   /* per parameter: its default is in uimage */
+    /* component views (view_components): register nregs + i reads
+     * component view_comp[i] of varying triple view_of[i] in place */
+    uint32_t *view_of, *view_comp, nviews;
 };
 
 /* A parameter's default that is one move of a constant into a uniform
@@ -384,8 +387,8 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
     s->kernels = sl_calloc(v->nimports, sizeof *s->kernels);
     for (uint32_t i = 0; i < v->nimports; i++)
         s->kernels[i] = vm_kernels[v->import_rows[i]];
-    s->varying = sl_calloc(v->nregs, 1);
-    s->floats = sl_calloc(v->nregs, 1);
+    s->varying = sl_calloc(v->nregs + v->ncode / 4 + 1, 1);   /* and the views (a comp is 4 words) */
+    s->floats = sl_calloc(v->nregs + v->ncode / 4 + 1, 1);
     s->offset = sl_calloc(v->nregs, sizeof *s->offset);
     for (uint32_t r = 0; r < v->nregs; r++) {
         const SloReg *g = &v->regs[r];
@@ -453,6 +456,8 @@ void vm_shader_free(VmShader *s)
     sl_free(s->kernels);
     sl_free(s->varying);
     sl_free(s->floats);
+    sl_free(s->view_of);
+    sl_free(s->view_comp);
     sl_free(s->offset);
     sl_free(s->site);
     sl_free(s->stream);
@@ -1058,6 +1063,112 @@ static void fuse_masks(VmShader *s)
     }
 }
 
+/* Component views. `comp T, X, k` copies component k of a varying triple
+ * into a varying float, most often a temporary that the next instructions
+ * read once (luminance from three comps of a colour). Where the copy's
+ * value dies within its straight run of code, its readers can read
+ * component k of X in place instead: each such comp gets a view register
+ * (nregs + i, bound each run to X's slab k), the instructions that read T
+ * before T is written again read the view, and the comp is stepped over
+ * (a run or a jump that starts at the comp still copies, which is the same
+ * value). Conditions, checked over the instructions after the comp in the
+ * run: no jump target or run entry (a parameter's code range, the body),
+ * no jump, mask change or end, no write of X, no call that names T or X
+ * (a call's slots were planned from its operands as written), and T
+ * written again (the same lanes as the comp's: no mask change between)
+ * before any of those. T is no global and no parameter, and no run stops
+ * at the comp (a jump may land there too). The readers then see the values
+ * the copy would have held, lane by lane. SL_VM_VIEWS=0 in the
+ * environment turns the pass off. Returns the comps stepped over, by pc. */
+static unsigned char *view_components(VmShader *s)
+{
+    SloShader *v = s->slo;
+    uint32_t *code = v->code, n = v->ncode;
+    unsigned char *elided = sl_calloc(n + 1, 1);
+    const char *env = getenv("SL_VM_VIEWS");   /* "0": every comp copies (a check, or a doubt) */
+    if (env && !strcmp(env, "0"))
+        return elided;
+    /* entry: where a run starts or a jump lands (bit 1), where a run
+     * stops (bit 2: the walk must reach that record) */
+    unsigned char *entry = sl_calloc(n + 1, 1);
+    entry[v->body_pc < n ? v->body_pc : n] |= 1;
+    for (uint32_t i = 0; i < v->nparams; i++) {
+        entry[v->params[i].init_begin < n ? v->params[i].init_begin : n] |= 1;
+        entry[v->params[i].init_end < n ? v->params[i].init_end : n] |= 3;
+    }
+    for (uint32_t pc = 0; pc < n; pc += 1 + VM_INSN_N(code[pc])) {
+        VmOpcode op = (VmOpcode)VM_INSN_OP(code[pc]);
+        const char *fmt = vm_opcode_format(op);
+        for (uint32_t k = 0; fmt[k] && k < VM_INSN_N(code[pc]); k++)
+            if (fmt[k] == 'L' && code[pc + 1 + k] < n)
+                entry[code[pc + 1 + k]] |= 1;
+    }
+    unsigned char *param = sl_calloc(v->nregs + 1, 1);
+    for (uint32_t i = 0; i < v->nparams; i++)
+        for (uint32_t e = 0; e < (v->params[i].arraylen ? v->params[i].arraylen : 1); e++)
+            if (v->params[i].reg + e < v->nregs)
+                param[v->params[i].reg + e] = 1;
+    uint32_t cap = n / 4 + 1, *uses = sl_malloc(2 * n * sizeof *uses);
+    s->view_of = sl_malloc(cap * sizeof *s->view_of);
+    s->view_comp = sl_malloc(cap * sizeof *s->view_comp);
+    for (uint32_t pc = 0; pc < n; pc += 1 + VM_INSN_N(code[pc])) {
+        if (VM_INSN_OP(code[pc]) != OP_COMP || VM_INSN_N(code[pc]) != 3 || (entry[pc] & 2))
+            continue;
+        uint32_t t = code[pc + 1], x = code[pc + 2], k = code[pc + 3];
+        if (t == x || !s->varying[t] || s->floats[t] != 1 || !s->varying[x] || s->floats[x] != 3 ||
+            k > 2 || v->regs[t].global >= 0 || param[t])
+            continue;
+        uint32_t nuses = 0;
+        int dead = 0;
+        for (uint32_t q = pc + 1 + VM_INSN_N(code[pc]); q < n && !dead; q += 1 + VM_INSN_N(code[q])) {
+            VmOpcode qop = (VmOpcode)VM_INSN_OP(code[q]);
+            const char *fmt = vm_opcode_format(qop);
+            uint32_t nw = VM_INSN_N(code[q]);
+            if (entry[q] || (vm_ops[qop].flags & (OPF_JUMP | OPF_END)) ||
+                ((vm_ops[qop].flags & OPF_MASK) && qop != OP_MASK_GET))
+                break;
+            int touches = 0, writes_x = 0, writes_t = 0;
+            size_t nf = strlen(fmt);
+            for (uint32_t j = 0; j < nw; j++) {
+                /* a call's '*' stands for all its arguments */
+                char f = j < nf ? fmt[j] : nf && fmt[nf - 1] == '*' ? '*' : 0;
+                if (f != 'R' && f != '*')
+                    continue;
+                uint32_t g = code[q + 1 + j];
+                touches |= g == t || g == x;
+                unsigned acc = vm_operand_access(qop, j);
+                writes_x |= g == x && (acc & VM_OPND_WRITE);
+                writes_t |= g == t && (acc & VM_OPND_WRITE);
+            }
+            if (qop == OP_CALL) {
+                if (touches)
+                    break;
+                continue;
+            }
+            if (writes_x)
+                break;
+            for (uint32_t j = 0; j < nw && fmt[j]; j++)
+                if (fmt[j] == 'R' && code[q + 1 + j] == t && (vm_operand_access(qop, j) & VM_OPND_READ))
+                    uses[nuses++] = q + 1 + j;
+            dead = writes_t;
+        }
+        if (!dead || s->nviews == cap)
+            continue;
+        uint32_t vr = v->nregs + s->nviews;
+        s->view_of[s->nviews] = x;
+        s->view_comp[s->nviews++] = k;
+        s->varying[vr] = 1;
+        s->floats[vr] = 1;
+        for (uint32_t u = 0; u < nuses; u++)
+            code[uses[u]] = vr;
+        elided[pc] = 1;
+    }
+    sl_free(uses);
+    sl_free(param);
+    sl_free(entry);
+    return elided;
+}
+
 static void decode(VmShader *s)
 {
     const SloShader *v = s->slo;
@@ -1078,6 +1189,7 @@ static void decode(VmShader *s)
             d->fns = binary_ops[fn].uuu ? (const void *)&binary_ops[fn] : (const void *)&unary_ops[fn];
     }
     fuse_masks(s);
+    unsigned char *elided = view_components(s);
     /* the walk's pointers, after fusing (which changes next); every record
      * that begins an instruction, the middles of fused sequences too (a jump
      * may land there). Targets were checked when the code was loaded. */
@@ -1092,6 +1204,12 @@ static void decode(VmShader *s)
         if (t >= 0)
             d->jump = &s->dec[o[t]];
     }
+    /* a walk steps over the comps whose value is read in place; none of
+     * them is a jump's target or where a run starts or stops */
+    for (uint32_t pc = 0; pc < v->ncode; pc += 1 + VM_INSN_N(v->code[pc]))
+        while ((uint32_t)(s->dec[pc].nextp - s->dec) < v->ncode && elided[s->dec[pc].nextp - s->dec])
+            s->dec[pc].nextp = s->dec[pc].nextp->nextp;
+    sl_free(elided);
 }
 
 static inline __attribute__((always_inline)) void
@@ -1767,7 +1885,7 @@ static int bind_registers(Run *r, const VmInstance *inst)
     size_t nscratch = st /* exec */ + sh->bcast_comps * st + VM_KERNEL_SCRATCH * st +
                       st /* gmask */ + st / 4 /* bytes */ + st / 4 /* gdone */;
     size_t nsite = ((size_t)sh->nsites + 2) & ~(size_t)1;   /* keeps the tables 8-byte aligned */
-    size_t ntab = 3 * ((size_t)slo->nregs + 1) * sizeof(void *) / sizeof(float) + 2 * nsite;
+    size_t ntab = (3 * ((size_t)slo->nregs + 1) + sh->nviews) * sizeof(void *) / sizeof(float) + 2 * nsite;
     size_t ncall = ((size_t)sh->max_args + 1) * (sizeof(VmSlab) + sizeof(void *)) / sizeof(float);
     size_t total = nv + nu + nscratch + ntab + ncall;
     if (total > e->block_cap) {
@@ -1790,7 +1908,7 @@ static int bind_registers(Run *r, const VmInstance *inst)
     r->site_count = (uint32_t *)q, q += nsite;
     r->site_warned = (int *)q, q += nsite;
     r->rp = (float **)q;
-    r->rs = (const char **)(r->rp + slo->nregs + 1);
+    r->rs = (const char **)(r->rp + slo->nregs + 1 + sh->nviews);
     r->rsv = (const char ***)(r->rs + slo->nregs + 1);
     r->args = (VmSlab *)(r->rsv + slo->nregs + 1);
     r->passed = (const char **)(r->args + sh->max_args + 1);
@@ -1841,6 +1959,8 @@ static int bind_registers(Run *r, const VmInstance *inst)
             if (misaligned(r, slo->regs[sh->uglob[k]].global))
                 return -1;
     }
+    for (uint32_t k = 0; k < sh->nviews; k++)
+        r->rp[slo->nregs + k] = r->rp[sh->view_of[k]] + sh->view_comp[k] * st;
     for (uint32_t k = 0; k < sh->nvconst; k++) {
         uint32_t g = sh->vconst[k];
         memcpy(r->rp[g], slo->regs[g].cval, sh->floats[g] * sizeof(float));

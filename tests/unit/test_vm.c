@@ -1349,6 +1349,280 @@ TEST(random_programs)
     env_close(&v);
 }
 
+/* ---- component views --------------------------------------------------- */
+
+/* Loads program a twice, with component views (the default) and with
+ * SL_VM_VIEWS=0, runs each once over a fresh grid, and compares every
+ * global slab bit for bit; insns gets the two runs' instruction counts.
+ * 1 when both loaded and agree. */
+static int views_agree(Asm *a, uint64_t insns[2], int *rcs)
+{
+    SloShader *slo = asm_finish(a);
+    unsigned char *buf;
+    size_t len;
+    slo_write_mem(slo, &buf, &len);
+    slo_free(slo);
+    float *out[2] = {NULL, NULL};
+    size_t total = 0;
+    int ok = 1;
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass)
+            setenv("SL_VM_VIEWS", "0", 1);
+        char err[256];
+        SloShader *r = slo_read_mem(buf, len, "views.slo", err, sizeof err);
+        VmShader *sh = r ? vm_shader_from_slo(r, err, sizeof err) : NULL;
+        unsetenv("SL_VM_VIEWS");
+        if (!sh) {
+            printf("  load failed: %s\n", err);
+            ok = 0;
+            break;
+        }
+        Env v;
+        env_open(&v);
+        vm_exec_free(v.e);
+        v.svc.print = quiet_print;
+        v.e = vm_exec_new(&v.svc, &v);
+        vm_exec_set_insn_limit(v.e, 20000);
+        VmInstance *inst = vm_instance_new(sh);
+        rcs[pass] = vm_run(v.e, inst, &v.g);
+        insns[pass] = vm_exec_stats(v.e).insns;
+        int st = v.g.stride;
+        total = 0;
+        for (int g = 0; g < GL_COUNT; g++)
+            total += (size_t)sl_kind_floats(sl_type_kind(sl_global_type((SlGlobal)g))) * st;
+        out[pass] = sl_malloc(total * sizeof(float));
+        size_t at = 0;
+        for (int g = 0; g < GL_COUNT; g++) {
+            size_t nf = (size_t)sl_kind_floats(sl_type_kind(sl_global_type((SlGlobal)g))) * st;
+            memcpy(out[pass] + at, v.g.g[g], nf * sizeof(float));
+            at += nf;
+        }
+        vm_instance_free(inst);
+        vm_shader_free(sh);
+        env_close(&v);
+    }
+    /* a runaway stop falls where the budget runs out, which a comp stepped
+     * over no longer spends: such runs are not compared */
+    if (ok && rcs[0] != -1 && rcs[1] != -1)
+        ok = rcs[0] == rcs[1] && memcmp(out[0], out[1], total * sizeof(float)) == 0;
+    sl_free(out[0]);
+    sl_free(out[1]);
+    sl_free(buf);
+    return ok;
+}
+
+/* A comp whose value dies in its straight run is read in place (fewer
+ * instructions, the same bits); one whose source is written before its
+ * reader, or whose reader is a call, still copies; and random programs
+ * dense in comps, mask changes, jumps and calls give every global the same
+ * bits with views and without. */
+TEST(component_views)
+{
+    uint64_t insns[2];
+    int rcs[2];
+    /* luminance: three comps of a colour, each read once by a mul */
+    Asm a;
+    asm_init(&a, "lum");
+    uint32_t P = asm_global(&a, GL_P), U = asm_global(&a, GL_u), Nn = asm_global(&a, GL_N);
+    uint32_t T = ASM_VF(&a, NULL), A = ASM_VF(&a, NULL), B = ASM_VF(&a, NULL);
+    uint32_t k3 = asm_constf(&a, 0.3f), k5 = asm_constf(&a, 0.59f), k1 = asm_constf(&a, 0.11f);
+    asm_op(&a, OP_MOV_F, 2, B, k1);   /* (a run that starts at a comp copies it) */
+    asm_op(&a, OP_COMP, 3, T, P, 0);
+    asm_op(&a, OP_MUL_F, 3, A, k3, T);
+    asm_op(&a, OP_COMP, 3, T, P, 1);
+    asm_op(&a, OP_MUL_F, 3, B, k5, T);
+    asm_op(&a, OP_ADD_F, 3, A, A, B);
+    asm_op(&a, OP_COMP, 3, T, P, 2);
+    asm_op(&a, OP_MUL_F, 3, T, k1, T);
+    asm_op(&a, OP_ADD_F, 3, U, A, T);
+    /* a comp whose source changes before its reader: copies */
+    asm_op(&a, OP_COMP, 3, B, Nn, 0);
+    asm_op(&a, OP_SETCOMP, 3, Nn, 0, k3);
+    asm_op(&a, OP_ADD_F, 3, U, U, B);
+    asm_op(&a, OP_MOV_F, 2, B, k5);
+    asm_op(&a, OP_END, 0);
+    CHECK(views_agree(&a, insns, rcs) && rcs[0] == 0);
+    CHECK(insns[0] + 3 == insns[1]);   /* the three comps of the luminance, not the fourth */
+    {
+        Env v;
+        env_open(&v);
+        int st = v.g.stride;
+        float want[N];
+        for (int i = 0; i < N; i++) {
+            const float *p = v.g.g[GL_P];
+            float l = 0.3f * p[i] + 0.59f * p[st + i];
+            want[i] = l + 0.11f * p[2 * st + i] + v.g.g[GL_N][i];
+        }
+        asm_init(&a, "lum2");
+        P = asm_global(&a, GL_P), U = asm_global(&a, GL_u), Nn = asm_global(&a, GL_N);
+        T = ASM_VF(&a, NULL), A = ASM_VF(&a, NULL), B = ASM_VF(&a, NULL);
+        k3 = asm_constf(&a, 0.3f), k5 = asm_constf(&a, 0.59f), k1 = asm_constf(&a, 0.11f);
+        asm_op(&a, OP_MOV_F, 2, B, k1);
+        asm_op(&a, OP_COMP, 3, T, P, 0);
+        asm_op(&a, OP_MUL_F, 3, A, k3, T);
+        asm_op(&a, OP_COMP, 3, T, P, 1);
+        asm_op(&a, OP_MUL_F, 3, B, k5, T);
+        asm_op(&a, OP_ADD_F, 3, A, A, B);
+        asm_op(&a, OP_COMP, 3, T, P, 2);
+        asm_op(&a, OP_MUL_F, 3, T, k1, T);
+        asm_op(&a, OP_ADD_F, 3, U, A, T);
+        asm_op(&a, OP_COMP, 3, B, Nn, 0);
+        asm_op(&a, OP_SETCOMP, 3, Nn, 0, k3);
+        asm_op(&a, OP_ADD_F, 3, U, U, B);
+        asm_op(&a, OP_MOV_F, 2, B, k5);
+        asm_op(&a, OP_END, 0);
+        CHECK(run(&v, &a) == 0);
+        int bad = 0;
+        for (int i = 0; i < N; i++)
+            bad += G(&v, GL_u, 0)[i] != want[i] || G(&v, GL_N, 0)[i] != 0.3f;
+        CHECK(bad == 0);
+        env_close(&v);
+    }
+    /* a call that reads T as its last argument keeps the copy */
+    asm_init(&a, "callarg");
+    P = asm_global(&a, GL_P), U = asm_global(&a, GL_u);
+    uint32_t Ci = asm_global(&a, GL_Ci), Cs = asm_global(&a, GL_Cs);
+    T = ASM_VF(&a, NULL);
+    k3 = asm_constf(&a, 0.3f);
+    asm_import(&a, "mix c(ccf)");
+    asm_op(&a, OP_MOV_F, 2, U, k3);
+    asm_op(&a, OP_COMP, 3, T, P, 1);
+    asm_op(&a, OP_CALL, 5, 0, Ci, Cs, P, T);
+    asm_op(&a, OP_MUL_F, 3, U, T, T);
+    asm_op(&a, OP_MOV_F, 2, T, k3);
+    asm_op(&a, OP_END, 0);
+    CHECK(views_agree(&a, insns, rcs) && rcs[0] == 0 && insns[0] == insns[1]);
+    /* a comp where a parameter's code ends, and a jump lands too: the
+     * parameter's run stops there and the body runs once */
+    {
+        asm_init(&a, "stop");
+        P = asm_global(&a, GL_P), U = asm_global(&a, GL_u);
+        T = ASM_VF(&a, NULL);
+        uint32_t pr = ASM_UF(&a, "p");
+        k3 = asm_constf(&a, 0.3f);
+        asm_op(&a, OP_MOV_F, 2, pr, k3);
+        asm_op(&a, OP_ADD_F, 3, pr, pr, k3);   /* two instructions: not folded */
+        uint32_t body = asm_pc(&a);
+        asm_param(&a, "p", pr, 0, body);
+        a.body_pc = body;
+        asm_op(&a, OP_COMP, 3, T, P, 0);
+        asm_op(&a, OP_ADD_F, 3, U, U, T);
+        asm_op(&a, OP_MOV_F, 2, T, k3);
+        asm_op(&a, OP_JMP_NONE, 1, body);
+        asm_op(&a, OP_END, 0);
+        Env v;
+        env_open(&v);
+        float want[N];
+        for (int i = 0; i < N; i++)
+            want[i] = SENTINEL + G(&v, GL_P, 0)[i];
+        CHECK(run(&v, &a) == 0);
+        int wrong = 0;
+        for (int i = 0; i < N; i++)
+            wrong += G(&v, GL_u, 0)[i] != want[i];
+        CHECK(wrong == 0);
+        env_close(&v);
+    }
+    /* random programs */
+    static const VmOpcode ops[] = {OP_COMP, OP_COMP, OP_COMP, OP_COMP, OP_ADD_F, OP_MUL_F,
+                                   OP_SUB_F, OP_MOV_F, OP_MOV_T, OP_SETCOMP, OP_ADD_T, OP_MUL_TF,
+                                   OP_DOT, OP_NEG_F, OP_MASK_GET, OP_MASK_SET, OP_MASK_AND,
+                                   OP_MASK_ADDTO, OP_JMP, OP_JMP_NONE, OP_JMP_IF, OP_CALL};
+    static const char *keys[] = {"sqrt f(f)", "mix c(ccf)", "normalize v(v)"};
+    uint32_t seed = 977;
+    int elided = 0, bad = 0, compared = 0;
+    for (int prog = 0; prog < 300; prog++) {
+        asm_init(&a, "views");
+        uint32_t pool[20];
+        int np = 0;
+        pool[np++] = asm_global(&a, GL_P);
+        pool[np++] = asm_global(&a, GL_N);
+        pool[np++] = asm_global(&a, GL_s);
+        pool[np++] = asm_global(&a, GL_u);
+        pool[np++] = asm_global(&a, GL_Ci);
+        pool[np++] = asm_global(&a, GL_v);
+        pool[np++] = asm_constf(&a, 0.5f);
+        for (int k = 0; k < 3; k++) {
+            pool[np++] = ASM_VF(&a, NULL);
+            pool[np++] = ASM_VT(&a, NULL);
+        }
+        pool[np++] = ASM_UF(&a, NULL);
+        for (int k = 0; k < 3; k++)
+            asm_import(&a, keys[k]);
+        uint32_t starts[48];
+        int ninsn = 6 + (int)(rng(&seed) % 30);
+        for (int k = 0; k < ninsn; k++) {
+            uint32_t w[16];
+            int len;
+            do {
+                VmOpcode op = ops[rng(&seed) % (sizeof ops / sizeof *ops)];
+                const char *fmt = vm_opcode_format(op);
+                len = 0;
+                if (op == OP_CALL) {
+                    uint32_t imp = rng(&seed) % 3;
+                    SlSignature sig;
+                    sl_builtin_signature(sl_builtin_find_key(keys[imp]), &sig);
+                    w[len++] = VM_INSN(op, 2 + (uint32_t)sig.nargs);
+                    w[len++] = imp;
+                    w[len++] = pool[rng(&seed) % np];
+                    for (int q = 0; q < sig.nargs; q++)
+                        w[len++] = pool[rng(&seed) % np];
+                } else {
+                    w[len++] = VM_INSN(op, strlen(fmt));
+                    for (const char *f = fmt; *f; f++)
+                        w[len++] = *f == 'R' ? pool[rng(&seed) % np] : *f == 'K' ? rng(&seed) % 3 : 0u;
+                }
+            } while (!insn_valid(&a, w, len));
+            starts[k] = asm_pc(&a);
+            for (int q = 0; q < len; q++)
+                SL_PUSH(a.code, w[q]);
+            /* most comps into a local float get readers, perhaps a write of
+             * their source between them, then a write of the local */
+            uint32_t t = w[1], x = w[2];
+            int local_t = t == pool[7] || t == pool[9] || t == pool[11];
+            if (VM_INSN_OP(w[0]) == OP_COMP && local_t && k + 4 < ninsn) {
+                uint32_t d = pool[7 + 2 * (rng(&seed) % 3)], e = pool[3];
+                starts[++k] = asm_pc(&a);
+                asm_op(&a, OP_ADD_F, 3, d == t ? e : d, t, pool[rng(&seed) % 2 ? 6 : 2]);
+                starts[++k] = asm_pc(&a);
+                uint32_t pick = rng(&seed) % 4;
+                if (pick == 0)
+                    asm_op(&a, OP_SETCOMP, 3, x, rng(&seed) % 3, pool[6]);
+                else if (pick == 1)   /* a call that reads T (its last argument) */
+                    asm_op(&a, OP_CALL, 5, 1, pool[8 + 2 * (rng(&seed) % 3)], pool[8], pool[10], t);
+                else
+                    asm_op(&a, OP_NEG_F, 2, e, pool[2]);
+                starts[++k] = asm_pc(&a);
+                asm_op(&a, OP_MUL_F, 3, e, t, t);
+                starts[++k] = asm_pc(&a);
+                asm_op(&a, OP_MOV_F, 2, t, pool[rng(&seed) % 2 ? 6 : 2]);
+            }
+        }
+        starts[ninsn] = asm_pc(&a);
+        for (int q = 7; q <= 11; q += 2)   /* the locals reach the globals */
+            asm_op(&a, OP_ADD_F, 3, pool[3], pool[3], pool[q]);
+        asm_op(&a, OP_ADD_T, 3, pool[4], pool[8], pool[10]);
+        asm_op(&a, OP_ADD_T, 3, pool[4], pool[4], pool[12]);
+        asm_op(&a, OP_END, 0);
+        for (int k = 0; k < ninsn; k++) {
+            uint32_t pc = starts[k];
+            const char *fmt = vm_opcode_format((VmOpcode)VM_INSN_OP(a.code.data[pc]));
+            for (int q = 0; fmt[q] && fmt[q] != '*'; q++)
+                if (fmt[q] == 'L')   /* forward: every program ends */
+                    a.code.data[pc + 1 + q] = starts[k + 1 + (int)(rng(&seed) % (uint32_t)(ninsn - k))];
+        }
+        if (!views_agree(&a, insns, rcs)) {
+            if (bad++ < 3)
+                printf("  program %d: the runs with and without views differ\n", prog);
+            continue;
+        }
+        elided += insns[0] < insns[1] && rcs[0] == 0;
+        compared += rcs[0] == 0 && rcs[1] == 0;
+    }
+    CHECK(bad == 0);
+    CHECK(compared == 300);
+    CHECK(elided > 30);   /* the views were taken, in many programs */
+}
+
 TEST(load_errors)
 {
     char err[256];
@@ -1571,6 +1845,7 @@ int main(void)
     RUN(random_seed_survives_code_layout);
     RUN(load_errors);
     RUN(lane_plans);
+    RUN(component_views);
     if (sl_alloc_count() != before) {
         printf("FAIL no_leaks (%ld allocations left)\n", sl_alloc_count() - before);
         return 1;
