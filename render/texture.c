@@ -788,8 +788,12 @@ static void stored_load(TexSystem *ts, const char *name)
     if (fread(magic, 1, 8, f) != 8 || memcmp(magic, TEX_STORED_MAGIC, 8) != 0 ||
         fread(&nrec, sizeof nrec, 1, f) != 1 || fread(want, sizeof want, 1, f) != 1)
         bad = "is not a file of stored tables";
-    else if (map_signature(name, sig) < 0 || sig[0] != want[0] || sig[1] != want[1])
+    else if (map_signature(name, sig) < 0)
         bad = "was made for another version of the map (its size or content differ)";
+    else if (sig[0] != want[0] || sig[1] != want[1])   /* tables are stored in the host's order */
+        bad = __builtin_bswap64(want[0]) == sig[0] && __builtin_bswap64(want[1]) == sig[1]
+                  ? "was written on a machine of the other byte order"
+                  : "was made for another version of the map (its size or content differ)";
     for (uint32_t r = 0; r < nrec && !bad; r++) {
         StoredHead hd;
         at = r + 1;

@@ -4,13 +4,15 @@
 # that looks the map up reads the table and convolves nothing (rendrib
 # --stats counts both), and its pixels are the bits of the render that
 # convolves the map at its first lookup. A map without the file, a file
-# cut short, one damaged (a flipped bit), one that is no such file and one
-# made for an earlier version of the map each give a warning naming the
-# file (but the first), are convolved at the first lookup and give the
+# cut short, one damaged (a flipped bit), one that is no such file, one
+# written on a machine of the other byte order (its head's numbers byte
+# swapped: named as such, not as another version of the map) and one made
+# for an earlier version of the map each give a warning naming the file
+# (but the first), are convolved at the first lookup and give the
 # same pixels, none of them NaN. "irradiance" 0 stores nothing and removes
 # a stale file; a table that cannot be written is a warning, the map made.
 . tests/scripts/lib.inc
-expect_checks 14
+expect_checks 15
 RC="$ROOT/$BIN/reportcalc"
 SLSHADE="$ROOT/$BIN/slshade"
 MKENV="$ROOT/$BIN/mkenv"
@@ -77,6 +79,15 @@ python3 -c "import sys; d = bytearray(open('good', 'rb').read()); d[40001] ^= 0x
 damaged flipped "damaged"
 printf 'not a table' > sky.tx.envconv
 damaged junk "not a file of stored tables"
+# the head (magic, table count, the map's two 64-bit signature words) as a
+# machine of the other byte order writes it
+python3 -c "
+import struct, sys
+d = bytearray(open('good', 'rb').read())
+n, a, b = struct.unpack_from('=IQQ', d, 8)
+struct.pack_into(('>' if sys.byteorder == 'little' else '<') + 'IQQ', d, 8, n, a, b)
+open('sky.tx.envconv', 'wb').write(d)"
+damaged swapped "written on a machine of the other byte order"
 # the map remade from another picture, the old file put back
 cp ball.exr sky.exr
 cat > remake.rib <<'RIB'
