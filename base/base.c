@@ -2,6 +2,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__unix__)
+#include <sys/mman.h>
+#endif
 #include "base.h"
 
 static _Atomic long live_allocs;  /* for tests: allocations not yet freed */
@@ -49,6 +52,27 @@ void sl_free(void *p)
         free(p);
     }
 }
+enum { HUGE_PAGE = 2 << 20 };
+
+void *sl_malloc_huge(size_t n)
+{
+    size_t align = n >= HUGE_PAGE ? HUGE_PAGE : 64;
+    /* whole pages: the kernel maps a huge page only where the allocation
+     * covers all of it, so an array ending part way through its last
+     * 2 MiB would keep that tail in 4 KiB pages */
+    size_t bytes = n >= HUGE_PAGE ? (n + HUGE_PAGE - 1) & ~(size_t)(HUGE_PAGE - 1) : n ? n : 1;
+    void *p = NULL;
+    if (posix_memalign(&p, align, bytes) != 0)
+        p = NULL;
+    check(p, bytes);
+    live_allocs++;
+#if defined(MADV_HUGEPAGE)
+    if (align == HUGE_PAGE)
+        (void)madvise(p, bytes, MADV_HUGEPAGE);
+#endif
+    return p;
+}
+
 char *sl_strdup(const char *s) { return sl_strndup(s, strlen(s)); }
 char *sl_strndup(const char *s, size_t n)
 {

@@ -7,7 +7,8 @@
  * count live allocations (sl_alloc_count). Out of memory is reported and
  * aborts, except through sl_try_malloc and sl_try_calloc, which return NULL:
  * the few allocations whose size the user chooses (a film, an image copy)
- * use them and report what did not fit. */
+ * use them and report what did not fit. sl_malloc_huge is for the few
+ * large arrays a hot loop walks at random (a BVH's nodes and leaves). */
 #ifndef BASE_BASE_H
 #define BASE_BASE_H
 
@@ -20,6 +21,12 @@ void *sl_realloc(void *p, size_t n);
 void sl_free(void *p);
 void *sl_try_malloc(size_t n);                /* NULL when out of memory */
 void *sl_try_calloc(size_t count, size_t size);  /* NULL when out of memory */
+/* n bytes, not zeroed, freed by sl_free: from 2 MiB on, 2 MiB aligned and
+ * whole 2 MiB pages, advised as transparent huge pages (madvise
+ * MADV_HUGEPAGE, where the system has it; silently 4 KiB pages where it
+ * refuses), so a walk over tens of megabytes misses the TLB once per
+ * 2 MiB instead of once per 4 KiB; below 2 MiB, 64-byte aligned. */
+void *sl_malloc_huge(size_t n);
 char *sl_strdup(const char *s);
 char *sl_strndup(const char *s, size_t n);
 /* Test hooks: count of live allocations since start; sl_try_malloc and

@@ -217,10 +217,11 @@ static uint32_t collapse(Collapse *c, uint32_t ni)
     return self;
 }
 
-static void *aligned_copy(const void *src, size_t bytes, void **mem)
+/* The arrays a traversal walks at random, tens of megabytes for a million
+ * triangles: in huge pages, so a node visit seldom misses the TLB too. */
+static void *walked_copy(const void *src, size_t bytes)
 {
-    *mem = sl_malloc(bytes + 64);
-    void *p = (void *)(((uintptr_t)*mem + 63) & ~(uintptr_t)63);
+    void *p = sl_malloc_huge(bytes);
     if (bytes)
         memcpy(p, src, bytes);
     return p;
@@ -309,9 +310,8 @@ int tribvh_build(TriBvh *tb, const Bvh *bvh, const float (*tri)[3][3], const uin
     sl_free(c.count);
     sl_free(c.first);
     sl_free(c.plan);
-    tb->nodes = aligned_copy(c.nodes.data, (size_t)c.nodes.len * sizeof *c.nodes.data, &tb->node_mem);
-    tb->leaves = aligned_copy(c.leaves.data, (size_t)c.leaves.len * sizeof *c.leaves.data,
-                              &tb->leaf_mem);
+    tb->nodes = walked_copy(c.nodes.data, (size_t)c.nodes.len * sizeof *c.nodes.data);
+    tb->leaves = walked_copy(c.leaves.data, (size_t)c.leaves.len * sizeof *c.leaves.data);
     tb->nnodes = c.nodes.len;
     tb->nleaves = c.leaves.len;
     tb->ntris = bvh->nprims;
@@ -326,8 +326,8 @@ int tribvh_build(TriBvh *tb, const Bvh *bvh, const float (*tri)[3][3], const uin
 
 void tribvh_free(TriBvh *tb)
 {
-    sl_free(tb->node_mem);
-    sl_free(tb->leaf_mem);
+    sl_free(tb->nodes);
+    sl_free(tb->leaves);
     memset(tb, 0, sizeof *tb);
 }
 

@@ -31,12 +31,11 @@ typedef struct TriBvhLeaf TriBvhLeaf;
 typedef struct TriBvhFns TriBvhFns;
 
 typedef struct {
-    TriBvhNode *nodes;       /* 64-byte aligned */
-    TriBvhLeaf *leaves;      /* 64-byte aligned */
+    TriBvhNode *nodes;       /* 64-byte aligned, in huge pages (sl_malloc_huge) */
+    TriBvhLeaf *leaves;      /* likewise */
     uint32_t root;           /* a node, or a leaf (TRIBVH_LEAF set); none when ntris is 0 */
     int nnodes, nleaves, ntris;
     const TriBvhFns *fns;    /* the traversal build in use */
-    void *node_mem, *leaf_mem;
 } TriBvh;
 
 /* A ray segment (tmin, tmax], t in units of dir. own: a primitive whose

@@ -59,6 +59,31 @@ TEST(allocations_are_counted)
     CHECK(sl_alloc_count() == before);
 }
 
+TEST(huge_allocations_are_aligned_usable_zeroable_and_counted)
+{
+    long before = sl_alloc_count();
+    size_t big = (5u << 20) + 123;  /* not a whole number of 2 MiB pages */
+    unsigned char *p = sl_malloc_huge(big);
+    CHECK(((uintptr_t)p & ((2u << 20) - 1)) == 0);
+    memset(p, 0xa5, big);
+    CHECK(p[0] == 0xa5 && p[big - 1] == 0xa5);
+    memset(p, 0, big);
+    int zero = 1;
+    for (size_t i = 0; i < big; i += 4093)
+        zero &= p[i] == 0;
+    CHECK(zero && p[big - 1] == 0);
+    unsigned char *q = sl_malloc_huge(1000);
+    CHECK(((uintptr_t)q & 63) == 0);
+    memset(q, 0, 1000);
+    unsigned char *e = sl_malloc_huge(0);
+    CHECK(e != NULL);
+    CHECK(sl_alloc_count() == before + 3);
+    sl_free(p);
+    sl_free(q);
+    sl_free(e);
+    CHECK(sl_alloc_count() == before);
+}
+
 TEST(growable_array)
 {
     SL_BUF(int) xs = {0};
@@ -75,6 +100,7 @@ int main(void)
     RUN(arena_memory_is_zeroed_and_reset_reuses);
     RUN(arena_raw_memory_is_aligned_and_follows_the_last_allocation);
     RUN(allocations_are_counted);
+    RUN(huge_allocations_are_aligned_usable_zeroable_and_counted);
     RUN(growable_array);
     CHECK_EXIT();
 }
