@@ -14,7 +14,9 @@
  * each batch through trace_closest_from as an any-hit batch, as
  * occlusion() does; Embree traces the same rays (the same unit
  * direction and biased origin to the bit) with rtcOccluded1 one by one and
- * with rtcOccluded1M per batch. The closest-hit primary rays go through
+ * with rtcOccluded1M per batch, on its default device and again on a
+ * device asked for huge pages ("hugepages=1"; a line of its own, not part
+ * of the ratio: the default device is what a user gets). The closest-hit primary rays go through
  * trace_closest_info tile by tile against rtcIntersect1 and rtcIntersect1M.
  *
  * Every ray's answer is compared: hit or miss for AO rays, and for primary
@@ -326,13 +328,34 @@ static int embree_edge_case(RTCScene sc, const RTCRay *ray, const TessTri *tris,
 typedef struct {
     const char *name;
     double ours_ao, e1_ao, em_ao, ours_prim, e1_prim, em_prim;
+    double e1_ao_huge, em_ao_huge;         /* Embree's device with "hugepages=1" */
     double ours_aoc_point, ours_aoc_lane;  /* AO rays as closest-hit batches */
     double build_ours, build_embree;
     long ntris, nao, nprim, occluded;
     long ao_differ, ao_edge, prim_differ, prim_edge;
 } Result;
 
-static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
+static RTCScene embree_scene(RTCDevice dev, const TessTriBuf *tb)
+{
+    RTCScene sc = rtcNewScene(dev);
+    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+    float *vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                        3 * sizeof(float), 3 * (size_t)tb->len);
+    unsigned *ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                           3 * sizeof(unsigned), (size_t)tb->len);
+    for (int i = 0; i < tb->len; i++)
+        for (int c = 0; c < 3; c++) {
+            memcpy(vb + 9 * i + 3 * c, tb->data[i].p[c], 3 * sizeof(float));
+            ib[3 * i + c] = (unsigned)(3 * i + c);
+        }
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(sc, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(sc);
+    return sc;
+}
+
+static int run_scene(const char *name, Scene *s, RTCDevice dev, RTCDevice dev_huge, Result *res)
 {
     memset(res, 0, sizeof *res);
     res->name = name;
@@ -356,22 +379,9 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
         return -1;
     }
     t0 = now();
-    RTCScene sc = rtcNewScene(dev);
-    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    float *vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                        3 * sizeof(float), 3 * (size_t)tb.len);
-    unsigned *ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                           3 * sizeof(unsigned), (size_t)tb.len);
-    for (int i = 0; i < tb.len; i++)
-        for (int c = 0; c < 3; c++) {
-            memcpy(vb + 9 * i + 3 * c, tb.data[i].p[c], 3 * sizeof(float));
-            ib[3 * i + c] = (unsigned)(3 * i + c);
-        }
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(sc, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(sc);
+    RTCScene sc = embree_scene(dev, &tb);
     res->build_embree = now() - t0;
+    RTCScene sc_huge = embree_scene(dev_huge, &tb);
 
     /* primary rays: the shading points, and the closest-hit comparison */
     Rays pr;
@@ -383,7 +393,7 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     memset(mask, 1, (size_t)pr.n);
     RTCRayHit *erh = sl_malloc((size_t)pr.n * sizeof *erh);
     RTCRayHit *batch = sl_malloc((size_t)TILE * TILE * sizeof *batch);
-    double r_ours[RUNS], r_e1[RUNS], r_em[RUNS];
+    double r_ours[RUNS], r_e1[RUNS], r_em[RUNS], r_e1h[RUNS], r_emh[RUNS];
     for (int run = 0; run < RUNS; run++) {
         t0 = cpu_now();
         for (int rep = 0; rep < PRIMARY_REPS; rep++)
@@ -496,36 +506,43 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     unsigned char *amask = sl_malloc((size_t)TILE * TILE * AO_SAMPLES);
     memset(amask, 1, (size_t)TILE * TILE * AO_SAMPLES);
     char *eocc = sl_malloc((size_t)ao.n), *eocc_m = sl_malloc((size_t)ao.n);
+    char *eocc_h = sl_malloc((size_t)ao.n), *eocc_hm = sl_malloc((size_t)ao.n);
     RTCRay *rb = sl_malloc((size_t)TILE * TILE * AO_SAMPLES * sizeof *rb);
     for (int run = 0; run < RUNS; run++) {
         t0 = cpu_now();
         for (int b = 0; b < ao.nbatch; b++)
             ours_batch(ts, &ao, b, bias, 1, amask, &ah);
         r_ours[run] = ao.n / (cpu_now() - t0);
-        t0 = cpu_now();
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        for (int i = 0; i < ao.n; i++) {
-            RTCRay ray;
-            embree_ray(&ao, i, bias, &ray);
-            rtcOccluded1(sc, &ctx, &ray);
-            eocc[i] = ray.tfar < 0;
+        for (int huge = 0; huge < 2; huge++) {
+            RTCScene e = huge ? sc_huge : sc;
+            char *one = huge ? eocc_h : eocc, *stream = huge ? eocc_hm : eocc_m;
+            t0 = cpu_now();
+            RTCIntersectContext ctx;
+            rtcInitIntersectContext(&ctx);
+            for (int i = 0; i < ao.n; i++) {
+                RTCRay ray;
+                embree_ray(&ao, i, bias, &ray);
+                rtcOccluded1(e, &ctx, &ray);
+                one[i] = ray.tfar < 0;
+            }
+            (huge ? r_e1h : r_e1)[run] = ao.n / (cpu_now() - t0);
+            t0 = cpu_now();
+            for (int b = 0; b < ao.nbatch; b++) {
+                int f = ao.first[b], n = ao.first[b + 1] - f;
+                for (int i = 0; i < n; i++)
+                    embree_ray(&ao, f + i, bias, &rb[i]);
+                rtcOccluded1M(e, &ctx, rb, (unsigned)n, sizeof *rb);
+                for (int i = 0; i < n; i++)
+                    stream[f + i] = rb[i].tfar < 0;
+            }
+            (huge ? r_emh : r_em)[run] = ao.n / (cpu_now() - t0);
         }
-        r_e1[run] = ao.n / (cpu_now() - t0);
-        t0 = cpu_now();
-        for (int b = 0; b < ao.nbatch; b++) {
-            int f = ao.first[b], n = ao.first[b + 1] - f;
-            for (int i = 0; i < n; i++)
-                embree_ray(&ao, f + i, bias, &rb[i]);
-            rtcOccluded1M(sc, &ctx, rb, (unsigned)n, sizeof *rb);
-            for (int i = 0; i < n; i++)
-                eocc_m[f + i] = rb[i].tfar < 0;
-        }
-        r_em[run] = ao.n / (cpu_now() - t0);
     }
     res->ours_ao = median(r_ours, RUNS);
     res->e1_ao = median(r_e1, RUNS);
     res->em_ao = median(r_em, RUNS);
+    res->e1_ao_huge = median(r_e1h, RUNS);
+    res->em_ao_huge = median(r_emh, RUNS);
     /* the same rays as closest-hit batches, as occlusion() with "maxdist"
      * hands them over: naming their points (which the service then takes
      * point by point) and, for comparison, not */
@@ -563,7 +580,7 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     for (int i = 0; i < ao.n; i++) {
         int oh = ah.dist[i] < 1e20f;
         res->occluded += oh;
-        if (oh != eocc[i] || oh != eocc_m[i]) {
+        if (oh != eocc[i] || oh != eocc_m[i] || oh != eocc_h[i] || oh != eocc_hm[i]) {
             res->ao_differ++;
             RTCRay q;
             embree_ray(&ao, i, bias, &q);
@@ -574,6 +591,8 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     sl_free(rb);
     sl_free(eocc);
     sl_free(eocc_m);
+    sl_free(eocc_h);
+    sl_free(eocc_hm);
     sl_free(amask);
     hits_free(&ah);
     rays_free(&ao);
@@ -586,6 +605,7 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, Result *res)
     hits_free(&ph);
     rays_free(&pr);
     rtcReleaseScene(sc);
+    rtcReleaseScene(sc_huge);
     SL_BUF_FREE(tb);
     trace_free(ts);
     return 0;
@@ -598,6 +618,9 @@ static void report(const Result *r)
     printf("  ao any-hit (%ld rays, %.1f%% occluded): ours %.2f  rtcOccluded1 %.2f  "
            "rtcOccluded1M %.2f M rays/s\n", r->nao, 100.0 * (double)r->occluded / (double)r->nao,
            r->ours_ao / 1e6, r->e1_ao / 1e6, r->em_ao / 1e6);
+    double best_huge = r->e1_ao_huge > r->em_ao_huge ? r->e1_ao_huge : r->em_ao_huge;
+    printf("  ao any-hit, embree with hugepages=1: rtcOccluded1 %.2f  rtcOccluded1M %.2f M rays/s, "
+           "ours/embree %.2f\n", r->e1_ao_huge / 1e6, r->em_ao_huge / 1e6, r->ours_ao / best_huge);
     printf("  ao as closest-hit (occlusion() with maxdist): ours %.2f by point, %.2f in lane order "
            "M rays/s\n", r->ours_aoc_point / 1e6, r->ours_aoc_lane / 1e6);
     printf("  primary closest-hit (%ld rays): ours %.2f  rtcIntersect1 %.2f  rtcIntersect1M %.2f M rays/s\n",
@@ -614,7 +637,8 @@ int main(int argc, char **argv)
 {
     int only = argc > 1 ? atoi(argv[1]) : -1;   /* 0 or 1: that scene alone */
     RTCDevice dev = rtcNewDevice("threads=1");
-    if (!dev) {
+    RTCDevice dev_huge = rtcNewDevice("threads=1,hugepages=1");
+    if (!dev || !dev_huge) {
         fprintf(stderr, "trace_bench: embree: no device\n");
         return 1;
     }
@@ -635,7 +659,7 @@ int main(int argc, char **argv)
             spheres_and_boxes(&s, &attr);
         else
             terrain(&s, &attr);
-        int rc = run_scene(names[k], &s, dev, &res[k]);
+        int rc = run_scene(names[k], &s, dev, dev_huge, &res[k]);
         scene_free(&s);
         if (rc < 0)
             return 1;
@@ -647,6 +671,7 @@ int main(int argc, char **argv)
         worst = r < worst ? r : worst;
     }
     rtcReleaseDevice(dev);
+    rtcReleaseDevice(dev_huge);
     if (unexplained) {
         printf("%d answers differ away from any edge\n", unexplained);
         return 1;
