@@ -60,6 +60,16 @@ void prim_facing_dir(const Prim *p, int ortho, const float P[3], double out[3]);
  * them all (prim_points.c). */
 void prim_point_frame(Prim *p);
 
+/* The (s, t) at (u, v) of a primitive whose corners (0,0) (1,0) (0,1)
+ * (1,1) carry st: bilinear, as RISpec's TextureCoordinates defines it. */
+static inline void prim_corner_st(const float st[4][2], float u, float v, float *s, float *t)
+{
+    float sa = st[0][0] + u * (st[1][0] - st[0][0]), sb = st[2][0] + u * (st[3][0] - st[2][0]);
+    float ta = st[0][1] + u * (st[1][1] - st[0][1]), tb = st[2][1] + u * (st[3][1] - st[2][1]);
+    *s = sa + v * (sb - sa);
+    *t = ta + v * (tb - ta);
+}
+
 /* A curve segment covers only its own range of its curve's v, so that v
  * runs along the whole curve; every other primitive covers [0,1]^2. */
 static inline PrimPiece prim_piece_whole(const Prim *p)

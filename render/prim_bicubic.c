@@ -103,11 +103,7 @@ void prim_bicubic_eval(const Prim *p, float u, float v, PrimPoint *out)
         out->dPdv[k] = (float)Pv[k];
         out->Ng[k] = out->N[k] = (float)(n[k] / l);
     }
-    const float (*st)[2] = p->u.bicubic.st;
-    for (int k = 0; k < 2; k++) {
-        float a = st[0][k] + u * (st[1][k] - st[0][k]), b = st[2][k] + u * (st[3][k] - st[2][k]);
-        (k ? &out->t : &out->s)[0] = a + v * (b - a);
-    }
+    prim_corner_st(p->u.bicubic.st, u, v, &out->s, &out->t);
 }
 
 /* prim_bicubic_eval's P alone, by the same operations in the same order

@@ -92,11 +92,7 @@ void prim_patch_eval(const Prim *p, float u, float v, PrimPoint *out)
     }
     for (int k = 0; k < 3; k++)
         out->N[k] = shading[k];
-    const float (*st)[2] = p->u.patch.st;
-    float sa = st[0][0] + u * (st[1][0] - st[0][0]), sb = st[2][0] + u * (st[3][0] - st[2][0]);
-    float ta = st[0][1] + u * (st[1][1] - st[0][1]), tb = st[2][1] + u * (st[3][1] - st[2][1]);
-    out->s = sa + v * (sb - sa);
-    out->t = ta + v * (tb - ta);
+    prim_corner_st(p->u.patch.st, u, v, &out->s, &out->t);
 }
 
 void prim_patch_eval_P(const Prim *p, float u, float v, float P[3])

@@ -90,8 +90,10 @@ static void eval_at(const Prim *p, float u, float v, PrimPoint *out, int depth)
         out->Ng[k] = (float)(n[k] / l);
         out->N[k] = out->Ng[k];
     }
-    out->s = u;
-    out->t = v;
+    if (p->u.quadric.has_st)
+        prim_corner_st(p->u.quadric.st, u, v, &out->s, &out->t);
+    else
+        out->s = u, out->t = v;
 }
 
 void prim_quadric_eval(const Prim *p, float u, float v, PrimPoint *out) { eval_at(p, u, v, out, 0); }

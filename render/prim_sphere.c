@@ -188,6 +188,8 @@ void prim_sphere_eval(const Prim *p, float u, float v, PrimPoint *out)
     out->Ng[2] = (float)(sgn * sphi);
     for (int k = 0; k < 3; k++)
         out->N[k] = out->Ng[k];
-    out->s = u;
-    out->t = v;
+    if (p->u.sphere.has_st)
+        prim_corner_st(p->u.sphere.st, u, v, &out->s, &out->t);
+    else
+        out->s = u, out->t = v;
 }

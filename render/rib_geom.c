@@ -13,7 +13,7 @@
 
 /* ---- requests: geometry ---------------------------------------------- */
 
-static void rib_quadric_texcoords(Rib *r);
+static void rib_quadric_texcoords(const Rib *r, int *has_st, float st[4][2]);
 
 /* The corners of the cube of half-side `size` about the origin, checked. */
 static void rib_check_size(Rib *r, float size)
@@ -259,7 +259,6 @@ void req_quadric(Rib *r, const RibArgs *a, int variant)
     RibParams ps = {0};
     if (rib_take_params(r, a, pos, &ps) < 0 || rib_need_world(r) < 0)
         goto done;
-    rib_quadric_texcoords(r);
     RibVerts vt;
     if (rib_quadric_primvars(r, &ps, &vt) < 0)
         goto done;
@@ -283,6 +282,7 @@ void req_quadric(Rib *r, const RibArgs *a, int variant)
         for (int i = 0; i < q[k].n - 1; i++)
             p->u.quadric.a[i] = v[i];
         p->u.quadric.thetamax = th;
+        rib_quadric_texcoords(r, &p->u.quadric.has_st, p->u.quadric.st);
         rib_attach_primvars(r, p, &vt, 0, rib_corners, rib_corners, rib_corners, NULL, NULL);
     }
 done:
@@ -298,7 +298,6 @@ void req_sphere(Rib *r, const RibArgs *a, int variant)
     RibParams ps = {0};
     if (rib_take_params(r, a, pos, &ps) < 0 || rib_need_world(r) < 0)
         goto done;
-    rib_quadric_texcoords(r);
     if (!(v[0] != 0)) {
         rib_warning(r, r->req_line, "'Sphere' of radius 0 (skipped)");
         goto done;
@@ -320,6 +319,7 @@ void req_sphere(Rib *r, const RibArgs *a, int variant)
         p->u.sphere.zmin = zmin;
         p->u.sphere.zmax = zmax;
         p->u.sphere.thetamax = th;
+        rib_quadric_texcoords(r, &p->u.sphere.has_st, p->u.sphere.st);
         rib_attach_primvars(r, p, &vt, 0, rib_corners, rib_corners, rib_corners, NULL, NULL);
     }
 done:
@@ -431,18 +431,22 @@ void rib_texcoords(const Rib *r, float st[4][2])
     }
 }
 
-/* Quadrics keep s = u and t = v under TextureCoordinates: said once. */
-static void rib_quadric_texcoords(Rib *r)
+/* A quadric is parametric, so TextureCoordinates maps its (u, v) corners
+ * too (RISpec leaves out only polygons; the RenderMan Companion's listing
+ * 12.2 lays one map over a stack of hyperboloids this way): has_st when
+ * they are other than s = u, t = v. */
+static void rib_quadric_texcoords(const Rib *r, int *has_st, float st[4][2])
 {
-    if (r->attr->have_texcoords && !r->texcoords_warned++)
-        rib_warning(r, r->req_line, "'TextureCoordinates' applies to patches: the quadric '%s' "
-                    "keeps s = u, t = v", r->req_name);
+    static const float corners[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    *has_st = r->attr->have_texcoords;
+    memcpy(st, corners, sizeof corners);
+    rib_texcoords(r, st);
 }
 
 /* TextureCoordinates s1 t1 s2 t2 s3 t3 s4 t4: the (s, t) at the (u, v)
- * corners (0,0) (1,0) (0,1) (1,1) of the patches that follow (of a whole
- * patch mesh); quadrics keep s = u, t = v (a warning once), polygons and
- * primitives with their own "st" are not changed. */
+ * corners (0,0) (1,0) (0,1) (1,1) of the patches (of a whole patch mesh)
+ * and quadrics that follow; polygons and primitives with their own "st"
+ * are not changed. */
 void req_texturecoordinates(Rib *r, const RibArgs *a, int variant)
 {
     float v[8];

@@ -162,7 +162,7 @@ typedef struct {
     RibObjectBuf objects;
     RibObjectBuf archives;   /* ArchiveBegin: named inline archives */
     int in_motion, motion_line, motion_times, motion_seen; /* MotionBegin [times] */
-    int solid_warned, dof_warned, interp_warned, texcoords_warned, lod_warned, volume_warned;
+    int solid_warned, dof_warned, interp_warned, lod_warned, volume_warned;
     int filter_line;           /* the PixelFilter, for the checks at WorldBegin */
     int display_line;
     int *light_buf;            /* the light list made last (scene arena): a list

@@ -242,7 +242,12 @@ typedef struct {
     const PrimVar *pv;       /* its primitive variables (scene arena), npv of them */
     int npv;
     union {
-        struct { float radius, zmin, zmax, thetamax; } sphere;
+        struct {
+            float radius, zmin, zmax, thetamax;
+            int has_st;      /* TextureCoordinates gave st, the (s, t) at the
+                                corners; else s = u, t = v */
+            float st[4][2];
+        } sphere;
         struct { const NuPatch *np; } nurbs;   /* scene arena */
         struct {
             float P[16][3];  /* Bezier control points, object space, u fastest */
@@ -269,6 +274,8 @@ typedef struct {
                                 Hyperboloid x1 y1 z1 x2 y2 z2; Torus rmajor
                                 rminor phimin phimax (degrees) */
             float thetamax;
+            int has_st;      /* as the sphere's */
+            float st[4][2];
         } quadric;
         struct {
             float cv[4][3];  /* its centre line's Bezier control points, object space */

@@ -4,7 +4,7 @@
 # name; a texture file OpenImageIO cannot read (PRMan's txmake writes
 # such files) named with its remedy.
 . tests/scripts/lib.inc
-expect_checks 15
+expect_checks 16
 # A plane lit by a point light at (-2, 0, -2) past a sphere at the origin:
 # the sphere's shadow falls at x = 1 on the plane (pixel 12, 8), beside it.
 # LIGHT names the light shader (pointlight unless set).
@@ -220,7 +220,7 @@ fi
 
 # TextureCoordinates 1 0 0 0 1 1 0 1 mirrors s across a bilinear patch and
 # across a whole bicubic patch mesh; t is unchanged (within the jitter of
-# one sample a pixel, 1/16 of the range); a quadric warns once.
+# one sample a pixel, 1/16 of the range).
 printf 'surface stcol() { Ci = color(s, t, 0); }\n' > "$TMP/stcol.sl"
 (cd "$TMP" && "$SLC" stcol.sl) || fail texture_coordinates "compile"
 cat > "$TMP/tc.rib" <<'RIB'
@@ -241,8 +241,6 @@ PatchMesh "bicubic" 7 "nonperiodic" 4 "nonperiodic" "P" [
   0 0.333 0  0.333 0.333 0  0.667 0.333 0  1 0.333 0  1.333 0.333 0  1.667 0.333 0  2 0.333 0
   0 -0.333 0  0.333 -0.333 0  0.667 -0.333 0  1 -0.333 0  1.333 -0.333 0  1.667 -0.333 0  2 -0.333 0
   0 -1 0  0.333 -1 0  0.667 -1 0  1 -1 0  1.333 -1 0  1.667 -1 0  2 -1 0]
-Sphere 0.1 -0.1 0.1 360
-Sphere 0.1 -0.1 0.1 360
 WorldEnd
 RIB
 if (cd "$TMP" && "$RENDRIB" tc.rib 2>"$TMP/err"); then
@@ -253,10 +251,31 @@ if (cd "$TMP" && "$RENDRIB" tc.rib 2>"$TMP/err"); then
         echo "$p" | awk -v s="$3" -v t="$4" '{ exit !(($1-s)^2 < 0.07^2 && ($2-t)^2 < 0.07^2) }' ||
             echo "pixel $1 $2: '$p', want s $3 t $4" >> "$TMP/tcbad"
     done
-    [ "$(grep -c "warning: 'TextureCoordinates' applies to patches" "$TMP/err")" = 1 ] ||
-        echo "quadric warnings: $(cat "$TMP/err")" >> "$TMP/tcbad"
+    ! grep -q "warning\|error" "$TMP/err" || echo "warnings: $(cat "$TMP/err")" >> "$TMP/tcbad"
     [ ! -s "$TMP/tcbad" ] && pass texture_coordinates || fail texture_coordinates "$(cat "$TMP/tcbad")"
 else fail texture_coordinates "$(cat "$TMP/err")"; fi
+
+# A quadric is parametric, so TextureCoordinates maps its (u, v) corners as
+# a patch's: under 0.25 0.5  0.5 0.5  0.25 1  0.5 1, s becomes 0.25 + s/4
+# and t 0.5 + t/2 at every sample, so the means of the premultiplied colour
+# follow (alpha a): r' = 0.25 a + r/4, g' = 0.5 a + g/2. The sphere and the
+# other quadrics are primitives of their own.
+: > "$TMP/tqbad"
+for q in "Sphere 0.8 -0.6 0.8 300" "Rotate 80 1 0 0 Hyperboloid 0.3 0 -0.8 0.8 0.2 0.8 330" \
+         "Rotate 70 1 0 0 Torus 0.6 0.25 0 360 300"; do
+    for tc in "" "TextureCoordinates 0.25 0.5 0.5 0.5 0.25 1 0.5 1"; do
+        printf 'Format 32 32 1\nPixelSamples 2 2\nProjection "orthographic"\nScreenWindow -1 1 -1 1\nDisplay "tq.exr" "openexr" "rgba" "string exrpixeltype" "float"\nTranslate 0 0 5\nWorldBegin\nSurface "stcol"\n%s\n%s\nWorldEnd\n' \
+            "$tc" "$q" > "$TMP/tq.rib"
+        (cd "$TMP" && "$RENDRIB" tq.rib 2>>"$TMP/tqerr") || echo "$q: render failed" >> "$TMP/tqbad"
+        "$IMGTOOL" stats "$TMP/tq.exr" >> "$TMP/tq.stats"
+    done
+    tail -n 2 "$TMP/tq.stats" | awk -v q="$q" '{ for (i = 1; i < NF; i++) v[NR, $i] = $(i + 1) }
+        END { a = v[1, "mean_a"]; r = 0.25 * a + v[1, "mean_r"] / 4; g = 0.5 * a + v[1, "mean_g"] / 2
+              if (!(a > 0.2) || (r - v[2, "mean_r"])^2 > 1e-8 || (g - v[2, "mean_g"])^2 > 1e-8)
+                  printf "%s: mean r %s g %s, want %g %g (alpha %s)\n", q, v[2, "mean_r"], v[2, "mean_g"], r, g, a }' >> "$TMP/tqbad"
+done
+grep -q "warning\|error" "$TMP/tqerr" && echo "warnings: $(cat "$TMP/tqerr")" >> "$TMP/tqbad"
+[ ! -s "$TMP/tqbad" ] && pass texture_coordinates_quadrics || fail texture_coordinates_quadrics "$(cat "$TMP/tqbad")"
 
 # A name whose extension is no image format's (a frame number) is written
 # in the format its type names
