@@ -1382,9 +1382,14 @@ call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site
     for (int b = 0; b < cs->nbcast; b++)
         for (unsigned k = 0; k < cs->bfloats[b]; k++, bc += st)
             fill_v(bc, rp[cs->breg[b]][k], r->n);
-    /* only the slots the lane function reads (the plan's); the others are
-     * never loaded */
+    /* the plan's slots; the others NULL, as vm_run_lanes leaves them (a
+     * lane function reads only its own, but takes every slot as aligned).
+     * Cleared by single stores: as an initialiser gcc makes the clear a
+     * `rep stos`, whose stores the loads of the slots wait for. */
     float *s[24];
+    _Pragma("GCC unroll 24")
+    for (int j = 0; j < 24; j++)
+        s[j] = NULL;
     for (int k = 0; k < cs->nslot; k++) {
         float *p = rp[cs->reg[k]] + (size_t)cs->comp[k] * (cs->vary[k] ? st : 1);
         s[cs->slot[k]] = cs->bslab[k] < 0 ? p : r->bcast + (size_t)cs->bslab[k] * st;
