@@ -1411,6 +1411,31 @@ static int views_agree(Asm *a, uint64_t insns[2], int *rcs)
     return ok;
 }
 
+/* Luminance into u from three comps of P, each read once by a mul (views),
+ * then u += N.x through a comp whose source is written before its reader
+ * (a copy); u = 0.3 P.x + 0.59 P.y + 0.11 P.z + N.x, N.x = 0.3. */
+static void luminance_program(Asm *a, const char *name)
+{
+    asm_init(a, name);
+    uint32_t P = asm_global(a, GL_P), U = asm_global(a, GL_u), Nn = asm_global(a, GL_N);
+    uint32_t T = ASM_VF(a, NULL), A = ASM_VF(a, NULL), B = ASM_VF(a, NULL);
+    uint32_t k3 = asm_constf(a, 0.3f), k5 = asm_constf(a, 0.59f), k1 = asm_constf(a, 0.11f);
+    asm_op(a, OP_MOV_F, 2, B, k1);   /* (a run that starts at a comp copies it) */
+    asm_op(a, OP_COMP, 3, T, P, 0);
+    asm_op(a, OP_MUL_F, 3, A, k3, T);
+    asm_op(a, OP_COMP, 3, T, P, 1);
+    asm_op(a, OP_MUL_F, 3, B, k5, T);
+    asm_op(a, OP_ADD_F, 3, A, A, B);
+    asm_op(a, OP_COMP, 3, T, P, 2);
+    asm_op(a, OP_MUL_F, 3, T, k1, T);
+    asm_op(a, OP_ADD_F, 3, U, A, T);
+    asm_op(a, OP_COMP, 3, B, Nn, 0);
+    asm_op(a, OP_SETCOMP, 3, Nn, 0, k3);
+    asm_op(a, OP_ADD_F, 3, U, U, B);
+    asm_op(a, OP_MOV_F, 2, B, k5);
+    asm_op(a, OP_END, 0);
+}
+
 /* A comp whose value dies in its straight run is read in place (fewer
  * instructions, the same bits); one whose source is written before its
  * reader, or whose reader is a call, still copies; and random programs
@@ -1422,25 +1447,7 @@ TEST(component_views)
     int rcs[2];
     /* luminance: three comps of a colour, each read once by a mul */
     Asm a;
-    asm_init(&a, "lum");
-    uint32_t P = asm_global(&a, GL_P), U = asm_global(&a, GL_u), Nn = asm_global(&a, GL_N);
-    uint32_t T = ASM_VF(&a, NULL), A = ASM_VF(&a, NULL), B = ASM_VF(&a, NULL);
-    uint32_t k3 = asm_constf(&a, 0.3f), k5 = asm_constf(&a, 0.59f), k1 = asm_constf(&a, 0.11f);
-    asm_op(&a, OP_MOV_F, 2, B, k1);   /* (a run that starts at a comp copies it) */
-    asm_op(&a, OP_COMP, 3, T, P, 0);
-    asm_op(&a, OP_MUL_F, 3, A, k3, T);
-    asm_op(&a, OP_COMP, 3, T, P, 1);
-    asm_op(&a, OP_MUL_F, 3, B, k5, T);
-    asm_op(&a, OP_ADD_F, 3, A, A, B);
-    asm_op(&a, OP_COMP, 3, T, P, 2);
-    asm_op(&a, OP_MUL_F, 3, T, k1, T);
-    asm_op(&a, OP_ADD_F, 3, U, A, T);
-    /* a comp whose source changes before its reader: copies */
-    asm_op(&a, OP_COMP, 3, B, Nn, 0);
-    asm_op(&a, OP_SETCOMP, 3, Nn, 0, k3);
-    asm_op(&a, OP_ADD_F, 3, U, U, B);
-    asm_op(&a, OP_MOV_F, 2, B, k5);
-    asm_op(&a, OP_END, 0);
+    luminance_program(&a, "lum");
     CHECK(views_agree(&a, insns, rcs) && rcs[0] == 0);
     CHECK(insns[0] + 3 == insns[1]);   /* the three comps of the luminance, not the fourth */
     {
@@ -1453,24 +1460,7 @@ TEST(component_views)
             float l = 0.3f * p[i] + 0.59f * p[st + i];
             want[i] = l + 0.11f * p[2 * st + i] + v.g.g[GL_N][i];
         }
-        asm_init(&a, "lum2");
-        P = asm_global(&a, GL_P), U = asm_global(&a, GL_u), Nn = asm_global(&a, GL_N);
-        T = ASM_VF(&a, NULL), A = ASM_VF(&a, NULL), B = ASM_VF(&a, NULL);
-        k3 = asm_constf(&a, 0.3f), k5 = asm_constf(&a, 0.59f), k1 = asm_constf(&a, 0.11f);
-        asm_op(&a, OP_MOV_F, 2, B, k1);
-        asm_op(&a, OP_COMP, 3, T, P, 0);
-        asm_op(&a, OP_MUL_F, 3, A, k3, T);
-        asm_op(&a, OP_COMP, 3, T, P, 1);
-        asm_op(&a, OP_MUL_F, 3, B, k5, T);
-        asm_op(&a, OP_ADD_F, 3, A, A, B);
-        asm_op(&a, OP_COMP, 3, T, P, 2);
-        asm_op(&a, OP_MUL_F, 3, T, k1, T);
-        asm_op(&a, OP_ADD_F, 3, U, A, T);
-        asm_op(&a, OP_COMP, 3, B, Nn, 0);
-        asm_op(&a, OP_SETCOMP, 3, Nn, 0, k3);
-        asm_op(&a, OP_ADD_F, 3, U, U, B);
-        asm_op(&a, OP_MOV_F, 2, B, k5);
-        asm_op(&a, OP_END, 0);
+        luminance_program(&a, "lum2");
         CHECK(run(&v, &a) == 0);
         int bad = 0;
         for (int i = 0; i < N; i++)
@@ -1480,10 +1470,10 @@ TEST(component_views)
     }
     /* a call that reads T as its last argument keeps the copy */
     asm_init(&a, "callarg");
-    P = asm_global(&a, GL_P), U = asm_global(&a, GL_u);
+    uint32_t P = asm_global(&a, GL_P), U = asm_global(&a, GL_u);
     uint32_t Ci = asm_global(&a, GL_Ci), Cs = asm_global(&a, GL_Cs);
-    T = ASM_VF(&a, NULL);
-    k3 = asm_constf(&a, 0.3f);
+    uint32_t T = ASM_VF(&a, NULL);
+    uint32_t k3 = asm_constf(&a, 0.3f);
     asm_import(&a, "mix c(ccf)");
     asm_op(&a, OP_MOV_F, 2, U, k3);
     asm_op(&a, OP_COMP, 3, T, P, 1);
