@@ -566,6 +566,19 @@ static inline void any_prep(const TraceScene *ts, const StartPoint *sp, const fl
     r->tmax = INFINITY;
 }
 
+/* c ? a : b by bits, with no branch: gcc branches on `c ? a : b` for
+ * floats, and of a batch's AO rays a third or so hit, in no order a
+ * predictor could learn. */
+static inline float select_float(int c, float a, float b)
+{
+    uint32_t ua, ub, m = -(uint32_t)(c != 0);
+    memcpy(&ua, &a, sizeof ua);
+    memcpy(&ub, &b, sizeof ub);
+    ua = (ua & m) | (ub & ~m);
+    memcpy(&a, &ua, sizeof a);
+    return a;
+}
+
 static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
                                 const TraceStart *start, VmRayHits *out)
 {
@@ -610,7 +623,7 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
         traced += (uint64_t)k;
         tribvh_any_batch(&ts->wide, r, k, hit, found);
         for (int j = 0; j < k; j++)
-            out->dist[lane[j]] = found[j] ? r[j].tmax + lead[j] : VM_RAY_MISS;
+            out->dist[lane[j]] = select_float(found[j], r[j].tmax + lead[j], VM_RAY_MISS);
     }
     sl_free(order);
     return traced;
