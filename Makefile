@@ -128,7 +128,7 @@ endif
 # on its command line (make fuzz builds with clang).
 ifneq ($(filter clang%,$(notdir $(CC))),)
 $(BUILD)/render/tribvh_avx2.o: CFLAGS_ALL += -mavx2
-$(BUILD)/render/tribvh_avx512.o: CFLAGS_ALL += -mavx2 -mavx512f -mavx512vl
+$(BUILD)/render/tribvh_avx512.o: CFLAGS_ALL += -mavx2 -mbmi2 -mavx512f -mavx512vl
 endif
 
 $(LIB_BASE): $(call obj,$(BASE_SRC))

@@ -597,6 +597,7 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
     const uint8_t want = rays->camera ? TRACE_SEES_CAMERA
                        : rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE;
     StartPoint sp = { .point = INT_MIN };
+    TriBvhPlan plan = TRIBVH_PLAN_PROBE;
     for (int q = 0; q < m;) {
         int k = 0;
         for (; q < m && k < TRACE_BATCH; q++) {
@@ -621,7 +622,7 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
             lane[k++] = i;
         }
         traced += (uint64_t)k;
-        tribvh_any_batch(&ts->wide, r, k, hit, found);
+        tribvh_any_batch(&ts->wide, r, k, hit, found, &plan);
         for (int j = 0; j < k; j++)
             out->dist[lane[j]] = select_float(found[j], r[j].tmax + lead[j], VM_RAY_MISS);
     }

@@ -249,7 +249,8 @@ static TriBvhIsa isa_machine(void)
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx2"))
         best = TRIBVH_AVX2;
-    if (best == TRIBVH_AVX2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl"))
+    if (best == TRIBVH_AVX2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("bmi2"))
         best = TRIBVH_AVX512;
 #endif
     const char *env = getenv("SL_BVH_ISA");
@@ -351,10 +352,12 @@ void tribvh_closest_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, 
         out[i] = 0;
 }
 
-void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                      TriBvhPlan *plan)
 {
     if (tb->fns) {
-        tb->fns->any_batch(tb, rays, n, hit, out);
+        TriBvhPlan own = TRIBVH_PLAN_PROBE;
+        tb->fns->any_batch(tb, rays, n, hit, out, plan ? plan : &own);
         return;
     }
     for (int i = 0; i < n; i++)

@@ -65,12 +65,22 @@ void tribvh_free(TriBvh *tb);
 int tribvh_closest(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 
+/* How the AVX-512 path traces the any-hit rays of one batch of calls:
+ * TRIBVH_PLAN_PROBE (0) lets the first rays decide and keeps the choice
+ * for the calls after; the others force a way (for tests). */
+typedef enum { TRIBVH_PLAN_PROBE, TRIBVH_PLAN_STREAMS, TRIBVH_PLAN_PACKETS } TriBvhPlan;
+
 /* tribvh_any for each of rays[0 .. n): out[i] non-zero when ray i hits
  * (its tmax and hit[i] then as tribvh_any sets them). The AVX-512 path
- * traces them sixteen at a time as packets (each node's boxes and each
- * leaf's triangles against all the rays still looking, a ray alone once
- * few are left); the others one by one. */
-void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+ * traces them by direction octant, as streams of up to 64 rays that walk
+ * the tree together (a node's boxes tested against each ray that reaches
+ * it) or as packets of sixteen (each node's boxes and each leaf's
+ * triangles against all the rays still looking, a ray alone once few are
+ * left), whichever *plan says; the others one by one. plan may be NULL
+ * (each call probes for itself); rays of one batch given in several calls
+ * share one plan, zeroed before the first. */
+void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                      TriBvhPlan *plan);
 
 /* tribvh_closest for each of rays[0 .. n), the same answers (the least
  * distance and triangle index) as one by one: the AVX-512 path traces them

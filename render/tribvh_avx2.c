@@ -42,8 +42,10 @@ static inline int pack_hits(unsigned m, V tn, const uint32_t *child, float *tt, 
 #define TRIBVH_FN(name) tribvh_##name##_avx2
 #include "tribvh_body.h"
 
-void TRIBVH_FN(any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+void TRIBVH_FN(any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                          TriBvhPlan *plan)
 {
+    (void)plan;
     trace_each(tb, rays, n, hit, out, 1);
 }
 

@@ -1,15 +1,16 @@
 /* tribvh_avx512.c: the traversal of tribvh_body.h with AVX-512 (F and VL)
  * on 256-bit vectors: compares write mask registers directly and the
- * children a ray enters are packed to the front by compresses; any-hit
- * batches go as packets of sixteen rays in 512-bit vectors, boxes and
- * triangles alike. Compiled for
- * AVX-512 whatever the build's flags; tribvh.c calls it only on a
- * processor that has it. Empty elsewhere than x86-64. */
+ * children a ray enters are packed to the front by compresses; batches go
+ * as packets of sixteen rays in 512-bit vectors, boxes and triangles
+ * alike, and any-hit batches also as streams of up to 64 rays that walk
+ * the tree together (tribvh_any_batch_avx512 chooses). Compiled for
+ * AVX-512 (and BMI2) whatever the build's flags; tribvh.c calls it only on
+ * a processor that has them. Empty elsewhere than x86-64. */
 #include <string.h>
 #include "tribvh_impl.h"
 
 #if defined(__x86_64__)
-#pragma GCC target("avx2,avx512f,avx512vl")
+#pragma GCC target("avx2,bmi2,avx512f,avx512vl")
 #include <immintrin.h>
 
 typedef __m256 V;
@@ -469,47 +470,410 @@ static void closest_packet(const TriBvh *tb, TriRay *all, const int *idx, int m,
     trace_packet(tb, all, idx, m, all_hit, all_out, 0);
 }
 
-/* The rays in packets of one direction octant each, so that a packet's
- * rays cross the boxes the same way round. */
-static void trace_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                        void (*packet)(const TriBvh *, TriRay *, const int *, int, uint32_t *,
-                                       unsigned char *))
+/* Any hit for up to STREAM rays of one octant as one stream: each stack
+ * entry a node and the rays (a bit each) that enter it. At a node each of
+ * those rays tests the eight boxes in one operation, in node_hits'
+ * arithmetic, and the rays entering each child gather into that child's
+ * mask; the walk goes on into the first child entered, the others
+ * pushed. A leaf that at least STREAM_LEAF rays enter is tested as packets
+ * of up to sixteen of them (a triangle against sixteen rays an
+ * operation), one that fewer enter ray by ray (leaf_any). Unlike a
+ * packet's, the rays stay together to the end, never walking alone: a
+ * node is fetched once for all the rays that reach it, and their tests
+ * of it are independent of one another. A ray that hits leaves the
+ * stream. */
+enum { STREAM = 64, STREAM_LEAF = 6 };
+typedef uint64_t SMask;
+
+/* A stream's rays lane by lane (quantities of STREAM floats, read as four
+ * vectors of sixteen or one lane at a time). */
+typedef struct {
+    float ox[STREAM], oy[STREAM], oz[STREAM], ix[STREAM], iy[STREAM], iz[STREAM];
+    float btmin[STREAM];     /* max(tmin, 0), for boxes */
+    float tmin[STREAM], tmax[STREAM], own_tmin[STREAM];
+    float okx[STREAM], oky[STREAM], okz[STREAM], sx[STREAM], sy[STREAM], sz[STREAM];
+    uint32_t own[STREAM], kz[STREAM];
+    int near[3];
+    SMask have_pre;
+    TriRayPre pre[STREAM];
+} Stream;
+
+/* Lanes id of the stream's quantity q (hi: the lanes of id at 32 or
+ * above). */
+static inline __m512 stream_pick(const float *q, __m512i id, __mmask16 hi)
+{
+    __m512 lo = _mm512_permutex2var_ps(_mm512_load_ps(q), id, _mm512_load_ps(q + 16));
+    __m512 up = _mm512_permutex2var_ps(_mm512_load_ps(q + 32), id, _mm512_load_ps(q + 48));
+    return _mm512_mask_blend_ps(hi, lo, up);
+}
+
+static inline __m512i stream_pick_i(const uint32_t *q, __m512i id, __mmask16 hi)
+{
+    __m512i lo = _mm512_permutex2var_epi32(_mm512_load_si512(q), id, _mm512_load_si512(q + 16));
+    __m512i up = _mm512_permutex2var_epi32(_mm512_load_si512(q + 32), id, _mm512_load_si512(q + 48));
+    return _mm512_mask_blend_epi32(hi, lo, up);
+}
+
+/* Lane l's single-ray set-up from the stream's numbers (as lane_pre makes
+ * it from a packet's). */
+static const TriRayPre *stream_pre(Stream *st, int l)
+{
+    TriRayPre *r = &st->pre[l];
+    if (st->have_pre >> l & 1)
+        return r;
+    st->have_pre |= (SMask)1 << l;
+    r->org[0] = st->ox[l], r->org[1] = st->oy[l], r->org[2] = st->oz[l];
+    r->inv[0] = st->ix[l], r->inv[1] = st->iy[l], r->inv[2] = st->iz[l];
+    for (int a = 0; a < 3; a++) {
+        r->near[a] = st->near[a];
+        r->near_off[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * st->near[a] + a));
+        r->far_off[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * (1 - st->near[a]) + a));
+    }
+    r->flat = 0;
+    r->kz = (int)st->kz[l];
+    r->kx = r->kz == 2 ? 0 : r->kz + 1;
+    r->ky = r->kx == 2 ? 0 : r->kx + 1;
+    r->sx = st->sx[l];
+    r->sy = st->sy[l];
+    r->sz = st->sz[l];
+    r->tmin = st->btmin[l];
+    return r;
+}
+
+/* Up to sixteen of the rays of msk, from the lowest: their lanes in id
+ * (the rest repeat the first), the rays taken as a mask; returns how many. */
+static inline int stream_group(SMask msk, int lane[PACKET], SMask *taken)
+{
+    int k = 0;
+    SMask t = 0;
+    for (; msk && k < PACKET; msk &= msk - 1) {
+        int l = __builtin_ctzll(msk);
+        lane[k++] = l;
+        t |= (SMask)1 << l;
+    }
+    for (int j = k; j < PACKET; j++)
+        lane[j] = lane[0];
+    *taken = t;
+    return k;
+}
+
+/* Leaf ref against the rays msk as packets of up to sixteen; returns the
+ * rays that hit. */
+static SMask stream_leaf_packets(const TriBvh *tb, uint32_t ref, const Stream *st, SMask msk, TriRay *all,
+                                 const int *idx, uint32_t *all_hit, unsigned char *all_out)
+{
+    SMask done = 0;
+    while (msk) {
+        int lane[PACKET];
+        SMask taken;
+        int k = stream_group(msk, lane, &taken);
+        msk &= ~taken;
+        Packet p;
+        p.have_pre = 0;
+        p.vec = 0;
+        for (int j = 0; j < PACKET; j++) {
+            p.rays[j] = &all[idx[lane[j]]];
+            p.hit[j] = &all_hit[idx[lane[j]]];
+            p.out[j] = &all_out[idx[lane[j]]];
+        }
+        __m512i id = _mm512_loadu_si512(lane);
+        __mmask16 hi = _mm512_cmp_epi32_mask(id, _mm512_set1_epi32(32), _MM_CMPINT_NLT);
+        __m512i kz = stream_pick_i(st->kz, id, hi);
+        p.kz0 = _mm512_cmp_epi32_mask(kz, _mm512_setzero_si512(), _MM_CMPINT_EQ);
+        p.kz1 = _mm512_cmp_epi32_mask(kz, _mm512_set1_epi32(1), _MM_CMPINT_EQ);
+        p.okx = stream_pick(st->okx, id, hi);
+        p.oky = stream_pick(st->oky, id, hi);
+        p.okz = stream_pick(st->okz, id, hi);
+        p.sx = stream_pick(st->sx, id, hi);
+        p.sy = stream_pick(st->sy, id, hi);
+        p.sz = stream_pick(st->sz, id, hi);
+        p.tmin = stream_pick(st->tmin, id, hi);
+        p.tmax = stream_pick(st->tmax, id, hi);
+        p.own_tmin = stream_pick(st->own_tmin, id, hi);
+        p.own = stream_pick_i(st->own, id, hi);
+        unsigned hit = leaf_packet(tb, ref, &p, (1u << k) - 1);
+        done |= _pdep_u64(hit, taken);
+    }
+    return done;
+}
+
+/* Sets up lanes [16 g, 16 g + m) of the stream from rays idx[0 .. m);
+ * returns the lanes ready (as a mask of the sixteen); a lane whose ray
+ * does not move along some axis is traced alone, one of another octant
+ * than near[] too (near[] taken from the first ready lane of the stream
+ * when *have_near is 0). */
+static unsigned stream_load(Stream *st, int g, const TriBvh *tb, TriRay *all, const int *idx, int m,
+                            uint32_t *all_hit, unsigned char *all_out, int *have_near)
+{
+    float f[9][PACKET];
+    uint32_t own[PACKET];
+    for (int l = 0; l < PACKET; l++) {
+        const TriRay *r = &all[idx[l < m ? l : 0]];
+        for (int a = 0; a < 3; a++) {
+            f[a][l] = r->org[a];
+            f[3 + a][l] = r->dir[a];
+        }
+        f[6][l] = r->tmin;
+        f[7][l] = r->tmax;
+        f[8][l] = r->own_tmin;
+        own[l] = r->own;
+    }
+    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
+    const __m512 inf = _mm512_set1_ps(INFINITY);
+    __m512 o[3], d[3], ad[3];
+    __mmask16 ok = _mm512_cmp_ps_mask(_mm512_loadu_ps(f[6]), _mm512_loadu_ps(f[7]), _CMP_LE_OQ) & lanes;
+    __mmask16 flat = 0;
+    for (int a = 0; a < 3; a++) {
+        o[a] = _mm512_loadu_ps(f[a]);
+        d[a] = _mm512_loadu_ps(f[3 + a]);
+        ad[a] = _mm512_abs_ps(d[a]);
+        ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(o[a]), inf, _CMP_LT_OQ) &
+              _mm512_cmp_ps_mask(ad[a], inf, _CMP_LT_OQ);
+        flat |= _mm512_cmp_ps_mask(ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
+    }
+    unsigned ready = ok & ~flat;
+    if (ready && !*have_near) {
+        int l = __builtin_ctz(ready);
+        for (int a = 0; a < 3; a++)
+            st->near[a] = f[3 + a][l] < 0;
+        *have_near = 1;
+    }
+    /* another octant, or no motion along an axis: alone */
+    unsigned other = 0;
+    for (int a = 0; a < 3; a++) {
+        unsigned negm = _mm512_cmp_ps_mask(d[a], _mm512_setzero_ps(), _CMP_LT_OQ);
+        other |= (st->near[a] ? ~negm : negm) & ready;
+    }
+    for (unsigned alone = (ok & flat) | other; alone; alone &= alone - 1) {
+        int l = __builtin_ctz(alone);
+        TriRayPre r;
+        if (tribvh_setup(&all[idx[l]], &r))
+            all_out[idx[l]] = (unsigned char)traverse_from(tb, &r, &all[idx[l]], &all_hit[idx[l]], 1, tb->root,
+                                                           UINT32_MAX);
+    }
+    ready &= ~other;
+    const int b = 16 * g;
+    __m512 inv[3];
+    for (int a = 0; a < 3; a++)
+        inv[a] = _mm512_div_ps(_mm512_set1_ps(1.0f), d[a]);
+    _mm512_store_ps(st->ox + b, o[0]);
+    _mm512_store_ps(st->oy + b, o[1]);
+    _mm512_store_ps(st->oz + b, o[2]);
+    _mm512_store_ps(st->ix + b, inv[0]);
+    _mm512_store_ps(st->iy + b, inv[1]);
+    _mm512_store_ps(st->iz + b, inv[2]);
+    __m512 tmin = _mm512_loadu_ps(f[6]);
+    _mm512_store_ps(st->tmin + b, tmin);
+    _mm512_store_ps(st->btmin + b, _mm512_max_ps(tmin, _mm512_setzero_ps()));
+    _mm512_store_ps(st->tmax + b, _mm512_loadu_ps(f[7]));
+    _mm512_store_ps(st->own_tmin + b, _mm512_loadu_ps(f[8]));
+    _mm512_store_si512(st->own + b, _mm512_loadu_si512(own));
+    /* tribvh_setup's axes: kz the largest |d|, kx and ky round from it */
+    __mmask16 xy = _mm512_cmp_ps_mask(ad[0], ad[1], _CMP_GT_OQ);
+    __mmask16 kz0 = xy & _mm512_cmp_ps_mask(ad[0], ad[2], _CMP_GT_OQ);
+    __mmask16 kz1 = ~xy & _mm512_cmp_ps_mask(ad[1], ad[2], _CMP_GT_OQ);
+    __m512 dkz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[2], kz0, d[0]), kz1, d[1]);
+    __m512 dkx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[0], kz0, d[1]), kz1, d[2]);
+    __m512 dky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[1], kz0, d[2]), kz1, d[0]);
+    _mm512_store_ps(st->okz + b, _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[2], kz0, o[0]), kz1, o[1]));
+    _mm512_store_ps(st->okx + b, _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[0], kz0, o[1]), kz1, o[2]));
+    _mm512_store_ps(st->oky + b, _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[1], kz0, o[2]), kz1, o[0]));
+    __m512 sz = _mm512_div_ps(_mm512_set1_ps(1.0f), dkz);
+    _mm512_store_ps(st->sz + b, sz);
+    _mm512_store_ps(st->sx + b, _mm512_mul_ps(dkx, sz));
+    _mm512_store_ps(st->sy + b, _mm512_mul_ps(dky, sz));
+    _mm512_store_si512(st->kz + b, _mm512_mask_mov_epi32(_mm512_mask_mov_epi32(_mm512_set1_epi32(2), kz0,
+                                                                               _mm512_setzero_si512()),
+                                                         kz1, _mm512_set1_epi32(1)));
+    return ready;
+}
+
+static void any_stream(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
+                       unsigned char *all_out, unsigned *node_tests)
+{
+    _Alignas(64) Stream st;
+    st.have_pre = 0;
+    SMask active = 0;
+    int have_near = 0;
+    for (int l = 0; l < m; l++)
+        all_out[idx[l]] = 0;
+    for (int g = 0; 16 * g < m; g++)
+        active |= (SMask)stream_load(&st, g, tb, all, idx + 16 * g, m - 16 * g < 16 ? m - 16 * g : 16, all_hit,
+                                     all_out, &have_near) << (16 * g);
+    if (!active)
+        return;
+    int no[3], fo[3];
+    for (int a = 0; a < 3; a++) {
+        no[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * st.near[a] + a));
+        fo[a] = (int)(sizeof(float) * TRIBVH_WIDTH * (size_t)(3 * (1 - st.near[a]) + a));
+    }
+    uint32_t st_ref[PACKET_STACK];
+    SMask st_mask[PACKET_STACK];
+    int sp = 0;
+    uint32_t cur = tb->root;
+    SMask msk = active;
+    const __m256 shrink = _mm256_set1_ps(TRIBVH_ENTRY_SHRINK), grow = _mm256_set1_ps(TRIBVH_SLAB_GROW);
+    for (;;) {
+        if (cur & TRIBVH_LEAF) {
+            SMask done;
+            if (__builtin_popcountll(msk) >= STREAM_LEAF) {
+                done = stream_leaf_packets(tb, cur, &st, msk, all, idx, all_hit, all_out);
+            } else {
+                done = 0;
+                for (SMask b = msk; b; b &= b - 1) {
+                    int l = __builtin_ctzll(b);
+                    TriRay *ray = &all[idx[l]];
+                    if (leaf_any(tb, cur, stream_pre(&st, l), ray, ray->tmin, ray->tmax, &all_hit[idx[l]])) {
+                        all_out[idx[l]] = 1;
+                        done |= (SMask)1 << l;
+                    }
+                }
+            }
+            active &= ~done;
+            goto pop;
+        }
+        {
+            /* the node's boxes against each of its rays, eight boxes an
+             * operation (node_hits' arithmetic); cm gathers, child by
+             * child, the rays that enter it */
+            const TriBvhNode *nd = &tb->nodes[cur];
+            *node_tests += (unsigned)__builtin_popcountll(msk);
+            const char *base = (const char *)nd;
+            const __m256 bnx = _mm256_load_ps((const float *)(base + no[0]));
+            const __m256 bny = _mm256_load_ps((const float *)(base + no[1]));
+            const __m256 bnz = _mm256_load_ps((const float *)(base + no[2]));
+            const __m256 bfx = _mm256_load_ps((const float *)(base + fo[0]));
+            const __m256 bfy = _mm256_load_ps((const float *)(base + fo[1]));
+            const __m256 bfz = _mm256_load_ps((const float *)(base + fo[2]));
+            __m512i cm = _mm512_setzero_si512();
+            unsigned hit_any = 0;
+            for (SMask b = msk; b; b &= b - 1) {
+                int l = __builtin_ctzll(b);
+                __m256 ox = _mm256_set1_ps(st.ox[l]), oy = _mm256_set1_ps(st.oy[l]), oz = _mm256_set1_ps(st.oz[l]);
+                __m256 ix = _mm256_set1_ps(st.ix[l]), iy = _mm256_set1_ps(st.iy[l]), iz = _mm256_set1_ps(st.iz[l]);
+                __m256 nx = _mm256_mul_ps(_mm256_sub_ps(bnx, ox), ix);
+                __m256 ny = _mm256_mul_ps(_mm256_sub_ps(bny, oy), iy);
+                __m256 nz = _mm256_mul_ps(_mm256_sub_ps(bnz, oz), iz);
+                __m256 fx = _mm256_mul_ps(_mm256_sub_ps(bfx, ox), ix);
+                __m256 fy = _mm256_mul_ps(_mm256_sub_ps(bfy, oy), iy);
+                __m256 fz = _mm256_mul_ps(_mm256_sub_ps(bfz, oz), iz);
+                __m256 t0 = _mm256_mul_ps(_mm256_max_ps(_mm256_max_ps(_mm256_max_ps(nx, ny), nz),
+                                                        _mm256_set1_ps(st.btmin[l])), shrink);
+                __m256 t1 = _mm256_min_ps(_mm256_mul_ps(_mm256_min_ps(_mm256_min_ps(fx, fy), fz), grow),
+                                          _mm256_set1_ps(st.tmax[l]));
+                __mmask8 hm = _mm256_cmp_ps_mask(t0, t1, _CMP_LE_OQ);
+                hit_any |= hm;
+                cm = _mm512_mask_or_epi64(cm, hm, cm, _mm512_set1_epi64((long long)((SMask)1 << l)));
+            }
+            SMask cms[TRIBVH_WIDTH];
+            _mm512_storeu_si512(cms, cm);
+            if (!hit_any)
+                goto pop;
+            const uint32_t *child = nd->child;
+            int first = __builtin_ctz(hit_any);
+            for (unsigned c = hit_any & (hit_any - 1); c; c &= c - 1) {
+                int k = __builtin_ctz(c);
+                st_ref[sp] = child[k];
+                st_mask[sp++] = cms[k];
+            }
+            cur = child[first];
+            msk = cms[first];
+            continue;
+        }
+    pop:
+        for (;;) {
+            if (sp == 0 || !active)
+                return;
+            sp--;
+            msk = st_mask[sp] & active;
+            if (msk)
+                break;
+        }
+        cur = st_ref[sp];
+    }
+}
+
+/* A chunk's rays sorted by direction octant: idx[start[o] .. end[o]) are
+ * those of octant o. */
+enum { CHUNK = 1024 };
+
+static void octant_sort(const TriRay *rays, int first, int m, int *idx, int start[8], int end[8])
+{
+    int count[9] = { 0 };
+    unsigned char oct[CHUNK];
+    for (int i = 0; i < m; i++) {
+        const float *d = rays[first + i].dir;
+        oct[i] = (unsigned char)((d[0] < 0) | (d[1] < 0) << 1 | (d[2] < 0) << 2);
+        count[oct[i] + 1]++;
+    }
+    for (int o = 0; o < 8; o++)
+        count[o + 1] += count[o];
+    memcpy(start, count, 8 * sizeof(int));
+    for (int i = 0; i < m; i++)
+        idx[count[oct[i]]++] = first + i;
+    memcpy(end, count, 8 * sizeof(int));
+}
+
+/* Closest hits CHUNK rays at a time, in packets of one direction octant
+ * each, so that a packet's rays cross the boxes the same way round. */
+void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
 {
     if (tb->ntris == 0) {
         for (int i = 0; i < n; i++)
             out[i] = 0;
         return;
     }
-    enum { CHUNK = 1024 };
-    int idx[CHUNK];
+    int idx[CHUNK], start[8], end[8];
     for (int first = 0; first < n; first += CHUNK) {
         int m = n - first < CHUNK ? n - first : CHUNK;
-        int count[9] = { 0 };
-        unsigned char oct[CHUNK];
-        for (int i = 0; i < m; i++) {
-            const float *d = rays[first + i].dir;
-            oct[i] = (unsigned char)((d[0] < 0) | (d[1] < 0) << 1 | (d[2] < 0) << 2);
-            count[oct[i] + 1]++;
-        }
+        octant_sort(rays, first, m, idx, start, end);
         for (int o = 0; o < 8; o++)
-            count[o + 1] += count[o];
-        int start[8];
-        memcpy(start, count, sizeof start);
-        for (int i = 0; i < m; i++)
-            idx[count[oct[i]]++] = first + i;
-        for (int o = 0; o < 8; o++)
-            for (int p = start[o]; p < count[o]; p += PACKET)
-                packet(tb, rays, idx + p, count[o] - p < PACKET ? count[o] - p : PACKET, hit, out);
+            for (int p = start[o]; p < end[o]; p += PACKET)
+                closest_packet(tb, rays, idx + p, end[o] - p < PACKET ? end[o] - p : PACKET, hit, out);
     }
 }
 
-void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
-{
-    trace_batch(tb, rays, n, hit, out, any_packet);
-}
+/* Any hits CHUNK rays at a time, sorted by direction octant, as streams
+ * or as packets, as *plan says. A batch's first STREAM rays go as a stream
+ * and choose for the rest: where their rays test fewer than STREAM_DEEP
+ * nodes each on average, the tree about them is shallow for these rays
+ * (a few large triangles, as a floor under a tile, that most rays leave
+ * at once), and packets, whose tests take sixteen rays an operation from
+ * the root on, do better; where they test more (fine geometry about the
+ * rays' starts, in which a packet's rays soon part and walk alone),
+ * streams, which keep the rays together to the end, do. Either way each
+ * ray's answer is one of its hits. */
+enum { STREAM_DEEP = 8 };
 
-void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)
+void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                             TriBvhPlan *plan)
 {
-    trace_batch(tb, rays, n, hit, out, closest_packet);
+    if (tb->ntris == 0) {
+        for (int i = 0; i < n; i++)
+            out[i] = 0;
+        return;
+    }
+    int idx[CHUNK], start[8], end[8];
+    for (int first = 0; first < n; first += CHUNK) {
+        int m = n - first < CHUNK ? n - first : CHUNK;
+        octant_sort(rays, first, m, idx, start, end);
+        for (int o = 0; o < 8; o++)
+            for (int p = start[o]; p < end[o];) {
+                int left = end[o] - p;
+                if (*plan == TRIBVH_PLAN_PACKETS) {
+                    int k = left < PACKET ? left : PACKET;
+                    any_packet(tb, rays, idx + p, k, hit, out);
+                    p += k;
+                    continue;
+                }
+                int k = left < STREAM ? left : STREAM;
+                unsigned tests = 0;
+                any_stream(tb, rays, idx + p, k, hit, out, &tests);
+                if (*plan == TRIBVH_PLAN_PROBE) {
+                    *plan = tests < STREAM_DEEP * (unsigned)k ? TRIBVH_PLAN_PACKETS : TRIBVH_PLAN_STREAMS;
+                }
+                p += k;
+            }
+    }
 }
 #endif

@@ -33,7 +33,8 @@ struct TriBvhLeaf {
 struct TriBvhFns {
     int (*closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
     int (*any)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-    void (*any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+    void (*any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                      TriBvhPlan *plan);
     void (*closest_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 };
 
@@ -143,15 +144,18 @@ static inline float tribvh_lane_scalar(const TriBvhLeaf *lf, int l, const TriRay
 
 int tribvh_closest_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-void tribvh_any_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+void tribvh_any_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                             TriBvhPlan *plan);
 void tribvh_closest_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-void tribvh_any_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+void tribvh_any_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                             TriBvhPlan *plan);
 void tribvh_closest_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
+void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
+                             TriBvhPlan *plan);
 void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 
 #endif

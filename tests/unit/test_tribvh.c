@@ -117,36 +117,41 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     TriRay *cbatch = sl_malloc((size_t)nrays * sizeof *cbatch);
     uint32_t *cbhit = sl_malloc((size_t)nrays * sizeof *cbhit);
     unsigned char *cbout = sl_malloc((size_t)nrays);
-    memcpy(batch, rays, (size_t)nrays * sizeof *batch);
     memcpy(cbatch, rays, (size_t)nrays * sizeof *cbatch);
-    tribvh_any_batch(&s->wide, batch, nrays, bhit, bout);
     tribvh_closest_batch(&s->wide, cbatch, nrays, cbhit, cbout);
-    for (int i = 0; i < nrays; i++) {
-        uint32_t bh = UINT32_MAX, ch = UINT32_MAX, ah = UINT32_MAX;
-        float bt = brute(s, &rays[i], &bh);
-        TriRay c = rays[i], a = rays[i];
-        int chit = tribvh_closest(&s->wide, &c, &ch);
-        int ahit = tribvh_any(&s->wide, &a, &ah);
-        int ok = chit == (bt >= 0) && ahit == chit;
-        if (ok && chit) {
-            ok = c.tmax == bt && ch == bh && ah < (uint32_t)s->n &&
-                 tribvh_tri_hit((const float (*)[3])s->tri[ah], &rays[i]) == a.tmax &&
-                 !(a.tmax < rays[i].own_tmin && s->prim[ah] == rays[i].own) &&
-                 (!rays[i].seen || (rays[i].seen[s->prim[ah]] & rays[i].want));
-            ++*nhits;
+    /* the any-hit batch each way the AVX-512 path can take it: as its
+     * first rays choose, as streams, as packets */
+    for (int plan = -1; plan <= TRIBVH_PLAN_PACKETS; plan++) {
+        memcpy(batch, rays, (size_t)nrays * sizeof *batch);
+        TriBvhPlan pl = plan < 0 ? TRIBVH_PLAN_PROBE : (TriBvhPlan)plan;
+        tribvh_any_batch(&s->wide, batch, nrays, bhit, bout, plan < 0 ? NULL : &pl);
+        for (int i = 0; i < nrays; i++) {
+            uint32_t bh = UINT32_MAX, ch = UINT32_MAX, ah = UINT32_MAX;
+            float bt = brute(s, &rays[i], &bh);
+            TriRay c = rays[i], a = rays[i];
+            int chit = tribvh_closest(&s->wide, &c, &ch);
+            int ahit = tribvh_any(&s->wide, &a, &ah);
+            int ok = chit == (bt >= 0) && ahit == chit;
+            if (ok && chit) {
+                ok = c.tmax == bt && ch == bh && ah < (uint32_t)s->n &&
+                     tribvh_tri_hit((const float (*)[3])s->tri[ah], &rays[i]) == a.tmax &&
+                     !(a.tmax < rays[i].own_tmin && s->prim[ah] == rays[i].own) &&
+                     (!rays[i].seen || (rays[i].seen[s->prim[ah]] & rays[i].want));
+                ++*nhits;
+            }
+            if (ok)         /* the batch: the same answer, a real hit */
+                ok = (bout[i] != 0) == chit &&
+                     (!chit || (bhit[i] < (uint32_t)s->n &&
+                                tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == batch[i].tmax &&
+                                !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own) &&
+                                (!rays[i].seen || (rays[i].seen[s->prim[bhit[i]]] & rays[i].want))));
+            if (ok)         /* the closest batch: the very same hit */
+                ok = (cbout[i] != 0) == chit && (!chit || (cbatch[i].tmax == bt && cbhit[i] == bh));
+            if (!ok && !bad++)
+                printf("  ray %d (%s, plan %d): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
+                       i, tribvh_isa_name(tribvh_isa()), plan, bt >= 0, (double)bt, bh, chit,
+                       (double)c.tmax, ch, ahit, (double)a.tmax, ah);
         }
-        if (ok)         /* the batch: the same answer, a real hit */
-            ok = (bout[i] != 0) == chit &&
-                 (!chit || (bhit[i] < (uint32_t)s->n &&
-                            tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == batch[i].tmax &&
-                            !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own) &&
-                            (!rays[i].seen || (rays[i].seen[s->prim[bhit[i]]] & rays[i].want))));
-        if (ok)         /* the closest batch: the very same hit */
-            ok = (cbout[i] != 0) == chit && (!chit || (cbatch[i].tmax == bt && cbhit[i] == bh));
-        if (!ok && !bad++)
-            printf("  ray %d (%s): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
-                   i, tribvh_isa_name(tribvh_isa()), bt >= 0, (double)bt, bh, chit,
-                   (double)c.tmax, ch, ahit, (double)a.tmax, ah);
     }
     sl_free(batch);
     sl_free(bhit);
