@@ -251,8 +251,7 @@ static inline void unit3(float *x, float *y, float *z)
     float s = scale3(*x, *y, *z);
     float a = *x * s, b = *y * s, c = *z * s;
     float l2 = a * a + b * b + c * c;
-    int32_t ok = vm_lane(l2 > 0.0f);
-    float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, l2, ok)), ok);
+    float inv = vm_blend(0.0f, 1.0f / sqrtf(l2), vm_lane(l2 > 0.0f));
     *x = a * inv, *y = b * inv, *z = c * inv;
 }
 

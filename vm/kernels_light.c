@@ -358,8 +358,7 @@ __attribute__((noinline)) static void specular_lanes(BASE_PARAMS)
         BASE_ON(i);
         float hx = lx[i] + vx[i], hy = ly[i] + vy[i], hz = lz[i] + vz[i];
         float hl2 = hx * hx + hy * hy + hz * hz;
-        int32_t ok = vm_lane(hl2 > 0.0f);
-        float inv = vm_blend(0.0f, 1.0f / sqrtf(vm_blend(1.0f, hl2, ok)), ok);
+        float inv = vm_blend(0.0f, 1.0f / sqrtf(hl2), vm_lane(hl2 > 0.0f));
         w[i] = vm_blend(-1.0f, fmax_((nx[i] * hx + ny[i] * hy + nz[i] * hz) * inv, 0.0f), on);
     });
 }

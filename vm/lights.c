@@ -383,8 +383,7 @@ static void toward_light(const float *restrict lx_, const float *restrict ly_,
     float *nx = VM_ALIGNED(nx_), *ny = VM_ALIGNED(ny_), *nz = VM_ALIGNED(nz_);
     VM_FOR(j, n, {
         float l2 = lx[j] * lx[j] + ly[j] * ly[j] + lz[j] * lz[j];
-        int32_t ok = vm_lane(l2 > 0.0f);
-        float inv = vm_blend(0.0f, -1.0f / sqrtf(vm_blend(1.0f, l2, ok)), ok);
+        float inv = vm_blend(0.0f, -1.0f / sqrtf(l2), vm_lane(l2 > 0.0f));
         nx[j] = lx[j] * inv, ny[j] = ly[j] * inv, nz[j] = lz[j] * inv;
     });
 }
