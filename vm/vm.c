@@ -92,6 +92,7 @@ typedef struct {
      * bslab[k]. Slots 0..7 are the outputs o0..o7, slots 8..23 the inputs
      * i0..i15; a slot of none is never read. */
     const VmLanes *lanes;
+    unsigned char plain;         /* lanes, and no ray traced: call_plan runs it */
     unsigned char nslot, nbcast;
     unsigned char slot[24], comp[24], vary[24];
     signed char bslab[24];
@@ -120,7 +121,7 @@ enum { ARG_STRING, ARG_VARYING, ARG_UNIFORM, ARG_BROADCAST };
 typedef struct VmDecoded VmDecoded;
 struct VmDecoded {
     union {
-        const void *fns;
+        const void *fns;         /* an op's kernel row; a call's VmSite */
         const VmDecoded *jump;   /* jmp, jmp.if, jmp.ifnot, jmp.none, OPX_IF, OPX_ELSE */
     };
     const VmDecoded *nextp;
@@ -274,6 +275,7 @@ static void lane_plan(const VmShader *s, VmSite *cs, const uint32_t *o, int narg
     cs->nslot = (unsigned char)ns;
     cs->nbcast = (unsigned char)nb;
     cs->lanes = ln;
+    cs->plain = !cs->trace;
 }
 
 static void site_facts(const VmShader *s, VmSite *cs, const uint32_t *o, int nargs,
@@ -1187,6 +1189,8 @@ static void decode(VmShader *s)
         VmFn fn = vm_ops[op].fn;
         if (fn != FN_NONE)
             d->fns = binary_ops[fn].uuu ? (const void *)&binary_ops[fn] : (const void *)&unary_ops[fn];
+        if (op == OP_CALL)
+            d->fns = &s->sites[s->site[pc]];
     }
     fuse_masks(s);
     unsigned char *elided = view_components(s);
@@ -1371,9 +1375,11 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
 
 /* A call of a kernel of one lane body (cs->lanes): its lane function
  * called directly with the slots of the site's plan, what vm_run_lanes
- * does after the kernel's VmCall is made, with the same slabs. */
-static inline __attribute__((always_inline)) void
-call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site)
+ * does after the kernel's VmCall is made, with the same slabs. The
+ * dispatch loop calls it straight from the call's decoded record, which
+ * points at the site: no site lookup, no budget bookkeeping (such a call
+ * traces no ray) and no call counter (only a VmCall passes it on). */
+static __attribute__((noinline)) void call_plan(Run *r, const VmSite *cs)
 {
     float **rp = r->rp;
     size_t st = (size_t)r->stride;
@@ -1394,7 +1400,6 @@ call_lanes(Run *r, const VmSite *cs, const uint32_t *o, int nargs, uint32_t site
         float *p = rp[cs->reg[k]] + (size_t)cs->comp[k] * (cs->vary[k] ? st : 1);
         s[cs->slot[k]] = cs->bslab[k] < 0 ? p : r->bcast + (size_t)cs->bslab[k] * st;
     }
-    r->site_count[site]++;
     VmLaneFn f = !wide ? cs->lanes->one : r->all_on ? cs->lanes->on : cs->lanes->masked;
     f(s, wide ? r->exec : &one_lane_on, wide ? r->n : 1, 0.0f, 0);
 }
@@ -1413,7 +1418,7 @@ static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
     if (cs->trace)
         r->work += 16u * (unsigned)r->active;
     if (cs->lanes) {
-        call_lanes(r, cs, o, nargs, site);
+        call_plan(r, cs);
         return;
     }
     VmSlab *args = r->args;
@@ -1820,11 +1825,18 @@ static int run_code(Run *r, uint32_t pc, uint32_t stop)
         VM_CASE(OP_MASK_ZERO)
             memset(RP(0), 0, (size_t)r->n * sizeof(float));
             VM_NEXT();
-        VM_CASE(OP_CALL)
+        VM_CASE(OP_CALL) {
+            const VmSite *cs = di->fns;
+            if (cs->plain) {
+                if (!cs->wide || r->active)
+                    call_plan(r, cs);
+                VM_NEXT();
+            }
             r->work = (uint64_t)(VM_LIMIT() - room);
             op_call(r, (uint32_t)(di - r->sh->dec), o, (int)(di->next - (uint32_t)(di - r->sh->dec) - 1));
             room = VM_LIMIT() - (int64_t)r->work;
             VM_NEXT();
+        }
         VM_CASE(OP_END)
             goto done;
         }
