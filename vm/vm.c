@@ -93,6 +93,7 @@ typedef struct {
      * i0..i15; a slot of none is never read. */
     const VmLanes *lanes;
     unsigned char plain;         /* lanes, and no ray traced: call_plan runs it */
+    uint32_t plan;               /* its slot table's index among the exec's (lanes only) */
     unsigned char nslot, nbcast;
     unsigned char slot[24], comp[24], vary[24];
     signed char bslab[24];
@@ -141,6 +142,13 @@ struct VmShader {
     uint32_t vcomps, ufloats; /* per-grid storage: varying components, uniform floats */
     uint32_t *site;           /* per pc of a call: its call-site index */
     uint32_t nsites;
+    /* The slot tables of the sites with a plan live in the exec's block:
+     * made whole when the block's layout changes (another shader or
+     * stride), and every run only the slots of a varying global (the
+     * host's slabs change from grid to grid), listed in patch as site << 5
+     * | slot k. A call then passes its table as it is, in a loop or not. */
+    uint32_t nplans;
+    uint32_t *patch, npatch;
     uint32_t *stream;         /* per pc of a call: its ordinal among the calls of
                                * always-varying builtins (random), the call-site
                                * identity random() seeds from: it survives any
@@ -435,6 +443,16 @@ VmShader *vm_shader_from_slo(SloShader *slo, char *err, size_t errlen)
         if (comps > s->bcast_comps)
             s->bcast_comps = comps;
     }
+    s->patch = sl_calloc(24 * (size_t)s->nsites + 1, sizeof *s->patch);
+    for (uint32_t i = 0; i < s->nsites; i++) {
+        VmSite *cs = &s->sites[i];
+        if (!cs->lanes)
+            continue;
+        cs->plan = s->nplans++;
+        for (int k = 0; k < cs->nslot; k++)
+            if (cs->bslab[k] < 0 && v->regs[cs->reg[k]].global >= 0 && s->varying[cs->reg[k]])
+                s->patch[s->npatch++] = i << 5 | (uint32_t)k;
+    }
     decode(s);
     return s;
 }
@@ -465,6 +483,7 @@ void vm_shader_free(VmShader *s)
     sl_free(s->stream);
     sl_free(s->sites);
     sl_free(s->pass);
+    sl_free(s->patch);
     sl_free(s->dec);
     sl_free(s->vlocal);
     sl_free(s->ulocal);
@@ -824,6 +843,7 @@ typedef struct {
     int32_t *gmask;           /* stride lanes: the points of one split call */
     unsigned char *gdone;     /* stride bytes: the points a split call has run */
     VmSlab *args;             /* max_args: the arguments of the call being made */
+    float **slots;            /* 24 per site with a plan (VmShader.nplans) */
     const char **passed;      /* max_args: a split call's string arguments */
 } Run;
 
@@ -1379,6 +1399,26 @@ static void split_call(Run *r, VmCall *c, const uint32_t *o, int nargs, uint32_t
  * dispatch loop calls it straight from the call's decoded record, which
  * points at the site: no site lookup, no budget bookkeeping (such a call
  * traces no ray) and no call counter (only a VmCall passes it on). */
+/* Slot k of the plan of site cs, with this run's storage. */
+static inline float *plan_slot(const Run *r, const VmSite *cs, int k)
+{
+    size_t st = (size_t)r->stride;
+    float *p = r->rp[cs->reg[k]] + (size_t)cs->comp[k] * (cs->vary[k] ? st : 1);
+    return cs->bslab[k] < 0 ? p : r->bcast + (size_t)cs->bslab[k] * st;
+}
+
+/* The whole slot table of site cs: the plan's slots, the others NULL, as
+ * vm_run_lanes leaves them (a lane function reads only its own, but takes
+ * every slot as aligned). */
+static void plan_table(const Run *r, const VmSite *cs)
+{
+    float **s = r->slots + (size_t)cs->plan * 24;
+    for (int j = 0; j < 24; j++)
+        s[j] = NULL;
+    for (int k = 0; k < cs->nslot; k++)
+        s[cs->slot[k]] = plan_slot(r, cs, k);
+}
+
 static __attribute__((noinline)) void call_plan(Run *r, const VmSite *cs)
 {
     float **rp = r->rp;
@@ -1388,20 +1428,8 @@ static __attribute__((noinline)) void call_plan(Run *r, const VmSite *cs)
     for (int b = 0; b < cs->nbcast; b++)
         for (unsigned k = 0; k < cs->bfloats[b]; k++, bc += st)
             fill_v(bc, rp[cs->breg[b]][k], r->n);
-    /* the plan's slots; the others NULL, as vm_run_lanes leaves them (a
-     * lane function reads only its own, but takes every slot as aligned).
-     * Cleared by single stores: as an initialiser gcc makes the clear a
-     * `rep stos`, whose stores the loads of the slots wait for. */
-    float *s[24];
-    _Pragma("GCC unroll 24")
-    for (int j = 0; j < 24; j++)
-        s[j] = NULL;
-    for (int k = 0; k < cs->nslot; k++) {
-        float *p = rp[cs->reg[k]] + (size_t)cs->comp[k] * (cs->vary[k] ? st : 1);
-        s[cs->slot[k]] = cs->bslab[k] < 0 ? p : r->bcast + (size_t)cs->bslab[k] * st;
-    }
     VmLaneFn f = !wide ? cs->lanes->one : r->all_on ? cs->lanes->on : cs->lanes->masked;
-    f(s, wide ? r->exec : &one_lane_on, wide ? r->n : 1, 0.0f, 0);
+    f(r->slots + (size_t)cs->plan * 24, wide ? r->exec : &one_lane_on, wide ? r->n : 1, 0.0f, 0);
 }
 
 static void op_call(Run *r, uint32_t pc, const uint32_t *o, int nops)
@@ -1902,7 +1930,8 @@ static int bind_registers(Run *r, const VmInstance *inst)
     size_t nscratch = st /* exec */ + sh->bcast_comps * st + VM_KERNEL_SCRATCH * st +
                       st /* gmask */ + st / 4 /* bytes */ + st / 4 /* gdone */;
     size_t nsite = ((size_t)sh->nsites + 2) & ~(size_t)1;   /* keeps the tables 8-byte aligned */
-    size_t ntab = (3 * ((size_t)slo->nregs + 1) + sh->nviews) * sizeof(void *) / sizeof(float) + 2 * nsite;
+    size_t ntab = (3 * ((size_t)slo->nregs + 1) + sh->nviews + 24 * (size_t)sh->nplans) * sizeof(void *) /
+                  sizeof(float) + 2 * nsite;
     size_t ncall = ((size_t)sh->max_args + 1) * (sizeof(VmSlab) + sizeof(void *)) / sizeof(float);
     size_t total = nv + nu + nscratch + ntab + ncall;
     if (total > e->block_cap) {
@@ -1929,10 +1958,12 @@ static int bind_registers(Run *r, const VmInstance *inst)
     r->rsv = (const char ***)(r->rs + slo->nregs + 1);
     r->args = (VmSlab *)(r->rsv + slo->nregs + 1);
     r->passed = (const char **)(r->args + sh->max_args + 1);
+    r->slots = (float **)(r->passed + sh->max_args + 1);
     float *zero_slab[GL_COUNT];   /* valid where the bit of made is set */
     uint32_t made = 0;
     memcpy(r->rs, sh->simage, slo->nregs * sizeof *r->rs);
-    if (e->bound != sh->serial || e->bound_stride != r->stride) {
+    int relaid = e->bound != sh->serial || e->bound_stride != r->stride;
+    if (relaid) {
         for (uint32_t k = 0; k < sh->nvlocal; k++)
             r->rp[sh->vlocal[k]] = vblock + sh->offset[sh->vlocal[k]] * st;
         for (uint32_t k = 0; k < sh->nulocal; k++)
@@ -1984,6 +2015,17 @@ static int bind_registers(Run *r, const VmInstance *inst)
     }
     for (uint32_t k = 0; k < sh->nvstrs; k++)
         r->rsv[sh->vstrs[k]] = sl_arena_alloc(a, st * sizeof **r->rsv);
+    if (relaid) {
+        for (uint32_t i = 0; i < sh->nsites; i++)
+            if (sh->sites[i].lanes)
+                plan_table(r, &sh->sites[i]);
+    } else {
+        for (uint32_t j = 0; j < sh->npatch; j++) {
+            const VmSite *cs = &sh->sites[sh->patch[j] >> 5];
+            int k = (int)(sh->patch[j] & 31u);
+            r->slots[(size_t)cs->plan * 24 + cs->slot[k]] = plan_slot(r, cs, k);
+        }
+    }
     return 0;
 }
 

@@ -1111,6 +1111,62 @@ TEST(register_table_kept_per_shader)
     env_close(&v);
 }
 
+/* A call with a plan passes the slot table its exec keeps from run to
+ * run; the slots of the host's slabs are set again every run. The same
+ * shader on one exec over grids whose P, N and s lie elsewhere each run
+ * (and then at another stride) mixes each grid's own. */
+static void check_mixed(Env *v, VmShader *s)
+{
+    VmInstance *inst = vm_instance_new(s);
+    CHECK(vm_run(v->e, inst, &v->g) == 0);
+    vm_instance_free(inst);
+    for (int i = 0; i < v->g.n; i++)
+        for (int c = 0; c < 3; c++) {
+            float p = G(v, GL_P, c)[i], nn = G(v, GL_N, c)[i], t = G(v, GL_s, 0)[i];
+            float want = (p * (1.0f - t) + nn * t) + p;
+            if (G(v, GL_Ci, c)[i] != want && !check_failed_++)
+                printf("  stride %d lane %d comp %d: %g, expected %g\n", v->g.stride, i, c,
+                       G(v, GL_Ci, c)[i], want);
+        }
+}
+
+TEST(plan_tables_follow_the_grid)
+{
+    Asm a;
+    asm_init(&a, "planned");
+    uint32_t P = asm_global(&a, GL_P), Nn = asm_global(&a, GL_N), S = asm_global(&a, GL_s);
+    uint32_t Ci = asm_global(&a, GL_Ci), D = ASM_VT(&a, "d");
+    asm_import(&a, "mix c(ccf)");
+    asm_op(&a, OP_CALL, 5, 0, D, P, Nn, S);
+    asm_op(&a, OP_ADD_T, 3, Ci, D, P);
+    asm_op(&a, OP_END, 0);
+    char err[256];
+    VmShader *sh = asm_load(&a, err, sizeof err);
+    CHECK(sh != NULL);
+    if (!sh)
+        return;
+    Env v;
+    env_open(&v);
+    check_mixed(&v, sh);
+    uint32_t seed = 3;
+    for (int round = 0; round < 3; round++) {
+        if (round == 2)
+            v.g.n = v.g.stride = 16;   /* another stride: the tables are made anew */
+        SlGlobal moved[] = {GL_P, GL_N, GL_s};
+        for (int k = 0; k < 3; k++) {
+            int nf = moved[k] == GL_s ? 1 : 3;
+            float *p = vm_alloc_floats((size_t)nf * vm_pad(N));
+            for (int i = 0; i < nf * vm_pad(N); i++)
+                p[i] = frand(&seed, -2, 2);
+            vm_free(v.g.g[moved[k]]);
+            v.g.g[moved[k]] = p;
+        }
+        check_mixed(&v, sh);
+    }
+    vm_shader_free(sh);
+    env_close(&v);
+}
+
 /* Mask ops right before the end, which set only the exec mask or copy it
  * into a temporary, are skipped (nobody sees them after the run): one
  * instruction fewer runs and the result is the same; a mask.get into a
@@ -1829,6 +1885,7 @@ int main(void)
     RUN(whole_triple_passes);
     RUN(block_reuse_reads_zero);
     RUN(register_table_kept_per_shader);
+    RUN(plan_tables_follow_the_grid);
     RUN(dead_mask_tail_skipped);
     RUN(fused_mask_sequences);
     RUN(random_programs);
