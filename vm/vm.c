@@ -164,6 +164,7 @@ struct VmShader {
     uint32_t *vlocal, nvlocal;/* varying registers in the run's block */
     uint32_t *ulocal, nulocal;/* uniform registers (each in the block) */
     uint32_t *vglob, nvglob;  /* varying registers bound to a global's slab */
+    unsigned char *vglob_gl;  /* the global of each, one load nearer the slab */
     uint32_t *uglob, nuglob;  /* uniform registers bound to a global, no constant */
     uint32_t *vconst, nvconst;/* varying registers holding a constant */
     uint32_t *vstrs, nvstrs;  /* varying string registers */
@@ -199,6 +200,7 @@ static void layout_images(VmShader *s)
     s->vlocal = sl_calloc(v->nregs + 1, sizeof *s->vlocal);
     s->ulocal = sl_calloc(v->nregs + 1, sizeof *s->ulocal);
     s->vglob = sl_calloc(v->nregs + 1, sizeof *s->vglob);
+    s->vglob_gl = sl_calloc(v->nregs + 1, 1);
     s->uglob = sl_calloc(v->nregs + 1, sizeof *s->uglob);
     s->vconst = sl_calloc(v->nregs + 1, sizeof *s->vconst);
     s->vstrs = sl_calloc(v->nregs + 1, sizeof *s->vstrs);
@@ -208,6 +210,7 @@ static void layout_images(VmShader *s)
     for (uint32_t g = 0; g < v->nregs; g++) {
         const SloReg *reg = &v->regs[g];
         if (reg->global >= 0 && s->varying[g]) {
+            s->vglob_gl[s->nvglob] = (unsigned char)reg->global;
             s->vglob[s->nvglob++] = g;
             continue;
         }
@@ -488,6 +491,7 @@ void vm_shader_free(VmShader *s)
     sl_free(s->vlocal);
     sl_free(s->ulocal);
     sl_free(s->vglob);
+    sl_free(s->vglob_gl);
     sl_free(s->uglob);
     sl_free(s->vconst);
     sl_free(s->vstrs);
@@ -1972,22 +1976,27 @@ static int bind_registers(Run *r, const VmInstance *inst)
         e->bound_stride = r->stride;
     }
     uintptr_t addr = 0;       /* the host's slabs' addresses or'ed: one alignment test */
+    int holes = 0;            /* globals the host left NULL */
     for (uint32_t k = 0; k < sh->nvglob; k++) {
-        uint32_t g = sh->vglob[k];
-        int gl = slo->regs[g].global;
+        int gl = sh->vglob_gl[k];
         float *p = gl == GL_ncomps ? NULL : r->grid->g[gl];
         addr |= (uintptr_t)p;
-        if (!p) {
-            if (!(made & GL_BIT(gl))) {
-                made |= GL_BIT(gl);
-                zero_slab[gl] = arena_slab(a, sh->floats[g] * st * sizeof(float) + 4);
-                if (gl == GL_ncomps)
-                    for (size_t i = 0; i < st; i++)
-                        zero_slab[gl][i] = 3.0f;
-            }
-            p = zero_slab[gl];
+        holes |= p == NULL;
+        r->rp[sh->vglob[k]] = p;
+    }
+    for (uint32_t k = 0; holes && k < sh->nvglob; k++) {
+        uint32_t g = sh->vglob[k];
+        int gl = sh->vglob_gl[k];
+        if (r->rp[g])
+            continue;
+        if (!(made & GL_BIT(gl))) {
+            made |= GL_BIT(gl);
+            zero_slab[gl] = arena_slab(a, sh->floats[g] * st * sizeof(float) + 4);
+            if (gl == GL_ncomps)
+                for (size_t i = 0; i < st; i++)
+                    zero_slab[gl][i] = 3.0f;
         }
-        r->rp[g] = p;
+        r->rp[g] = zero_slab[gl];
     }
     for (uint32_t k = 0; k < sh->nuglob; k++) {
         uint32_t g = sh->uglob[k];
