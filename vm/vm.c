@@ -28,7 +28,11 @@
  * it (skip_dead_tails), decodes every instruction once (VmDecoded: the
  * opcode, the next pc, which operands vary, the kernel row), so a run
  * does not decode them again, and runs the three mask ops
- * at each end of a varying `if`'s arm as one instruction (fuse_masks). */
+ * at each end of a varying `if`'s arm as one instruction (fuse_masks). A
+ * call of a kernel of one lane body goes from the dispatch loop straight
+ * to its lane function (call_plan) with a slot table the exec keeps from
+ * run to run (VmShader.nplans): on 16 points working out 24 slots at every
+ * call cost as much as the kernel. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1913,7 +1917,8 @@ static int misaligned(const Run *r, int gl)
 /* Binds registers to storage for this grid: globals to the host's slabs
  * (a zeroed slab for one the host left NULL; a uniform register bound to a
  * global reads the first point), the rest into the exec's block, which
- * persists from run to run. Only what a run may read before it writes is
+ * persists from run to run, as do the slot tables of the calls with a plan
+ * (only their slots of the host's slabs are set again). Only what a run may read before it writes is
  * cleared: the varying registers (a lane a shader never assigns reads 0)
  * and the call sites' counters; the uniform registers come from the
  * instance's image, and the scratch, the exec mask and the register
