@@ -230,6 +230,77 @@ static void lane_closest(const TriBvh *tb, Packet *p, int l, uint32_t ref)
     }
 }
 
+/* Sixteen rays as vectors, lane l ray idx[l] (lanes from m on repeat the
+ * first): origin, direction and its magnitude, the segment, the own
+ * primitive; ok the lanes below m with a finite origin and direction and
+ * tmin <= tmax, flat those not moving along some axis. */
+typedef struct {
+    __m512 o[3], d[3], ad[3], tmin, tmax, own_tmin;
+    __m512i own;
+    __mmask16 ok, flat;
+} PacketRays;
+
+static inline void packet_rays(const TriRay *all, const int *idx, int m, PacketRays *v)
+{
+    float f[9][PACKET];
+    uint32_t own[PACKET];
+    for (int l = 0; l < PACKET; l++) {
+        const TriRay *r = &all[idx[l < m ? l : 0]];
+        for (int a = 0; a < 3; a++) {
+            f[a][l] = r->org[a];
+            f[3 + a][l] = r->dir[a];
+        }
+        f[6][l] = r->tmin;
+        f[7][l] = r->tmax;
+        f[8][l] = r->own_tmin;
+        own[l] = r->own;
+    }
+    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
+    const __m512 inf = _mm512_set1_ps(INFINITY);
+    v->tmin = _mm512_loadu_ps(f[6]);
+    v->tmax = _mm512_loadu_ps(f[7]);
+    v->own_tmin = _mm512_loadu_ps(f[8]);
+    v->own = _mm512_loadu_si512(own);
+    v->ok = _mm512_cmp_ps_mask(v->tmin, v->tmax, _CMP_LE_OQ) & lanes;
+    v->flat = 0;
+    for (int a = 0; a < 3; a++) {
+        v->o[a] = _mm512_loadu_ps(f[a]);
+        v->d[a] = _mm512_loadu_ps(f[3 + a]);
+        v->ad[a] = _mm512_abs_ps(v->d[a]);
+        v->ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(v->o[a]), inf, _CMP_LT_OQ) &
+                 _mm512_cmp_ps_mask(v->ad[a], inf, _CMP_LT_OQ);
+        v->flat |= _mm512_cmp_ps_mask(v->ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
+    }
+}
+
+/* The packet leaf test's numbers of rays v: tribvh_setup's axes (kz the
+ * largest |d|, kx and ky round the axes from it) as masks and as 0, 1, 2,
+ * the origin along them and the shear. */
+typedef struct {
+    __mmask16 kz0, kz1;
+    __m512i kz;
+    __m512 okx, oky, okz, sx, sy, sz;
+} PacketAxes;
+
+static inline void packet_axes(const PacketRays *v, PacketAxes *x)
+{
+    const __m512 *o = v->o, *d = v->d, *ad = v->ad;
+    __mmask16 xy = _mm512_cmp_ps_mask(ad[0], ad[1], _CMP_GT_OQ);
+    x->kz0 = xy & _mm512_cmp_ps_mask(ad[0], ad[2], _CMP_GT_OQ);
+    x->kz1 = ~xy & _mm512_cmp_ps_mask(ad[1], ad[2], _CMP_GT_OQ);
+    x->kz = _mm512_mask_mov_epi32(_mm512_mask_mov_epi32(_mm512_set1_epi32(2), x->kz0, _mm512_setzero_si512()),
+                                  x->kz1, _mm512_set1_epi32(1));
+    __m512 dkz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[2], x->kz0, d[0]), x->kz1, d[1]);
+    __m512 dkx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[0], x->kz0, d[1]), x->kz1, d[2]);
+    __m512 dky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[1], x->kz0, d[2]), x->kz1, d[0]);
+    x->okz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[2], x->kz0, o[0]), x->kz1, o[1]);
+    x->okx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[0], x->kz0, o[1]), x->kz1, o[2]);
+    x->oky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[1], x->kz0, o[2]), x->kz1, o[0]);
+    x->sz = _mm512_div_ps(_mm512_set1_ps(1.0f), dkz);
+    x->sx = _mm512_mul_ps(dkx, x->sz);
+    x->sy = _mm512_mul_ps(dky, x->sz);
+}
+
 /* Any hit for up to sixteen rays of one direction octant as one packet:
  * each node's children are tested one by one against all the rays still
  * looking (512-bit lanes, the near and far planes those of the octant: the
@@ -250,37 +321,17 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
     p.have_pre = 0;
     p.vec = 0;
     p.found = 0;
-    float f[11][PACKET];
-    uint32_t own[PACKET];
     for (int l = 0; l < PACKET; l++) {
-        const TriRay *r = &all[idx[l < m ? l : 0]];
         p.rays[l] = &all[idx[l < m ? l : 0]];
         p.hit[l] = &all_hit[idx[l < m ? l : 0]];
         p.out[l] = &all_out[idx[l < m ? l : 0]];
-        for (int a = 0; a < 3; a++) {
-            f[a][l] = r->org[a];
-            f[3 + a][l] = r->dir[a];
-        }
-        f[6][l] = r->tmin;
-        f[7][l] = r->tmax;
-        f[8][l] = r->own_tmin;
-        own[l] = r->own;
     }
     for (int l = 0; l < m; l++)
         *p.out[l] = 0;
-    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
-    const __m512 inf = _mm512_set1_ps(INFINITY);
-    __m512 o[3], d[3], ad[3];
-    __mmask16 ok = _mm512_cmp_ps_mask(_mm512_loadu_ps(f[6]), _mm512_loadu_ps(f[7]), _CMP_LE_OQ) & lanes;
-    __mmask16 flat = 0;
-    for (int a = 0; a < 3; a++) {
-        o[a] = _mm512_loadu_ps(f[a]);
-        d[a] = _mm512_loadu_ps(f[3 + a]);
-        ad[a] = _mm512_abs_ps(d[a]);
-        ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(o[a]), inf, _CMP_LT_OQ) &
-              _mm512_cmp_ps_mask(ad[a], inf, _CMP_LT_OQ);
-        flat |= _mm512_cmp_ps_mask(ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
-    }
+    PacketRays v;
+    packet_rays(all, idx, m, &v);
+    const __m512 *o = v.o, *d = v.d;
+    const __mmask16 ok = v.ok, flat = v.flat;
     /* not moving along an axis: alone (node_hits_flat) */
     for (unsigned a = ok & flat; a; a &= a - 1) {
         int l = __builtin_ctz(a);
@@ -310,25 +361,22 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
     __m512 inv[3];
     for (int a = 0; a < 3; a++)
         inv[a] = _mm512_div_ps(_mm512_set1_ps(1.0f), d[a]);
-    /* tribvh_setup's axes: kz the largest |d| */
-    __mmask16 xy = _mm512_cmp_ps_mask(ad[0], ad[1], _CMP_GT_OQ);
-    p.kz0 = xy & _mm512_cmp_ps_mask(ad[0], ad[2], _CMP_GT_OQ);
-    p.kz1 = ~xy & _mm512_cmp_ps_mask(ad[1], ad[2], _CMP_GT_OQ);
-    __m512 dkz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[2], p.kz0, d[0]), p.kz1, d[1]);
-    __m512 dkx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[0], p.kz0, d[1]), p.kz1, d[2]);
-    __m512 dky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[1], p.kz0, d[2]), p.kz1, d[0]);
-    p.okz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[2], p.kz0, o[0]), p.kz1, o[1]);
-    p.okx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[0], p.kz0, o[1]), p.kz1, o[2]);
-    p.oky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[1], p.kz0, o[2]), p.kz1, o[0]);
-    p.sz = _mm512_div_ps(_mm512_set1_ps(1.0f), dkz);
-    p.sx = _mm512_mul_ps(dkx, p.sz);
-    p.sy = _mm512_mul_ps(dky, p.sz);
-    p.tmin = _mm512_loadu_ps(f[6]);
-    p.tmax = _mm512_loadu_ps(f[7]);
+    PacketAxes ax;
+    packet_axes(&v, &ax);
+    p.kz0 = ax.kz0;
+    p.kz1 = ax.kz1;
+    p.okx = ax.okx;
+    p.oky = ax.oky;
+    p.okz = ax.okz;
+    p.sx = ax.sx;
+    p.sy = ax.sy;
+    p.sz = ax.sz;
+    p.tmin = v.tmin;
+    p.tmax = v.tmax;
     _mm512_storeu_ps(p.tx, p.tmax);
     _mm512_storeu_si512(p.best, _mm512_set1_epi32(-1));
-    p.own_tmin = _mm512_loadu_ps(f[8]);
-    p.own = _mm512_loadu_si512(own);
+    p.own_tmin = v.own_tmin;
+    p.own = v.own;
     for (int a = 0; a < 3; a++) {
         p.near[a] = near[a];
         _mm512_storeu_ps(p.org[a], o[a]);
@@ -338,9 +386,7 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
     _mm512_storeu_ps(p.lsy, p.sy);
     _mm512_storeu_ps(p.lsz, p.sz);
     _mm512_storeu_ps(p.ltmin, _mm512_max_ps(p.tmin, _mm512_setzero_ps()));
-    _mm512_storeu_si512(p.kz, _mm512_mask_mov_epi32(_mm512_mask_mov_epi32(_mm512_set1_epi32(2), p.kz0,
-                                                                          _mm512_setzero_si512()),
-                                                    p.kz1, _mm512_set1_epi32(1)));
+    _mm512_storeu_si512(p.kz, ax.kz);
     p.vec = 1;
     const __m512 Ox = o[0], Oy = o[1], Oz = o[2];
     const __m512 Ix = inv[0], Iy = inv[1], Iz = inv[2];
@@ -605,37 +651,15 @@ static SMask stream_leaf_packets(const TriBvh *tb, uint32_t ref, const Stream *s
 static unsigned stream_load(Stream *st, int g, const TriBvh *tb, TriRay *all, const int *idx, int m,
                             uint32_t *all_hit, unsigned char *all_out, int *have_near)
 {
-    float f[9][PACKET];
-    uint32_t own[PACKET];
-    for (int l = 0; l < PACKET; l++) {
-        const TriRay *r = &all[idx[l < m ? l : 0]];
-        for (int a = 0; a < 3; a++) {
-            f[a][l] = r->org[a];
-            f[3 + a][l] = r->dir[a];
-        }
-        f[6][l] = r->tmin;
-        f[7][l] = r->tmax;
-        f[8][l] = r->own_tmin;
-        own[l] = r->own;
-    }
-    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
-    const __m512 inf = _mm512_set1_ps(INFINITY);
-    __m512 o[3], d[3], ad[3];
-    __mmask16 ok = _mm512_cmp_ps_mask(_mm512_loadu_ps(f[6]), _mm512_loadu_ps(f[7]), _CMP_LE_OQ) & lanes;
-    __mmask16 flat = 0;
-    for (int a = 0; a < 3; a++) {
-        o[a] = _mm512_loadu_ps(f[a]);
-        d[a] = _mm512_loadu_ps(f[3 + a]);
-        ad[a] = _mm512_abs_ps(d[a]);
-        ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(o[a]), inf, _CMP_LT_OQ) &
-              _mm512_cmp_ps_mask(ad[a], inf, _CMP_LT_OQ);
-        flat |= _mm512_cmp_ps_mask(ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
-    }
+    PacketRays v;
+    packet_rays(all, idx, m, &v);
+    const __m512 *o = v.o, *d = v.d;
+    const __mmask16 ok = v.ok, flat = v.flat;
     unsigned ready = ok & ~flat;
     if (ready && !*have_near) {
         int l = __builtin_ctz(ready);
         for (int a = 0; a < 3; a++)
-            st->near[a] = f[3 + a][l] < 0;
+            st->near[a] = all[idx[l]].dir[a] < 0;
         *have_near = 1;
     }
     /* another octant, or no motion along an axis: alone */
@@ -662,29 +686,20 @@ static unsigned stream_load(Stream *st, int g, const TriBvh *tb, TriRay *all, co
     _mm512_store_ps(st->ix + b, inv[0]);
     _mm512_store_ps(st->iy + b, inv[1]);
     _mm512_store_ps(st->iz + b, inv[2]);
-    __m512 tmin = _mm512_loadu_ps(f[6]);
-    _mm512_store_ps(st->tmin + b, tmin);
-    _mm512_store_ps(st->btmin + b, _mm512_max_ps(tmin, _mm512_setzero_ps()));
-    _mm512_store_ps(st->tmax + b, _mm512_loadu_ps(f[7]));
-    _mm512_store_ps(st->own_tmin + b, _mm512_loadu_ps(f[8]));
-    _mm512_store_si512(st->own + b, _mm512_loadu_si512(own));
-    /* tribvh_setup's axes: kz the largest |d|, kx and ky round from it */
-    __mmask16 xy = _mm512_cmp_ps_mask(ad[0], ad[1], _CMP_GT_OQ);
-    __mmask16 kz0 = xy & _mm512_cmp_ps_mask(ad[0], ad[2], _CMP_GT_OQ);
-    __mmask16 kz1 = ~xy & _mm512_cmp_ps_mask(ad[1], ad[2], _CMP_GT_OQ);
-    __m512 dkz = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[2], kz0, d[0]), kz1, d[1]);
-    __m512 dkx = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[0], kz0, d[1]), kz1, d[2]);
-    __m512 dky = _mm512_mask_mov_ps(_mm512_mask_mov_ps(d[1], kz0, d[2]), kz1, d[0]);
-    _mm512_store_ps(st->okz + b, _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[2], kz0, o[0]), kz1, o[1]));
-    _mm512_store_ps(st->okx + b, _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[0], kz0, o[1]), kz1, o[2]));
-    _mm512_store_ps(st->oky + b, _mm512_mask_mov_ps(_mm512_mask_mov_ps(o[1], kz0, o[2]), kz1, o[0]));
-    __m512 sz = _mm512_div_ps(_mm512_set1_ps(1.0f), dkz);
-    _mm512_store_ps(st->sz + b, sz);
-    _mm512_store_ps(st->sx + b, _mm512_mul_ps(dkx, sz));
-    _mm512_store_ps(st->sy + b, _mm512_mul_ps(dky, sz));
-    _mm512_store_si512(st->kz + b, _mm512_mask_mov_epi32(_mm512_mask_mov_epi32(_mm512_set1_epi32(2), kz0,
-                                                                               _mm512_setzero_si512()),
-                                                         kz1, _mm512_set1_epi32(1)));
+    _mm512_store_ps(st->tmin + b, v.tmin);
+    _mm512_store_ps(st->btmin + b, _mm512_max_ps(v.tmin, _mm512_setzero_ps()));
+    _mm512_store_ps(st->tmax + b, v.tmax);
+    _mm512_store_ps(st->own_tmin + b, v.own_tmin);
+    _mm512_store_si512(st->own + b, v.own);
+    PacketAxes ax;
+    packet_axes(&v, &ax);
+    _mm512_store_ps(st->okx + b, ax.okx);
+    _mm512_store_ps(st->oky + b, ax.oky);
+    _mm512_store_ps(st->okz + b, ax.okz);
+    _mm512_store_ps(st->sx + b, ax.sx);
+    _mm512_store_ps(st->sy + b, ax.sy);
+    _mm512_store_ps(st->sz + b, ax.sz);
+    _mm512_store_si512(st->kz + b, ax.kz);
     return ready;
 }
 

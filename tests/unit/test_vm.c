@@ -915,6 +915,33 @@ TEST(bad_grids)
 
 static void quiet_print(void *host, const char *text) {}
 
+/* One instruction of opcode op into w, its operands drawn from pool (a
+ * K operand 0 to 2); a call calls import rng % nimports (keys[] in import
+ * order) with its signature's arguments, a variadic one with up to two
+ * more, a void one with no result. Returns its length in words. */
+static int random_insn(uint32_t *w, VmOpcode op, const char *const *keys, uint32_t nimports,
+                       const uint32_t *pool, int np, uint32_t *seed)
+{
+    int len = 0;
+    if (op == OP_CALL) {
+        uint32_t imp = rng(seed) % nimports;
+        SlSignature sig;
+        sl_builtin_signature(sl_builtin_find_key(keys[imp]), &sig);
+        uint32_t nargs = (uint32_t)sig.nargs + (sig.variadic ? rng(seed) % 3 : 0);
+        w[len++] = VM_INSN(op, 2 + nargs);
+        w[len++] = imp;
+        w[len++] = sig.ret == SLT_VOID ? VM_NO_REG : pool[rng(seed) % np];
+        for (uint32_t q = 0; q < nargs; q++)
+            w[len++] = pool[rng(seed) % np];
+        return len;
+    }
+    const char *fmt = vm_opcode_format(op);
+    w[len++] = VM_INSN(op, strlen(fmt));
+    for (const char *f = fmt; *f; f++)
+        w[len++] = *f == 'R' ? pool[rng(seed) % np] : *f == 'K' ? rng(seed) % 3 : 0u;
+    return len;
+}
+
 /* Does the one instruction w[0..len) pass the loader with a's tables? */
 static int insn_valid(const Asm *a, const uint32_t *w, int len)
 {
@@ -1354,23 +1381,7 @@ TEST(random_programs)
             int len;
             do {
                 VmOpcode op = (VmOpcode)(rng(&seed) % (OP_COUNT - 1));
-                const char *fmt = vm_opcode_format(op);
-                len = 0;
-                if (op == OP_CALL) {
-                    uint32_t imp = rng(&seed) % 7;
-                    SlSignature sig;
-                    sl_builtin_signature(sl_builtin_find_key(keys[imp]), &sig);
-                    uint32_t nargs = (uint32_t)sig.nargs + (sig.variadic ? rng(&seed) % 3 : 0);
-                    w[len++] = VM_INSN(op, 2 + nargs);
-                    w[len++] = imp;
-                    w[len++] = sig.ret == SLT_VOID ? VM_NO_REG : pool[rng(&seed) % np];
-                    for (uint32_t q = 0; q < nargs; q++)
-                        w[len++] = pool[rng(&seed) % np];
-                } else {
-                    w[len++] = VM_INSN(op, strlen(fmt));
-                    for (const char *f = fmt; *f; f++)
-                        w[len++] = *f == 'R' ? pool[rng(&seed) % np] : *f == 'K' ? rng(&seed) % 3 : 0u;
-                }
+                len = random_insn(w, op, keys, 7, pool, np, &seed);
             } while (!insn_valid(&a, w, len));
             starts[k] = asm_pc(&a);
             for (int q = 0; q < len; q++)
@@ -1601,22 +1612,7 @@ TEST(component_views)
             int len;
             do {
                 VmOpcode op = ops[rng(&seed) % (sizeof ops / sizeof *ops)];
-                const char *fmt = vm_opcode_format(op);
-                len = 0;
-                if (op == OP_CALL) {
-                    uint32_t imp = rng(&seed) % 3;
-                    SlSignature sig;
-                    sl_builtin_signature(sl_builtin_find_key(keys[imp]), &sig);
-                    w[len++] = VM_INSN(op, 2 + (uint32_t)sig.nargs);
-                    w[len++] = imp;
-                    w[len++] = pool[rng(&seed) % np];
-                    for (int q = 0; q < sig.nargs; q++)
-                        w[len++] = pool[rng(&seed) % np];
-                } else {
-                    w[len++] = VM_INSN(op, strlen(fmt));
-                    for (const char *f = fmt; *f; f++)
-                        w[len++] = *f == 'R' ? pool[rng(&seed) % np] : *f == 'K' ? rng(&seed) % 3 : 0u;
-                }
+                len = random_insn(w, op, keys, 3, pool, np, &seed);
             } while (!insn_valid(&a, w, len));
             starts[k] = asm_pc(&a);
             for (int q = 0; q < len; q++)
