@@ -129,6 +129,7 @@ endif
 ifneq ($(filter clang%,$(notdir $(CC))),)
 $(BUILD)/render/tribvh_avx2.o: CFLAGS_ALL += -mavx2
 $(BUILD)/render/tribvh_avx512.o: CFLAGS_ALL += -mavx2 -mbmi2 -mavx512f -mavx512vl
+$(BUILD)/render/trace_avx512.o: CFLAGS_ALL += -mavx2 -mavx512f -mavx512vl
 endif
 
 $(LIB_BASE): $(call obj,$(BASE_SRC))

@@ -8,9 +8,10 @@
  * shading points. The points are grouped in 16 x 16 tiles of the raster, as
  * the renderer's grids are, and each tile casts its AO rays in the VM's
  * order (vm/kernels_gi.c): batches of as many samples as make at most
- * VM_RAY_BATCH_MAX rays, sample by sample and within a sample one ray per
- * point of the tile (a cosine-distributed direction about the point's
- * normal, a fixed seed), each ray naming its point. The project traces
+ * VM_RAY_BATCH_MAX rays, point by point of the tile and within a point
+ * sample by sample (a cosine-distributed direction about the point's
+ * normal, drawn sample by sample from a fixed seed), each ray naming its
+ * point. The project traces
  * each batch through trace_closest_from as an any-hit batch, as
  * occlusion() does; Embree traces the same rays (the same unit
  * direction and biased origin to the bit) with rtcOccluded1 one by one and
@@ -500,6 +501,35 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, RTCDevice dev_hu
                 ao.first[++ao.nbatch] = ao.n;
         }
     }
+    /* drawn sample by sample; handed over, as vm/kernels_gi.c does, point
+     * by point and within a point sample by sample: the same rays, ray i
+     * of the first order ray perm[i] of the second */
+    Rays by_sample = ao;
+    rays_alloc(&ao, by_sample.n, by_sample.nbatch);
+    ao.point = sl_malloc((size_t)(by_sample.n ? by_sample.n : 1) * sizeof(int));
+    int *perm = sl_malloc((size_t)(by_sample.n ? by_sample.n : 1) * sizeof(int));
+    int *at = sl_calloc((size_t)TILE * TILE + 1, sizeof(int));
+    for (int b = 0; b < by_sample.nbatch; b++) {
+        int f = by_sample.first[b], e = by_sample.first[b + 1];
+        memset(at, 0, ((size_t)TILE * TILE + 1) * sizeof(int));
+        for (int i = f; i < e; i++)
+            at[by_sample.point[i] + 1]++;
+        for (int p = 0; p < TILE * TILE; p++)
+            at[p + 1] += at[p];
+        for (int i = f; i < e; i++) {
+            int j = f + at[by_sample.point[i]]++;
+            perm[i] = j;
+            for (int k = 0; k < 3; k++) {
+                ao.org[k][j] = by_sample.org[k][i];
+                ao.dir[k][j] = by_sample.dir[k][i];
+            }
+            ao.point[j] = by_sample.point[i];
+        }
+        ao.first[b + 1] = e;
+    }
+    ao.n = by_sample.n;
+    ao.nbatch = by_sample.nbatch;
+    sl_free(at);
     res->nao = ao.n;
     Hits ah;
     hits_alloc(&ah, ao.n);
@@ -544,9 +574,9 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, RTCDevice dev_hu
     res->e1_ao_huge = median(r_e1h, RUNS);
     res->em_ao_huge = median(r_emh, RUNS);
     /* the same rays as closest-hit batches, as occlusion() with "maxdist"
-     * hands them over: naming their points (which the service then takes
-     * point by point) and, for comparison, not */
-    Rays lane_order = ao;
+     * hands them over: point by point, naming their points, and for
+     * comparison sample by sample, naming none (traced in that order) */
+    Rays lane_order = by_sample;
     lane_order.point = NULL;
     Hits ch;
     hits_alloc(&ch, ao.n);
@@ -566,10 +596,10 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, RTCDevice dev_hu
             }
             (by_point ? r_ours : r_e1)[run] = ao.n / (cpu_now() - t0);
             for (int i = 0; i < ao.n; i++)
-                if ((ch.dist[i] < 1e20f) != eocc[i]) {
+                if ((ch.dist[i] < 1e20f) != eocc[by_point ? i : perm[i]]) {
                     res->ao_differ++;
                     RTCRay q;
-                    embree_ray(&ao, i, bias, &q);
+                    embree_ray(r, i, bias, &q);
                     res->ao_edge += embree_edge_case(sc, &q, tb.data, 0);
                 }
         }
@@ -596,6 +626,8 @@ static int run_scene(const char *name, Scene *s, RTCDevice dev, RTCDevice dev_hu
     sl_free(amask);
     hits_free(&ah);
     rays_free(&ao);
+    rays_free(&by_sample);
+    sl_free(perm);
     sl_free(tile_first);
     sl_free(pos);
     sl_free(nrm);
@@ -621,7 +653,7 @@ static void report(const Result *r)
     double best_huge = r->e1_ao_huge > r->em_ao_huge ? r->e1_ao_huge : r->em_ao_huge;
     printf("  ao any-hit, embree with hugepages=1: rtcOccluded1 %.2f  rtcOccluded1M %.2f M rays/s, "
            "ours/embree %.2f\n", r->e1_ao_huge / 1e6, r->em_ao_huge / 1e6, r->ours_ao / best_huge);
-    printf("  ao as closest-hit (occlusion() with maxdist): ours %.2f by point, %.2f in lane order "
+    printf("  ao as closest-hit (occlusion() with maxdist): ours %.2f by point, %.2f sample by sample "
            "M rays/s\n", r->ours_aoc_point / 1e6, r->ours_aoc_lane / 1e6);
     printf("  primary closest-hit (%ld rays): ours %.2f  rtcIntersect1 %.2f  rtcIntersect1M %.2f M rays/s\n",
            r->nprim, r->ours_prim / 1e6, r->e1_prim / 1e6, r->em_prim / 1e6);

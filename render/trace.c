@@ -32,6 +32,7 @@
 #include "bvh.h"
 #include "prim.h"
 #include "tess.h"
+#include "trace_prep.h"
 #include "tribvh.h"
 
 typedef struct {
@@ -306,10 +307,6 @@ void trace_closest_info(const TraceScene *ts, const VmRayBatch *rays, float bias
     trace_closest_from(ts, rays, bias, NULL, out, info, nrays);
 }
 
-/* A ray leaving its own curved primitive passes its chords (the triangles
- * lie up to the chord error tol from the surface its point is on) within
- * tol / cos of its start, cos the cosine to the normal, kept above this. */
-#define TRACE_OWN_MIN_COS 0.05f
 
 /* Rounding of a coordinate of size m through the camera-to-world map and
  * the triangle test: a few units in the last place of the larger of m and
@@ -423,24 +420,40 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
 }
 
 /* An any-hit batch whose hits nobody shades goes through the BVH
- * TRACE_BATCH rays at a time (tribvh_any_batch: packets where the
- * processor has AVX-512), and each ray gets only its distance: no hit
- * point, normal or plane distance, nor a miss's Ph and Nh, which no caller
- * of an any-hit batch reads. Its rays come point by point, and what their
- * start depends on that is the point's alone (its unit normal, offset,
- * step into the face, both origins and its chord error) is worked out once
- * for each run of rays of one point (StartPoint), not once a ray. */
+ * TRACE_BATCH rays at a time, as arrays (tribvh_any_rays: streams or
+ * packets where the processor has AVX-512), and each ray gets only its
+ * distance: no hit point, normal or plane distance, nor a miss's Ph and
+ * Nh, which no caller of an any-hit batch reads. Its rays go point by
+ * point, and what their start depends on that is the point's alone (its
+ * unit normal, offset, step into the face, both origins and its chord
+ * error) is worked out once for each run of rays of one point
+ * (StartPoint), not once a ray. Lanes that come point by point already
+ * (occlusion() hands them over so) are set up sixteen at a time where the
+ * BVH's traversal is AVX-512 (trace_prep_avx512), to the same bits. */
 enum { TRACE_BATCH = 1024 };
 
-/* The active lanes of a batch whose lanes name their shading points, the
- * lanes of each point together in the order of the points (in lane order
- * within a point, those naming none last), into order; returns how many. */
-static int lanes_by_point(const VmRayBatch *rays, int *order)
+/* The active lanes of a batch into order; returns how many. Where the
+ * lanes name their shading points, the lanes of each point together in
+ * the order of the points (in lane order within a point, those naming none
+ * last); otherwise in lane order. *in_order: the order is the lanes'. */
+static int lanes_by_point(const VmRayBatch *rays, int *order, int *in_order)
 {
-    int maxp = -1;
-    for (int i = 0; i < rays->n; i++)
-        if (rays->mask[i] && rays->point[i] > maxp)
-            maxp = rays->point[i];
+    int maxp = -1, sorted = 1;
+    for (int i = 0; i < rays->n && rays->point; i++)
+        if (rays->mask[i]) {
+            sorted &= rays->point[i] >= 0 && rays->point[i] >= maxp;
+            maxp = rays->point[i] > maxp ? rays->point[i] : maxp;
+        }
+    *in_order = sorted;
+    if (sorted) {
+        /* in lane order, or point by point already (as occlusion() hands
+         * its rays over) */
+        int m = 0;
+        for (int i = 0; i < rays->n; i++)
+            if (rays->mask[i])
+                order[m++] = i;
+        return m;
+    }
     int *count = sl_calloc((size_t)maxp + 3, sizeof(int));
     int m = 0;
 #define LANE_KEY(i) (rays->point[i] >= 0 ? rays->point[i] : maxp + 1)
@@ -459,21 +472,6 @@ static int lanes_by_point(const VmRayBatch *rays, int *order)
     return m;
 }
 
-/* What start_origin works out from a point alone, kept while a batch's
- * rays come point after point: whether the point starts its rays (ok), its
- * position, unit normal un, the origin and its step from P for a ray
- * leaving by either side (org[0], step[0]: along +un; [1]: along -un),
- * twice its primitive's chord error (own: UINT32_MAX when none) and the
- * dot product of its side normal with un (has_side: there is one). */
-typedef struct {
-    int point;               /* the point held; INT_MIN: none yet */
-    int ok;
-    float P[3], un[3], side[3], sn;
-    float org[2][3], step[2][3];
-    uint32_t own;
-    float own_tol2;
-    int has_side;
-} StartPoint;
 
 /* start_origin's per-point numbers for point i into sp (the same
  * operations in the same order). */
@@ -521,22 +519,24 @@ static void start_point(const TraceScene *ts, const TraceStart *st, int i, Start
 
 /* ray_prep for an any-hit lane whose ray has unit direction d and origin o
  * (both finite), leaving point sp when sp is not NULL: the same numbers,
- * with what depends on the point alone taken from sp. */
+ * with what depends on the point alone taken from sp: the traced ray's
+ * origin and direction, own primitive and its distance, and the lead. */
 __attribute__((always_inline))
 static inline void any_prep(const TraceScene *ts, const StartPoint *sp, const float o[3],
-                            const float d[3], float bias, TriRay *r, float *lead)
+                            const float d[3], float bias, float org[3], float dir[3], uint32_t *own,
+                            float *own_tmin, float *lead)
 {
     float oc[3];
     const int direct = ts->identity;
-    float *out_org = direct ? r->org : oc;
-    r->own = UINT32_MAX;
-    r->own_tmin = 0;
+    float *out_org = direct ? org : oc;
+    *own = UINT32_MAX;
+    *own_tmin = 0;
     if (sp && sp->ok && o[0] == sp->P[0] && o[1] == sp->P[1] && o[2] == sp->P[2]) {
         float dn = sp->un[0] * d[0] + sp->un[1] * d[1] + sp->un[2] * d[2];
         if (sp->own != UINT32_MAX) {
             float cosine = fabsf(dn) > TRACE_OWN_MIN_COS ? fabsf(dn) : TRACE_OWN_MIN_COS;
-            r->own = sp->own;
-            r->own_tmin = sp->own_tol2 / cosine;
+            *own = sp->own;
+            *own_tmin = sp->own_tol2 / cosine;
         }
         if (sp->has_side) {
             float sd = sp->side[0] * d[0] + sp->side[1] * d[1] + sp->side[2] * d[2];
@@ -545,25 +545,21 @@ static inline void any_prep(const TraceScene *ts, const StartPoint *sp, const fl
         }
         int s = dn < 0;
         float l = 0;
-        for (int k = 0; k < 3; k++) {
-            out_org[k] = sp->org[s][k];
-            l += sp->step[s][k] * d[k];
+        for (int a = 0; a < 3; a++) {
+            out_org[a] = sp->org[s][a];
+            l += sp->step[s][a] * d[a];
         }
         *lead = l;
     } else {
-        for (int k = 0; k < 3; k++)
-            out_org[k] = o[k] + bias * d[k];
+        for (int a = 0; a < 3; a++)
+            out_org[a] = o[a] + bias * d[a];
         *lead = bias;
     }
-    /* element by element: a copy as wider words would wait on these
-     * float stores */
     if (direct)
-        for (int k = 0; k < 3; k++)
-            r->dir[k] = d[k];
+        for (int a = 0; a < 3; a++)
+            dir[a] = d[a];
     else
-        to_world(ts, oc, d, r->org, r->dir);
-    r->tmin = 0;
-    r->tmax = INFINITY;
+        to_world(ts, oc, d, org, dir);
 }
 
 /* c ? a : b by bits, with no branch: gcc branches on `c ? a : b` for
@@ -579,52 +575,119 @@ static inline float select_float(int c, float a, float b)
     return a;
 }
 
+/* The traced ray of any-hit lane i into slot k of the arrays (leaving
+ * point sp when start is not NULL, sp then the lane's point's); 0, with
+ * the lane answered, when it has no ray. */
+static inline int any_lane(const TraceScene *ts, const VmRayBatch *rays, int i, float bias,
+                           const TraceStart *start, const StartPoint *sp, float *const org[3],
+                           float *const dir[3], uint32_t *own, float *own_tmin, float *lead, int k,
+                           VmRayHits *out)
+{
+    const float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
+    float d[3];
+    if (!unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) ||
+        !isfinite(o[0]) || !isfinite(o[1]) || !isfinite(o[2])) {
+        out->dist[i] = VM_RAY_MISS;
+        return 0;
+    }
+    float ro[3], rd[3];
+    any_prep(ts, start ? sp : NULL, o, d, bias, ro, rd, &own[k], &own_tmin[k], &lead[k]);
+    for (int a = 0; a < 3; a++) {
+        org[a][k] = ro[a];
+        dir[a][k] = rd[a];
+    }
+    return 1;
+}
+
 static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, float bias,
                                 const TraceStart *start, VmRayHits *out)
 {
     uint64_t traced = 0;
-    TriRay r[TRACE_BATCH];
-    float lead[TRACE_BATCH];
+    float o0[TRACE_BATCH], o1[TRACE_BATCH], o2[TRACE_BATCH], d0[TRACE_BATCH], d1[TRACE_BATCH], d2[TRACE_BATCH];
+    float own_tmin[TRACE_BATCH], lead[TRACE_BATCH], t[TRACE_BATCH];
+    float *const org[3] = { o0, o1, o2 }, *const dir[3] = { d0, d1, d2 };
+    uint32_t own[TRACE_BATCH], hit[TRACE_BATCH];
     int lane[TRACE_BATCH];
-    uint32_t hit[TRACE_BATCH];
     unsigned char found[TRACE_BATCH];
-    int *order = NULL, m = rays->n;
-    if (rays->point) {
-        order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
-        m = lanes_by_point(rays, order);
-    }
-    const uint8_t *seen = (rays->camera ? ts->vis_camera : ts->vis_all) ? NULL : ts->pvis;
-    const uint8_t want = rays->camera ? TRACE_SEES_CAMERA
-                       : rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE;
+    int *order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
+    int in_order;
+    int m = lanes_by_point(rays, order, &in_order);
+    const TriRays tr = {
+        .org = { o0, o1, o2 },
+        .dir = { d0, d1, d2 },
+        .own = start ? own : NULL,
+        .own_tmin = start ? own_tmin : NULL,
+        .seen = (rays->camera ? ts->vis_camera : ts->vis_all) ? NULL : ts->pvis,
+        .want = rays->camera ? TRACE_SEES_CAMERA : rays->transmission ? TRACE_SEES_TRANSMISSION : TRACE_SEES_TRACE,
+    };
     StartPoint sp = { .point = INT_MIN };
     TriBvhPlan plan = TRIBVH_PLAN_PROBE;
+#if defined(__x86_64__)
+    /* lanes in order (point by point where they start from their points):
+     * set up sixteen at a time, run by run of one point, each lane in its
+     * own slot (one without a ray left dead, an origin the BVH rejects) */
+    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && in_order && (!start || rays->point)) {
+        unsigned char good[TRACE_BATCH];
+        for (int i = 0; i < rays->n;) {
+            int k = 0, dead = 0;
+            while (i < rays->n && k < TRACE_BATCH) {
+                int r = TRACE_BATCH - k < rays->n - i ? TRACE_BATCH - k : rays->n - i;
+                if (start) {
+                    int p = rays->point[i], e = 1;
+                    while (e < r && rays->point[i + e] == p)
+                        e++;
+                    r = e;
+                    if (p != sp.point)
+                        start_point(ts, start, p, &sp);
+                }
+                const float *const ro[3] = { rays->org[0] + i, rays->org[1] + i, rays->org[2] + i };
+                const float *const rd[3] = { rays->dir[0] + i, rays->dir[1] + i, rays->dir[2] + i };
+                float *const so[3] = { o0 + k, o1 + k, o2 + k }, *const sd[3] = { d0 + k, d1 + k, d2 + k };
+                int left = trace_prep_avx512(ro, rd, rays->mask + i, r, bias, start ? &sp : NULL, so, sd, own + k,
+                                             own_tmin + k, lead + k, good);
+                for (int j = 0; j < r; j++)
+                    lane[k + j] = i + j;
+                for (int j = 0; j < r && left; j++) {
+                    if (good[j])
+                        continue;
+                    left--;
+                    if (rays->mask[i + j] &&
+                        any_lane(ts, rays, i + j, bias, start, &sp, org, dir, own, own_tmin, lead, k + j, out))
+                        continue;
+                    o0[k + j] = NAN;
+                    o1[k + j] = o2[k + j] = d0[k + j] = d1[k + j] = d2[k + j] = 0;
+                    lane[k + j] = -1;
+                    dead++;
+                }
+                k += r;
+                i += r;
+            }
+            traced += (uint64_t)(k - dead);
+            tribvh_any_rays(&ts->wide, &tr, k, t, hit, found, &plan);
+            for (int j = 0; j < k; j++)
+                if (lane[j] >= 0)
+                    out->dist[lane[j]] = select_float(found[j], t[j] + lead[j], VM_RAY_MISS);
+        }
+        sl_free(order);
+        return traced;
+    }
+#endif
     for (int q = 0; q < m;) {
         int k = 0;
         for (; q < m && k < TRACE_BATCH; q++) {
-            int i = order ? order[q] : q;
-            if (!rays->mask[i])
-                continue;
-            const float o[3] = { rays->org[0][i], rays->org[1][i], rays->org[2][i] };
-            float d[3];
-            if (!unit_dir((const float[3]){ rays->dir[0][i], rays->dir[1][i], rays->dir[2][i] }, d) ||
-                !isfinite(o[0]) || !isfinite(o[1]) || !isfinite(o[2])) {
-                out->dist[i] = VM_RAY_MISS;
-                continue;
-            }
+            int i = order[q];
             if (start) {
                 int p = rays->point ? rays->point[i] : i;
                 if (p != sp.point)
                     start_point(ts, start, p, &sp);
             }
-            any_prep(ts, start ? &sp : NULL, o, d, bias, &r[k], &lead[k]);
-            r[k].seen = seen;
-            r[k].want = want;
-            lane[k++] = i;
+            if (any_lane(ts, rays, i, bias, start, &sp, org, dir, own, own_tmin, lead, k, out))
+                lane[k++] = i;
         }
         traced += (uint64_t)k;
-        tribvh_any_batch(&ts->wide, r, k, hit, found, &plan);
+        tribvh_any_rays(&ts->wide, &tr, k, t, hit, found, &plan);
         for (int j = 0; j < k; j++)
-            out->dist[lane[j]] = select_float(found[j], r[j].tmax + lead[j], VM_RAY_MISS);
+            out->dist[lane[j]] = select_float(found[j], t[j] + lead[j], VM_RAY_MISS);
     }
     sl_free(order);
     return traced;
@@ -717,7 +780,8 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
     int *order = NULL, m = rays->n;
     if (ts && rays->point) {
         order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
-        m = lanes_by_point(rays, order);
+        int in_order;
+        m = lanes_by_point(rays, order, &in_order);
     }
     for (int first = 0; first < m; first += TRACE_BATCH) {
         int end = m - first < TRACE_BATCH ? m : first + TRACE_BATCH;

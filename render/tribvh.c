@@ -228,12 +228,12 @@ static void *walked_copy(const void *src, size_t bytes)
 }
 
 static const TriBvhFns fns_generic = { tribvh_closest_generic, tribvh_any_generic,
-                                       tribvh_any_batch_generic, tribvh_closest_batch_generic };
+                                       tribvh_any_rays_generic, tribvh_closest_batch_generic };
 #if defined(__x86_64__)
 static const TriBvhFns fns_avx2 = { tribvh_closest_avx2, tribvh_any_avx2,
-                                       tribvh_any_batch_avx2, tribvh_closest_batch_avx2 };
+                                       tribvh_any_rays_avx2, tribvh_closest_batch_avx2 };
 static const TriBvhFns fns_avx512 = { tribvh_closest_avx512, tribvh_any_avx512,
-                                       tribvh_any_batch_avx512, tribvh_closest_batch_avx512 };
+                                       tribvh_any_rays_avx512, tribvh_closest_batch_avx512 };
 #endif
 
 static int isa_cap = -1;    /* tribvh_set_isa's cap; -1: none */
@@ -294,7 +294,8 @@ static const TriBvhFns *isa_fns(TriBvhIsa isa)
 int tribvh_build(TriBvh *tb, const Bvh *bvh, const float (*tri)[3][3], const uint32_t *prim)
 {
     memset(tb, 0, sizeof *tb);
-    tb->fns = isa_fns(tribvh_isa());
+    tb->isa = tribvh_isa();
+    tb->fns = isa_fns(tb->isa);
     if (bvh->nnodes == 0 || bvh->nprims == 0)
         return 0;
     Collapse c;
@@ -352,16 +353,15 @@ void tribvh_closest_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, 
         out[i] = 0;
 }
 
-void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                      TriBvhPlan *plan)
+void tribvh_any_rays(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit, unsigned char *out,
+                     TriBvhPlan *plan)
 {
     if (tb->fns) {
         TriBvhPlan own = TRIBVH_PLAN_PROBE;
-        tb->fns->any_batch(tb, rays, n, hit, out, plan ? plan : &own);
+        tb->fns->any_rays(tb, r, n, t, hit, out, plan ? plan : &own);
         return;
     }
-    for (int i = 0; i < n; i++)
-        out[i] = 0;
+    tribvh_rays_clear(r, n, t, hit, out);
 }
 
 float tribvh_tri_hit(const float v[3][3], const TriRay *ray)

@@ -36,6 +36,7 @@ typedef struct {
     uint32_t root;           /* a node, or a leaf (TRIBVH_LEAF set); none when ntris is 0 */
     int nnodes, nleaves, ntris;
     const TriBvhFns *fns;    /* the traversal build in use */
+    TriBvhIsa isa;           /* and its instruction set */
 } TriBvh;
 
 /* A ray segment (tmin, tmax], t in units of dir. own: a primitive whose
@@ -70,17 +71,34 @@ int tribvh_any(const TriBvh *tb, TriRay *ray, uint32_t *hit);
  * for the calls after; the others force a way (for tests). */
 typedef enum { TRIBVH_PLAN_PROBE, TRIBVH_PLAN_STREAMS, TRIBVH_PLAN_PACKETS } TriBvhPlan;
 
-/* tribvh_any for each of rays[0 .. n): out[i] non-zero when ray i hits
- * (its tmax and hit[i] then as tribvh_any sets them). The AVX-512 path
- * traces them by direction octant, as streams of up to 64 rays that walk
- * the tree together (a node's boxes tested against each ray that reaches
- * it) or as packets of sixteen (each node's boxes and each leaf's
- * triangles against all the rays still looking, a ray alone once few are
- * left), whichever *plan says; the others one by one. plan may be NULL
- * (each call probes for itself); rays of one batch given in several calls
- * share one plan, zeroed before the first. */
-void tribvh_any_batch(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                      TriBvhPlan *plan);
+/* A batch of any-hit rays as arrays: ray i from (org[0][i], org[1][i],
+ * org[2][i]) along dir over (tmin[i], tmax[i]] (tmin and tmax NULL: over
+ * (0, inf)), with own[i] and own_tmin[i] as a TriRay's (both NULL: no ray
+ * has its own primitive), and seen and want, as a TriRay's, the same for
+ * every ray. */
+typedef struct {
+    const float *org[3], *dir[3];
+    const float *tmin, *tmax;
+    const uint32_t *own;
+    const float *own_tmin;
+    const uint8_t *seen;
+    uint8_t want;
+} TriRays;
+
+/* tribvh_any for each of rays 0 .. n of r: out[i] non-zero when ray i
+ * hits, t[i] and hit[i] then the distance and triangle of that hit (for a
+ * miss t[i] is its tmax and hit[i] UINT32_MAX). The AVX-512 path sorts
+ * each 1024 rays by direction octant, keeping their order within one, and
+ * traces the rays of each octant as streams of up to 64 rays that walk the
+ * tree together (a node's boxes tested against each ray that reaches it)
+ * or as packets of sixteen (each node's boxes and each leaf's triangles
+ * against all the rays still looking, a ray alone once few are left),
+ * whichever *plan says; the others one by one. Rays that start together,
+ * given together, trace fastest. plan may be NULL (each call probes for
+ * itself); rays of one batch given in several calls share one plan, zeroed
+ * before the first. */
+void tribvh_any_rays(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit, unsigned char *out,
+                     TriBvhPlan *plan);
 
 /* tribvh_closest for each of rays[0 .. n), the same answers (the least
  * distance and triangle index) as one by one: the AVX-512 path traces them

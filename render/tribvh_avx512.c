@@ -3,7 +3,7 @@
  * children a ray enters are packed to the front by compresses; batches go
  * as packets of sixteen rays in 512-bit vectors, boxes and triangles
  * alike, and any-hit batches also as streams of up to 64 rays that walk
- * the tree together (tribvh_any_batch_avx512 chooses). Compiled for
+ * the tree together (tribvh_any_rays_avx512 chooses). Compiled for
  * AVX-512 (and BMI2) whatever the build's flags; tribvh.c calls it only on
  * a processor that has them. Empty elsewhere than x86-64. */
 #include <string.h>
@@ -42,6 +42,26 @@ static inline int pack_hits(unsigned m, V tn, const uint32_t *child, float *tt, 
 
 enum { PACKET = 16, PACKET_STACK = 1024, PACKET_ALONE = 2, PACKET_LEAF = 4 };
 
+/* Rays of an any-hit batch (tribvh_any_rays) as traced, sorted by
+ * octant: ray i is the batch's ray idx[i], whose answers go to t, hit and
+ * out. */
+typedef struct {
+    const TriRays *r;
+    const int *idx;
+    float *t;
+    uint32_t *hit;
+    unsigned char *out;
+} AnyRays;
+
+/* Ray i hit triangle tri at distance t. */
+static inline void any_found(const AnyRays *ab, int i, float t, uint32_t tri)
+{
+    int j = ab->idx[i];
+    ab->t[j] = t;
+    ab->hit[j] = tri;
+    ab->out[j] = 1;
+}
+
 /* A packet's rays as the packet leaf test reads them, lane by lane: the
  * watertight test's axes as masks (kz is 0, 1 or 2; kx and ky follow it
  * round the axes, a choice that changes only the signs of the edge
@@ -53,9 +73,16 @@ typedef struct {
     __mmask16 kz0, kz1;
     __m512 okx, oky, okz, sx, sy, sz, tmin, tmax, own_tmin;
     __m512i own;
+    /* closest hits: lane l's record and answer */
     TriRay *rays[PACKET];
     uint32_t *hit[PACKET];
     unsigned char *out[PACKET];
+    /* any hits: the batch, lane l its ray ray[l], as a record in lr[l]
+     * once a single-ray test has needed one (the lanes of have_ray) */
+    const AnyRays *ab;
+    int ray[PACKET];
+    unsigned have_ray;
+    TriRay lr[PACKET];
     TriRayPre pre[PACKET];
     unsigned have_pre;
     int vec;                 /* the lanes below are set */
@@ -67,6 +94,26 @@ typedef struct {
     unsigned found;
 } Packet;
 
+/* Lane l's ray as a record, for the single-ray tests. */
+static TriRay *lane_ray(Packet *p, int l)
+{
+    if (!p->ab)
+        return p->rays[l];
+    if (!(p->have_ray >> l & 1)) {
+        p->have_ray |= 1u << l;
+        tribvh_rays_get(p->ab->r, p->ray[l], &p->lr[l]);
+    }
+    return &p->lr[l];
+}
+
+/* Whether lane l's ray sees primitive prim. */
+static inline int lane_sees(const Packet *p, int l, uint32_t prim)
+{
+    const uint8_t *seen = p->ab ? p->ab->r->seen : p->rays[l]->seen;
+    uint8_t want = p->ab ? p->ab->r->want : p->rays[l]->want;
+    return !seen || (seen[prim] & want);
+}
+
 /* Lane l's single-ray set-up: tribvh_setup's numbers, taken from the
  * packet's vectors once they are made (with kx and ky round the axes from
  * kz, as the packet leaf test takes them). */
@@ -77,7 +124,7 @@ static const TriRayPre *lane_pre(Packet *p, int l)
         return r;
     p->have_pre |= 1u << l;
     if (!p->vec) {
-        tribvh_setup(p->rays[l], r);
+        tribvh_setup(lane_ray(p, l), r);
         return r;
     }
     for (int a = 0; a < 3; a++) {
@@ -165,8 +212,8 @@ static inline unsigned leaf_packet_k(const TriBvh *tb, uint32_t ref, Packet *p, 
         while (edge) {
             int l = __builtin_ctz(edge);
             edge &= edge - 1;
-            float ts = tribvh_lane_scalar(lf, j, lane_pre(p, l), p->rays[l]->tmin,
-                                          any ? p->rays[l]->tmax : p->tx[l]);
+            const TriRay *ray = lane_ray(p, l);
+            float ts = tribvh_lane_scalar(lf, j, lane_pre(p, l), ray->tmin, any ? ray->tmax : p->tx[l]);
             if (ts >= 0) {
                 t[l] = ts;
                 ok |= 1u << l;
@@ -179,15 +226,12 @@ static inline unsigned leaf_packet_k(const TriBvh *tb, uint32_t ref, Packet *p, 
                           _mm512_cmp_ps_mask(_mm512_loadu_ps(t), p->own_tmin, _CMP_LT_OQ));
         for (unsigned h = ok; h; h &= h - 1) {
             int l = __builtin_ctz(h);
-            if (p->rays[l]->seen && !(p->rays[l]->seen[prim] & p->rays[l]->want)) {
+            if (!lane_sees(p, l, prim)) {
                 ok &= ~(1u << l);
                 continue;
             }
-            if (any) {
-                p->rays[l]->tmax = t[l];
-                *p->hit[l] = lf->idx[j];
-                *p->out[l] = 1;
-            }
+            if (any)
+                any_found(p->ab, p->ray[l], t[l], lf->idx[j]);
         }
         if (!any) {
             __m512 tt = _mm512_loadu_ps(t);
@@ -240,6 +284,38 @@ typedef struct {
     __mmask16 ok, flat;
 } PacketRays;
 
+static inline void packet_rays_check(PacketRays *v, int m)
+{
+    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
+    const __m512 inf = _mm512_set1_ps(INFINITY);
+    v->ok = _mm512_cmp_ps_mask(v->tmin, v->tmax, _CMP_LE_OQ) & lanes;
+    v->flat = 0;
+    for (int a = 0; a < 3; a++) {
+        v->ad[a] = _mm512_abs_ps(v->d[a]);
+        v->ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(v->o[a]), inf, _CMP_LT_OQ) &
+                 _mm512_cmp_ps_mask(v->ad[a], inf, _CMP_LT_OQ);
+        v->flat |= _mm512_cmp_ps_mask(v->ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
+    }
+}
+
+/* The same of rays first .. first + m of an any-hit batch. */
+static inline void packet_rays_of(const TriRays *r, int first, int m, PacketRays *v)
+{
+    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
+#define PACKET_LOAD(q) _mm512_mask_loadu_ps(_mm512_set1_ps((q)[first]), lanes, (q) + first)
+    for (int a = 0; a < 3; a++) {
+        v->o[a] = PACKET_LOAD(r->org[a]);
+        v->d[a] = PACKET_LOAD(r->dir[a]);
+    }
+    v->tmin = r->tmin ? PACKET_LOAD(r->tmin) : _mm512_setzero_ps();
+    v->tmax = r->tmax ? PACKET_LOAD(r->tmax) : _mm512_set1_ps(INFINITY);
+    v->own_tmin = r->own_tmin ? PACKET_LOAD(r->own_tmin) : _mm512_setzero_ps();
+#undef PACKET_LOAD
+    v->own = r->own ? _mm512_mask_loadu_epi32(_mm512_set1_epi32((int)r->own[first]), lanes, r->own + first)
+                    : _mm512_set1_epi32(-1);
+    packet_rays_check(v, m);
+}
+
 static inline void packet_rays(const TriRay *all, const int *idx, int m, PacketRays *v)
 {
     float f[9][PACKET];
@@ -255,22 +331,15 @@ static inline void packet_rays(const TriRay *all, const int *idx, int m, PacketR
         f[8][l] = r->own_tmin;
         own[l] = r->own;
     }
-    const __mmask16 lanes = (__mmask16)((1u << m) - 1);
-    const __m512 inf = _mm512_set1_ps(INFINITY);
     v->tmin = _mm512_loadu_ps(f[6]);
     v->tmax = _mm512_loadu_ps(f[7]);
     v->own_tmin = _mm512_loadu_ps(f[8]);
     v->own = _mm512_loadu_si512(own);
-    v->ok = _mm512_cmp_ps_mask(v->tmin, v->tmax, _CMP_LE_OQ) & lanes;
-    v->flat = 0;
     for (int a = 0; a < 3; a++) {
         v->o[a] = _mm512_loadu_ps(f[a]);
         v->d[a] = _mm512_loadu_ps(f[3 + a]);
-        v->ad[a] = _mm512_abs_ps(v->d[a]);
-        v->ok &= _mm512_cmp_ps_mask(_mm512_abs_ps(v->o[a]), inf, _CMP_LT_OQ) &
-                 _mm512_cmp_ps_mask(v->ad[a], inf, _CMP_LT_OQ);
-        v->flat |= _mm512_cmp_ps_mask(v->ad[a], _mm512_set1_ps(1e-30f), _CMP_LT_OQ);
     }
+    packet_rays_check(v, m);
 }
 
 /* The packet leaf test's numbers of rays v: tribvh_setup's axes (kz the
@@ -313,31 +382,63 @@ static inline void packet_axes(const PacketRays *v, PacketAxes *x)
  * entered is pushed (leaves too), nearest on top by the least entry
  * distance of its rays, a popped entry's rays that have found a hit nearer
  * than it dropped, and each ray keeps its nearest hit until the end. */
+/* Lane l of an any-hit packet through the subtree under ref alone;
+ * whether it hit. */
+static int lane_any(const TriBvh *tb, Packet *p, int l, uint32_t ref)
+{
+    TriRay *ray = lane_ray(p, l);
+    uint32_t h;
+    if (!traverse_from(tb, lane_pre(p, l), ray, &h, 1, ref, UINT32_MAX))
+        return 0;
+    any_found(p->ab, p->ray[l], ray->tmax, h);
+    return 1;
+}
+
+/* Lane l of a packet from the root alone: closest hits to its record,
+ * any hits to the batch's answers. */
+static inline void lane_alone(const TriBvh *tb, Packet *p, int l, const int any)
+{
+    if (any)
+        lane_any(tb, p, l, tb->root);
+    else
+        *p->out[l] = (unsigned char)traverse_from(tb, lane_pre(p, l), p->rays[l], p->hit[l], 0, tb->root,
+                                                  UINT32_MAX);
+}
+
+/* The packet of rays first .. first + m of any-hit batch ab (any), or of
+ * records idx[0 .. m) of all with their answers in all_hit and all_out
+ * (closest). */
 __attribute__((always_inline))
-static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
-                                unsigned char *all_out, const int any)
+static inline void trace_packet(const TriBvh *tb, const AnyRays *ab, int first, TriRay *all, const int *idx,
+                                int m, uint32_t *all_hit, unsigned char *all_out, const int any)
 {
     Packet p;
     p.have_pre = 0;
     p.vec = 0;
     p.found = 0;
-    for (int l = 0; l < PACKET; l++) {
-        p.rays[l] = &all[idx[l < m ? l : 0]];
-        p.hit[l] = &all_hit[idx[l < m ? l : 0]];
-        p.out[l] = &all_out[idx[l < m ? l : 0]];
-    }
-    for (int l = 0; l < m; l++)
-        *p.out[l] = 0;
+    p.ab = NULL;
     PacketRays v;
-    packet_rays(all, idx, m, &v);
+    if (any) {
+        p.ab = ab;
+        p.have_ray = 0;
+        for (int l = 0; l < PACKET; l++)
+            p.ray[l] = first + (l < m ? l : 0);
+        packet_rays_of(ab->r, first, m, &v);
+    } else {
+        for (int l = 0; l < PACKET; l++) {
+            p.rays[l] = &all[idx[l < m ? l : 0]];
+            p.hit[l] = &all_hit[idx[l < m ? l : 0]];
+            p.out[l] = &all_out[idx[l < m ? l : 0]];
+        }
+        for (int l = 0; l < m; l++)
+            *p.out[l] = 0;
+        packet_rays(all, idx, m, &v);
+    }
     const __m512 *o = v.o, *d = v.d;
     const __mmask16 ok = v.ok, flat = v.flat;
     /* not moving along an axis: alone (node_hits_flat) */
-    for (unsigned a = ok & flat; a; a &= a - 1) {
-        int l = __builtin_ctz(a);
-        *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], any, tb->root,
-                                                 UINT32_MAX);
-    }
+    for (unsigned a = ok & flat; a; a &= a - 1)
+        lane_alone(tb, &p, __builtin_ctz(a), any);
     unsigned active = ok & ~flat;
     if (!active)
         return;
@@ -351,11 +452,8 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
         mixed |= negm != 0 && negm != active;
     }
     if (mixed) {
-        for (unsigned a = active; a; a &= a - 1) {
-            int l = __builtin_ctz(a);
-            *p.out[l] = (unsigned char)traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], any, tb->root,
-                                                 UINT32_MAX);
-        }
+        for (unsigned a = active; a; a &= a - 1)
+            lane_alone(tb, &p, __builtin_ctz(a), any);
         return;
     }
     __m512 inv[3];
@@ -419,12 +517,10 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
             while (msk) {
                 int l = __builtin_ctz(msk);
                 msk &= msk - 1;
-                if (!any) {
+                if (!any)
                     lane_closest(tb, &p, l, ref);
-                } else if (traverse_from(tb, lane_pre(&p, l), p.rays[l], p.hit[l], 1, ref, UINT32_MAX)) {
-                    *p.out[l] = 1;
+                else if (lane_any(tb, &p, l, ref))
                     active &= ~(1u << l);
-                }
             }
             continue;
         }
@@ -477,9 +573,10 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
                 hit = 0;
                 for (unsigned e = em; e; e &= e - 1) {
                     int l = __builtin_ctz(e);
-                    if (leaf_any(tb, ch, lane_pre(&p, l), p.rays[l], p.rays[l]->tmin,
-                                 p.rays[l]->tmax, p.hit[l])) {
-                        *p.out[l] = 1;
+                    TriRay *ray = lane_ray(&p, l);
+                    uint32_t h;
+                    if (leaf_any(tb, ch, lane_pre(&p, l), ray, ray->tmin, ray->tmax, &h)) {
+                        any_found(p.ab, p.ray[l], ray->tmax, h);
                         hit |= 1u << l;
                     }
                 }
@@ -504,16 +601,15 @@ static inline void trace_packet(const TriBvh *tb, TriRay *all, const int *idx, i
         }
 }
 
-static void any_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
-                       unsigned char *all_out)
+static void any_packet(const TriBvh *tb, const AnyRays *ab, int first, int m)
 {
-    trace_packet(tb, all, idx, m, all_hit, all_out, 1);
+    trace_packet(tb, ab, first, NULL, NULL, m, NULL, NULL, 1);
 }
 
 static void closest_packet(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
                            unsigned char *all_out)
 {
-    trace_packet(tb, all, idx, m, all_hit, all_out, 0);
+    trace_packet(tb, NULL, 0, all, idx, m, all_hit, all_out, 0);
 }
 
 /* Any hit for up to STREAM rays of one octant as one stream: each stack
@@ -540,8 +636,11 @@ typedef struct {
     float okx[STREAM], oky[STREAM], okz[STREAM], sx[STREAM], sy[STREAM], sz[STREAM];
     uint32_t own[STREAM], kz[STREAM];
     int near[3];
-    SMask have_pre;
+    SMask have_pre, have_ray;
     TriRayPre pre[STREAM];
+    const AnyRays *ab;       /* the batch: lane l its ray first + l */
+    int first;
+    TriRay lr[STREAM];       /* lane l's ray as a record (have_ray) */
 } Stream;
 
 /* Lanes id of the stream's quantity q (hi: the lanes of id at 32 or
@@ -586,6 +685,17 @@ static const TriRayPre *stream_pre(Stream *st, int l)
     return r;
 }
 
+/* Lane l's ray as a record, for the single-ray leaf test. */
+static TriRay *stream_ray(Stream *st, int l)
+{
+    TriRay *r = &st->lr[l];
+    if (st->have_ray >> l & 1)
+        return r;
+    st->have_ray |= (SMask)1 << l;
+    tribvh_rays_get(st->ab->r, st->first + l, r);
+    return r;
+}
+
 /* Up to sixteen of the rays of msk, from the lowest: their lanes in id
  * (the rest repeat the first), the rays taken as a mask; returns how many. */
 static inline int stream_group(SMask msk, int lane[PACKET], SMask *taken)
@@ -605,8 +715,7 @@ static inline int stream_group(SMask msk, int lane[PACKET], SMask *taken)
 
 /* Leaf ref against the rays msk as packets of up to sixteen; returns the
  * rays that hit. */
-static SMask stream_leaf_packets(const TriBvh *tb, uint32_t ref, const Stream *st, SMask msk, TriRay *all,
-                                 const int *idx, uint32_t *all_hit, unsigned char *all_out)
+static SMask stream_leaf_packets(const TriBvh *tb, uint32_t ref, const Stream *st, SMask msk)
 {
     SMask done = 0;
     while (msk) {
@@ -617,11 +726,10 @@ static SMask stream_leaf_packets(const TriBvh *tb, uint32_t ref, const Stream *s
         Packet p;
         p.have_pre = 0;
         p.vec = 0;
-        for (int j = 0; j < PACKET; j++) {
-            p.rays[j] = &all[idx[lane[j]]];
-            p.hit[j] = &all_hit[idx[lane[j]]];
-            p.out[j] = &all_out[idx[lane[j]]];
-        }
+        p.ab = st->ab;
+        p.have_ray = 0;
+        for (int j = 0; j < PACKET; j++)
+            p.ray[j] = st->first + lane[j];
         __m512i id = _mm512_loadu_si512(lane);
         __mmask16 hi = _mm512_cmp_epi32_mask(id, _mm512_set1_epi32(32), _MM_CMPINT_NLT);
         __m512i kz = stream_pick_i(st->kz, id, hi);
@@ -643,23 +751,24 @@ static SMask stream_leaf_packets(const TriBvh *tb, uint32_t ref, const Stream *s
     return done;
 }
 
-/* Sets up lanes [16 g, 16 g + m) of the stream from rays idx[0 .. m);
- * returns the lanes ready (as a mask of the sixteen); a lane whose ray
- * does not move along some axis is traced alone, one of another octant
- * than near[] too (near[] taken from the first ready lane of the stream
- * when *have_near is 0). */
-static unsigned stream_load(Stream *st, int g, const TriBvh *tb, TriRay *all, const int *idx, int m,
-                            uint32_t *all_hit, unsigned char *all_out, int *have_near)
+/* Sets up lanes [16 g, 16 g + m) of the stream from its rays; returns
+ * the lanes ready (as a mask of the sixteen); a lane whose ray does not
+ * move along some axis is traced alone, one of another octant than
+ * near[] too (near[] taken from the first ready lane of the stream when
+ * *have_near is 0). */
+static unsigned stream_load(Stream *st, int g, const TriBvh *tb, int m, int *have_near)
 {
+    const int b = 16 * g, first = st->first + b;
+    const TriRays *rays = st->ab->r;
     PacketRays v;
-    packet_rays(all, idx, m, &v);
+    packet_rays_of(rays, first, m, &v);
     const __m512 *o = v.o, *d = v.d;
     const __mmask16 ok = v.ok, flat = v.flat;
     unsigned ready = ok & ~flat;
     if (ready && !*have_near) {
         int l = __builtin_ctz(ready);
         for (int a = 0; a < 3; a++)
-            st->near[a] = all[idx[l]].dir[a] < 0;
+            st->near[a] = rays->dir[a][first + l] < 0;
         *have_near = 1;
     }
     /* another octant, or no motion along an axis: alone */
@@ -670,13 +779,14 @@ static unsigned stream_load(Stream *st, int g, const TriBvh *tb, TriRay *all, co
     }
     for (unsigned alone = (ok & flat) | other; alone; alone &= alone - 1) {
         int l = __builtin_ctz(alone);
+        TriRay ray;
         TriRayPre r;
-        if (tribvh_setup(&all[idx[l]], &r))
-            all_out[idx[l]] = (unsigned char)traverse_from(tb, &r, &all[idx[l]], &all_hit[idx[l]], 1, tb->root,
-                                                           UINT32_MAX);
+        uint32_t h;
+        tribvh_rays_get(rays, first + l, &ray);
+        if (tribvh_setup(&ray, &r) && traverse_from(tb, &r, &ray, &h, 1, tb->root, UINT32_MAX))
+            any_found(st->ab, first + l, ray.tmax, h);
     }
     ready &= ~other;
-    const int b = 16 * g;
     __m512 inv[3];
     for (int a = 0; a < 3; a++)
         inv[a] = _mm512_div_ps(_mm512_set1_ps(1.0f), d[a]);
@@ -703,18 +813,17 @@ static unsigned stream_load(Stream *st, int g, const TriBvh *tb, TriRay *all, co
     return ready;
 }
 
-static void any_stream(const TriBvh *tb, TriRay *all, const int *idx, int m, uint32_t *all_hit,
-                       unsigned char *all_out, unsigned *node_tests)
+static void any_stream(const TriBvh *tb, const AnyRays *ab, int first, int m, unsigned *node_tests)
 {
     _Alignas(64) Stream st;
     st.have_pre = 0;
+    st.have_ray = 0;
+    st.ab = ab;
+    st.first = first;
     SMask active = 0;
     int have_near = 0;
-    for (int l = 0; l < m; l++)
-        all_out[idx[l]] = 0;
     for (int g = 0; 16 * g < m; g++)
-        active |= (SMask)stream_load(&st, g, tb, all, idx + 16 * g, m - 16 * g < 16 ? m - 16 * g : 16, all_hit,
-                                     all_out, &have_near) << (16 * g);
+        active |= (SMask)stream_load(&st, g, tb, m - 16 * g < 16 ? m - 16 * g : 16, &have_near) << (16 * g);
     if (!active)
         return;
     int no[3], fo[3];
@@ -732,14 +841,15 @@ static void any_stream(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
         if (cur & TRIBVH_LEAF) {
             SMask done;
             if (__builtin_popcountll(msk) >= STREAM_LEAF) {
-                done = stream_leaf_packets(tb, cur, &st, msk, all, idx, all_hit, all_out);
+                done = stream_leaf_packets(tb, cur, &st, msk);
             } else {
                 done = 0;
                 for (SMask b = msk; b; b &= b - 1) {
                     int l = __builtin_ctzll(b);
-                    TriRay *ray = &all[idx[l]];
-                    if (leaf_any(tb, cur, stream_pre(&st, l), ray, ray->tmin, ray->tmax, &all_hit[idx[l]])) {
-                        all_out[idx[l]] = 1;
+                    TriRay *ray = stream_ray(&st, l);
+                    uint32_t h;
+                    if (leaf_any(tb, cur, stream_pre(&st, l), ray, ray->tmin, ray->tmax, &h)) {
+                        any_found(ab, first + l, ray->tmax, h);
                         done |= (SMask)1 << l;
                     }
                 }
@@ -785,14 +895,14 @@ static void any_stream(const TriBvh *tb, TriRay *all, const int *idx, int m, uin
             if (!hit_any)
                 goto pop;
             const uint32_t *child = nd->child;
-            int first = __builtin_ctz(hit_any);
+            int near_child = __builtin_ctz(hit_any);
             for (unsigned c = hit_any & (hit_any - 1); c; c &= c - 1) {
                 int k = __builtin_ctz(c);
                 st_ref[sp] = child[k];
                 st_mask[sp++] = cms[k];
             }
-            cur = child[first];
-            msk = cms[first];
+            cur = child[near_child];
+            msk = cms[near_child];
             continue;
         }
     pop:
@@ -848,45 +958,116 @@ void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t
     }
 }
 
+/* Rays first .. first + m of an any-hit batch (m at most CHUNK) sorted
+ * by direction octant, in their order within one: as arrays (with room
+ * for a vector's store past the end), rays start[o] .. start[o + 1] of
+ * octant o. */
+typedef struct {
+    float org[3][CHUNK + PACKET], dir[3][CHUNK + PACKET];
+    float tmin[CHUNK + PACKET], tmax[CHUNK + PACKET], own_tmin[CHUNK + PACKET];
+    uint32_t own[CHUNK + PACKET];
+    int idx[CHUNK + PACKET];
+    int start[9];
+    TriRays r;
+} AnySorted;
+
+static void any_sort(const TriRays *in, int first, int m, AnySorted *so)
+{
+    uint16_t om[CHUNK / PACKET][8];
+    const int nb = (m + PACKET - 1) / PACKET;
+    int count[8] = { 0 };
+    for (int b = 0; b < nb; b++) {
+        const int i = first + PACKET * b;
+        __mmask16 lanes = m - PACKET * b >= PACKET ? 0xffff : (__mmask16)((1u << (m - PACKET * b)) - 1);
+        unsigned neg[3];
+        for (int a = 0; a < 3; a++)
+            neg[a] = _mm512_mask_cmp_ps_mask(lanes, _mm512_maskz_loadu_ps(lanes, in->dir[a] + i),
+                                             _mm512_setzero_ps(), _CMP_LT_OQ);
+        for (int o = 0; o < 8; o++) {
+            unsigned k = lanes;
+            for (int a = 0; a < 3; a++)
+                k &= o >> a & 1 ? neg[a] : ~neg[a];
+            om[b][o] = (uint16_t)k;
+            count[o] += __builtin_popcount(k);
+        }
+    }
+    so->start[0] = 0;
+    for (int o = 0; o < 8; o++)
+        so->start[o + 1] = so->start[o] + count[o];
+    const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    for (int o = 0; o < 8; o++) {
+        int pos = so->start[o];
+        for (int b = 0; b < nb; b++) {
+            __mmask16 k = om[b][o];
+            if (!k)
+                continue;
+            const int i = first + PACKET * b;
+#define SORT_PUT(dst, src) _mm512_storeu_ps((dst) + pos, _mm512_maskz_compress_ps(k, _mm512_maskz_loadu_ps(k, (src) + i)))
+            for (int a = 0; a < 3; a++) {
+                SORT_PUT(so->org[a], in->org[a]);
+                SORT_PUT(so->dir[a], in->dir[a]);
+            }
+            if (in->tmin)
+                SORT_PUT(so->tmin, in->tmin);
+            if (in->tmax)
+                SORT_PUT(so->tmax, in->tmax);
+            if (in->own_tmin)
+                SORT_PUT(so->own_tmin, in->own_tmin);
+#undef SORT_PUT
+            if (in->own)
+                _mm512_storeu_si512(so->own + pos,
+                                    _mm512_maskz_compress_epi32(k, _mm512_maskz_loadu_epi32(k, in->own + i)));
+            _mm512_storeu_si512(so->idx + pos,
+                                _mm512_maskz_compress_epi32(k, _mm512_add_epi32(iota, _mm512_set1_epi32(i))));
+            pos += __builtin_popcount(k);
+        }
+    }
+    so->r = (TriRays){ .org = { so->org[0], so->org[1], so->org[2] },
+                       .dir = { so->dir[0], so->dir[1], so->dir[2] },
+                       .tmin = in->tmin ? so->tmin : NULL,
+                       .tmax = in->tmax ? so->tmax : NULL,
+                       .own = in->own ? so->own : NULL,
+                       .own_tmin = in->own_tmin ? so->own_tmin : NULL,
+                       .seen = in->seen,
+                       .want = in->want };
+}
+
 /* Any hits CHUNK rays at a time, sorted by direction octant, as streams
  * or as packets, as *plan says. A batch's first STREAM rays go as a stream
  * and choose for the rest: where their rays test fewer than STREAM_DEEP
- * nodes each on average, the tree about them is shallow for these rays
+ * (7.5) nodes each on average, the tree about them is shallow for these rays
  * (a few large triangles, as a floor under a tile, that most rays leave
  * at once), and packets, whose tests take sixteen rays an operation from
  * the root on, do better; where they test more (fine geometry about the
  * rays' starts, in which a packet's rays soon part and walk alone),
  * streams, which keep the rays together to the end, do. Either way each
  * ray's answer is one of its hits. */
-enum { STREAM_DEEP = 8 };
+#define STREAM_DEEP 7.5f
 
-void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                             TriBvhPlan *plan)
+void tribvh_any_rays_avx512(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit,
+                            unsigned char *out, TriBvhPlan *plan)
 {
-    if (tb->ntris == 0) {
-        for (int i = 0; i < n; i++)
-            out[i] = 0;
+    tribvh_rays_clear(r, n, t, hit, out);
+    if (tb->ntris == 0)
         return;
-    }
-    int idx[CHUNK], start[8], end[8];
+    _Alignas(64) AnySorted so;
+    const AnyRays ab = { &so.r, so.idx, t, hit, out };
     for (int first = 0; first < n; first += CHUNK) {
-        int m = n - first < CHUNK ? n - first : CHUNK;
-        octant_sort(rays, first, m, idx, start, end);
+        any_sort(r, first, n - first < CHUNK ? n - first : CHUNK, &so);
         for (int o = 0; o < 8; o++)
-            for (int p = start[o]; p < end[o];) {
-                int left = end[o] - p;
+            for (int p = so.start[o]; p < so.start[o + 1];) {
+                int left = so.start[o + 1] - p;
                 if (*plan == TRIBVH_PLAN_PACKETS) {
                     int k = left < PACKET ? left : PACKET;
-                    any_packet(tb, rays, idx + p, k, hit, out);
+                    any_packet(tb, &ab, p, k);
                     p += k;
                     continue;
                 }
                 int k = left < STREAM ? left : STREAM;
                 unsigned tests = 0;
-                any_stream(tb, rays, idx + p, k, hit, out, &tests);
-                if (*plan == TRIBVH_PLAN_PROBE) {
-                    *plan = tests < STREAM_DEEP * (unsigned)k ? TRIBVH_PLAN_PACKETS : TRIBVH_PLAN_STREAMS;
-                }
+                any_stream(tb, &ab, p, k, &tests);
+                if (*plan == TRIBVH_PLAN_PROBE)
+                    *plan = (float)tests < STREAM_DEEP * (float)k ? TRIBVH_PLAN_PACKETS : TRIBVH_PLAN_STREAMS;
                 p += k;
             }
     }

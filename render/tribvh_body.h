@@ -273,3 +273,17 @@ static inline void trace_each(const TriBvh *tb, TriRay *rays, int n, uint32_t *h
     for (int i = 0; i < n; i++)
         out[i] = (unsigned char)traverse(tb, &rays[i], &hit[i], any);
 }
+
+/* Any hits for rays 0 .. n of r one by one. */
+static inline void trace_rays_each(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit,
+                                   unsigned char *out)
+{
+    for (int i = 0; i < n; i++) {
+        TriRay ray;
+        tribvh_rays_get(r, i, &ray);
+        out[i] = (unsigned char)traverse(tb, &ray, &hit[i], 1);
+        t[i] = ray.tmax;
+        if (!out[i])
+            hit[i] = UINT32_MAX;
+    }
+}

@@ -74,11 +74,11 @@ static inline int pack_hits(unsigned m, V tn, const uint32_t *child, float *tt, 
 #define TRIBVH_FN(name) tribvh_##name##_generic
 #include "tribvh_body.h"
 
-void TRIBVH_FN(any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                          TriBvhPlan *plan)
+void TRIBVH_FN(any_rays)(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit,
+                         unsigned char *out, TriBvhPlan *plan)
 {
     (void)plan;
-    trace_each(tb, rays, n, hit, out, 1);
+    trace_rays_each(tb, r, n, t, hit, out);
 }
 
 void TRIBVH_FN(closest_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out)

@@ -33,8 +33,8 @@ struct TriBvhLeaf {
 struct TriBvhFns {
     int (*closest)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
     int (*any)(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-    void (*any_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                      TriBvhPlan *plan);
+    void (*any_rays)(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit, unsigned char *out,
+                     TriBvhPlan *plan);
     void (*closest_batch)(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 };
 
@@ -61,6 +61,31 @@ typedef struct {
     float sx, sy, sz;
     float tmin;              /* max(ray tmin, 0) for boxes */
 } TriRayPre;
+
+/* Ray i of r as a TriRay. */
+static inline void tribvh_rays_get(const TriRays *r, int i, TriRay *ray)
+{
+    for (int a = 0; a < 3; a++) {
+        ray->org[a] = r->org[a][i];
+        ray->dir[a] = r->dir[a][i];
+    }
+    ray->tmin = r->tmin ? r->tmin[i] : 0;
+    ray->tmax = r->tmax ? r->tmax[i] : INFINITY;
+    ray->own = r->own ? r->own[i] : UINT32_MAX;
+    ray->own_tmin = r->own_tmin ? r->own_tmin[i] : 0;
+    ray->seen = r->seen;
+    ray->want = r->want;
+}
+
+/* The answers of rays 0 .. n before any is traced: every one a miss. */
+static inline void tribvh_rays_clear(const TriRays *r, int n, float *t, uint32_t *hit, unsigned char *out)
+{
+    for (int i = 0; i < n; i++) {
+        t[i] = r->tmax ? r->tmax[i] : INFINITY;
+        hit[i] = UINT32_MAX;
+        out[i] = 0;
+    }
+}
 
 /* 0 when the ray can meet nothing (non-finite origin or direction, tmin
  * above tmax or NaN). */
@@ -144,18 +169,18 @@ static inline float tribvh_lane_scalar(const TriBvhLeaf *lf, int l, const TriRay
 
 int tribvh_closest_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_generic(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-void tribvh_any_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                             TriBvhPlan *plan);
+void tribvh_any_rays_generic(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit,
+                        unsigned char *out, TriBvhPlan *plan);
 void tribvh_closest_batch_generic(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx2(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-void tribvh_any_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                             TriBvhPlan *plan);
+void tribvh_any_rays_avx2(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit,
+                        unsigned char *out, TriBvhPlan *plan);
 void tribvh_closest_batch_avx2(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 int tribvh_closest_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
 int tribvh_any_avx512(const TriBvh *tb, TriRay *ray, uint32_t *hit);
-void tribvh_any_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out,
-                             TriBvhPlan *plan);
+void tribvh_any_rays_avx512(const TriBvh *tb, const TriRays *r, int n, float *t, uint32_t *hit,
+                        unsigned char *out, TriBvhPlan *plan);
 void tribvh_closest_batch_avx512(const TriBvh *tb, TriRay *rays, int n, uint32_t *hit, unsigned char *out);
 
 #endif

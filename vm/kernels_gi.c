@@ -191,10 +191,11 @@ static void hemi_dir(VmCall *c, const VmHemi *h, const HemiLane *e, int s, float
 
 /* The hit tests of vm_hemi_trace (occlusion: no shading) for the m lanes of hl: as
  * many samples of every lane in one batch as make at most VM_RAY_BATCH_MAX
- * rays (sample by sample, lane by lane within a sample; each ray names
- * its lane as its point, so the host can trace a point's rays together).
- * Each lane sums its samples in sample order, as one batch a sample
- * would. */
+ * rays (lane by lane, sample by sample within a lane; each ray names its
+ * lane as its point, so that the host, which traces a point's rays
+ * together, finds them together already). A sample's direction depends
+ * on its lane and number alone, and each lane sums its samples in sample
+ * order, as one batch a sample would. */
 static void hemi_hit_batches(VmCall *c, const HemiLane *hl, int m, int nmax, const VmHemi *h,
                              int any, float *const out[3], float *rinv)
 {
@@ -218,8 +219,8 @@ static void hemi_hit_batches(VmCall *c, const HemiLane *hl, int m, int nmax, con
     for (int s0 = 0; s0 < nmax; s0 += per) {
         int gs = nmax - s0 < per ? nmax - s0 : per;
         size_t t = 0;
-        for (int s = s0; s < s0 + gs; s++)
-            for (int j = 0; j < m; j++, t++) {
+        for (int j = 0; j < m; j++)
+            for (int s = s0; s < s0 + gs; s++, t++) {
                 const HemiLane *e = &hl[j];
                 int i = e->lane;
                 on[t] = 0;

@@ -12,6 +12,7 @@
 #include "../../render/scene.h"
 #include "../../render/tess.h"
 #include "../../render/trace.h"
+#include "../../render/tribvh.h"
 #include "check.h"
 
 enum { MAXN = 64 };
@@ -752,6 +753,97 @@ TEST(start_points_batched)
     scene_free(&s);
 }
 
+/* The any-hit set-up of lanes in order, point by point (sixteen lanes at a
+ * time where the BVH's traversal is AVX-512): rays from points of a sphere
+ * out to a sphere about it, each meeting one surface, so that a lane's
+ * distance follows from its traced ray alone, give every lane the
+ * distance to the bit, and the count traced, that the scene built for the
+ * portable traversal (set up lane by lane) gives. With a lane away from
+ * its point's P, a direction too long for unit_dir's common case, one of
+ * zero length, a non-finite origin, a lane masked off, points past the
+ * start's, and more lanes than the service's window; and again with no
+ * start, the lanes naming no point. */
+TEST(start_points_in_order_as_lane_by_lane)
+{
+    Scene s;
+    scene_init(&s);
+    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
+    add_sphere(&s, &visible, translation(0, 0, 5), 10, -10, 10, 360);
+    TriBvhIsa best = tribvh_set_isa(TRIBVH_AVX512);
+    TraceScene *ts = build(&s);
+    tribvh_set_isa(TRIBVH_GENERIC);
+    TraceScene *ref = build(&s);
+    tribvh_set_isa(TRIBVH_AVX512);
+    printf("  set-up paths: %s against generic\n", tribvh_isa_name(best));
+    enum { PTS = 48, SMP = 24, N = PTS * SMP + 16 };
+    static float P[3][PTS], Nn[3][PTS], Ns[3][PTS], in[3][PTS];
+    static int prim[PTS];
+    for (int i = 0; i < PTS; i++) {
+        float th = 0.3f + 0.05f * (float)i, ph = 0.9f * (float)i;
+        float n[3] = { sinf(th) * cosf(ph), sinf(th) * sinf(ph), cosf(th) };
+        for (int k = 0; k < 3; k++) {
+            P[k][i] = n[k];
+            Nn[k][i] = 2 * n[k];
+            Ns[k][i] = n[k] + 0.01f * (float)(k - 1);
+        }
+        P[2][i] += 5;
+        in[0][i] = i % 2 ? 1e-3f : 0;
+        prim[i] = 0;
+    }
+    static float org[3][N], dir[3][N], da[N], db[N];
+    static unsigned char mask[N];
+    static int point[N];
+    int n = 0;
+    uint64_t seed = 5;
+    for (int p = 0; p < PTS + 2; p++)
+        for (int smp = 0; smp < (p < PTS ? SMP : 4); smp++) {
+            int q = p < PTS ? p : p - PTS;
+            float d[3];
+            for (int k = 0; k < 3; k++) {
+                seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+                d[k] = (float)((seed >> 40) & 0xffff) / 32768.0f - 1;
+            }
+            float dn = d[0] * Nn[0][q] + d[1] * Nn[1][q] + d[2] * Nn[2][q];
+            for (int k = 0; k < 3; k++) {
+                if (dn < 0)
+                    d[k] -= dn * Nn[k][q];
+                org[k][n] = P[k][q];
+                dir[k][n] = d[k];
+            }
+            mask[n] = 1;
+            point[n++] = p;
+        }
+    org[0][2 * SMP + 3] += 0.01f;                   /* away from its point */
+    for (int k = 0; k < 3; k++) {
+        dir[k][2 * SMP + 5] *= 1e20f;               /* unit_dir rescales it */
+        dir[k][2 * SMP + 7] = 0;                    /* no direction */
+    }
+    org[1][3 * SMP + 1] = NAN;
+    mask[3 * SMP + 4] = 0;
+    TraceStart st = { PTS, { P[0], P[1], P[2] }, { Nn[0], Nn[1], Nn[2] }, { in[0], in[1], in[2] },
+                      { Ns[0], Ns[1], Ns[2] }, prim, 1e-4f };
+    for (int pass = 0; pass < 2; pass++) {
+        VmRayBatch rays = { .n = n, .mask = mask, .org = { org[0], org[1], org[2] },
+                            .dir = { dir[0], dir[1], dir[2] }, .any_hit = 1, .point = pass ? NULL : point };
+        uint64_t ta = 0, tb = 0;
+        for (int i = 0; i < n; i++)
+            da[i] = db[i] = -7;
+        VmRayHits ha = { da, { 0 }, { 0 }, { 0 } }, hb = { db, { 0 }, { 0 }, { 0 } };
+        trace_closest_from(ts, &rays, 1e-3f, pass ? NULL : &st, &ha, NULL, &ta);
+        trace_closest_from(ref, &rays, 1e-3f, pass ? NULL : &st, &hb, NULL, &tb);
+        CHECK(memcmp(da, db, (size_t)n * sizeof *da) == 0);
+        CHECK(ta == tb && ta == (uint64_t)n - 3);
+        CHECK(da[2 * SMP + 7] == VM_RAY_MISS && da[3 * SMP + 1] == VM_RAY_MISS && da[3 * SMP + 4] == -7);
+        int nhit = 0;
+        for (int i = 0; i < n; i++)
+            nhit += da[i] != VM_RAY_MISS && da[i] != -7;
+        CHECK(nhit > n - 12);
+    }
+    trace_free(ts);
+    trace_free(ref);
+    scene_free(&s);
+}
+
 int main(void)
 {
     RUN(sphere_hit_at_distance);
@@ -770,5 +862,6 @@ int main(void)
     RUN(start_on_shared_edge);
     RUN(start_by_point);
     RUN(start_points_batched);
+    RUN(start_points_in_order_as_lane_by_lane);
     CHECK_EXIT();
 }

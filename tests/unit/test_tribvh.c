@@ -106,12 +106,83 @@ static float brute(const Soup *s, const TriRay *ray, uint32_t *hit)
     return best;
 }
 
+/* Per primitive (0 .. 15), the kinds of ray (bits 1 and 2) that see it. */
+static const uint8_t seen_kinds[16] = { 3, 1, 2, 3, 0, 1, 3, 2, 2, 3, 1, 0, 3, 2, 1, 3 };
+
+/* The direction octant of a ray. */
+static int ray_octant(const TriRay *r)
+{
+    return (r->dir[0] < 0) | (r->dir[1] < 0) << 1 | (r->dir[2] < 0) << 2;
+}
+
+/* The rays as tribvh_any_rays batches, one per (seen, want) they have, in
+ * the order given or sorted by octant (by_octant): each ray's answer into
+ * out, t and hit at its own index (every ray's seen is seen_kinds or
+ * NULL). A batch whose rays all have (0, inf)
+ * and no own primitive gives the BVH no tmin, tmax, own or own_tmin. */
+static void any_rays_all(const Soup *s, const TriRay *rays, int nrays, int by_octant, TriBvhPlan *plan,
+                         unsigned char *out, float *t, uint32_t *hit)
+{
+    int *take = sl_malloc((size_t)nrays * sizeof *take);
+    float *f = sl_malloc((size_t)nrays * 12 * sizeof *f);
+    uint32_t *own = sl_malloc((size_t)nrays * sizeof *own), *bh = sl_malloc((size_t)nrays * sizeof *bh);
+    unsigned char *bo = sl_malloc((size_t)nrays);
+    float *bt = f + 11 * (size_t)nrays;
+    for (int kind = 0; kind < 3; kind++) {
+        int m = 0, plain = 1;
+        for (int o = 0; o < (by_octant ? 8 : 1); o++)
+            for (int i = 0; i < nrays; i++) {
+                int k = !rays[i].seen ? 0 : rays[i].want == 1 ? 1 : 2;
+                if (k != kind || (by_octant && ray_octant(&rays[i]) != o))
+                    continue;
+                take[m++] = i;
+                plain &= rays[i].tmin == 0 && rays[i].tmax == INFINITY && rays[i].own == UINT32_MAX;
+            }
+        if (!m)
+            continue;
+        TriRays tr = { .seen = kind ? seen_kinds : NULL, .want = (uint8_t)kind };
+        for (int a = 0; a < 3; a++) {
+            tr.org[a] = f + (size_t)a * nrays;
+            tr.dir[a] = f + (size_t)(3 + a) * nrays;
+        }
+        float *q = f;
+        for (int j = 0; j < m; j++) {
+            const TriRay *r = &rays[take[j]];
+            for (int a = 0; a < 3; a++) {
+                q[(size_t)a * nrays + j] = r->org[a];
+                q[(size_t)(3 + a) * nrays + j] = r->dir[a];
+            }
+            q[6 * (size_t)nrays + j] = r->tmin;
+            q[7 * (size_t)nrays + j] = r->tmax;
+            q[8 * (size_t)nrays + j] = r->own_tmin;
+            own[j] = r->own;
+        }
+        if (!plain) {
+            tr.tmin = f + 6 * (size_t)nrays;
+            tr.tmax = f + 7 * (size_t)nrays;
+            tr.own_tmin = f + 8 * (size_t)nrays;
+            tr.own = own;
+        }
+        tribvh_any_rays(&s->wide, &tr, m, bt, bh, bo, plan);
+        for (int j = 0; j < m; j++) {
+            out[take[j]] = bo[j];
+            t[take[j]] = bt[j];
+            hit[take[j]] = bh[j];
+        }
+    }
+    sl_free(take);
+    sl_free(f);
+    sl_free(own);
+    sl_free(bh);
+    sl_free(bo);
+}
+
 /* Traces every ray both ways against brute force; the number of rays that
  * differ. */
 static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
 {
     int bad = 0;
-    TriRay *batch = sl_malloc((size_t)nrays * sizeof *batch);
+    float *anyt = sl_malloc((size_t)nrays * sizeof *anyt);
     uint32_t *bhit = sl_malloc((size_t)nrays * sizeof *bhit);
     unsigned char *bout = sl_malloc((size_t)nrays);
     TriRay *cbatch = sl_malloc((size_t)nrays * sizeof *cbatch);
@@ -120,11 +191,12 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     memcpy(cbatch, rays, (size_t)nrays * sizeof *cbatch);
     tribvh_closest_batch(&s->wide, cbatch, nrays, cbhit, cbout);
     /* the any-hit batch each way the AVX-512 path can take it: as its
-     * first rays choose, as streams, as packets */
-    for (int plan = -1; plan <= TRIBVH_PLAN_PACKETS; plan++) {
-        memcpy(batch, rays, (size_t)nrays * sizeof *batch);
+     * first rays choose, as streams, as packets; in the rays' order and
+     * sorted by octant */
+    for (int way = 0; way < 8; way++) {
+        int plan = way / 2 - 1, by_octant = way % 2;
         TriBvhPlan pl = plan < 0 ? TRIBVH_PLAN_PROBE : (TriBvhPlan)plan;
-        tribvh_any_batch(&s->wide, batch, nrays, bhit, bout, plan < 0 ? NULL : &pl);
+        any_rays_all(s, rays, nrays, by_octant, plan < 0 ? NULL : &pl, bout, anyt, bhit);
         for (int i = 0; i < nrays; i++) {
             uint32_t bh = UINT32_MAX, ch = UINT32_MAX, ah = UINT32_MAX;
             float bt = brute(s, &rays[i], &bh);
@@ -139,21 +211,23 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
                      (!rays[i].seen || (rays[i].seen[s->prim[ah]] & rays[i].want));
                 ++*nhits;
             }
-            if (ok)         /* the batch: the same answer, a real hit */
+            if (ok)         /* the batch: the same answer, a real hit; a miss
+                             * its tmax and no triangle */
                 ok = (bout[i] != 0) == chit &&
-                     (!chit || (bhit[i] < (uint32_t)s->n &&
-                                tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == batch[i].tmax &&
-                                !(batch[i].tmax < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own) &&
-                                (!rays[i].seen || (rays[i].seen[s->prim[bhit[i]]] & rays[i].want))));
+                     (chit ? bhit[i] < (uint32_t)s->n &&
+                                 tribvh_tri_hit((const float (*)[3])s->tri[bhit[i]], &rays[i]) == anyt[i] &&
+                                 !(anyt[i] < rays[i].own_tmin && s->prim[bhit[i]] == rays[i].own) &&
+                                 (!rays[i].seen || (rays[i].seen[s->prim[bhit[i]]] & rays[i].want))
+                           : anyt[i] == rays[i].tmax && bhit[i] == UINT32_MAX);
             if (ok)         /* the closest batch: the very same hit */
                 ok = (cbout[i] != 0) == chit && (!chit || (cbatch[i].tmax == bt && cbhit[i] == bh));
             if (!ok && !bad++)
-                printf("  ray %d (%s, plan %d): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
-                       i, tribvh_isa_name(tribvh_isa()), plan, bt >= 0, (double)bt, bh, chit,
+                printf("  ray %d (%s, plan %d, by octant %d): brute %d %.9g tri %u, closest %d %.9g tri %u, any %d %.9g tri %u\n",
+                       i, tribvh_isa_name(tribvh_isa()), plan, by_octant, bt >= 0, (double)bt, bh, chit,
                        (double)c.tmax, ch, ahit, (double)a.tmax, ah);
         }
     }
-    sl_free(batch);
+    sl_free(anyt);
     sl_free(bhit);
     sl_free(bout);
     sl_free(cbatch);
@@ -162,8 +236,6 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     return bad;
 }
 
-/* Per primitive (0 .. 15), the kinds of ray (bits 1 and 2) that see it. */
-static const uint8_t seen_kinds[16] = { 3, 1, 2, 3, 0, 1, 3, 2, 2, 3, 1, 0, 3, 2, 1, 3 };
 
 static void random_ray(Rng *r, TriRay *ray, float extent)
 {
