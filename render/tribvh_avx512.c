@@ -616,8 +616,8 @@ static void closest_packet(const TriBvh *tb, TriRay *all, const int *idx, int m,
  * entry a node and the rays (a bit each) that enter it. At a node each of
  * those rays tests the eight boxes in one operation, in node_hits'
  * arithmetic, and the rays entering each child gather into that child's
- * mask; the walk goes on into the first child entered, the others
- * pushed. A leaf that at least STREAM_LEAF rays enter is tested as packets
+ * mask; the walk goes on into the child its rays enter nearest on
+ * average, the others pushed. A leaf that at least STREAM_LEAF rays enter is tested as packets
  * of up to sixteen of them (a triangle against sixteen rays an
  * operation), one that fewer enter ray by ray (leaf_any). Unlike a
  * packet's, the rays stay together to the end, never walking alone: a
@@ -860,7 +860,8 @@ static void any_stream(const TriBvh *tb, const AnyRays *ab, int first, int m, un
         {
             /* the node's boxes against each of its rays, eight boxes an
              * operation (node_hits' arithmetic); cm gathers, child by
-             * child, the rays that enter it */
+             * child, the rays that enter it, tsum the sum of their entry
+             * distances */
             const TriBvhNode *nd = &tb->nodes[cur];
             *node_tests += (unsigned)__builtin_popcountll(msk);
             const char *base = (const char *)nd;
@@ -871,6 +872,7 @@ static void any_stream(const TriBvh *tb, const AnyRays *ab, int first, int m, un
             const __m256 bfy = _mm256_load_ps((const float *)(base + fo[1]));
             const __m256 bfz = _mm256_load_ps((const float *)(base + fo[2]));
             __m512i cm = _mm512_setzero_si512();
+            __m256 tsum = _mm256_setzero_ps();
             unsigned hit_any = 0;
             for (SMask b = msk; b; b &= b - 1) {
                 int l = __builtin_ctzll(b);
@@ -888,15 +890,30 @@ static void any_stream(const TriBvh *tb, const AnyRays *ab, int first, int m, un
                                           _mm256_set1_ps(st.tmax[l]));
                 __mmask8 hm = _mm256_cmp_ps_mask(t0, t1, _CMP_LE_OQ);
                 hit_any |= hm;
+                tsum = _mm256_add_ps(tsum, _mm256_maskz_mov_ps(hm, t0));
                 cm = _mm512_mask_or_epi64(cm, hm, cm, _mm512_set1_epi64((long long)((SMask)1 << l)));
             }
             SMask cms[TRIBVH_WIDTH];
             _mm512_storeu_si512(cms, cm);
             if (!hit_any)
                 goto pop;
+            /* on into the child its rays enter nearest on average (where
+             * an occluder is likeliest), the others pushed */
             const uint32_t *child = nd->child;
             int near_child = __builtin_ctz(hit_any);
-            for (unsigned c = hit_any & (hit_any - 1); c; c &= c - 1) {
+            if (hit_any & (hit_any - 1)) {
+                float ts[TRIBVH_WIDTH], best = INFINITY;
+                _mm256_storeu_ps(ts, tsum);
+                for (unsigned c = hit_any; c; c &= c - 1) {
+                    int k = __builtin_ctz(c);
+                    float mean = ts[k] / (float)__builtin_popcountll(cms[k]);
+                    if (mean < best) {
+                        best = mean;
+                        near_child = k;
+                    }
+                }
+            }
+            for (unsigned c = hit_any & ~(1u << near_child); c; c &= c - 1) {
                 int k = __builtin_ctz(c);
                 st_ref[sp] = child[k];
                 st_mask[sp++] = cms[k];

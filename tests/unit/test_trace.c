@@ -654,7 +654,10 @@ TEST(start_by_point)
  * off, gives every lane the distance to the bit that it gets traced
  * alone, and hits where the closest-hit path hits; that path, which
  * takes the lanes point by point as well, gives each lane the distance,
- * Ph, Nh, primitive and (u, v) it gives the lane alone. */
+ * Ph, Nh, primitive and (u, v) it gives the lane alone. The scene is built
+ * for the portable traversal, which traces an any-hit batch ray by ray:
+ * a ray crossing two surfaces then finds the same one first in the batch
+ * as alone (the vector traversals may find either). */
 TEST(start_points_batched)
 {
     Scene s;
@@ -663,7 +666,9 @@ TEST(start_points_batched)
     add_sphere(&s, &visible, translation(1.6f, -0.4f, 5), 0.6f, -0.6f, 0.6f, 360);
     const float G[4][3] = { { -10, -1, -10 }, { 10, -1, -10 }, { -10, -1, 20 }, { 10, -1, 20 } };
     add_patch(&s, &visible, identity(), G);
+    tribvh_set_isa(TRIBVH_GENERIC);
     TraceScene *ts = build(&s);
+    tribvh_set_isa(TRIBVH_AVX512);      /* the cap lifted: the best path again */
     enum { PTS = 8, SMP = 6 };
     float P[3][MAXN] = { { 0 } }, N[3][MAXN] = { { 0 } }, Ns[3][MAXN] = { { 0 } }, in[3][MAXN] = { { 0 } };
     int prim[MAXN];
