@@ -311,11 +311,16 @@ void trace_closest_info(const TraceScene *ts, const VmRayBatch *rays, float bias
 /* Rounding of a coordinate of size m through the camera-to-world map and
  * the triangle test: a few units in the last place of the larger of m and
  * the map's translation. */
-static float coord_eps(const TraceScene *ts, float m)
+static float coord_w(const TraceScene *ts)
 {
     const float *t = ts->camera_to_world.m[3];
     float w = fabsf(t[0]) > fabsf(t[1]) ? fabsf(t[0]) : fabsf(t[1]);
-    w = fabsf(t[2]) > w ? fabsf(t[2]) : w;
+    return fabsf(t[2]) > w ? fabsf(t[2]) : w;
+}
+
+static float coord_eps(const TraceScene *ts, float m)
+{
+    float w = coord_w(ts);
     w = m > w ? m : w;
     return 32.0f * FLT_EPSILON * (w > 1e-6f ? w : 1e-6f);
 }
@@ -624,26 +629,31 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
     TriBvhPlan plan = TRIBVH_PLAN_PROBE;
 #if defined(__x86_64__)
     /* lanes in order (point by point where they start from their points):
-     * set up sixteen at a time, run by run of one point, each lane in its
-     * own slot (one without a ray left dead, an origin the BVH rejects) */
-    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && in_order && (!start || rays->point)) {
+     * set up sixteen at a time, run by run of one point or each from its
+     * own, each lane in its own slot (one without a ray left dead, an
+     * origin the BVH rejects) */
+    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && in_order) {
+        const int each = start && !rays->point;
+        PrepStart ps = { NULL, start, 0, ts->prim_tol, ts->nprims, coord_w(ts) };
         unsigned char good[TRACE_BATCH];
         for (int i = 0; i < rays->n;) {
             int k = 0, dead = 0;
             while (i < rays->n && k < TRACE_BATCH) {
                 int r = TRACE_BATCH - k < rays->n - i ? TRACE_BATCH - k : rays->n - i;
-                if (start) {
+                if (start && !each) {
                     int p = rays->point[i], e = 1;
                     while (e < r && rays->point[i + e] == p)
                         e++;
                     r = e;
                     if (p != sp.point)
                         start_point(ts, start, p, &sp);
+                    ps.sp = &sp;
                 }
+                ps.first = i;
                 const float *const ro[3] = { rays->org[0] + i, rays->org[1] + i, rays->org[2] + i };
                 const float *const rd[3] = { rays->dir[0] + i, rays->dir[1] + i, rays->dir[2] + i };
                 float *const so[3] = { o0 + k, o1 + k, o2 + k }, *const sd[3] = { d0 + k, d1 + k, d2 + k };
-                int left = trace_prep_avx512(ro, rd, rays->mask + i, r, bias, start ? &sp : NULL, so, sd, own + k,
+                int left = trace_prep_avx512(ro, rd, rays->mask + i, r, bias, start ? &ps : NULL, so, sd, own + k,
                                              own_tmin + k, lead + k, good);
                 for (int j = 0; j < r; j++)
                     lane[k + j] = i + j;
@@ -651,6 +661,8 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
                     if (good[j])
                         continue;
                     left--;
+                    if (each)
+                        start_point(ts, start, i + j, &sp);
                     if (rays->mask[i + j] &&
                         any_lane(ts, rays, i + j, bias, start, &sp, org, dir, own, own_tmin, lead, k + j, out))
                         continue;

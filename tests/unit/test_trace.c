@@ -766,18 +766,29 @@ TEST(start_points_batched)
  * portable traversal (set up lane by lane) gives. With a lane away from
  * its point's P, a direction too long for unit_dir's common case, one of
  * zero length, a non-finite origin, a lane masked off, points past the
- * start's, and more lanes than the service's window; and again with no
- * start, the lanes naming no point. */
+ * start's, and more lanes than the service's window; again with no start,
+ * the lanes naming no point; and with each lane its own start point (as
+ * rayhittest hands them over), among them a normal unit_dir rescales, a
+ * normal of zero length, no own primitive, a step into the face that is
+ * not finite and one made longer; and with half the rays going into the
+ * inner sphere alone, through its own chords. */
 TEST(start_points_in_order_as_lane_by_lane)
 {
-    Scene s;
-    scene_init(&s);
-    add_sphere(&s, &visible, translation(0, 0, 5), 1, -1, 1, 360);
-    add_sphere(&s, &visible, translation(0, 0, 5), 10, -10, 10, 360);
+    /* the spheres, and the inner one alone for rays half of which go
+     * into it (past its own chords, to its far side) */
+    Scene s[2];
+    TraceScene *ts[2], *ref[2];
     TriBvhIsa best = tribvh_set_isa(TRIBVH_AVX512);
-    TraceScene *ts = build(&s);
-    tribvh_set_isa(TRIBVH_GENERIC);
-    TraceScene *ref = build(&s);
+    for (int k = 0; k < 2; k++) {
+        scene_init(&s[k]);
+        add_sphere(&s[k], &visible, translation(0, 0, 5), 1, -1, 1, 360);
+        if (!k)
+            add_sphere(&s[k], &visible, translation(0, 0, 5), 10, -10, 10, 360);
+        tribvh_set_isa(TRIBVH_AVX512);
+        ts[k] = build(&s[k]);
+        tribvh_set_isa(TRIBVH_GENERIC);
+        ref[k] = build(&s[k]);
+    }
     tribvh_set_isa(TRIBVH_AVX512);
     printf("  set-up paths: %s against generic\n", tribvh_isa_name(best));
     enum { PTS = 48, SMP = 24, N = PTS * SMP + 16 };
@@ -795,7 +806,7 @@ TEST(start_points_in_order_as_lane_by_lane)
         in[0][i] = i % 2 ? 1e-3f : 0;
         prim[i] = 0;
     }
-    static float org[3][N], dir[3][N], da[N], db[N];
+    static float org[3][N], dir[3][N], dirin[3][N], da[N], db[N];
     static unsigned char mask[N];
     static int point[N];
     int n = 0;
@@ -827,26 +838,77 @@ TEST(start_points_in_order_as_lane_by_lane)
     mask[3 * SMP + 4] = 0;
     TraceStart st = { PTS, { P[0], P[1], P[2] }, { Nn[0], Nn[1], Nn[2] }, { in[0], in[1], in[2] },
                       { Ns[0], Ns[1], Ns[2] }, prim, 1e-4f };
-    for (int pass = 0; pass < 2; pass++) {
+    /* each lane its own start: its point's, up to the points past st's */
+    static float Pl[3][N], Nl[3][N], Nsl[3][N], inl[3][N];
+    static int priml[N];
+    int nl = 0;
+    for (int i = 0; i < n; i++) {
+        int q = point[i] < PTS ? point[i] : 0;
+        nl += point[i] < PTS;
+        for (int k = 0; k < 3; k++) {
+            Pl[k][i] = P[k][q];
+            Nl[k][i] = Nn[k][q];
+            Nsl[k][i] = Ns[k][q];
+            inl[k][i] = in[k][q];
+        }
+        priml[i] = prim[q];
+    }
+    for (int k = 0; k < 3; k++) {
+        Nl[k][4 * SMP + 2] *= 1e20f;                /* unit_dir rescales it */
+        Nl[k][4 * SMP + 6] = 0;                     /* no normal: no start */
+    }
+    priml[5 * SMP + 2] = -1;                       /* an even lane: never turned inward */
+    inl[1][6 * SMP + 3] = NAN;
+    inl[0][7 * SMP + 2] = 1e-9f;                    /* a step into the face made longer */
+    inl[1][7 * SMP + 2] = inl[2][7 * SMP + 2] = 0;
+    /* no offset of its own: the coordinates' rounding sets it */
+    TraceStart stl = { nl, { Pl[0], Pl[1], Pl[2] }, { Nl[0], Nl[1], Nl[2] }, { inl[0], inl[1], inl[2] },
+                       { Nsl[0], Nsl[1], Nsl[2] }, priml, 0 };
+    /* every other ray turned round, where it leaves steeply (a ray into
+     * the sphere at a grazing angle meets chords past its own distance,
+     * and the far side too) */
+    for (int i = 0; i < n; i++) {
+        int q = point[i] < PTS ? point[i] : point[i] - PTS;
+        float dl = sqrtf(dir[0][i] * dir[0][i] + dir[1][i] * dir[1][i] + dir[2][i] * dir[2][i]);
+        float c = (dir[0][i] * P[0][q] + dir[1][i] * P[1][q] + dir[2][i] * (P[2][q] - 5)) / dl;
+        for (int k = 0; k < 3; k++)
+            dirin[k][i] = i % 2 && c > 0.3f ? -dir[k][i] : dir[k][i];
+    }
+    /* into the inner sphere with no step into the face: a ray then passes
+     * its own chords and meets the far side alone (a step sideways, or no
+     * start, leaves it a near chord to meet as well, and any hit may be
+     * either) */
+    TraceStart st_in = st, stl_in = stl;
+    st_in.in[0] = st_in.in[1] = st_in.in[2] = NULL;
+    stl_in.in[0] = stl_in.in[1] = stl_in.in[2] = NULL;
+    for (int way = 0; way < 6; way++) {
+        int pass = way % 3, inner = way / 3;
+        if (inner && pass == 1)
+            continue;
+        float *const *dv = inner ? (float *const[3]){ dirin[0], dirin[1], dirin[2] }
+                                 : (float *const[3]){ dir[0], dir[1], dir[2] };
         VmRayBatch rays = { .n = n, .mask = mask, .org = { org[0], org[1], org[2] },
-                            .dir = { dir[0], dir[1], dir[2] }, .any_hit = 1, .point = pass ? NULL : point };
+                            .dir = { dv[0], dv[1], dv[2] }, .any_hit = 1, .point = pass ? NULL : point };
+        const TraceStart *sp = pass == 0 ? (inner ? &st_in : &st) : pass == 2 ? (inner ? &stl_in : &stl) : NULL;
         uint64_t ta = 0, tb = 0;
         for (int i = 0; i < n; i++)
             da[i] = db[i] = -7;
         VmRayHits ha = { da, { 0 }, { 0 }, { 0 } }, hb = { db, { 0 }, { 0 }, { 0 } };
-        trace_closest_from(ts, &rays, 1e-3f, pass ? NULL : &st, &ha, NULL, &ta);
-        trace_closest_from(ref, &rays, 1e-3f, pass ? NULL : &st, &hb, NULL, &tb);
+        trace_closest_from(ts[inner], &rays, 1e-3f, sp, &ha, NULL, &ta);
+        trace_closest_from(ref[inner], &rays, 1e-3f, sp, &hb, NULL, &tb);
         CHECK(memcmp(da, db, (size_t)n * sizeof *da) == 0);
         CHECK(ta == tb && ta == (uint64_t)n - 3);
         CHECK(da[2 * SMP + 7] == VM_RAY_MISS && da[3 * SMP + 1] == VM_RAY_MISS && da[3 * SMP + 4] == -7);
         int nhit = 0;
         for (int i = 0; i < n; i++)
             nhit += da[i] != VM_RAY_MISS && da[i] != -7;
-        CHECK(nhit > n - 12);
+        CHECK(inner ? nhit > n / 3 : nhit > n - 12);
     }
-    trace_free(ts);
-    trace_free(ref);
-    scene_free(&s);
+    for (int k = 0; k < 2; k++) {
+        trace_free(ts[k]);
+        trace_free(ref[k]);
+        scene_free(&s[k]);
+    }
 }
 
 int main(void)
