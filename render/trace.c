@@ -437,20 +437,29 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
  * BVH's traversal is AVX-512 (trace_prep_avx512), to the same bits. */
 enum { TRACE_BATCH = 1024 };
 
+/* Whether the active lanes of a batch come point by point already (as
+ * occlusion() hands its rays over), or name no points; *maxp the
+ * largest point an active lane names (-1: none). */
+static int lanes_in_order(const VmRayBatch *rays, int *maxp)
+{
+    int sorted = 1;
+    *maxp = -1;
+    for (int i = 0; i < rays->n && rays->point; i++)
+        if (rays->mask[i]) {
+            sorted &= rays->point[i] >= 0 && rays->point[i] >= *maxp;
+            *maxp = rays->point[i] > *maxp ? rays->point[i] : *maxp;
+        }
+    return sorted;
+}
+
 /* The active lanes of a batch into order; returns how many. Where the
  * lanes name their shading points, the lanes of each point together in
  * the order of the points (in lane order within a point, those naming none
- * last); otherwise in lane order. *in_order: the order is the lanes'. */
-static int lanes_by_point(const VmRayBatch *rays, int *order, int *in_order)
+ * last); otherwise in lane order. */
+static int lanes_by_point(const VmRayBatch *rays, int *order)
 {
-    int maxp = -1, sorted = 1;
-    for (int i = 0; i < rays->n && rays->point; i++)
-        if (rays->mask[i]) {
-            sorted &= rays->point[i] >= 0 && rays->point[i] >= maxp;
-            maxp = rays->point[i] > maxp ? rays->point[i] : maxp;
-        }
-    *in_order = sorted;
-    if (sorted) {
+    int maxp;
+    if (lanes_in_order(rays, &maxp)) {
         /* in lane order, or point by point already (as occlusion() hands
          * its rays over) */
         int m = 0;
@@ -614,9 +623,6 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
     uint32_t own[TRACE_BATCH], hit[TRACE_BATCH];
     int lane[TRACE_BATCH];
     unsigned char found[TRACE_BATCH];
-    int *order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
-    int in_order;
-    int m = lanes_by_point(rays, order, &in_order);
     const TriRays tr = {
         .org = { o0, o1, o2 },
         .dir = { d0, d1, d2 },
@@ -632,7 +638,8 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
      * set up sixteen at a time, run by run of one point or each from its
      * own, each lane in its own slot (one without a ray left dead, an
      * origin the BVH rejects) */
-    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && in_order) {
+    int maxp;
+    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && lanes_in_order(rays, &maxp)) {
         const int each = start && !rays->point;
         PrepStart ps = { NULL, start, 0, ts->prim_tol, ts->nprims, coord_w(ts) };
         unsigned char good[TRACE_BATCH];
@@ -680,10 +687,11 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
                 if (lane[j] >= 0)
                     out->dist[lane[j]] = select_float(found[j], t[j] + lead[j], VM_RAY_MISS);
         }
-        sl_free(order);
         return traced;
     }
 #endif
+    int *order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
+    int m = lanes_by_point(rays, order);
     for (int q = 0; q < m;) {
         int k = 0;
         for (; q < m && k < TRACE_BATCH; q++) {
@@ -792,8 +800,7 @@ void trace_closest_from(const TraceScene *ts, const VmRayBatch *rays, float bias
     int *order = NULL, m = rays->n;
     if (ts && rays->point) {
         order = sl_malloc((size_t)(rays->n ? rays->n : 1) * sizeof(int));
-        int in_order;
-        m = lanes_by_point(rays, order, &in_order);
+        m = lanes_by_point(rays, order);
     }
     for (int first = 0; first < m; first += TRACE_BATCH) {
         int end = m - first < TRACE_BATCH ? m : first + TRACE_BATCH;
