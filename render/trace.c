@@ -307,7 +307,6 @@ void trace_closest_info(const TraceScene *ts, const VmRayBatch *rays, float bias
     trace_closest_from(ts, rays, bias, NULL, out, info, nrays);
 }
 
-
 /* Rounding of a coordinate of size m through the camera-to-world map and
  * the triangle test: a few units in the last place of the larger of m and
  * the map's translation. */
@@ -438,17 +437,18 @@ static inline int ray_prep(const TraceScene *ts, const VmRayBatch *rays, int i, 
 enum { TRACE_BATCH = 1024 };
 
 /* Whether the active lanes of a batch come point by point already (as
- * occlusion() hands its rays over), or name no points; *maxp the
- * largest point an active lane names (-1: none). */
+ * occlusion() hands its rays over), or name no points; *maxp (when not
+ * NULL) the largest point an active lane names (-1: none). */
 static int lanes_in_order(const VmRayBatch *rays, int *maxp)
 {
-    int sorted = 1;
-    *maxp = -1;
+    int sorted = 1, top = -1;
     for (int i = 0; i < rays->n && rays->point; i++)
         if (rays->mask[i]) {
-            sorted &= rays->point[i] >= 0 && rays->point[i] >= *maxp;
-            *maxp = rays->point[i] > *maxp ? rays->point[i] : *maxp;
+            sorted &= rays->point[i] >= 0 && rays->point[i] >= top;
+            top = rays->point[i] > top ? rays->point[i] : top;
         }
+    if (maxp)
+        *maxp = top;
     return sorted;
 }
 
@@ -485,7 +485,6 @@ static int lanes_by_point(const VmRayBatch *rays, int *order)
     sl_free(count);
     return m;
 }
-
 
 /* start_origin's per-point numbers for point i into sp (the same
  * operations in the same order). */
@@ -638,8 +637,7 @@ static uint64_t trace_any_batch(const TraceScene *ts, const VmRayBatch *rays, fl
      * set up sixteen at a time, run by run of one point or each from its
      * own, each lane in its own slot (one without a ray left dead, an
      * origin the BVH rejects) */
-    int maxp;
-    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && lanes_in_order(rays, &maxp)) {
+    if (ts->identity && ts->wide.isa == TRIBVH_AVX512 && lanes_in_order(rays, NULL)) {
         const int each = start && !rays->point;
         PrepStart ps = { NULL, start, 0, ts->prim_tol, ts->nprims, coord_w(ts) };
         unsigned char good[TRACE_BATCH];

@@ -236,7 +236,6 @@ static int trace_all(const Soup *s, const TriRay *rays, int nrays, int *nhits)
     return bad;
 }
 
-
 static void random_ray(Rng *r, TriRay *ray, float extent)
 {
     for (int a = 0; a < 3; a++) {
